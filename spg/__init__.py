@@ -1,0 +1,1 @@
+"""Sketch-Plan-Generalize."""
