@@ -1,8 +1,10 @@
 """Errors of the program language: one line each, with the line number where there is one."""
 from __future__ import annotations
 
+from spg.core.errors import SpgError
 
-class ProgramError(Exception):
+
+class ProgramError(SpgError):
     """A program is outside the SPG language (raised while parsing and validating)."""
 
     def __init__(self, message: str, line: int | None = None, source: str = "<program>") -> None:
@@ -11,7 +13,7 @@ class ProgramError(Exception):
         super().__init__(f"{where}: {message}")
 
 
-class ExecutionError(Exception):
+class ExecutionError(SpgError):
     """Running a valid program failed (step limit, empty object set, bad argument ...)."""
 
     def __init__(self, message: str, line: int | None = None) -> None:

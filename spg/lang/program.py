@@ -205,7 +205,7 @@ class _Validator:
                 self.expr(x, scope)
         elif isinstance(e, ast.Call):
             if not isinstance(e.func, ast.Name):
-                self.fail(e, "only plain function names can be called")
+                self.fail(e, _FORBIDDEN_WORDS.get(type(e.func), "only plain function names can be called"))
             name = e.func.id
             self.check_name(e, name)
             if name == "range":

@@ -1,0 +1,57 @@
+"""`spg library show|add`: print learned programs, add hand-written concepts."""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Optional
+
+import typer
+from rich.console import Console
+from rich.syntax import Syntax
+
+from spg.library import Provenance, add_program, load_library, save_library
+from spg.library.store import now_iso
+
+app = typer.Typer(no_args_is_help=True, help="Inspect and extend a concept library.")
+
+
+@app.command("show")
+def show(library: Path = typer.Argument(..., help="Library file (JSON)."),
+         name: Optional[str] = typer.Argument(None, help="One concept to print.")) -> None:
+    """Print the library's programs with their provenance."""
+    lib = load_library(library)
+    out = Console()
+    entries = [lib.get(name)] if name else list(lib.entries)
+    if not entries:
+        out.print(f"{library}: the library is empty (primitives only)")
+    for e in entries:
+        p = e.provenance
+        score = f", score {p.score:.3f}" if p.score is not None else ""
+        demos = f", from {len(p.demos)} demonstration(s)" if p.demos else ""
+        out.print(f"[bold]{e.name}[/]({', '.join(e.concept.params)})  [dim]{p.origin}{score}{demos}[/]")
+        out.print(Syntax(e.concept.source, "python", theme="ansi_light", background_color="default"))
+
+
+@app.command("add")
+def add(library: Path = typer.Argument(..., help="Library file (created if missing)."),
+        program: Path = typer.Option(..., "--program", help="SPG program file with one or more concepts.")) -> None:
+    """Validate a hand-written program file and add its concepts to the library (atomically)."""
+    if not program.exists():
+        raise FileNotFoundError(f"{program}: no such program file")
+    lib = load_library(library, missing_ok=True)
+    before = set(lib.names)
+    lib = add_program(lib, program.read_text(), str(program), Provenance(origin="hand-written", created=now_iso()))
+    save_library(lib, library)
+    added = [n for n in lib.names if n not in before]
+    replaced = [n for n in lib.names if n in before and n in _names_in(program)]
+    msg = f"{library}: added {', '.join(added) or 'nothing new'}"
+    if replaced:
+        msg += f"; replaced {', '.join(replaced)}"
+    Console().print(msg)
+
+
+def _names_in(program: Path) -> set[str]:
+    from spg.lang import parse_program
+    try:
+        return {c.name for c in parse_program(program.read_text(), known_concepts=())}
+    except Exception:
+        return set()

@@ -1,0 +1,52 @@
+"""The `spg` command: one clear message and a non-zero exit on any user error, never a traceback."""
+from __future__ import annotations
+
+import os
+import sys
+
+import typer
+from rich.console import Console
+
+from spg.cli import library_cmd
+
+app = typer.Typer(
+    name="spg", no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False,
+    help="Sketch-Plan-Generalize: learn spatial concepts as programs from demonstrations.",
+)
+app.add_typer(library_cmd.app, name="library")
+
+
+def _register() -> None:
+    """Attach the command modules that exist (each is one small file)."""
+    from spg.cli import commands  # noqa: F401  (registers commands on `app`)
+
+
+def run() -> None:
+    """Entry point of the `spg` executable."""
+    err = Console(stderr=True)
+    _register()
+    try:
+        rc = app(standalone_mode=False)
+    except typer.Abort:
+        err.print("[red]aborted[/]")
+        sys.exit(130)
+    except typer.Exit as exc:
+        sys.exit(exc.exit_code)
+    except typer.TyperException as exc:
+        show = getattr(exc, "show", None)
+        if callable(show):
+            show()
+        else:
+            err.print(f"[red]error:[/] {exc.format_message()}")
+        sys.exit(exc.exit_code)
+    except KeyboardInterrupt:
+        err.print("[red]interrupted[/]")
+        sys.exit(130)
+    except Exception as exc:  # the CLI contract: a message, not a traceback
+        if os.environ.get("SPG_DEBUG"):
+            raise
+        from spg.core.errors import SpgError
+        prefix = "error" if isinstance(exc, (SpgError, ValueError, OSError)) else f"internal error ({type(exc).__name__})"
+        err.print(f"[red]{prefix}:[/] {exc}", highlight=False, markup=True)
+        sys.exit(1 if prefix == "error" else 2)
+    sys.exit(rc if isinstance(rc, int) else 0)

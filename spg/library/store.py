@@ -1,0 +1,197 @@
+"""The concept library: validated program text + signature + provenance, persisted atomically."""
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from dataclasses import dataclass, field, replace
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Iterable, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from spg.core.errors import SpgError
+from spg.lang.errors import ProgramError
+from spg.lang.program import ConceptDef, parse_program
+
+LIBRARY_FORMAT = "spg-library/1"
+
+
+class LibraryError(SpgError):
+    """A library file is missing, malformed, or holds an invalid program."""
+
+
+class ProvenanceModel(BaseModel):
+    """Where a concept came from."""
+
+    model_config = ConfigDict(extra="forbid")
+    origin: Literal["learned", "hand-written", "paper"] = "hand-written"
+    demos: list[str] = Field(default_factory=list)
+    plan: str = ""
+    score: float | None = None
+    search: str = ""
+    created: str = ""
+    notes: str = ""
+
+
+class ConceptModel(BaseModel):
+    """One stored concept."""
+
+    model_config = ConfigDict(extra="forbid")
+    name: str
+    params: list[str]
+    source: str
+    provenance: ProvenanceModel = Field(default_factory=ProvenanceModel)
+
+
+class LibraryModel(BaseModel):
+    """The library file."""
+
+    model_config = ConfigDict(extra="forbid")
+    format: Literal["spg-library/1"] = LIBRARY_FORMAT
+    concepts: list[ConceptModel] = Field(default_factory=list)
+
+
+@dataclass(frozen=True)
+class Provenance:
+    """Where a concept came from: demonstrations, chosen plan, verification score."""
+
+    origin: str = "hand-written"
+    demos: tuple[str, ...] = ()
+    plan: str = ""
+    score: float | None = None
+    search: str = ""
+    created: str = ""
+    notes: str = ""
+
+
+@dataclass(frozen=True)
+class LibraryEntry:
+    """A concept in the library."""
+
+    concept: ConceptDef
+    provenance: Provenance = field(default_factory=Provenance)
+
+    @property
+    def name(self) -> str:
+        """The concept's name."""
+        return self.concept.name
+
+
+@dataclass(frozen=True)
+class Library:
+    """An ordered set of concepts; later concepts may call earlier ones."""
+
+    entries: tuple[LibraryEntry, ...] = ()
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """Concept names in library order."""
+        return tuple(e.name for e in self.entries)
+
+    def concepts(self) -> dict[str, ConceptDef]:
+        """Concepts by name (what the interpreter and planner take)."""
+        return {e.name: e.concept for e in self.entries}
+
+    def get(self, name: str) -> LibraryEntry:
+        """The entry of one concept, or LibraryError naming what exists."""
+        for e in self.entries:
+            if e.name == name:
+                return e
+        raise LibraryError(f"no concept {name!r} in the library (it has: {', '.join(self.names) or 'nothing'})")
+
+    def with_entry(self, entry: LibraryEntry) -> "Library":
+        """A library with this entry added, replacing a concept of the same name in place."""
+        if entry.name in self.names:
+            return Library(tuple(entry if e.name == entry.name else e for e in self.entries))
+        return Library(self.entries + (entry,))
+
+    def restricted(self, names: Iterable[str]) -> "Library":
+        """Only the named concepts (and in library order)."""
+        keep = set(names)
+        return Library(tuple(e for e in self.entries if e.name in keep))
+
+
+def now_iso() -> str:
+    """Current UTC time, ISO-8601, seconds."""
+    return datetime.now(timezone.utc).replace(microsecond=0).isoformat()
+
+
+def entries_from_source(
+    text: str, source: str, known: Iterable[str] = (), provenance: Provenance = Provenance()
+) -> tuple[LibraryEntry, ...]:
+    """Validate a program text and wrap each concept as a library entry."""
+    defs = parse_program(text, source=source, known_concepts=known)
+    return tuple(LibraryEntry(d, provenance) for d in defs)
+
+
+def add_program(library: Library, text: str, source: str, provenance: Provenance = Provenance()) -> Library:
+    """Add (or replace) the concepts of a program text, validated against the library."""
+    for entry in entries_from_source(text, source, library.names, provenance):
+        library = library.with_entry(entry)
+    return library
+
+
+def load_library(path: str | Path, missing_ok: bool = False) -> Library:
+    """Read and validate a library file; parses program text, never executes it."""
+    p = Path(path)
+    if not p.exists():
+        if missing_ok:
+            return Library()
+        raise LibraryError(f"{p}: no such library file")
+    try:
+        raw = json.loads(p.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise LibraryError(f"{p}: not a readable JSON library file ({err})") from None
+    try:
+        model = LibraryModel.model_validate(raw)
+    except ValidationError as err:
+        first = err.errors()[0]
+        where = ".".join(str(x) for x in first["loc"]) or "(top level)"
+        raise LibraryError(f"{p}: field {where}: {first['msg']}") from None
+    library = Library()
+    all_names = [c.name for c in model.concepts]
+    for i, c in enumerate(model.concepts):
+        try:
+            defs = parse_program(c.source, source=f"{p}: concepts.{i} ({c.name})", known_concepts=all_names)
+        except ProgramError as err:
+            raise LibraryError(str(err)) from None
+        if len(defs) != 1 or defs[0].name != c.name:
+            raise LibraryError(f"{p}: field concepts.{i}.source must define exactly the concept {c.name!r}")
+        prov = Provenance(**{**c.provenance.model_dump(), "demos": tuple(c.provenance.demos)})
+        library = library.with_entry(LibraryEntry(defs[0], prov))
+    return library
+
+
+def library_model(library: Library) -> LibraryModel:
+    """The pydantic model of a library (what is written to disk)."""
+    return LibraryModel(concepts=[
+        ConceptModel(
+            name=e.name, params=list(e.concept.params), source=e.concept.source,
+            provenance=ProvenanceModel(**{**e.provenance.__dict__, "demos": list(e.provenance.demos)}),
+        )
+        for e in library.entries
+    ])
+
+
+def save_library(library: Library, path: str | Path) -> None:
+    """Write the library atomically: a temp file in the same folder, fsync, then rename."""
+    p = Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    text = library_model(library).model_dump_json(indent=2)
+    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent)
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, p)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def with_provenance(entry: LibraryEntry, **changes: object) -> LibraryEntry:
+    """A copy of an entry with some provenance fields changed."""
+    return LibraryEntry(entry.concept, replace(entry.provenance, **changes))  # type: ignore[arg-type]
