@@ -5,9 +5,9 @@ from pathlib import Path
 from typing import Optional
 
 import typer
-from rich.console import Console
 from rich.syntax import Syntax
 
+from spg.cli.console import stdout_console
 from spg.library import Provenance, add_program, load_library, save_library
 from spg.library.store import now_iso
 
@@ -19,7 +19,7 @@ def show(library: Path = typer.Argument(..., help="Library file (JSON)."),
          name: Optional[str] = typer.Argument(None, help="One concept to print.")) -> None:
     """Print the library's programs with their provenance."""
     lib = load_library(library)
-    out = Console()
+    out = stdout_console()
     entries = [lib.get(name)] if name else list(lib.entries)
     if not entries:
         out.print(f"{library}: the library is empty (primitives only)")
@@ -46,7 +46,7 @@ def add(library: Path = typer.Argument(..., help="Library file (created if missi
     msg = f"{library}: added {', '.join(added) or 'nothing new'}"
     if replaced:
         msg += f"; replaced {', '.join(replaced)}"
-    Console().print(msg)
+    stdout_console().print(msg)
 
 
 def _names_in(program: Path) -> set[str]:

@@ -5,9 +5,9 @@ import os
 import sys
 
 import typer
-from rich.console import Console
 
 from spg.cli import library_cmd
+from spg.cli.console import stderr_console
 
 app = typer.Typer(
     name="spg", no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False,
@@ -23,7 +23,7 @@ def _register() -> None:
 
 def run() -> None:
     """Entry point of the `spg` executable."""
-    err = Console(stderr=True)
+    err = stderr_console()
     _register()
     try:
         rc = app(standalone_mode=False)
