@@ -1,0 +1,112 @@
+"""Plans as canonical token sequences: macro calls, keeps, store/reset and net head shifts.
+
+Consecutive moves collapse into one integer shift vector (so their order does not matter),
+shifts that a `reset_head` or the end of the plan makes irrelevant are dropped.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Iterable, Mapping, Sequence
+
+from spg.core.types import Action, KeepAtHead, MakeConcept, MoveHead, Plan, ResetHead, StoreHead
+from spg.lang import ConceptDef, ExecutionError, Interpreter, parse_call
+from spg.world.lattice import LatticeBuilder
+
+Lin = tuple[int, ...]
+"""An integer affine form: (constant, coefficient of the loop variable at depth 0, depth 1, ...)."""
+
+CALL, KEEP, STORE, RESET, SHIFT = "call", "keep", "store", "reset", "shift"
+PLACING = frozenset({CALL, KEEP})
+
+
+@dataclass(frozen=True)
+class Tok:
+    """One canonical plan step; numeric fields (call sizes, shift components) are Lins.
+
+    After cross-demonstration fitting (`spg.generalize.fit`) the same class holds GLins instead.
+    """
+
+    kind: str
+    name: str = ""
+    fields: tuple[Lin, ...] = ()
+
+
+def shift_tok(vector: Sequence[int]) -> Tok:
+    """A shift token for an integer (dx, dy, dz)."""
+    return Tok(SHIFT, "", tuple((int(v),) for v in vector))
+
+
+def call_tok(name: str, sizes: Sequence[int]) -> Tok:
+    """A macro-call token with integer size argument(s)."""
+    return Tok(CALL, name, tuple((int(s),) for s in sizes))
+
+
+def _action_sizes(action: MakeConcept) -> tuple[int, ...]:
+    """The integer size argument(s) of a macro action."""
+    sizes = getattr(action, "sizes", None)
+    return tuple(sizes) if sizes else (action.size,)
+
+
+def canonical_tokens(actions: Plan | Iterable[Action]) -> tuple[Tok, ...]:
+    """Canonicalise a plan: merge moves into net shifts, drop no-op shifts and trailing steps."""
+    seq = actions.actions if isinstance(actions, Plan) else tuple(actions)
+    out: list[Tok] = []
+    pending = [0, 0, 0]
+
+    def flush() -> None:
+        """Emit the pending net shift, if any."""
+        if any(pending):
+            out.append(shift_tok(pending))
+        pending[:] = [0, 0, 0]
+
+    for a in seq:
+        if isinstance(a, MoveHead):
+            u = a.direction.unit
+            for k in range(3):
+                pending[k] += u[k]
+        elif isinstance(a, ResetHead):
+            pending[:] = [0, 0, 0]  # a reset makes the moves before it irrelevant
+            if out and out[-1].kind == STORE:
+                out.pop()  # store immediately undone
+            else:
+                out.append(Tok(RESET))
+        else:
+            flush()
+            if isinstance(a, KeepAtHead):
+                out.append(Tok(KEEP))
+            elif isinstance(a, StoreHead):
+                out.append(Tok(STORE))
+            elif isinstance(a, MakeConcept):
+                out.append(call_tok(a.concept, _action_sizes(a)))
+            else:
+                raise TypeError(f"unknown plan action {a!r}")
+    while out and out[-1].kind not in PLACING:
+        out.pop()
+    return tuple(out)
+
+
+def unit_concepts(library: Mapping[str, ConceptDef], edge: float = 0.05) -> frozenset[str]:
+    """Library concepts whose size-1 call places exactly one block, at the head (like keep)."""
+    names = []
+    for name, concept in library.items():
+        builder = LatticeBuilder.unlimited(edge, count=64)
+        sizes = ", ".join("1" for _ in concept.size_params)
+        try:
+            call = parse_call(f"{name}({sizes}, filter('any', 'any'))", library)
+            trace = Interpreter(library, builder).run(call)
+        except ExecutionError:
+            continue
+        if len(trace.placements) == 1 and builder.order == [(0, 0, 0)]:
+            names.append(name)
+    return frozenset(names)
+
+
+def token_variants(tokens: Sequence[Tok], units: frozenset[str]) -> list[tuple[Tok, ...]]:
+    """The plan as given, with unit calls of size 1 read as keeps, and keeps read as unit calls."""
+    raw = tuple(tokens)
+    out = [raw]
+    as_keep = tuple(Tok(KEEP) if t.kind == CALL and t.name in units and t.fields == ((1,),) else t for t in raw)
+    out.append(as_keep)
+    for name in dict.fromkeys(t.name for t in raw if t.kind == CALL and t.name in units):
+        out.append(tuple(call_tok(name, (1,)) if t.kind == KEEP else t for t in as_keep))
+    return list(dict.fromkeys(out))
