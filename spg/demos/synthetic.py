@@ -12,6 +12,7 @@ from spg.core.types import BlockSpec, ObjectState, Pose, Scene, Vec3
 from spg.demos.types import Demonstration, GeneratorInfo, TaskSpec
 from spg.lang import ConceptDef, Interpreter, parse_call
 from spg.lang.builder import ObjectInfo
+from spg.sketch.phrasing import instruction_for
 from spg.world.config import WorldConfig
 from spg.world.geometry import Camera
 from spg.world.lattice import LatticeBuilder
@@ -66,7 +67,7 @@ def lattice_demo(
     info = GeneratorInfo(program_source="\n\n".join(c.source for c in concepts.values()), call=call,
                          placements=tuple(p.final for p in trace.placements))
     return Demonstration(
-        instruction=instruction or f"build a {task.concept} of size {task.sizes[0]} using {task.color} {task.shape}s",
+        instruction=instruction or instruction_for(task),
         start_head=start, start_head_box=camera.box_of_block(start, e), edge=e,
         keyframes=tuple(frames), generator=info,
     )

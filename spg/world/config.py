@@ -28,10 +28,10 @@ RGBA: dict[str, tuple[float, float, float, float]] = {
 class CameraConfig:
     """A fixed pinhole RGB-D camera (PyBullet view/projection conventions)."""
 
-    eye: tuple[float, float, float] = (0.0, -1.3, 1.15)
-    target: tuple[float, float, float] = (0.0, 0.02, 0.0)
+    eye: tuple[float, float, float] = (0.0, -1.5, 1.35)
+    target: tuple[float, float, float] = (0.0, 0.03, 0.0)
     up: tuple[float, float, float] = (0.0, 0.0, 1.0)
-    fov_deg: float = 52.0
+    fov_deg: float = 54.0
     width: int = 320
     height: int = 240
     near: float = 0.05
@@ -43,8 +43,8 @@ class WorldConfig:
     """Geometry of the tabletop: block edge (m), table half-extents (m), camera."""
 
     edge: float = 0.05
-    table_half_x: float = 0.8
-    table_half_y: float = 0.55
+    table_half_x: float = 0.9
+    table_half_y: float = 0.65
     camera: CameraConfig = CameraConfig()
     settle_steps: int = 240
     time_step: float = 1.0 / 240.0
