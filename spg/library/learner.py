@@ -51,7 +51,7 @@ def learn_concept(
     sources: Sequence[str] = (),
 ) -> LearnOutcome:
     """Learn the concept the demonstrations' instructions name, reusing the library."""
-    from spg.generalize.api import generalize
+    from spg.generalize import generalize
 
     t0 = time.perf_counter()
     sources = list(sources) or [f"demo {i + 1}" for i in range(len(demos))]
@@ -62,7 +62,7 @@ def learn_concept(
     result = generalize(name, list(demos), [p.plans for p in plans], others,
                         [s.to_task() for s in sketches], threshold=config.threshold)
     best = result.best
-    if best is None or best.score < config.threshold:
+    if best is None or best.concept is None or best.score < config.threshold:
         got = "no program" if best is None else f"best score {best.score:.3f}"
         why = f" ({result.reason})" if getattr(result, "reason", "") else ""
         raise LearningError(
@@ -70,7 +70,7 @@ def learn_concept(
             "the library was not changed"
         )
     prov = Provenance(
-        origin="learned", demos=tuple(str(s) for s in sources), plan=str(best.plan) if best.plan else "",
+        origin="learned", demos=tuple(str(s) for s in sources), plan=str(next((p for p in best.plans if p is not None), "")),
         score=round(best.score, 4), search=f"{config.plan.variant}, {config.plan.expansions} expansions",
         created=now_iso(),
     )
