@@ -1,0 +1,149 @@
+"""One episode: lay out a scene for a task, execute a concept call in the simulator, observe."""
+from __future__ import annotations
+
+import ast
+from dataclasses import dataclass
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from spg.core.types import BlockSpec, ExecutionTrace, Scene, Vec3
+from spg.demos.synthetic import footprint
+from spg.demos.types import TaskSpec
+from spg.lang import ConceptDef, ExecutionError, Interpreter, parse_call
+from spg.lang.program import CallExpr
+from spg.world.config import WorldConfig
+from spg.world.scenes import choose_start, distractor_kinds, scatter_blocks
+
+
+@dataclass(frozen=True)
+class Layout:
+    """A scene to build in: the head's start and every block's initial placement."""
+
+    start: Vec3
+    blocks: tuple[BlockSpec, ...]
+
+
+@dataclass(frozen=True)
+class EpisodeResult:
+    """What executing one call did: initial and final scenes and the primitive trace."""
+
+    call: str
+    edge: float
+    initial: Scene
+    final: Scene
+    trace: ExecutionTrace
+    error: str = ""
+
+    @property
+    def all_supported(self) -> bool:
+        """Every placement came to rest where it was put."""
+        return all(p.supported for p in self.trace.placements)
+
+
+def task_of_call(call: CallExpr) -> TaskSpec:
+    """Concept, integer sizes and filter attributes of a call like staircase(5, filter('red','cube'))."""
+    node = call.node
+    sizes = tuple(a.value for a in node.args if isinstance(a, ast.Constant) and isinstance(a.value, int))
+    sizes += tuple(k.value.value for k in node.keywords
+                   if isinstance(k.value, ast.Constant) and isinstance(k.value.value, int))
+    color, shape = "any", "any"
+    for sub in ast.walk(node):
+        if isinstance(sub, ast.Call) and isinstance(sub.func, ast.Name) and sub.func.id == "filter":
+            vals = [a.value for a in sub.args if isinstance(a, ast.Constant)]
+            vals += [k.value.value for k in sub.keywords if isinstance(k.value, ast.Constant)]
+            if vals:
+                color = vals[0] or "any"
+            if len(vals) > 1:
+                shape = vals[1] or "any"
+    return TaskSpec(call.concept, sizes or (1,), str(color), str(shape))
+
+
+def layout_for(
+    concepts: Mapping[str, ConceptDef], call: CallExpr, rng: np.random.Generator,
+    config: WorldConfig = WorldConfig(), n_distractors: int = 6, spare: int = 2,
+) -> Layout:
+    """A random scene with enough blocks for the call, distractors, and a free footprint."""
+    task = task_of_call(call)
+    cells = _footprint_of(concepts, call, config.edge)
+    start = choose_start(rng, config, cells)
+    e = config.edge
+    keep_out = [(start[0] + c[0] * e, start[1] + c[1] * e, 0.0) for c in cells]
+    kinds = [(_concrete(task.color, rng, "color"), _concrete(task.shape, rng, "shape"))] * (len(cells) + spare)
+    kinds += distractor_kinds(rng, n_distractors, kinds[0])
+    order = rng.permutation(len(kinds))
+    return Layout(start, scatter_blocks(rng, config, [kinds[i] for i in order], keep_out))
+
+
+def _footprint_of(concepts: Mapping[str, ConceptDef], call: CallExpr, edge: float) -> list[tuple[int, int, int]]:
+    """Cells the call fills on an unlimited lattice, ignoring its filter."""
+    t = task_of_call(call)
+    return footprint(concepts, TaskSpec(t.concept, t.sizes, "any", "any"), edge) if t.sizes else []
+
+
+def _concrete(value: str, rng: np.random.Generator, what: str) -> str:
+    """'any' becomes a random concrete attribute so the scene can be built."""
+    from spg.world.config import COLORS, SHAPES
+    if value not in ("any", "", "block", "blocks"):
+        return value
+    pool = COLORS if what == "color" else SHAPES
+    return pool[int(rng.integers(len(pool)))]
+
+
+def run_episode(
+    concepts: Mapping[str, ConceptDef], call_text: str, layout: Layout, config: WorldConfig = WorldConfig(),
+    seed: int = 0, env: object | None = None,
+) -> EpisodeResult:
+    """Execute a call in the PyBullet world over the layout; errors end the run, recorded."""
+    from spg.world.sim_builder import SimBuilder
+    from spg.world.tabletop import TabletopEnv
+
+    call = parse_call(call_text, concepts)
+    own = env is None
+    sim = TabletopEnv(config) if own else env
+    try:
+        initial = sim.reset(seed=seed, blocks=layout.blocks)
+        interp = Interpreter(concepts, SimBuilder(sim, layout.start))
+        error = ""
+        try:
+            trace = interp.run(call)
+        except ExecutionError as err:
+            error = str(err)
+            trace = ExecutionTrace(tuple(interp.trace), tuple(interp.placements))
+        return EpisodeResult(call_text, config.edge, initial, sim.observe(), trace, error)
+    finally:
+        if own:
+            sim.close()
+
+
+def result_scenes(result: EpisodeResult) -> Sequence[Scene]:
+    """Initial and final scenes."""
+    return (result.initial, result.final)
+
+
+def run_lattice_episode(
+    concepts: Mapping[str, ConceptDef], call_text: str, layout: Layout, config: WorldConfig = WorldConfig(),
+) -> EpisodeResult:
+    """Execute a call on the analytic lattice (no physics): exact, for fast checks and tests."""
+    from spg.demos.synthetic import observe
+    from spg.lang.builder import ObjectInfo
+    from spg.world.geometry import Camera
+    from spg.world.lattice import LatticeBuilder
+
+    camera, e = Camera(config.camera), config.edge
+    positions = {b.id: b.position for b in layout.blocks}
+    yaws = {b.id: b.yaw for b in layout.blocks}
+    initial = observe(layout.blocks, positions, yaws, camera, e)
+    builder = LatticeBuilder([ObjectInfo(b.id, b.color, b.shape) for b in layout.blocks], positions,
+                             layout.start, e, (config.table_half_x, config.table_half_y))
+    interp = Interpreter(concepts, builder)
+    error = ""
+    try:
+        trace = interp.run(parse_call(call_text, concepts))
+    except ExecutionError as err:
+        error = str(err)
+        trace = ExecutionTrace(tuple(interp.trace), tuple(interp.placements))
+    for p in trace.placements:
+        positions[p.object_id] = p.final
+        yaws[p.object_id] = 0.0
+    return EpisodeResult(call_text, e, initial, observe(layout.blocks, positions, yaws, camera, e), trace, error)
