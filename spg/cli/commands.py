@@ -1,1 +1,5 @@
-"""Registers the pipeline commands on the `spg` app (each lives in its own module)."""
+"""Registers every command module on the `spg` app."""
+from spg.cli import execute_cmd, learn_cmd, library_cmd, plan_cmd  # noqa: F401
+from spg.cli.app import app
+
+app.add_typer(library_cmd.app, name="library")

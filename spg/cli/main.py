@@ -6,18 +6,12 @@ import sys
 
 import typer
 
-from spg.cli import library_cmd
+from spg.cli.app import app
 from spg.cli.console import stderr_console
-
-app = typer.Typer(
-    name="spg", no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False,
-    help="Sketch-Plan-Generalize: learn spatial concepts as programs from demonstrations.",
-)
-app.add_typer(library_cmd.app, name="library")
 
 
 def _register() -> None:
-    """Attach the command modules that exist (each is one small file)."""
+    """Attach the command modules (each is one small file)."""
     from spg.cli import commands  # noqa: F401  (registers commands on `app`)
 
 

@@ -1,0 +1,89 @@
+"""`spg execute`: run a concept call in the simulator and write RESULT.json (and a picture)."""
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+import typer
+
+from spg.cli.app import app
+from spg.cli.console import stdout_console
+from spg.cli.options import UsageError
+
+
+def scene_json(scene) -> list[dict]:
+    """Every object's id, attributes, box and world pose."""
+    return [{"id": o.id, "color": o.color, "shape": o.shape, "box": list(o.box.as_tuple()),
+             "position": list(o.pose.position), "orientation": list(o.pose.orientation)} for o in scene.objects]
+
+
+def write_json_atomic(data: dict, path: Path) -> None:
+    """Write JSON via a temp file and rename, so a crash never leaves half a file."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w") as f:
+            json.dump(data, f, indent=1)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def load_concepts(library: Optional[Path], program: Optional[Path]):
+    """Concepts from a library file or a program file (plus the paper's, which it may call)."""
+    from spg.concepts import paper_concepts
+    from spg.lang import parse_program
+    from spg.library import load_library
+    if (library is None) == (program is None):
+        raise UsageError("give exactly one of --library LIB or --program FILE.py")
+    if library is not None:
+        return load_library(library).concepts()
+    if not program.exists():
+        raise UsageError(f"{program}: no such program file")
+    base = paper_concepts()
+    defs = parse_program(program.read_text(), source=str(program), known_concepts=base)
+    return {**base, **{d.name: d for d in defs}}
+
+
+@app.command("execute")
+def execute(
+    call: str = typer.Option(..., "--call", help="e.g. \"staircase(5, filter('red', 'cube'))\""),
+    library: Optional[Path] = typer.Option(None, "--library"),
+    program: Optional[Path] = typer.Option(None, "--program"),
+    seed: int = typer.Option(0, "--seed", help="Scene seed."),
+    out: Path = typer.Option(..., "--out", help="RESULT.json to write."),
+    png: Optional[Path] = typer.Option(None, "--png", help="Picture of the final scene."),
+    distractors: int = typer.Option(6, "--distractors"),
+) -> None:
+    """Execute a call on a random scene with physics; write the initial/final scenes and the actions."""
+    from spg.lang import parse_call
+    from spg.world.config import WorldConfig
+    from spg.world.episode import layout_for, run_episode
+
+    concepts = load_concepts(library, program)
+    parsed = parse_call(call, concepts)
+    config = WorldConfig()
+    layout = layout_for(concepts, parsed, np.random.default_rng(seed), config, distractors)
+    result = run_episode(concepts, call, layout, config, seed=seed, png=png)
+    data = {
+        "call": call, "seed": seed, "edge": result.edge,
+        "start_head": list(layout.start), "error": result.error,
+        "all_supported": result.all_supported,
+        "initial_scene": scene_json(result.initial), "final_scene": scene_json(result.final),
+        "actions": list(result.trace.steps),
+        "placements": [{"object_id": p.object_id, "target": list(p.target), "final": list(p.final),
+                        "supported": p.supported, "reason": p.reason} for p in result.trace.placements],
+    }
+    write_json_atomic(data, out)
+    c = stdout_console()
+    n = len(result.trace.placements)
+    fell = sum(not p.supported for p in result.trace.placements)
+    c.print(f"{call}: {n} blocks placed, {fell} did not stay where placed -> {out}" + (f", {png}" if png else ""))
+    if result.error:
+        c.print(f"[red]stopped:[/] {result.error}")
+        raise typer.Exit(1)

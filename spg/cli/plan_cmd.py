@@ -1,0 +1,57 @@
+"""`spg plan`: the top-k plans found for one demonstration, with their rewards."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Optional
+
+import typer
+from rich.table import Table
+
+from spg.cli.app import app
+from spg.cli.console import stdout_console
+from spg.cli.options import UsageError, check_variant
+
+
+@app.command("plan")
+def plan(
+    demo: Path = typer.Argument(..., help="A demo.json (or its folder)."),
+    library: Path = typer.Option(..., "--library", help="Library whose concepts become macro-actions."),
+    search: str = typer.Option("mcts+l+p", "--search"),
+    expansions: int = typer.Option(5000, "--expansions"),
+    k: int = typer.Option(5, "--k", help="How many plans to print."),
+    seed: int = typer.Option(0, "--seed"),
+    png: Optional[Path] = typer.Option(None, "--png", help="Picture: the best plan's result beside the demo's last frame."),
+    as_json: bool = typer.Option(False, "--json"),
+) -> None:
+    """Search the plans that best explain a demonstration with the library's concepts."""
+    from spg.demos.schema import load_demonstration
+    from spg.library import load_library
+    from spg.plan.api import PlanConfig, plan_demonstration
+
+    path = demo / "demo.json" if demo.is_dir() else demo
+    d = load_demonstration(path)
+    lib = load_library(library, missing_ok=False)
+    if expansions < 1 or k < 1:
+        raise UsageError("--expansions and --k must be at least 1")
+    result = plan_demonstration(d, lib.concepts(), PlanConfig(variant=check_variant(search), expansions=expansions, k=k, seed=seed))
+    if png is not None:
+        from spg.plan.picture import plan_picture
+        plan_picture(d, lib.concepts(), result, png)
+    if as_json:
+        print(json.dumps({
+            "demo": str(path), "verdict": result.verdict, "explained": result.explained,
+            "expansions": result.expansions, "seconds": result.wall_time,
+            "plans": [{"reward": p.reward, "matched": p.placements_matched, "expected": p.placements_expected,
+                       "actions": [str(a) for a in p.actions]} for p in result.plans],
+        }))
+        return
+    out = stdout_console()
+    out.print(f"{path}: {d.instruction!r}")
+    t = Table("#", "reward", "matched", "plan")
+    for i, p in enumerate(result.plans, 1):
+        t.add_row(str(i), f"{p.reward:.2f}", f"{p.placements_matched}/{p.placements_expected}", str(p))
+    out.print(t)
+    out.print(f"{result.verdict} ({result.variant}, {result.expansions} expansions, {result.wall_time:.2f} s)")
+    if png is not None:
+        out.print(f"picture: {png}")
