@@ -1,5 +1,6 @@
 """Registers every command module on the `spg` app."""
-from spg.cli import execute_cmd, learn_cmd, library_cmd, plan_cmd  # noqa: F401
+from spg.cli import demos_cmd, execute_cmd, learn_cmd, library_cmd, plan_cmd  # noqa: F401
 from spg.cli.app import app
 
 app.add_typer(library_cmd.app, name="library")
+app.add_typer(demos_cmd.app, name="demos")
