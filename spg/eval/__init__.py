@@ -1,1 +1,17 @@
-"""eval."""
+"""Evaluation: the paper's test tasks, metrics, Tables 1-4 side by side, pictures, the HTML report."""
+from spg.eval.evaluate import EvalError, evaluate, physics_available, run_task
+from spg.eval.metrics import MeanSE, StateScore, mean_se, relative_decrease, score_state
+from spg.eval.pictures import PictureConfig, concept_pictures, structure_picture
+from spg.eval.reference import paper_library
+from spg.eval.report import ExtraSection, write_report
+from spg.eval.results import ConceptAccuracy, EvalConfig, EvalReport, GroupSummary, TaskRecord
+from spg.eval.tables import PaperTable, markdown_table, paper_tables, rich_table, tables_json
+from spg.eval.tasks import EvalTask, all_tasks, dataset_tasks
+
+__all__ = [
+    "ConceptAccuracy", "EvalConfig", "EvalError", "EvalReport", "EvalTask", "ExtraSection", "GroupSummary",
+    "MeanSE", "PaperTable", "PictureConfig", "StateScore", "TaskRecord", "all_tasks", "concept_pictures",
+    "dataset_tasks", "evaluate", "markdown_table", "mean_se", "paper_library", "paper_tables",
+    "physics_available", "relative_decrease", "rich_table", "run_task", "score_state", "structure_picture",
+    "tables_json", "write_report",
+]

@@ -45,6 +45,7 @@ class MeanSE:
     n: int
 
     def __str__(self) -> str:
+        """'mean ± se' with two decimals."""
         return f"{self.mean:.2f} ± {self.se:.2f}"
 
 

@@ -5,6 +5,8 @@ from __future__ import annotations
 PROGRAM_ACCURACY = {
     "SPG (paper)": (1.00, 0.83), "GPT-4V": (0.33, 0.00), "GPT-4": (0.78, 0.00),
 }
+# Table 1's purely neural baselines: reported as NA (their outputs are not physically grounded).
+PROGRAM_ACCURACY_NOT_APPLICABLE: tuple[str, ...] = ("SD+G", "SD")
 # Table 2: in-distribution (Dataset I) IoU and MSE(1e-3): (iou, iou_se, mse, mse_se) simple, complex.
 IN_DISTRIBUTION = {
     "SPG (paper)": ((0.96, 0.00, 0.01, 0.00), (0.85, 0.02, 2.06, 1.02)),

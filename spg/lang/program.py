@@ -223,6 +223,12 @@ class _Validator:
             self.fail(e, f"`{type(e).__name__}` expressions are not allowed")
 
 
+def program_name(name: str) -> str:
+    """The identifier a concept name is stored and called under: itself, or '_' + it when it is
+    not an identifier (Dataset II's reversed diagonals: diagonal_45 -> 54_lanogaid -> _54_lanogaid)."""
+    return name if name.isidentifier() else "_" + name
+
+
 def _parse(text: str, source: str, mode: str) -> ast.AST:
     try:
         return ast.parse(text, filename=source, mode=mode)

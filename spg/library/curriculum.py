@@ -9,6 +9,7 @@ from typing import Callable, Sequence
 from spg.concepts import CURRICULUM, reversed_name
 from spg.demos.schema import load_demonstration
 from spg.library.learner import LearnConfig, LearningError, LearnOutcome, find_demo_files, learn_concept
+from spg.lang.program import program_name
 from spg.library.store import Library, load_library, save_library
 
 
@@ -65,8 +66,10 @@ def run_curriculum(
     records: list[ConceptRecord] = []
     steps = dataset_names(dataset, config.concepts)
     for i, (paper_name, name) in enumerate(steps):
-        if name in library.names:
-            rec = ConceptRecord(paper_name, name, True, library.get(name).concept.source, library.get(name).provenance.score or 0.0, 0.0, "already in the library")
+        if program_name(name) in library.names:
+            entry = library.get(program_name(name))
+            rec = ConceptRecord(paper_name, name, True, entry.concept.source, entry.provenance.score or 0.0, 0.0,
+                                "already in the library")
         else:
             rec, library = _learn_one(data_dir / dataset / name, paper_name, name, library, config.learn)
             if rec.ok:
@@ -86,7 +89,7 @@ def _learn_one(folder: Path, paper_name: str, name: str, library: Library, confi
         outcome: LearnOutcome = learn_concept(demos, library, config, sources=[str(f) for f in files])
     except LearningError as err:
         return ConceptRecord(paper_name, name, False, "", 0.0, time.perf_counter() - t, str(err)), library
-    if outcome.entry.name != name:
+    if outcome.entry.name != program_name(name):
         msg = f"the instructions name {outcome.entry.name!r}, expected {name!r}"
         return ConceptRecord(paper_name, name, False, "", 0.0, time.perf_counter() - t, msg), library
     library = library.with_entry(outcome.entry)

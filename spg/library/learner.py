@@ -8,6 +8,7 @@ from typing import Sequence
 
 from spg.core.errors import SpgError
 from spg.demos.types import Demonstration
+from spg.lang.program import program_name
 from spg.library.store import Library, LibraryEntry, Provenance, now_iso
 from spg.plan.api import PlanConfig, PlanResult, plan_demonstration
 from spg.sketch.parser import Sketch, parse_instruction
@@ -56,7 +57,7 @@ def learn_concept(
     t0 = time.perf_counter()
     sources = list(sources) or [f"demo {i + 1}" for i in range(len(demos))]
     sketches = sketches_of(demos, sources)
-    name = sketches[0].concept
+    name = program_name(sketches[0].concept)
     others = {k: v for k, v in library.concepts().items() if k != name and name not in v.calls()}
     plans = tuple(plan_demonstration(d, others, config.plan) for d in demos)
     result = generalize(name, list(demos), [p.plans for p in plans], others,

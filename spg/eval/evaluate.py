@@ -1,0 +1,222 @@
+"""Evaluate a learned library on the test tasks of Datasets I, II, III against the paper's programs.
+
+Per task: the instruction is read by the sketch parser (the grounded sketch); its concept is
+looked up in the learned library; the scene is laid out for the gold (paper) program; the
+learned call and the gold call run on that same layout (PyBullet physics, or the analytic
+lattice); the final states are scored object by object (spg.eval.metrics).
+
+Fast path (``EvalConfig.fast_path``, on by default, physics only): both calls are first run on the
+lattice; when their primitive traces are identical (same steps, same objects, same targets, no
+error) the programs issue identical actions, and identical actions on the identical
+deterministic simulation give identical states, so the task scores IoU 1, MSE 0 without the
+physics runs. Such tasks are recorded with ``execution='fast-path'``.
+"""
+from __future__ import annotations
+
+import importlib.util
+import time
+from contextlib import nullcontext
+from typing import Any, Mapping
+
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+from spg.concepts import CURRICULUM, paper_concepts
+from spg.core.errors import SpgError
+from spg.eval.metrics import moved_ids, score_state
+from spg.eval.results import KINDS, ConceptAccuracy, EvalConfig, EvalReport, TaskRecord, summarise
+from spg.eval.tasks import (
+    DATASETS, EvalTask, all_tasks, concept_kind, dataset_name, lookup_concept, program_name,
+)
+from spg.generalize import program_accuracy
+from spg.lang import ConceptDef, parse_call
+from spg.library import Library
+from spg.sketch import SketchError, parse_instruction
+from spg.world.episode import EpisodeResult, layout_for, run_episode, run_lattice_episode
+
+Concepts = Mapping[str, ConceptDef]
+LibraryArg = Library | Mapping[str, Library]
+
+
+class EvalError(SpgError):
+    """An evaluation cannot start (no library for a dataset, unknown dataset)."""
+
+
+def physics_available() -> bool:
+    """Whether the PyBullet tabletop simulator (spg.world.tabletop) is installed."""
+    return importlib.util.find_spec("spg.world.tabletop") is not None
+
+
+def library_for(library: LibraryArg, dataset: str) -> Library:
+    """The learned library of a dataset: one library for all, or a mapping (III falls back to I)."""
+    if isinstance(library, Library):
+        return library
+    if dataset in library:
+        return library[dataset]
+    if dataset == "III" and "I" in library:
+        return library["I"]
+    raise EvalError(f"no learned library given for Dataset {dataset}")
+
+
+def same_trace(a: EpisodeResult, b: EpisodeResult) -> bool:
+    """Identical primitive actions: steps, placed objects and targets, and neither run failed."""
+    if a.error or b.error or a.trace.steps != b.trace.steps:
+        return False
+    return [(p.object_id, p.target) for p in a.trace.placements] == [(p.object_id, p.target) for p in b.trace.placements]
+
+
+def _safe_run(fn: Any, *args: Any, **kwargs: Any) -> tuple[EpisodeResult | None, str]:
+    """Run an episode; any failure of a learned program becomes a message, not an exception."""
+    try:
+        return fn(*args, **kwargs), ""
+    except Exception as err:  # noqa: BLE001 - a learned program must never crash the evaluation
+        return None, f"{type(err).__name__}: {err}"
+
+
+def _record(task: EvalTask, **kw: Any) -> TaskRecord:
+    """A TaskRecord with the task's fixed fields filled in."""
+    return TaskRecord(task.dataset, task.paper_concept, task.kind, task.task.concept, task.task.sizes,
+                      task.instruction, task.seed, **kw)
+
+
+def run_task(task: EvalTask, learned: Concepts, gold: Concepts, config: EvalConfig, env: object | None = None) -> TaskRecord:
+    """Evaluate one task: grounded sketch -> learned call vs gold call on one layout -> score."""
+    t0 = time.perf_counter()
+    gold_call = task.gold_task().call_text()
+    world = config.world
+    try:
+        layout = layout_for(gold, parse_call(gold_call, gold), task.rng("layout"), world, config.n_distractors)
+    except (SpgError, ValueError) as err:
+        return _record(task, call="", gold_call=gold_call, iou=None, mse_e3=None, execution="none",
+                       gold_error=str(err), note="no layout for the gold structure; not scored")
+    call, note = "", ""
+    try:
+        sketch = parse_instruction(task.instruction)
+        name = lookup_concept(sketch.concept, learned)
+        call = sketch.call_text(name or program_name(sketch.concept))
+        if name is None:
+            note = f"concept {sketch.concept!r} missing from the learned library"
+    except SketchError as err:
+        note = f"instruction not understood: {err}"
+    gold_lat = run_lattice_episode(gold, gold_call, layout, world)
+    learned_lat, l_err = (None, "") if note else _safe_run(run_lattice_episode, learned, call, layout, world)
+    physics = config.physics and env is not None
+    if physics and learned_lat is not None and config.fast_path and same_trace(learned_lat, gold_lat):
+        n = len(moved_ids(gold_lat.initial, gold_lat.final, world.edge / 4))
+        return _record(task, call=call, gold_call=gold_call, iou=1.0, mse_e3=0.0, n_objects=n,
+                       execution="fast-path", seconds=time.perf_counter() - t0)
+    if physics:
+        gold_run, g_err = _safe_run(run_episode, gold, gold_call, layout, world, task.seed, env)
+        learned_run, l_err = (None, "") if note else _safe_run(run_episode, learned, call, layout, world, task.seed, env)
+    else:
+        gold_run, g_err, learned_run = gold_lat, "", learned_lat
+    return _score(task, call, gold_call, gold_run, g_err, learned_run, l_err, note,
+                  "physics" if physics else "lattice", time.perf_counter() - t0)
+
+
+def _score(task: EvalTask, call: str, gold_call: str, gold_run: EpisodeResult | None, g_err: str,
+           learned_run: EpisodeResult | None, l_err: str, note: str, execution: str, seconds: float) -> TaskRecord:
+    """Score the learned run against the gold run (missing concept: IoU 0, MSE of doing nothing)."""
+    if gold_run is None or gold_run.error:
+        return _record(task, call=call, gold_call=gold_call, iou=None, mse_e3=None, execution=execution,
+                       gold_error=g_err or (gold_run.error if gold_run else ""), note="the gold program failed; not scored",
+                       seconds=seconds)
+    if note:
+        s = score_state(gold_run.initial, gold_run.initial, gold_run.final, gold_run.edge)
+        return _record(task, call=call, gold_call=gold_call, iou=0.0, mse_e3=s.mse_e3, n_objects=s.n_objects,
+                       execution=execution, missing=True, note=note, seconds=seconds)
+    final = learned_run.final if learned_run is not None else gold_run.initial
+    s = score_state(gold_run.initial, final, gold_run.final, gold_run.edge)
+    err = l_err or (learned_run.error if learned_run is not None else "")
+    return _record(task, call=call, gold_call=gold_call, iou=s.iou, mse_e3=s.mse_e3, n_objects=s.n_objects,
+                   execution=execution, learned_error=err, seconds=seconds)
+
+
+def concept_accuracy(dataset: str, paper_concept: str, library: Library, gold: Concepts, config: EvalConfig) -> ConceptAccuracy:
+    """Program accuracy of the learned concept vs the paper's, sizes 1..10 on fresh lattice scenes."""
+    kind, learned = concept_kind(paper_concept), library.concepts()
+    name = lookup_concept(dataset_name(dataset, paper_concept), learned) or dataset_name(dataset, paper_concept)
+    if name not in learned:
+        return ConceptAccuracy(dataset, paper_concept, kind, name, 0.0, config.accuracy_sizes, "missing from the library")
+    try:
+        rep = program_accuracy(learned[name], learned, gold[paper_concept], gold,
+                               config.accuracy_sizes, config.accuracy_seeds, config.world)
+    except Exception as err:  # noqa: BLE001 - a learned program must never crash the evaluation
+        return ConceptAccuracy(dataset, paper_concept, kind, name, 0.0, config.accuracy_sizes, f"{type(err).__name__}: {err}")
+    return ConceptAccuracy(dataset, paper_concept, kind, name, rep.accuracy, tuple(s[0] for s in rep.failed_sizes))
+
+
+def _progress(enabled: bool) -> Progress | nullcontext[None]:
+    """A rich progress bar on stderr (stdout stays clean for --json), or nothing."""
+    if not enabled:
+        return nullcontext()
+    return Progress(TextColumn("[bold]eval[/] {task.description}"), BarColumn(), MofNCompleteColumn(),
+                    TimeElapsedColumn(), console=Console(stderr=True), transient=False)
+
+
+def _open_env(config: EvalConfig) -> object | None:
+    """A TabletopEnv reused by every physics episode, or None when physics is off/unavailable."""
+    if not config.physics or not physics_available():
+        return None
+    from spg.world.tabletop import TabletopEnv
+    return TabletopEnv(config.world)
+
+
+def evaluate(library: LibraryArg, datasets: tuple[str, ...] | list[str] = DATASETS,
+             config: EvalConfig = EvalConfig(), progress: bool = True) -> EvalReport:
+    """Run every test task and the program-accuracy checks; aggregate per dataset and kind."""
+    t0 = time.perf_counter()
+    datasets = tuple(d.upper() for d in datasets)
+    bad = [d for d in datasets if d not in DATASETS]
+    if bad:
+        raise EvalError(f"unknown dataset(s) {', '.join(bad)} (expected: {', '.join(DATASETS)})")
+    libs = {d: library_for(library, d) for d in datasets}
+    gold = paper_concepts()
+    names = config.concepts or CURRICULUM
+    tasks = all_tasks(datasets, config.per_size, config.seed, names)
+    acc_jobs = [(d, c) for d in datasets if d != "III" for c in names]
+    notes: list[str] = []
+    env = _open_env(config)
+    if config.physics and env is None:
+        notes.append("physics requested but spg.world.tabletop is not available: the analytic lattice was used")
+    records: list[TaskRecord] = []
+    accs: list[ConceptAccuracy] = []
+    try:
+        with _progress(progress) as bar:
+            job = bar.add_task("", total=len(tasks) + len(acc_jobs)) if bar is not None else None
+            for d, c in acc_jobs:
+                if bar is not None:
+                    bar.update(job, description=f"accuracy {d}: {dataset_name(d, c)}")
+                accs.append(concept_accuracy(d, c, libs[d], gold, config))
+                if bar is not None:
+                    bar.advance(job)
+            for task in tasks:
+                if bar is not None:
+                    bar.update(job, description=f"{task.dataset}: {task.task.concept}({task.size})")
+                records.append(run_task(task, libs[task.dataset].concepts(), gold, config, env))
+                if bar is not None:
+                    bar.advance(job)
+    finally:
+        if env is not None:
+            env.close()  # type: ignore[attr-defined]
+    notes.extend(_notes(records))
+    summaries = tuple(summarise(d, k, records, accs) for d in datasets for k in KINDS)
+    return EvalReport(config, datasets, tuple(records), tuple(accs), summaries, env is not None,
+                      time.perf_counter() - t0, tuple(notes))
+
+
+def _notes(records: list[TaskRecord]) -> list[str]:
+    """Report notes: fast-path use, missing concepts, unscored tasks."""
+    out = []
+    fast = sum(r.execution == "fast-path" for r in records)
+    if fast:
+        out.append(f"fast path: {fast} of {len(records)} tasks had a learned trace identical to the gold trace "
+                   "on the lattice and scored IoU 1 / MSE 0 without a physics run (identical actions on the "
+                   "same deterministic simulation give identical states)")
+    missing = sorted({r.name for r in records if r.missing})
+    if missing:
+        out.append(f"missing or unreadable concepts scored IoU 0: {', '.join(missing)}")
+    unscored = sum(not r.scored for r in records)
+    if unscored:
+        out.append(f"{unscored} tasks not scored (the gold program could not be laid out or failed)")
+    return out

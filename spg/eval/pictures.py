@@ -1,0 +1,168 @@
+"""Pictures of built structures: a PyBullet close-up render when the simulator offers one, else
+3-D voxels (matplotlib, no global state) of the cells the lattice execution filled, in block colours."""
+from __future__ import annotations
+
+import importlib.util
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Iterable, Mapping
+
+import numpy as np
+
+from spg.core.types import Vec3
+from spg.demos.types import TaskSpec
+from spg.lang import ConceptDef, parse_call
+from spg.world.config import RGBA, WorldConfig
+from spg.world.episode import EpisodeResult, Layout, layout_for, run_lattice_episode
+
+SHAPE_EDGE = {"cube": "#222222", "dice": "#000000", "lego": "#444444"}
+
+
+@dataclass(frozen=True)
+class PictureConfig:
+    """How to draw: world, whether to try the simulator's renderer, the scene seed, pixel size."""
+
+    world: WorldConfig = field(default_factory=WorldConfig)
+    physics: bool = True
+    seed: int = 0
+    width_px: int = 520
+    height_px: int = 440
+    n_distractors: int = 0
+
+
+def _layout(concepts: Mapping[str, ConceptDef], call_text: str, config: PictureConfig) -> Layout:
+    """A scene laid out for the call."""
+    call = parse_call(call_text, concepts)
+    return layout_for(concepts, call, np.random.default_rng(config.seed), config.world, config.n_distractors)
+
+
+def _can_render() -> bool:
+    """Whether spg.world.tabletop exists with a TabletopEnv that renders."""
+    if importlib.util.find_spec("spg.world.tabletop") is None:
+        return False
+    from spg.world import tabletop
+    env = getattr(tabletop, "TabletopEnv", None)
+    return env is not None and callable(getattr(env, "render", None))
+
+
+def _render_physics(concepts: Mapping[str, ConceptDef], call_text: str, out_png: Path, config: PictureConfig) -> bool:
+    """Build in PyBullet and save a close-up render; False if the renderer does not cooperate."""
+    from PIL import Image
+
+    from spg.world.episode import run_episode
+    from spg.world.tabletop import TabletopEnv
+
+    layout = _layout(concepts, call_text, config)
+    env = TabletopEnv(config.world)
+    try:
+        result = run_episode(concepts, call_text, layout, config.world, config.seed, env)
+        cells = [p.final for p in result.trace.placements]
+        if not cells:
+            return False
+        rgb = _close_up(env, cells, config)
+        if rgb is None:
+            return False
+        Image.fromarray(np.asarray(rgb, dtype=np.uint8)[..., :3]).save(out_png)
+        return True
+    finally:
+        env.close()
+
+
+def _close_up(env: object, points: list[Vec3], config: PictureConfig) -> np.ndarray | None:
+    """An RGB close-up of the structure (tabletop.closeup_camera), or None if the simulator has none."""
+    from spg.world import tabletop
+
+    closeup = getattr(tabletop, "closeup_camera", None)
+    if closeup is None:
+        return None
+    pts = np.asarray(points)
+    centre = tuple(float(v) for v in (pts.min(0) + pts.max(0)) / 2)
+    extent = float(np.max(pts.max(0) - pts.min(0))) + 2 * config.world.edge
+    cam = closeup(centre, extent, config.world.camera, config.width_px, config.height_px)
+    rgb = getattr(env, "render")(camera=cam)[0]
+    return np.asarray(rgb)
+
+
+def placed_blocks(result: EpisodeResult, start: Vec3, edge: float) -> list[tuple[tuple[int, int, int], str, str, bool]]:
+    """(cell, colour, shape, supported) of every placement, cells relative to the head start."""
+    kinds = {o.id: (o.color, o.shape) for o in result.initial.objects}
+    out = []
+    for p in result.trace.placements:
+        cell = tuple(int(round((p.final[i] - start[i]) / edge)) for i in range(3))
+        color, shape = kinds.get(p.object_id, ("gray", "cube"))
+        out.append((cell, color, shape, p.supported))  # type: ignore[arg-type]
+    return out
+
+
+def voxel_picture(concepts: Mapping[str, ConceptDef], call_text: str, out_png: Path, config: PictureConfig) -> Path:
+    """Draw the lattice-executed structure as coloured voxels (unsupported ones translucent)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    layout = _layout(concepts, call_text, config)
+    result = run_lattice_episode(concepts, call_text, layout, config.world)
+    blocks = placed_blocks(result, layout.start, config.world.edge)
+    fig = Figure(figsize=(config.width_px / 100, config.height_px / 100), dpi=100)
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot(projection="3d")
+    if blocks:
+        cells = np.array([b[0] for b in blocks])
+        lo = cells.min(0)
+        lo[2] = 0
+        shape = tuple(int(v) for v in cells.max(0) - lo + 1)
+        filled = np.zeros(shape, dtype=bool)
+        colors = np.zeros(shape + (4,))
+        for cell, color, _, ok in blocks:
+            idx = tuple(int(v) for v in np.array(cell) - lo)
+            if min(idx) < 0:
+                continue
+            filled[idx] = True
+            rgba = RGBA.get(color, (0.5, 0.5, 0.5, 1.0))
+            colors[idx] = (*rgba[:3], 1.0 if ok else 0.3)
+        ax.voxels(filled, facecolors=colors, edgecolor="#1a1a1a", linewidth=0.6)
+        ax.set_box_aspect((max(shape[0], 1), max(shape[1], 1), max(shape[2], 1)))
+        ax.set_xlim(0, shape[0])
+        ax.set_ylim(0, shape[1])
+        ax.set_zlim(0, shape[2])
+    flat = not blocks or max(b[0][2] for b in blocks) == 0
+    ax.view_init(elev=55 if flat else 24, azim=-62)
+    ax.set_xlabel("x (right)")
+    ax.set_ylabel("y (back)")
+    ax.set_zlabel("z")
+    for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
+        axis.set_ticklabels([])
+    bad = sum(not b[3] for b in blocks)
+    title = f"{call_text}\n{len(blocks)} blocks" + (f", {bad} unsupported (translucent)" if bad else "")
+    if result.error:
+        title += f"\nerror: {result.error[:60]}"
+    ax.set_title(title, fontsize=9)
+    fig.savefig(out_png, bbox_inches="tight")
+    return out_png
+
+
+def structure_picture(concepts: Mapping[str, ConceptDef], call_text: str, out_png: str | Path,
+                      config: PictureConfig = PictureConfig()) -> Path:
+    """A PNG of the structure a call builds: a simulator close-up if available, else voxels."""
+    out = Path(out_png)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    if config.physics and _can_render():
+        try:
+            if _render_physics(concepts, call_text, out, config):
+                return out
+        except Exception:  # noqa: BLE001 - the voxel picture is the documented fallback
+            pass
+    return voxel_picture(concepts, call_text, out, config)
+
+
+def concept_pictures(concepts: Mapping[str, ConceptDef], names: Iterable[str], out_dir: str | Path,
+                     sizes: tuple[int, ...] = (4, 8), config: PictureConfig = PictureConfig(),
+                     color: str = "red", shape: str = "cube") -> dict[str, Path]:
+    """Pictures of each named concept at each size (default: in-distribution 4, OOD 8)."""
+    out: dict[str, Path] = {}
+    for name in names:
+        if name not in concepts:
+            continue
+        for s in sizes:
+            call = TaskSpec(name, (s,), color, shape).call_text()
+            out[f"{name}({s})"] = structure_picture(concepts, call, Path(out_dir) / f"{name}_{s}.png", config)
+    return out

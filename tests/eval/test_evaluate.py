@@ -1,0 +1,82 @@
+"""evaluate() on tiny libraries: the paper's own programs, a wrong tower, a missing concept."""
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from spg.eval.evaluate import EvalError, evaluate, physics_available
+from spg.eval.reference import paper_library, replaced
+from spg.eval.results import EvalConfig
+
+WRONG_TOWER = """
+def tower(height, objects):
+    for i in range(height):
+        keep_at_head(obj=objects)
+        move_head(dir='right')
+"""
+
+
+def test_paper_programs_score_perfectly(small_report):
+    for s in small_report.summaries:
+        assert s.iou.mean == pytest.approx(1.0) and s.mse_e3.mean == pytest.approx(0.0), s
+        if s.dataset != "III":
+            assert s.accuracy == 1.0 and s.size_accuracy == 1.0
+    assert all(a.correct for a in small_report.accuracies)
+    assert {a.dataset for a in small_report.accuracies} == {"I", "II"}  # no accuracy for III
+    assert small_report.relative_decrease("simple") == pytest.approx(0.0)
+    assert not small_report.physics_used
+
+
+def test_dataset_ii_uses_reversed_names(small_report):
+    names = {t.name for t in small_report.tasks if t.dataset == "II"}
+    assert names == {"wor", "rewot", "esacriats", "54_lanogaid"}
+    assert any(t.call.startswith("_54_lanogaid(") for t in small_report.tasks)
+
+
+def test_report_is_json_serialisable(small_report):
+    data = json.loads(json.dumps(small_report.to_json(), allow_nan=False))
+    assert len(data["tasks"]) == len(small_report.tasks) and data["summaries"]
+
+
+def test_wrong_tower_is_caught():
+    lib = replaced(paper_library("I"), "tower", WRONG_TOWER)
+    rep = evaluate(lib, ("I",), EvalConfig(physics=False, per_size=1, concepts=("tower", "row")), progress=False)
+    acc = {a.paper_concept: a for a in rep.accuracies}
+    assert not acc["tower"].correct and acc["tower"].accuracy == pytest.approx(0.1)  # only size 1 agrees
+    assert acc["row"].correct
+    towers = [t for t in rep.tasks if t.paper_concept == "tower"]
+    assert towers and all(t.iou < 0.5 for t in towers)
+    assert rep.summary("I", "simple").accuracy == pytest.approx(0.5)
+
+
+def test_missing_concept_scores_zero():
+    lib = paper_library("I").restricted(["row"])
+    rep = evaluate(lib, ("I",), EvalConfig(physics=False, per_size=1, concepts=("tower", "row")), progress=False)
+    towers = [t for t in rep.tasks if t.paper_concept == "tower"]
+    assert all(t.iou == 0.0 and t.missing and "missing" in t.note for t in towers)
+    assert {a.paper_concept: a.accuracy for a in rep.accuracies}["tower"] == 0.0
+    assert rep.summary("I", "simple").n_missing == len(towers)
+    assert any("missing" in n for n in rep.notes)
+
+
+def test_unknown_dataset_and_missing_library():
+    with pytest.raises(EvalError):
+        evaluate(paper_library("I"), ("IV",), EvalConfig(physics=False), progress=False)
+    with pytest.raises(EvalError):
+        evaluate({"I": paper_library("I")}, ("II",), EvalConfig(physics=False), progress=False)
+
+
+@pytest.mark.skipif(not physics_available(), reason="spg.world.tabletop not available")
+def test_physics_small():
+    lib = replaced(paper_library("I"), "tower", WRONG_TOWER)
+    cfg = EvalConfig(physics=True, per_size=1, concepts=("tower", "row"), fast_path=False,
+                     accuracy_sizes=(1, 2, 3))
+    rep = evaluate(paper_library("I"), ("I",), cfg, progress=False)
+    assert rep.physics_used and all(t.execution == "physics" for t in rep.tasks)
+    assert all(t.iou == pytest.approx(1.0) for t in rep.tasks)  # the same actions: the same states
+    wrong = evaluate(lib, ("I",), cfg, progress=False)
+    assert all(t.iou < 0.5 for t in wrong.tasks if t.paper_concept == "tower")
+    fast = evaluate(paper_library("I"), ("I",), EvalConfig(physics=True, per_size=1, concepts=("row",),
+                                                          accuracy_sizes=(1,)), progress=False)
+    assert all(t.execution == "fast-path" for t in fast.tasks) and any("fast path" in n for n in fast.notes)
