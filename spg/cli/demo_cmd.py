@@ -1,0 +1,32 @@
+"""`spg demo`: the main job, end to end, with a report."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from spg.cli.app import app
+from spg.cli.console import stdout_console
+
+
+@app.command("demo")
+def demo(
+    runs: Path = typer.Option(Path("runs"), "--runs", help="Where run folders are created."),
+    seed: int = typer.Option(0, "--seed"),
+    images: bool = typer.Option(True, "--images/--no-images", help="Render RGB-D keyframes of the demonstrations."),
+) -> None:
+    """Generate data, learn the curriculum (I and II), evaluate (I, II, III), write runs/<time>/report.html."""
+    from spg.eval.main_job import DemoConfig, new_run_dir, run_main_job
+
+    out = stdout_console()
+    run_dir = new_run_dir(runs)
+    out.print(f"run folder: {run_dir}")
+
+    def on_step(rec, i, n):
+        status = f"[green]ok[/] {rec.score:.3f}" if rec.ok else f"[red]failed[/] {rec.message}"
+        out.print(f"  {i:2d}/{n} {rec.learned_as:22s} {status} {rec.seconds:5.2f} s")
+
+    report = run_main_job(run_dir, DemoConfig(seed=seed, images=images), log=lambda m: out.print(f"[bold]{m}[/]"),
+                          on_step=on_step)
+    out.print(f"report: {report}")
+    out.print(f"run folder: {run_dir}")

@@ -1,0 +1,86 @@
+"""The main job (`spg demo`): data -> curriculum I and II -> evaluation -> pictures -> report."""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from datetime import datetime
+from pathlib import Path
+from typing import Callable
+
+from spg.concepts import CURRICULUM
+from spg.eval.report import ExtraSection, write_report
+from spg.eval.results import EvalConfig
+from spg.library.curriculum import ConceptRecord, CurriculumConfig, CurriculumReport, run_curriculum
+from spg.library.store import load_library
+
+Log = Callable[[str], None]
+
+
+@dataclass(frozen=True)
+class DemoConfig:
+    """What the main job runs; defaults reproduce the paper's setting on this machine."""
+
+    seed: int = 0
+    images: bool = True
+    physics_eval: bool = True
+    curriculum: CurriculumConfig = field(default_factory=CurriculumConfig)
+    picture_sizes: tuple[int, int] = (4, 8)
+    extra_sections: tuple[Callable[[Path, Log], ExtraSection | None], ...] = ()
+
+
+def new_run_dir(root: Path = Path("runs")) -> Path:
+    """runs/<timestamp>/ (a suffix keeps two runs in the same second apart)."""
+    stamp = datetime.now().strftime("%Y%m%d-%H%M%S")
+    run = root / stamp
+    k = 1
+    while run.exists():
+        run = root / f"{stamp}-{k}"
+        k += 1
+    run.mkdir(parents=True)
+    return run
+
+
+def run_main_job(run_dir: Path, config: DemoConfig = DemoConfig(), log: Log = print,
+                 on_step: Callable[[ConceptRecord, int, int], None] | None = None) -> Path:
+    """Run everything end to end into run_dir; return the report's path."""
+    from spg.demos.datasets import write_datasets
+    from spg.eval.evaluate import evaluate
+    from spg.eval.pictures import concept_pictures
+
+    timings: dict[str, float] = {}
+    data = run_dir / "data"
+    t = time.perf_counter()
+    log("generating the learning demonstrations of Datasets I, II, III (physics)")
+    write_datasets(data, config.seed, ("I", "II", "III"), render=config.images)
+    timings["data generation (Datasets I, II, III learning demos), s"] = time.perf_counter() - t
+
+    reports: dict[str, CurriculumReport] = {}
+    libs = {}
+    for ds in ("I", "II"):
+        t = time.perf_counter()
+        log(f"learning the curriculum of Dataset {ds} from primitives only")
+        path = run_dir / f"library_{ds}.json"
+        reports[ds] = run_curriculum(data, ds, path, config.curriculum, on_step)
+        timings[f"curriculum Dataset {ds} (15 concepts), s"] = time.perf_counter() - t
+        libs[ds] = load_library(path)
+    libs["III"] = libs["I"]
+
+    t = time.perf_counter()
+    log("evaluating on the test tasks of Datasets I, II, III")
+    report = evaluate(libs, ("I", "II", "III"), EvalConfig(physics=config.physics_eval, fast_path=False))
+    timings["evaluation (I, II, III), s"] = time.perf_counter() - t
+
+    t = time.perf_counter()
+    log("rendering each learned concept at an in-distribution and an out-of-distribution size")
+    names = [n for n in CURRICULUM if n in libs["I"].names]
+    pictures = concept_pictures(libs["I"].concepts(), names, run_dir / "pictures", sizes=config.picture_sizes)
+    timings["pictures, s"] = time.perf_counter() - t
+
+    extras = []
+    for make in config.extra_sections:
+        section = make(run_dir, log)
+        if section is not None:
+            extras.append(section)
+    records = [r for ds in ("I", "II") for r in reports[ds].records]
+    return write_report(run_dir, eval_report=report, library={"I": libs["I"], "II": libs["II"]},
+                        curriculum_records=records, timings=timings, pictures=pictures, extra_sections=extras)
