@@ -14,3 +14,9 @@ def spg():
             assert (proc.returncode == 0) == check, proc.stdout + proc.stderr
         return proc
     return call
+
+
+@pytest.fixture(scope="session")
+def lattice_datasets_cli(tmp_path_factory):
+    from tests.library.conftest import write_lattice_dataset
+    return write_lattice_dataset(tmp_path_factory.mktemp("cli_datasets"), "I")

@@ -1,0 +1,89 @@
+"""`spg demos generate` -> `spg learn` -> `spg curriculum`, with physics-recorded demonstrations."""
+import json
+import signal
+import subprocess
+import sys
+import time
+
+from spg.concepts import paper_concepts
+from spg.generalize import program_accuracy
+from spg.lang import parse_program
+from spg.library import load_library
+
+L_SHAPE = """
+def ell(size, objects):
+    tower(size, objects)
+    move_head('right')
+    row(size - 1, objects)
+"""
+
+
+def test_learn_a_user_concept_under_a_new_name(tmp_path, spg):
+    prog = tmp_path / "ell.py"
+    prog.write_text(L_SHAPE)
+    out = tmp_path / "demos"
+    spg("demos", "generate", "--concept", "ell", "--program", prog, "--rename", "hook", "--sizes", "3,4,5",
+        "--count", "1", "--seed", "5", "--out", out, "--no-images", check=True)
+    lib = tmp_path / "lib.json"
+    paper = tmp_path / "paper.py"
+    paper.write_text("\n\n".join(paper_concepts()[n].source for n in ("row", "tower")))
+    spg("library", "add", lib, "--program", paper, check=True)
+    res = json.loads(spg("learn", out, "--library", lib, "--json", check=True).stdout)
+    assert res["concept"] == "hook" and res["score"] >= 0.95
+    learned = load_library(lib)
+    gt = {**paper_concepts(), **{c.name: c for c in parse_program(L_SHAPE, known_concepts=paper_concepts())}}
+    acc = program_accuracy(learned.get("hook").concept, learned.concepts(), gt["ell"], gt, sizes=range(1, 11), seeds=(0,))
+    assert acc.accuracy == 1.0, learned.get("hook").concept.source
+    assert {"tower", "row"} <= learned.get("hook").concept.calls()
+
+
+def test_box_jitter_of_ten_percent_still_gives_the_program(tmp_path, spg):
+    lib = tmp_path / "lib.json"
+    for concept in ("tower", "staircase"):
+        out = tmp_path / concept
+        spg("demos", "generate", "--concept", concept, "--sizes", "3,4,5", "--count", "1", "--seed", "11",
+            "--out", out, "--no-images", "--noise", "jitter=0.1", check=True)
+        spg("learn", out, "--library", lib, check=True)
+    learned = load_library(lib)
+    gt = paper_concepts()
+    for concept in ("tower", "staircase"):
+        acc = program_accuracy(learned.get(concept).concept, learned.concepts(), gt[concept], gt, seeds=(0,))
+        assert acc.accuracy == 1.0, learned.get(concept).concept.source
+
+
+def test_plan_flags_a_demonstration_that_does_not_match_its_instruction(tmp_path, spg):
+    out = tmp_path / "row_as_tower"
+    spg("demos", "generate", "--concept", "row", "--rename", "tower", "--sizes", "4", "--count", "1",
+        "--out", out, "--no-images", check=True)
+    lib = tmp_path / "lib.json"
+    prog = tmp_path / "tower.py"
+    prog.write_text(paper_concepts()["tower"].source)
+    spg("library", "add", lib, "--program", prog, check=True)
+    res = json.loads(spg("plan", out / "tower_4_0", "--library", lib, "--json", check=True).stdout)
+    assert res["explained"] is False and "may not match its instruction" in res["verdict"]
+    best = res["plans"][0]
+    assert best["matched"] < best["expected"] and best["reward"] < 0.5 * best["expected"]
+
+
+def test_sigint_leaves_a_valid_library_with_the_concepts_so_far(tmp_path, lattice_datasets_cli):
+    lib = tmp_path / "lib.json"
+    proc = subprocess.Popen([sys.executable, "-c", "from spg.cli.main import run; run()", "curriculum",
+                             "--dataset", "I", "--data", str(lattice_datasets_cli), "--library", str(lib)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 120
+    n = 0
+    while time.time() < deadline and proc.poll() is None:
+        try:
+            n = len(load_library(lib).names)
+        except Exception:
+            n = 0
+        if n >= 3:
+            break
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGINT)
+    proc.communicate(timeout=60)
+    assert proc.returncode != 0, "the curriculum finished before it could be interrupted"
+    names = load_library(lib).names
+    assert 3 <= len(names) < 15
+    assert names == ("row", "column", "tower", "inverted_row", "inverted_column", "diagonal_45",
+                     "diagonal_135", "diagonal_225", "diagonal_315", "staircase")[: len(names)]
