@@ -4,7 +4,7 @@ from __future__ import annotations
 import json
 from dataclasses import asdict
 from pathlib import Path
-from typing import List
+from typing import List, Optional
 
 import typer
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
@@ -12,15 +12,12 @@ from rich.syntax import Syntax
 
 from spg.cli.app import app
 from spg.cli.console import stderr_console, stdout_console
-from spg.cli.options import UsageError, check_variant
+from spg.cli.options import UsageError, plan_config
 
 
-def _learn_config(search: str, expansions: int, threshold: float):
+def _learn_config(search: str, expansions: int, threshold: float, analytic: bool, neural_dir: Optional[Path]):
     from spg.library.learner import LearnConfig
-    from spg.plan.api import PlanConfig
-    if expansions < 1:
-        raise UsageError("--expansions must be at least 1")
-    return LearnConfig(plan=PlanConfig(variant=check_variant(search), expansions=expansions), threshold=threshold)
+    return LearnConfig(plan=plan_config(search, expansions, analytic, neural_dir), threshold=threshold)
 
 
 @app.command("learn")
@@ -30,6 +27,8 @@ def learn(
     search: str = typer.Option("mcts+l+p", "--search", help="mcts+l+p | mcts+l-p | mcts-l+p"),
     expansions: int = typer.Option(5000, "--expansions", help="MCTS expansion budget per demonstration."),
     threshold: float = typer.Option(0.9, "--threshold", help="Minimum verification score to store the program."),
+    analytic: bool = typer.Option(False, "--analytic", help="Analytic move_head and the oracle pruning stand-in instead of the neural modules."),
+    neural_dir: Optional[Path] = typer.Option(None, "--neural-dir", help="Checkpoints (default .spg/neural; trained if missing)."),
     as_json: bool = typer.Option(False, "--json", help="Machine-readable result on stdout."),
 ) -> None:
     """Learn the concept named by the demonstrations' instructions and store it in the library."""
@@ -37,7 +36,7 @@ def learn(
     from spg.library import load_library, save_library
     from spg.library.learner import find_demo_files, learn_concept
 
-    config = _learn_config(search, expansions, threshold)
+    config = _learn_config(search, expansions, threshold, analytic, neural_dir)
     files = find_demo_files(dirs)
     demos = [load_demonstration(f) for f in files]
     lib = load_library(library, missing_ok=True)
@@ -68,6 +67,8 @@ def curriculum(
     search: str = typer.Option("mcts+l+p", "--search"),
     expansions: int = typer.Option(5000, "--expansions"),
     threshold: float = typer.Option(0.9, "--threshold"),
+    analytic: bool = typer.Option(False, "--analytic", help="Analytic move_head and the oracle pruning stand-in instead of the neural modules."),
+    neural_dir: Optional[Path] = typer.Option(None, "--neural-dir", help="Checkpoints (default .spg/neural; trained if missing)."),
     resume: bool = typer.Option(False, "--resume", help="Keep concepts already in the library."),
     as_json: bool = typer.Option(False, "--json"),
 ) -> None:
@@ -79,7 +80,7 @@ def curriculum(
         raise UsageError(f"--dataset: expected I or II, got {dataset!r}")
     if not (data / ds).is_dir():
         raise UsageError(f"{data / ds}: no such dataset folder (create it with `spg demos datasets --out {data}`)")
-    cfg = CurriculumConfig(learn=_learn_config(search, expansions, threshold), resume=resume)
+    cfg = CurriculumConfig(learn=_learn_config(search, expansions, threshold, analytic, neural_dir), resume=resume)
     out = stdout_console() if not as_json else stderr_console()
     with Progress(TextColumn("[bold]curriculum {task.fields[ds]}[/]"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
                   TextColumn("{task.fields[now]}"), TimeElapsedColumn(), console=out, transient=True) as bar:

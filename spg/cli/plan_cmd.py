@@ -10,7 +10,7 @@ from rich.table import Table
 
 from spg.cli.app import app
 from spg.cli.console import stdout_console
-from spg.cli.options import UsageError, check_variant
+from spg.cli.options import plan_config
 
 
 @app.command("plan")
@@ -23,18 +23,18 @@ def plan(
     seed: int = typer.Option(0, "--seed"),
     png: Optional[Path] = typer.Option(None, "--png", help="Picture: the best plan's result beside the demo's last frame."),
     as_json: bool = typer.Option(False, "--json"),
+    analytic: bool = typer.Option(False, "--analytic", help="Analytic move_head and the oracle pruning stand-in."),
+    neural_dir: Optional[Path] = typer.Option(None, "--neural-dir"),
 ) -> None:
     """Search the plans that best explain a demonstration with the library's concepts."""
     from spg.demos.schema import load_demonstration
     from spg.library import load_library
-    from spg.plan.api import PlanConfig, plan_demonstration
+    from spg.plan.api import plan_demonstration
 
     path = demo / "demo.json" if demo.is_dir() else demo
     d = load_demonstration(path)
     lib = load_library(library, missing_ok=False)
-    if expansions < 1 or k < 1:
-        raise UsageError("--expansions and --k must be at least 1")
-    result = plan_demonstration(d, lib.concepts(), PlanConfig(variant=check_variant(search), expansions=expansions, k=k, seed=seed))
+    result = plan_demonstration(d, lib.concepts(), plan_config(search, expansions, analytic, neural_dir, seed, k))
     if png is not None:
         from spg.plan.picture import plan_picture
         plan_picture(d, lib.concepts(), result, png)

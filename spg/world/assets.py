@@ -163,7 +163,8 @@ class BlockFactory:
     """Creates block bodies in one PyBullet client, caching shapes and textures per instance."""
 
     def __init__(self, client: int, edge: float, files: AssetFiles | None = None, mass: float = 0.1) -> None:
-        import pybullet as pb
+        from spg.world.bullet import import_pybullet
+        pb = import_pybullet()
 
         self._pb = pb
         self.client = client

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import ast
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Mapping, Sequence
 
 import numpy as np
@@ -92,9 +93,12 @@ def _concrete(value: str, rng: np.random.Generator, what: str) -> str:
 
 def run_episode(
     concepts: Mapping[str, ConceptDef], call_text: str, layout: Layout, config: WorldConfig = WorldConfig(),
-    seed: int = 0, env: object | None = None,
+    seed: int = 0, env: object | None = None, png: "str | Path | None" = None,
 ) -> EpisodeResult:
-    """Execute a call in the PyBullet world over the layout; errors end the run, recorded."""
+    """Execute a call in the PyBullet world over the layout; errors end the run, recorded.
+
+    With `png`, a close-up picture of the final scene framing what was placed is saved too.
+    """
     from spg.world.sim_builder import SimBuilder
     from spg.world.tabletop import TabletopEnv
 
@@ -110,10 +114,33 @@ def run_episode(
         except ExecutionError as err:
             error = str(err)
             trace = ExecutionTrace(tuple(interp.trace), tuple(interp.placements))
-        return EpisodeResult(call_text, config.edge, initial, sim.observe(), trace, error)
+        result = EpisodeResult(call_text, config.edge, initial, sim.observe(), trace, error)
+        if png is not None:
+            save_closeup(sim, result, Path(png), config)
+        return result
     finally:
         if own:
             sim.close()
+
+
+def save_closeup(sim: object, result: EpisodeResult, path: Path, config: WorldConfig, size: tuple[int, int] = (640, 480)) -> Path:
+    """Render the final scene with a camera framing the placed blocks (the whole table if none)."""
+    from PIL import Image
+
+    from spg.world.tabletop import closeup_camera
+
+    pts = np.array([p.final for p in result.trace.placements]) if result.trace.placements else None
+    if pts is None:
+        centre, extent = (0.0, 0.0, 0.0), 2 * config.table_half_x
+    else:
+        lo, hi = pts.min(axis=0) - config.edge, pts.max(axis=0) + config.edge
+        c = (lo + hi) / 2
+        centre, extent = (float(c[0]), float(c[1]), float(max(c[2], config.edge))), float(np.max(hi - lo)) * 1.2
+    cam = closeup_camera(centre, extent, config.camera, width=size[0], height=size[1])
+    rgb = sim.render(camera=cam)[0]  # type: ignore[attr-defined]
+    path.parent.mkdir(parents=True, exist_ok=True)
+    Image.fromarray(rgb).save(path)
+    return path
 
 
 def result_scenes(result: EpisodeResult) -> Sequence[Scene]:

@@ -65,14 +65,15 @@ class TabletopEnv:
 
     def __init__(self, config: WorldConfig = WorldConfig(), physics: PhysicsConfig = PhysicsConfig(),
                  assets: AssetFiles | None = None) -> None:
-        import pybullet as pb
+        from spg.world.bullet import connect_direct, import_pybullet
+        pb = import_pybullet()
 
         self._pb = pb
         self.config = config
         self.physics = physics
         self.camera = Camera(config.camera)
         self._assets = assets or ensure_assets()
-        self.client: int | None = pb.connect(pb.DIRECT)
+        self.client: int | None = connect_direct(pb)
         self.seed = 0
         self.specs: tuple[BlockSpec, ...] = ()
         self._bodies: dict[int, int] = {}

@@ -1,0 +1,40 @@
+"""`spg pretrain`: train the neural modules on the twin-towers corpus."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Optional
+
+import typer
+
+from spg.cli.app import app
+from spg.cli.console import stdout_console
+from spg.cli.options import UsageError
+
+
+@app.command("pretrain")
+def pretrain_command(
+    out: Optional[Path] = typer.Option(None, "--out", help="Checkpoint folder (default $SPG_NEURAL_DIR or .spg/neural)."),
+    demos: int = typer.Option(5000, "--demos", help="Twin-towers demonstrations in the corpus."),
+    seed: int = typer.Option(0, "--seed"),
+    as_json: bool = typer.Option(False, "--json"),
+) -> None:
+    """Pre-train move_head, pi_neural, the on-table classifier and the VAE; print held-out accuracies."""
+    import dataclasses
+
+    from spg.neural.provide import default_dir
+    from spg.neural.train import PretrainConfig, pretrain
+
+    if demos < 50:
+        raise UsageError("--demos: at least 50 demonstrations are needed")
+    base = PretrainConfig()
+    config = dataclasses.replace(base, seed=seed, corpus=dataclasses.replace(base.corpus, n_demos=demos, seed=seed))
+    target = out or default_dir()
+    report = pretrain(target, config, progress=not as_json)
+    if as_json:
+        print(json.dumps({"seconds": report.total_seconds, "checkpoints": [str(p) for p in report.checkpoints],
+                          "summary": str(report)}))
+        return
+    c = stdout_console()
+    c.print(report.table())
+    c.print(f"checkpoints: {target} ({report.total_seconds:.0f} s)")
