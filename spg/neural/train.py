@@ -122,7 +122,7 @@ def _corpus(config: PretrainConfig) -> TwinTowerCorpus:
 def _progress(enabled: bool) -> Progress:
     """The rich progress display (disabled when `enabled` is false)."""
     return Progress(TextColumn("{task.description:<44}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                    disable=not enabled, transient=False)
+                    disable=not enabled, transient=False, console=Console(stderr=True))
 
 
 def pretrain(out_dir: str | Path, config: PretrainConfig = PretrainConfig(), progress: bool = True) -> PretrainReport:

@@ -28,7 +28,7 @@ def test_learn_a_user_concept_under_a_new_name(tmp_path, spg):
     paper = tmp_path / "paper.py"
     paper.write_text("\n\n".join(paper_concepts()[n].source for n in ("row", "tower")))
     spg("library", "add", lib, "--program", paper, check=True)
-    res = json.loads(spg("learn", out, "--library", lib, "--json", check=True).stdout)
+    res = json.loads(spg("learn", out, "--library", lib, "--json", "--analytic", check=True).stdout)
     assert res["concept"] == "hook" and res["score"] >= 0.95
     learned = load_library(lib)
     gt = {**paper_concepts(), **{c.name: c for c in parse_program(L_SHAPE, known_concepts=paper_concepts())}}
@@ -43,7 +43,7 @@ def test_box_jitter_of_ten_percent_still_gives_the_program(tmp_path, spg):
         out = tmp_path / concept
         spg("demos", "generate", "--concept", concept, "--sizes", "3,4,5", "--count", "1", "--seed", "11",
             "--out", out, "--no-images", "--noise", "jitter=0.1", check=True)
-        spg("learn", out, "--library", lib, check=True)
+        spg("learn", out, "--library", lib, "--analytic", check=True)
     learned = load_library(lib)
     gt = paper_concepts()
     for concept in ("tower", "staircase"):
@@ -59,7 +59,7 @@ def test_plan_flags_a_demonstration_that_does_not_match_its_instruction(tmp_path
     prog = tmp_path / "tower.py"
     prog.write_text(paper_concepts()["tower"].source)
     spg("library", "add", lib, "--program", prog, check=True)
-    res = json.loads(spg("plan", out / "tower_4_0", "--library", lib, "--json", check=True).stdout)
+    res = json.loads(spg("plan", out / "tower_4_0", "--library", lib, "--json", "--analytic", check=True).stdout)
     assert res["explained"] is False and "may not match its instruction" in res["verdict"]
     best = res["plans"][0]
     assert best["matched"] < best["expected"] and best["reward"] < 0.5 * best["expected"]
@@ -68,7 +68,7 @@ def test_plan_flags_a_demonstration_that_does_not_match_its_instruction(tmp_path
 def test_sigint_leaves_a_valid_library_with_the_concepts_so_far(tmp_path, lattice_datasets_cli):
     lib = tmp_path / "lib.json"
     proc = subprocess.Popen([sys.executable, "-c", "from spg.cli.main import run; run()", "curriculum",
-                             "--dataset", "I", "--data", str(lattice_datasets_cli), "--library", str(lib)],
+                             "--dataset", "I", "--data", str(lattice_datasets_cli), "--library", str(lib), "--analytic"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     deadline = time.time() + 120
     n = 0

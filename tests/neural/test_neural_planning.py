@@ -1,0 +1,48 @@
+"""The planner with the neural move_head and pi_neural learns the same programs as with analytic ones."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from spg.concepts import CURRICULUM, paper_concepts
+from spg.generalize import program_accuracy
+from spg.library import load_library
+from spg.library.curriculum import CurriculumConfig, run_curriculum
+from spg.library.learner import LearnConfig
+from spg.neural.checkpoints import load_modules
+from spg.neural.provide import ensure_modules, planner_parts
+from spg.plan.api import PlanConfig
+from tests.library.conftest import write_lattice_dataset
+from tests.neural.conftest import SMALL
+
+
+def _accuracies(lib_path: Path) -> dict[str, float]:
+    gt, lib = paper_concepts(), load_library(lib_path)
+    learned = lib.concepts()
+    return {n: program_accuracy(learned[n], learned, gt[n], gt, seeds=(0,)).accuracy if n in learned else 0.0
+            for n in CURRICULUM}
+
+
+def test_neural_curriculum_matches_analytic(small_run, tmp_path):
+    ckpt, _ = small_run
+    data = write_lattice_dataset(tmp_path / "data", "I", seed=3)
+    mover, policy = planner_parts(load_modules(ckpt))
+    neural = CurriculumConfig(learn=LearnConfig(plan=PlanConfig(head_mover=mover, policy=policy)))
+    run_curriculum(data, "I", tmp_path / "neural.json", neural)
+    run_curriculum(data, "I", tmp_path / "analytic.json", CurriculumConfig())
+    acc_neural, acc_analytic = _accuracies(tmp_path / "neural.json"), _accuracies(tmp_path / "analytic.json")
+    assert acc_analytic == {n: 1.0 for n in CURRICULUM}
+    assert acc_neural == acc_analytic
+
+
+def test_corrupt_checkpoint_is_reported_and_retrained(small_run, tmp_path):
+    ckpt, _ = small_run
+    bad = tmp_path / "ckpt"
+    bad.mkdir()
+    for f in ckpt.iterdir():
+        (bad / f.name).write_bytes(f.read_bytes())
+    (bad / "reactive_policy.pt").write_bytes(b"not a checkpoint")
+    messages: list[str] = []
+    modules = ensure_modules(bad, log=messages.append, config=SMALL, progress=False)
+    assert "reactive_policy.pt" in messages[0] and "pre-training" in messages[0]
+    assert modules.reactive_policy is not None
+    load_modules(bad)  # the retrained set now loads cleanly
