@@ -25,6 +25,8 @@ class DemoConfig:
     physics_eval: bool = True
     curriculum: CurriculumConfig = field(default_factory=CurriculumConfig)
     picture_sizes: tuple[int, int] = (4, 8)
+    neural: bool = True
+    neural_dir: Path | None = None
     extra_sections: tuple[Callable[[Path, Log], ExtraSection | None], ...] = ()
 
 
@@ -48,11 +50,18 @@ def run_main_job(run_dir: Path, config: DemoConfig = DemoConfig(), log: Log = pr
     from spg.eval.pictures import concept_pictures
 
     timings: dict[str, float] = {}
+    extras: list[ExtraSection] = []
+    curriculum = config.curriculum
+    if config.neural:
+        t = time.perf_counter()
+        curriculum, section = _with_neural(curriculum, config.neural_dir, log)
+        extras.append(section)
+        timings["neural modules (load, or pre-train when missing), s"] = time.perf_counter() - t
     data = run_dir / "data"
     t = time.perf_counter()
-    log("generating the learning demonstrations of Datasets I, II, III (physics)")
-    write_datasets(data, config.seed, ("I", "II", "III"), render=config.images)
-    timings["data generation (Datasets I, II, III learning demos), s"] = time.perf_counter() - t
+    log("generating the learning demonstrations of Datasets I and II (physics, settled keyframes)")
+    write_datasets(data, config.seed, ("I", "II"), render=config.images)
+    timings["data generation (Datasets I and II learning demos), s"] = time.perf_counter() - t
 
     reports: dict[str, CurriculumReport] = {}
     libs = {}
@@ -60,7 +69,7 @@ def run_main_job(run_dir: Path, config: DemoConfig = DemoConfig(), log: Log = pr
         t = time.perf_counter()
         log(f"learning the curriculum of Dataset {ds} from primitives only")
         path = run_dir / f"library_{ds}.json"
-        reports[ds] = run_curriculum(data, ds, path, config.curriculum, on_step)
+        reports[ds] = run_curriculum(data, ds, path, curriculum, on_step)
         timings[f"curriculum Dataset {ds} (15 concepts), s"] = time.perf_counter() - t
         libs[ds] = load_library(path)
     libs["III"] = libs["I"]
@@ -76,7 +85,6 @@ def run_main_job(run_dir: Path, config: DemoConfig = DemoConfig(), log: Log = pr
     pictures = concept_pictures(libs["I"].concepts(), names, run_dir / "pictures", sizes=config.picture_sizes)
     timings["pictures, s"] = time.perf_counter() - t
 
-    extras = []
     for make in config.extra_sections:
         section = make(run_dir, log)
         if section is not None:
@@ -84,3 +92,25 @@ def run_main_job(run_dir: Path, config: DemoConfig = DemoConfig(), log: Log = pr
     records = [r for ds in ("I", "II") for r in reports[ds].records]
     return write_report(run_dir, eval_report=report, library={"I": libs["I"], "II": libs["II"]},
                         curriculum_records=records, timings=timings, pictures=pictures, extra_sections=extras)
+
+
+def _with_neural(curriculum: CurriculumConfig, directory: Path | None, log: Log) -> tuple[CurriculumConfig, ExtraSection]:
+    """The curriculum config with the neural move_head and pi_neural, and a report section on them."""
+    import dataclasses
+    import json
+
+    from spg.neural.provide import ensure_modules, planner_parts
+
+    log("loading the neural modules (pre-training them if no checkpoint exists)")
+    modules = ensure_modules(directory, log=log)
+    mover, policy = planner_parts(modules)
+    plan = dataclasses.replace(curriculum.learn.plan, head_mover=mover, policy=policy)
+    learn = dataclasses.replace(curriculum.learn, plan=plan)
+    lines = ["Pre-trained on the twin-towers corpus; held-out numbers against the analytic ground truth.",
+             "The curriculum searched its plans with this neural move_head and pi_neural pruning.", ""]
+    for module, metrics in modules.metrics.items():
+        nums = ", ".join(f"{k} {v:.3f}" if isinstance(v, float) else f"{k} {v}" for k, v in metrics.items())
+        lines.append(f"{module}: {nums}")
+    section = ExtraSection("Neural modules", "\n".join(lines), data=json.loads(json.dumps(modules.metrics)),
+                           preformatted=True)
+    return dataclasses.replace(curriculum, learn=learn), section
