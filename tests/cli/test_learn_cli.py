@@ -87,3 +87,32 @@ def test_sigint_leaves_a_valid_library_with_the_concepts_so_far(tmp_path, lattic
     assert 3 <= len(names) < 15
     assert names == ("row", "column", "tower", "inverted_row", "inverted_column", "diagonal_45",
                      "diagonal_135", "diagonal_225", "diagonal_315", "staircase")[: len(names)]
+
+
+WALL = """
+def wall(width, height, objects):
+    for level in range(height):
+        row(width, objects)
+        move_head('top')
+"""
+
+
+def test_two_size_concept_is_learned_and_generalises(tmp_path, spg):
+    prog = tmp_path / "wall.py"
+    prog.write_text(WALL)
+    out = tmp_path / "walls"
+    spg("demos", "generate", "--concept", "wall", "--program", prog, "--sizes", "3x2,4x3,2x4", "--count", "1",
+        "--out", out, "--no-images", check=True)
+    lib = tmp_path / "lib.json"
+    row = tmp_path / "row.py"
+    row.write_text(paper_concepts()["row"].source)
+    spg("library", "add", lib, "--program", row, check=True)
+    spg("learn", out, "--library", lib, "--analytic", check=True)
+    learned = load_library(lib)
+    gt = {**paper_concepts(), **{c.name: c for c in parse_program(WALL, known_concepts=paper_concepts())}}
+    acc = program_accuracy(learned.get("wall").concept, learned.concepts(), gt["wall"], gt, sizes=range(1, 7), seeds=(0,))
+    assert acc.accuracy == 1.0, learned.get("wall").concept.source
+    result = tmp_path / "wall.json"
+    spg("execute", "--library", lib, "--call", "wall(5, 3, filter('blue', 'lego'))", "--out", result, check=True)
+    data = json.loads(result.read_text())
+    assert len(data["placements"]) == 15 and data["all_supported"]
