@@ -5,14 +5,14 @@ from __future__ import annotations
 import importlib.util
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterable, Mapping
+from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
 from spg.core.types import Vec3
 from spg.demos.types import TaskSpec
 from spg.lang import ConceptDef, parse_call
-from spg.world.config import RGBA, WorldConfig
+from spg.world.config import RGBA, CameraConfig, WorldConfig
 from spg.world.episode import EpisodeResult, Layout, layout_for, run_lattice_episode
 
 SHAPE_EDGE = {"cube": "#222222", "dice": "#000000", "lego": "#444444"}
@@ -28,6 +28,8 @@ class PictureConfig:
     width_px: int = 520
     height_px: int = 440
     n_distractors: int = 0
+    # Seen from the front-right and above, so a column (towards the camera) and a tower differ.
+    view: CameraConfig = field(default_factory=lambda: CameraConfig(eye=(0.85, -1.1, 0.95), target=(0.0, 0.0, 0.0)))
 
 
 def _layout(concepts: Mapping[str, ConceptDef], call_text: str, config: PictureConfig) -> Layout:
@@ -78,7 +80,7 @@ def _close_up(env: object, points: list[Vec3], config: PictureConfig) -> np.ndar
     pts = np.asarray(points)
     centre = tuple(float(v) for v in (pts.min(0) + pts.max(0)) / 2)
     extent = float(np.max(pts.max(0) - pts.min(0))) + 2 * config.world.edge
-    cam = closeup(centre, extent, config.world.camera, config.width_px, config.height_px)
+    cam = closeup(centre, extent, config.view, config.width_px, config.height_px)
     rgb = getattr(env, "render")(camera=cam)[0]
     return np.asarray(rgb)
 
@@ -154,14 +156,22 @@ def structure_picture(concepts: Mapping[str, ConceptDef], call_text: str, out_pn
     return voxel_picture(concepts, call_text, out, config)
 
 
+PICTURE_LOOKS: tuple[tuple[str, str], ...] = (
+    ("red", "cube"), ("blue", "lego"), ("yellow", "dice"), ("green", "cube"), ("orange", "lego"),
+    ("purple", "dice"), ("cyan", "cube"), ("magenta", "lego"), ("white", "dice"),
+)
+
+
 def concept_pictures(concepts: Mapping[str, ConceptDef], names: Iterable[str], out_dir: str | Path,
                      sizes: tuple[int, ...] = (4, 8), config: PictureConfig = PictureConfig(),
-                     color: str = "red", shape: str = "cube") -> dict[str, Path]:
-    """Pictures of each named concept at each size (default: in-distribution 4, OOD 8)."""
+                     looks: Sequence[tuple[str, str]] = PICTURE_LOOKS) -> dict[str, Path]:
+    """Pictures of each named concept at each size (default: in-distribution 4, OOD 8).
+
+    Concepts cycle through `looks` (colour, block type) so every block type appears.
+    """
     out: dict[str, Path] = {}
-    for name in names:
-        if name not in concepts:
-            continue
+    for i, name in enumerate(n for n in names if n in concepts):
+        color, shape = looks[i % len(looks)]
         for s in sizes:
             call = TaskSpec(name, (s,), color, shape).call_text()
             out[f"{name}({s})"] = structure_picture(concepts, call, Path(out_dir) / f"{name}_{s}.png", config)

@@ -1,0 +1,300 @@
+"""MCTS variants (paper figure "MCTS Variants", SPEC §7): program accuracy vs expansion budget.
+
+For every variant and budget the whole curriculum is learned from primitives, each concept on
+top of what that run learned before; the aggregated program accuracy is the share of the 15
+concepts whose learned program builds the paper's structure at every size 1..10.
+"""
+from __future__ import annotations
+
+import functools
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from types import MappingProxyType
+from typing import Any, Callable, Mapping
+
+from spg.concepts import CURRICULUM, paper_concepts
+from spg.eval.paper_numbers import MCTS_VARIANTS
+from spg.eval.report import ExtraSection
+from spg.lang import ConceptDef
+from spg.library.store import Library, LibraryEntry, Provenance, now_iso, save_library
+from spg.plan.api import PlanConfig
+from spg.plan.macros import MacroTable
+
+Log = Callable[[str], None]
+LABELS: Mapping[str, str] = MappingProxyType({"mcts+l+p": "MCTS+L+P", "mcts+l-p": "MCTS+L−P", "mcts-l+p": "MCTS−L+P"})
+COLOURS: Mapping[str, str] = MappingProxyType({"mcts+l+p": "#1f77b4", "mcts+l-p": "#d62728", "mcts-l+p": "#2ca02c"})
+
+
+@dataclass(frozen=True)
+class VariantsConfig:
+    """Budgets (expansions per demonstration search), variants, dataset, seed; optional per-variant budget caps."""
+
+    budgets: tuple[int, ...] = (10, 30, 100, 300, 1000, 3000, 10000)
+    variants: tuple[str, ...] = ("mcts+l+p", "mcts+l-p", "mcts-l+p")
+    dataset: str = "I"
+    seed: int = 0
+    threshold: float = 0.9
+    caps: tuple[tuple[str, int], ...] = ()
+
+    def budgets_for(self, variant: str) -> tuple[int, ...]:
+        """The budgets run for one variant (those above its cap are skipped)."""
+        cap = dict(self.caps).get(variant)
+        return tuple(b for b in self.budgets if cap is None or b <= cap)
+
+
+@dataclass(frozen=True)
+class CurvePoint:
+    """One (variant, budget) run: accuracy, per-concept correctness, wall time, expansions used."""
+
+    variant: str
+    budget: int
+    accuracy: float
+    correct: tuple[tuple[str, bool], ...]
+    seconds: float
+    expansions: int
+    learned: int
+
+    def to_json(self) -> dict[str, Any]:
+        """JSON-serialisable form."""
+        return {"variant": self.variant, "budget": self.budget, "accuracy": self.accuracy,
+                "correct": dict(self.correct), "seconds": self.seconds, "expansions": self.expansions,
+                "learned": self.learned}
+
+    @classmethod
+    def from_json(cls, d: Mapping[str, Any]) -> "CurvePoint":
+        """Inverse of to_json."""
+        return cls(d["variant"], int(d["budget"]), float(d["accuracy"]), tuple((k, bool(v)) for k, v in d["correct"].items()),
+                   float(d["seconds"]), int(d["expansions"]), int(d["learned"]))
+
+
+@dataclass(frozen=True)
+class VariantsCurve:
+    """All points of the figure, with how they were made."""
+
+    dataset: str
+    seed: int
+    modules: str
+    points: tuple[CurvePoint, ...]
+    seconds: float
+
+    def series(self, variant: str) -> tuple[CurvePoint, ...]:
+        """One variant's points, by budget."""
+        return tuple(sorted((p for p in self.points if p.variant == variant), key=lambda p: p.budget))
+
+    @property
+    def variants(self) -> tuple[str, ...]:
+        """Variants present, in first-seen order."""
+        return tuple(dict.fromkeys(p.variant for p in self.points))
+
+    def to_json(self) -> dict[str, Any]:
+        """JSON-serialisable form (with the paper's numbers and each variant's first budget at best)."""
+        return {"dataset": self.dataset, "seed": self.seed, "modules": self.modules, "seconds": self.seconds,
+                "points": [p.to_json() for p in self.points],
+                "first_budget_at_best": {v: first_budget_at_best(self, v) for v in self.variants},
+                "paper": {v: {"budget": b, "accuracy": a} for v, (b, a) in MCTS_VARIANTS.items()}}
+
+    @classmethod
+    def from_json(cls, d: Mapping[str, Any]) -> "VariantsCurve":
+        """Inverse of to_json (derived fields are recomputed)."""
+        return cls(d["dataset"], int(d["seed"]), d["modules"], tuple(CurvePoint.from_json(p) for p in d["points"]),
+                   float(d["seconds"]))
+
+
+def first_budget_at_best(curve: VariantsCurve, variant: str) -> int | None:
+    """The smallest budget at which the variant reaches its best accuracy (None without points)."""
+    pts = curve.series(variant)
+    if not pts:
+        return None
+    best = max(p.accuracy for p in pts)
+    return next(p.budget for p in pts if p.accuracy >= best - 1e-9)
+
+
+def _macro_table(tables: dict[Any, MacroTable], concepts: Mapping[str, ConceptDef], edge: float) -> MacroTable:
+    """A footprint cache shared by every search over the same library (across budgets and variants)."""
+    key = (tuple((n, c.source) for n, c in concepts.items()), edge)
+    if key not in tables:
+        tables[key] = MacroTable(concepts, edge)
+    return tables[key]
+
+
+def _load(folder: Path, cache: dict[Path, Any]) -> Any:
+    """(files, demos, sketches) of one concept folder, or None when they cannot be read (cached: budget-independent)."""
+    from spg.demos.schema import load_demonstration
+    from spg.library.learner import LearningError, find_demo_files, sketches_of
+
+    if folder not in cache:
+        try:
+            files = find_demo_files([folder])
+            demos = [load_demonstration(f) for f in files]
+            cache[folder] = (files, demos, sketches_of(demos, [str(f) for f in files]))
+        except LearningError:
+            cache[folder] = None
+    return cache[folder]
+
+
+def _learn_step(loaded: Any, shown: str, library: Library, plan: PlanConfig, threshold: float,
+                tables: dict[Any, MacroTable]) -> tuple[Library, int]:
+    """learn_concept's steps (plan, generalize, verify) counting the expansions; failures keep the library."""
+    from spg.generalize import generalize
+    from spg.lang.program import program_name
+    from spg.plan.api import plan_demonstration
+
+    if loaded is None:
+        return library, 0
+    files, demos, sketches = loaded
+    name = program_name(sketches[0].concept)
+    others = {k: v for k, v in library.concepts().items() if k != name and name not in v.calls()}
+    results = [plan_demonstration(d, others, plan, _macro_table(tables, others, d.edge)) for d in demos]
+    used = sum(r.expansions for r in results)
+    res = generalize(name, demos, [r.plans for r in results], others, [s.to_task() for s in sketches], threshold=threshold)
+    best = res.best
+    if best is None or best.concept is None or best.score < threshold or name != program_name(shown):
+        return library, used
+    prov = Provenance(origin="learned", demos=tuple(map(str, files)), score=round(best.score, 4),
+                      search=f"{plan.variant}, {plan.expansions} expansions", created=now_iso())
+    return library.with_entry(LibraryEntry(best.concept, prov)), used
+
+
+def _accuracy(dataset: str, paper: str, library: Library, cache: dict[Any, bool]) -> bool:
+    """Whether the learned concept matches the paper's program at every size 1..10 (cached per library)."""
+    from spg.eval.evaluate import concept_accuracy
+    from spg.eval.results import EvalConfig
+
+    key = (paper, tuple((e.name, e.concept.source) for e in library.entries))
+    if key not in cache:
+        cache[key] = concept_accuracy(dataset, paper, library, paper_concepts(), EvalConfig(physics=False)).correct
+    return cache[key]
+
+
+def variants_curve(data_dir: Path, config: VariantsConfig = VariantsConfig(), head_mover: Any = None,
+                   policy: Any = None, progress: bool = True) -> VariantsCurve:
+    """Learn the curriculum once per (variant, budget) and measure the program accuracy of each run."""
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from spg.library.curriculum import dataset_names
+    from spg.plan.instruction import sketch_instruction
+
+    t0 = time.perf_counter()
+    steps = dataset_names(config.dataset, CURRICULUM)
+    tables: dict[Any, MacroTable] = {}
+    cache: dict[Any, bool] = {}
+    demos: dict[Path, Any] = {}
+    sketch = functools.lru_cache(maxsize=None)(sketch_instruction)
+    points: list[CurvePoint] = []
+    total = sum(len(config.budgets_for(v)) for v in config.variants) * len(steps)
+    cols = (TextColumn("[bold]mcts variants[/] {task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
+    with tempfile.TemporaryDirectory(prefix="spg-variants-") as tmp, \
+            Progress(*cols, console=Console(stderr=True), disable=not progress, transient=False) as bar:
+        job = bar.add_task("", total=total)
+        for variant in config.variants:
+            for budget in config.budgets_for(variant):
+                bar.update(job, description=f"{LABELS.get(variant, variant)} @ {budget}")
+                plan = PlanConfig(variant=variant, expansions=budget, seed=config.seed, head_mover=head_mover,
+                                  policy=policy, sketch=sketch)
+                library, used, t = Library(), 0, time.perf_counter()
+                for paper, shown in steps:
+                    loaded = _load(Path(data_dir) / config.dataset / shown, demos)
+                    library, n = _learn_step(loaded, shown, library, plan, config.threshold, tables)
+                    used += n
+                    bar.advance(job)
+                seconds = time.perf_counter() - t
+                save_library(library, Path(tmp) / f"{variant}_{budget}.json")
+                correct = tuple((paper, _accuracy(config.dataset, paper, library, cache)) for paper, _ in steps)
+                acc = sum(ok for _, ok in correct) / len(correct)
+                points.append(CurvePoint(variant, budget, acc, correct, round(seconds, 3), used, len(library.entries)))
+    modules = "analytic" if head_mover is None and policy is None else "neural"
+    return VariantsCurve(config.dataset, config.seed, modules, tuple(points), round(time.perf_counter() - t0, 3))
+
+
+def plot_curve(curve: VariantsCurve, out_png: Path) -> Path:
+    """Accuracy vs budget (log x), one line per variant, the paper's points as hollow markers."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(6.4, 4.4), dpi=110)
+    FigureCanvasAgg(fig)
+    ax = fig.add_subplot()
+    for variant, marker in zip(curve.variants, "osD^v"):
+        pts = curve.series(variant)
+        ax.plot([p.budget for p in pts], [p.accuracy for p in pts], marker=marker, color=COLOURS.get(variant),
+                label=f"{LABELS.get(variant, variant)} (ours)")
+    for variant, (budget, acc) in MCTS_VARIANTS.items():
+        ax.plot([budget], [acc], linestyle="none", marker="*", markersize=15, markerfacecolor="none",
+                markeredgewidth=1.6, color=COLOURS.get(variant), label=f"{LABELS.get(variant, variant)} paper ({budget:,})")
+        ax.annotate("paper", (budget, acc), textcoords="offset points", xytext=(0, -16), ha="center", fontsize=8,
+                    color=COLOURS.get(variant))
+    ax.set_xscale("log")
+    ax.set_ylim(-0.03, 1.05)
+    ax.set_xlabel("Num. of expansion steps in search (log scale)")
+    ax.set_ylabel("Program accuracy")
+    ax.set_title(f"MCTS variants — Dataset {curve.dataset}, {curve.modules} modules")
+    ax.grid(True, which="major", alpha=0.3)
+    ax.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    out_png = Path(out_png)
+    out_png.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out_png)
+    return out_png
+
+
+def summary_rows(curve: VariantsCurve) -> list[tuple[str, str, str, str]]:
+    """(variant, first budget at its best, that accuracy, the paper's number) per variant."""
+    rows = []
+    for v in curve.variants:
+        first = first_budget_at_best(curve, v)
+        acc = next((p.accuracy for p in curve.series(v) if p.budget == first), 0.0)
+        paper = MCTS_VARIANTS.get(v)
+        ref = f"{paper[1]:.3f} at {paper[0]:,}" if paper else "flat (greedy, budget-independent)"
+        rows.append((LABELS.get(v, v), f"{first:,}" if first is not None else "—", f"{acc:.3f}", ref))
+    return rows
+
+
+def summary_text(curve: VariantsCurve, caps: tuple[tuple[str, int], ...] = ()) -> str:
+    """The summary table and the accuracy-per-budget grid as fixed-width text."""
+    head = ("variant", "first budget at best", "accuracy", "paper")
+    rows = [head, *summary_rows(curve)]
+    w = [max(len(r[i]) for r in rows) for i in range(4)]
+    lines = ["  ".join(c.ljust(w[i]) for i, c in enumerate(r)) for r in rows]
+    budgets = sorted({p.budget for p in curve.points})
+    lines += ["", "accuracy per budget (expansions per demonstration search; 3 demonstrations per concept)",
+              "variant".ljust(10) + "".join(f"{b:>8,}" for b in budgets)]
+    for v in curve.variants:
+        acc = {p.budget: p.accuracy for p in curve.series(v)}
+        lines.append(LABELS.get(v, v).ljust(10) + "".join(f"{acc[b]:8.3f}" if b in acc else f"{'—':>8}" for b in budgets))
+    lines += ["", f"Dataset {curve.dataset}, {curve.modules} move_head / pi_neural, {len(curve.points)} curricula "
+                  f"in {curve.seconds:.0f} s."]
+    lines += [f"{LABELS.get(v, v)} capped at {c:,} expansions to keep the main job short." for v, c in caps]
+    return "\n".join(lines)
+
+
+def mcts_variants_section(config: VariantsConfig = VariantsConfig(), neural_dir: Path | None = None,
+                          analytic: bool = False) -> Callable[[Path, Log], ExtraSection]:
+    """A main-job section maker: curve on run_dir/data, plot and JSON into run_dir."""
+
+    def make_section(run_dir: Path, log: Log) -> ExtraSection:
+        """Run the curve on the main job's Dataset demos and return the report section."""
+        import json
+
+        data = Path(run_dir) / "data"
+        if not (data / config.dataset).is_dir():
+            from spg.demos.datasets import write_datasets
+            log(f"MCTS variants: no Dataset {config.dataset} under {data}; generating it (physics, no images)")
+            write_datasets(data, config.seed, (config.dataset,), render=False, progress=False)
+        mover = policy = None
+        if not analytic:
+            from spg.neural.provide import ensure_modules, planner_parts
+            mover, policy = planner_parts(ensure_modules(neural_dir, log=log))
+        log("MCTS variants: learning the curriculum per variant and expansion budget")
+        curve = variants_curve(data, config, mover, policy)
+        png = plot_curve(curve, Path(run_dir) / "mcts_variants.png")
+        blob = curve.to_json()
+        (Path(run_dir) / "mcts_variants.json").write_text(json.dumps(blob, indent=2))
+        return ExtraSection("MCTS variants", summary_text(curve, config.caps),
+                            images=(("Program accuracy vs expansion budget (paper's points hollow)", png),),
+                            data=blob, preformatted=True)
+
+    return make_section
+
