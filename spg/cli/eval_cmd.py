@@ -19,6 +19,7 @@ def eval_command(
     datasets: str = typer.Option("I,II,III", "--datasets"),
     physics: bool = typer.Option(True, "--physics/--no-physics", help="Execute with PyBullet (default) or on the lattice."),
     fast_path: bool = typer.Option(False, "--fast-path", help="Skip physics when learned and gold actions are identical."),
+    neural_execution: bool = typer.Option(False, "--neural-execution", help="Execute learned programs with the neural move_head."),
     per_size: Optional[int] = typer.Option(None, "--per-size", help="Scenes per size (default I/II: 2, III: 1)."),
     seed: int = typer.Option(0, "--seed"),
     as_json: bool = typer.Option(False, "--json"),
@@ -35,7 +36,7 @@ def eval_command(
         if library_ii is None:
             raise UsageError("Dataset II uses reversed names: give --library-ii LIB learned with `spg curriculum --dataset II`")
         libs["II"] = load_library(library_ii)
-    report = evaluate(libs, wanted, EvalConfig(physics=physics, fast_path=fast_path, per_size=per_size, seed=seed),
+    report = evaluate(libs, wanted, EvalConfig(physics=physics, fast_path=fast_path, per_size=per_size, seed=seed, neural_execution=neural_execution),
                       progress=not as_json)
     if as_json:
         print(json.dumps({"report": report.to_json(), "tables": tables_json(report)}))

@@ -79,7 +79,8 @@ def _record(task: EvalTask, **kw: Any) -> TaskRecord:
                       task.instruction, task.seed, **kw)
 
 
-def run_task(task: EvalTask, learned: Concepts, gold: Concepts, config: EvalConfig, env: object | None = None) -> TaskRecord:
+def run_task(task: EvalTask, learned: Concepts, gold: Concepts, config: EvalConfig, env: object | None = None,
+             learned_mover: object | None = None) -> TaskRecord:
     """Evaluate one task: grounded sketch -> learned call vs gold call on one layout -> score."""
     t0 = time.perf_counter()
     gold_call = task.gold_task().call_text()
@@ -101,13 +102,14 @@ def run_task(task: EvalTask, learned: Concepts, gold: Concepts, config: EvalConf
     gold_lat = run_lattice_episode(gold, gold_call, layout, world)
     learned_lat, l_err = (None, "") if note else _safe_run(run_lattice_episode, learned, call, layout, world)
     physics = config.physics and env is not None
-    if physics and learned_lat is not None and config.fast_path and same_trace(learned_lat, gold_lat):
+    if physics and learned_mover is None and learned_lat is not None and config.fast_path and same_trace(learned_lat, gold_lat):
         n = len(moved_ids(gold_lat.initial, gold_lat.final, world.edge / 4))
         return _record(task, call=call, gold_call=gold_call, iou=1.0, mse_e3=0.0, n_objects=n,
                        execution="fast-path", seconds=time.perf_counter() - t0)
     if physics:
         gold_run, g_err = _safe_run(run_episode, gold, gold_call, layout, world, task.seed, env)
-        learned_run, l_err = (None, "") if note else _safe_run(run_episode, learned, call, layout, world, task.seed, env)
+        learned_run, l_err = (None, "") if note else _safe_run(run_episode, learned, call, layout, world, task.seed, env,
+                                                               head_mover=learned_mover)
     else:
         gold_run, g_err, learned_run = gold_lat, "", learned_lat
     return _score(task, call, gold_call, gold_run, g_err, learned_run, l_err, note,
@@ -177,6 +179,9 @@ def evaluate(library: LibraryArg, datasets: tuple[str, ...] | list[str] = DATASE
     acc_jobs = [(d, c) for d in datasets if d != "III" for c in names]
     notes: list[str] = []
     env = _open_env(config)
+    mover = _neural_mover() if config.neural_execution and env is not None else None
+    if mover is not None:
+        notes.append("learned programs executed with the neural move_head (gold programs: analytic)")
     if config.physics and env is None:
         notes.append("physics requested but spg.world.tabletop is not available: the analytic lattice was used")
     records: list[TaskRecord] = []
@@ -193,7 +198,7 @@ def evaluate(library: LibraryArg, datasets: tuple[str, ...] | list[str] = DATASE
             for task in tasks:
                 if bar is not None:
                     bar.update(job, description=f"{task.dataset}: {task.task.concept}({task.size})")
-                records.append(run_task(task, libs[task.dataset].concepts(), gold, config, env))
+                records.append(run_task(task, libs[task.dataset].concepts(), gold, config, env, mover))
                 if bar is not None:
                     bar.advance(job)
     finally:
@@ -203,6 +208,12 @@ def evaluate(library: LibraryArg, datasets: tuple[str, ...] | list[str] = DATASE
     summaries = tuple(summarise(d, k, records, accs) for d in datasets for k in KINDS)
     return EvalReport(config, datasets, tuple(records), tuple(accs), summaries, env is not None,
                       time.perf_counter() - t0, tuple(notes))
+
+
+def _neural_mover() -> object:
+    """The pre-trained neural move_head (trained first if no checkpoint exists)."""
+    from spg.neural.provide import ensure_modules, planner_parts
+    return planner_parts(ensure_modules(log=lambda m: None))[0]
 
 
 def _notes(records: list[TaskRecord]) -> list[str]:

@@ -78,6 +78,13 @@ def run_main_job(run_dir: Path, config: DemoConfig = DemoConfig(), log: Log = pr
     log("evaluating on the test tasks of Datasets I, II, III")
     report = evaluate(libs, ("I", "II", "III"), EvalConfig(physics=config.physics_eval, fast_path=False))
     timings["evaluation (I, II, III), s"] = time.perf_counter() - t
+    if config.neural:
+        t = time.perf_counter()
+        log("evaluating again, the learned programs executing with the neural move_head")
+        neural_report = evaluate(libs, ("I", "II", "III"), EvalConfig(physics=config.physics_eval, fast_path=False,
+                                                                      neural_execution=True))
+        timings["evaluation with neural move_head execution (I, II, III), s"] = time.perf_counter() - t
+        extras.append(_tables_section(neural_report))
 
     t = time.perf_counter()
     log("rendering each learned concept at an in-distribution and an out-of-distribution size")
@@ -114,3 +121,15 @@ def _with_neural(curriculum: CurriculumConfig, directory: Path | None, log: Log)
     section = ExtraSection("Neural modules", "\n".join(lines), data=json.loads(json.dumps(modules.metrics)),
                            preformatted=True)
     return dataclasses.replace(curriculum, learn=learn), section
+
+
+def _tables_section(report: object) -> ExtraSection:
+    """The paper's tables for an evaluation in which learned programs ran with the neural move_head."""
+    from spg.eval.tables import markdown_table, paper_tables, tables_json
+
+    text = ("The same test tasks, with every learned program executed through the pre-trained neural "
+            "move_head (the paper's inference setting; gold programs stay analytic). Its small errors in "
+            "head position make the IoU fall below 1.\n\n")
+    text += "\n\n".join(markdown_table(t) for t in paper_tables(report))  # type: ignore[arg-type]
+    return ExtraSection("Evaluation with the neural move_head at execution", text,
+                        data=tables_json(report), preformatted=True)  # type: ignore[arg-type]

@@ -20,6 +20,7 @@ class EvalConfig:
     seed: int = 0                        # base seed of the test tasks, in [0, 1000)
     n_distractors: int = 6
     fast_path: bool = True               # skip physics when both lattice traces are identical
+    neural_execution: bool = False       # learned programs execute with the neural move_head (gold: analytic)
     accuracy_sizes: tuple[int, ...] = tuple(range(1, 11))
     accuracy_seeds: tuple[int, ...] = (0, 1)
     concepts: tuple[str, ...] = ()       # () -> the paper's 15, in curriculum order

@@ -93,7 +93,7 @@ def _concrete(value: str, rng: np.random.Generator, what: str) -> str:
 
 def run_episode(
     concepts: Mapping[str, ConceptDef], call_text: str, layout: Layout, config: WorldConfig = WorldConfig(),
-    seed: int = 0, env: object | None = None, png: "str | Path | None" = None,
+    seed: int = 0, env: object | None = None, png: "str | Path | None" = None, head_mover: object | None = None,
 ) -> EpisodeResult:
     """Execute a call in the PyBullet world over the layout; errors end the run, recorded.
 
@@ -107,7 +107,7 @@ def run_episode(
     sim = TabletopEnv(config) if own else env
     try:
         initial = sim.reset(seed=seed, blocks=layout.blocks)
-        interp = Interpreter(concepts, SimBuilder(sim, layout.start))
+        interp = Interpreter(concepts, SimBuilder(sim, layout.start, mover=head_mover))  # type: ignore[arg-type]
         error = ""
         try:
             trace = interp.run(call)

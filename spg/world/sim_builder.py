@@ -1,22 +1,27 @@
 """The Builder protocol over the PyBullet tabletop: what the interpreter builds through."""
 from __future__ import annotations
 
-from typing import Callable, Sequence
+from typing import TYPE_CHECKING, Callable, Sequence
 
 from spg.core.types import Direction, Vec3
 from spg.lang.builder import ObjectInfo, PlaceOutcome
 from spg.world.tabletop import TabletopEnv
 
+if TYPE_CHECKING:
+    from spg.plan.interfaces import HeadMover
+
 PlaceCallback = Callable[[int, PlaceOutcome], None]
 
 
 class SimBuilder:
-    """Executes placements physically in a TabletopEnv; move_head is one world-aligned edge step."""
+    """Executes placements physically in a TabletopEnv; move_head is one world-aligned edge step by default."""
 
-    def __init__(self, env: TabletopEnv, start: Vec3, on_place: PlaceCallback | None = None) -> None:
+    def __init__(self, env: TabletopEnv, start: Vec3, on_place: PlaceCallback | None = None,
+                 mover: "HeadMover | None" = None) -> None:
         self.env = env
         self._start = start
         self._on_place = on_place
+        self._mover = mover
 
     @property
     def edge(self) -> float:
@@ -33,7 +38,9 @@ class SimBuilder:
         return [ObjectInfo(s.id, s.color, s.shape) for s in self.env.specs if s.id not in placed]
 
     def move_head(self, head: Vec3, direction: Direction) -> Vec3:
-        """One block edge in the given world direction."""
+        """One block edge in the given world direction (or what a plugged-in mover, e.g. the neural one, says)."""
+        if self._mover is not None:
+            return self._mover.move(head, direction)
         u, e = direction.unit, self.edge
         return (head[0] + u[0] * e, head[1] + u[1] * e, head[2] + u[2] * e)
 
