@@ -14,9 +14,14 @@ def demo(
     runs: Path = typer.Option(Path("runs"), "--runs", help="Where run folders are created."),
     seed: int = typer.Option(0, "--seed"),
     images: bool = typer.Option(True, "--images/--no-images", help="Render RGB-D keyframes of the demonstrations."),
+    mcts_variants: bool = typer.Option(True, "--mcts-variants/--no-mcts-variants",
+                                       help="Also measure program accuracy against the expansion budget (about 80 s)."),
 ) -> None:
     """Generate data, learn the curriculum (I and II), evaluate (I, II, III), write runs/<time>/report.html."""
+    import dataclasses
+
     from spg.eval.main_job import DemoConfig, new_run_dir, run_main_job
+    from spg.eval.mcts_variants import VariantsConfig, mcts_variants_section
 
     out = stdout_console()
     run_dir = new_run_dir(runs)
@@ -26,7 +31,10 @@ def demo(
         status = f"[green]ok[/] {rec.score:.3f}" if rec.ok else f"[red]failed[/] {rec.message}"
         out.print(f"  {i:2d}/{n} {rec.learned_as:22s} {status} {rec.seconds:5.2f} s")
 
-    report = run_main_job(run_dir, DemoConfig(seed=seed, images=images), log=lambda m: out.print(f"[bold]{m}[/]"),
-                          on_step=on_step)
+    cfg = DemoConfig(seed=seed, images=images)
+    if mcts_variants:
+        section = mcts_variants_section(VariantsConfig(seed=seed), cfg.neural_dir, analytic=not cfg.neural)
+        cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, section))
+    report = run_main_job(run_dir, cfg, log=lambda m: out.print(f"[bold]{m}[/]"), on_step=on_step)
     out.print(f"report: {report}")
     out.print(f"run folder: {run_dir}")

@@ -9,7 +9,7 @@ from __future__ import annotations
 import functools
 import tempfile
 import time
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from types import MappingProxyType
 from typing import Any, Callable, Mapping
@@ -58,15 +58,12 @@ class CurvePoint:
 
     def to_json(self) -> dict[str, Any]:
         """JSON-serialisable form."""
-        return {"variant": self.variant, "budget": self.budget, "accuracy": self.accuracy,
-                "correct": dict(self.correct), "seconds": self.seconds, "expansions": self.expansions,
-                "learned": self.learned}
+        return {**asdict(self), "correct": dict(self.correct)}
 
     @classmethod
     def from_json(cls, d: Mapping[str, Any]) -> "CurvePoint":
         """Inverse of to_json."""
-        return cls(d["variant"], int(d["budget"]), float(d["accuracy"]), tuple((k, bool(v)) for k, v in d["correct"].items()),
-                   float(d["seconds"]), int(d["expansions"]), int(d["learned"]))
+        return cls(**{**d, "correct": tuple((k, bool(v)) for k, v in d["correct"].items())})
 
 
 @dataclass(frozen=True)
