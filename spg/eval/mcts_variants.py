@@ -18,7 +18,7 @@ from spg.concepts import CURRICULUM, paper_concepts
 from spg.eval.paper_numbers import MCTS_VARIANTS
 from spg.eval.report import ExtraSection
 from spg.lang import ConceptDef
-from spg.library.store import Library, LibraryEntry, Provenance, now_iso, save_library
+from spg.library.store import Library, save_library
 from spg.plan.api import PlanConfig
 from spg.plan.macros import MacroTable
 
@@ -133,25 +133,20 @@ def _load(folder: Path, cache: dict[Path, Any]) -> Any:
 
 def _learn_step(loaded: Any, shown: str, library: Library, plan: PlanConfig, threshold: float,
                 tables: dict[Any, MacroTable]) -> tuple[Library, int]:
-    """learn_concept's steps (plan, generalize, verify) counting the expansions; failures keep the library."""
-    from spg.generalize import generalize
+    """One curriculum step through the learner, counting expansions; a failure keeps the library."""
     from spg.lang.program import program_name
-    from spg.plan.api import plan_demonstration
+    from spg.library.learner import LearnConfig, attempt_concept, entry_of
 
     if loaded is None:
         return library, 0
     files, demos, sketches = loaded
+    config = LearnConfig(plan=plan, threshold=threshold)
     name = program_name(sketches[0].concept)
     others = {k: v for k, v in library.concepts().items() if k != name and name not in v.calls()}
-    results = [plan_demonstration(d, others, plan, _macro_table(tables, others, d.edge)) for d in demos]
-    used = sum(r.expansions for r in results)
-    res = generalize(name, demos, [r.plans for r in results], others, [s.to_task() for s in sketches], threshold=threshold)
-    best = res.best
-    if best is None or best.concept is None or best.score < threshold or name != program_name(shown):
-        return library, used
-    prov = Provenance(origin="learned", demos=tuple(map(str, files)), score=round(best.score, 4),
-                      search=f"{plan.variant}, {plan.expansions} expansions", created=now_iso())
-    return library.with_entry(LibraryEntry(best.concept, prov)), used
+    attempt = attempt_concept(demos, sketches, library, config, _macro_table(tables, others, demos[0].edge))
+    if not attempt.passed(threshold) or attempt.name != program_name(shown):
+        return library, attempt.expansions
+    return library.with_entry(entry_of(attempt, [str(f) for f in files], config)), attempt.expansions
 
 
 def _accuracy(dataset: str, paper: str, library: Library, cache: dict[Any, bool]) -> bool:

@@ -4,7 +4,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Sequence
+from typing import Any, Sequence
 
 from spg.core.errors import SpgError
 from spg.demos.types import Demonstration
@@ -47,36 +47,69 @@ def sketches_of(demos: Sequence[Demonstration], sources: Sequence[str]) -> list[
     return sketches
 
 
+@dataclass(frozen=True)
+class Attempt:
+    """One try at a concept: the plans of every demonstration and what Generalize made of them."""
+
+    name: str
+    plans: tuple[PlanResult, ...]
+    result: Any
+
+    @property
+    def expansions(self) -> int:
+        """MCTS expansions spent over all demonstrations."""
+        return sum(p.expansions for p in self.plans)
+
+    def passed(self, threshold: float) -> bool:
+        """A verified program at or above the threshold exists."""
+        best = self.result.best
+        return best is not None and best.concept is not None and best.score >= threshold
+
+
+def attempt_concept(
+    demos: Sequence[Demonstration], sketches: Sequence[Sketch], library: Library, config: LearnConfig,
+    macros: Any = None,
+) -> Attempt:
+    """Plan every demonstration over the library (without the concept itself), then generalize."""
+    from spg.generalize import generalize
+
+    name = program_name(sketches[0].concept)
+    others = {k: v for k, v in library.concepts().items() if k != name and name not in v.calls()}
+    plans = tuple(plan_demonstration(d, others, config.plan, macros) for d in demos)
+    result = generalize(name, list(demos), [p.plans for p in plans], others,
+                        [s.to_task() for s in sketches], threshold=config.threshold)
+    return Attempt(name, plans, result)
+
+
+def entry_of(attempt: Attempt, sources: Sequence[str], config: LearnConfig) -> LibraryEntry:
+    """The library entry of a passed attempt, with its provenance."""
+    best = attempt.result.best
+    prov = Provenance(
+        origin="learned", demos=tuple(str(s) for s in sources),
+        plan=str(next((p for p in best.plans if p is not None), "")), score=round(best.score, 4),
+        search=f"{config.plan.variant}, {config.plan.expansions} expansions", created=now_iso(),
+    )
+    return LibraryEntry(best.concept, prov)
+
+
 def learn_concept(
     demos: Sequence[Demonstration], library: Library, config: LearnConfig = LearnConfig(),
     sources: Sequence[str] = (),
 ) -> LearnOutcome:
     """Learn the concept the demonstrations' instructions name, reusing the library."""
-    from spg.generalize import generalize
-
     t0 = time.perf_counter()
     sources = list(sources) or [f"demo {i + 1}" for i in range(len(demos))]
-    sketches = sketches_of(demos, sources)
-    name = program_name(sketches[0].concept)
-    others = {k: v for k, v in library.concepts().items() if k != name and name not in v.calls()}
-    plans = tuple(plan_demonstration(d, others, config.plan) for d in demos)
-    result = generalize(name, list(demos), [p.plans for p in plans], others,
-                        [s.to_task() for s in sketches], threshold=config.threshold)
-    best = result.best
-    if best is None or best.concept is None or best.score < config.threshold:
+    attempt = attempt_concept(demos, sketches_of(demos, sources), library, config)
+    best = attempt.result.best
+    if not attempt.passed(config.threshold):
         got = "no program" if best is None else f"best score {best.score:.3f}"
-        why = f" ({result.reason})" if getattr(result, "reason", "") else ""
+        why = f" ({attempt.result.reason})" if attempt.result.reason else ""
         raise LearningError(
-            f"could not learn {name!r}: {got} is below the threshold {config.threshold}{why}; "
+            f"could not learn {attempt.name!r}: {got} is below the threshold {config.threshold}{why}; "
             "the library was not changed"
         )
-    prov = Provenance(
-        origin="learned", demos=tuple(str(s) for s in sources), plan=str(next((p for p in best.plans if p is not None), "")),
-        score=round(best.score, 4), search=f"{config.plan.variant}, {config.plan.expansions} expansions",
-        created=now_iso(),
-    )
-    return LearnOutcome(LibraryEntry(best.concept, prov), best.score, plans, result.candidates_tried,
-                        time.perf_counter() - t0)
+    return LearnOutcome(entry_of(attempt, sources, config), best.score, attempt.plans,
+                        attempt.result.candidates_tried, time.perf_counter() - t0)
 
 
 def find_demo_files(paths: Sequence[Path]) -> list[Path]:
