@@ -45,6 +45,12 @@ _UNITS = {
 _SYNONYMS = {"up": "top", "above": "top", "behind": "back", "forward": "front"}
 
 
+def step_head(head: Vec3, direction: Direction, edge: float) -> Vec3:
+    """The analytic move_head: one block edge along the world-aligned direction."""
+    u = direction.unit
+    return (head[0] + u[0] * edge, head[1] + u[1] * edge, head[2] + u[2] * edge)
+
+
 @dataclass(frozen=True)
 class Box:
     """Image-plane bounding box normalised to [0, 1] plus the depth (m) of the centre."""

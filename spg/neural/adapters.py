@@ -16,7 +16,7 @@ from spg.neural.boxes import analytic_on_table, boxes_of_blocks, overlaps_any, p
 from spg.neural.checkpoints import NeuralModules
 from spg.neural.corpus import DIRECTIONS
 from spg.neural.models import VAE, ActionSimulator, ReactivePolicy, TableClassifier
-from spg.plan.interfaces import POLICY_ACTIONS, PolicyAction
+from spg.plan.interfaces import POLICY_ACTIONS, AnalyticHeadMover, PolicyAction  # noqa: F401 (re-exported)
 from spg.world.config import WorldConfig
 from spg.world.geometry import Camera
 
@@ -41,20 +41,6 @@ def _boxes(boxes: Sequence[Box]) -> np.ndarray:
 def _box(row: np.ndarray) -> Box:
     """One (5,) row as a Box."""
     return Box(*(float(v) for v in row))
-
-
-class AnalyticHeadMover:
-    """move_head as one exact block edge along the direction (same as spg.plan's analytic mover)."""
-
-    name = "analytic"
-
-    def __init__(self, edge: float) -> None:
-        self.edge = edge
-
-    def move(self, head: Vec3, direction: Direction) -> Vec3:
-        """One block edge along `direction`."""
-        u, e = direction.unit, self.edge
-        return (head[0] + u[0] * e, head[1] + u[1] * e, head[2] + u[2] * e)
 
 
 class NeuralHeadMover:

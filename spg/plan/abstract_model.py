@@ -14,10 +14,10 @@ from dataclasses import dataclass
 from typing import Sequence
 
 from spg.core.types import (
-    Action, Box, Direction, KeepAtHead, MakeConcept, MoveHead, ResetHead, StoreHead, Vec3, box_similarity,
+    Action, Box, Direction, KeepAtHead, MakeConcept, MoveHead, ResetHead, StoreHead, box_similarity,
 )
 from spg.plan.cells import CellSpace
-from spg.plan.interfaces import HeadMover
+from spg.plan.interfaces import AnalyticHeadMover, HeadMover
 from spg.plan.macros import MacroTable, Offsets
 from spg.plan.targets import DemoTargets
 from spg.world.config import WorldConfig
@@ -58,20 +58,6 @@ class ModelLimits:
     head_margin: int = 2
     max_stack: int = 3
     match_threshold: float = 0.5
-
-
-class AnalyticHeadMover:
-    """move_head as one exact block edge along the direction (the analytic counterpart)."""
-
-    name = "analytic"
-
-    def __init__(self, edge: float) -> None:
-        self.edge = edge
-
-    def move(self, head: Vec3, direction: Direction) -> Vec3:
-        """One block edge along `direction`."""
-        u, e = direction.unit, self.edge
-        return (head[0] + u[0] * e, head[1] + u[1] * e, head[2] + u[2] * e)
 
 
 def _nested(table: Sequence[tuple[int, Offsets]]) -> bool:

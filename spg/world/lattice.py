@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from typing import Mapping, Sequence
 
-from spg.core.types import Direction, Vec3
+from spg.core.types import Direction, Vec3, step_head
 from spg.lang.builder import ObjectInfo, PlaceOutcome
 
 Cell = tuple[int, int, int]
@@ -64,9 +64,7 @@ class LatticeBuilder:
 
     def move_head(self, head: Vec3, direction: Direction) -> Vec3:
         """One block edge in the given direction."""
-        u = direction.unit
-        e = self._edge
-        return (head[0] + u[0] * e, head[1] + u[1] * e, head[2] + u[2] * e)
+        return step_head(head, direction, self._edge)
 
     def object_position(self, obj_id: int) -> Vec3:
         """Where an object is now."""

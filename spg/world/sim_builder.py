@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Callable, Sequence
 
-from spg.core.types import Direction, Vec3
+from spg.core.types import Direction, Vec3, step_head
 from spg.lang.builder import ObjectInfo, PlaceOutcome
 from spg.world.tabletop import TabletopEnv
 
@@ -41,8 +41,7 @@ class SimBuilder:
         """One block edge in the given world direction (or what a plugged-in mover, e.g. the neural one, says)."""
         if self._mover is not None:
             return self._mover.move(head, direction)
-        u, e = direction.unit, self.edge
-        return (head[0] + u[0] * e, head[1] + u[1] * e, head[2] + u[2] * e)
+        return step_head(head, direction, self.edge)
 
     def object_position(self, obj_id: int) -> Vec3:
         """Where the block is now."""
