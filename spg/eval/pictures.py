@@ -29,7 +29,7 @@ class PictureConfig:
     height_px: int = 440
     n_distractors: int = 0
     # Seen from the front-right and above, so a column (towards the camera) and a tower differ.
-    view: CameraConfig = field(default_factory=lambda: CameraConfig(eye=(0.85, -1.1, 0.95), target=(0.0, 0.0, 0.0)))
+    view: CameraConfig = field(default_factory=lambda: CameraConfig(eye=(0.45, -0.8, 1.3), target=(0.0, 0.0, 0.0)))
 
 
 def _layout(concepts: Mapping[str, ConceptDef], call_text: str, config: PictureConfig) -> Layout:
@@ -80,7 +80,7 @@ def _close_up(env: object, points: list[Vec3], config: PictureConfig) -> np.ndar
     pts = np.asarray(points)
     centre = tuple(float(v) for v in (pts.min(0) + pts.max(0)) / 2)
     extent = float(np.max(pts.max(0) - pts.min(0))) + 2 * config.world.edge
-    cam = closeup(centre, extent, config.view, config.width_px, config.height_px)
+    cam = closeup(centre, extent, config.view, config.width_px, config.height_px, margin=1.5)
     rgb = getattr(env, "render")(camera=cam)[0]
     return np.asarray(rgb)
 
