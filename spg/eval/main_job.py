@@ -125,11 +125,10 @@ def _with_neural(curriculum: CurriculumConfig, directory: Path | None, log: Log)
 
 def _tables_section(report: object) -> ExtraSection:
     """The paper's tables for an evaluation in which learned programs ran with the neural move_head."""
-    from spg.eval.tables import markdown_table, paper_tables, tables_json
+    from spg.eval.tables import paper_tables, tables_json
 
     text = ("The same test tasks, with every learned program executed through the pre-trained neural "
             "move_head (the paper's inference setting; gold programs stay analytic). Its small errors in "
-            "head position make the IoU fall below 1.\n\n")
-    text += "\n\n".join(markdown_table(t) for t in paper_tables(report))  # type: ignore[arg-type]
-    return ExtraSection("Evaluation with the neural move_head at execution", text,
-                        data=tables_json(report), preformatted=True)  # type: ignore[arg-type]
+            "head position make the IoU fall below 1.")
+    return ExtraSection("Evaluation with the neural move_head at execution", text, data=tables_json(report),  # type: ignore[arg-type]
+                        tables=tuple(paper_tables(report)))  # type: ignore[arg-type]

@@ -23,6 +23,7 @@ class ExtraSection:
     images: tuple[tuple[str, Path], ...] = ()
     data: Any = None
     preformatted: bool = False
+    tables: tuple[Any, ...] = ()          # PaperTable objects, rendered like the main tables
 
 
 @dataclass(frozen=True)
@@ -117,6 +118,9 @@ def _extra(sec: ExtraSection) -> str:
     body = ""
     if sec.text:
         body += f'<pre class="code">{esc(sec.text)}</pre>' if sec.preformatted else f"<p>{esc(sec.text)}</p>"
+    if sec.tables:
+        from spg.eval.tables import html_table
+        body += "".join(html_table(t) for t in sec.tables)
     if sec.images:
         body += gallery(sec.images)
     if sec.data is not None:
