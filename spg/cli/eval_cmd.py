@@ -46,4 +46,4 @@ def eval_command(
         out.print(rich_table(t))
     for note in report.notes:
         out.print(f"[dim]note: {note}[/]")
-    out.print(f"{len(report.records)} tasks in {report.seconds:.1f} s ({'physics' if report.physics_used else 'lattice'})")
+    out.print(f"{len(report.tasks)} tasks in {report.seconds:.1f} s ({'physics' if report.physics_used else 'lattice'})")

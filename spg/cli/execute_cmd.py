@@ -61,12 +61,14 @@ def execute(
     distractors: int = typer.Option(6, "--distractors"),
 ) -> None:
     """Execute a call on a random scene with physics; write the initial/final scenes and the actions."""
-    from spg.lang import parse_call
+    from spg.lang import ExecutionError, parse_call
     from spg.world.config import WorldConfig
-    from spg.world.episode import layout_for, run_episode
+    from spg.world.episode import layout_for, run_episode, task_of_call
 
     concepts = load_concepts(library, program)
     parsed = parse_call(call, concepts)
+    if any(s < 1 for s in task_of_call(parsed).sizes):
+        raise UsageError(f"--call: sizes must be at least 1 in {call!r}")
     config = WorldConfig()
     layout = layout_for(concepts, parsed, np.random.default_rng(seed), config, distractors)
     result = run_episode(concepts, call, layout, config, seed=seed, png=png)
@@ -80,10 +82,11 @@ def execute(
                         "supported": p.supported, "reason": p.reason} for p in result.trace.placements],
     }
     write_json_atomic(data, out)
-    c = stdout_console()
     n = len(result.trace.placements)
     fell = sum(not p.supported for p in result.trace.placements)
-    c.print(f"{call}: {n} blocks placed, {fell} did not stay where placed -> {out}" + (f", {png}" if png else ""))
     if result.error:
-        c.print(f"[red]stopped:[/] {result.error}")
-        raise typer.Exit(1)
+        raise ExecutionError(f"{result.error} (the run so far is in {out})")
+    if fell:
+        raise ExecutionError(f"{call}: {fell} of {n} blocks did not stay where they were placed: the structure "
+                             f"does not stand (details in {out})")
+    stdout_console().print(f"{call}: {n} blocks placed, all standing -> {out}" + (f", {png}" if png else ""))

@@ -32,6 +32,8 @@ def plan(
     from spg.plan.api import plan_demonstration
 
     path = demo / "demo.json" if demo.is_dir() else demo
+    if not path.exists():
+        raise FileNotFoundError(f"{path}: no such demonstration file")
     d = load_demonstration(path)
     lib = load_library(library, missing_ok=False)
     result = plan_demonstration(d, lib.concepts(), plan_config(search, expansions, analytic, neural_dir, seed, k))

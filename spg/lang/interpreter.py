@@ -208,6 +208,9 @@ class Interpreter:
             self.exec_block(concept.node.body, _Frame(bound))
         finally:
             self.depth -= 1
+            if self.head != saved:
+                x, y, z = saved
+                self.trace.append(f"restore_head({x:.4f}, {y:.4f}, {z:.4f})  # end of {name}: back where the call began")
             self.head = saved
         return None
 

@@ -39,7 +39,14 @@ class LearnOutcome:
 
 def sketches_of(demos: Sequence[Demonstration], sources: Sequence[str]) -> list[Sketch]:
     """Parse every demonstration's instruction; all must name the same concept."""
-    sketches = [parse_instruction(d.instruction) for d in demos]
+    from spg.sketch.types import SketchError
+
+    sketches = []
+    for demo, src in zip(demos, sources):
+        try:
+            sketches.append(parse_instruction(demo.instruction))
+        except SketchError as err:
+            raise LearningError(f"{src}: field instruction: {err}") from None
     names = {s.concept for s in sketches}
     if len(names) != 1:
         pairs = ", ".join(f"{src}: {s.concept}" for src, s in zip(sources, sketches))
@@ -99,6 +106,8 @@ def learn_concept(
     """Learn the concept the demonstrations' instructions name, reusing the library."""
     t0 = time.perf_counter()
     sources = list(sources) or [f"demo {i + 1}" for i in range(len(demos))]
+    if not 0.0 <= config.threshold <= 1.0:
+        raise LearningError(f"the verification threshold must lie in [0, 1], got {config.threshold}")
     attempt = attempt_concept(demos, sketches_of(demos, sources), library, config)
     best = attempt.result.best
     if not attempt.passed(config.threshold):

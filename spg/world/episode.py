@@ -45,9 +45,8 @@ class EpisodeResult:
 def task_of_call(call: CallExpr) -> TaskSpec:
     """Concept, integer sizes and filter attributes of a call like staircase(5, filter('red','cube'))."""
     node = call.node
-    sizes = tuple(a.value for a in node.args if isinstance(a, ast.Constant) and isinstance(a.value, int))
-    sizes += tuple(k.value.value for k in node.keywords
-                   if isinstance(k.value, ast.Constant) and isinstance(k.value.value, int))
+    values = [_int_literal(a) for a in node.args] + [_int_literal(k.value) for k in node.keywords]
+    sizes = tuple(v for v in values if v is not None)
     color, shape = "any", "any"
     for sub in ast.walk(node):
         if isinstance(sub, ast.Call) and isinstance(sub.func, ast.Name) and sub.func.id == "filter":
@@ -58,6 +57,16 @@ def task_of_call(call: CallExpr) -> TaskSpec:
             if len(vals) > 1:
                 shape = vals[1] or "any"
     return TaskSpec(call.concept, sizes or (1,), str(color), str(shape))
+
+
+def _int_literal(node: ast.expr) -> int | None:
+    """The value of an integer literal such as 3 or -2, else None."""
+    if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+        inner = _int_literal(node.operand)
+        return None if inner is None else -inner
+    if isinstance(node, ast.Constant) and isinstance(node.value, int) and not isinstance(node.value, bool):
+        return node.value
+    return None
 
 
 def layout_for(

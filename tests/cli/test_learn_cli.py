@@ -116,3 +116,15 @@ def test_two_size_concept_is_learned_and_generalises(tmp_path, spg):
     spg("execute", "--library", lib, "--call", "wall(5, 3, filter('blue', 'lego'))", "--out", result, check=True)
     data = json.loads(result.read_text())
     assert len(data["placements"]) == 15 and data["all_supported"]
+
+
+def test_unreadable_instruction_names_the_file_and_field(tmp_path, spg):
+    out = tmp_path / "t"
+    spg("demos", "generate", "--concept", "tower", "--sizes", "3", "--count", "1", "--out", out, "--no-images", check=True)
+    demo = out / "tower_3_0" / "demo.json"
+    data = json.loads(demo.read_text())
+    data["instruction"] = "flurb glarp zzz"
+    demo.write_text(json.dumps(data))
+    proc = spg("learn", out, "--library", tmp_path / "lib.json", "--analytic", check=False)
+    assert proc.returncode == 1
+    assert str(demo) in proc.stderr and "field instruction" in proc.stderr and "Traceback" not in proc.stderr
