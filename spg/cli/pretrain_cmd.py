@@ -17,6 +17,8 @@ def pretrain_command(
     out: Optional[Path] = typer.Option(None, "--out", help="Checkpoint folder (default $SPG_NEURAL_DIR or .spg/neural)."),
     demos: int = typer.Option(5000, "--demos", help="Twin-towers demonstrations in the corpus."),
     seed: int = typer.Option(0, "--seed"),
+    corpus_source: str = typer.Option("lattice", "--corpus-source",
+                                      help="lattice (exact settled positions, ~2 s) or sim (recorded through PyBullet, ~4 min)."),
     as_json: bool = typer.Option(False, "--json"),
 ) -> None:
     """Pre-train move_head, pi_neural, the on-table classifier and the VAE; print held-out accuracies."""
@@ -25,10 +27,12 @@ def pretrain_command(
     from spg.neural.provide import default_dir
     from spg.neural.train import PretrainConfig, pretrain
 
+    if corpus_source not in ("lattice", "sim"):
+        raise UsageError(f"--corpus-source: expected lattice or sim, got {corpus_source!r}")
     if demos < 50:
         raise UsageError("--demos: at least 50 demonstrations are needed")
     base = PretrainConfig()
-    config = dataclasses.replace(base, seed=seed, corpus=dataclasses.replace(base.corpus, n_demos=demos, seed=seed))
+    config = dataclasses.replace(base, seed=seed, corpus=dataclasses.replace(base.corpus, n_demos=demos, seed=seed, source=corpus_source))
     target = out or default_dir()
     report = pretrain(target, config, progress=not as_json)
     if as_json:
