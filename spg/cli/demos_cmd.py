@@ -52,12 +52,14 @@ def generate(
     size_list = _parse_size_arg(sizes)
     t0 = time.perf_counter()
     cols = (TextColumn("demonstrations"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
-    with Progress(*cols, console=stderr_console(), transient=True) as bar:
+    err = stderr_console()
+    with Progress(*cols, console=err, transient=True, disable=not err.is_terminal) as bar:
         job = bar.add_task("", total=len(size_list) * count)
         paths = write_demo_set(concept, text, rename, size_list, count, seed, out, n_distractors=distractors,
                                render=images, noise=NoiseConfig.parse(noise), program_source=str(program or "<paper>"),
                                on_demo=lambda p: bar.advance(job))
-    stdout_console().print(f"wrote {len(paths)} demonstrations of {rename or concept} to {out} in {time.perf_counter() - t0:.1f} s")
+    noun = "demonstration" if len(paths) == 1 else "demonstrations"
+    stdout_console().print(f"wrote {len(paths)} {noun} of {rename or concept} to {out} in {time.perf_counter() - t0:.1f} s")
 
 
 @app.command("datasets")

@@ -83,7 +83,8 @@ def curriculum(
     cfg = CurriculumConfig(learn=_learn_config(search, expansions, threshold, analytic, neural_dir), resume=resume)
     out = stdout_console() if not as_json else stderr_console()
     with Progress(TextColumn("[bold]curriculum {task.fields[ds]}[/]"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
-                  TextColumn("{task.fields[now]}"), TimeElapsedColumn(), console=out, transient=True) as bar:
+                  TextColumn("{task.fields[now]}"), TimeElapsedColumn(), console=out, transient=True,
+                  disable=not out.is_terminal) as bar:
         task = bar.add_task("", total=len(cfg.concepts), ds=ds, now="")
 
         def on_step(rec, i, n):
