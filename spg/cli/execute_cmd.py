@@ -2,14 +2,13 @@
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from pathlib import Path
 from typing import Optional
 
 import numpy as np
 import typer
 
+from spg.core.files import write_text_atomic
 from spg.cli.app import app
 from spg.cli.console import stdout_console
 from spg.cli.options import UsageError
@@ -23,15 +22,7 @@ def scene_json(scene) -> list[dict]:
 
 def write_json_atomic(data: dict, path: Path) -> None:
     """Write JSON via a temp file and rename, so a crash never leaves half a file."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w") as f:
-            json.dump(data, f, indent=1)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_text_atomic(path, json.dumps(data, indent=1))
 
 
 def load_concepts(library: Optional[Path], program: Optional[Path]):

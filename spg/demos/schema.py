@@ -8,8 +8,6 @@ Layout of one demonstration folder: ``demo.json`` plus ``keyframe_XX_rgb.png`` (
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from pathlib import Path
 from types import MappingProxyType
 from typing import Annotated, Any, Literal, Mapping
@@ -19,6 +17,7 @@ from PIL import Image
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError, field_validator, model_validator
 from pydantic_core import PydanticCustomError
 
+from spg.core.files import write_text_atomic
 from spg.core.errors import SpgError
 from spg.core.types import Box, ObjectState, Pose, Scene
 from spg.demos.types import Demonstration, GeneratorInfo, KeyframeImages
@@ -171,15 +170,7 @@ def from_model(m: DemonstrationModel) -> Demonstration:
 
 def write_atomic(path: Path, text: str) -> None:
     """Write text via a temporary file in the same folder and os.replace."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_text_atomic(path, text)
 
 
 def _is_leaf(value: Any) -> bool:

@@ -1,6 +1,7 @@
 """Learn one concept: Sketch each demonstration, Plan over the library, Generalize to a program."""
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -82,7 +83,10 @@ def attempt_concept(
 
     name = program_name(sketches[0].concept)
     others = {k: v for k, v in library.concepts().items() if k != name and name not in v.calls()}
-    plans = tuple(plan_demonstration(d, others, config.plan, macros) for d in demos)
+    # The concept itself is kept out of `others`, so the planner's own instruction check could
+    # never fire here: skip it rather than parse every instruction a second time.
+    plan = dataclasses.replace(config.plan, check_instruction=False)
+    plans = tuple(plan_demonstration(d, others, plan, macros) for d in demos)
     result = generalize(name, list(demos), [p.plans for p in plans], others,
                         [s.to_task() for s in sketches], threshold=config.threshold)
     return Attempt(name, plans, result)

@@ -2,8 +2,6 @@
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from dataclasses import dataclass, field, replace
 from datetime import datetime, timezone
 from pathlib import Path
@@ -12,6 +10,7 @@ from typing import Iterable, Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from spg.core.errors import SpgError
+from spg.core.files import write_text_atomic
 from spg.lang.errors import ProgramError
 from spg.lang.program import ConceptDef, parse_program
 
@@ -177,19 +176,7 @@ def library_model(library: Library) -> LibraryModel:
 
 def save_library(library: Library, path: str | Path) -> None:
     """Write the library atomically: a temp file in the same folder, fsync, then rename."""
-    p = Path(path)
-    p.parent.mkdir(parents=True, exist_ok=True)
-    text = library_model(library).model_dump_json(indent=2)
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent)
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, p)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_text_atomic(path, library_model(library).model_dump_json(indent=2))
 
 
 def with_provenance(entry: LibraryEntry, **changes: object) -> LibraryEntry:

@@ -6,8 +6,6 @@ naming the file and what is wrong, so callers can tell the user to re-run `spg p
 """
 from __future__ import annotations
 
-import os
-import tempfile
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -15,6 +13,7 @@ from typing import Any
 import torch
 import torch.nn as nn
 
+from spg.core.files import atomic_target
 from spg.neural.corpus import world_from_dict
 from spg.neural.models import VAE, ActionSimulator, ReactivePolicy, TableClassifier
 from spg.world.config import WorldConfig
@@ -65,14 +64,8 @@ def save_module(directory: str | Path, name: str, model: nn.Module, model_config
         "config": dict(model_config), "world": asdict(world), "metrics": dict(metrics),
         "training": dict(training), "state_dict": model.state_dict(),
     }
-    fd, tmp = tempfile.mkstemp(dir=directory, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
+    with atomic_target(path) as tmp:
         torch.save(payload, tmp)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
     return path
 
 

@@ -8,13 +8,12 @@ Arrays are ragged-flattened with offsets (steps, frames) and padded over blocks 
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from spg.core.files import atomic_target
 from spg.core.types import Direction
 from spg.neural.boxes import analytic_on_table
 from spg.world.config import COLORS, SHAPES, CameraConfig, WorldConfig
@@ -132,14 +131,8 @@ class TwinTowerCorpus:
         arrays = {name: getattr(self, name) for name in _ARRAYS}
         arrays["version"] = np.array(self.version)
         arrays["config"] = np.array(json.dumps(self.config.to_dict()))
-        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp.npz")
-        os.close(fd)
-        try:
+        with atomic_target(path, suffix=".tmp.npz") as tmp:  # savez appends .npz to other names
             np.savez_compressed(tmp, **arrays)
-            os.replace(tmp, path)
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
         return path
 
 

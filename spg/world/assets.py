@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import hashlib
 import io
-import os
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -16,6 +15,7 @@ from typing import Mapping
 
 from PIL import Image, ImageDraw
 
+from spg.core.files import write_bytes_atomic
 from spg.world.config import RGBA, SHAPES
 
 ASSET_VERSION = "1"
@@ -101,10 +101,7 @@ def cube_mesh_text() -> str:
 
 def _write_atomic(path: Path, data: bytes) -> None:
     """Write bytes to path via a temp file and os.replace (safe under concurrent writers)."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name, suffix=".tmp")
-    with os.fdopen(fd, "wb") as fh:
-        fh.write(data)
-    os.replace(tmp, path)
+    write_bytes_atomic(path, data)
 
 
 def _png_bytes(img: Image.Image) -> bytes:

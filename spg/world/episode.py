@@ -4,7 +4,7 @@ from __future__ import annotations
 import ast
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Mapping, Sequence
+from typing import Mapping
 
 import numpy as np
 
@@ -151,10 +151,6 @@ def save_closeup(sim: object, result: EpisodeResult, path: Path, config: WorldCo
     Image.fromarray(rgb).save(path)
     return path
 
-
-def result_scenes(result: EpisodeResult) -> Sequence[Scene]:
-    """Initial and final scenes."""
-    return (result.initial, result.final)
 
 
 def run_lattice_episode(
