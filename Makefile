@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: env demo test bench clean
+.PHONY: env demo test check bench clean
 
 env: $(STAMP)
 
@@ -14,11 +14,16 @@ $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
 	$(BIN)/pip install --quiet torch==2.13.0
-	$(BIN)/pip install --quiet -e '.[test]'
+	$(BIN)/pip install --quiet -e '.[test,dev]'
 	touch $(STAMP)
 
 demo: env
 	$(BIN)/spg demo
+
+check: env
+	$(BIN)/ruff check spg tests benchmarks
+	$(BIN)/ruff format --check spg tests benchmarks
+	$(BIN)/mypy
 
 test: env
 	$(BIN)/python -m pytest -n 2

@@ -7,6 +7,7 @@ IoU (which must be 1.00: the learned programs are the gold ones).
 
     .venv/bin/python benchmarks/bench_eval.py [--per-size N] [--datasets I,II,III] [--modes lattice,fast,physics]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -20,14 +21,19 @@ from spg.eval.reference import paper_library
 from spg.eval.results import EvalConfig
 from spg.eval.tables import paper_tables, rich_table
 
-MODES = {"lattice": dict(physics=False), "fast": dict(physics=True, fast_path=True),
-         "physics": dict(physics=True, fast_path=False)}
+MODES = {
+    "lattice": dict(physics=False),
+    "fast": dict(physics=True, fast_path=True),
+    "physics": dict(physics=True, fast_path=False),
+}
 
 
 def main() -> None:
     """Run the benchmark and print the table."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--per-size", type=int, default=None, help="scenes per size (default: 2 for I/II, 1 for III)")
+    ap.add_argument(
+        "--per-size", type=int, default=None, help="scenes per size (default: 2 for I/II, 1 for III)"
+    )
     ap.add_argument("--datasets", default="I,II,III")
     ap.add_argument("--modes", default="lattice,fast,physics")
     ap.add_argument("--tables", action="store_true", help="also print the paper's tables for the last mode")
@@ -48,8 +54,15 @@ def main() -> None:
         wall = time.perf_counter() - t0
         task_s = sum(t.seconds for t in report.tasks)
         ious = f"{min(s.iou.mean for s in report.summaries):.3f}"
-        out.add_row(mode, str(len(report.tasks)), str(len(report.accuracies)), f"{wall:.1f}",
-                    f"{1e3 * task_s / max(1, len(report.tasks)):.1f}", ious, str(report.physics_used))
+        out.add_row(
+            mode,
+            str(len(report.tasks)),
+            str(len(report.accuracies)),
+            f"{wall:.1f}",
+            f"{1e3 * task_s / max(1, len(report.tasks)):.1f}",
+            ious,
+            str(report.physics_used),
+        )
     console.print(out)
     console.print("ms / task excludes the program-accuracy checks (lattice, sizes 1..10, 2 seeds).")
     if args.tables and report is not None:

@@ -8,6 +8,7 @@ MCTS+L-P 512 000), and saves the plot.
 
     .venv/bin/python benchmarks/bench_mcts_variants.py [--analytic] [--large] [--out mcts_variants.png]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -21,7 +22,12 @@ from rich.table import Table
 
 from spg.demos.datasets import write_datasets
 from spg.eval.mcts_variants import (
-    LABELS, VariantsConfig, first_budget_at_best, plot_curve, summary_rows, variants_curve,
+    LABELS,
+    VariantsConfig,
+    first_budget_at_best,
+    plot_curve,
+    summary_rows,
+    variants_curve,
 )
 
 LARGE = (30_000, 100_000)
@@ -36,7 +42,9 @@ def _budgets(text: str, large: bool) -> tuple[int, ...]:
 def main() -> None:
     """Run and print."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--analytic", action="store_true", help="analytic move_head and policy instead of the neural ones")
+    ap.add_argument(
+        "--analytic", action="store_true", help="analytic move_head and policy instead of the neural ones"
+    )
     ap.add_argument("--budgets", default=",".join(map(str, VariantsConfig().budgets)))
     ap.add_argument("--large", action="store_true", help="also budgets 30 000 and 100 000")
     ap.add_argument("--variants", default=",".join(VariantsConfig().variants))
@@ -45,29 +53,42 @@ def main() -> None:
     ap.add_argument("--json", type=Path, default=None, help="also save the curve as JSON")
     args = ap.parse_args()
     out = Console(width=200)
-    config = VariantsConfig(budgets=_budgets(args.budgets, args.large), variants=tuple(args.variants.split(",")),
-                            seed=args.seed)
+    config = VariantsConfig(
+        budgets=_budgets(args.budgets, args.large), variants=tuple(args.variants.split(",")), seed=args.seed
+    )
     mover = policy = None
     if not args.analytic:
         from spg.neural.provide import ensure_modules, planner_parts
+
         mover, policy = planner_parts(ensure_modules(None, log=out.print))
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
         write_datasets(Path(tmp), args.seed, ("I",), render=False, progress=False)
         gen = time.perf_counter() - t0
         curve = variants_curve(Path(tmp), config, mover, policy)
-    grid = Table("variant", *(f"{b:,}" for b in config.budgets),
-                 title=f"Program accuracy per budget (Dataset I, physics demos, {curve.modules} modules)")
+    grid = Table(
+        "variant",
+        *(f"{b:,}" for b in config.budgets),
+        title=f"Program accuracy per budget (Dataset I, physics demos, {curve.modules} modules)",
+    )
     for v in curve.variants:
         acc = {p.budget: p for p in curve.series(v)}
         grid.add_row(LABELS.get(v, v), *(f"{acc[b].accuracy:.3f}" for b in config.budgets))
     out.print(grid)
-    cost = Table("variant", *(f"{b:,}" for b in config.budgets), title="Wall time (s) / total expansions per curriculum")
+    cost = Table(
+        "variant",
+        *(f"{b:,}" for b in config.budgets),
+        title="Wall time (s) / total expansions per curriculum",
+    )
     for v in curve.variants:
         acc = {p.budget: p for p in curve.series(v)}
-        cost.add_row(LABELS.get(v, v), *(f"{acc[b].seconds:.1f} / {acc[b].expansions:,}" for b in config.budgets))
+        cost.add_row(
+            LABELS.get(v, v), *(f"{acc[b].seconds:.1f} / {acc[b].expansions:,}" for b in config.budgets)
+        )
     out.print(cost)
-    best = Table("variant", "first budget at best", "accuracy", "paper", "still wrong at best", title="Summary")
+    best = Table(
+        "variant", "first budget at best", "accuracy", "paper", "still wrong at best", title="Summary"
+    )
     for v, row in zip(curve.variants, summary_rows(curve)):
         first = first_budget_at_best(curve, v)
         wrong = next(p for p in curve.series(v) if p.budget == first).correct
@@ -76,8 +97,10 @@ def main() -> None:
     png = plot_curve(curve, args.out)
     if args.json:
         args.json.write_text(json.dumps(curve.to_json(), indent=2))
-    out.print(f"demonstrations generated in {gen:.1f} s; {len(curve.points)} curricula in {curve.seconds:.1f} s; "
-              f"plot: {png}")
+    out.print(
+        f"demonstrations generated in {gen:.1f} s; {len(curve.points)} curricula in {curve.seconds:.1f} s; "
+        f"plot: {png}"
+    )
 
 
 if __name__ == "__main__":

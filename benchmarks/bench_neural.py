@@ -5,6 +5,7 @@
 `--sim-sample K` also times recording K demonstrations through PyBullet (source="sim") and
 extrapolates to the corpus size, to compare with the lattice source used by default.
 """
+
 from __future__ import annotations
 
 import argparse
@@ -50,11 +51,17 @@ def main(argv: list[str] | None = None) -> int:
     if args.json:
         print(json.dumps(result, indent=2))
     else:
-        print(f"pretrain wall time: {wall:.1f} s  (" + ", ".join(f"{k} {v:.1f} s" for k, v in report.seconds) + ")")
+        print(
+            f"pretrain wall time: {wall:.1f} s  ("
+            + ", ".join(f"{k} {v:.1f} s" for k, v in report.seconds)
+            + ")"
+        )
         if args.sim_sample:
-            print(f"corpus via PyBullet: {result['sim_corpus_seconds_per_demo'] * 1e3:.0f} ms/demo -> "
-                  f"~{result['sim_corpus_extrapolated_seconds']:.0f} s for {args.demos} demos "
-                  f"(lattice: {dict(report.seconds)['corpus']:.1f} s)")
+            print(
+                f"corpus via PyBullet: {result['sim_corpus_seconds_per_demo'] * 1e3:.0f} ms/demo -> "
+                f"~{result['sim_corpus_extrapolated_seconds']:.0f} s for {args.demos} demos "
+                f"(lattice: {dict(report.seconds)['corpus']:.1f} s)"
+            )
     return 0
 
 

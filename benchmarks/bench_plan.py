@@ -6,6 +6,7 @@ expansions/s and model transitions/s; then the totals over all 45 demonstrations
 
     .venv/bin/python benchmarks/bench_plan.py [--expansions 5000] [--variants mcts+l+p,mcts+l-p,mcts-l+p]
 """
+
 from __future__ import annotations
 
 import argparse
@@ -46,8 +47,9 @@ def main() -> None:
             tables[c].sized(n, max(len(d.keyframes) - 1 for d in demos[c]))
     print(f"macro footprints precomputed in {time.perf_counter() - t0:.2f} s (once per library)\n")
     head = f"{'concept':20s}" + "".join(f" | {v:^42s}" for v in variants)
-    sub = f"{'':20s}" + "".join(f" | {'ok':>3s} {'exp':>6s} {'time s':>7s} {'exp/s':>8s} {'trans/s':>8s}" + " " * 5
-                                for _ in variants)
+    sub = f"{'':20s}" + "".join(
+        f" | {'ok':>3s} {'exp':>6s} {'time s':>7s} {'exp/s':>8s} {'trans/s':>8s}" + " " * 5 for _ in variants
+    )
     print(head)
     print(sub)
     totals = {v: [0, 0, 0.0, 0] for v in variants}
@@ -74,8 +76,10 @@ def main() -> None:
     for v in variants:
         ok, exp, wall, trans = totals[v]
         n = 3 * len(CURRICULUM)
-        print(f"{v:10s} explained {ok}/{n} demos, {exp} expansions, {wall:.2f} s total "
-              f"({exp / wall:.0f} expansions/s, {trans / wall:.0f} transitions/s)")
+        print(
+            f"{v:10s} explained {ok}/{n} demos, {exp} expansions, {wall:.2f} s total "
+            f"({exp / wall:.0f} expansions/s, {trans / wall:.0f} transitions/s)"
+        )
 
 
 if __name__ == "__main__":

@@ -1,4 +1,5 @@
 """`make bench`: every benchmark in turn (plan search, curriculum, evaluation, neural pre-training)."""
+
 from __future__ import annotations
 
 import subprocess

@@ -1,4 +1,5 @@
 """Consoles for the CLI: lines are never hard-wrapped, so errors stay one line in logs."""
+
 from rich.console import Console
 
 

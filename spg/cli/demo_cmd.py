@@ -1,4 +1,5 @@
 """`spg demo`: the main job, end to end, with a report."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -13,9 +14,14 @@ from spg.cli.console import stdout_console
 def demo(
     runs: Path = typer.Option(Path("runs"), "--runs", help="Where run folders are created."),
     seed: int = typer.Option(0, "--seed"),
-    images: bool = typer.Option(True, "--images/--no-images", help="Render RGB-D keyframes of the demonstrations."),
-    mcts_variants: bool = typer.Option(True, "--mcts-variants/--no-mcts-variants",
-                                       help="Also measure program accuracy against the expansion budget (about 80 s)."),
+    images: bool = typer.Option(
+        True, "--images/--no-images", help="Render RGB-D keyframes of the demonstrations."
+    ),
+    mcts_variants: bool = typer.Option(
+        True,
+        "--mcts-variants/--no-mcts-variants",
+        help="Also measure program accuracy against the expansion budget (about 80 s).",
+    ),
 ) -> None:
     """Generate data, learn the curriculum (I and II), evaluate (I, II, III), write runs/<time>/report.html."""
     import dataclasses

@@ -1,9 +1,9 @@
 """`spg demos generate|datasets`: record physically simulated demonstrations."""
+
 from __future__ import annotations
 
 import time
 from pathlib import Path
-from typing import Optional
 
 import typer
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
@@ -29,15 +29,21 @@ def _parse_size_arg(text: str) -> list:
 
 @app.command("generate")
 def generate(
-    concept: str = typer.Option(..., "--concept", help="Concept to demonstrate (a paper concept or one in --program)."),
-    program: Optional[Path] = typer.Option(None, "--program", help="SPG program file defining the concept."),
-    rename: Optional[str] = typer.Option(None, "--rename", help="Name used in the instructions instead (e.g. rewot)."),
+    concept: str = typer.Option(
+        ..., "--concept", help="Concept to demonstrate (a paper concept or one in --program)."
+    ),
+    program: Path | None = typer.Option(None, "--program", help="SPG program file defining the concept."),
+    rename: str | None = typer.Option(
+        None, "--rename", help="Name used in the instructions instead (e.g. rewot)."
+    ),
     sizes: str = typer.Option("3,4,5", "--sizes", help="e.g. 3,4,5 or 6-10; 3x2,4x3 for two sizes."),
     count: int = typer.Option(3, "--count", help="Demonstrations per size."),
     seed: int = typer.Option(0, "--seed"),
     out: Path = typer.Option(..., "--out", help="Output folder."),
     noise: str = typer.Option("", "--noise", help="e.g. jitter=0.1,drop,wrong"),
-    distractors: Optional[int] = typer.Option(None, "--distractors", help="Distractor blocks (default 3-8 at random)."),
+    distractors: int | None = typer.Option(
+        None, "--distractors", help="Distractor blocks (default 3-8 at random)."
+    ),
     images: bool = typer.Option(True, "--images/--no-images", help="Render RGB-D keyframes."),
 ) -> None:
     """Demonstrate a concept: execute its program with physics on random scenes, keyframe each placement."""
@@ -55,11 +61,24 @@ def generate(
     err = stderr_console()
     with Progress(*cols, console=err, transient=True, disable=not err.is_terminal) as bar:
         job = bar.add_task("", total=len(size_list) * count)
-        paths = write_demo_set(concept, text, rename, size_list, count, seed, out, n_distractors=distractors,
-                               render=images, noise=NoiseConfig.parse(noise), program_source=str(program or "<paper>"),
-                               on_demo=lambda p: bar.advance(job))
+        paths = write_demo_set(
+            concept,
+            text,
+            rename,
+            size_list,
+            count,
+            seed,
+            out,
+            n_distractors=distractors,
+            render=images,
+            noise=NoiseConfig.parse(noise),
+            program_source=str(program or "<paper>"),
+            on_demo=lambda p: bar.advance(job),
+        )
     noun = "demonstration" if len(paths) == 1 else "demonstrations"
-    stdout_console().print(f"wrote {len(paths)} {noun} of {rename or concept} to {out} in {time.perf_counter() - t0:.1f} s")
+    stdout_console().print(
+        f"wrote {len(paths)} {noun} of {rename or concept} to {out} in {time.perf_counter() - t0:.1f} s"
+    )
 
 
 @app.command("datasets")
@@ -75,8 +94,15 @@ def datasets(
     from spg.demos.noise import NoiseConfig
 
     t0 = time.perf_counter()
-    result = write_datasets(out, seed, [w.strip() for w in which.split(",") if w.strip()], render=images,
-                            noise=NoiseConfig.parse(noise))
+    result = write_datasets(
+        out,
+        seed,
+        [w.strip() for w in which.split(",") if w.strip()],
+        render=images,
+        noise=NoiseConfig.parse(noise),
+    )
     n = sum(len(v) for v in result.values())
-    stdout_console().print(f"wrote {n} demonstrations ({', '.join(f'{k}: {len(v)}' for k, v in result.items())}) "
-                           f"to {out} in {time.perf_counter() - t0:.1f} s")
+    stdout_console().print(
+        f"wrote {n} demonstrations ({', '.join(f'{k}: {len(v)}' for k, v in result.items())}) "
+        f"to {out} in {time.perf_counter() - t0:.1f} s"
+    )

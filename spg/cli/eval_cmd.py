@@ -1,9 +1,9 @@
 """`spg eval`: the paper's Tables 1-4, measured, beside the paper's numbers."""
+
 from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Optional
 
 import typer
 
@@ -15,12 +15,22 @@ from spg.cli.options import UsageError
 @app.command("eval")
 def eval_command(
     library: Path = typer.Option(..., "--library", help="Library learned on Dataset I (used for I and III)."),
-    library_ii: Optional[Path] = typer.Option(None, "--library-ii", help="Library learned on Dataset II (reversed names)."),
+    library_ii: Path | None = typer.Option(
+        None, "--library-ii", help="Library learned on Dataset II (reversed names)."
+    ),
     datasets: str = typer.Option("I,II,III", "--datasets"),
-    physics: bool = typer.Option(True, "--physics/--no-physics", help="Execute with PyBullet (default) or on the lattice."),
-    fast_path: bool = typer.Option(False, "--fast-path", help="Skip physics when learned and gold actions are identical."),
-    neural_execution: bool = typer.Option(False, "--neural-execution", help="Execute learned programs with the neural move_head."),
-    per_size: Optional[int] = typer.Option(None, "--per-size", help="Scenes per size (default I/II: 2, III: 1)."),
+    physics: bool = typer.Option(
+        True, "--physics/--no-physics", help="Execute with PyBullet (default) or on the lattice."
+    ),
+    fast_path: bool = typer.Option(
+        False, "--fast-path", help="Skip physics when learned and gold actions are identical."
+    ),
+    neural_execution: bool = typer.Option(
+        False, "--neural-execution", help="Execute learned programs with the neural move_head."
+    ),
+    per_size: int | None = typer.Option(
+        None, "--per-size", help="Scenes per size (default I/II: 2, III: 1)."
+    ),
     seed: int = typer.Option(0, "--seed"),
     as_json: bool = typer.Option(False, "--json"),
 ) -> None:
@@ -34,10 +44,22 @@ def eval_command(
     libs = {"I": load_library(library), "III": load_library(library)}
     if "II" in wanted:
         if library_ii is None:
-            raise UsageError("Dataset II uses reversed names: give --library-ii LIB learned with `spg curriculum --dataset II`")
+            raise UsageError(
+                "Dataset II uses reversed names: give --library-ii LIB learned with `spg curriculum --dataset II`"
+            )
         libs["II"] = load_library(library_ii)
-    report = evaluate(libs, wanted, EvalConfig(physics=physics, fast_path=fast_path, per_size=per_size, seed=seed, neural_execution=neural_execution),
-                      progress=not as_json)
+    report = evaluate(
+        libs,
+        wanted,
+        EvalConfig(
+            physics=physics,
+            fast_path=fast_path,
+            per_size=per_size,
+            seed=seed,
+            neural_execution=neural_execution,
+        ),
+        progress=not as_json,
+    )
     if as_json:
         print(json.dumps({"report": report.to_json(), "tables": tables_json(report)}))
         return
@@ -46,4 +68,6 @@ def eval_command(
         out.print(rich_table(t))
     for note in report.notes:
         out.print(f"[dim]note: {note}[/]")
-    out.print(f"{len(report.tasks)} tasks in {report.seconds:.1f} s ({'physics' if report.physics_used else 'lattice'})")
+    out.print(
+        f"{len(report.tasks)} tasks in {report.seconds:.1f} s ({'physics' if report.physics_used else 'lattice'})"
+    )

@@ -1,23 +1,32 @@
 """`spg execute`: run a concept call in the simulator and write RESULT.json (and a picture)."""
+
 from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Optional
 
 import numpy as np
 import typer
 
-from spg.core.files import write_text_atomic
 from spg.cli.app import app
 from spg.cli.console import stdout_console
 from spg.cli.options import UsageError
+from spg.core.files import write_text_atomic
 
 
 def scene_json(scene) -> list[dict]:
     """Every object's id, attributes, box and world pose."""
-    return [{"id": o.id, "color": o.color, "shape": o.shape, "box": list(o.box.as_tuple()),
-             "position": list(o.pose.position), "orientation": list(o.pose.orientation)} for o in scene.objects]
+    return [
+        {
+            "id": o.id,
+            "color": o.color,
+            "shape": o.shape,
+            "box": list(o.box.as_tuple()),
+            "position": list(o.pose.position),
+            "orientation": list(o.pose.orientation),
+        }
+        for o in scene.objects
+    ]
 
 
 def write_json_atomic(data: dict, path: Path) -> None:
@@ -25,11 +34,12 @@ def write_json_atomic(data: dict, path: Path) -> None:
     write_text_atomic(path, json.dumps(data, indent=1))
 
 
-def load_concepts(library: Optional[Path], program: Optional[Path]):
+def load_concepts(library: Path | None, program: Path | None):
     """Concepts from a library file or a program file (plus the paper's, which it may call)."""
     from spg.concepts import paper_concepts
     from spg.lang import parse_program
     from spg.library import load_library
+
     if (library is None) == (program is None):
         raise UsageError("give exactly one of --library LIB or --program FILE.py")
     if library is not None:
@@ -44,11 +54,11 @@ def load_concepts(library: Optional[Path], program: Optional[Path]):
 @app.command("execute")
 def execute(
     call: str = typer.Option(..., "--call", help="e.g. \"staircase(5, filter('red', 'cube'))\""),
-    library: Optional[Path] = typer.Option(None, "--library"),
-    program: Optional[Path] = typer.Option(None, "--program"),
+    library: Path | None = typer.Option(None, "--library"),
+    program: Path | None = typer.Option(None, "--program"),
     seed: int = typer.Option(0, "--seed", help="Scene seed."),
     out: Path = typer.Option(..., "--out", help="RESULT.json to write."),
-    png: Optional[Path] = typer.Option(None, "--png", help="Picture of the final scene."),
+    png: Path | None = typer.Option(None, "--png", help="Picture of the final scene."),
     distractors: int = typer.Option(6, "--distractors"),
 ) -> None:
     """Execute a call on a random scene with physics; write the initial/final scenes and the actions."""
@@ -64,13 +74,25 @@ def execute(
     layout = layout_for(concepts, parsed, np.random.default_rng(seed), config, distractors)
     result = run_episode(concepts, call, layout, config, seed=seed, png=png)
     data = {
-        "call": call, "seed": seed, "edge": result.edge,
-        "start_head": list(layout.start), "error": result.error,
+        "call": call,
+        "seed": seed,
+        "edge": result.edge,
+        "start_head": list(layout.start),
+        "error": result.error,
         "all_supported": result.all_supported,
-        "initial_scene": scene_json(result.initial), "final_scene": scene_json(result.final),
+        "initial_scene": scene_json(result.initial),
+        "final_scene": scene_json(result.final),
         "actions": list(result.trace.steps),
-        "placements": [{"object_id": p.object_id, "target": list(p.target), "final": list(p.final),
-                        "supported": p.supported, "reason": p.reason} for p in result.trace.placements],
+        "placements": [
+            {
+                "object_id": p.object_id,
+                "target": list(p.target),
+                "final": list(p.final),
+                "supported": p.supported,
+                "reason": p.reason,
+            }
+            for p in result.trace.placements
+        ],
     }
     write_json_atomic(data, out)
     n = len(result.trace.placements)
@@ -78,6 +100,8 @@ def execute(
     if result.error:
         raise ExecutionError(f"{result.error} (the run so far is in {out})")
     if fell:
-        raise ExecutionError(f"{call}: {fell} of {n} blocks did not stay where they were placed: the structure "
-                             f"does not stand (details in {out})")
+        raise ExecutionError(
+            f"{call}: {fell} of {n} blocks did not stay where they were placed: the structure "
+            f"does not stand (details in {out})"
+        )
     stdout_console().print(f"{call}: {n} blocks placed, all standing -> {out}" + (f", {png}" if png else ""))

@@ -1,10 +1,10 @@
 """`spg learn` and `spg curriculum`: learn concepts from demonstrations into a library."""
+
 from __future__ import annotations
 
 import json
 from dataclasses import asdict
 from pathlib import Path
-from typing import List, Optional
 
 import typer
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
@@ -15,20 +15,29 @@ from spg.cli.console import stderr_console, stdout_console
 from spg.cli.options import UsageError, plan_config
 
 
-def _learn_config(search: str, expansions: int, threshold: float, analytic: bool, neural_dir: Optional[Path]):
+def _learn_config(search: str, expansions: int, threshold: float, analytic: bool, neural_dir: Path | None):
     from spg.library.learner import LearnConfig
+
     return LearnConfig(plan=plan_config(search, expansions, analytic, neural_dir), threshold=threshold)
 
 
 @app.command("learn")
 def learn(
-    dirs: List[Path] = typer.Argument(..., help="Demonstration folders (or demo.json files) of one concept."),
+    dirs: list[Path] = typer.Argument(..., help="Demonstration folders (or demo.json files) of one concept."),
     library: Path = typer.Option(..., "--library", help="Library file to learn into (created if missing)."),
     search: str = typer.Option("mcts+l+p", "--search", help="mcts+l+p | mcts+l-p | mcts-l+p"),
     expansions: int = typer.Option(5000, "--expansions", help="MCTS expansion budget per demonstration."),
-    threshold: float = typer.Option(0.9, "--threshold", help="Minimum verification score to store the program."),
-    analytic: bool = typer.Option(False, "--analytic", help="Analytic move_head and the oracle pruning stand-in instead of the neural modules."),
-    neural_dir: Optional[Path] = typer.Option(None, "--neural-dir", help="Checkpoints (default .spg/neural; trained if missing)."),
+    threshold: float = typer.Option(
+        0.9, "--threshold", help="Minimum verification score to store the program."
+    ),
+    analytic: bool = typer.Option(
+        False,
+        "--analytic",
+        help="Analytic move_head and the oracle pruning stand-in instead of the neural modules.",
+    ),
+    neural_dir: Path | None = typer.Option(
+        None, "--neural-dir", help="Checkpoints (default .spg/neural; trained if missing)."
+    ),
     as_json: bool = typer.Option(False, "--json", help="Machine-readable result on stdout."),
 ) -> None:
     """Learn the concept named by the demonstrations' instructions and store it in the library."""
@@ -43,16 +52,32 @@ def learn(
     outcome = learn_concept(demos, lib, config, sources=[str(f) for f in files])
     save_library(lib.with_entry(outcome.entry), library)
     if as_json:
-        print(json.dumps({
-            "concept": outcome.entry.name, "score": outcome.score, "source": outcome.entry.concept.source,
-            "seconds": outcome.seconds, "candidates_tried": outcome.candidates_tried, "library": str(library),
-            "plans": [{"verdict": p.verdict, "best": str(p.best) if p.best else None, "expansions": p.expansions}
-                      for p in outcome.plans],
-        }))
+        print(
+            json.dumps(
+                {
+                    "concept": outcome.entry.name,
+                    "score": outcome.score,
+                    "source": outcome.entry.concept.source,
+                    "seconds": outcome.seconds,
+                    "candidates_tried": outcome.candidates_tried,
+                    "library": str(library),
+                    "plans": [
+                        {
+                            "verdict": p.verdict,
+                            "best": str(p.best) if p.best else None,
+                            "expansions": p.expansions,
+                        }
+                        for p in outcome.plans
+                    ],
+                }
+            )
+        )
         return
     out = stdout_console()
-    out.print(f"learned [bold]{outcome.entry.name}[/] from {len(demos)} demonstration(s): "
-              f"score {outcome.score:.3f}, {outcome.seconds:.2f} s, {outcome.candidates_tried} candidates")
+    out.print(
+        f"learned [bold]{outcome.entry.name}[/] from {len(demos)} demonstration(s): "
+        f"score {outcome.score:.3f}, {outcome.seconds:.2f} s, {outcome.candidates_tried} candidates"
+    )
     for f, p in zip(files, outcome.plans):
         out.print(f"  [dim]{f}: {p.verdict}[/]")
     out.print(Syntax(outcome.entry.concept.source, "python", theme="ansi_light", background_color="default"))
@@ -63,12 +88,20 @@ def learn(
 def curriculum(
     dataset: str = typer.Option("I", "--dataset", help="I (paper names) or II (reversed names)."),
     library: Path = typer.Option(..., "--library", help="Library file to write."),
-    data: Path = typer.Option(Path("data"), "--data", help="Folder holding the datasets (from `spg demos datasets`)."),
+    data: Path = typer.Option(
+        Path("data"), "--data", help="Folder holding the datasets (from `spg demos datasets`)."
+    ),
     search: str = typer.Option("mcts+l+p", "--search"),
     expansions: int = typer.Option(5000, "--expansions"),
     threshold: float = typer.Option(0.9, "--threshold"),
-    analytic: bool = typer.Option(False, "--analytic", help="Analytic move_head and the oracle pruning stand-in instead of the neural modules."),
-    neural_dir: Optional[Path] = typer.Option(None, "--neural-dir", help="Checkpoints (default .spg/neural; trained if missing)."),
+    analytic: bool = typer.Option(
+        False,
+        "--analytic",
+        help="Analytic move_head and the oracle pruning stand-in instead of the neural modules.",
+    ),
+    neural_dir: Path | None = typer.Option(
+        None, "--neural-dir", help="Checkpoints (default .spg/neural; trained if missing)."
+    ),
     resume: bool = typer.Option(False, "--resume", help="Keep concepts already in the library."),
     as_json: bool = typer.Option(False, "--json"),
 ) -> None:
@@ -79,25 +112,46 @@ def curriculum(
     if ds not in ("I", "II"):
         raise UsageError(f"--dataset: expected I or II, got {dataset!r}")
     if not (data / ds).is_dir():
-        raise UsageError(f"{data / ds}: no such dataset folder (create it with `spg demos datasets --out {data}`)")
-    cfg = CurriculumConfig(learn=_learn_config(search, expansions, threshold, analytic, neural_dir), resume=resume)
+        raise UsageError(
+            f"{data / ds}: no such dataset folder (create it with `spg demos datasets --out {data}`)"
+        )
+    cfg = CurriculumConfig(
+        learn=_learn_config(search, expansions, threshold, analytic, neural_dir), resume=resume
+    )
     out = stdout_console() if not as_json else stderr_console()
-    with Progress(TextColumn("[bold]curriculum {task.fields[ds]}[/]"), BarColumn(), TextColumn("{task.completed}/{task.total}"),
-                  TextColumn("{task.fields[now]}"), TimeElapsedColumn(), console=out, transient=True,
-                  disable=not out.is_terminal) as bar:
+    with Progress(
+        TextColumn("[bold]curriculum {task.fields[ds]}[/]"),
+        BarColumn(),
+        TextColumn("{task.completed}/{task.total}"),
+        TextColumn("{task.fields[now]}"),
+        TimeElapsedColumn(),
+        console=out,
+        transient=True,
+        disable=not out.is_terminal,
+    ) as bar:
         task = bar.add_task("", total=len(cfg.concepts), ds=ds, now="")
 
         def on_step(rec, i, n):
             status = f"[green]ok[/] score {rec.score:.3f}" if rec.ok else f"[red]failed[/] {rec.message}"
             first = rec.source.splitlines()[0] if rec.source else ""
-            bar.console.print(f"{i:2d}/{n} {rec.learned_as:22s} {status}  {rec.seconds:5.2f} s  [dim]{first}[/]")
+            bar.console.print(
+                f"{i:2d}/{n} {rec.learned_as:22s} {status}  {rec.seconds:5.2f} s  [dim]{first}[/]"
+            )
             bar.update(task, advance=1, now=rec.learned_as)
 
         report = run_curriculum(data, ds, library, cfg, on_step)
     learned = sum(r.ok for r in report.records)
     if as_json:
-        print(json.dumps({"dataset": ds, "seconds": report.seconds, "library": str(library),
-                          "records": [asdict(r) for r in report.records]}))
+        print(
+            json.dumps(
+                {
+                    "dataset": ds,
+                    "seconds": report.seconds,
+                    "library": str(library),
+                    "records": [asdict(r) for r in report.records],
+                }
+            )
+        )
     else:
         out.print(f"learned {learned}/{len(report.records)} concepts in {report.seconds:.1f} s -> {library}")
     if learned < len(report.records):

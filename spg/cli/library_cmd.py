@@ -1,8 +1,8 @@
 """`spg library show|add`: print learned programs, add hand-written concepts."""
+
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Optional
 
 import typer
 from rich.syntax import Syntax
@@ -15,8 +15,10 @@ app = typer.Typer(no_args_is_help=True, help="Inspect and extend a concept libra
 
 
 @app.command("show")
-def show(library: Path = typer.Argument(..., help="Library file (JSON)."),
-         name: Optional[str] = typer.Argument(None, help="One concept to print.")) -> None:
+def show(
+    library: Path = typer.Argument(..., help="Library file (JSON)."),
+    name: str | None = typer.Argument(None, help="One concept to print."),
+) -> None:
     """Print the library's programs with their provenance."""
     lib = load_library(library)
     out = stdout_console()
@@ -32,14 +34,18 @@ def show(library: Path = typer.Argument(..., help="Library file (JSON)."),
 
 
 @app.command("add")
-def add(library: Path = typer.Argument(..., help="Library file (created if missing)."),
-        program: Path = typer.Option(..., "--program", help="SPG program file with one or more concepts.")) -> None:
+def add(
+    library: Path = typer.Argument(..., help="Library file (created if missing)."),
+    program: Path = typer.Option(..., "--program", help="SPG program file with one or more concepts."),
+) -> None:
     """Validate a hand-written program file and add its concepts to the library (atomically)."""
     if not program.exists():
         raise FileNotFoundError(f"{program}: no such program file")
     lib = load_library(library, missing_ok=True)
     before = set(lib.names)
-    lib = add_program(lib, program.read_text(), str(program), Provenance(origin="hand-written", created=now_iso()))
+    lib = add_program(
+        lib, program.read_text(), str(program), Provenance(origin="hand-written", created=now_iso())
+    )
     save_library(lib, library)
     added = [n for n in lib.names if n not in before]
     replaced = [n for n in lib.names if n in before and n in _names_in(program)]
@@ -51,6 +57,7 @@ def add(library: Path = typer.Argument(..., help="Library file (created if missi
 
 def _names_in(program: Path) -> set[str]:
     from spg.lang import parse_program
+
     try:
         return {c.name for c in parse_program(program.read_text(), known_concepts=())}
     except Exception:

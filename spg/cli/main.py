@@ -1,4 +1,5 @@
 """The `spg` command: one clear message and a non-zero exit on any user error, never a traceback."""
+
 from __future__ import annotations
 
 import os
@@ -40,7 +41,10 @@ def run() -> None:
         if os.environ.get("SPG_DEBUG"):
             raise
         from spg.core.errors import SpgError
-        prefix = "error" if isinstance(exc, (SpgError, ValueError, OSError)) else f"internal error ({type(exc).__name__})"
-        err.print(f"[red]{prefix}:[/] {exc}", highlight=False, markup=True)
-        sys.exit(1 if prefix == "error" else 2)
+
+        if isinstance(exc, (SpgError, ValueError, OSError)):
+            err.print(f"[red]error:[/] {exc}", highlight=False, markup=True)
+            sys.exit(exc.exit_code if isinstance(exc, SpgError) else 1)
+        err.print(f"[red]internal error ({type(exc).__name__}):[/] {exc}", highlight=False, markup=True)
+        sys.exit(70)  # EX_SOFTWARE: a bug of ours, not the user's input
     sys.exit(rc if isinstance(rc, int) else 0)

@@ -1,4 +1,5 @@
 """Option parsing shared by commands."""
+
 from __future__ import annotations
 
 from spg.core.errors import SpgError
@@ -36,9 +37,17 @@ def check_variant(variant: str) -> str:
     return v
 
 
-def plan_config(search: str, expansions: int, analytic: bool, neural_dir: "object | None" = None, seed: int = 0, k: int = 5):
+def plan_config(
+    search: str,
+    expansions: int,
+    analytic: bool,
+    neural_dir: object | None = None,
+    seed: int = 0,
+    k: int = 5,
+):
     """A PlanConfig: neural move_head and pi_neural (pre-trained on demand) unless --analytic."""
     from spg.plan.api import PlanConfig
+
     if expansions < 1:
         raise UsageError("--expansions must be at least 1")
     if k < 1:
@@ -48,6 +57,7 @@ def plan_config(search: str, expansions: int, analytic: bool, neural_dir: "objec
         return PlanConfig(variant=variant, expansions=expansions, seed=seed, k=k)
     from spg.cli.console import stderr_console
     from spg.neural.provide import ensure_modules, planner_parts
+
     err = stderr_console()
     mover, policy = planner_parts(ensure_modules(neural_dir, log=lambda m: err.print(f"[yellow]{m}[/]")))
     return PlanConfig(variant=variant, expansions=expansions, seed=seed, k=k, head_mover=mover, policy=policy)

@@ -1,9 +1,9 @@
 """`spg plan`: the top-k plans found for one demonstration, with their rewards."""
+
 from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Optional
 
 import typer
 from rich.table import Table
@@ -21,10 +21,14 @@ def plan(
     expansions: int = typer.Option(5000, "--expansions"),
     k: int = typer.Option(5, "--k", help="How many plans to print."),
     seed: int = typer.Option(0, "--seed"),
-    png: Optional[Path] = typer.Option(None, "--png", help="Picture: the best plan's result beside the demo's last frame."),
+    png: Path | None = typer.Option(
+        None, "--png", help="Picture: the best plan's result beside the demo's last frame."
+    ),
     as_json: bool = typer.Option(False, "--json"),
-    analytic: bool = typer.Option(False, "--analytic", help="Analytic move_head and the oracle pruning stand-in."),
-    neural_dir: Optional[Path] = typer.Option(None, "--neural-dir"),
+    analytic: bool = typer.Option(
+        False, "--analytic", help="Analytic move_head and the oracle pruning stand-in."
+    ),
+    neural_dir: Path | None = typer.Option(None, "--neural-dir"),
 ) -> None:
     """Search the plans that best explain a demonstration with the library's concepts."""
     from spg.demos.schema import load_demonstration
@@ -36,17 +40,34 @@ def plan(
         raise FileNotFoundError(f"{path}: no such demonstration file")
     d = load_demonstration(path)
     lib = load_library(library, missing_ok=False)
-    result = plan_demonstration(d, lib.concepts(), plan_config(search, expansions, analytic, neural_dir, seed, k))
+    result = plan_demonstration(
+        d, lib.concepts(), plan_config(search, expansions, analytic, neural_dir, seed, k)
+    )
     if png is not None:
         from spg.plan.picture import plan_picture
+
         plan_picture(d, lib.concepts(), result, png)
     if as_json:
-        print(json.dumps({
-            "demo": str(path), "verdict": result.verdict, "explained": result.explained,
-            "expansions": result.expansions, "seconds": result.wall_time,
-            "plans": [{"reward": p.reward, "matched": p.placements_matched, "expected": p.placements_expected,
-                       "actions": [str(a) for a in p.actions]} for p in result.plans],
-        }))
+        print(
+            json.dumps(
+                {
+                    "demo": str(path),
+                    "verdict": result.verdict,
+                    "explained": result.explained,
+                    "expansions": result.expansions,
+                    "seconds": result.wall_time,
+                    "plans": [
+                        {
+                            "reward": p.reward,
+                            "matched": p.placements_matched,
+                            "expected": p.placements_expected,
+                            "actions": [str(a) for a in p.actions],
+                        }
+                        for p in result.plans
+                    ],
+                }
+            )
+        )
         return
     out = stdout_console()
     out.print(f"{path}: {d.instruction!r}")
@@ -54,6 +75,8 @@ def plan(
     for i, p in enumerate(result.plans, 1):
         t.add_row(str(i), f"{p.reward:.2f}", f"{p.placements_matched}/{p.placements_expected}", str(p))
     out.print(t)
-    out.print(f"{result.verdict} ({result.variant}, {result.expansions} expansions, {result.wall_time:.2f} s)")
+    out.print(
+        f"{result.verdict} ({result.variant}, {result.expansions} expansions, {result.wall_time:.2f} s)"
+    )
     if png is not None:
         out.print(f"picture: {png}")

@@ -1,9 +1,9 @@
 """`spg pretrain`: train the neural modules on the twin-towers corpus."""
+
 from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Optional
 
 import typer
 
@@ -14,11 +14,16 @@ from spg.cli.options import UsageError
 
 @app.command("pretrain")
 def pretrain_command(
-    out: Optional[Path] = typer.Option(None, "--out", help="Checkpoint folder (default $SPG_NEURAL_DIR or .spg/neural)."),
+    out: Path | None = typer.Option(
+        None, "--out", help="Checkpoint folder (default $SPG_NEURAL_DIR or .spg/neural)."
+    ),
     demos: int = typer.Option(5000, "--demos", help="Twin-towers demonstrations in the corpus."),
     seed: int = typer.Option(0, "--seed"),
-    corpus_source: str = typer.Option("lattice", "--corpus-source",
-                                      help="lattice (exact settled positions, ~2 s) or sim (recorded through PyBullet, ~4 min)."),
+    corpus_source: str = typer.Option(
+        "lattice",
+        "--corpus-source",
+        help="lattice (exact settled positions, ~2 s) or sim (recorded through PyBullet, ~4 min).",
+    ),
     as_json: bool = typer.Option(False, "--json"),
 ) -> None:
     """Pre-train move_head, pi_neural, the on-table classifier and the VAE; print held-out accuracies."""
@@ -32,12 +37,23 @@ def pretrain_command(
     if demos < 50:
         raise UsageError("--demos: at least 50 demonstrations are needed")
     base = PretrainConfig()
-    config = dataclasses.replace(base, seed=seed, corpus=dataclasses.replace(base.corpus, n_demos=demos, seed=seed, source=corpus_source))
+    config = dataclasses.replace(
+        base,
+        seed=seed,
+        corpus=dataclasses.replace(base.corpus, n_demos=demos, seed=seed, source=corpus_source),
+    )
     target = out or default_dir()
     report = pretrain(target, config, progress=not as_json)
     if as_json:
-        print(json.dumps({"seconds": report.total_seconds, "checkpoints": [str(p) for p in report.checkpoints],
-                          "summary": str(report)}))
+        print(
+            json.dumps(
+                {
+                    "seconds": report.total_seconds,
+                    "checkpoints": [str(p) for p in report.checkpoints],
+                    "summary": str(report),
+                }
+            )
+        )
         return
     c = stdout_console()
     c.print(report.table())

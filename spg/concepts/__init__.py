@@ -1,4 +1,5 @@
 """The paper's ground-truth concepts, shipped as SPG program text, and the curriculum order."""
+
 from __future__ import annotations
 
 from importlib import resources
@@ -6,11 +7,23 @@ from importlib import resources
 from spg.lang.program import ConceptDef, parse_program
 
 SIMPLE_CONCEPTS: tuple[str, ...] = (
-    "row", "column", "tower", "inverted_row", "inverted_column",
-    "diagonal_45", "diagonal_135", "diagonal_225", "diagonal_315",
+    "row",
+    "column",
+    "tower",
+    "inverted_row",
+    "inverted_column",
+    "diagonal_45",
+    "diagonal_135",
+    "diagonal_225",
+    "diagonal_315",
 )
 COMPLEX_CONCEPTS: tuple[str, ...] = (
-    "staircase", "inverted_staircase", "pyramid", "arch_bridge", "boundary", "x",
+    "staircase",
+    "inverted_staircase",
+    "pyramid",
+    "arch_bridge",
+    "boundary",
+    "x",
 )
 CURRICULUM: tuple[str, ...] = SIMPLE_CONCEPTS + COMPLEX_CONCEPTS
 

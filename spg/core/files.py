@@ -1,4 +1,5 @@
 """Atomic file writes: a temp file in the same folder, fsync, rename; nothing half-written on failure."""
+
 from __future__ import annotations
 
 import contextlib

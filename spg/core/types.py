@@ -1,4 +1,5 @@
 """The shared vocabulary: small frozen dataclasses every module speaks."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field
@@ -24,7 +25,7 @@ class Direction(str, Enum):
         return _UNITS[self]
 
     @classmethod
-    def parse(cls, text: str) -> "Direction":
+    def parse(cls, text: str) -> Direction:
         """Read a direction name, accepting the paper's synonyms."""
         key = text.strip().lower()
         key = _SYNONYMS.get(key, key)
@@ -70,7 +71,7 @@ class Box:
         """Area of the 2-D box."""
         return max(0.0, self.x2 - self.x1) * max(0.0, self.y2 - self.y1)
 
-    def iou(self, other: "Box") -> float:
+    def iou(self, other: Box) -> float:
         """2-D intersection over union with another box."""
         return box_iou(self.as_tuple(), other.as_tuple())
 
@@ -136,6 +137,7 @@ class BlockSpec:
 
 
 # ----- grounded actions (the plan vocabulary of MCTS and the executed trace) -----
+
 
 @dataclass(frozen=True)
 class MoveHead:

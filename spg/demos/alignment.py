@@ -1,4 +1,5 @@
 """What each demonstration step placed, read off consecutive keyframes (no generator peeking)."""
+
 from __future__ import annotations
 
 import math

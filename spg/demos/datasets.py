@@ -5,6 +5,7 @@ per concept). Dataset II: the same scenes with reversed concept names (tower -> 
 Dataset III: sizes 6-10, for out-of-distribution tests. Layout:
 ``out_dir/<dataset>/<name>/<name>_<size>_<k>/demo.json`` (+ keyframe PNGs).
 """
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -19,7 +20,9 @@ from spg.demos.generate import write_demo_set
 from spg.demos.noise import NoiseConfig
 from spg.world.config import WorldConfig
 
-DATASET_SIZES: Mapping[str, tuple[int, ...]] = MappingProxyType({"I": (3, 4, 5), "II": (3, 4, 5), "III": (6, 7, 8, 9, 10)})
+DATASET_SIZES: Mapping[str, tuple[int, ...]] = MappingProxyType(
+    {"I": (3, 4, 5), "II": (3, 4, 5), "III": (6, 7, 8, 9, 10)}
+)
 
 
 def dataset_name(dataset: str, concept: str) -> str:
@@ -62,8 +65,16 @@ def write_datasets(
                 name = dataset_name(d, concept)
                 bar.update(job, description=f"Dataset {d}: {name}")
                 out[d] += write_demo_set(
-                    concept, None, name if name != concept else None, DATASET_SIZES[d], count, seed,
-                    out_dir / d / name, config=config, render=render, noise=noise,
+                    concept,
+                    None,
+                    name if name != concept else None,
+                    DATASET_SIZES[d],
+                    count,
+                    seed,
+                    out_dir / d / name,
+                    config=config,
+                    render=render,
+                    noise=noise,
                     on_demo=lambda _p: bar.advance(job),
                 )
     return out

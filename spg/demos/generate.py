@@ -5,6 +5,7 @@ Flow (as in `spg.demos.synthetic.lattice_demo`, but with real physics): footprin
 colours in random order -> execute the call through a SimBuilder -> one settled, observed (and
 rendered) keyframe after every placement.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -40,8 +41,14 @@ class GenerationError(SpgError):
 class _MisplacingBuilder(SimBuilder):
     """A SimBuilder that puts the block of one placement step into another cell (wrong-placement noise)."""
 
-    def __init__(self, env: TabletopEnv, start: Vec3, on_place: Callable[[int, PlaceOutcome], None],
-                 step: int, target: Vec3) -> None:
+    def __init__(
+        self,
+        env: TabletopEnv,
+        start: Vec3,
+        on_place: Callable[[int, PlaceOutcome], None],
+        step: int,
+        target: Vec3,
+    ) -> None:
         super().__init__(env, start, on_place)
         self._step, self._target, self._count = step, target, 0
 
@@ -69,8 +76,15 @@ def program_closure(concepts: Mapping[str, ConceptDef], name: str) -> str:
     return "\n\n\n".join(concepts[n].source for n in order)
 
 
-def _lay_out(rng: np.random.Generator, config: WorldConfig, task: TaskSpec, occupied: Sequence[tuple[int, int, int]],
-             needed: int, n_distractors: int, spare: int | None) -> tuple[Vec3, tuple[BlockSpec, ...]]:
+def _lay_out(
+    rng: np.random.Generator,
+    config: WorldConfig,
+    task: TaskSpec,
+    occupied: Sequence[tuple[int, int, int]],
+    needed: int,
+    n_distractors: int,
+    spare: int | None,
+) -> tuple[Vec3, tuple[BlockSpec, ...]]:
     """Head start and blocks: `needed` (+ spare) of the task's kind, distractors of other colours, shuffled."""
     e = config.edge
     try:
@@ -116,8 +130,12 @@ def generate_demonstration(
     if not cells:
         raise GenerationError(f"{call} places no block: nothing to demonstrate")
     wrong = choose_wrong_placement(cells, rng) if noise.wrong_placement else None
-    start, blocks = _lay_out(rng, config, task, cells + ([wrong[1]] if wrong else []), len(cells), n_distractors, spare)
-    instruction = instruction_for(TaskSpec(instruction_name or task.concept, task.sizes, task.color, task.shape), rng)
+    start, blocks = _lay_out(
+        rng, config, task, cells + ([wrong[1]] if wrong else []), len(cells), n_distractors, spare
+    )
+    instruction = instruction_for(
+        TaskSpec(instruction_name or task.concept, task.sizes, task.color, task.shape), rng
+    )
 
     sim = env if env is not None else TabletopEnv(config)
     try:
@@ -137,18 +155,24 @@ def generate_demonstration(
             builder: SimBuilder = SimBuilder(sim, start, record)
         else:
             c = wrong[1]
-            builder = _MisplacingBuilder(sim, start, record, wrong[0], (start[0] + c[0] * e, start[1] + c[1] * e, start[2] + c[2] * e))
+            builder = _MisplacingBuilder(
+                sim, start, record, wrong[0], (start[0] + c[0] * e, start[1] + c[1] * e, start[2] + c[2] * e)
+            )
         try:
             trace = Interpreter(concepts, builder).run(parse_call(call, concepts))
         except ExecutionError as err:
             raise GenerationError(f"{call}: {err}") from None
         for i, p in enumerate(trace.placements):
             if not p.supported:
-                raise GenerationError(f"{call}: placement {i + 1} (block {p.object_id}) {p.reason}; "
-                                      "the program does not build a standing structure")
+                raise GenerationError(
+                    f"{call}: placement {i + 1} (block {p.object_id}) {p.reason}; "
+                    "the program does not build a standing structure"
+                )
         drift = sim.stability_check(0.5)
         if drift > sim.physics.disturb_tolerance * e:
-            raise GenerationError(f"{call}: the finished structure does not stand (a block moved {drift:.3f} m)")
+            raise GenerationError(
+                f"{call}: the finished structure does not stand (a block moved {drift:.3f} m)"
+            )
     finally:
         if env is None:
             sim.close()
@@ -157,15 +181,27 @@ def generate_demonstration(
     if wrong is not None:
         notes.append(f"wrong_placement(step={wrong[0]}, object={placed[wrong[0]]}, cell={list(wrong[1])})")
     demo = Demonstration(
-        instruction=instruction, start_head=start, start_head_box=sim.camera.box_of_block(start, e), edge=e,
-        keyframes=tuple(frames), seed=seed,
+        instruction=instruction,
+        start_head=start,
+        start_head_box=sim.camera.box_of_block(start, e),
+        edge=e,
+        keyframes=tuple(frames),
+        seed=seed,
     )
     demo, more, dropped = apply_recorded_noise(demo, noise, placed, rng)
     if dropped is not None and pictures:
         del pictures[dropped]
-    images = tuple(save_keyframe_images(image_dir, i, rgb, d) for i, (rgb, d) in enumerate(pictures)) if image_dir else ()
-    info = GeneratorInfo(program_closure(concepts, program), call, tuple(p.final for p in trace.placements),
-                         "; ".join(notes + more))
+    images = (
+        tuple(save_keyframe_images(image_dir, i, rgb, d) for i, (rgb, d) in enumerate(pictures))
+        if image_dir
+        else ()
+    )
+    info = GeneratorInfo(
+        program_closure(concepts, program),
+        call,
+        tuple(p.final for p in trace.placements),
+        "; ".join(notes + more),
+    )
     return dataclasses.replace(demo, images=images, generator=info)
 
 
@@ -173,7 +209,9 @@ def concepts_with_program(program_text: str | None, source: str = "<program>") -
     """The paper's concepts, with the concepts of a user program file added (or overriding)."""
     concepts = paper_concepts()
     if program_text is not None:
-        concepts.update({d.name: d for d in parse_program(program_text, source=source, known_concepts=concepts)})
+        concepts.update(
+            {d.name: d for d in parse_program(program_text, source=source, known_concepts=concepts)}
+        )
     return concepts
 
 
@@ -194,7 +232,9 @@ def _size_tuple(size: SizeArg, concept: ConceptDef) -> tuple[int, ...]:
     want = len(concept.size_params)
     if len(sizes) != want:
         names = ", ".join(concept.size_params)
-        raise GenerationError(f"{concept.name} takes {want} size argument(s) ({names}); got {size_label(sizes)}")
+        raise GenerationError(
+            f"{concept.name} takes {want} size argument(s) ({names}); got {size_label(sizes)}"
+        )
     return sizes
 
 
@@ -227,7 +267,11 @@ def write_demo_set(
     """
     concepts = concepts_with_program(program_text, program_source)
     if concept not in concepts:
-        mine = sorted(d.name for d in parse_program(program_text, program_source, concepts)) if program_text else []
+        mine = (
+            sorted(d.name for d in parse_program(program_text, program_source, concepts))
+            if program_text
+            else []
+        )
         hint = f" ({program_source} defines: {', '.join(mine)})" if mine else ""
         raise GenerationError(f"unknown concept {concept!r}{hint}")
     if count < 1:
@@ -240,13 +284,28 @@ def write_demo_set(
             for k in range(count):
                 demo_seed = derive_seed(seed, concept, sz, k)
                 pick = np.random.default_rng([demo_seed, 1])
-                task = TaskSpec(concept, sz, COLORS[int(pick.integers(len(COLORS)))], SHAPES[int(pick.integers(len(SHAPES)))])
+                task = TaskSpec(
+                    concept,
+                    sz,
+                    COLORS[int(pick.integers(len(COLORS)))],
+                    SHAPES[int(pick.integers(len(SHAPES)))],
+                )
                 distractors = int(pick.integers(3, 9)) if n_distractors is None else n_distractors
                 folder = out_dir / f"{name}_{size_label(sz)}_{k}"
                 folder.mkdir(parents=True, exist_ok=True)
                 _clear_old_images(folder)
-                demo = generate_demonstration(concepts, task, demo_seed, config, distractors, instruction_name=name,
-                                              render=render, noise=noise, image_dir=folder if render else None, env=env)
+                demo = generate_demonstration(
+                    concepts,
+                    task,
+                    demo_seed,
+                    config,
+                    distractors,
+                    instruction_name=name,
+                    render=render,
+                    noise=noise,
+                    image_dir=folder if render else None,
+                    env=env,
+                )
                 out.append(save_demonstration(demo, folder / "demo.json"))
                 if on_demo is not None:
                     on_demo(out[-1])

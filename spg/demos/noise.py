@@ -5,6 +5,7 @@ placement is chosen here on the structure's lattice cells and carried out in the
 the generator (so every frame stays a physically settled state). All of it is seeded and
 described in ``generator.noise``.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -34,7 +35,7 @@ class NoiseConfig:
         return self.box_jitter > 0.0 or self.drop_keyframe or self.wrong_placement
 
     @classmethod
-    def parse(cls, text: str) -> "NoiseConfig":
+    def parse(cls, text: str) -> NoiseConfig:
         """Read 'jitter=0.05,drop,wrong' (any subset, comma separated; '' or 'none' is no noise)."""
         out = cls()
         for raw in text.split(","):
@@ -92,16 +93,22 @@ def _jitter_box(box: Box, sigma: float, edge: float, rng: np.random.Generator) -
     w, h = box.x2 - box.x1, box.y2 - box.y1
     x = sorted((box.x1 + rng.normal(0.0, sigma * w), box.x2 + rng.normal(0.0, sigma * w)))
     y = sorted((box.y1 + rng.normal(0.0, sigma * h), box.y2 + rng.normal(0.0, sigma * h)))
-    return Box(float(x[0]), float(y[0]), float(x[1]), float(y[1]), float(box.d + rng.normal(0.0, sigma * edge)))
+    return Box(
+        float(x[0]), float(y[0]), float(x[1]), float(y[1]), float(box.d + rng.normal(0.0, sigma * edge))
+    )
 
 
-def jitter_boxes(demo: Demonstration, sigma: float, placed: Sequence[int], rng: np.random.Generator) -> Demonstration:
+def jitter_boxes(
+    demo: Demonstration, sigma: float, placed: Sequence[int], rng: np.random.Generator
+) -> Demonstration:
     """Jitter, in every keyframe, the boxes of the blocks placed by then (`placed` in placement order)."""
     frames = []
     for t, scene in enumerate(demo.keyframes):
         done = set(placed[:t])
-        objs = tuple(dataclasses.replace(o, box=_jitter_box(o.box, sigma, demo.edge, rng)) if o.id in done else o
-                     for o in scene.objects)
+        objs = tuple(
+            dataclasses.replace(o, box=_jitter_box(o.box, sigma, demo.edge, rng)) if o.id in done else o
+            for o in scene.objects
+        )
         frames.append(Scene(objs))
     return dataclasses.replace(demo, keyframes=tuple(frames))
 
@@ -112,13 +119,16 @@ def drop_keyframe(demo: Demonstration, rng: np.random.Generator) -> tuple[Demons
     if g < 3:
         return demo, None
     k = int(rng.integers(1, g - 1))
-    frames = demo.keyframes[:k] + demo.keyframes[k + 1:]
-    images = demo.images[:k] + demo.images[k + 1:] if demo.images else demo.images
+    frames = demo.keyframes[:k] + demo.keyframes[k + 1 :]
+    images = demo.images[:k] + demo.images[k + 1 :] if demo.images else demo.images
     return dataclasses.replace(demo, keyframes=frames, images=images), k
 
 
 def apply_recorded_noise(
-    demo: Demonstration, noise: NoiseConfig, placed: Sequence[int], rng: np.random.Generator,
+    demo: Demonstration,
+    noise: NoiseConfig,
+    placed: Sequence[int],
+    rng: np.random.Generator,
 ) -> tuple[Demonstration, list[str], int | None]:
     """Apply box jitter and the dropped keyframe to a recorded demo: the demo, notes, index dropped."""
     notes: list[str] = []
@@ -128,5 +138,9 @@ def apply_recorded_noise(
         notes.append(f"box_jitter(sigma={noise.box_jitter:g})")
     if noise.drop_keyframe:
         demo, dropped = drop_keyframe(demo, rng)
-        notes.append(f"drop_keyframe(index={dropped})" if dropped is not None else "drop_keyframe(skipped: too few keyframes)")
+        notes.append(
+            f"drop_keyframe(index={dropped})"
+            if dropped is not None
+            else "drop_keyframe(skipped: too few keyframes)"
+        )
     return demo, notes, dropped

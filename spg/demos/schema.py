@@ -5,6 +5,7 @@ Layout of one demonstration folder: ``demo.json`` plus ``keyframe_XX_rgb.png`` (
 ``DemoFileError`` naming the file and the failing field, e.g.
 ``demo.json: keyframes.2.objects.0.box: expected 5 numbers``.
 """
+
 from __future__ import annotations
 
 import json
@@ -14,11 +15,19 @@ from typing import Annotated, Any, Literal, Mapping
 
 import numpy as np
 from PIL import Image
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import (
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
 from pydantic_core import PydanticCustomError
 
-from spg.core.files import write_text_atomic
 from spg.core.errors import SpgError
+from spg.core.files import write_text_atomic
 from spg.core.types import Box, ObjectState, Pose, Scene
 from spg.demos.types import Demonstration, GeneratorInfo, KeyframeImages
 
@@ -37,6 +46,7 @@ class DemoFileError(SpgError, ValueError):
 
 def _vector(n: int) -> Any:
     """A list of exactly n numbers, with a readable error otherwise."""
+
     def check(v: Any) -> Any:
         """Accept a list of n numbers."""
         if not isinstance(v, (list, tuple)) or len(v) != n:
@@ -44,6 +54,7 @@ def _vector(n: int) -> Any:
         if any(isinstance(x, bool) or not isinstance(x, (int, float)) for x in v):
             raise PydanticCustomError("vector", f"expected {n} numbers")
         return list(v)
+
     return Annotated[list[float], BeforeValidator(check)]
 
 
@@ -115,7 +126,7 @@ class DemonstrationModel(_Model):
     generator: GeneratorModel | None = None
 
     @model_validator(mode="after")
-    def _images_all_or_none(self) -> "DemonstrationModel":
+    def _images_all_or_none(self) -> DemonstrationModel:
         """Either every keyframe has images or none has."""
         with_images = {k.images is not None for k in self.keyframes}
         if len(with_images) > 1:
@@ -124,6 +135,7 @@ class DemonstrationModel(_Model):
 
 
 # ----- conversion -----
+
 
 def _r(values: Any) -> list[float]:
     """Floats rounded for a compact file."""
@@ -138,35 +150,84 @@ def to_model(demo: Demonstration) -> DemonstrationModel:
     if len(images) != len(demo.keyframes):
         raise ValueError(f"{len(demo.images)} image pairs for {len(demo.keyframes)} keyframes")
     frames = [
-        KeyframeModel(objects=[ObjectModel(id=o.id, color=o.color, shape=o.shape, box=_r(o.box.as_tuple()),
-                                           position=_r(o.pose.position), orientation=_r(o.pose.orientation))
-                               for o in scene.objects], images=img)
+        KeyframeModel(
+            objects=[
+                ObjectModel(
+                    id=o.id,
+                    color=o.color,
+                    shape=o.shape,
+                    box=_r(o.box.as_tuple()),
+                    position=_r(o.pose.position),
+                    orientation=_r(o.pose.orientation),
+                )
+                for o in scene.objects
+            ],
+            images=img,
+        )
         for scene, img in zip(demo.keyframes, images)
     ]
     gen = demo.generator
-    gen_model = None if gen is None else GeneratorModel(
-        program_source=gen.program_source, call=gen.call, placements=[_r(p) for p in gen.placements], noise=gen.noise)
-    return DemonstrationModel(format_version=FORMAT_VERSION, instruction=demo.instruction, seed=demo.seed,
-                              edge=demo.edge, start_head=_r(demo.start_head), start_head_box=_r(demo.start_head_box.as_tuple()),
-                              keyframes=frames, generator=gen_model)
+    gen_model = (
+        None
+        if gen is None
+        else GeneratorModel(
+            program_source=gen.program_source,
+            call=gen.call,
+            placements=[_r(p) for p in gen.placements],
+            noise=gen.noise,
+        )
+    )
+    return DemonstrationModel(
+        format_version=FORMAT_VERSION,
+        instruction=demo.instruction,
+        seed=demo.seed,
+        edge=demo.edge,
+        start_head=_r(demo.start_head),
+        start_head_box=_r(demo.start_head_box.as_tuple()),
+        keyframes=frames,
+        generator=gen_model,
+    )
 
 
 def from_model(m: DemonstrationModel) -> Demonstration:
     """The in-memory demonstration of a validated file model."""
+
     def scene(k: KeyframeModel) -> Scene:
         """The Scene of one keyframe model."""
-        return Scene(tuple(ObjectState(o.id, o.color, o.shape, Box(*o.box), Pose(tuple(o.position), tuple(o.orientation)))  # type: ignore[arg-type]
-                           for o in k.objects))
+        return Scene(
+            tuple(
+                ObjectState(
+                    o.id, o.color, o.shape, Box(*o.box), Pose(tuple(o.position), tuple(o.orientation))
+                )  # type: ignore[arg-type]
+                for o in k.objects
+            )
+        )
+
     images = tuple(KeyframeImages(k.images.rgb, k.images.depth) for k in m.keyframes if k.images is not None)
-    gen = None if m.generator is None else GeneratorInfo(
-        m.generator.program_source, m.generator.call, tuple(tuple(p) for p in m.generator.placements),  # type: ignore[misc]
-        m.generator.noise)
-    return Demonstration(instruction=m.instruction, start_head=tuple(m.start_head),  # type: ignore[arg-type]
-                         start_head_box=Box(*m.start_head_box), edge=m.edge,
-                         keyframes=tuple(scene(k) for k in m.keyframes), images=images, generator=gen, seed=m.seed)
+    gen = (
+        None
+        if m.generator is None
+        else GeneratorInfo(
+            m.generator.program_source,
+            m.generator.call,
+            tuple(tuple(p) for p in m.generator.placements),  # type: ignore[misc]
+            m.generator.noise,
+        )
+    )
+    return Demonstration(
+        instruction=m.instruction,
+        start_head=tuple(m.start_head),  # type: ignore[arg-type]
+        start_head_box=Box(*m.start_head_box),
+        edge=m.edge,
+        keyframes=tuple(scene(k) for k in m.keyframes),
+        images=images,
+        generator=gen,
+        seed=m.seed,
+    )
 
 
 # ----- files -----
+
 
 def write_atomic(path: Path, text: str) -> None:
     """Write text via a temporary file in the same folder and os.replace."""
@@ -175,9 +236,13 @@ def write_atomic(path: Path, text: str) -> None:
 
 def _is_leaf(value: Any) -> bool:
     """Whether a JSON value fits on one line: scalars, lists of scalars, flat objects of those."""
+
     def flat(v: Any) -> bool:
         """A scalar or a list of scalars."""
-        return not isinstance(v, (dict, list)) or (isinstance(v, list) and all(not isinstance(x, (dict, list)) for x in v))
+        return not isinstance(v, (dict, list)) or (
+            isinstance(v, list) and all(not isinstance(x, (dict, list)) for x in v)
+        )
+
     return flat(value) or (isinstance(value, dict) and all(flat(v) for v in value.values()))
 
 
@@ -205,19 +270,21 @@ def save_demonstration(demo: Demonstration, path: Path | str) -> Path:
     return path
 
 
-_MESSAGES: Mapping[str, str | None] = MappingProxyType({
-    "missing": "missing field",
-    "float_type": "expected a number",
-    "int_type": "expected an integer",
-    "string_type": "expected a string",
-    "list_type": "expected a list",
-    "model_type": "expected an object",
-    "dict_type": "expected an object",
-    "literal_error": None,
-})
+_MESSAGES: Mapping[str, str | None] = MappingProxyType(
+    {
+        "missing": "missing field",
+        "float_type": "expected a number",
+        "int_type": "expected an integer",
+        "string_type": "expected a string",
+        "list_type": "expected a list",
+        "model_type": "expected an object",
+        "dict_type": "expected an object",
+        "literal_error": None,
+    }
+)
 
 
-def _describe(err: dict[str, Any]) -> tuple[str, str]:
+def describe_error(err: dict[str, Any]) -> tuple[str, str]:
     """(field path, message) of one pydantic error."""
     loc = ".".join(str(p) for p in err["loc"])
     kind = err["type"]
@@ -246,19 +313,24 @@ def load_demonstration(path: Path | str, check_images: bool = True) -> Demonstra
         model = DemonstrationModel.model_validate_json(text)
     except ValidationError as err:
         first = err.errors(include_url=False)[0]
-        field, message = _describe(first)  # type: ignore[arg-type]
+        field, message = describe_error(first)  # type: ignore[arg-type]
         more = err.error_count() - 1
-        raise DemoFileError(path, field, message + (f" (and {more} more problem{'s' * (more > 1)})" if more else "")) from None
+        raise DemoFileError(
+            path, field, message + (f" (and {more} more problem{'s' * (more > 1)})" if more else "")
+        ) from None
     if check_images:
         for i, k in enumerate(model.keyframes):
             for kind in ("rgb", "depth"):
                 name = getattr(k.images, kind) if k.images is not None else None
                 if name is not None and not (path.parent / name).is_file():
-                    raise DemoFileError(path, f"keyframes.{i}.images.{kind}", f"image file {name!r} not found")
+                    raise DemoFileError(
+                        path, f"keyframes.{i}.images.{kind}", f"image file {name!r} not found"
+                    )
     return from_model(model)
 
 
 # ----- images -----
+
 
 def image_names(index: int) -> KeyframeImages:
     """File names of keyframe `index`'s images."""

@@ -2,6 +2,7 @@
 
 The physically simulated generator produces the same `Demonstration`; this one is exact.
 """
+
 from __future__ import annotations
 
 from typing import Mapping, Sequence
@@ -19,16 +20,27 @@ from spg.world.lattice import LatticeBuilder
 from spg.world.scenes import choose_start, distractor_kinds, scatter_blocks
 
 
-def footprint(concepts: Mapping[str, ConceptDef], task: TaskSpec, edge: float, program: str | None = None) -> list[tuple[int, int, int]]:
+def footprint(
+    concepts: Mapping[str, ConceptDef], task: TaskSpec, edge: float, program: str | None = None
+) -> list[tuple[int, int, int]]:
     """Lattice cells (relative to the head start) that the task's program fills, in order."""
     b = LatticeBuilder.unlimited(edge)
-    Interpreter(concepts, b).run(parse_call(TaskSpec(task.concept, task.sizes, "any", "any").call_text(program), concepts))
+    Interpreter(concepts, b).run(
+        parse_call(TaskSpec(task.concept, task.sizes, "any", "any").call_text(program), concepts)
+    )
     return list(b.order)
 
 
-def observe(blocks: Sequence[BlockSpec], positions: Mapping[int, Vec3], yaw0: Mapping[int, float], camera: Camera, edge: float) -> Scene:
+def observe(
+    blocks: Sequence[BlockSpec],
+    positions: Mapping[int, Vec3],
+    yaw0: Mapping[int, float],
+    camera: Camera,
+    edge: float,
+) -> Scene:
     """A Scene of blocks at the given positions (blocks not moved keep their yaw)."""
     import math
+
     objs = []
     for b in blocks:
         p = positions[b.id]
@@ -53,23 +65,36 @@ def lattice_demo(
     cells = footprint(concepts, task, e, program)
     start = choose_start(rng, config, cells)
     keep_out = [(start[0] + c[0] * e, start[1] + c[1] * e, 0.0) for c in cells]
-    kinds = [(task.color, task.shape)] * len(cells) + distractor_kinds(rng, n_distractors, (task.color, task.shape))
+    kinds = [(task.color, task.shape)] * len(cells) + distractor_kinds(
+        rng, n_distractors, (task.color, task.shape)
+    )
     order = rng.permutation(len(kinds))
     blocks = scatter_blocks(rng, config, [kinds[i] for i in order], keep_out)
     positions = {b.id: b.position for b in blocks}
     yaws = {b.id: b.yaw for b in blocks}
-    builder = LatticeBuilder([ObjectInfo(b.id, b.color, b.shape) for b in blocks], positions, start, e,
-                             (config.table_half_x, config.table_half_y))
+    builder = LatticeBuilder(
+        [ObjectInfo(b.id, b.color, b.shape) for b in blocks],
+        positions,
+        start,
+        e,
+        (config.table_half_x, config.table_half_y),
+    )
     frames = [observe(blocks, positions, yaws, camera, e)]
     interp = Interpreter(concepts, _Recorder(builder, blocks, positions, yaws, camera, e, frames))
     call = task.call_text(program)
     trace = interp.run(parse_call(call, concepts))
-    info = GeneratorInfo(program_source="\n\n".join(c.source for c in concepts.values()), call=call,
-                         placements=tuple(p.final for p in trace.placements))
+    info = GeneratorInfo(
+        program_source="\n\n".join(c.source for c in concepts.values()),
+        call=call,
+        placements=tuple(p.final for p in trace.placements),
+    )
     return Demonstration(
         instruction=instruction or instruction_for(task),
-        start_head=start, start_head_box=camera.box_of_block(start, e), edge=e,
-        keyframes=tuple(frames), generator=info,
+        start_head=start,
+        start_head_box=camera.box_of_block(start, e),
+        edge=e,
+        keyframes=tuple(frames),
+        generator=info,
     )
 
 

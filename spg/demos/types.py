@@ -1,4 +1,5 @@
 """A demonstration as the learner sees it: instruction, start head, settled keyframes."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass, field

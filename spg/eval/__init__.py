@@ -1,4 +1,5 @@
 """Evaluation: the paper's test tasks, metrics, Tables 1-4 side by side, pictures, the HTML report."""
+
 from spg.eval.evaluate import EvalError, evaluate, physics_available, run_task
 from spg.eval.metrics import MeanSE, StateScore, mean_se, relative_decrease, score_state
 from spg.eval.pictures import PictureConfig, concept_pictures, structure_picture
@@ -9,9 +10,32 @@ from spg.eval.tables import PaperTable, markdown_table, paper_tables, rich_table
 from spg.eval.tasks import EvalTask, all_tasks, dataset_tasks
 
 __all__ = [
-    "ConceptAccuracy", "EvalConfig", "EvalError", "EvalReport", "EvalTask", "ExtraSection", "GroupSummary",
-    "MeanSE", "PaperTable", "PictureConfig", "StateScore", "TaskRecord", "all_tasks", "concept_pictures",
-    "dataset_tasks", "evaluate", "markdown_table", "mean_se", "paper_library", "paper_tables",
-    "physics_available", "relative_decrease", "rich_table", "run_task", "score_state", "structure_picture",
-    "tables_json", "write_report",
+    "ConceptAccuracy",
+    "EvalConfig",
+    "EvalError",
+    "EvalReport",
+    "EvalTask",
+    "ExtraSection",
+    "GroupSummary",
+    "MeanSE",
+    "PaperTable",
+    "PictureConfig",
+    "StateScore",
+    "TaskRecord",
+    "all_tasks",
+    "concept_pictures",
+    "dataset_tasks",
+    "evaluate",
+    "markdown_table",
+    "mean_se",
+    "paper_library",
+    "paper_tables",
+    "physics_available",
+    "relative_decrease",
+    "rich_table",
+    "run_task",
+    "score_state",
+    "structure_picture",
+    "tables_json",
+    "write_report",
 ]

@@ -11,6 +11,7 @@ error) the programs issue identical actions, and identical actions on the identi
 deterministic simulation give identical states, so the task scores IoU 1, MSE 0 without the
 physics runs. Such tasks are recorded with ``execution='fast-path'``.
 """
+
 from __future__ import annotations
 
 import importlib.util
@@ -26,7 +27,13 @@ from spg.core.errors import SpgError
 from spg.eval.metrics import moved_ids, score_state
 from spg.eval.results import KINDS, ConceptAccuracy, EvalConfig, EvalReport, TaskRecord, summarise
 from spg.eval.tasks import (
-    DATASETS, EvalTask, all_tasks, concept_kind, dataset_name, lookup_concept, program_name,
+    DATASETS,
+    EvalTask,
+    all_tasks,
+    concept_kind,
+    dataset_name,
+    lookup_concept,
+    program_name,
 )
 from spg.generalize import program_accuracy
 from spg.lang import ConceptDef, parse_call
@@ -62,7 +69,9 @@ def same_trace(a: EpisodeResult, b: EpisodeResult) -> bool:
     """Identical primitive actions: steps, placed objects and targets, and neither run failed."""
     if a.error or b.error or a.trace.steps != b.trace.steps:
         return False
-    return [(p.object_id, p.target) for p in a.trace.placements] == [(p.object_id, p.target) for p in b.trace.placements]
+    return [(p.object_id, p.target) for p in a.trace.placements] == [
+        (p.object_id, p.target) for p in b.trace.placements
+    ]
 
 
 def _safe_run(fn: Any, *args: Any, **kwargs: Any) -> tuple[EpisodeResult | None, str]:
@@ -75,21 +84,45 @@ def _safe_run(fn: Any, *args: Any, **kwargs: Any) -> tuple[EpisodeResult | None,
 
 def _record(task: EvalTask, **kw: Any) -> TaskRecord:
     """A TaskRecord with the task's fixed fields filled in."""
-    return TaskRecord(task.dataset, task.paper_concept, task.kind, task.task.concept, task.task.sizes,
-                      task.instruction, task.seed, **kw)
+    return TaskRecord(
+        task.dataset,
+        task.paper_concept,
+        task.kind,
+        task.task.concept,
+        task.task.sizes,
+        task.instruction,
+        task.seed,
+        **kw,
+    )
 
 
-def run_task(task: EvalTask, learned: Concepts, gold: Concepts, config: EvalConfig, env: object | None = None,
-             learned_mover: object | None = None) -> TaskRecord:
+def run_task(
+    task: EvalTask,
+    learned: Concepts,
+    gold: Concepts,
+    config: EvalConfig,
+    env: object | None = None,
+    learned_mover: object | None = None,
+) -> TaskRecord:
     """Evaluate one task: grounded sketch -> learned call vs gold call on one layout -> score."""
     t0 = time.perf_counter()
     gold_call = task.gold_task().call_text()
     world = config.world
     try:
-        layout = layout_for(gold, parse_call(gold_call, gold), task.rng("layout"), world, config.n_distractors)
+        layout = layout_for(
+            gold, parse_call(gold_call, gold), task.rng("layout"), world, config.n_distractors
+        )
     except (SpgError, ValueError) as err:
-        return _record(task, call="", gold_call=gold_call, iou=None, mse_e3=None, execution="none",
-                       gold_error=str(err), note="no layout for the gold structure; not scored")
+        return _record(
+            task,
+            call="",
+            gold_call=gold_call,
+            iou=None,
+            mse_e3=None,
+            execution="none",
+            gold_error=str(err),
+            note="no layout for the gold structure; not scored",
+        )
     call, note = "", ""
     try:
         sketch = parse_instruction(task.instruction)
@@ -102,58 +135,147 @@ def run_task(task: EvalTask, learned: Concepts, gold: Concepts, config: EvalConf
     gold_lat = run_lattice_episode(gold, gold_call, layout, world)
     learned_lat, l_err = (None, "") if note else _safe_run(run_lattice_episode, learned, call, layout, world)
     physics = config.physics and env is not None
-    if physics and learned_mover is None and learned_lat is not None and config.fast_path and same_trace(learned_lat, gold_lat):
+    if (
+        physics
+        and learned_mover is None
+        and learned_lat is not None
+        and config.fast_path
+        and same_trace(learned_lat, gold_lat)
+    ):
         n = len(moved_ids(gold_lat.initial, gold_lat.final, world.edge / 4))
-        return _record(task, call=call, gold_call=gold_call, iou=1.0, mse_e3=0.0, n_objects=n,
-                       execution="fast-path", seconds=time.perf_counter() - t0)
+        return _record(
+            task,
+            call=call,
+            gold_call=gold_call,
+            iou=1.0,
+            mse_e3=0.0,
+            n_objects=n,
+            execution="fast-path",
+            seconds=time.perf_counter() - t0,
+        )
     if physics:
         gold_run, g_err = _safe_run(run_episode, gold, gold_call, layout, world, task.seed, env)
-        learned_run, l_err = (None, "") if note else _safe_run(run_episode, learned, call, layout, world, task.seed, env,
-                                                               head_mover=learned_mover)
+        learned_run, l_err = (
+            (None, "")
+            if note
+            else _safe_run(
+                run_episode, learned, call, layout, world, task.seed, env, head_mover=learned_mover
+            )
+        )
     else:
         gold_run, g_err, learned_run = gold_lat, "", learned_lat
-    return _score(task, call, gold_call, gold_run, g_err, learned_run, l_err, note,
-                  "physics" if physics else "lattice", time.perf_counter() - t0)
+    return _score(
+        task,
+        call,
+        gold_call,
+        gold_run,
+        g_err,
+        learned_run,
+        l_err,
+        note,
+        "physics" if physics else "lattice",
+        time.perf_counter() - t0,
+    )
 
 
-def _score(task: EvalTask, call: str, gold_call: str, gold_run: EpisodeResult | None, g_err: str,
-           learned_run: EpisodeResult | None, l_err: str, note: str, execution: str, seconds: float) -> TaskRecord:
+def _score(
+    task: EvalTask,
+    call: str,
+    gold_call: str,
+    gold_run: EpisodeResult | None,
+    g_err: str,
+    learned_run: EpisodeResult | None,
+    l_err: str,
+    note: str,
+    execution: str,
+    seconds: float,
+) -> TaskRecord:
     """Score the learned run against the gold run (missing concept: IoU 0, MSE of doing nothing)."""
     if gold_run is None or gold_run.error:
-        return _record(task, call=call, gold_call=gold_call, iou=None, mse_e3=None, execution=execution,
-                       gold_error=g_err or (gold_run.error if gold_run else ""), note="the gold program failed; not scored",
-                       seconds=seconds)
+        return _record(
+            task,
+            call=call,
+            gold_call=gold_call,
+            iou=None,
+            mse_e3=None,
+            execution=execution,
+            gold_error=g_err or (gold_run.error if gold_run else ""),
+            note="the gold program failed; not scored",
+            seconds=seconds,
+        )
     if note:
         s = score_state(gold_run.initial, gold_run.initial, gold_run.final, gold_run.edge)
-        return _record(task, call=call, gold_call=gold_call, iou=0.0, mse_e3=s.mse_e3, n_objects=s.n_objects,
-                       execution=execution, missing=True, note=note, seconds=seconds)
+        return _record(
+            task,
+            call=call,
+            gold_call=gold_call,
+            iou=0.0,
+            mse_e3=s.mse_e3,
+            n_objects=s.n_objects,
+            execution=execution,
+            missing=True,
+            note=note,
+            seconds=seconds,
+        )
     final = learned_run.final if learned_run is not None else gold_run.initial
     s = score_state(gold_run.initial, final, gold_run.final, gold_run.edge)
     err = l_err or (learned_run.error if learned_run is not None else "")
-    return _record(task, call=call, gold_call=gold_call, iou=s.iou, mse_e3=s.mse_e3, n_objects=s.n_objects,
-                   execution=execution, learned_error=err, seconds=seconds)
+    return _record(
+        task,
+        call=call,
+        gold_call=gold_call,
+        iou=s.iou,
+        mse_e3=s.mse_e3,
+        n_objects=s.n_objects,
+        execution=execution,
+        learned_error=err,
+        seconds=seconds,
+    )
 
 
-def concept_accuracy(dataset: str, paper_concept: str, library: Library, gold: Concepts, config: EvalConfig) -> ConceptAccuracy:
+def concept_accuracy(
+    dataset: str, paper_concept: str, library: Library, gold: Concepts, config: EvalConfig
+) -> ConceptAccuracy:
     """Program accuracy of the learned concept vs the paper's, sizes 1..10 on fresh lattice scenes."""
     kind, learned = concept_kind(paper_concept), library.concepts()
-    name = lookup_concept(dataset_name(dataset, paper_concept), learned) or dataset_name(dataset, paper_concept)
+    name = lookup_concept(dataset_name(dataset, paper_concept), learned) or dataset_name(
+        dataset, paper_concept
+    )
     if name not in learned:
-        return ConceptAccuracy(dataset, paper_concept, kind, name, 0.0, config.accuracy_sizes, "missing from the library")
+        return ConceptAccuracy(
+            dataset, paper_concept, kind, name, 0.0, config.accuracy_sizes, "missing from the library"
+        )
     try:
-        rep = program_accuracy(learned[name], learned, gold[paper_concept], gold,
-                               config.accuracy_sizes, config.accuracy_seeds, config.world)
+        rep = program_accuracy(
+            learned[name],
+            learned,
+            gold[paper_concept],
+            gold,
+            config.accuracy_sizes,
+            config.accuracy_seeds,
+            config.world,
+        )
     except Exception as err:  # noqa: BLE001 - a learned program must never crash the evaluation
-        return ConceptAccuracy(dataset, paper_concept, kind, name, 0.0, config.accuracy_sizes, f"{type(err).__name__}: {err}")
-    return ConceptAccuracy(dataset, paper_concept, kind, name, rep.accuracy, tuple(s[0] for s in rep.failed_sizes))
+        return ConceptAccuracy(
+            dataset, paper_concept, kind, name, 0.0, config.accuracy_sizes, f"{type(err).__name__}: {err}"
+        )
+    return ConceptAccuracy(
+        dataset, paper_concept, kind, name, rep.accuracy, tuple(s[0] for s in rep.failed_sizes)
+    )
 
 
 def _progress(enabled: bool) -> Progress | nullcontext[None]:
     """A rich progress bar on stderr (stdout stays clean for --json), or nothing."""
     if not enabled:
         return nullcontext()
-    return Progress(TextColumn("[bold]eval[/] {task.description}"), BarColumn(), MofNCompleteColumn(),
-                    TimeElapsedColumn(), console=Console(stderr=True), transient=False)
+    return Progress(
+        TextColumn("[bold]eval[/] {task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        console=Console(stderr=True),
+        transient=False,
+    )
 
 
 def _open_env(config: EvalConfig) -> object | None:
@@ -161,11 +283,16 @@ def _open_env(config: EvalConfig) -> object | None:
     if not config.physics or not physics_available():
         return None
     from spg.world.tabletop import TabletopEnv
+
     return TabletopEnv(config.world)
 
 
-def evaluate(library: LibraryArg, datasets: tuple[str, ...] | list[str] = DATASETS,
-             config: EvalConfig = EvalConfig(), progress: bool = True) -> EvalReport:
+def evaluate(
+    library: LibraryArg,
+    datasets: tuple[str, ...] | list[str] = DATASETS,
+    config: EvalConfig = EvalConfig(),
+    progress: bool = True,
+) -> EvalReport:
     """Run every test task and the program-accuracy checks; aggregate per dataset and kind."""
     t0 = time.perf_counter()
     datasets = tuple(d.upper() for d in datasets)
@@ -183,7 +310,9 @@ def evaluate(library: LibraryArg, datasets: tuple[str, ...] | list[str] = DATASE
     if mover is not None:
         notes.append("learned programs executed with the neural move_head (gold programs: analytic)")
     if config.physics and env is None:
-        notes.append("physics requested but spg.world.tabletop is not available: the analytic lattice was used")
+        notes.append(
+            "physics requested but spg.world.tabletop is not available: the analytic lattice was used"
+        )
     records: list[TaskRecord] = []
     accs: list[ConceptAccuracy] = []
     try:
@@ -206,13 +335,22 @@ def evaluate(library: LibraryArg, datasets: tuple[str, ...] | list[str] = DATASE
             env.close()  # type: ignore[attr-defined]
     notes.extend(_notes(records))
     summaries = tuple(summarise(d, k, records, accs) for d in datasets for k in KINDS)
-    return EvalReport(config, datasets, tuple(records), tuple(accs), summaries, env is not None,
-                      time.perf_counter() - t0, tuple(notes))
+    return EvalReport(
+        config,
+        datasets,
+        tuple(records),
+        tuple(accs),
+        summaries,
+        env is not None,
+        time.perf_counter() - t0,
+        tuple(notes),
+    )
 
 
 def _neural_mover() -> object:
     """The pre-trained neural move_head (trained first if no checkpoint exists)."""
     from spg.neural.provide import ensure_modules, planner_parts
+
     return planner_parts(ensure_modules(log=lambda m: None))[0]
 
 
@@ -221,9 +359,11 @@ def _notes(records: list[TaskRecord]) -> list[str]:
     out = []
     fast = sum(r.execution == "fast-path" for r in records)
     if fast:
-        out.append(f"fast path: {fast} of {len(records)} tasks had a learned trace identical to the gold trace "
-                   "on the lattice and scored IoU 1 / MSE 0 without a physics run (identical actions on the "
-                   "same deterministic simulation give identical states)")
+        out.append(
+            f"fast path: {fast} of {len(records)} tasks had a learned trace identical to the gold trace "
+            "on the lattice and scored IoU 1 / MSE 0 without a physics run (identical actions on the "
+            "same deterministic simulation give identical states)"
+        )
     missing = sorted({r.name for r in records if r.missing})
     if missing:
         out.append(f"missing or unreadable concepts scored IoU 0: {', '.join(missing)}")

@@ -1,4 +1,5 @@
 """HTML building blocks for the self-contained report: CSS, data-URI images, highlighted programs."""
+
 from __future__ import annotations
 
 import base64
@@ -128,6 +129,8 @@ def json_block(data: Any) -> str:
 
 def page(title: str, body: str) -> str:
     """A complete HTML document with inline CSS and no external references."""
-    return (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>{esc(title)}</title>'
-            f'<meta name="viewport" content="width=device-width, initial-scale=1"><style>{CSS}</style></head>'
-            f"<body>{body}</body></html>\n")
+    return (
+        f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>{esc(title)}</title>'
+        f'<meta name="viewport" content="width=device-width, initial-scale=1"><style>{CSS}</style></head>'
+        f"<body>{body}</body></html>\n"
+    )

@@ -1,4 +1,5 @@
 """The main job (`spg demo`): data -> curriculum I and II -> evaluation -> pictures -> report."""
+
 from __future__ import annotations
 
 import time
@@ -42,8 +43,12 @@ def new_run_dir(root: Path = Path("runs")) -> Path:
     return run
 
 
-def run_main_job(run_dir: Path, config: DemoConfig = DemoConfig(), log: Log = print,
-                 on_step: Callable[[ConceptRecord, int, int], None] | None = None) -> Path:
+def run_main_job(
+    run_dir: Path,
+    config: DemoConfig = DemoConfig(),
+    log: Log = print,
+    on_step: Callable[[ConceptRecord, int, int], None] | None = None,
+) -> Path:
     """Run everything end to end into run_dir; return the report's path."""
     from spg.demos.datasets import write_datasets
     from spg.eval.evaluate import evaluate
@@ -81,8 +86,11 @@ def run_main_job(run_dir: Path, config: DemoConfig = DemoConfig(), log: Log = pr
     if config.neural:
         t = time.perf_counter()
         log("evaluating again, the learned programs executing with the neural move_head")
-        neural_report = evaluate(libs, ("I", "II", "III"), EvalConfig(physics=config.physics_eval, fast_path=False,
-                                                                      neural_execution=True))
+        neural_report = evaluate(
+            libs,
+            ("I", "II", "III"),
+            EvalConfig(physics=config.physics_eval, fast_path=False, neural_execution=True),
+        )
         timings["evaluation with neural move_head execution (I, II, III), s"] = time.perf_counter() - t
         extras.append(_tables_section(neural_report))
 
@@ -97,11 +105,20 @@ def run_main_job(run_dir: Path, config: DemoConfig = DemoConfig(), log: Log = pr
         if section is not None:
             extras.append(section)
     records = [r for ds in ("I", "II") for r in reports[ds].records]
-    return write_report(run_dir, eval_report=report, library={"I": libs["I"], "II": libs["II"]},
-                        curriculum_records=records, timings=timings, pictures=pictures, extra_sections=extras)
+    return write_report(
+        run_dir,
+        eval_report=report,
+        library={"I": libs["I"], "II": libs["II"]},
+        curriculum_records=records,
+        timings=timings,
+        pictures=pictures,
+        extra_sections=extras,
+    )
 
 
-def _with_neural(curriculum: CurriculumConfig, directory: Path | None, log: Log) -> tuple[CurriculumConfig, ExtraSection]:
+def _with_neural(
+    curriculum: CurriculumConfig, directory: Path | None, log: Log
+) -> tuple[CurriculumConfig, ExtraSection]:
     """The curriculum config with the neural move_head and pi_neural, and a report section on them."""
     import dataclasses
     import json
@@ -113,13 +130,17 @@ def _with_neural(curriculum: CurriculumConfig, directory: Path | None, log: Log)
     mover, policy = planner_parts(modules)
     plan = dataclasses.replace(curriculum.learn.plan, head_mover=mover, policy=policy)
     learn = dataclasses.replace(curriculum.learn, plan=plan)
-    lines = ["Pre-trained on the twin-towers corpus; held-out numbers against the analytic ground truth.",
-             "The curriculum searched its plans with this neural move_head and pi_neural pruning.", ""]
+    lines = [
+        "Pre-trained on the twin-towers corpus; held-out numbers against the analytic ground truth.",
+        "The curriculum searched its plans with this neural move_head and pi_neural pruning.",
+        "",
+    ]
     for module, metrics in modules.metrics.items():
         nums = ", ".join(f"{k} {v:.3f}" if isinstance(v, float) else f"{k} {v}" for k, v in metrics.items())
         lines.append(f"{module}: {nums}")
-    section = ExtraSection("Neural modules", "\n".join(lines), data=json.loads(json.dumps(modules.metrics)),
-                           preformatted=True)
+    section = ExtraSection(
+        "Neural modules", "\n".join(lines), data=json.loads(json.dumps(modules.metrics)), preformatted=True
+    )
     return dataclasses.replace(curriculum, learn=learn), section
 
 
@@ -127,8 +148,14 @@ def _tables_section(report: object) -> ExtraSection:
     """The paper's tables for an evaluation in which learned programs ran with the neural move_head."""
     from spg.eval.tables import paper_tables, tables_json
 
-    text = ("The same test tasks, with every learned program executed through the pre-trained neural "
-            "move_head (the paper's inference setting; gold programs stay analytic). Its small errors in "
-            "head position make the IoU fall below 1.")
-    return ExtraSection("Evaluation with the neural move_head at execution", text, data=tables_json(report),  # type: ignore[arg-type]
-                        tables=tuple(paper_tables(report)))  # type: ignore[arg-type]
+    text = (
+        "The same test tasks, with every learned program executed through the pre-trained neural "
+        "move_head (the paper's inference setting; gold programs stay analytic). Its small errors in "
+        "head position make the IoU fall below 1."
+    )
+    return ExtraSection(
+        "Evaluation with the neural move_head at execution",
+        text,
+        data=tables_json(report),  # type: ignore[arg-type]
+        tables=tuple(paper_tables(report)),
+    )  # type: ignore[arg-type]

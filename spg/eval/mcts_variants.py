@@ -4,6 +4,7 @@ For every variant and budget the whole curriculum is learned from primitives, ea
 top of what that run learned before; the aggregated program accuracy is the share of the 15
 concepts whose learned program builds the paper's structure at every size 1..10.
 """
+
 from __future__ import annotations
 
 import functools
@@ -23,8 +24,12 @@ from spg.plan.api import PlanConfig
 from spg.plan.macros import MacroTable
 
 Log = Callable[[str], None]
-LABELS: Mapping[str, str] = MappingProxyType({"mcts+l+p": "MCTS+L+P", "mcts+l-p": "MCTS+L−P", "mcts-l+p": "MCTS−L+P"})
-COLOURS: Mapping[str, str] = MappingProxyType({"mcts+l+p": "#1f77b4", "mcts+l-p": "#d62728", "mcts-l+p": "#2ca02c"})
+LABELS: Mapping[str, str] = MappingProxyType(
+    {"mcts+l+p": "MCTS+L+P", "mcts+l-p": "MCTS+L−P", "mcts-l+p": "MCTS−L+P"}
+)
+COLOURS: Mapping[str, str] = MappingProxyType(
+    {"mcts+l+p": "#1f77b4", "mcts+l-p": "#d62728", "mcts-l+p": "#2ca02c"}
+)
 
 
 @dataclass(frozen=True)
@@ -61,7 +66,7 @@ class CurvePoint:
         return {**asdict(self), "correct": dict(self.correct)}
 
     @classmethod
-    def from_json(cls, d: Mapping[str, Any]) -> "CurvePoint":
+    def from_json(cls, d: Mapping[str, Any]) -> CurvePoint:
         """Inverse of to_json."""
         return cls(**{**d, "correct": tuple((k, bool(v)) for k, v in d["correct"].items())})
 
@@ -87,16 +92,26 @@ class VariantsCurve:
 
     def to_json(self) -> dict[str, Any]:
         """JSON-serialisable form (with the paper's numbers and each variant's first budget at best)."""
-        return {"dataset": self.dataset, "seed": self.seed, "modules": self.modules, "seconds": self.seconds,
-                "points": [p.to_json() for p in self.points],
-                "first_budget_at_best": {v: first_budget_at_best(self, v) for v in self.variants},
-                "paper": {v: {"budget": b, "accuracy": a} for v, (b, a) in MCTS_VARIANTS.items()}}
+        return {
+            "dataset": self.dataset,
+            "seed": self.seed,
+            "modules": self.modules,
+            "seconds": self.seconds,
+            "points": [p.to_json() for p in self.points],
+            "first_budget_at_best": {v: first_budget_at_best(self, v) for v in self.variants},
+            "paper": {v: {"budget": b, "accuracy": a} for v, (b, a) in MCTS_VARIANTS.items()},
+        }
 
     @classmethod
-    def from_json(cls, d: Mapping[str, Any]) -> "VariantsCurve":
+    def from_json(cls, d: Mapping[str, Any]) -> VariantsCurve:
         """Inverse of to_json (derived fields are recomputed)."""
-        return cls(d["dataset"], int(d["seed"]), d["modules"], tuple(CurvePoint.from_json(p) for p in d["points"]),
-                   float(d["seconds"]))
+        return cls(
+            d["dataset"],
+            int(d["seed"]),
+            d["modules"],
+            tuple(CurvePoint.from_json(p) for p in d["points"]),
+            float(d["seconds"]),
+        )
 
 
 def first_budget_at_best(curve: VariantsCurve, variant: str) -> int | None:
@@ -108,7 +123,9 @@ def first_budget_at_best(curve: VariantsCurve, variant: str) -> int | None:
     return next(p.budget for p in pts if p.accuracy >= best - 1e-9)
 
 
-def _macro_table(tables: dict[Any, MacroTable], concepts: Mapping[str, ConceptDef], edge: float) -> MacroTable:
+def _macro_table(
+    tables: dict[Any, MacroTable], concepts: Mapping[str, ConceptDef], edge: float
+) -> MacroTable:
     """A footprint cache shared by every search over the same library (across budgets and variants)."""
     key = (tuple((n, c.source) for n, c in concepts.items()), edge)
     if key not in tables:
@@ -131,8 +148,14 @@ def _load(folder: Path, cache: dict[Path, Any]) -> Any:
     return cache[folder]
 
 
-def _learn_step(loaded: Any, shown: str, library: Library, plan: PlanConfig, threshold: float,
-                tables: dict[Any, MacroTable]) -> tuple[Library, int]:
+def _learn_step(
+    loaded: Any,
+    shown: str,
+    library: Library,
+    plan: PlanConfig,
+    threshold: float,
+    tables: dict[Any, MacroTable],
+) -> tuple[Library, int]:
     """One curriculum step through the learner, counting expansions; a failure keeps the library."""
     from spg.lang.program import program_name
     from spg.library.learner import LearnConfig, attempt_concept, entry_of
@@ -156,12 +179,19 @@ def _accuracy(dataset: str, paper: str, library: Library, cache: dict[Any, bool]
 
     key = (paper, tuple((e.name, e.concept.source) for e in library.entries))
     if key not in cache:
-        cache[key] = concept_accuracy(dataset, paper, library, paper_concepts(), EvalConfig(physics=False)).correct
+        cache[key] = concept_accuracy(
+            dataset, paper, library, paper_concepts(), EvalConfig(physics=False)
+        ).correct
     return cache[key]
 
 
-def variants_curve(data_dir: Path, config: VariantsConfig = VariantsConfig(), head_mover: Any = None,
-                   policy: Any = None, progress: bool = True) -> VariantsCurve:
+def variants_curve(
+    data_dir: Path,
+    config: VariantsConfig = VariantsConfig(),
+    head_mover: Any = None,
+    policy: Any = None,
+    progress: bool = True,
+) -> VariantsCurve:
     """Learn the curriculum once per (variant, budget) and measure the program accuracy of each run."""
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
@@ -177,28 +207,47 @@ def variants_curve(data_dir: Path, config: VariantsConfig = VariantsConfig(), he
     sketch = functools.lru_cache(maxsize=None)(sketch_instruction)
     points: list[CurvePoint] = []
     total = sum(len(config.budgets_for(v)) for v in config.variants) * len(steps)
-    cols = (TextColumn("[bold]mcts variants[/] {task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
-    with tempfile.TemporaryDirectory(prefix="spg-variants-") as tmp, \
-            Progress(*cols, console=Console(stderr=True), disable=not progress, transient=False) as bar:
+    cols = (
+        TextColumn("[bold]mcts variants[/] {task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+    )
+    with (
+        tempfile.TemporaryDirectory(prefix="spg-variants-") as tmp,
+        Progress(*cols, console=Console(stderr=True), disable=not progress, transient=False) as bar,
+    ):
         job = bar.add_task("", total=total)
         for variant in config.variants:
             for budget in config.budgets_for(variant):
                 bar.update(job, description=f"{LABELS.get(variant, variant)} @ {budget}")
-                plan = PlanConfig(variant=variant, expansions=budget, seed=config.seed, head_mover=head_mover,
-                                  policy=policy, sketch=sketch)
+                plan = PlanConfig(
+                    variant=variant,
+                    expansions=budget,
+                    seed=config.seed,
+                    head_mover=head_mover,
+                    policy=policy,
+                    sketch=sketch,
+                )
                 library, used, t = Library(), 0, time.perf_counter()
-                for paper, shown in steps:
+                for _paper, shown in steps:
                     loaded = _load(Path(data_dir) / config.dataset / shown, demos)
                     library, n = _learn_step(loaded, shown, library, plan, config.threshold, tables)
                     used += n
                     bar.advance(job)
                 seconds = time.perf_counter() - t
                 save_library(library, Path(tmp) / f"{variant}_{budget}.json")
-                correct = tuple((paper, _accuracy(config.dataset, paper, library, cache)) for paper, _ in steps)
+                correct = tuple(
+                    (paper, _accuracy(config.dataset, paper, library, cache)) for paper, _ in steps
+                )
                 acc = sum(ok for _, ok in correct) / len(correct)
-                points.append(CurvePoint(variant, budget, acc, correct, round(seconds, 3), used, len(library.entries)))
+                points.append(
+                    CurvePoint(variant, budget, acc, correct, round(seconds, 3), used, len(library.entries))
+                )
     modules = "analytic" if head_mover is None and policy is None else "neural"
-    return VariantsCurve(config.dataset, config.seed, modules, tuple(points), round(time.perf_counter() - t0, 3))
+    return VariantsCurve(
+        config.dataset, config.seed, modules, tuple(points), round(time.perf_counter() - t0, 3)
+    )
 
 
 def plot_curve(curve: VariantsCurve, out_png: Path) -> Path:
@@ -211,13 +260,34 @@ def plot_curve(curve: VariantsCurve, out_png: Path) -> Path:
     ax = fig.add_subplot()
     for variant, marker in zip(curve.variants, "osD^v"):
         pts = curve.series(variant)
-        ax.plot([p.budget for p in pts], [p.accuracy for p in pts], marker=marker, color=COLOURS.get(variant),
-                label=f"{LABELS.get(variant, variant)} (ours)")
+        ax.plot(
+            [p.budget for p in pts],
+            [p.accuracy for p in pts],
+            marker=marker,
+            color=COLOURS.get(variant),
+            label=f"{LABELS.get(variant, variant)} (ours)",
+        )
     for variant, (budget, acc) in MCTS_VARIANTS.items():
-        ax.plot([budget], [acc], linestyle="none", marker="*", markersize=15, markerfacecolor="none",
-                markeredgewidth=1.6, color=COLOURS.get(variant), label=f"{LABELS.get(variant, variant)} paper ({budget:,})")
-        ax.annotate("paper", (budget, acc), textcoords="offset points", xytext=(0, -16), ha="center", fontsize=8,
-                    color=COLOURS.get(variant))
+        ax.plot(
+            [budget],
+            [acc],
+            linestyle="none",
+            marker="*",
+            markersize=15,
+            markerfacecolor="none",
+            markeredgewidth=1.6,
+            color=COLOURS.get(variant),
+            label=f"{LABELS.get(variant, variant)} paper ({budget:,})",
+        )
+        ax.annotate(
+            "paper",
+            (budget, acc),
+            textcoords="offset points",
+            xytext=(0, -16),
+            ha="center",
+            fontsize=8,
+            color=COLOURS.get(variant),
+        )
     ax.set_xscale("log")
     ax.set_ylim(-0.03, 1.05)
     ax.set_xlabel("Num. of expansion steps in search (log scale)")
@@ -251,19 +321,29 @@ def summary_text(curve: VariantsCurve, caps: tuple[tuple[str, int], ...] = ()) -
     w = [max(len(r[i]) for r in rows) for i in range(4)]
     lines = ["  ".join(c.ljust(w[i]) for i, c in enumerate(r)) for r in rows]
     budgets = sorted({p.budget for p in curve.points})
-    lines += ["", "accuracy per budget (expansions per demonstration search; 3 demonstrations per concept)",
-              "variant".ljust(10) + "".join(f"{b:>8,}" for b in budgets)]
+    lines += [
+        "",
+        "accuracy per budget (expansions per demonstration search; 3 demonstrations per concept)",
+        "variant".ljust(10) + "".join(f"{b:>8,}" for b in budgets),
+    ]
     for v in curve.variants:
         acc = {p.budget: p.accuracy for p in curve.series(v)}
-        lines.append(LABELS.get(v, v).ljust(10) + "".join(f"{acc[b]:8.3f}" if b in acc else f"{'—':>8}" for b in budgets))
-    lines += ["", f"Dataset {curve.dataset}, {curve.modules} move_head / pi_neural, {len(curve.points)} curricula "
-                  f"in {curve.seconds:.0f} s."]
+        lines.append(
+            LABELS.get(v, v).ljust(10)
+            + "".join(f"{acc[b]:8.3f}" if b in acc else f"{'—':>8}" for b in budgets)
+        )
+    lines += [
+        "",
+        f"Dataset {curve.dataset}, {curve.modules} move_head / pi_neural, {len(curve.points)} curricula "
+        f"in {curve.seconds:.0f} s.",
+    ]
     lines += [f"{LABELS.get(v, v)} capped at {c:,} expansions to keep the main job short." for v, c in caps]
     return "\n".join(lines)
 
 
-def mcts_variants_section(config: VariantsConfig = VariantsConfig(), neural_dir: Path | None = None,
-                          analytic: bool = False) -> Callable[[Path, Log], ExtraSection]:
+def mcts_variants_section(
+    config: VariantsConfig = VariantsConfig(), neural_dir: Path | None = None, analytic: bool = False
+) -> Callable[[Path, Log], ExtraSection]:
     """A main-job section maker: curve on run_dir/data, plot and JSON into run_dir."""
 
     def make_section(run_dir: Path, log: Log) -> ExtraSection:
@@ -273,20 +353,27 @@ def mcts_variants_section(config: VariantsConfig = VariantsConfig(), neural_dir:
         data = Path(run_dir) / "data"
         if not (data / config.dataset).is_dir():
             from spg.demos.datasets import write_datasets
-            log(f"MCTS variants: no Dataset {config.dataset} under {data}; generating it (physics, no images)")
+
+            log(
+                f"MCTS variants: no Dataset {config.dataset} under {data}; generating it (physics, no images)"
+            )
             write_datasets(data, config.seed, (config.dataset,), render=False, progress=False)
         mover = policy = None
         if not analytic:
             from spg.neural.provide import ensure_modules, planner_parts
+
             mover, policy = planner_parts(ensure_modules(neural_dir, log=log))
         log("MCTS variants: learning the curriculum per variant and expansion budget")
         curve = variants_curve(data, config, mover, policy)
         png = plot_curve(curve, Path(run_dir) / "mcts_variants.png")
         blob = curve.to_json()
         (Path(run_dir) / "mcts_variants.json").write_text(json.dumps(blob, indent=2))
-        return ExtraSection("MCTS variants", summary_text(curve, config.caps),
-                            images=(("Program accuracy vs expansion budget (paper's points hollow)", png),),
-                            data=blob, preformatted=True)
+        return ExtraSection(
+            "MCTS variants",
+            summary_text(curve, config.caps),
+            images=(("Program accuracy vs expansion budget (paper's points hollow)", png),),
+            data=blob,
+            preformatted=True,
+        )
 
     return make_section
-

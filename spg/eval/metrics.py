@@ -1,4 +1,5 @@
 """Scores of a final state against the gold state: per-object 2-D IoU and box MSE, mean ± s.e."""
+
 from __future__ import annotations
 
 import math

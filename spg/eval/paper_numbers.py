@@ -1,9 +1,12 @@
 """The paper's reported numbers (Tables 1-4 and the MCTS-variants figure), for side-by-side tables."""
+
 from __future__ import annotations
 
 # Table 1: program accuracy (simple, complex).
 PROGRAM_ACCURACY = {
-    "SPG (paper)": (1.00, 0.83), "GPT-4V": (0.33, 0.00), "GPT-4": (0.78, 0.00),
+    "SPG (paper)": (1.00, 0.83),
+    "GPT-4V": (0.33, 0.00),
+    "GPT-4": (0.78, 0.00),
 }
 # Table 1's purely neural baselines: reported as NA (their outputs are not physically grounded).
 PROGRAM_ACCURACY_NOT_APPLICABLE: tuple[str, ...] = ("SD+G", "SD")

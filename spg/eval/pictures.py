@@ -1,5 +1,6 @@
 """Pictures of built structures: a PyBullet close-up render when the simulator offers one, else
 3-D voxels (matplotlib, no global state) of the cells the lattice execution filled, in block colours."""
+
 from __future__ import annotations
 
 import importlib.util
@@ -29,7 +30,9 @@ class PictureConfig:
     height_px: int = 440
     n_distractors: int = 0
     # Seen from the front-right and above, so a column (towards the camera) and a tower differ.
-    view: CameraConfig = field(default_factory=lambda: CameraConfig(eye=(0.45, -0.8, 1.3), target=(0.0, 0.0, 0.0)))
+    view: CameraConfig = field(
+        default_factory=lambda: CameraConfig(eye=(0.45, -0.8, 1.3), target=(0.0, 0.0, 0.0))
+    )
 
 
 def _layout(concepts: Mapping[str, ConceptDef], call_text: str, config: PictureConfig) -> Layout:
@@ -43,11 +46,14 @@ def _can_render() -> bool:
     if importlib.util.find_spec("spg.world.tabletop") is None:
         return False
     from spg.world import tabletop
+
     env = getattr(tabletop, "TabletopEnv", None)
     return env is not None and callable(getattr(env, "render", None))
 
 
-def _render_physics(concepts: Mapping[str, ConceptDef], call_text: str, out_png: Path, config: PictureConfig) -> bool:
+def _render_physics(
+    concepts: Mapping[str, ConceptDef], call_text: str, out_png: Path, config: PictureConfig
+) -> bool:
     """Build in PyBullet and save a close-up render; False if the renderer does not cooperate."""
     from PIL import Image
 
@@ -81,11 +87,13 @@ def _close_up(env: object, points: list[Vec3], config: PictureConfig) -> np.ndar
     centre = tuple(float(v) for v in (pts.min(0) + pts.max(0)) / 2)
     extent = float(np.max(pts.max(0) - pts.min(0))) + 2 * config.world.edge
     cam = closeup(centre, extent, config.view, config.width_px, config.height_px, margin=1.5)
-    rgb = getattr(env, "render")(camera=cam)[0]
+    rgb = env.render(camera=cam)[0]
     return np.asarray(rgb)
 
 
-def placed_blocks(result: EpisodeResult, start: Vec3, edge: float) -> list[tuple[tuple[int, int, int], str, str, bool]]:
+def placed_blocks(
+    result: EpisodeResult, start: Vec3, edge: float
+) -> list[tuple[tuple[int, int, int], str, str, bool]]:
     """(cell, colour, shape, supported) of every placement, cells relative to the head start."""
     kinds = {o.id: (o.color, o.shape) for o in result.initial.objects}
     out = []
@@ -96,7 +104,9 @@ def placed_blocks(result: EpisodeResult, start: Vec3, edge: float) -> list[tuple
     return out
 
 
-def voxel_picture(concepts: Mapping[str, ConceptDef], call_text: str, out_png: Path, config: PictureConfig) -> Path:
+def voxel_picture(
+    concepts: Mapping[str, ConceptDef], call_text: str, out_png: Path, config: PictureConfig
+) -> Path:
     """Draw the lattice-executed structure as coloured voxels (unsupported ones translucent)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -142,8 +152,12 @@ def voxel_picture(concepts: Mapping[str, ConceptDef], call_text: str, out_png: P
     return out_png
 
 
-def structure_picture(concepts: Mapping[str, ConceptDef], call_text: str, out_png: str | Path,
-                      config: PictureConfig = PictureConfig()) -> Path:
+def structure_picture(
+    concepts: Mapping[str, ConceptDef],
+    call_text: str,
+    out_png: str | Path,
+    config: PictureConfig = PictureConfig(),
+) -> Path:
     """A PNG of the structure a call builds: a simulator close-up if available, else voxels."""
     out = Path(out_png)
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -157,14 +171,26 @@ def structure_picture(concepts: Mapping[str, ConceptDef], call_text: str, out_pn
 
 
 PICTURE_LOOKS: tuple[tuple[str, str], ...] = (
-    ("red", "cube"), ("blue", "lego"), ("yellow", "dice"), ("green", "cube"), ("orange", "lego"),
-    ("purple", "dice"), ("cyan", "cube"), ("magenta", "lego"), ("white", "dice"),
+    ("red", "cube"),
+    ("blue", "lego"),
+    ("yellow", "dice"),
+    ("green", "cube"),
+    ("orange", "lego"),
+    ("purple", "dice"),
+    ("cyan", "cube"),
+    ("magenta", "lego"),
+    ("white", "dice"),
 )
 
 
-def concept_pictures(concepts: Mapping[str, ConceptDef], names: Iterable[str], out_dir: str | Path,
-                     sizes: tuple[int, ...] = (4, 8), config: PictureConfig = PictureConfig(),
-                     looks: Sequence[tuple[str, str]] = PICTURE_LOOKS) -> dict[str, Path]:
+def concept_pictures(
+    concepts: Mapping[str, ConceptDef],
+    names: Iterable[str],
+    out_dir: str | Path,
+    sizes: tuple[int, ...] = (4, 8),
+    config: PictureConfig = PictureConfig(),
+    looks: Sequence[tuple[str, str]] = PICTURE_LOOKS,
+) -> dict[str, Path]:
     """Pictures of each named concept at each size (default: in-distribution 4, OOD 8).
 
     Concepts cycle through `looks` (colour, block type) so every block type appears.

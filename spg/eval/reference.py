@@ -2,6 +2,7 @@
 
 Used as a reference "learned" library: it must score accuracy 1 and IoU 1 (tests, benchmarks).
 """
+
 from __future__ import annotations
 
 import io
@@ -32,8 +33,12 @@ def paper_library(dataset: str = "I") -> Library:
     """The paper's 15 programs as a library named as in the dataset (II: tower -> rewot)."""
     mapping = {n: program_name(dataset_name(dataset, n)) for n in CURRICULUM}
     text = rename_concepts(paper_concepts_source(), mapping)
-    return add_program(Library(), text, f"paper_concepts[{dataset}]",
-                       Provenance(origin="paper", notes="the paper's ground-truth program"))
+    return add_program(
+        Library(),
+        text,
+        f"paper_concepts[{dataset}]",
+        Provenance(origin="paper", notes="the paper's ground-truth program"),
+    )
 
 
 def replaced(library: Library, name: str, source: str) -> Library:

@@ -1,10 +1,11 @@
 """The run report: one self-contained HTML file (inline CSS, images as data URIs, no JS needed)."""
+
 from __future__ import annotations
 
 import json
 import math
 from dataclasses import asdict, dataclass, field, is_dataclass
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
@@ -23,7 +24,7 @@ class ExtraSection:
     images: tuple[tuple[str, Path], ...] = ()
     data: Any = None
     preformatted: bool = False
-    tables: tuple[Any, ...] = ()          # PaperTable objects, rendered like the main tables
+    tables: tuple[Any, ...] = ()  # PaperTable objects, rendered like the main tables
 
 
 @dataclass(frozen=True)
@@ -54,18 +55,42 @@ def _overview(r: EvalReport) -> str:
     mode = "PyBullet physics" if r.physics_used else "analytic lattice (no physics)"
     cfg = ", ".join(f"{k}={v}" for k, v in r.config.to_json().items())
     notes = "".join(f"<li>{esc(n)}</li>" for n in r.notes)
-    return (f"<p>Datasets {esc(', '.join(r.datasets))}; {len(r.tasks)} tasks; execution: <b>{esc(mode)}</b>; "
-            f"{r.seconds:.1f} s.</p><p class='note'>{esc(cfg)}</p>" + (f"<ul>{notes}</ul>" if notes else ""))
+    return (
+        f"<p>Datasets {esc(', '.join(r.datasets))}; {len(r.tasks)} tasks; execution: <b>{esc(mode)}</b>; "
+        f"{r.seconds:.1f} s.</p><p class='note'>{esc(cfg)}</p>" + (f"<ul>{notes}</ul>" if notes else "")
+    )
 
 
 def _summaries(r: EvalReport) -> str:
     """Per dataset x kind: accuracy, IoU and MSE mean ± s.e., R.D.%."""
-    rows = [[s.dataset, s.kind, _fmt(s.accuracy), _fmt(s.size_accuracy), str(s.iou), str(s.mse_e3), s.n_tasks, s.n_missing]
-            for s in r.summaries]
+    rows = [
+        [
+            s.dataset,
+            s.kind,
+            _fmt(s.accuracy),
+            _fmt(s.size_accuracy),
+            str(s.iou),
+            str(s.mse_e3),
+            s.n_tasks,
+            s.n_missing,
+        ]
+        for s in r.summaries
+    ]
     rd = [[k, _fmt(r.relative_decrease(k))] for k in KINDS]
-    return (table(["dataset", "kind", "program acc.", "size-level acc.", "IoU mean ± s.e.", "MSE (1e-3) mean ± s.e.",
-                   "tasks", "missing"], rows, "Measured, per dataset and kind")
-            + table(["kind", "R.D.% (IoU, I → III)"], rd))
+    return table(
+        [
+            "dataset",
+            "kind",
+            "program acc.",
+            "size-level acc.",
+            "IoU mean ± s.e.",
+            "MSE (1e-3) mean ± s.e.",
+            "tasks",
+            "missing",
+        ],
+        rows,
+        "Measured, per dataset and kind",
+    ) + table(["kind", "R.D.% (IoU, I → III)"], rd)
 
 
 def _accuracies(r: EvalReport) -> str:
@@ -73,18 +98,47 @@ def _accuracies(r: EvalReport) -> str:
     rows = []
     for a in r.accuracies:
         mark = Raw('<span class="ok">correct</span>' if a.correct else '<span class="bad">wrong</span>')
-        rows.append([a.dataset, a.paper_concept, a.name, a.kind, f"{a.accuracy:.2f}", mark,
-                     ", ".join(map(str, a.failed_sizes)) or "—", a.note])
-    return table(["dataset", "paper concept", "name", "kind", "sizes matched", "verdict", "failed sizes", "note"], rows)
+        rows.append(
+            [
+                a.dataset,
+                a.paper_concept,
+                a.name,
+                a.kind,
+                f"{a.accuracy:.2f}",
+                mark,
+                ", ".join(map(str, a.failed_sizes)) or "—",
+                a.note,
+            ]
+        )
+    return table(
+        ["dataset", "paper concept", "name", "kind", "sizes matched", "verdict", "failed sizes", "note"], rows
+    )
 
 
 def _tasks(r: EvalReport) -> str:
     """Every task record, folded away (no JS: <details>)."""
-    rows = [[t.dataset, t.name, t.sizes[0], t.instruction, t.call, _fmt(t.iou), _fmt(t.mse_e3), t.execution,
-             (t.note + " " + t.learned_error + " " + t.gold_error).strip()] for t in r.tasks]
-    return ("<details><summary>All task records</summary>"
-            + table(["dataset", "name", "size", "instruction", "learned call", "IoU", "MSE", "execution", "note"], rows)
-            + "</details>")
+    rows = [
+        [
+            t.dataset,
+            t.name,
+            t.sizes[0],
+            t.instruction,
+            t.call,
+            _fmt(t.iou),
+            _fmt(t.mse_e3),
+            t.execution,
+            (t.note + " " + t.learned_error + " " + t.gold_error).strip(),
+        ]
+        for t in r.tasks
+    ]
+    return (
+        "<details><summary>All task records</summary>"
+        + table(
+            ["dataset", "name", "size", "instruction", "learned call", "IoU", "MSE", "execution", "note"],
+            rows,
+        )
+        + "</details>"
+    )
 
 
 def _programs(label: str, lib: Library) -> str:
@@ -93,12 +147,21 @@ def _programs(label: str, lib: Library) -> str:
     out = [f"<h3>{esc(label)}</h3>"] if label else []
     for e in lib.entries:
         p = e.provenance
-        prov = [("origin", p.origin), ("score", _fmt(p.score) if p.score is not None else "—"),
-                ("search", p.search or "—"), ("plan", p.plan or "—"), ("demos", ", ".join(p.demos) or "—"),
-                ("created", p.created or "—"), ("notes", p.notes or "—")]
-        out.append(f'<div class="concept"><h4>{esc(e.name)}({esc(", ".join(e.concept.params))})</h4>'
-                   f'<pre class="code">{highlight(e.concept.source, names)}</pre>'
-                   + table(["provenance", ""], prov, cls="prov") + "</div>")
+        prov = [
+            ("origin", p.origin),
+            ("score", _fmt(p.score) if p.score is not None else "—"),
+            ("search", p.search or "—"),
+            ("plan", p.plan or "—"),
+            ("demos", ", ".join(p.demos) or "—"),
+            ("created", p.created or "—"),
+            ("notes", p.notes or "—"),
+        ]
+        out.append(
+            f'<div class="concept"><h4>{esc(e.name)}({esc(", ".join(e.concept.params))})</h4>'
+            f'<pre class="code">{highlight(e.concept.source, names)}</pre>'
+            + table(["provenance", ""], prov, cls="prov")
+            + "</div>"
+        )
     return "".join(out)
 
 
@@ -108,8 +171,16 @@ def _curriculum(records: Sequence[Any]) -> str:
     for rec in records:
         d = asdict(rec) if is_dataclass(rec) else dict(rec)
         ok = Raw('<span class="ok">learned</span>' if d.get("ok") else '<span class="bad">failed</span>')
-        rows.append([d.get("concept", ""), d.get("learned_as", ""), ok, _fmt(d.get("score")),
-                     f"{d.get('seconds', 0.0):.1f}", d.get("message", "")])
+        rows.append(
+            [
+                d.get("concept", ""),
+                d.get("learned_as", ""),
+                ok,
+                _fmt(d.get("score")),
+                f"{d.get('seconds', 0.0):.1f}",
+                d.get("message", ""),
+            ]
+        )
     return table(["concept", "learned as", "result", "score", "seconds", "message"], rows)
 
 
@@ -120,6 +191,7 @@ def _extra(sec: ExtraSection) -> str:
         body += f'<pre class="code">{esc(sec.text)}</pre>' if sec.preformatted else f"<p>{esc(sec.text)}</p>"
     if sec.tables:
         from spg.eval.tables import html_table
+
         body += "".join(html_table(t) for t in sec.tables)
     if sec.images:
         body += gallery(sec.images)
@@ -130,24 +202,36 @@ def _extra(sec: ExtraSection) -> str:
 
 def render_html(parts: _Parts, title: str = "SPG run report") -> str:
     """The whole report as one HTML string."""
-    when = datetime.now(timezone.utc).replace(microsecond=0).isoformat()
-    body = [f"<h1>{esc(title)}</h1><p class='note'>Generated {esc(when)}. Rows marked <i>reported</i> are the "
-            "paper's numbers (ICML 2025); the highlighted row is measured by this run.</p>"]
+    when = datetime.now(UTC).replace(microsecond=0).isoformat()
+    body = [
+        f"<h1>{esc(title)}</h1><p class='note'>Generated {esc(when)}. Rows marked <i>reported</i> are the "
+        "paper's numbers (ICML 2025); the highlighted row is measured by this run.</p>"
+    ]
     r = parts.eval_report
     if r is not None:
         body.append(_section("Evaluation", _overview(r), "evaluation"))
-        body.append(_section("The paper's tables, side by side", "".join(html_table(t) for t in paper_tables(r)), "tables"))
+        body.append(
+            _section(
+                "The paper's tables, side by side", "".join(html_table(t) for t in paper_tables(r)), "tables"
+            )
+        )
         body.append(_section("Measured summaries", _summaries(r)))
         if r.accuracies:
             body.append(_section("Program accuracy per concept", _accuracies(r)))
     if parts.pictures:
         body.append(_section("Structures built by the learned programs", gallery(parts.pictures), "pictures"))
     if parts.libraries:
-        body.append(_section("Learned programs", "".join(_programs(lbl, lib) for lbl, lib in parts.libraries), "programs"))
+        body.append(
+            _section(
+                "Learned programs", "".join(_programs(lbl, lib) for lbl, lib in parts.libraries), "programs"
+            )
+        )
     if parts.curriculum:
         body.append(_section("Curriculum", _curriculum(parts.curriculum)))
     if parts.timings:
-        body.append(_section("Timings", table(["step", "seconds"], [[k, f"{v:.2f}"] for k, v in parts.timings])))
+        body.append(
+            _section("Timings", table(["step", "seconds"], [[k, f"{v:.2f}"] for k, v in parts.timings]))
+        )
     body.extend(_extra(s) for s in parts.extra)
     if r is not None:
         body.append(_section("Task records", _tasks(r)))
@@ -155,22 +239,41 @@ def render_html(parts: _Parts, title: str = "SPG run report") -> str:
 
 
 def write_report(
-    run_dir: str | Path, *, eval_report: EvalReport | None, library: Library | Mapping[str, Library],
-    curriculum_records: Sequence[Any] | None = None, timings: Mapping[str, float] | None = None,
-    pictures: Mapping[str, Path] | None = None, extra_sections: Sequence[ExtraSection] | None = None,
+    run_dir: str | Path,
+    *,
+    eval_report: EvalReport | None,
+    library: Library | Mapping[str, Library],
+    curriculum_records: Sequence[Any] | None = None,
+    timings: Mapping[str, float] | None = None,
+    pictures: Mapping[str, Path] | None = None,
+    extra_sections: Sequence[ExtraSection] | None = None,
     title: str = "SPG run report",
 ) -> Path:
     """Write run_dir/report.html (self-contained) and run_dir/report.json; return the HTML path."""
     out = Path(run_dir)
     out.mkdir(parents=True, exist_ok=True)
-    libs = (("", library),) if isinstance(library, Library) else tuple((f"Dataset {k}", v) for k, v in library.items())
-    parts = _Parts(eval_report, libs, tuple(curriculum_records or ()), tuple((timings or {}).items()),
-                   tuple((k, Path(v)) for k, v in (pictures or {}).items()), tuple(extra_sections or ()))
+    libs = (
+        (("", library),)
+        if isinstance(library, Library)
+        else tuple((f"Dataset {k}", v) for k, v in library.items())
+    )
+    parts = _Parts(
+        eval_report,
+        libs,
+        tuple(curriculum_records or ()),
+        tuple((timings or {}).items()),
+        tuple((k, Path(v)) for k, v in (pictures or {}).items()),
+        tuple(extra_sections or ()),
+    )
     path = out / "report.html"
     tmp = path.with_suffix(".html.tmp")
     tmp.write_text(render_html(parts, title), encoding="utf-8")
     tmp.replace(path)
     if eval_report is not None:
-        data = {"eval": eval_report.to_json(), "tables": tables_json(eval_report), "timings": dict(parts.timings)}
+        data = {
+            "eval": eval_report.to_json(),
+            "tables": tables_json(eval_report),
+            "timings": dict(parts.timings),
+        }
         (out / "report.json").write_text(json.dumps(data, indent=1, allow_nan=False), encoding="utf-8")
     return path

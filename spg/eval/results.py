@@ -1,4 +1,5 @@
 """Evaluation results: per-task records, per-concept accuracy, per-dataset/kind summaries (JSON-able)."""
+
 from __future__ import annotations
 
 import math
@@ -16,14 +17,14 @@ class EvalConfig:
     """Options of an evaluation run (see spg.eval.tasks for the seed scheme)."""
 
     physics: bool = True
-    per_size: int | None = None          # None: the dataset's default (I, II: 2; III: 1)
-    seed: int = 0                        # base seed of the test tasks, in [0, 1000)
+    per_size: int | None = None  # None: the dataset's default (I, II: 2; III: 1)
+    seed: int = 0  # base seed of the test tasks, in [0, 1000)
     n_distractors: int = 6
-    fast_path: bool = True               # skip physics when both lattice traces are identical
-    neural_execution: bool = False       # learned programs execute with the neural move_head (gold: analytic)
+    fast_path: bool = True  # skip physics when both lattice traces are identical
+    neural_execution: bool = False  # learned programs execute with the neural move_head (gold: analytic)
     accuracy_sizes: tuple[int, ...] = tuple(range(1, 11))
     accuracy_seeds: tuple[int, ...] = (0, 1)
-    concepts: tuple[str, ...] = ()       # () -> the paper's 15, in curriculum order
+    concepts: tuple[str, ...] = ()  # () -> the paper's 15, in curriculum order
     world: WorldConfig = field(default_factory=WorldConfig)
 
     def to_json(self) -> dict[str, object]:
@@ -49,8 +50,8 @@ class TaskRecord:
     iou: float | None
     mse_e3: float | None
     n_objects: int = 0
-    execution: str = "lattice"          # 'lattice' | 'physics' | 'fast-path' | 'none'
-    missing: bool = False               # the learned library has no such concept / no sketch
+    execution: str = "lattice"  # 'lattice' | 'physics' | 'fast-path' | 'none'
+    missing: bool = False  # the learned library has no such concept / no sketch
     learned_error: str = ""
     gold_error: str = ""
     note: str = ""
@@ -108,14 +109,21 @@ class GroupSummary:
 
     def to_json(self) -> dict[str, object]:
         """JSON-serialisable form (NaN -> None)."""
+
         def clean(x: float | None) -> float | None:
             """NaN as None."""
             return None if x is None or (isinstance(x, float) and math.isnan(x)) else x
-        return {"dataset": self.dataset, "kind": self.kind, "accuracy": clean(self.accuracy),
-                "size_accuracy": clean(self.size_accuracy),
-                "iou": {"mean": clean(self.iou.mean), "se": clean(self.iou.se), "n": self.iou.n},
-                "mse_e3": {"mean": clean(self.mse_e3.mean), "se": clean(self.mse_e3.se), "n": self.mse_e3.n},
-                "n_tasks": self.n_tasks, "n_missing": self.n_missing}
+
+        return {
+            "dataset": self.dataset,
+            "kind": self.kind,
+            "accuracy": clean(self.accuracy),
+            "size_accuracy": clean(self.size_accuracy),
+            "iou": {"mean": clean(self.iou.mean), "se": clean(self.iou.se), "n": self.iou.n},
+            "mse_e3": {"mean": clean(self.mse_e3.mean), "se": clean(self.mse_e3.se), "n": self.mse_e3.n},
+            "n_tasks": self.n_tasks,
+            "n_missing": self.n_missing,
+        }
 
 
 @dataclass(frozen=True)
@@ -145,22 +153,37 @@ class EvalReport:
     def to_json(self) -> dict[str, object]:
         """JSON-serialisable form of the whole report."""
         rd = {k: self.relative_decrease(k) for k in KINDS}
-        return {"config": self.config.to_json(), "datasets": list(self.datasets),
-                "physics_used": self.physics_used, "seconds": self.seconds, "notes": list(self.notes),
-                "summaries": [s.to_json() for s in self.summaries],
-                "relative_decrease_iou_percent": {k: (None if v is None or math.isnan(v) else v) for k, v in rd.items()},
-                "accuracies": [a.to_json() for a in self.accuracies],
-                "tasks": [t.to_json() for t in self.tasks]}
+        return {
+            "config": self.config.to_json(),
+            "datasets": list(self.datasets),
+            "physics_used": self.physics_used,
+            "seconds": self.seconds,
+            "notes": list(self.notes),
+            "summaries": [s.to_json() for s in self.summaries],
+            "relative_decrease_iou_percent": {
+                k: (None if v is None or math.isnan(v) else v) for k, v in rd.items()
+            },
+            "accuracies": [a.to_json() for a in self.accuracies],
+            "tasks": [t.to_json() for t in self.tasks],
+        }
 
 
-def summarise(dataset: str, kind: str, tasks: Iterable[TaskRecord],
-              accuracies: Iterable[ConceptAccuracy]) -> GroupSummary:
+def summarise(
+    dataset: str, kind: str, tasks: Iterable[TaskRecord], accuracies: Iterable[ConceptAccuracy]
+) -> GroupSummary:
     """Aggregate one dataset x kind."""
     ts = [t for t in tasks if t.dataset == dataset and t.kind == kind]
     scored = [t for t in ts if t.scored]
     accs = [a for a in accuracies if a.dataset == dataset and a.kind == kind]
     acc = sum(a.correct for a in accs) / len(accs) if accs else None
     size_acc = sum(a.accuracy for a in accs) / len(accs) if accs else None
-    return GroupSummary(dataset, kind, acc, size_acc, mean_se(t.iou for t in scored if t.iou is not None),
-                        mean_se(t.mse_e3 for t in scored if t.mse_e3 is not None), len(ts),
-                        sum(1 for t in ts if t.missing))
+    return GroupSummary(
+        dataset,
+        kind,
+        acc,
+        size_acc,
+        mean_se(t.iou for t in scored if t.iou is not None),
+        mean_se(t.mse_e3 for t in scored if t.mse_e3 is not None),
+        len(ts),
+        sum(1 for t in ts if t.missing),
+    )

@@ -3,6 +3,7 @@
 Each table is data (`PaperTable`), rendered as a rich table, markdown, HTML or JSON.
 Rows from the paper are marked "reported"; ours "measured".
 """
+
 from __future__ import annotations
 
 import html
@@ -42,10 +43,22 @@ class PaperTable:
 
     def to_json(self) -> dict[str, object]:
         """JSON-serialisable form."""
-        return {"key": self.key, "title": self.title, "groups": [list(g) for g in self.groups],
-                "columns": list(self.columns), "note": self.note,
-                "rows": [{"model": r.model, "source": r.source, "cells": list(r.cells),
-                          "values": [None if v is None or math.isnan(v) else v for v in r.values]} for r in self.rows]}
+        return {
+            "key": self.key,
+            "title": self.title,
+            "groups": [list(g) for g in self.groups],
+            "columns": list(self.columns),
+            "note": self.note,
+            "rows": [
+                {
+                    "model": r.model,
+                    "source": r.source,
+                    "cells": list(r.cells),
+                    "values": [None if v is None or math.isnan(v) else v for v in r.values],
+                }
+                for r in self.rows
+            ],
+        }
 
 
 def _f(x: float | None, digits: int = 2) -> str:
@@ -64,7 +77,7 @@ def _reported(model: str, nums: tuple[float, ...], fmt: tuple[str, ...]) -> Row:
     for f in fmt:
         if f == "pm":
             cells.append(_pm(nums[i], nums[i + 1]))
-            vals.extend(nums[i:i + 2])
+            vals.extend(nums[i : i + 2])
             i += 2
         else:
             cells.append(_f(nums[i]))
@@ -99,8 +112,14 @@ def table1(report: EvalReport | None) -> PaperTable:
     rows = [_measured([_f(_acc(s)), _f(_acc(c))], [_acc(s), _acc(c)])]
     rows += [_reported(m, v, ("n", "n")) for m, v in paper.PROGRAM_ACCURACY.items()]
     rows += [Row(m, (NA, NA), (None, None), "reported") for m in paper.PROGRAM_ACCURACY_NOT_APPLICABLE]
-    return PaperTable("table1", "Table 1: Program Accuracy (Dataset I)", (), ("Simple", "Complex"), tuple(rows),
-                      "Measured: a concept counts as correct when it builds the gold structure at every size 1..10.")
+    return PaperTable(
+        "table1",
+        "Table 1: Program Accuracy (Dataset I)",
+        (),
+        ("Simple", "Complex"),
+        tuple(rows),
+        "Measured: a concept counts as correct when it builds the gold structure at every size 1..10.",
+    )
 
 
 def table2(report: EvalReport | None) -> PaperTable:
@@ -110,8 +129,13 @@ def table2(report: EvalReport | None) -> PaperTable:
     cells = [_pm(nums[0], nums[1]), _pm(nums[2], nums[3]), _pm(nums[4], nums[5]), _pm(nums[6], nums[7])]
     rows = [_measured(cells, nums)]
     rows += [_reported(m, a + b, ("pm",) * 4) for m, (a, b) in paper.IN_DISTRIBUTION.items()]
-    return PaperTable("table2", "Table 2: In-distribution Performance (Mean ± Std-error)",
-                      (("Simple", 2), ("Complex", 2)), ("IoU", "MSE (1e-3)", "IoU", "MSE (1e-3)"), tuple(rows))
+    return PaperTable(
+        "table2",
+        "Table 2: In-distribution Performance (Mean ± Std-error)",
+        (("Simple", 2), ("Complex", 2)),
+        ("IoU", "MSE (1e-3)", "IoU", "MSE (1e-3)"),
+        tuple(rows),
+    )
 
 
 def table3(report: EvalReport | None) -> PaperTable:
@@ -123,9 +147,14 @@ def table3(report: EvalReport | None) -> PaperTable:
         vals += [_iou(s)[0], rd, _mse(s)[0]]
     rows = [_measured([_f(v) for v in vals], vals)]
     rows += [_reported(m, a + b, ("n",) * 6) for m, (a, b) in paper.OUT_OF_DISTRIBUTION.items()]
-    return PaperTable("table3", "Table 3: OOD Performance (Dataset III)", (("Simple", 3), ("Complex", 3)),
-                      ("IoU", "R.D%", "MSE", "IoU", "R.D%", "MSE"), tuple(rows),
-                      "R.D% is the relative decrease in IoU from Table 2. MSE is in 1e-3 units.")
+    return PaperTable(
+        "table3",
+        "Table 3: OOD Performance (Dataset III)",
+        (("Simple", 3), ("Complex", 3)),
+        ("IoU", "R.D%", "MSE", "IoU", "R.D%", "MSE"),
+        tuple(rows),
+        "R.D% is the relative decrease in IoU from Table 2. MSE is in 1e-3 units.",
+    )
 
 
 def table4(report: EvalReport | None) -> PaperTable:
@@ -136,9 +165,14 @@ def table4(report: EvalReport | None) -> PaperTable:
         vals += [_acc(s), _iou(s)[0], _mse(s)[0]]
     rows = [_measured([_f(v) for v in vals], vals)]
     rows += [_reported(m, a + b, ("n",) * 6) for m, (a, b) in paper.REVERSED_NAMES.items()]
-    return PaperTable("table4", "Table 4: Perf. on Dataset II with Reversed Names", (("Simple", 3), ("Complex", 3)),
-                      ("Acc.", "IoU", "MSE", "Acc.", "IoU", "MSE"), tuple(rows),
-                      "Acc. is program accuracy, MSE in 1e-3 units.")
+    return PaperTable(
+        "table4",
+        "Table 4: Perf. on Dataset II with Reversed Names",
+        (("Simple", 3), ("Complex", 3)),
+        ("Acc.", "IoU", "MSE", "Acc.", "IoU", "MSE"),
+        tuple(rows),
+        "Acc. is program accuracy, MSE in 1e-3 units.",
+    )
 
 
 def paper_tables(report: EvalReport | None) -> tuple[PaperTable, ...]:
@@ -178,14 +212,24 @@ def html_table(t: PaperTable) -> str:
     e = html.escape
     parts = [f'<table class="paper"><caption>{e(t.title)}</caption><thead>']
     if t.groups:
-        parts.append('<tr><th rowspan="2">Model</th>' + "".join(f'<th colspan="{n}">{e(g)}</th>' for g, n in t.groups)
-                     + '<th rowspan="2">source</th></tr><tr>' + "".join(f"<th>{e(c)}</th>" for c in t.columns) + "</tr>")
+        parts.append(
+            '<tr><th rowspan="2">Model</th>'
+            + "".join(f'<th colspan="{n}">{e(g)}</th>' for g, n in t.groups)
+            + '<th rowspan="2">source</th></tr><tr>'
+            + "".join(f"<th>{e(c)}</th>" for c in t.columns)
+            + "</tr>"
+        )
     else:
-        parts.append("<tr><th>Model</th>" + "".join(f"<th>{e(c)}</th>" for c in t.columns) + "<th>source</th></tr>")
+        parts.append(
+            "<tr><th>Model</th>" + "".join(f"<th>{e(c)}</th>" for c in t.columns) + "<th>source</th></tr>"
+        )
     parts.append("</thead><tbody>")
     for r in t.rows:
-        parts.append(f'<tr class="{r.source}"><td>{e(r.model)}</td>' + "".join(f"<td>{e(c)}</td>" for c in r.cells)
-                     + f"<td>{e(r.source)}</td></tr>")
+        parts.append(
+            f'<tr class="{r.source}"><td>{e(r.model)}</td>'
+            + "".join(f"<td>{e(c)}</td>" for c in r.cells)
+            + f"<td>{e(r.source)}</td></tr>"
+        )
     parts.append("</tbody></table>")
     if t.note:
         parts.append(f'<p class="note">{e(t.note)}</p>')

@@ -11,6 +11,7 @@ with small user seeds (``spg demos generate --seed S``: S, S+1, ...; always belo
 ``default_rng(S)``-style generators, so test scenes are disjoint from learning scenes twice
 over: by the integer range and by the seed-sequence entropy (a list, tagged ``EVAL_STREAM``).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -68,9 +69,17 @@ class EvalTask:
     def to_json(self) -> dict[str, object]:
         """JSON-serialisable form."""
         t = self.task
-        return {"dataset": self.dataset, "paper_concept": self.paper_concept, "name": t.concept,
-                "sizes": list(t.sizes), "color": t.color, "shape": t.shape,
-                "instruction": self.instruction, "seed": self.seed, "kind": self.kind}
+        return {
+            "dataset": self.dataset,
+            "paper_concept": self.paper_concept,
+            "name": t.concept,
+            "sizes": list(t.sizes),
+            "color": t.color,
+            "shape": t.shape,
+            "instruction": self.instruction,
+            "seed": self.seed,
+            "kind": self.kind,
+        }
 
 
 def concept_kind(paper_concept: str) -> str:
@@ -103,8 +112,14 @@ def task_seed(dataset: str, concept_index: int, size: int, k: int, base_seed: in
         raise TaskError(f"scene index {k} out of range (at most {MAX_PER_SIZE} scenes per size)")
     if not 0 <= base_seed < 1000 or not 0 <= concept_index < 100 or not 0 <= size < 20:
         raise TaskError("base seed must be in [0, 1000), concept index < 100, size < 20")
-    return (EVAL_SEED_BASE + base_seed * 10**6 + DATASETS.index(dataset) * 10**5
-            + concept_index * 10**3 + size * MAX_PER_SIZE + k)
+    return (
+        EVAL_SEED_BASE
+        + base_seed * 10**6
+        + DATASETS.index(dataset) * 10**5
+        + concept_index * 10**3
+        + size * MAX_PER_SIZE
+        + k
+    )
 
 
 def is_eval_seed(seed: int) -> bool:
@@ -112,8 +127,9 @@ def is_eval_seed(seed: int) -> bool:
     return seed >= EVAL_SEED_BASE
 
 
-def make_task(dataset: str, paper_concept: str, size: int, k: int, base_seed: int = 0,
-              concept_index: int | None = None) -> EvalTask:
+def make_task(
+    dataset: str, paper_concept: str, size: int, k: int, base_seed: int = 0, concept_index: int | None = None
+) -> EvalTask:
     """One task: random block kind, and an instruction phrased by instruction_for."""
     index = CURRICULUM.index(paper_concept) if concept_index is None else concept_index
     seed = task_seed(dataset, index, size, k, base_seed)
@@ -124,8 +140,11 @@ def make_task(dataset: str, paper_concept: str, size: int, k: int, base_seed: in
 
 
 def dataset_tasks(
-    dataset: str, per_size: int | None = None, base_seed: int = 0,
-    concepts: Iterable[str] = CURRICULUM, sizes: Sequence[int] | None = None,
+    dataset: str,
+    per_size: int | None = None,
+    base_seed: int = 0,
+    concepts: Iterable[str] = CURRICULUM,
+    sizes: Sequence[int] | None = None,
 ) -> tuple[EvalTask, ...]:
     """Every concept x every size of the dataset x `per_size` fresh scenes (defaults per dataset)."""
     if dataset not in DATASETS:
@@ -135,13 +154,17 @@ def dataset_tasks(
         raise TaskError(f"per_size must be at least 1, got {n}")
     out = []
     for concept in concepts:
-        for size in (DATASET_SIZES[dataset] if sizes is None else sizes):
+        for size in DATASET_SIZES[dataset] if sizes is None else sizes:
             out.extend(make_task(dataset, concept, size, k, base_seed) for k in range(n))
     return tuple(out)
 
 
-def all_tasks(datasets: Iterable[str] = DATASETS, per_size: int | None = None, base_seed: int = 0,
-              concepts: Iterable[str] = CURRICULUM) -> tuple[EvalTask, ...]:
+def all_tasks(
+    datasets: Iterable[str] = DATASETS,
+    per_size: int | None = None,
+    base_seed: int = 0,
+    concepts: Iterable[str] = CURRICULUM,
+) -> tuple[EvalTask, ...]:
     """Tasks of several datasets, in dataset order."""
     names = tuple(concepts)
     return tuple(t for d in datasets for t in dataset_tasks(d, per_size, base_seed, names))

@@ -3,6 +3,7 @@
 Both programs run on the same fresh lattice scenes for every size; a size matches when the
 multisets of placed cells (with their support flags) are identical for every seed.
 """
+
 from __future__ import annotations
 
 import itertools
@@ -59,13 +60,20 @@ class _Scene:
     start: tuple[float, float, float]
 
 
-def _cells(concepts: Mapping[str, ConceptDef], call: str, scene: _Scene | None, world: WorldConfig) -> tuple[list[tuple[Cell, bool]], str]:
+def _cells(
+    concepts: Mapping[str, ConceptDef], call: str, scene: _Scene | None, world: WorldConfig
+) -> tuple[list[tuple[Cell, bool]], str]:
     """Cells (with support flags) a call fills on a scene; an unlimited one when scene is None."""
     if scene is None:
         builder = LatticeBuilder.unlimited(world.edge)
     else:
-        builder = LatticeBuilder(list(scene.objects), dict(scene.positions), scene.start, world.edge,
-                                 (world.table_half_x, world.table_half_y))
+        builder = LatticeBuilder(
+            list(scene.objects),
+            dict(scene.positions),
+            scene.start,
+            world.edge,
+            (world.table_half_x, world.table_half_y),
+        )
     interp = Interpreter(concepts, builder)
     try:
         trace = interp.run(parse_call(call, concepts))
@@ -127,8 +135,15 @@ def program_accuracy(
         match, n_learned, n_ref, missing, extra, error = True, 0, len(footprint), (), (), ref_error
         for seed in seeds:
             scene = _fresh_scene(np.random.default_rng([seed, *sz]), [c for c, _ in footprint], world)
-            ref, ref_err = _cells(ref_concepts, TaskSpec(reference.name, sz, scene.color, scene.shape).call_text(), scene, world)
-            got, got_err = _cells(learned_concepts, TaskSpec(learned.name, sz, scene.color, scene.shape).call_text(), scene, world)
+            ref, ref_err = _cells(
+                ref_concepts, TaskSpec(reference.name, sz, scene.color, scene.shape).call_text(), scene, world
+            )
+            got, got_err = _cells(
+                learned_concepts,
+                TaskSpec(learned.name, sz, scene.color, scene.shape).call_text(),
+                scene,
+                world,
+            )
             if Counter(ref) != Counter(got) or bool(ref_err) != bool(got_err):
                 match = False
                 n_learned, n_ref = len(got), len(ref)

@@ -1,4 +1,5 @@
 """Write a generalised form (GLins in the sizes and loop indices) as SPG program text."""
+
 from __future__ import annotations
 
 from collections import defaultdict
@@ -44,7 +45,9 @@ def observe(form: Form, sizes_list: Sequence[Sizes], limit: int = 20000) -> Obse
     return obs
 
 
-def terms(glin: GLin, size_names: Sequence[str], loop_names: Sequence[str]) -> list[tuple[int, tuple[str, ...]]]:
+def terms(
+    glin: GLin, size_names: Sequence[str], loop_names: Sequence[str]
+) -> list[tuple[int, tuple[str, ...]]]:
     """The monomials (coefficient, names) of a generalised Lin."""
     out: dict[tuple[str, ...], int] = {}
     for slot, aff in enumerate(glin):
@@ -53,7 +56,10 @@ def terms(glin: GLin, size_names: Sequence[str], loop_names: Sequence[str]) -> l
         for b, name in zip(aff[1:], size_names):
             mono = (name,) + var
             out[mono] = out.get(mono, 0) + b
-    order = {m: (0 if m and m[0] in size_names and len(m) == 1 else 1 if len(m) == 2 else 2 if m else 3) for m in out}
+    order = {
+        m: (0 if m and m[0] in size_names and len(m) == 1 else 1 if len(m) == 2 else 2 if m else 3)
+        for m in out
+    }
     return sorted(((c, m) for m, c in out.items() if c != 0), key=lambda t: order[t[1]])
 
 
@@ -106,7 +112,9 @@ class _Writer:
             ts = terms(((glin[0][0] + delta,) + glin[0][1:],) + tuple(glin[1:]), self.size_names, loops)
         return render(ts)
 
-    def block(self, nodes: Sequence[Node], loops: list[str], path: Path, depth: int, top: bool, offset: int = 0) -> None:
+    def block(
+        self, nodes: Sequence[Node], loops: list[str], path: Path, depth: int, top: bool, offset: int = 0
+    ) -> None:
         """Emit statements for a node sequence at an indentation depth."""
         for idx, n in enumerate(nodes, start=offset):
             pad = INDENT * depth
@@ -128,8 +136,11 @@ class _Writer:
     def loop(self, n: Loop, loops: list[str], path: Path, depth: int, tail: bool, after: Node | None) -> None:
         """Emit a for-loop; the omitted tail of the final iteration goes under an `if` unless moot."""
         omitted = n.body[len(n.body) - n.omit :] if n.omit else ()
-        moot = tail or (all(isinstance(x, Tok) and x.kind == SHIFT for x in omitted)
-                        and isinstance(after, Tok) and after.kind == RESET)
+        moot = tail or (
+            all(isinstance(x, Tok) and x.kind == SHIFT for x in omitted)
+            and isinstance(after, Tok)
+            and after.kind == RESET
+        )
         guard = bool(omitted) and not moot
         name = self.free[len(loops)] if (guard or _uses(n.body, len(loops) + 1)) else "_"
         pad = INDENT * depth

@@ -3,6 +3,7 @@
 Every slot of every Lin (a loop-index coefficient or a constant) becomes an integer affine
 function of the size argument(s): `Aff = (a, b_1, ..., b_K)` meaning a + b_1*n_1 + ... + b_K*n_K.
 """
+
 from __future__ import annotations
 
 import itertools
@@ -20,7 +21,9 @@ MAX_COEF = 3
 def _coef_vectors(k: int) -> tuple[tuple[int, ...], ...]:
     """Candidate size coefficients, simplest first (fewest non-zeros, smallest magnitudes)."""
     vecs = itertools.product(range(-MAX_COEF, MAX_COEF + 1), repeat=k)
-    return tuple(sorted(vecs, key=lambda b: (sum(x != 0 for x in b), sum(abs(x) for x in b), [-x for x in b])))
+    return tuple(
+        sorted(vecs, key=lambda b: (sum(x != 0 for x in b), sum(abs(x) for x in b), [-x for x in b]))
+    )
 
 
 def fit_affine(values: Sequence[int], sizes: Sequence[Sizes]) -> Aff | None:

@@ -5,10 +5,11 @@ body's trailing shift. Loops are rolled bottom-up (inner loops first), so nested
 when whole iterations of an outer loop repeat; a lone token sequence that equals a one-iteration
 instance of a loop found elsewhere can be "lifted" into that loop so it lines up.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Iterable, Sequence, Union
+from typing import Iterable, Sequence
 
 from spg.generalize.tokens import CALL, RESET, SHIFT, STORE, Lin, Tok
 
@@ -24,11 +25,11 @@ class Loop:
     """`for v in range(count)` over body; the final iteration skips the last `omit` (non-placing) nodes."""
 
     count: Lin
-    body: tuple["Node", ...]
+    body: tuple[Node, ...]
     omit: int = 0
 
 
-Node = Union[Tok, Loop]
+Node = Tok | Loop
 Form = tuple[Node, ...]
 
 
@@ -202,7 +203,7 @@ def _lifted(ref: Loop, plain: Sequence[Node]) -> Loop:
     """A count-1 loop with ref's body: numbers from `plain`, slopes and omitted shift from ref."""
     ref_lins = numbers(ref.body)
     lins = [(lin[0], ref_lins[f][1]) + lin[1:] for f, lin in enumerate(numbers(plain))]
-    lins.extend(ref_lins[len(lins):])
+    lins.extend(ref_lins[len(lins) :])
     return Loop((1,) + ref.count[1:], rebuild(ref.body, lins), ref.omit)
 
 

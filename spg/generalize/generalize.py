@@ -6,6 +6,7 @@ bad demonstration of three or more (the worst one is left out of the mean). The 
 best robust score, then programs using all their size parameters, the better full mean, fewer
 AST nodes, more library calls, and proposal order.
 """
+
 from __future__ import annotations
 
 import ast
@@ -40,8 +41,14 @@ class VerifiedProgram:
 
     def sort_key(self) -> tuple:
         """Smaller is better: the fixed tie-breaking order."""
-        return (-round(self.score, 6), not self.uses_sizes, -round(self.mean_score, 6),
-                self.ast_nodes, -self.library_calls, self.proposal_index)
+        return (
+            -round(self.score, 6),
+            not self.uses_sizes,
+            -round(self.mean_score, 6),
+            self.ast_nodes,
+            -self.library_calls,
+            self.proposal_index,
+        )
 
 
 @dataclass(frozen=True)
@@ -71,8 +78,13 @@ def robust_score(scores: Sequence[float]) -> float:
 
 def _library_calls(concept: ConceptDef, library: Mapping[str, ConceptDef]) -> int:
     """Number of calls to library concepts in a concept's body."""
-    return sum(isinstance(n, ast.Call) and isinstance(n.func, ast.Name) and n.func.id in library
-               and n.func.id != concept.name for n in ast.walk(concept.node))
+    return sum(
+        isinstance(n, ast.Call)
+        and isinstance(n.func, ast.Name)
+        and n.func.id in library
+        and n.func.id != concept.name
+        for n in ast.walk(concept.node)
+    )
 
 
 def _uses_sizes(concept: ConceptDef) -> bool:
@@ -105,13 +117,24 @@ def verify(
     """Run a validated concept on every demonstration and score it."""
     concepts = {**library, concept.name: concept}
     steps = [placement_steps(d) for d in demos] if steps is None else steps
-    details = tuple(run_on_demo(concepts, concept.name, t, d, config, s) for d, t, s in zip(demos, tasks, steps))
+    details = tuple(
+        run_on_demo(concepts, concept.name, t, d, config, s) for d, t, s in zip(demos, tasks, steps)
+    )
     scores = tuple(s.score for s in details)
     return VerifiedProgram(
-        name=concept.name, source=concept.source, params=concept.params, scores=scores,
-        score=robust_score(scores), mean_score=sum(scores) / max(len(scores), 1), plans=plans,
-        ast_nodes=sum(1 for _ in ast.walk(concept.node)), library_calls=_library_calls(concept, library),
-        uses_sizes=_uses_sizes(concept), proposal_index=index, details=details, concept=concept,
+        name=concept.name,
+        source=concept.source,
+        params=concept.params,
+        scores=scores,
+        score=robust_score(scores),
+        mean_score=sum(scores) / max(len(scores), 1),
+        plans=plans,
+        ast_nodes=sum(1 for _ in ast.walk(concept.node)),
+        library_calls=_library_calls(concept, library),
+        uses_sizes=_uses_sizes(concept),
+        proposal_index=index,
+        details=details,
+        concept=concept,
     )
 
 
@@ -133,7 +156,11 @@ def generalize(
     if not (len(demos) == len(plans_per_demo) == len(tasks)):
         raise ValueError("generalize needs one task and one list of plans per demonstration")
     arity = len(tasks[0].sizes) if tasks else 1
-    names = tuple(size_params) if size_params else (("n",) if arity == 1 else tuple(f"n{i + 1}" for i in range(arity)))
+    names = (
+        tuple(size_params)
+        if size_params
+        else (("n",) if arity == 1 else tuple(f"n{i + 1}" for i in range(arity)))
+    )
     bundle = [DemoPlans(d, t, tuple(p)) for d, t, p in zip(demos, tasks, plans_per_demo)]
     steps = [placement_steps(d) for d in demos]
     tried = valid = 0
@@ -152,10 +179,14 @@ def generalize(
     best = results[0] if results else None
     if best is None:
         return GeneralizeResult(None, tried, valid, False, "no valid candidate program was proposed", ())
-    outliers = tuple(i for i, s in enumerate(best.scores) if s < threshold or s < best.score - disagree_margin)
+    outliers = tuple(
+        i for i, s in enumerate(best.scores) if s < threshold or s < best.score - disagree_margin
+    )
     passed = best.score >= threshold
     reason = ""
     if not passed:
         per_demo = ", ".join(f"{s:.3f}" for s in best.scores)
-        reason = f"best candidate scored {best.score:.3f} < threshold {threshold} (per demonstration: {per_demo})"
+        reason = (
+            f"best candidate scored {best.score:.3f} < threshold {threshold} (per demonstration: {per_demo})"
+        )
     return GeneralizeResult(best, tried, valid, passed, reason, outliers, tuple(results[:keep_ranked]))

@@ -3,6 +3,7 @@
 A proposer only proposes; `spg.generalize.generalize` validates and verifies every candidate by
 execution, so an LLM backend can plug in behind the same `Proposer` protocol.
 """
+
 from __future__ import annotations
 
 import itertools

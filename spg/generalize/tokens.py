@@ -3,6 +3,7 @@
 Consecutive moves collapse into one integer shift vector (so their order does not matter),
 shifts that a `reset_head` or the end of the plan makes irrelevant are dropped.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -105,7 +106,9 @@ def token_variants(tokens: Sequence[Tok], units: frozenset[str]) -> list[tuple[T
     """The plan as given, with unit calls of size 1 read as keeps, and keeps read as unit calls."""
     raw = tuple(tokens)
     out = [raw]
-    as_keep = tuple(Tok(KEEP) if t.kind == CALL and t.name in units and t.fields == ((1,),) else t for t in raw)
+    as_keep = tuple(
+        Tok(KEEP) if t.kind == CALL and t.name in units and t.fields == ((1,),) else t for t in raw
+    )
     out.append(as_keep)
     for name in dict.fromkeys(t.name for t in raw if t.kind == CALL and t.name in units):
         out.append(tuple(call_tok(name, (1,)) if t.kind == KEEP else t for t in as_keep))

@@ -4,6 +4,7 @@
 become `MakeConcept` actions, other concept calls are inlined between store_head/reset_head
 (the head restore of a call). Used to test the generaliser without a planner.
 """
+
 from __future__ import annotations
 
 from typing import Any, Iterable, Mapping, Sequence
@@ -16,7 +17,9 @@ from spg.world.lattice import Cell, LatticeBuilder
 class _TracingInterpreter(Interpreter):
     """An interpreter that records the plan actions of the traced (depth-1) program."""
 
-    def __init__(self, concepts: Mapping[str, ConceptDef], builder: LatticeBuilder, macros: frozenset[str]) -> None:
+    def __init__(
+        self, concepts: Mapping[str, ConceptDef], builder: LatticeBuilder, macros: frozenset[str]
+    ) -> None:
         """Trace on `builder`; calls to `macros` are recorded as macro actions."""
         super().__init__(concepts, builder)
         self.macros = macros
@@ -39,7 +42,11 @@ class _TracingInterpreter(Interpreter):
             self.actions.append(ResetHead())
         elif name in self.concepts:
             if name in self.macros:
-                sizes = [a for a in list(args) + list(kwargs.values()) if isinstance(a, int) and not isinstance(a, bool)]
+                sizes = [
+                    a
+                    for a in list(args) + list(kwargs.values())
+                    if isinstance(a, int) and not isinstance(a, bool)
+                ]
                 self.actions.append(MakeConcept(name, sizes[0]))
                 self.quiet += 1
                 try:
@@ -54,7 +61,11 @@ class _TracingInterpreter(Interpreter):
 
 
 def macro_plan(
-    concepts: Mapping[str, ConceptDef], name: str, sizes: Sequence[int], macros: Iterable[str] = (), edge: float = 0.05
+    concepts: Mapping[str, ConceptDef],
+    name: str,
+    sizes: Sequence[int],
+    macros: Iterable[str] = (),
+    edge: float = 0.05,
 ) -> Plan:
     """The plan of `name(sizes)`: top-level steps, calls to `macros` as macro actions."""
     builder = LatticeBuilder.unlimited(edge)
@@ -65,7 +76,9 @@ def macro_plan(
     return Plan(tuple(interp.actions), float(n), n, n)
 
 
-def placed_cells(concepts: Mapping[str, ConceptDef], name: str, sizes: Sequence[int], edge: float = 0.05) -> list[Cell]:
+def placed_cells(
+    concepts: Mapping[str, ConceptDef], name: str, sizes: Sequence[int], edge: float = 0.05
+) -> list[Cell]:
     """Lattice cells (relative to the start) that `name(sizes)` fills, in placement order."""
     builder = LatticeBuilder.unlimited(edge)
     args = ", ".join(str(s) for s in sizes)
@@ -81,10 +94,14 @@ def cells_plan(cells: Sequence[Cell]) -> Plan | None:
         d = [c - h for c, h in zip(cell, here)]
         if d[2] < 0:
             return None
-        for axis, (pos, neg) in enumerate(((Direction.RIGHT, Direction.LEFT), (Direction.BACK, Direction.FRONT), (Direction.TOP, Direction.TOP))):
+        for axis, (pos, neg) in enumerate(
+            (
+                (Direction.RIGHT, Direction.LEFT),
+                (Direction.BACK, Direction.FRONT),
+                (Direction.TOP, Direction.TOP),
+            )
+        ):
             actions.extend([MoveHead(pos if d[axis] > 0 else neg)] * abs(d[axis]))
         actions.append(KeepAtHead())
         here = cell
     return Plan(tuple(actions), float(len(cells)), len(cells), len(cells))
-
-

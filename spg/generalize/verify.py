@@ -4,6 +4,7 @@ The candidate runs on the analytic lattice world built from the demonstration's 
 (objects, positions, head start); its placements, in order, are compared step by step with the
 boxes the demonstration placed (`placement_steps`), by depth-aware box IoU.
 """
+
 from __future__ import annotations
 
 import itertools
@@ -48,7 +49,9 @@ def scene_builder(demo: Demonstration, world: WorldConfig) -> LatticeBuilder:
     """A lattice world holding the demonstration's initial objects, with its head start."""
     objs = [ObjectInfo(o.id, o.color, o.shape) for o in demo.initial.objects]
     positions = {o.id: o.pose.position for o in demo.initial.objects}
-    return LatticeBuilder(objs, positions, demo.start_head, demo.edge, (world.table_half_x, world.table_half_y))
+    return LatticeBuilder(
+        objs, positions, demo.start_head, demo.edge, (world.table_half_x, world.table_half_y)
+    )
 
 
 def _credit(sim: float, full: float) -> float:
@@ -62,14 +65,19 @@ def _best_matching(got: list[tuple[Box, bool]], want: list[Box], edge: float, fu
         return 0.0
     best = 0.0
     for perm in itertools.permutations(range(len(got)), min(len(got), len(want))):
-        total = sum(_credit(box_similarity(got[g][0], want[w], edge), full) if got[g][1] else 0.0
-                    for w, g in enumerate(perm))
+        total = sum(
+            _credit(box_similarity(got[g][0], want[w], edge), full) if got[g][1] else 0.0
+            for w, g in enumerate(perm)
+        )
         best = max(best, total)
     return best
 
 
 def score_placements(
-    placed: list[tuple[Box, bool]], demo: Demonstration, full_credit: float, steps: list[list[Box]] | None = None
+    placed: list[tuple[Box, bool]],
+    demo: Demonstration,
+    full_credit: float,
+    steps: list[list[Box]] | None = None,
 ) -> DemoScore:
     """Compare executed (box, supported) placements in order with the demonstration's steps."""
     steps = placement_steps(demo) if steps is None else steps

@@ -1,9 +1,17 @@
 """The SPG program language: parsing, validation and interpretation."""
+
 from spg.lang.errors import ExecutionError, ProgramError
 from spg.lang.interpreter import Interpreter, InterpreterConfig, ObjSet
 from spg.lang.program import CallExpr, ConceptDef, parse_call, parse_program
 
 __all__ = [
-    "CallExpr", "ConceptDef", "ExecutionError", "Interpreter", "InterpreterConfig", "ObjSet",
-    "ProgramError", "parse_call", "parse_program",
+    "CallExpr",
+    "ConceptDef",
+    "ExecutionError",
+    "Interpreter",
+    "InterpreterConfig",
+    "ObjSet",
+    "ProgramError",
+    "parse_call",
+    "parse_program",
 ]

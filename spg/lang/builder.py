@@ -1,4 +1,5 @@
 """The interface the interpreter builds through: a simulator, or the abstract model of the planner."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass

@@ -1,4 +1,5 @@
 """Errors of the program language: one line each, with the line number where there is one."""
+
 from __future__ import annotations
 
 from spg.core.errors import SpgError

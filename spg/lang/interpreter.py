@@ -1,4 +1,5 @@
 """The SPG interpreter: walks validated program ASTs over a Builder, with a step limit."""
+
 from __future__ import annotations
 
 import ast
@@ -31,8 +32,10 @@ Selector = Callable[[Sequence[ObjectInfo], Any, Any], list[int]]
 
 def symbolic_filter(objects: Sequence[ObjectInfo], color: Any, shape: Any) -> list[int]:
     """filter(color, shape) over symbolic attributes; 'any'/None matches everything."""
+
     def ok(value: str, want: Any) -> bool:
         return want in ANY_WORDS or value == want or (want == "die" and value == "dice")
+
     return [o.id for o in objects if ok(o.color, color) and ok(o.shape, shape)]
 
 
@@ -210,7 +213,9 @@ class Interpreter:
             self.depth -= 1
             if self.head != saved:
                 x, y, z = saved
-                self.trace.append(f"restore_head({x:.4f}, {y:.4f}, {z:.4f})  # end of {name}: back where the call began")
+                self.trace.append(
+                    f"restore_head({x:.4f}, {y:.4f}, {z:.4f})  # end of {name}: back where the call began"
+                )
             self.head = saved
         return None
 
@@ -275,7 +280,9 @@ def _prim_kwargs(name: str, kwargs: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def _bind(concept: ConceptDef, args: list[Any], kwargs: dict[str, Any], fail: Callable[[str], None]) -> dict[str, Any]:
+def _bind(
+    concept: ConceptDef, args: list[Any], kwargs: dict[str, Any], fail: Callable[[str], None]
+) -> dict[str, Any]:
     """Bind call arguments; the first (size) parameter also takes any unknown keyword (SPEC §2)."""
     params = concept.params
     if len(args) > len(params):
@@ -292,7 +299,7 @@ def _bind(concept: ConceptDef, args: list[Any], kwargs: dict[str, Any], fail: Ca
             fail(f"{concept.name}: parameter {target!r} given twice (keyword {key!r})")
         bound[target] = value
     defaults = concept.node.args.defaults
-    for param, default in zip(params[len(params) - len(defaults):], defaults):
+    for param, default in zip(params[len(params) - len(defaults) :], defaults):
         bound.setdefault(param, default.value)  # type: ignore[attr-defined]
     missing = [p for p in params if p not in bound]
     if missing:

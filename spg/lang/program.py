@@ -1,4 +1,5 @@
 """Parse and validate SPG programs: a whitelisted subset of Python syntax, never executed by Python."""
+
 from __future__ import annotations
 
 import ast
@@ -246,12 +247,19 @@ def parse_program(
     for node in tree.body:
         if isinstance(node, ast.FunctionDef):
             fns.append(node)
-        elif isinstance(node, ast.Expr) and isinstance(node.value, ast.Constant) and isinstance(node.value.value, str):
+        elif (
+            isinstance(node, ast.Expr)
+            and isinstance(node.value, ast.Constant)
+            and isinstance(node.value.value, str)
+        ):
             continue
         else:
             reason = _FORBIDDEN_WORDS.get(type(node), f"`{type(node).__name__}` at top level is not allowed")
-            raise ProgramError(f"{reason}; a program file holds only `def` concept definitions",
-                               getattr(node, "lineno", None), source)
+            raise ProgramError(
+                f"{reason}; a program file holds only `def` concept definitions",
+                getattr(node, "lineno", None),
+                source,
+            )
     if not fns:
         raise ProgramError("no concept definitions (`def name(size, objects): ...`) found", None, source)
     names = [fn.name for fn in fns]

@@ -1,4 +1,5 @@
 """Continual learning of the paper's curriculum: simple concepts first, each reusing the ones before."""
+
 from __future__ import annotations
 
 import time
@@ -8,8 +9,8 @@ from typing import Callable, Sequence
 
 from spg.concepts import CURRICULUM, reversed_name
 from spg.demos.schema import load_demonstration
-from spg.library.learner import LearnConfig, LearningError, LearnOutcome, find_demo_files, learn_concept
 from spg.lang.program import program_name
+from spg.library.learner import LearnConfig, LearningError, LearnOutcome, find_demo_files, learn_concept
 from spg.library.store import Library, load_library, save_library
 
 
@@ -51,7 +52,10 @@ class CurriculumConfig:
 
 
 def run_curriculum(
-    data_dir: Path, dataset: str, library_path: Path, config: CurriculumConfig = CurriculumConfig(),
+    data_dir: Path,
+    dataset: str,
+    library_path: Path,
+    config: CurriculumConfig = CurriculumConfig(),
     on_step: Callable[[ConceptRecord, int, int], None] | None = None,
 ) -> CurriculumReport:
     """Learn each concept in order from data_dir/<dataset>/<name>/; the library is saved after each.
@@ -68,8 +72,15 @@ def run_curriculum(
     for i, (paper_name, name) in enumerate(steps):
         if program_name(name) in library.names:
             entry = library.get(program_name(name))
-            rec = ConceptRecord(paper_name, name, True, entry.concept.source, entry.provenance.score or 0.0, 0.0,
-                                "already in the library")
+            rec = ConceptRecord(
+                paper_name,
+                name,
+                True,
+                entry.concept.source,
+                entry.provenance.score or 0.0,
+                0.0,
+                "already in the library",
+            )
         else:
             rec, library = _learn_one(data_dir / dataset / name, paper_name, name, library, config.learn)
             if rec.ok:
@@ -80,7 +91,9 @@ def run_curriculum(
     return CurriculumReport(dataset, tuple(records), time.perf_counter() - t0, str(library_path))
 
 
-def _learn_one(folder: Path, paper_name: str, name: str, library: Library, config: LearnConfig) -> tuple[ConceptRecord, Library]:
+def _learn_one(
+    folder: Path, paper_name: str, name: str, library: Library, config: LearnConfig
+) -> tuple[ConceptRecord, Library]:
     """Learn one concept; failures become records, never exceptions (the curriculum goes on)."""
     t = time.perf_counter()
     try:
@@ -93,4 +106,6 @@ def _learn_one(folder: Path, paper_name: str, name: str, library: Library, confi
         msg = f"the instructions name {outcome.entry.name!r}, expected {name!r}"
         return ConceptRecord(paper_name, name, False, "", 0.0, time.perf_counter() - t, msg), library
     library = library.with_entry(outcome.entry)
-    return ConceptRecord(paper_name, name, True, outcome.entry.concept.source, outcome.score, outcome.seconds), library
+    return ConceptRecord(
+        paper_name, name, True, outcome.entry.concept.source, outcome.score, outcome.seconds
+    ), library

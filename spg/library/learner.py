@@ -1,4 +1,5 @@
 """Learn one concept: Sketch each demonstration, Plan over the library, Generalize to a program."""
+
 from __future__ import annotations
 
 import dataclasses
@@ -75,7 +76,10 @@ class Attempt:
 
 
 def attempt_concept(
-    demos: Sequence[Demonstration], sketches: Sequence[Sketch], library: Library, config: LearnConfig,
+    demos: Sequence[Demonstration],
+    sketches: Sequence[Sketch],
+    library: Library,
+    config: LearnConfig,
     macros: Any = None,
 ) -> Attempt:
     """Plan every demonstration over the library (without the concept itself), then generalize."""
@@ -87,8 +91,14 @@ def attempt_concept(
     # never fire here: skip it rather than parse every instruction a second time.
     plan = dataclasses.replace(config.plan, check_instruction=False)
     plans = tuple(plan_demonstration(d, others, plan, macros) for d in demos)
-    result = generalize(name, list(demos), [p.plans for p in plans], others,
-                        [s.to_task() for s in sketches], threshold=config.threshold)
+    result = generalize(
+        name,
+        list(demos),
+        [p.plans for p in plans],
+        others,
+        [s.to_task() for s in sketches],
+        threshold=config.threshold,
+    )
     return Attempt(name, plans, result)
 
 
@@ -96,15 +106,20 @@ def entry_of(attempt: Attempt, sources: Sequence[str], config: LearnConfig) -> L
     """The library entry of a passed attempt, with its provenance."""
     best = attempt.result.best
     prov = Provenance(
-        origin="learned", demos=tuple(str(s) for s in sources),
-        plan=str(next((p for p in best.plans if p is not None), "")), score=round(best.score, 4),
-        search=f"{config.plan.variant}, {config.plan.expansions} expansions", created=now_iso(),
+        origin="learned",
+        demos=tuple(str(s) for s in sources),
+        plan=str(next((p for p in best.plans if p is not None), "")),
+        score=round(best.score, 4),
+        search=f"{config.plan.variant}, {config.plan.expansions} expansions",
+        created=now_iso(),
     )
     return LibraryEntry(best.concept, prov)
 
 
 def learn_concept(
-    demos: Sequence[Demonstration], library: Library, config: LearnConfig = LearnConfig(),
+    demos: Sequence[Demonstration],
+    library: Library,
+    config: LearnConfig = LearnConfig(),
     sources: Sequence[str] = (),
 ) -> LearnOutcome:
     """Learn the concept the demonstrations' instructions name, reusing the library."""
@@ -121,8 +136,13 @@ def learn_concept(
             f"could not learn {attempt.name!r}: {got} is below the threshold {config.threshold}{why}; "
             "the library was not changed"
         )
-    return LearnOutcome(entry_of(attempt, sources, config), best.score, attempt.plans,
-                        attempt.result.candidates_tried, time.perf_counter() - t0)
+    return LearnOutcome(
+        entry_of(attempt, sources, config),
+        best.score,
+        attempt.plans,
+        attempt.result.candidates_tried,
+        time.perf_counter() - t0,
+    )
 
 
 def find_demo_files(paths: Sequence[Path]) -> list[Path]:

@@ -1,9 +1,10 @@
 """The concept library: validated program text + signature + provenance, persisted atomically."""
+
 from __future__ import annotations
 
 import json
 from dataclasses import dataclass, field, replace
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import Iterable, Literal
 
@@ -98,15 +99,17 @@ class Library:
         for e in self.entries:
             if e.name == name:
                 return e
-        raise LibraryError(f"no concept {name!r} in the library (it has: {', '.join(self.names) or 'nothing'})")
+        raise LibraryError(
+            f"no concept {name!r} in the library (it has: {', '.join(self.names) or 'nothing'})"
+        )
 
-    def with_entry(self, entry: LibraryEntry) -> "Library":
+    def with_entry(self, entry: LibraryEntry) -> Library:
         """A library with this entry added, replacing a concept of the same name in place."""
         if entry.name in self.names:
             return Library(tuple(entry if e.name == entry.name else e for e in self.entries))
         return Library(self.entries + (entry,))
 
-    def restricted(self, names: Iterable[str]) -> "Library":
+    def restricted(self, names: Iterable[str]) -> Library:
         """Only the named concepts (and in library order)."""
         keep = set(names)
         return Library(tuple(e for e in self.entries if e.name in keep))
@@ -114,7 +117,7 @@ class Library:
 
 def now_iso() -> str:
     """Current UTC time, ISO-8601, seconds."""
-    return datetime.now(timezone.utc).replace(microsecond=0).isoformat()
+    return datetime.now(UTC).replace(microsecond=0).isoformat()
 
 
 def entries_from_source(
@@ -165,13 +168,17 @@ def load_library(path: str | Path, missing_ok: bool = False) -> Library:
 
 def library_model(library: Library) -> LibraryModel:
     """The pydantic model of a library (what is written to disk)."""
-    return LibraryModel(concepts=[
-        ConceptModel(
-            name=e.name, params=list(e.concept.params), source=e.concept.source,
-            provenance=ProvenanceModel(**{**e.provenance.__dict__, "demos": list(e.provenance.demos)}),
-        )
-        for e in library.entries
-    ])
+    return LibraryModel(
+        concepts=[
+            ConceptModel(
+                name=e.name,
+                params=list(e.concept.params),
+                source=e.concept.source,
+                provenance=ProvenanceModel(**{**e.provenance.__dict__, "demos": list(e.provenance.demos)}),
+            )
+            for e in library.entries
+        ]
+    )
 
 
 def save_library(library: Library, path: str | Path) -> None:

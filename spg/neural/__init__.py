@@ -5,17 +5,30 @@ pi_neural, the on-table classifier and the place-random VAE; `load_modules(out_d
 back (or raises CheckpointError); the adapters put them behind the planner's interfaces.
 Importing this package does not import torch; the names below load lazily.
 """
+
 from __future__ import annotations
 
 import importlib
 from typing import Any
 
 _EXPORTS = {
-    "CorpusConfig": "corpus", "CorpusError": "corpus", "TwinTowerCorpus": "corpus", "build_corpus": "corpus",
-    "load_corpus": "corpus", "PretrainConfig": "train", "PretrainReport": "train", "pretrain": "train",
-    "FitConfig": "fitting", "CheckpointError": "checkpoints", "NeuralModules": "checkpoints",
-    "load_modules": "checkpoints", "AnalyticHeadMover": "adapters", "AnalyticOnTable": "adapters",
-    "NeuralFreeSpaceSampler": "adapters", "NeuralHeadMover": "adapters", "NeuralOnTable": "adapters",
+    "CorpusConfig": "corpus",
+    "CorpusError": "corpus",
+    "TwinTowerCorpus": "corpus",
+    "build_corpus": "corpus",
+    "load_corpus": "corpus",
+    "PretrainConfig": "train",
+    "PretrainReport": "train",
+    "pretrain": "train",
+    "FitConfig": "fitting",
+    "CheckpointError": "checkpoints",
+    "NeuralModules": "checkpoints",
+    "load_modules": "checkpoints",
+    "AnalyticHeadMover": "adapters",
+    "AnalyticOnTable": "adapters",
+    "NeuralFreeSpaceSampler": "adapters",
+    "NeuralHeadMover": "adapters",
+    "NeuralOnTable": "adapters",
     "NeuralPolicy": "adapters",
 }
 __all__ = sorted(_EXPORTS)

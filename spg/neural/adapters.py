@@ -3,6 +3,7 @@
 World positions go through the camera into boxes, through the network, and back: every
 adapter speaks the same types as its analytic counterpart so the two can be swapped and compared.
 """
+
 from __future__ import annotations
 
 from contextlib import contextmanager
@@ -52,7 +53,7 @@ class NeuralHeadMover:
         self.model, self.world, self.camera = model.eval(), world, Camera(world.camera)
 
     @classmethod
-    def from_modules(cls, modules: NeuralModules) -> "NeuralHeadMover":
+    def from_modules(cls, modules: NeuralModules) -> NeuralHeadMover:
         """The mover of a loaded checkpoint set."""
         return cls(modules.action_simulator, modules.world)
 
@@ -83,7 +84,7 @@ class NeuralPolicy:
         self.model = model.eval()
 
     @classmethod
-    def from_modules(cls, modules: NeuralModules) -> "NeuralPolicy":
+    def from_modules(cls, modules: NeuralModules) -> NeuralPolicy:
         """The policy of a loaded checkpoint set."""
         return cls(modules.reactive_policy)
 
@@ -111,7 +112,7 @@ class NeuralOnTable:
         self.camera = Camera(world.camera)
 
     @classmethod
-    def from_modules(cls, modules: NeuralModules) -> "NeuralOnTable":
+    def from_modules(cls, modules: NeuralModules) -> NeuralOnTable:
         """The classifier of a loaded checkpoint set."""
         return cls(modules.table_classifier, modules.world)
 
@@ -136,7 +137,9 @@ class NeuralOnTable:
 
     def position_on_table(self, position: Vec3) -> bool:
         """Whether a block centred at `position` (unrotated) would rest on the table."""
-        return self.is_on_table(_box(boxes_of_blocks(self.camera, np.asarray([position]), self.world.edge)[0]))
+        return self.is_on_table(
+            _box(boxes_of_blocks(self.camera, np.asarray([position]), self.world.edge)[0])
+        )
 
 
 class AnalyticOnTable:
@@ -149,7 +152,9 @@ class AnalyticOnTable:
 
     def mask(self, boxes: np.ndarray) -> np.ndarray:
         """(n,) bool for an (n, 5) box array, batched."""
-        return analytic_on_table(positions_of_boxes(self.camera, np.asarray(boxes, float), self.world.edge), self.world)
+        return analytic_on_table(
+            positions_of_boxes(self.camera, np.asarray(boxes, float), self.world.edge), self.world
+        )
 
     def is_on_table(self, box: Box) -> bool:
         """Whether a block with this box rests on the table."""
@@ -165,13 +170,18 @@ class NeuralFreeSpaceSampler:
 
     name = "vae"
 
-    def __init__(self, model: VAE, world: WorldConfig, on_table: NeuralOnTable | AnalyticOnTable | None = None,
-                 max_tries: int = 256) -> None:
+    def __init__(
+        self,
+        model: VAE,
+        world: WorldConfig,
+        on_table: NeuralOnTable | AnalyticOnTable | None = None,
+        max_tries: int = 256,
+    ) -> None:
         self.model, self.world, self.on_table, self.max_tries = model.eval(), world, on_table, max_tries
         self.camera = Camera(world.camera)
 
     @classmethod
-    def from_modules(cls, modules: NeuralModules, check_table: bool = True) -> "NeuralFreeSpaceSampler":
+    def from_modules(cls, modules: NeuralModules, check_table: bool = True) -> NeuralFreeSpaceSampler:
         """The sampler of a loaded checkpoint set, checking samples with its on-table classifier."""
         return cls(modules.vae, modules.world, NeuralOnTable.from_modules(modules) if check_table else None)
 

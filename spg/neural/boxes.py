@@ -4,6 +4,7 @@ The same pinhole maths as `spg.world.geometry.Camera`, batched with numpy so a c
 hundreds of thousands of boxes is computed in one pass; used as the ground truth every neural
 module is measured against.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -28,7 +29,9 @@ def project_points(camera: Camera, points: np.ndarray) -> tuple[np.ndarray, np.n
     return uv.reshape(*shape, 2), depth.reshape(shape)
 
 
-def boxes_of_blocks(camera: Camera, centers: np.ndarray, edge: float, yaws: np.ndarray | None = None) -> np.ndarray:
+def boxes_of_blocks(
+    camera: Camera, centers: np.ndarray, edge: float, yaws: np.ndarray | None = None
+) -> np.ndarray:
     """Boxes (N, 5) of cubes at `centers` (N, 3), optionally rotated by `yaws` (N,) about z."""
     centers = np.asarray(centers, float).reshape(-1, 3)
     corners = np.broadcast_to(_CORNERS * edge, (len(centers), 8, 3))

@@ -4,6 +4,7 @@ Written atomically (temp file + os.replace). Loading never leaks a raw traceback
 problem (missing, corrupt, wrong format or version, mismatched weights) is a CheckpointError
 naming the file and what is wrong, so callers can tell the user to re-run `spg pretrain`.
 """
+
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
@@ -51,8 +52,15 @@ class NeuralModules:
     directory: Path
 
 
-def save_module(directory: str | Path, name: str, model: nn.Module, model_config: dict[str, Any],
-                world: WorldConfig, metrics: dict[str, Any], training: dict[str, Any]) -> Path:
+def save_module(
+    directory: str | Path,
+    name: str,
+    model: nn.Module,
+    model_config: dict[str, Any],
+    world: WorldConfig,
+    metrics: dict[str, Any],
+    training: dict[str, Any],
+) -> Path:
     """Write one module's checkpoint atomically; returns its path."""
     if name not in FILES:
         raise ValueError(f"unknown module {name!r} (expected one of: {', '.join(FILES)})")
@@ -60,9 +68,14 @@ def save_module(directory: str | Path, name: str, model: nn.Module, model_config
     directory.mkdir(parents=True, exist_ok=True)
     path = directory / FILES[name]
     payload = {
-        "format": CHECKPOINT_FORMAT, "version": CHECKPOINT_VERSION, "module": name,
-        "config": dict(model_config), "world": asdict(world), "metrics": dict(metrics),
-        "training": dict(training), "state_dict": model.state_dict(),
+        "format": CHECKPOINT_FORMAT,
+        "version": CHECKPOINT_VERSION,
+        "module": name,
+        "config": dict(model_config),
+        "world": asdict(world),
+        "metrics": dict(metrics),
+        "training": dict(training),
+        "state_dict": model.state_dict(),
     }
     with atomic_target(path) as tmp:
         torch.save(payload, tmp)
@@ -76,13 +89,16 @@ def _read(path: Path, name: str) -> dict[str, Any]:
     try:
         payload = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as exc:  # torch raises many types for truncated / foreign files
-        raise CheckpointError(f"{path}: corrupt or unreadable checkpoint ({type(exc).__name__}); "
-                              "re-run `spg pretrain`") from None
+        raise CheckpointError(
+            f"{path}: corrupt or unreadable checkpoint ({type(exc).__name__}); re-run `spg pretrain`"
+        ) from None
     if not isinstance(payload, dict) or payload.get("format") != CHECKPOINT_FORMAT:
         raise CheckpointError(f"{path}: not an SPG neural checkpoint (expected format {CHECKPOINT_FORMAT!r})")
     if payload.get("version") != CHECKPOINT_VERSION:
-        raise CheckpointError(f"{path}: checkpoint format version {payload.get('version')!r}, this SPG reads "
-                              f"version {CHECKPOINT_VERSION}; re-run `spg pretrain`")
+        raise CheckpointError(
+            f"{path}: checkpoint format version {payload.get('version')!r}, this SPG reads "
+            f"version {CHECKPOINT_VERSION}; re-run `spg pretrain`"
+        )
     if payload.get("module") != name:
         raise CheckpointError(f"{path}: holds module {payload.get('module')!r}, expected {name!r}")
     for key in ("config", "world", "metrics", "state_dict"):
@@ -99,8 +115,10 @@ def load_module(path: str | Path, name: str) -> tuple[nn.Module, dict[str, Any]]
         model = _BUILDERS[name](**payload["config"])
         model.load_state_dict(payload["state_dict"])
     except Exception as exc:
-        raise CheckpointError(f"{path}: weights do not fit the {name} architecture ({type(exc).__name__}: "
-                              f"{str(exc).splitlines()[0][:200]})") from None
+        raise CheckpointError(
+            f"{path}: weights do not fit the {name} architecture ({type(exc).__name__}: "
+            f"{str(exc).splitlines()[0][:200]})"
+        ) from None
     model.eval()
     return model, payload
 
@@ -109,17 +127,24 @@ def load_modules(directory: str | Path) -> NeuralModules:
     """All four modules from a pretrain output directory, or CheckpointError."""
     directory = Path(directory)
     if not directory.is_dir():
-        raise CheckpointError(f"{directory}: checkpoint directory not found (run `spg pretrain` to create it)")
+        raise CheckpointError(
+            f"{directory}: checkpoint directory not found (run `spg pretrain` to create it)"
+        )
     loaded = {name: load_module(directory / file, name) for name, file in FILES.items()}
     worlds = {repr(p["world"]) for _, p in loaded.values()}
     if len(worlds) != 1:
-        raise CheckpointError(f"{directory}: checkpoints were trained in different worlds; re-run `spg pretrain`")
+        raise CheckpointError(
+            f"{directory}: checkpoints were trained in different worlds; re-run `spg pretrain`"
+        )
     try:
         world = world_from_dict(next(iter(loaded.values()))[1]["world"])
     except Exception as exc:
-        raise CheckpointError(f"{directory}: unreadable world configuration ({type(exc).__name__}: {exc})") from None
+        raise CheckpointError(
+            f"{directory}: unreadable world configuration ({type(exc).__name__}: {exc})"
+        ) from None
     return NeuralModules(
-        world=world, directory=directory,
+        world=world,
+        directory=directory,
         metrics={name: dict(p["metrics"]) for name, (_, p) in loaded.items()},
         **{name: m for name, (m, _) in loaded.items()},  # type: ignore[arg-type]
     )

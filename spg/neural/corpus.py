@@ -5,6 +5,7 @@ instruction ("put the red cube on top of the blue cube"), the head box before, t
 the head box after, the primitive action (one of POLICY_ACTIONS) and the scene before/after.
 Arrays are ragged-flattened with offsets (steps, frames) and padded over blocks (NaN boxes).
 """
+
 from __future__ import annotations
 
 import json
@@ -22,12 +23,39 @@ CORPUS_VERSION = "spg-twin-towers/1"
 DIRECTIONS: tuple[Direction, ...] = tuple(Direction)
 KEEP_ACTION = len(DIRECTIONS)  # index of keep_at_head in POLICY_ACTIONS
 SIDES: tuple[Direction, ...] = (Direction.RIGHT, Direction.LEFT, Direction.BACK, Direction.FRONT)
-_RELATION = {Direction.TOP: "on top of", Direction.RIGHT: "to the right of", Direction.LEFT: "to the left of",
-             Direction.BACK: "behind", Direction.FRONT: "in front of"}
-_ARRAYS = ("heights", "side", "start", "n_blocks", "block_color", "block_shape", "block_yaw", "step_offsets",
-           "frame_offsets", "step_demo", "step_index", "step_object", "step_ref", "step_direction", "step_action",
-           "head_before", "head_after", "placed_box", "target", "step_supported", "instruction", "frame_boxes",
-           "frame_positions", "frame_on_table")
+_RELATION = {
+    Direction.TOP: "on top of",
+    Direction.RIGHT: "to the right of",
+    Direction.LEFT: "to the left of",
+    Direction.BACK: "behind",
+    Direction.FRONT: "in front of",
+}
+_ARRAYS = (
+    "heights",
+    "side",
+    "start",
+    "n_blocks",
+    "block_color",
+    "block_shape",
+    "block_yaw",
+    "step_offsets",
+    "frame_offsets",
+    "step_demo",
+    "step_index",
+    "step_object",
+    "step_ref",
+    "step_direction",
+    "step_action",
+    "head_before",
+    "head_after",
+    "placed_box",
+    "target",
+    "step_supported",
+    "instruction",
+    "frame_boxes",
+    "frame_positions",
+    "frame_on_table",
+)
 
 
 class CorpusError(ValueError):
@@ -51,7 +79,7 @@ class CorpusConfig:
         return asdict(self)
 
     @classmethod
-    def from_dict(cls, data: dict) -> "CorpusConfig":
+    def from_dict(cls, data: dict) -> CorpusConfig:
         """Inverse of `to_dict`."""
         data = dict(data)
         data["world"] = world_from_dict(data["world"])
@@ -70,30 +98,30 @@ class TwinTowerCorpus:
     """Demos (N), their steps (M, flattened) and frames (F = M + N, scene before each step + final)."""
 
     config: CorpusConfig
-    heights: np.ndarray          # (N, 2) tower heights
-    side: np.ndarray             # (N,) Direction index of tower 2 relative to tower 1
-    start: np.ndarray            # (N, 3) head start (base of tower 1)
-    n_blocks: np.ndarray         # (N,) blocks in the scene (towers + distractors)
-    block_color: np.ndarray      # (N, B) index into COLORS, -1 padding
-    block_shape: np.ndarray      # (N, B) index into SHAPES, -1 padding
-    block_yaw: np.ndarray        # (N, B) initial yaw (rad) of each block about z
-    step_offsets: np.ndarray     # (N+1,) demo i's steps are step_offsets[i]:step_offsets[i+1]
-    frame_offsets: np.ndarray    # (N+1,) demo i's frames are frame_offsets[i]:frame_offsets[i+1]
-    step_demo: np.ndarray        # (M,) demo of each step
-    step_index: np.ndarray       # (M,) position of the step in its demo
-    step_object: np.ndarray      # (M,) block moved
-    step_ref: np.ndarray         # (M,) reference block, -1 for the first step
-    step_direction: np.ndarray   # (M,) Direction index, -1 for the first step
-    step_action: np.ndarray      # (M,) POLICY_ACTIONS index of the step's primitive
-    head_before: np.ndarray      # (M, 5) head box before move_head
-    head_after: np.ndarray       # (M, 5) head box after move_head
-    placed_box: np.ndarray       # (M, 5) box of the block once placed
-    target: np.ndarray           # (M, 3) world target of the step
-    step_supported: np.ndarray   # (M,) the placed block came to rest at its target
-    instruction: np.ndarray      # (M,) instruction text
-    frame_boxes: np.ndarray      # (F, B, 5) every block's box, NaN padding
+    heights: np.ndarray  # (N, 2) tower heights
+    side: np.ndarray  # (N,) Direction index of tower 2 relative to tower 1
+    start: np.ndarray  # (N, 3) head start (base of tower 1)
+    n_blocks: np.ndarray  # (N,) blocks in the scene (towers + distractors)
+    block_color: np.ndarray  # (N, B) index into COLORS, -1 padding
+    block_shape: np.ndarray  # (N, B) index into SHAPES, -1 padding
+    block_yaw: np.ndarray  # (N, B) initial yaw (rad) of each block about z
+    step_offsets: np.ndarray  # (N+1,) demo i's steps are step_offsets[i]:step_offsets[i+1]
+    frame_offsets: np.ndarray  # (N+1,) demo i's frames are frame_offsets[i]:frame_offsets[i+1]
+    step_demo: np.ndarray  # (M,) demo of each step
+    step_index: np.ndarray  # (M,) position of the step in its demo
+    step_object: np.ndarray  # (M,) block moved
+    step_ref: np.ndarray  # (M,) reference block, -1 for the first step
+    step_direction: np.ndarray  # (M,) Direction index, -1 for the first step
+    step_action: np.ndarray  # (M,) POLICY_ACTIONS index of the step's primitive
+    head_before: np.ndarray  # (M, 5) head box before move_head
+    head_after: np.ndarray  # (M, 5) head box after move_head
+    placed_box: np.ndarray  # (M, 5) box of the block once placed
+    target: np.ndarray  # (M, 3) world target of the step
+    step_supported: np.ndarray  # (M,) the placed block came to rest at its target
+    instruction: np.ndarray  # (M,) instruction text
+    frame_boxes: np.ndarray  # (F, B, 5) every block's box, NaN padding
     frame_positions: np.ndarray  # (F, B, 3) every block's world position, NaN padding
-    frame_on_table: np.ndarray   # (F, B) analytic label: resting on the table
+    frame_on_table: np.ndarray  # (F, B) analytic label: resting on the table
     version: str = field(default=CORPUS_VERSION)
 
     @property
@@ -103,7 +131,7 @@ class TwinTowerCorpus:
 
     def instructions(self, demo: int) -> list[str]:
         """The step-by-step instruction of one demonstration."""
-        return [str(s) for s in self.instruction[self.step_offsets[demo]:self.step_offsets[demo + 1]]]
+        return [str(s) for s in self.instruction[self.step_offsets[demo] : self.step_offsets[demo + 1]]]
 
     def split(self, held_out: float, seed: int) -> tuple[np.ndarray, np.ndarray]:
         """Demo indices (train, held-out), a seeded random split by demonstration."""
@@ -171,9 +199,11 @@ def build_corpus(config: CorpusConfig = CorpusConfig()) -> TwinTowerCorpus:
     """Generate the corpus from `config.source`: 'lattice' (exact, fast) or 'sim' (PyBullet)."""
     if config.source == "lattice":
         from spg.neural.corpus_gen import generate_lattice
+
         return generate_lattice(config)
     if config.source == "sim":
         from spg.neural.corpus_sim import generate_sim
+
         return generate_sim(config)
     raise ValueError(f"unknown corpus source {config.source!r} (expected 'lattice' or 'sim')")
 
@@ -189,10 +219,13 @@ def assemble(config: CorpusConfig, parts: dict[str, np.ndarray]) -> TwinTowerCor
     demo, obj, ref = parts["step_demo"], parts["step_object"], parts["step_ref"]
     colors, shapes, dirs = parts["block_color"], parts["block_shape"], parts["step_direction"]
     texts = [
-        phrase(block_name(colors[d, o], shapes[d, o]),
-               block_name(colors[d, r], shapes[d, r]) if r >= 0 else None,
-               DIRECTIONS[k] if k >= 0 else None)
+        phrase(
+            block_name(colors[d, o], shapes[d, o]),
+            block_name(colors[d, r], shapes[d, r]) if r >= 0 else None,
+            DIRECTIONS[k] if k >= 0 else None,
+        )
         for d, o, r, k in zip(demo.tolist(), obj.tolist(), ref.tolist(), dirs.tolist())
     ]
-    return TwinTowerCorpus(config=config, frame_on_table=on_table.reshape(pos.shape[:2]),
-                           instruction=np.array(texts), **parts)
+    return TwinTowerCorpus(
+        config=config, frame_on_table=on_table.reshape(pos.shape[:2]), instruction=np.array(texts), **parts
+    )

@@ -1,4 +1,5 @@
 """Vectorised twin-tower generation on the block lattice (where the simulator settles blocks)."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -17,8 +18,18 @@ _CHUNK = 200_000
 def _starts(rng: np.random.Generator, world: WorldConfig, side_unit: np.ndarray) -> np.ndarray:
     """Head starts (N, 3) like `choose_start`: both tower bases on the table, half-edge grid."""
     e, margin = world.edge, world.edge
-    lo = np.array([-world.table_half_x, -world.table_half_y]) + margin + e / 2 - np.minimum(side_unit[:, :2], 0) * e
-    hi = np.array([world.table_half_x, world.table_half_y]) - margin - e / 2 - np.maximum(side_unit[:, :2], 0) * e
+    lo = (
+        np.array([-world.table_half_x, -world.table_half_y])
+        + margin
+        + e / 2
+        - np.minimum(side_unit[:, :2], 0) * e
+    )
+    hi = (
+        np.array([world.table_half_x, world.table_half_y])
+        - margin
+        - e / 2
+        - np.maximum(side_unit[:, :2], 0) * e
+    )
     xy = np.clip(np.round(rng.uniform(lo, hi) / (e / 2)) * (e / 2), lo, hi)
     return np.c_[xy, np.full(len(xy), world.block_z)]
 
@@ -34,7 +45,7 @@ def _scatter(rng: np.random.Generator, world: WorldConfig, bases: np.ndarray, co
         return g - (g[0] + g[-1]) / 2
 
     gx, gy = np.meshgrid(axis(world.table_half_x), axis(world.table_half_y), indexing="ij")
-    grid = np.c_[gx.ravel(), gy.ravel()]                                   # (G, 2)
+    grid = np.c_[gx.ravel(), gy.ravel()]  # (G, 2)
     dist = np.linalg.norm(grid[None, None] - bases[:, :, None, :2], axis=-1).min(axis=1)  # (N, G)
     keys = rng.random(dist.shape)
     keys[dist < keep_gap] = np.inf
@@ -52,7 +63,7 @@ def _boxes(camera: Camera, pos: np.ndarray, edge: float, yaw: np.ndarray | None 
     ok = np.flatnonzero(np.isfinite(flat[:, 0]))
     yaw_flat = None if yaw is None else yaw.reshape(-1)
     for lo in range(0, len(ok), _CHUNK):
-        idx = ok[lo:lo + _CHUNK]
+        idx = ok[lo : lo + _CHUNK]
         out[idx] = boxes_of_blocks(camera, flat[idx], edge, None if yaw_flat is None else yaw_flat[idx])
     return out.reshape(*pos.shape[:-1], 5)
 
@@ -75,13 +86,13 @@ def generate_lattice(config: CorpusConfig) -> TwinTowerCorpus:
     second = k >= h1
     level = np.where(second, k - h1, k)
     cells = np.where(second[..., None], unit[:, None, :], 0.0) + level[..., None] * _UNITS[_TOP]
-    targets = start[:, None, :] + cells * e                                  # (N, S, 3)
+    targets = start[:, None, :] + cells * e  # (N, S, 3)
     step_ok = k < n_steps[:, None]
 
     keys = rng.random((n, n_b))
     keys[np.arange(n_b)[None, :] >= n_blocks[:, None]] = np.inf
-    perm = np.argsort(keys, axis=1)                                        # placement k -> block id
-    place_of = np.argsort(perm, axis=1)                                    # block id -> placement k
+    perm = np.argsort(keys, axis=1)  # placement k -> block id
+    place_of = np.argsort(perm, axis=1)  # block id -> placement k
     block_ok = np.arange(n_b)[None, :] < n_blocks[:, None]
     placed_k = np.where(block_ok & (place_of < n_steps[:, None]), place_of, np.iinfo(np.int64).max)
 
@@ -92,7 +103,7 @@ def generate_lattice(config: CorpusConfig) -> TwinTowerCorpus:
     shape = np.where(block_ok, rng.integers(0, len(SHAPES), (n, n_b)), -1)
 
     frame_k = np.arange(s_max + 1)[None, :, None]
-    placed = placed_k[:, None, :] < frame_k                                # (N, S+1, B)
+    placed = placed_k[:, None, :] < frame_k  # (N, S+1, B)
     block_target = np.take_along_axis(targets, np.minimum(place_of, s_max - 1)[..., None], axis=1)
     pos = np.where(placed[..., None], block_target[:, None], init[:, None])
     pos[~np.broadcast_to(block_ok[:, None, :], placed.shape)] = np.nan
@@ -108,18 +119,27 @@ def generate_lattice(config: CorpusConfig) -> TwinTowerCorpus:
     before_pos = np.where(first[:, None], start[sd], targets[sd, np.maximum(ref_k, 0)])
     after = _boxes(camera, targets[sd, sk], e)
     parts = dict(
-        heights=heights.astype(np.int8), side=side.astype(np.int8), start=start.astype(np.float32),
-        n_blocks=n_blocks.astype(np.int16), block_color=color.astype(np.int8), block_shape=shape.astype(np.int8),
+        heights=heights.astype(np.int8),
+        side=side.astype(np.int8),
+        start=start.astype(np.float32),
+        n_blocks=n_blocks.astype(np.int16),
+        block_color=color.astype(np.int8),
+        block_shape=shape.astype(np.int8),
         block_yaw=np.where(block_ok, yaw, 0.0).astype(np.float32),
         step_offsets=np.r_[0, np.cumsum(n_steps)].astype(np.int64),
         frame_offsets=np.r_[0, np.cumsum(n_steps + 1)].astype(np.int64),
-        step_demo=sd.astype(np.int32), step_index=sk.astype(np.int16), step_object=perm[sd, sk].astype(np.int16),
+        step_demo=sd.astype(np.int32),
+        step_index=sk.astype(np.int16),
+        step_object=perm[sd, sk].astype(np.int16),
         step_ref=np.where(first, -1, perm[sd, np.maximum(ref_k, 0)]).astype(np.int16),
         step_direction=direction.astype(np.int8),
         step_action=np.where(first, KEEP_ACTION, direction).astype(np.int8),
-        head_before=_boxes(camera, before_pos, e).astype(np.float32), head_after=after.astype(np.float32),
-        placed_box=after.astype(np.float32), target=targets[sd, sk].astype(np.float32),
+        head_before=_boxes(camera, before_pos, e).astype(np.float32),
+        head_after=after.astype(np.float32),
+        placed_box=after.astype(np.float32),
+        target=targets[sd, sk].astype(np.float32),
         step_supported=np.ones(len(sd), bool),
-        frame_boxes=frame_boxes.astype(np.float32), frame_positions=frame_pos.astype(np.float32),
+        frame_boxes=frame_boxes.astype(np.float32),
+        frame_positions=frame_pos.astype(np.float32),
     )
     return assemble(config, parts)

@@ -4,6 +4,7 @@ Every frame is the physically settled scene (blocks' boxes projected from their 
 the head boxes stay the lattice's (the head is abstract). About 50 ms per demonstration on one
 core, so 5 000 take ~4 minutes: the lattice source is the default.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -28,9 +29,16 @@ def generate_sim(config: CorpusConfig) -> TwinTowerCorpus:
     with TabletopEnv(config.world) as env:
         for i in range(lattice.n_demos):
             f0, nb = int(lattice.frame_offsets[i]), int(lattice.n_blocks[i])
-            specs = [BlockSpec(b, COLORS[lattice.block_color[i, b]], SHAPES[lattice.block_shape[i, b]],
-                               tuple(float(v) for v in lattice.frame_positions[f0, b]), float(lattice.block_yaw[i, b]))
-                     for b in range(nb)]
+            specs = [
+                BlockSpec(
+                    b,
+                    COLORS[lattice.block_color[i, b]],
+                    SHAPES[lattice.block_shape[i, b]],
+                    tuple(float(v) for v in lattice.frame_positions[f0, b]),
+                    float(lattice.block_yaw[i, b]),
+                )
+                for b in range(nb)
+            ]
             _record(env.reset(config.seed * 100_003 + i, specs), positions[f0], boxes[f0])
             for k, s in enumerate(range(int(lattice.step_offsets[i]), int(lattice.step_offsets[i + 1]))):
                 obj = int(lattice.step_object[s])
@@ -38,12 +46,35 @@ def generate_sim(config: CorpusConfig) -> TwinTowerCorpus:
                 supported[s] = out.supported
                 _record(env.observe(), positions[f0 + k + 1], boxes[f0 + k + 1])
                 placed[s] = boxes[f0 + k + 1, obj]
-    parts = {name: getattr(lattice, name) for name in (
-        "heights", "side", "start", "n_blocks", "block_color", "block_shape", "block_yaw", "step_offsets",
-        "frame_offsets", "step_demo", "step_index", "step_object", "step_ref", "step_direction", "step_action",
-        "head_before", "head_after", "target")}
-    return assemble(config, dict(parts, placed_box=placed, step_supported=supported, frame_boxes=boxes,
-                                 frame_positions=positions))
+    parts = {
+        name: getattr(lattice, name)
+        for name in (
+            "heights",
+            "side",
+            "start",
+            "n_blocks",
+            "block_color",
+            "block_shape",
+            "block_yaw",
+            "step_offsets",
+            "frame_offsets",
+            "step_demo",
+            "step_index",
+            "step_object",
+            "step_ref",
+            "step_direction",
+            "step_action",
+            "head_before",
+            "head_after",
+            "target",
+        )
+    }
+    return assemble(
+        config,
+        dict(
+            parts, placed_box=placed, step_supported=supported, frame_boxes=boxes, frame_positions=positions
+        ),
+    )
 
 
 def _record(scene: object, positions: np.ndarray, boxes: np.ndarray) -> None:

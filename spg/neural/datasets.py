@@ -3,6 +3,7 @@
 Every label is analytic: lattice steps for move_head, the step's primitive for pi_neural,
 the block centre's height for the on-table classifier, initial-scene boxes for the VAE.
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -49,26 +50,40 @@ def _cell_transitions(camera: Camera, cells: np.ndarray, edge: float) -> Transit
     n = len(cells)
     dirs = np.tile(np.arange(len(DIRECTIONS)), n)
     start = np.repeat(cells, len(DIRECTIONS), axis=0)
-    return Transitions(boxes_of_blocks(camera, start, edge), dirs,
-                       boxes_of_blocks(camera, start + UNITS[dirs] * edge, edge))
+    return Transitions(
+        boxes_of_blocks(camera, start, edge), dirs, boxes_of_blocks(camera, start + UNITS[dirs] * edge, edge)
+    )
 
 
 def transitions(corpus: TwinTowerCorpus, demos: np.ndarray, all_directions: bool) -> Transitions:
     """The demos' own move_head steps; with `all_directions`, every move from every visited cell."""
     m = corpus.step_mask(demos) & (corpus.step_direction >= 0)
-    own = Transitions(corpus.head_before[m].astype(float), corpus.step_direction[m].astype(int),
-                      corpus.head_after[m].astype(float))
+    own = Transitions(
+        corpus.head_before[m].astype(float),
+        corpus.step_direction[m].astype(int),
+        corpus.head_after[m].astype(float),
+    )
     if not all_directions:
         return own
     world = corpus.config.world
-    extra = _cell_transitions(Camera(world.camera), corpus.target[corpus.step_mask(demos)].astype(float), world.edge)
-    return Transitions(*(np.concatenate([a, b]) for a, b in
-                         ((own.boxes, extra.boxes), (own.directions, extra.directions),
-                          (own.next_boxes, extra.next_boxes))))
+    extra = _cell_transitions(
+        Camera(world.camera), corpus.target[corpus.step_mask(demos)].astype(float), world.edge
+    )
+    return Transitions(
+        *(
+            np.concatenate([a, b])
+            for a, b in (
+                (own.boxes, extra.boxes),
+                (own.directions, extra.directions),
+                (own.next_boxes, extra.next_boxes),
+            )
+        )
+    )
 
 
-def tall_transitions(corpus: TwinTowerCorpus, demos: np.ndarray, levels: range,
-                     rng: np.random.Generator) -> Transitions:
+def tall_transitions(
+    corpus: TwinTowerCorpus, demos: np.ndarray, levels: range, rng: np.random.Generator
+) -> Transitions:
     """Out-of-distribution moves: from cells above the corpus' tallest towers (e.g. levels 5..9)."""
     world = corpus.config.world
     starts = corpus.start[demos].astype(float)
@@ -114,18 +129,21 @@ def policy_samples(corpus: TwinTowerCorpus, demos: np.ndarray, pairs: bool) -> P
     if pairs:
         world = corpus.config.world
         cells, boxes = _padded_targets(corpus, demos)
-        off = np.rint((cells[:, None, :, :] - cells[:, :, None, :]) / world.edge)   # (n, i, j, 3): j - i
+        off = np.rint((cells[:, None, :, :] - cells[:, :, None, :]) / world.edge)  # (n, i, j, 3): j - i
         s = cells.shape[1]
         ok = np.isfinite(off).all(-1) & ~np.eye(s, dtype=bool)[None]
         n_i, i_i, j_i = np.nonzero(ok)
         head.append(boxes_of_blocks(Camera(world.camera), cells[n_i, i_i], world.edge))
         nxt.append(boxes[n_i, j_i])
         act.append(lattice_policy_label(off[n_i, i_i, j_i]))
-    return PolicySamples(np.concatenate(head).astype(float), np.concatenate(nxt).astype(float), np.concatenate(act))
+    return PolicySamples(
+        np.concatenate(head).astype(float), np.concatenate(nxt).astype(float), np.concatenate(act)
+    )
 
 
-def table_samples(corpus: TwinTowerCorpus, demos: np.ndarray, rng: np.random.Generator,
-                  extra_per_demo: int = 12) -> TableSamples:
+def table_samples(
+    corpus: TwinTowerCorpus, demos: np.ndarray, rng: np.random.Generator, extra_per_demo: int = 12
+) -> TableSamples:
     """Blocks of the demos' first and last scenes, plus floating, off-table and near-table positions."""
     world = corpus.config.world
     e, camera = world.edge, Camera(world.camera)
@@ -135,13 +153,21 @@ def table_samples(corpus: TwinTowerCorpus, demos: np.ndarray, rng: np.random.Gen
     ok = np.isfinite(fb[:, 0])
     n = len(demos) * extra_per_demo
     xy = np.repeat(corpus.start[demos, :2].astype(float), extra_per_demo, axis=0)
-    xy = np.clip(xy + rng.normal(0, 0.15, (n, 2)), [-world.table_half_x, -world.table_half_y],
-                 [world.table_half_x, world.table_half_y])
-    kind = rng.integers(0, 4, n)  # 0 lattice level above, 1 continuous float, 2 near the table top, 3 off table
-    z = np.where(kind == 0, world.block_z + e * rng.integers(1, 7, n), world.block_z + e * rng.uniform(0.5, 6.0, n))
+    xy = np.clip(
+        xy + rng.normal(0, 0.15, (n, 2)),
+        [-world.table_half_x, -world.table_half_y],
+        [world.table_half_x, world.table_half_y],
+    )
+    kind = rng.integers(
+        0, 4, n
+    )  # 0 lattice level above, 1 continuous float, 2 near the table top, 3 off table
+    z = np.where(
+        kind == 0, world.block_z + e * rng.integers(1, 7, n), world.block_z + e * rng.uniform(0.5, 6.0, n)
+    )
     z = np.where(kind == 2, world.block_z + e * rng.uniform(-0.15, 0.15, n), z)
-    edge_xy = np.sign(rng.uniform(-1, 1, (n, 2))) * (np.array([world.table_half_x, world.table_half_y])
-                                                      + e * rng.uniform(0.0, 3.0, (n, 2)))
+    edge_xy = np.sign(rng.uniform(-1, 1, (n, 2))) * (
+        np.array([world.table_half_x, world.table_half_y]) + e * rng.uniform(0.0, 3.0, (n, 2))
+    )
     pick_x = rng.random(n) < 0.5
     off_xy = np.where(pick_x[:, None], np.c_[edge_xy[:, 0], xy[:, 1]], np.c_[xy[:, 0], edge_xy[:, 1]])
     xy = np.where((kind == 3)[:, None], off_xy, xy)
@@ -171,8 +197,9 @@ def world_of(corpus: TwinTowerCorpus) -> WorldConfig:
     return corpus.config.world
 
 
-def random_policy_samples(world: WorldConfig, rng: np.random.Generator, n: int, adjacent: bool,
-                          reach: int = 3, levels: int = 5) -> PolicySamples:
+def random_policy_samples(
+    world: WorldConfig, rng: np.random.Generator, n: int, adjacent: bool, reach: int = 3, levels: int = 5
+) -> PolicySamples:
     """Head cells anywhere on the table (levels 0..levels-1); next block one move away (`adjacent`)
     or at a random offset up to `reach` cells per axis (never below the table)."""
     e = world.edge
@@ -185,5 +212,8 @@ def random_policy_samples(world: WorldConfig, rng: np.random.Generator, n: int, 
         off[:, 2] = np.maximum(off[:, 2], -np.rint((head[:, 2] - world.block_z) / e).astype(int))
     off[rng.random(n) < 0.2] = 0
     camera = Camera(world.camera)
-    return PolicySamples(boxes_of_blocks(camera, head, e), boxes_of_blocks(camera, head + off * e, e),
-                         lattice_policy_label(off.astype(float)))
+    return PolicySamples(
+        boxes_of_blocks(camera, head, e),
+        boxes_of_blocks(camera, head + off * e, e),
+        lattice_policy_label(off.astype(float)),
+    )

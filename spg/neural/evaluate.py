@@ -1,4 +1,5 @@
 """Held-out accuracy of each neural module against the analytic ground truth."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -79,16 +80,24 @@ def _iou_stats(model: ActionSimulator, t: Transitions) -> tuple[float, float, np
     return float(iou.mean()), float((iou >= IOU_GOOD).mean()), pred
 
 
-def eval_simulator(model: ActionSimulator, own: Transitions, every: Transitions, tall: Transitions) -> SimulatorMetrics:
+def eval_simulator(
+    model: ActionSimulator, own: Transitions, every: Transitions, tall: Transitions
+) -> SimulatorMetrics:
     """IoU metrics on the demos' own steps, all directions from visited cells, and taller towers."""
     mean, share, pred = _iou_stats(model, own)
     all_mean, all_share, _ = _iou_stats(model, every)
     tall_mean, tall_share, _ = _iou_stats(model, tall)
     return SimulatorMetrics(
-        mean_iou=mean, share_iou_90=share, depth_mae_mm=float(np.abs(pred[:, 4] - own.next_boxes[:, 4]).mean() * 1e3),
+        mean_iou=mean,
+        share_iou_90=share,
+        depth_mae_mm=float(np.abs(pred[:, 4] - own.next_boxes[:, 4]).mean() * 1e3),
         identity_mean_iou=float(paired_iou(own.boxes, own.next_boxes).mean()),
-        all_directions_mean_iou=all_mean, all_directions_share_iou_90=all_share,
-        tall_mean_iou=tall_mean, tall_share_iou_90=tall_share, n_test=len(own.boxes))
+        all_directions_mean_iou=all_mean,
+        all_directions_share_iou_90=all_share,
+        tall_mean_iou=tall_mean,
+        tall_share_iou_90=tall_share,
+        n_test=len(own.boxes),
+    )
 
 
 @torch.no_grad()
@@ -103,18 +112,30 @@ def _accuracy(model: ReactivePolicy, data: PolicySamples) -> float:
     return float((policy_actions(model, data.head, data.next_box) == data.action).mean())
 
 
-def eval_policy(model: ReactivePolicy, steps: PolicySamples, full: PolicySamples, adjacent: PolicySamples,
-                offsets: PolicySamples, jitter: float, edge: float, seed: int) -> PolicyMetrics:
+def eval_policy(
+    model: ReactivePolicy,
+    steps: PolicySamples,
+    full: PolicySamples,
+    adjacent: PolicySamples,
+    offsets: PolicySamples,
+    jitter: float,
+    edge: float,
+    seed: int,
+) -> PolicyMetrics:
     """Accuracy on clean / jittered steps, steps plus pairs, and random off-corpus head/next pairs."""
     g = torch.Generator().manual_seed(seed)
     nx = tensor(steps.next_box)
     noisy = (nx + torch.randn(nx.shape, generator=g) * jitter_scale(nx, edge) * jitter).numpy()
     counts = np.bincount(full.action, minlength=model.action_space)
     return PolicyMetrics(
-        accuracy=_accuracy(model, full), step_accuracy=_accuracy(model, steps),
+        accuracy=_accuracy(model, full),
+        step_accuracy=_accuracy(model, steps),
         jittered_accuracy=float((policy_actions(model, steps.head, noisy) == steps.action).mean()),
-        random_adjacent_accuracy=_accuracy(model, adjacent), random_offset_accuracy=_accuracy(model, offsets),
-        majority_baseline=float(counts.max() / counts.sum()), n_test=len(full.action))
+        random_adjacent_accuracy=_accuracy(model, adjacent),
+        random_offset_accuracy=_accuracy(model, offsets),
+        majority_baseline=float(counts.max() / counts.sum()),
+        n_test=len(full.action),
+    )
 
 
 @torch.no_grad()
@@ -123,12 +144,18 @@ def eval_classifier(model: TableClassifier, data: TableSamples) -> ClassifierMet
     model.eval()
     pred = (model.probability(tensor(data.boxes)) > 0.5).numpy()
     right = pred == data.labels
-    return ClassifierMetrics(accuracy=float(right.mean()), corpus_accuracy=float(right[data.from_corpus].mean()),
-                             positive_share=float(data.labels.mean()), n_test=len(right))
+    return ClassifierMetrics(
+        accuracy=float(right.mean()),
+        corpus_accuracy=float(right[data.from_corpus].mean()),
+        positive_share=float(data.labels.mean()),
+        n_test=len(right),
+    )
 
 
 @torch.no_grad()
-def eval_vae(model: VAE, scenes: list[np.ndarray], world: WorldConfig, per_scene: int, seed: int) -> VAEMetrics:
+def eval_vae(
+    model: VAE, scenes: list[np.ndarray], world: WorldConfig, per_scene: int, seed: int
+) -> VAEMetrics:
     """Draw `per_scene` samples for each held-out scene; check table support and overlap analytically."""
     model.eval()
     g = torch.Generator().manual_seed(seed)
@@ -140,11 +167,17 @@ def eval_vae(model: VAE, scenes: list[np.ndarray], world: WorldConfig, per_scene
     lim = np.array([world.table_half_x, world.table_half_y]) - e / 2
     uniform = np.c_[rng.uniform(-lim, lim, (len(samples), 2)), np.full(len(samples), world.block_z)]
     uniform_free = _free(boxes_of_blocks(Camera(world.camera), uniform, e), scenes, per_scene)
-    return VAEMetrics(share_on_table=float(on.mean()), share_free=float(free.mean()),
-                      share_free_on_table=float((on & free).mean()), uniform_share_free=float(uniform_free.mean()),
-                      n_samples=len(samples))
+    return VAEMetrics(
+        share_on_table=float(on.mean()),
+        share_free=float(free.mean()),
+        share_free_on_table=float((on & free).mean()),
+        uniform_share_free=float(uniform_free.mean()),
+        n_samples=len(samples),
+    )
 
 
 def _free(boxes: np.ndarray, scenes: list[np.ndarray], per_scene: int) -> np.ndarray:
     """(n,) bool: box k overlaps none of the blocks of scene k // per_scene."""
-    return np.concatenate([~overlaps_any(boxes[i * per_scene:(i + 1) * per_scene], s) for i, s in enumerate(scenes)])
+    return np.concatenate(
+        [~overlaps_any(boxes[i * per_scene : (i + 1) * per_scene], s) for i, s in enumerate(scenes)]
+    )

@@ -1,4 +1,5 @@
 """Fitting one module: normalisation from the training split, a seeded mini-batch loop, metrics."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -44,14 +45,22 @@ def _std(a: np.ndarray) -> np.ndarray:
     return np.maximum(a.std(axis=0), 1e-6)
 
 
-def fit(model: nn.Module, n: int, step_loss: Callable[[torch.Tensor], torch.Tensor], cfg: FitConfig,
-        generator: torch.Generator, progress: Progress, task: TaskID) -> float:
+def fit(
+    model: nn.Module,
+    n: int,
+    step_loss: Callable[[torch.Tensor], torch.Tensor],
+    cfg: FitConfig,
+    generator: torch.Generator,
+    progress: Progress,
+    task: TaskID,
+) -> float:
     """Minimise `step_loss(batch_indices)` with Adam + cosine decay; returns the last epoch's mean loss."""
     torch.set_num_threads(max(1, cfg.threads))
     steps_per_epoch = max(1, n // cfg.batch_size)
     opt = torch.optim.Adam(model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
-    sched = torch.optim.lr_scheduler.OneCycleLR(opt, max_lr=cfg.lr, total_steps=cfg.epochs * steps_per_epoch,
-                                                pct_start=0.1, final_div_factor=100.0)
+    sched = torch.optim.lr_scheduler.OneCycleLR(
+        opt, max_lr=cfg.lr, total_steps=cfg.epochs * steps_per_epoch, pct_start=0.1, final_div_factor=100.0
+    )
     progress.update(task, total=cfg.epochs * steps_per_epoch, completed=0)
     progress.start_task(task)
     model.train()
@@ -60,7 +69,7 @@ def fit(model: nn.Module, n: int, step_loss: Callable[[torch.Tensor], torch.Tens
         order = torch.randperm(n, generator=generator)
         total = 0.0
         for s in range(steps_per_epoch):
-            loss = step_loss(order[s * cfg.batch_size:(s + 1) * cfg.batch_size])
+            loss = step_loss(order[s * cfg.batch_size : (s + 1) * cfg.batch_size])
             opt.zero_grad(set_to_none=True)
             loss.backward()
             opt.step()
@@ -68,13 +77,16 @@ def fit(model: nn.Module, n: int, step_loss: Callable[[torch.Tensor], torch.Tens
             total += float(loss.detach())
             progress.advance(task)
         last = total / steps_per_epoch
-        progress.update(task, description=f"{progress.tasks[task].description.split(' ·')[0]} · loss {last:.4g}")
+        progress.update(
+            task, description=f"{progress.tasks[task].description.split(' ·')[0]} · loss {last:.4g}"
+        )
     model.eval()
     return last
 
 
-def fit_simulator(data: Transitions, hidden: int, cfg: FitConfig, gen: torch.Generator,
-                  progress: Progress, task: TaskID) -> tuple[ActionSimulator, float]:
+def fit_simulator(
+    data: Transitions, hidden: int, cfg: FitConfig, gen: torch.Generator, progress: Progress, task: TaskID
+) -> tuple[ActionSimulator, float]:
     """Train the action simulator on (box, direction) -> next box."""
     model = ActionSimulator(hidden)
     delta = data.next_boxes - data.boxes
@@ -97,8 +109,16 @@ def jitter_scale(boxes: torch.Tensor, edge_depth: float) -> torch.Tensor:
     return torch.stack([w, h, w, h, torch.full_like(w, edge_depth)], dim=1)
 
 
-def fit_policy(data: PolicySamples, hidden: int, jitter: float, edge: float, cfg: FitConfig, gen: torch.Generator,
-               progress: Progress, task: TaskID) -> tuple[ReactivePolicy, float]:
+def fit_policy(
+    data: PolicySamples,
+    hidden: int,
+    jitter: float,
+    edge: float,
+    cfg: FitConfig,
+    gen: torch.Generator,
+    progress: Progress,
+    task: TaskID,
+) -> tuple[ReactivePolicy, float]:
     """Train pi_neural with cross-entropy; the next expected box is jittered (settling noise)."""
     model = ReactivePolicy(hidden_size=hidden)
     _set(model.box_mean, data.head.mean(0))
@@ -115,8 +135,9 @@ def fit_policy(data: PolicySamples, hidden: int, jitter: float, edge: float, cfg
     return model, fit(model, len(h), loss, cfg, gen, progress, task)
 
 
-def fit_classifier(data: TableSamples, cfg: FitConfig, gen: torch.Generator,
-                   progress: Progress, task: TaskID) -> tuple[TableClassifier, float]:
+def fit_classifier(
+    data: TableSamples, cfg: FitConfig, gen: torch.Generator, progress: Progress, task: TaskID
+) -> tuple[TableClassifier, float]:
     """Train the on-table classifier with class-balanced binary cross-entropy."""
     model = TableClassifier()
     _set(model.box_mean, data.boxes.mean(0))
@@ -131,8 +152,15 @@ def fit_classifier(data: TableSamples, cfg: FitConfig, gen: torch.Generator,
     return model, fit(model, len(x), loss, cfg, gen, progress, task)
 
 
-def fit_vae(boxes: np.ndarray, latent: int, beta: float, cfg: FitConfig, gen: torch.Generator,
-            progress: Progress, task: TaskID) -> tuple[VAE, float]:
+def fit_vae(
+    boxes: np.ndarray,
+    latent: int,
+    beta: float,
+    cfg: FitConfig,
+    gen: torch.Generator,
+    progress: Progress,
+    task: TaskID,
+) -> tuple[VAE, float]:
     """Train the VAE: reconstruction (normalised squared error) + beta * KL."""
     model = VAE(5, latent)
     _set(model.box_mean, boxes.mean(0))

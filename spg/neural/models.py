@@ -4,6 +4,7 @@ Layer shapes follow the paper's listings. Each module also carries fixed (non-le
 normalisation buffers fitted on the training split, so a checkpoint is self-contained: callers
 pass raw boxes (x1, y1, x2, y2, d) and get raw boxes / logits back.
 """
+
 from __future__ import annotations
 
 import torch
@@ -33,11 +34,14 @@ class ActionSimulator(nn.Module):
         super().__init__()
         self.hidden_size = hidden_size
         self.action_semantics_encoder = nn.Sequential(
-            nn.Linear(N_DIRECTIONS, hidden_size), nn.ReLU(), nn.Linear(hidden_size, hidden_size), nn.ReLU())
+            nn.Linear(N_DIRECTIONS, hidden_size), nn.ReLU(), nn.Linear(hidden_size, hidden_size), nn.ReLU()
+        )
         self.argument_encoder = nn.Sequential(
-            nn.Linear(5, hidden_size), nn.ReLU(), nn.Linear(hidden_size, hidden_size), nn.ReLU())
+            nn.Linear(5, hidden_size), nn.ReLU(), nn.Linear(hidden_size, hidden_size), nn.ReLU()
+        )
         self.decoder = nn.Sequential(
-            nn.Linear(hidden_size, hidden_size), nn.ReLU(), nn.Linear(hidden_size, 5), nn.Tanh())
+            nn.Linear(hidden_size, hidden_size), nn.ReLU(), nn.Linear(hidden_size, 5), nn.Tanh()
+        )
         _norm_buffers(self, box_mean=5, box_std=5, delta_scale=5)
 
     def normalised_delta(self, boxes: torch.Tensor, directions: torch.Tensor) -> torch.Tensor:
@@ -131,14 +135,24 @@ class VAE(nn.Module):
     def encode(self, boxes: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """Posterior mean and log-variance (B, latent) of raw boxes."""
         x = (boxes - self.box_mean) / self.box_std
-        for fc, bn in ((self.fc1, self.bn1), (self.fc2, self.bn2), (self.fc3, self.bn3), (self.fc4, self.bn4)):
+        for fc, bn in (
+            (self.fc1, self.bn1),
+            (self.fc2, self.bn2),
+            (self.fc3, self.bn3),
+            (self.fc4, self.bn4),
+        ):
             x = F.relu(bn(fc(x)))
         return self.fc51(x), self.fc52(x)
 
     def decode_normalised(self, z: torch.Tensor) -> torch.Tensor:
         """Normalised boxes (B, 5) for latents (B, latent)."""
         x = z
-        for fc, bn in ((self.fc5, self.bn5), (self.fc6, self.bn6), (self.fc7, self.bn7), (self.fc8, self.bn8)):
+        for fc, bn in (
+            (self.fc5, self.bn5),
+            (self.fc6, self.bn6),
+            (self.fc7, self.bn7),
+            (self.fc8, self.bn8),
+        ):
             x = F.relu(bn(fc(x)))
         return self.fc9(x)
 

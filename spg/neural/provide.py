@@ -1,4 +1,5 @@
 """Neural modules for the planner: load the checkpoints, or retrain when they are missing or corrupt."""
+
 from __future__ import annotations
 
 import os
@@ -13,7 +14,9 @@ def default_dir() -> Path:
     return Path(os.environ.get("SPG_NEURAL_DIR", ".spg/neural"))
 
 
-def ensure_modules(directory: Path | None = None, log: Log = print, config: Any = None, progress: bool = True) -> Any:
+def ensure_modules(
+    directory: Path | None = None, log: Log = print, config: Any = None, progress: bool = True
+) -> Any:
     """Load the pre-trained modules; on a CheckpointError say why and pre-train them afresh."""
     from spg.neural.checkpoints import CheckpointError, load_modules
     from spg.neural.train import PretrainConfig, pretrain
@@ -31,4 +34,5 @@ def ensure_modules(directory: Path | None = None, log: Log = print, config: Any 
 def planner_parts(modules: Any) -> tuple[Any, Any]:
     """The neural move_head and pi_neural behind the planner's HeadMover / PrimitivePolicy interfaces."""
     from spg.neural.adapters import NeuralHeadMover, NeuralPolicy
+
     return NeuralHeadMover.from_modules(modules), NeuralPolicy.from_modules(modules)

@@ -8,13 +8,22 @@ so the search's hot loop is dict look-ups and small tuples (no interpreter, no n
 Physically impossible placements (floating: nothing below and not on the table; overlapping a
 placed block or a block lying on the table; off the table) make an action invalid (None).
 """
+
 from __future__ import annotations
 
 from dataclasses import dataclass
 from typing import Sequence
 
 from spg.core.types import (
-    Action, Box, Direction, KeepAtHead, MakeConcept, MoveHead, ResetHead, StoreHead, box_similarity,
+    Action,
+    Box,
+    Direction,
+    KeepAtHead,
+    MakeConcept,
+    MoveHead,
+    ResetHead,
+    StoreHead,
+    box_similarity,
 )
 from spg.plan.cells import CellSpace
 from spg.plan.interfaces import AnalyticHeadMover, HeadMover
@@ -68,8 +77,14 @@ def _nested(table: Sequence[tuple[int, Offsets]]) -> bool:
 class AbstractModel:
     """Transitions, validity and rewards for one demonstration (caches live on the instance)."""
 
-    def __init__(self, targets: DemoTargets, macros: MacroTable | None, world: WorldConfig = WorldConfig(),
-                 head_mover: HeadMover | None = None, limits: ModelLimits = ModelLimits()) -> None:
+    def __init__(
+        self,
+        targets: DemoTargets,
+        macros: MacroTable | None,
+        world: WorldConfig = WorldConfig(),
+        head_mover: HeadMover | None = None,
+        limits: ModelLimits = ModelLimits(),
+    ) -> None:
         self.targets, self.limits = targets, limits
         self.cells = CellSpace(targets, world, limits.head_margin)
         self.edge, self.camera, self.n_expected = targets.edge, self.cells.camera, targets.n_expected
@@ -134,7 +149,9 @@ class AbstractModel:
             cum.append(acc)
         return cells, cum
 
-    def _outcome(self, state: State, action: Action, cells: tuple[Cell, ...], sims: tuple[float, ...]) -> Outcome:
+    def _outcome(
+        self, state: State, action: Action, cells: tuple[Cell, ...], sims: tuple[float, ...]
+    ) -> Outcome:
         """The outcome of filling already validated cells."""
         nxt = State(state.head, state.stack, state.placed.union(cells), state.count + len(cells))
         return Outcome(action, nxt, sum(sims), cells, sims)

@@ -1,4 +1,5 @@
 """Plan search entry point: a demonstration and a concept library -> the top-k grounded plans."""
+
 from __future__ import annotations
 
 import time
@@ -46,7 +47,9 @@ class PlanConfig:
 
     def search(self) -> SearchConfig:
         """The MCTS part of this configuration."""
-        return SearchConfig(self.variant, self.expansions, self.gamma, self.ucb_c, self.seed, self.extra_expansions)
+        return SearchConfig(
+            self.variant, self.expansions, self.gamma, self.ucb_c, self.seed, self.extra_expansions
+        )
 
 
 @dataclass(frozen=True)
@@ -98,8 +101,12 @@ def _instruction_plan(model: AbstractModel, table: MacroTable, name: str, size: 
     return Plan((MakeConcept(name, size),), float(sum(sims)), matched, n)
 
 
-def plan_demonstration(demo: Demonstration, concepts: Mapping[str, ConceptDef], config: PlanConfig = PlanConfig(),
-                       macros: MacroTable | None = None) -> PlanResult:
+def plan_demonstration(
+    demo: Demonstration,
+    concepts: Mapping[str, ConceptDef],
+    config: PlanConfig = PlanConfig(),
+    macros: MacroTable | None = None,
+) -> PlanResult:
     """Search the top-k plans that explain `demo` with the library `concepts`.
 
     `macros` is an optional footprint cache to share across calls (it is rebuilt if it was made
@@ -108,9 +115,15 @@ def plan_demonstration(demo: Demonstration, concepts: Mapping[str, ConceptDef], 
     t0 = time.perf_counter()
     search = config.search()
     targets = DemoTargets.from_demo(demo)
-    table = macros if macros is not None and macros.serves(concepts, demo.edge) else MacroTable(concepts, demo.edge)
+    table = (
+        macros
+        if macros is not None and macros.serves(concepts, demo.edge)
+        else MacroTable(concepts, demo.edge)
+    )
     uses_library = config.variant != "mcts-l+p"
-    model = AbstractModel(targets, table if uses_library else None, config.world, config.head_mover, config.limits)
+    model = AbstractModel(
+        targets, table if uses_library else None, config.world, config.head_mover, config.limits
+    )
     if config.check_instruction and targets.n_expected:
         sk = (config.sketch or sketch_instruction)(demo.instruction, tuple(table.names))
         if sk is not None and sk[0] in concepts:
@@ -125,5 +138,6 @@ def plan_demonstration(demo: Demonstration, concepts: Mapping[str, ConceptDef], 
     k = 1 if config.variant == "mcts-l+p" else config.k
     plans = top_plans(model, result.leaves, k)
     verdict, ok = _verdict(plans[0] if plans else None, model.n_expected)
-    return PlanResult(plans, result.expansions, time.perf_counter() - t0, verdict, ok, config.variant,
-                      result.transitions)
+    return PlanResult(
+        plans, result.expansions, time.perf_counter() - t0, verdict, ok, config.variant, result.transitions
+    )

@@ -5,6 +5,7 @@ A cell's box is the camera projection of a block standing there (the same number
 boxes are cached per (cell, placement index). Static checks (on the table, not inside a block
 that lies on the table) are cached per cell.
 """
+
 from __future__ import annotations
 
 from typing import Sequence
@@ -79,8 +80,12 @@ class CellSpace:
         if ok is None:
             e, w = self.edge, self.world
             p = self.position_of(c)
-            ok = (c[2] >= self.ground and abs(p[0]) <= w.table_half_x - e / 2 + 1e-9
-                  and abs(p[1]) <= w.table_half_y - e / 2 + 1e-9 and c not in self.obstacles)
+            ok = (
+                c[2] >= self.ground
+                and abs(p[0]) <= w.table_half_x - e / 2 + 1e-9
+                and abs(p[1]) <= w.table_half_y - e / 2 + 1e-9
+                and c not in self.obstacles
+            )
             self._static[c] = ok
         return ok
 
@@ -93,7 +98,7 @@ class CellSpace:
     def region_span(self) -> int:
         """Manhattan diameter of the head region (bounds useful runs of head moves)."""
         lo, hi = self.region
-        return sum(h - l for l, h in zip(lo, hi))
+        return sum(h - low for low, h in zip(lo, hi))
 
     def _obstacle_cells(self) -> frozenset[Cell]:
         """Cells a block lying on the table (never moved by the demonstration) makes unusable."""
@@ -105,7 +110,11 @@ class CellSpace:
                 for dy in (-2, -1, 0, 1, 2):
                     for dz in (-1, 0, 1):
                         q = self.position_of((cx + dx, cy + dy, cz + dz))
-                        if abs(q[0] - p[0]) < reach and abs(q[1] - p[1]) < reach and abs(q[2] - p[2]) < 0.99 * e:
+                        if (
+                            abs(q[0] - p[0]) < reach
+                            and abs(q[1] - p[1]) < reach
+                            and abs(q[2] - p[2]) < 0.99 * e
+                        ):
                             out.add((cx + dx, cy + dy, cz + dz))
         return frozenset(out)
 
@@ -113,8 +122,11 @@ class CellSpace:
         """Bounding cells (lo, hi) the head may visit: the demonstration's cells plus a margin."""
         cells = list(self.target_cells) + [(0, 0, 0)]
         lo = (min(c[0] for c in cells) - margin, min(c[1] for c in cells) - margin, self.ground)
-        hi = (max(c[0] for c in cells) + margin, max(c[1] for c in cells) + margin,
-              max(c[2] for c in cells) + margin)
+        hi = (
+            max(c[0] for c in cells) + margin,
+            max(c[1] for c in cells) + margin,
+            max(c[2] for c in cells) + margin,
+        )
         return lo, hi
 
     def _region_cells(self) -> list[Cell]:
@@ -135,5 +147,7 @@ class CellSpace:
         _, depth = self.camera.project(centers)
         uv = uv.reshape(len(cells), 8, 2)
         lo, hi = uv.min(axis=1), uv.max(axis=1)
-        return {c: Box(float(lo[i, 0]), float(lo[i, 1]), float(hi[i, 0]), float(hi[i, 1]), float(depth[i]))
-                for i, c in enumerate(cells)}
+        return {
+            c: Box(float(lo[i, 0]), float(lo[i, 1]), float(hi[i, 0]), float(hi[i, 1]), float(depth[i]))
+            for i, c in enumerate(cells)
+        }

@@ -1,4 +1,5 @@
 """The planner's view of an instruction: which library concept and size it names, if any."""
+
 from __future__ import annotations
 
 from typing import Sequence

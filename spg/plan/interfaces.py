@@ -1,4 +1,5 @@
 """Pluggable parts of the planner: how the head moves, and which primitive to keep when pruning."""
+
 from __future__ import annotations
 
 from typing import Protocol

@@ -4,6 +4,7 @@ A concept's program is executed by the interpreter on `LatticeBuilder.unlimited`
 fills, in order and relative to the head, are cached. The planner translates them to the head
 cell, so the interpreter never runs in the search's hot loop.
 """
+
 from __future__ import annotations
 
 from typing import Mapping
@@ -31,7 +32,8 @@ class MacroTable:
     def serves(self, concepts: Mapping[str, ConceptDef], edge: float) -> bool:
         """True when this table was built for exactly these concepts (same sources) and edge."""
         return edge == self._edge and {n: c.source for n, c in concepts.items()} == {
-            n: c.source for n, c in self._concepts.items()}
+            n: c.source for n, c in self._concepts.items()
+        }
 
     @property
     def edge(self) -> float:

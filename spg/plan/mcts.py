@@ -7,6 +7,7 @@ all primitives), `mcts-l+p` (no search: follow pi greedily). One expansion = one
 keep_at_head, row(1), tower(1)) are merged into one node that remembers every equivalent
 action, so the tree branches only on distinct effects; the plan writer picks the label.
 """
+
 from __future__ import annotations
 
 import math
@@ -35,17 +36,39 @@ class SearchConfig:
     def __post_init__(self) -> None:
         """Reject unknown variants early with the list of known ones."""
         if self.variant not in VARIANTS:
-            raise ValueError(f"unknown search variant {self.variant!r} (expected one of: {', '.join(VARIANTS)})")
+            raise ValueError(
+                f"unknown search variant {self.variant!r} (expected one of: {', '.join(VARIANTS)})"
+            )
 
 
 class Node:
     """A search-tree node: the state reached by a path and its statistics."""
 
-    __slots__ = ("state", "parent", "alts", "reward", "total", "matched", "children", "n", "v", "live",
-                 "done", "idle", "depth")
+    __slots__ = (
+        "state",
+        "parent",
+        "alts",
+        "reward",
+        "total",
+        "matched",
+        "children",
+        "n",
+        "v",
+        "live",
+        "done",
+        "idle",
+        "depth",
+    )
 
-    def __init__(self, state: State, parent: "Node | None", alts: tuple[Action, ...], reward: float,
-                 matched: int, idle: int) -> None:
+    def __init__(
+        self,
+        state: State,
+        parent: Node | None,
+        alts: tuple[Action, ...],
+        reward: float,
+        matched: int,
+        idle: int,
+    ) -> None:
         self.state, self.parent, self.alts, self.reward = state, parent, alts, reward
         self.total = reward + (parent.total if parent is not None else 0.0)
         self.matched = matched + (parent.matched if parent is not None else 0)
@@ -53,7 +76,7 @@ class Node:
         self.children: list[Node] | None = None
         self.n, self.v, self.live, self.done, self.idle = 0, 0.0, 0, False, idle
 
-    def path(self) -> list["Node"]:
+    def path(self) -> list[Node]:
         """Nodes from the root's first child down to this node."""
         out, node = [], self
         while node.parent is not None:

@@ -1,4 +1,5 @@
 """A picture of a plan: what the best plan builds beside what the demonstration built."""
+
 from __future__ import annotations
 
 import math
@@ -44,12 +45,15 @@ def _yaw(q: tuple[float, float, float, float]) -> float:
 
 def blocks_of(scene: Scene) -> tuple[BlockSpec, ...]:
     """A scene's objects as block specs at their current poses."""
-    return tuple(BlockSpec(o.id, o.color, o.shape, o.pose.position, _yaw(o.pose.orientation)) for o in scene.objects)
+    return tuple(
+        BlockSpec(o.id, o.color, o.shape, o.pose.position, _yaw(o.pose.orientation)) for o in scene.objects
+    )
 
 
 def _filter_of(demo: Demonstration) -> tuple[str, str]:
     """The instruction's colour and shape (any/any when it does not parse)."""
     from spg.sketch import SketchError, parse_instruction
+
     try:
         s = parse_instruction(demo.instruction)
         return s.color, s.shape
@@ -68,8 +72,14 @@ def _frame(demo: Demonstration) -> tuple[tuple[float, float, float], float]:
     return (float(centre[0]), float(centre[1]), float(centre[2])), float(np.max(hi - lo)) * 1.2
 
 
-def plan_picture(demo: Demonstration, concepts: Mapping[str, ConceptDef], result: PlanResult, out_png: Path,
-                 config: WorldConfig = WorldConfig(), size: tuple[int, int] = (480, 360)) -> Path:
+def plan_picture(
+    demo: Demonstration,
+    concepts: Mapping[str, ConceptDef],
+    result: PlanResult,
+    out_png: Path,
+    config: WorldConfig = WorldConfig(),
+    size: tuple[int, int] = (480, 360),
+) -> Path:
     """Render the demonstration's last frame and the best plan's result side by side (PyBullet)."""
     from spg.world.episode import Layout, run_episode
     from spg.world.tabletop import TabletopEnv, closeup_camera
@@ -83,8 +93,14 @@ def plan_picture(demo: Demonstration, concepts: Mapping[str, ConceptDef], result
         if result.best is not None:
             (plan_def,) = parse_program(plan_program(result.best), known_concepts=concepts)
             color, shape = _filter_of(demo)
-            run_episode({**concepts, PLAN_CONCEPT: plan_def}, f"{PLAN_CONCEPT}(1, filter('{color}', '{shape}'))",
-                        Layout(demo.start_head, blocks_of(demo.initial)), config, seed=demo.seed, env=env)
+            run_episode(
+                {**concepts, PLAN_CONCEPT: plan_def},
+                f"{PLAN_CONCEPT}(1, filter('{color}', '{shape}'))",
+                Layout(demo.start_head, blocks_of(demo.initial)),
+                config,
+                seed=demo.seed,
+                env=env,
+            )
             panels.append((f"best plan (reward {result.best.reward:.2f})", env.render(camera=cam)[0]))
     out = Path(out_png)
     out.parent.mkdir(parents=True, exist_ok=True)

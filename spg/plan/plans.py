@@ -6,6 +6,7 @@ Where several actions had the same effect (keep_at_head = row(1) = tower(1) ...)
 chosen to keep the plan regular: a kind the plan already uses (towers of 1..n in a staircase,
 a final row(1) in a pyramid), else the primitive keep_at_head.
 """
+
 from __future__ import annotations
 
 from collections import Counter
@@ -17,7 +18,11 @@ from spg.plan.mcts import Node, is_placing
 
 Step = tuple[Action, ...]  # equivalent actions, representative first
 _EMPTY: frozenset = frozenset()
-_AXIS_DIRS = ((Direction.LEFT, Direction.RIGHT), (Direction.FRONT, Direction.BACK), (Direction.TOP, Direction.TOP))
+_AXIS_DIRS = (
+    (Direction.LEFT, Direction.RIGHT),
+    (Direction.FRONT, Direction.BACK),
+    (Direction.TOP, Direction.TOP),
+)
 
 
 def kind(action: Action) -> str:
@@ -120,7 +125,9 @@ def rank_key(plan: Plan) -> tuple:
     return (-round(plan.reward, 6), len(plan.actions), len({kind(a) for a in plan.actions}), str(plan))
 
 
-def top_plans(model: AbstractModel, leaves: Iterable[Node], k: int, group_cap: int = 4000) -> tuple[Plan, ...]:
+def top_plans(
+    model: AbstractModel, leaves: Iterable[Node], k: int, group_cap: int = 4000
+) -> tuple[Plan, ...]:
     """The k best distinct plans over root-to-leaf paths, best first."""
     ordered = sorted(leaves, key=lambda n: (-round(n.total, 6), n.depth))
     found: dict[tuple[Action, ...], Plan] = {}

@@ -5,6 +5,7 @@ trained on the twin-tower corpus by the neural helper). It reads the same inputs
 head box and the next expected box — and answers analytically. Anything implementing
 `spg.plan.interfaces.PrimitivePolicy` (e.g. the neural policy) plugs in instead.
 """
+
 from __future__ import annotations
 
 import math

@@ -1,5 +1,6 @@
 """What a demonstration asks the planner to explain: per placement index the expected box(es),
 the head's start, and the blocks that stay on the table throughout (obstacles)."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -24,7 +25,7 @@ class DemoTargets:
         return len(self.groups)
 
     @classmethod
-    def from_demo(cls, demo: Demonstration) -> "DemoTargets":
+    def from_demo(cls, demo: Demonstration) -> DemoTargets:
         """Read the targets off the keyframes (never off the generator's diagnostics)."""
         groups: list[tuple[Box, ...]] = []
         for step in placement_steps(demo):

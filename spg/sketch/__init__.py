@@ -1,4 +1,5 @@
 """Sketch: instruction -> task sketch (concept name, size arguments, object filter)."""
+
 from spg.sketch.parser import parse_instruction
 from spg.sketch.phrasing import instruction_for
 from spg.sketch.types import ANY, Sketch, SketchError

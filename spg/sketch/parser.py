@@ -1,9 +1,10 @@
 """Offline sketch parser: instruction text -> Sketch, with a lark (Earley) grammar."""
+
 from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 from importlib import resources
 
 from lark import Lark, Token, Transformer, Tree, v_args
@@ -11,7 +12,11 @@ from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput
 
 from spg.sketch.types import ANY, Sketch, SketchError
 from spg.sketch.words import (
-    COLOUR_ALIASES, CONCEPT_ALIASES, CONCEPT_FILLER_SUFFIXES, SHAPE_WORDS, number_value,
+    COLOUR_ALIASES,
+    CONCEPT_ALIASES,
+    CONCEPT_FILLER_SUFFIXES,
+    SHAPE_WORDS,
+    number_value,
 )
 from spg.world.config import COLORS, HELD_OUT_COLORS
 
@@ -46,7 +51,7 @@ def grammar_text() -> str:
     return resources.files("spg.sketch").joinpath("grammar.lark").read_text()
 
 
-@lru_cache(maxsize=None)
+@cache
 def instruction_parser(ambiguity: str = "resolve") -> Lark:
     """The compiled Earley parser ('explicit' keeps ambiguities visible, for tests)."""
     return Lark(grammar_text(), parser="earley", lexer="basic", ambiguity=ambiguity, start="start")
@@ -207,17 +212,25 @@ def _read_error(err: UnexpectedInput, text: str, norm: str) -> SketchError:
     """A one-line SketchError for a lark failure."""
     if isinstance(err, UnexpectedEOF) or (isinstance(err, UnexpectedToken) and err.token.type == "$END"):
         expected = set(getattr(err, "expected", ()) or ())
-        return SketchError(f'cannot read "{text}": it ends after "{_before(norm, len(norm))}"; expected {_expected(expected)}')
+        return SketchError(
+            f'cannot read "{text}": it ends after "{_before(norm, len(norm))}"; expected {_expected(expected)}'
+        )
     if isinstance(err, UnexpectedToken):
         pos = err.token.start_pos or 0
         last = norm[:pos].split()[-1:]
         if "WORD" in err.expected and last and (last[0] in _SLOT_OPENERS or _VERB_RE.fullmatch(last[0])):
-            return SketchError(f'cannot read "{text}": no concept name after "{_before(norm, pos)}" (found "{err.token}")')
+            return SketchError(
+                f'cannot read "{text}": no concept name after "{_before(norm, pos)}" (found "{err.token}")'
+            )
         where = f' after "{_before(norm, pos)}"' if pos else " at the start"
-        return SketchError(f'cannot read "{text}": unexpected "{err.token}"{where}; expected {_expected(set(err.expected))}')
+        return SketchError(
+            f'cannot read "{text}": unexpected "{err.token}"{where}; expected {_expected(set(err.expected))}'
+        )
     if isinstance(err, UnexpectedCharacters):
         pos = err.pos_in_stream
-        return SketchError(f'cannot read "{text}": unexpected character "{norm[pos]}" after "{_before(norm, pos)}"')
+        return SketchError(
+            f'cannot read "{text}": unexpected character "{norm[pos]}" after "{_before(norm, pos)}"'
+        )
     return SketchError(f'cannot read "{text}"')
 
 
@@ -238,11 +251,14 @@ def parse_instruction(text: str) -> Sketch:
     return _sketch(_parts(_ToParts().transform(tree)), text.strip())
 
 
-@lru_cache(maxsize=None)
+@cache
 def _reserved_patterns() -> tuple[re.Pattern[str], ...]:
     """Patterns of the grammar's keywords and closed word classes (everything but WORD/NUMBER)."""
-    return tuple(re.compile(t.pattern.to_regexp()) for t in instruction_parser().terminals
-                 if t.name not in {"WORD", "NUMBER", "END"} and not t.name.startswith("__"))
+    return tuple(
+        re.compile(t.pattern.to_regexp())
+        for t in instruction_parser().terminals
+        if t.name not in {"WORD", "NUMBER", "END"} and not t.name.startswith("__")
+    )
 
 
 def is_reserved(word: str) -> bool:

@@ -1,4 +1,5 @@
 """Natural-language instructions for tasks (the inverse of the sketch parser)."""
+
 from __future__ import annotations
 
 import re
@@ -41,7 +42,12 @@ _TEMPLATES: tuple[_Template, ...] = (
     _Template("construct {a} {c} of {f} with {n} layers", single=True),
 )
 
-_PLURALS = {"cube": ("cubes",), "dice": ("dice", "die"), "lego": ("legos", "lego blocks", "lego"), ANY: ("blocks", "objects")}
+_PLURALS = {
+    "cube": ("cubes",),
+    "dice": ("dice", "die"),
+    "lego": ("legos", "lego blocks", "lego"),
+    ANY: ("blocks", "objects"),
+}
 _SINGULARS = {"cube": ("cube",), "dice": ("die", "dice"), "lego": ("lego",), ANY: ("block",)}
 _NAME = re.compile(r"[a-z0-9_]*[a-z][a-z0-9_]*")
 
@@ -59,7 +65,13 @@ def concept_phrases(concept: str) -> tuple[str, ...]:
         return ("x", "x shape", "x shaped structure", "cross")
     if concept.startswith("diagonal_"):
         deg = concept.split("_")[1]
-        return (f"diagonal {deg}", f"{deg} degree diagonal", f"diagonal at {deg} degrees", f"{deg}° diagonal", concept)
+        return (
+            f"diagonal {deg}",
+            f"{deg} degree diagonal",
+            f"diagonal at {deg} degrees",
+            f"{deg}° diagonal",
+            concept,
+        )
     return (concept.replace("_", " "), concept)
 
 
@@ -67,9 +79,13 @@ def _check_words(task: TaskSpec) -> None:
     """Refuse names the grammar cannot give back (keywords, capitals, punctuation)."""
     for what, word in (("concept", task.concept), ("colour", task.color), ("shape", task.shape)):
         if not _NAME.fullmatch(word) or (what != "shape" and is_reserved(word)):
-            raise ValueError(f"cannot phrase {what} {word!r}: not a lower-case name the sketch parser reads back")
+            raise ValueError(
+                f"cannot phrase {what} {word!r}: not a lower-case name the sketch parser reads back"
+            )
     if task.concept in CONCEPT_ALIASES or task.color in COLOUR_ALIASES:
-        raise ValueError(f"cannot phrase {task.concept!r} in {task.color!r}: the parser reads it as a synonym")
+        raise ValueError(
+            f"cannot phrase {task.concept!r} in {task.color!r}: the parser reads it as a synonym"
+        )
     if task.shape not in _PLURALS:
         raise ValueError(f"cannot phrase shape {task.shape!r}: expected one of {', '.join(_PLURALS)}")
     if not task.sizes or any(s < 1 for s in task.sizes):
@@ -95,7 +111,11 @@ def instruction_for(task: TaskSpec, rng: np.random.Generator | None = None) -> s
     concept = _pick(rng, concept_phrases(task.concept))
     sizes = " by ".join(_number(s, rng) for s in task.sizes)
     text = template.text.format(
-        a="\0", c=concept, n=sizes, f=_objects(task, _PLURALS, rng), p=_objects(task, _SINGULARS, rng),
+        a="\0",
+        c=concept,
+        n=sizes,
+        f=_objects(task, _PLURALS, rng),
+        p=_objects(task, _SINGULARS, rng),
     )
     text = re.sub("\0 (.)", lambda m: ("an " if m.group(1) in "aeiox" else "a ") + m.group(1), text)
     text = re.sub(r"^i ", "I ", text)

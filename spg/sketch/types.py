@@ -1,4 +1,5 @@
 """The task sketch: a concept's signature instantiated from an instruction (paper: H_S)."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass

@@ -3,6 +3,7 @@
 All three types share one collision box (so they stack alike); they differ only in looks.
 Textures and the textured cube mesh are generated deterministically into a cache folder.
 """
+
 from __future__ import annotations
 
 import hashlib
@@ -26,14 +27,16 @@ Blocks set side by side on the lattice then never press on each other, which kee
 solver stable and lets neighbouring columns rest (sleep) independently.
 """
 _TEXTURE_PX = 64
-_PIPS: Mapping[int, tuple[tuple[float, float], ...]] = MappingProxyType({
-    1: ((0.5, 0.5),),
-    2: ((0.27, 0.27), (0.73, 0.73)),
-    3: ((0.27, 0.27), (0.5, 0.5), (0.73, 0.73)),
-    4: ((0.27, 0.27), (0.73, 0.27), (0.27, 0.73), (0.73, 0.73)),
-    5: ((0.27, 0.27), (0.73, 0.27), (0.5, 0.5), (0.27, 0.73), (0.73, 0.73)),
-    6: ((0.27, 0.25), (0.73, 0.25), (0.27, 0.5), (0.73, 0.5), (0.27, 0.75), (0.73, 0.75)),
-})
+_PIPS: Mapping[int, tuple[tuple[float, float], ...]] = MappingProxyType(
+    {
+        1: ((0.5, 0.5),),
+        2: ((0.27, 0.27), (0.73, 0.73)),
+        3: ((0.27, 0.27), (0.5, 0.5), (0.73, 0.73)),
+        4: ((0.27, 0.27), (0.73, 0.27), (0.27, 0.73), (0.73, 0.73)),
+        5: ((0.27, 0.27), (0.73, 0.27), (0.5, 0.5), (0.27, 0.73), (0.73, 0.73)),
+        6: ((0.27, 0.25), (0.73, 0.25), (0.27, 0.5), (0.73, 0.5), (0.27, 0.75), (0.73, 0.75)),
+    }
+)
 # Faces of the generated cube mesh: (normal, u axis, v axis, die value); opposite faces sum to 7.
 _FACES = (
     ((0, 0, 1), (1, 0, 0), (0, 1, 0), 5),
@@ -161,6 +164,7 @@ class BlockFactory:
 
     def __init__(self, client: int, edge: float, files: AssetFiles | None = None, mass: float = 0.1) -> None:
         from spg.world.bullet import import_pybullet
+
         pb = import_pybullet()
 
         self._pb = pb
@@ -170,7 +174,10 @@ class BlockFactory:
         self.files = files or ensure_assets()
         half = edge / 2.0
         self._collision = pb.createCollisionShape(
-            pb.GEOM_BOX, halfExtents=[half * COLLISION_SHRINK, half * COLLISION_SHRINK, half], physicsClientId=client)
+            pb.GEOM_BOX,
+            halfExtents=[half * COLLISION_SHRINK, half * COLLISION_SHRINK, half],
+            physicsClientId=client,
+        )
         self._visuals: dict[tuple[str, str], int] = {}
         self._textures: dict[str, int] = {}
 
@@ -188,8 +195,13 @@ class BlockFactory:
             return self._visuals[key]
         pb, e, rgba = self._pb, self.edge, list(rgba_of(color))
         if shape in ("cube", "dice"):
-            vid = pb.createVisualShape(pb.GEOM_MESH, fileName=str(self.files.cube_mesh), meshScale=[e, e, e],
-                                       rgbaColor=rgba, physicsClientId=self.client)
+            vid = pb.createVisualShape(
+                pb.GEOM_MESH,
+                fileName=str(self.files.cube_mesh),
+                meshScale=[e, e, e],
+                rgbaColor=rgba,
+                physicsClientId=self.client,
+            )
         elif shape == "lego":
             offsets = stud_offsets(e)
             n = 1 + len(offsets)
@@ -209,12 +221,28 @@ class BlockFactory:
         self._visuals[key] = vid
         return vid
 
-    def create(self, color: str, shape: str, position: tuple[float, float, float],
-               orientation: tuple[float, float, float, float]) -> int:
+    def create(
+        self,
+        color: str,
+        shape: str,
+        position: tuple[float, float, float],
+        orientation: tuple[float, float, float, float],
+    ) -> int:
         """A new dynamic block body at the given pose; returns its body id."""
         pb = self._pb
-        body = pb.createMultiBody(self.mass, self._collision, self._visual(color, shape), list(position),
-                                  list(orientation), physicsClientId=self.client)
-        pb.changeVisualShape(body, -1, textureUniqueId=self._texture(shape), rgbaColor=list(rgba_of(color)),
-                             physicsClientId=self.client)
+        body = pb.createMultiBody(
+            self.mass,
+            self._collision,
+            self._visual(color, shape),
+            list(position),
+            list(orientation),
+            physicsClientId=self.client,
+        )
+        pb.changeVisualShape(
+            body,
+            -1,
+            textureUniqueId=self._texture(shape),
+            rgbaColor=list(rgba_of(color)),
+            physicsClientId=self.client,
+        )
         return body

@@ -1,4 +1,5 @@
 """pybullet without its build banner (the C library writes it to stderr on import, around our progress bars)."""
+
 from __future__ import annotations
 
 import contextlib

@@ -1,10 +1,20 @@
 """World configuration: block edge, table extent, camera. Passed explicitly, never global."""
+
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 COLORS: tuple[str, ...] = (
-    "red", "green", "blue", "yellow", "cyan", "magenta", "white", "orange", "purple", "gray",
+    "red",
+    "green",
+    "blue",
+    "yellow",
+    "cyan",
+    "magenta",
+    "white",
+    "orange",
+    "purple",
+    "gray",
 )
 HELD_OUT_COLORS: tuple[str, ...] = ("chocolate",)
 SHAPES: tuple[str, ...] = ("cube", "dice", "lego")

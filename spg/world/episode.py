@@ -1,4 +1,5 @@
 """One episode: lay out a scene for a task, execute a concept call in the simulator, observe."""
+
 from __future__ import annotations
 
 import ast
@@ -70,8 +71,12 @@ def _int_literal(node: ast.expr) -> int | None:
 
 
 def layout_for(
-    concepts: Mapping[str, ConceptDef], call: CallExpr, rng: np.random.Generator,
-    config: WorldConfig = WorldConfig(), n_distractors: int = 6, spare: int = 2,
+    concepts: Mapping[str, ConceptDef],
+    call: CallExpr,
+    rng: np.random.Generator,
+    config: WorldConfig = WorldConfig(),
+    n_distractors: int = 6,
+    spare: int = 2,
 ) -> Layout:
     """A random scene with enough blocks for the call, distractors, and a free footprint."""
     task = task_of_call(call)
@@ -79,13 +84,17 @@ def layout_for(
     start = choose_start(rng, config, cells)
     e = config.edge
     keep_out = [(start[0] + c[0] * e, start[1] + c[1] * e, 0.0) for c in cells]
-    kinds = [(_concrete(task.color, rng, "color"), _concrete(task.shape, rng, "shape"))] * (len(cells) + spare)
+    kinds = [(_concrete(task.color, rng, "color"), _concrete(task.shape, rng, "shape"))] * (
+        len(cells) + spare
+    )
     kinds += distractor_kinds(rng, n_distractors, kinds[0])
     order = rng.permutation(len(kinds))
     return Layout(start, scatter_blocks(rng, config, [kinds[i] for i in order], keep_out))
 
 
-def _footprint_of(concepts: Mapping[str, ConceptDef], call: CallExpr, edge: float) -> list[tuple[int, int, int]]:
+def _footprint_of(
+    concepts: Mapping[str, ConceptDef], call: CallExpr, edge: float
+) -> list[tuple[int, int, int]]:
     """Cells the call fills on an unlimited lattice, ignoring its filter."""
     t = task_of_call(call)
     return footprint(concepts, TaskSpec(t.concept, t.sizes, "any", "any"), edge) if t.sizes else []
@@ -94,6 +103,7 @@ def _footprint_of(concepts: Mapping[str, ConceptDef], call: CallExpr, edge: floa
 def _concrete(value: str, rng: np.random.Generator, what: str) -> str:
     """'any' becomes a random concrete attribute so the scene can be built."""
     from spg.world.config import COLORS, SHAPES
+
     if value not in ("any", "", "block", "blocks"):
         return value
     pool = COLORS if what == "color" else SHAPES
@@ -101,8 +111,14 @@ def _concrete(value: str, rng: np.random.Generator, what: str) -> str:
 
 
 def run_episode(
-    concepts: Mapping[str, ConceptDef], call_text: str, layout: Layout, config: WorldConfig = WorldConfig(),
-    seed: int = 0, env: object | None = None, png: "str | Path | None" = None, head_mover: object | None = None,
+    concepts: Mapping[str, ConceptDef],
+    call_text: str,
+    layout: Layout,
+    config: WorldConfig = WorldConfig(),
+    seed: int = 0,
+    env: object | None = None,
+    png: str | Path | None = None,
+    head_mover: object | None = None,
 ) -> EpisodeResult:
     """Execute a call in the PyBullet world over the layout; errors end the run, recorded.
 
@@ -132,7 +148,9 @@ def run_episode(
             sim.close()
 
 
-def save_closeup(sim: object, result: EpisodeResult, path: Path, config: WorldConfig, size: tuple[int, int] = (640, 480)) -> Path:
+def save_closeup(
+    sim: object, result: EpisodeResult, path: Path, config: WorldConfig, size: tuple[int, int] = (640, 480)
+) -> Path:
     """Render the final scene with a camera framing the placed blocks (the whole table if none)."""
     from PIL import Image
 
@@ -144,7 +162,10 @@ def save_closeup(sim: object, result: EpisodeResult, path: Path, config: WorldCo
     else:
         lo, hi = pts.min(axis=0) - config.edge, pts.max(axis=0) + config.edge
         c = (lo + hi) / 2
-        centre, extent = (float(c[0]), float(c[1]), float(max(c[2], config.edge))), float(np.max(hi - lo)) * 1.2
+        centre, extent = (
+            (float(c[0]), float(c[1]), float(max(c[2], config.edge))),
+            float(np.max(hi - lo)) * 1.2,
+        )
     cam = closeup_camera(centre, extent, config.camera, width=size[0], height=size[1])
     rgb = sim.render(camera=cam)[0]  # type: ignore[attr-defined]
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -152,9 +173,11 @@ def save_closeup(sim: object, result: EpisodeResult, path: Path, config: WorldCo
     return path
 
 
-
 def run_lattice_episode(
-    concepts: Mapping[str, ConceptDef], call_text: str, layout: Layout, config: WorldConfig = WorldConfig(),
+    concepts: Mapping[str, ConceptDef],
+    call_text: str,
+    layout: Layout,
+    config: WorldConfig = WorldConfig(),
 ) -> EpisodeResult:
     """Execute a call on the analytic lattice (no physics): exact, for fast checks and tests."""
     from spg.demos.synthetic import observe
@@ -166,8 +189,13 @@ def run_lattice_episode(
     positions = {b.id: b.position for b in layout.blocks}
     yaws = {b.id: b.yaw for b in layout.blocks}
     initial = observe(layout.blocks, positions, yaws, camera, e)
-    builder = LatticeBuilder([ObjectInfo(b.id, b.color, b.shape) for b in layout.blocks], positions,
-                             layout.start, e, (config.table_half_x, config.table_half_y))
+    builder = LatticeBuilder(
+        [ObjectInfo(b.id, b.color, b.shape) for b in layout.blocks],
+        positions,
+        layout.start,
+        e,
+        (config.table_half_x, config.table_half_y),
+    )
     interp = Interpreter(concepts, builder)
     error = ""
     try:
@@ -178,4 +206,6 @@ def run_lattice_episode(
     for p in trace.placements:
         positions[p.object_id] = p.final
         yaws[p.object_id] = 0.0
-    return EpisodeResult(call_text, e, initial, observe(layout.blocks, positions, yaws, camera, e), trace, error)
+    return EpisodeResult(
+        call_text, e, initial, observe(layout.blocks, positions, yaws, camera, e), trace, error
+    )

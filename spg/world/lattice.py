@@ -3,6 +3,7 @@
 Used to execute programs fast (footprints, plan macros, verification); support and overlap are
 checked geometrically, so an impossible placement is reported, never silently accepted.
 """
+
 from __future__ import annotations
 
 from typing import Mapping, Sequence
@@ -34,7 +35,7 @@ class LatticeBuilder:
         self.order: list[Cell] = []
 
     @classmethod
-    def unlimited(cls, edge: float, count: int = 2000) -> "LatticeBuilder":
+    def unlimited(cls, edge: float, count: int = 2000) -> LatticeBuilder:
         """A builder with `count` anonymous blocks off-world: for footprints and macro offsets."""
         objs = [ObjectInfo(i, "any", "any") for i in range(count)]
         return cls(objs, {}, (0.0, 0.0, edge / 2.0), edge)

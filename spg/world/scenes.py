@@ -1,4 +1,5 @@
 """Random tabletop scenes: where the structure will go, and where the loose blocks lie."""
+
 from __future__ import annotations
 
 import math
@@ -53,7 +54,7 @@ def scatter_blocks(
         for _ in range(4000):
             x, y = float(rng.uniform(-hx, hx)), float(rng.uniform(-hy, hy))
             ok = all((x - a) ** 2 + (y - b) ** 2 >= keep_gap**2 for a, b in taken[: len(keep_out)])
-            ok = ok and all((x - a) ** 2 + (y - b) ** 2 >= min_gap**2 for a, b in taken[len(keep_out):])
+            ok = ok and all((x - a) ** 2 + (y - b) ** 2 >= min_gap**2 for a, b in taken[len(keep_out) :])
             if ok:
                 break
         else:

@@ -1,4 +1,5 @@
 """The Builder protocol over the PyBullet tabletop: what the interpreter builds through."""
+
 from __future__ import annotations
 
 from typing import TYPE_CHECKING, Callable, Sequence
@@ -16,8 +17,13 @@ PlaceCallback = Callable[[int, PlaceOutcome], None]
 class SimBuilder:
     """Executes placements physically in a TabletopEnv; move_head is one world-aligned edge step by default."""
 
-    def __init__(self, env: TabletopEnv, start: Vec3, on_place: PlaceCallback | None = None,
-                 mover: "HeadMover | None" = None) -> None:
+    def __init__(
+        self,
+        env: TabletopEnv,
+        start: Vec3,
+        on_place: PlaceCallback | None = None,
+        mover: HeadMover | None = None,
+    ) -> None:
         self.env = env
         self._start = start
         self._on_place = on_place

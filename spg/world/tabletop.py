@@ -6,6 +6,7 @@ at rest; resting bodies are then put to sleep (as Bullet itself does after a whi
 placement only simulates the bodies it touches. `stability_check` wakes everything to confirm
 that a structure really stands.
 """
+
 from __future__ import annotations
 
 import dataclasses
@@ -43,16 +44,27 @@ class PhysicsConfig:
     disturb_tolerance: float = 0.1
 
 
-def closeup_camera(center: Vec3, extent: float, base: CameraConfig = CameraConfig(),
-                   width: int | None = None, height: int | None = None, margin: float = 1.3) -> CameraConfig:
+def closeup_camera(
+    center: Vec3,
+    extent: float,
+    base: CameraConfig = CameraConfig(),
+    width: int | None = None,
+    height: int | None = None,
+    margin: float = 1.3,
+) -> CameraConfig:
     """A camera looking at `center` from the base camera's direction, framing `extent` metres."""
     direction = np.subtract(base.eye, base.target)
     direction /= np.linalg.norm(direction)
     half_fov = math.radians(base.fov_deg) / 2.0
     distance = max(margin * extent / 2.0 / math.tan(half_fov), 0.15)
     eye = np.asarray(center, float) + direction * distance
-    return dataclasses.replace(base, eye=tuple(float(v) for v in eye), target=tuple(float(v) for v in center),
-                               width=width or base.width, height=height or base.height)
+    return dataclasses.replace(
+        base,
+        eye=tuple(float(v) for v in eye),
+        target=tuple(float(v) for v in center),
+        width=width or base.width,
+        height=height or base.height,
+    )
 
 
 def _yaw_quat(yaw: float) -> tuple[float, float, float, float]:
@@ -63,9 +75,14 @@ def _yaw_quat(yaw: float) -> tuple[float, float, float, float]:
 class TabletopEnv:
     """A simulated tabletop with blocks: reset, observe, place, render (gymnasium-style)."""
 
-    def __init__(self, config: WorldConfig = WorldConfig(), physics: PhysicsConfig = PhysicsConfig(),
-                 assets: AssetFiles | None = None) -> None:
+    def __init__(
+        self,
+        config: WorldConfig = WorldConfig(),
+        physics: PhysicsConfig = PhysicsConfig(),
+        assets: AssetFiles | None = None,
+    ) -> None:
         from spg.world.bullet import connect_direct, import_pybullet
+
         pb = import_pybullet()
 
         self._pb = pb
@@ -83,7 +100,7 @@ class TabletopEnv:
         self.steps_simulated = 0
 
     # ----- lifecycle -----
-    def __enter__(self) -> "TabletopEnv":
+    def __enter__(self) -> TabletopEnv:
         """Use as a context manager; closed on exit."""
         return self
 
@@ -116,8 +133,12 @@ class TabletopEnv:
             check_block(b.color, b.shape)
         pb.resetSimulation(physicsClientId=cid)
         pb.setGravity(0.0, 0.0, -9.81, physicsClientId=cid)
-        pb.setPhysicsEngineParameter(fixedTimeStep=self.config.time_step, numSolverIterations=ph.solver_iterations,
-                                     contactBreakingThreshold=ph.contact_breaking_threshold, physicsClientId=cid)
+        pb.setPhysicsEngineParameter(
+            fixedTimeStep=self.config.time_step,
+            numSolverIterations=ph.solver_iterations,
+            contactBreakingThreshold=ph.contact_breaking_threshold,
+            physicsClientId=cid,
+        )
         self.seed = seed
         self.specs = tuple(blocks)
         self._placed = []
@@ -126,9 +147,16 @@ class TabletopEnv:
         self._bodies = {}
         for b in blocks:
             body = factory.create(b.color, b.shape, b.position, _yaw_quat(b.yaw))
-            pb.changeDynamics(body, -1, lateralFriction=ph.friction, spinningFriction=ph.spinning_friction,
-                              rollingFriction=0.0, restitution=ph.restitution,
-                              activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING, physicsClientId=cid)
+            pb.changeDynamics(
+                body,
+                -1,
+                lateralFriction=ph.friction,
+                spinningFriction=ph.spinning_friction,
+                rollingFriction=0.0,
+                restitution=ph.restitution,
+                activationState=pb.ACTIVATION_STATE_ENABLE_SLEEPING,
+                physicsClientId=cid,
+            )
             self._bodies[b.id] = body
         self._objects = {body: oid for oid, body in self._bodies.items()}
         self.settle()
@@ -139,15 +167,24 @@ class TabletopEnv:
         pb, cid, c = self._pb, self._cid(), self.config
         half = [c.table_half_x, c.table_half_y, TABLE_HEIGHT / 2.0]
         table = pb.createMultiBody(
-            0.0, pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=cid),
+            0.0,
+            pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=cid),
             pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=TABLE_RGBA, physicsClientId=cid),
-            [0.0, 0.0, -TABLE_HEIGHT / 2.0], physicsClientId=cid)
+            [0.0, 0.0, -TABLE_HEIGHT / 2.0],
+            physicsClientId=cid,
+        )
         floor_half = [4.0, 4.0, 0.01]  # catches blocks pushed off the table; not drawn (rendering speed)
         floor = pb.createMultiBody(
-            0.0, pb.createCollisionShape(pb.GEOM_BOX, halfExtents=floor_half, physicsClientId=cid), -1,
-            [0.0, 0.0, -TABLE_HEIGHT - 0.01], physicsClientId=cid)
+            0.0,
+            pb.createCollisionShape(pb.GEOM_BOX, halfExtents=floor_half, physicsClientId=cid),
+            -1,
+            [0.0, 0.0, -TABLE_HEIGHT - 0.01],
+            physicsClientId=cid,
+        )
         for body in (table, floor):
-            pb.changeDynamics(body, -1, lateralFriction=self.physics.friction, restitution=0.0, physicsClientId=cid)
+            pb.changeDynamics(
+                body, -1, lateralFriction=self.physics.friction, restitution=0.0, physicsClientId=cid
+            )
         return table, floor
 
     # ----- state -----
@@ -189,7 +226,10 @@ class TabletopEnv:
         limit, arm = self.physics.rest_speed, self.config.edge / 2.0
         for body in self._bodies.values():
             v, w = pb.getBaseVelocity(body, physicsClientId=cid)
-            if max(abs(v[0]), abs(v[1]), abs(v[2])) > limit or arm * max(abs(w[0]), abs(w[1]), abs(w[2])) > limit:
+            if (
+                max(abs(v[0]), abs(v[1]), abs(v[2])) > limit
+                or arm * max(abs(w[0]), abs(w[1]), abs(w[2])) > limit
+            ):
                 return False
         return True
 
@@ -211,7 +251,9 @@ class TabletopEnv:
 
     def _wake(self, body: int) -> None:
         """Wake a body so the next steps simulate it."""
-        self._pb.changeDynamics(body, -1, activationState=self._pb.ACTIVATION_STATE_WAKE_UP, physicsClientId=self._cid())
+        self._pb.changeDynamics(
+            body, -1, activationState=self._pb.ACTIVATION_STATE_WAKE_UP, physicsClientId=self._cid()
+        )
 
     def stability_check(self, seconds: float = 1.0) -> float:
         """Wake every block, simulate `seconds`, settle; the largest displacement of a placed block (m)."""
@@ -223,7 +265,9 @@ class TabletopEnv:
             self._pb.stepSimulation(physicsClientId=self._cid())
         self.steps_simulated += n
         self.settle()
-        return max((float(np.linalg.norm(np.array(self.position(i)) - p)) for i, p in before.items()), default=0.0)
+        return max(
+            (float(np.linalg.norm(np.array(self.position(i)) - p)) for i, p in before.items()), default=0.0
+        )
 
     def _blocker(self, obj_id: int, target: Vec3) -> int | None:
         """The object id of a block already occupying the target cell, if any."""
@@ -247,25 +291,39 @@ class TabletopEnv:
             return PlaceOutcome(self.position(obj_id), False, "below the table top: not placed")
         blocker = self._blocker(obj_id, target)
         if blocker is not None:
-            return PlaceOutcome(self.position(obj_id), False, f"the target is occupied by block {blocker}: not placed")
+            return PlaceOutcome(
+                self.position(obj_id), False, f"the target is occupied by block {blocker}: not placed"
+            )
         others = {i: np.array(self.position(i)) for i in self._placed if i != obj_id}
-        pb.resetBasePositionAndOrientation(body, [target[0], target[1], target[2] + ph.drop_gap], [0.0, 0.0, 0.0, 1.0],
-                                           physicsClientId=cid)
+        pb.resetBasePositionAndOrientation(
+            body, [target[0], target[1], target[2] + ph.drop_gap], [0.0, 0.0, 0.0, 1.0], physicsClientId=cid
+        )
         pb.resetBaseVelocity(body, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0], physicsClientId=cid)
         self._wake(body)
         self.settle()
         final = self.position(obj_id)
         miss = math.dist(final, target)
         if miss > ph.fall_tolerance * e:
-            return PlaceOutcome(final, False, f"fell: came to rest {miss:.3f} m from its target (nothing holds it there)")
-        moved = [i for i, p in others.items() if np.linalg.norm(np.array(self.position(i)) - p) > ph.disturb_tolerance * e]
+            return PlaceOutcome(
+                final, False, f"fell: came to rest {miss:.3f} m from its target (nothing holds it there)"
+            )
+        moved = [
+            i
+            for i, p in others.items()
+            if np.linalg.norm(np.array(self.position(i)) - p) > ph.disturb_tolerance * e
+        ]
         if moved:
             return PlaceOutcome(final, False, "disturbed placed block(s) " + ", ".join(map(str, moved)))
         return PlaceOutcome(final, True, "")
 
     # ----- rendering -----
-    def render(self, width: int | None = None, height: int | None = None, camera: CameraConfig | None = None,
-               shadow: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def render(
+        self,
+        width: int | None = None,
+        height: int | None = None,
+        camera: CameraConfig | None = None,
+        shadow: bool = False,
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """RGB (HxWx3 uint8), depth (HxW float32, metres along the view axis), instance mask (object ids, -1).
 
         TinyRenderer, headless. Shadows look nicer but take about twice as long.
@@ -275,8 +333,15 @@ class TabletopEnv:
         cfg = dataclasses.replace(cfg, width=width or cfg.width, height=height or cfg.height)
         view, proj = Camera(cfg).pybullet_matrices()
         w, h, rgba, zbuf, seg = pb.getCameraImage(
-            cfg.width, cfg.height, viewMatrix=view, projectionMatrix=proj, renderer=pb.ER_TINY_RENDERER,
-            lightDirection=[0.4, -0.6, 1.0], shadow=int(shadow), physicsClientId=self._cid())
+            cfg.width,
+            cfg.height,
+            viewMatrix=view,
+            projectionMatrix=proj,
+            renderer=pb.ER_TINY_RENDERER,
+            lightDirection=[0.4, -0.6, 1.0],
+            shadow=int(shadow),
+            physicsClientId=self._cid(),
+        )
         rgb = np.asarray(rgba, dtype=np.uint8).reshape(h, w, 4)[:, :, :3].copy()
         z = np.asarray(zbuf, dtype=np.float64).reshape(h, w)
         depth = (cfg.far * cfg.near / (cfg.far - (cfg.far - cfg.near) * z)).astype(np.float32)

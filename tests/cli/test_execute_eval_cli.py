@@ -1,4 +1,5 @@
 """`spg execute` results replay; impossible requests and bad input fail clearly; `spg eval` prints tables."""
+
 import json
 import math
 import re
@@ -14,8 +15,18 @@ def _paper_program(tmp_path):
 
 def test_result_actions_replay_to_the_placements(tmp_path, spg):
     out = tmp_path / "r.json"
-    spg("execute", "--program", _paper_program(tmp_path), "--call", "pyramid(3, filter('red', 'dice'))",
-        "--seed", "2", "--out", out, check=True)
+    spg(
+        "execute",
+        "--program",
+        _paper_program(tmp_path),
+        "--call",
+        "pyramid(3, filter('red', 'dice'))",
+        "--seed",
+        "2",
+        "--out",
+        out,
+        check=True,
+    )
     data = json.loads(out.read_text())
     edge, head, targets = data["edge"], list(data["start_head"]), []
     unit = {"right": (1, 0, 0), "left": (-1, 0, 0), "back": (0, 1, 0), "front": (0, -1, 0), "top": (0, 0, 1)}

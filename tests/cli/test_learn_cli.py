@@ -1,4 +1,5 @@
 """`spg demos generate` -> `spg learn` -> `spg curriculum`, with physics-recorded demonstrations."""
+
 import json
 import signal
 import subprocess
@@ -22,8 +23,26 @@ def test_learn_a_user_concept_under_a_new_name(tmp_path, spg):
     prog = tmp_path / "ell.py"
     prog.write_text(L_SHAPE)
     out = tmp_path / "demos"
-    spg("demos", "generate", "--concept", "ell", "--program", prog, "--rename", "hook", "--sizes", "3,4,5",
-        "--count", "1", "--seed", "5", "--out", out, "--no-images", check=True)
+    spg(
+        "demos",
+        "generate",
+        "--concept",
+        "ell",
+        "--program",
+        prog,
+        "--rename",
+        "hook",
+        "--sizes",
+        "3,4,5",
+        "--count",
+        "1",
+        "--seed",
+        "5",
+        "--out",
+        out,
+        "--no-images",
+        check=True,
+    )
     lib = tmp_path / "lib.json"
     paper = tmp_path / "paper.py"
     paper.write_text("\n\n".join(paper_concepts()[n].source for n in ("row", "tower")))
@@ -32,7 +51,9 @@ def test_learn_a_user_concept_under_a_new_name(tmp_path, spg):
     assert res["concept"] == "hook" and res["score"] >= 0.95
     learned = load_library(lib)
     gt = {**paper_concepts(), **{c.name: c for c in parse_program(L_SHAPE, known_concepts=paper_concepts())}}
-    acc = program_accuracy(learned.get("hook").concept, learned.concepts(), gt["ell"], gt, sizes=range(1, 11), seeds=(0,))
+    acc = program_accuracy(
+        learned.get("hook").concept, learned.concepts(), gt["ell"], gt, sizes=range(1, 11), seeds=(0,)
+    )
     assert acc.accuracy == 1.0, learned.get("hook").concept.source
     assert {"tower", "row"} <= learned.get("hook").concept.calls()
 
@@ -41,8 +62,24 @@ def test_box_jitter_of_ten_percent_still_gives_the_program(tmp_path, spg):
     lib = tmp_path / "lib.json"
     for concept in ("tower", "staircase"):
         out = tmp_path / concept
-        spg("demos", "generate", "--concept", concept, "--sizes", "3,4,5", "--count", "1", "--seed", "11",
-            "--out", out, "--no-images", "--noise", "jitter=0.1", check=True)
+        spg(
+            "demos",
+            "generate",
+            "--concept",
+            concept,
+            "--sizes",
+            "3,4,5",
+            "--count",
+            "1",
+            "--seed",
+            "11",
+            "--out",
+            out,
+            "--no-images",
+            "--noise",
+            "jitter=0.1",
+            check=True,
+        )
         spg("learn", out, "--library", lib, "--analytic", check=True)
     learned = load_library(lib)
     gt = paper_concepts()
@@ -53,13 +90,29 @@ def test_box_jitter_of_ten_percent_still_gives_the_program(tmp_path, spg):
 
 def test_plan_flags_a_demonstration_that_does_not_match_its_instruction(tmp_path, spg):
     out = tmp_path / "row_as_tower"
-    spg("demos", "generate", "--concept", "row", "--rename", "tower", "--sizes", "4", "--count", "1",
-        "--out", out, "--no-images", check=True)
+    spg(
+        "demos",
+        "generate",
+        "--concept",
+        "row",
+        "--rename",
+        "tower",
+        "--sizes",
+        "4",
+        "--count",
+        "1",
+        "--out",
+        out,
+        "--no-images",
+        check=True,
+    )
     lib = tmp_path / "lib.json"
     prog = tmp_path / "tower.py"
     prog.write_text(paper_concepts()["tower"].source)
     spg("library", "add", lib, "--program", prog, check=True)
-    res = json.loads(spg("plan", out / "tower_4_0", "--library", lib, "--json", "--analytic", check=True).stdout)
+    res = json.loads(
+        spg("plan", out / "tower_4_0", "--library", lib, "--json", "--analytic", check=True).stdout
+    )
     assert res["explained"] is False and "may not match its instruction" in res["verdict"]
     best = res["plans"][0]
     assert best["matched"] < best["expected"] and best["reward"] < 0.5 * best["expected"]
@@ -67,9 +120,24 @@ def test_plan_flags_a_demonstration_that_does_not_match_its_instruction(tmp_path
 
 def test_sigint_leaves_a_valid_library_with_the_concepts_so_far(tmp_path, lattice_datasets_cli):
     lib = tmp_path / "lib.json"
-    proc = subprocess.Popen([sys.executable, "-c", "from spg.cli.main import run; run()", "curriculum",
-                             "--dataset", "I", "--data", str(lattice_datasets_cli), "--library", str(lib), "--analytic"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-c",
+            "from spg.cli.main import run; run()",
+            "curriculum",
+            "--dataset",
+            "I",
+            "--data",
+            str(lattice_datasets_cli),
+            "--library",
+            str(lib),
+            "--analytic",
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     deadline = time.time() + 120
     n = 0
     while time.time() < deadline and proc.poll() is None:
@@ -85,8 +153,21 @@ def test_sigint_leaves_a_valid_library_with_the_concepts_so_far(tmp_path, lattic
     assert proc.returncode != 0, "the curriculum finished before it could be interrupted"
     names = load_library(lib).names
     assert 3 <= len(names) < 15
-    assert names == ("row", "column", "tower", "inverted_row", "inverted_column", "diagonal_45",
-                     "diagonal_135", "diagonal_225", "diagonal_315", "staircase")[: len(names)]
+    assert (
+        names
+        == (
+            "row",
+            "column",
+            "tower",
+            "inverted_row",
+            "inverted_column",
+            "diagonal_45",
+            "diagonal_135",
+            "diagonal_225",
+            "diagonal_315",
+            "staircase",
+        )[: len(names)]
+    )
 
 
 WALL = """
@@ -101,8 +182,22 @@ def test_two_size_concept_is_learned_and_generalises(tmp_path, spg):
     prog = tmp_path / "wall.py"
     prog.write_text(WALL)
     out = tmp_path / "walls"
-    spg("demos", "generate", "--concept", "wall", "--program", prog, "--sizes", "3x2,4x3,2x4", "--count", "1",
-        "--out", out, "--no-images", check=True)
+    spg(
+        "demos",
+        "generate",
+        "--concept",
+        "wall",
+        "--program",
+        prog,
+        "--sizes",
+        "3x2,4x3,2x4",
+        "--count",
+        "1",
+        "--out",
+        out,
+        "--no-images",
+        check=True,
+    )
     lib = tmp_path / "lib.json"
     row = tmp_path / "row.py"
     row.write_text(paper_concepts()["row"].source)
@@ -110,17 +205,41 @@ def test_two_size_concept_is_learned_and_generalises(tmp_path, spg):
     spg("learn", out, "--library", lib, "--analytic", check=True)
     learned = load_library(lib)
     gt = {**paper_concepts(), **{c.name: c for c in parse_program(WALL, known_concepts=paper_concepts())}}
-    acc = program_accuracy(learned.get("wall").concept, learned.concepts(), gt["wall"], gt, sizes=range(1, 7), seeds=(0,))
+    acc = program_accuracy(
+        learned.get("wall").concept, learned.concepts(), gt["wall"], gt, sizes=range(1, 7), seeds=(0,)
+    )
     assert acc.accuracy == 1.0, learned.get("wall").concept.source
     result = tmp_path / "wall.json"
-    spg("execute", "--library", lib, "--call", "wall(5, 3, filter('blue', 'lego'))", "--out", result, check=True)
+    spg(
+        "execute",
+        "--library",
+        lib,
+        "--call",
+        "wall(5, 3, filter('blue', 'lego'))",
+        "--out",
+        result,
+        check=True,
+    )
     data = json.loads(result.read_text())
     assert len(data["placements"]) == 15 and data["all_supported"]
 
 
 def test_unreadable_instruction_names_the_file_and_field(tmp_path, spg):
     out = tmp_path / "t"
-    spg("demos", "generate", "--concept", "tower", "--sizes", "3", "--count", "1", "--out", out, "--no-images", check=True)
+    spg(
+        "demos",
+        "generate",
+        "--concept",
+        "tower",
+        "--sizes",
+        "3",
+        "--count",
+        "1",
+        "--out",
+        out,
+        "--no-images",
+        check=True,
+    )
     demo = out / "tower_3_0" / "demo.json"
     data = json.loads(demo.read_text())
     data["instruction"] = "flurb glarp zzz"

@@ -1,4 +1,5 @@
 """`spg library add|show` and the error contract (one line, non-zero exit, no traceback)."""
+
 from spg.concepts import paper_concepts_source
 
 
@@ -18,10 +19,12 @@ def test_bad_program_is_one_clear_error_and_library_untouched(tmp_path, spg):
     good.write_text("def dot(n, objects):\n    keep_at_head(objects)\n")
     spg("library", "add", lib, "--program", good, check=True)
     before = lib.read_text()
-    for text, fragment in [("import os\n", "imports are not allowed"),
-                           ("def f(n, objects):\n    open('/etc/passwd')\n", "unknown function 'open'"),
-                           ("def f(n, objects):\n    objects.clear()\n", "attribute access"),
-                           ("def f(n, objects):\n    while True:\n        pass\n", "`while` loops")]:
+    for text, fragment in [
+        ("import os\n", "imports are not allowed"),
+        ("def f(n, objects):\n    open('/etc/passwd')\n", "unknown function 'open'"),
+        ("def f(n, objects):\n    objects.clear()\n", "attribute access"),
+        ("def f(n, objects):\n    while True:\n        pass\n", "`while` loops"),
+    ]:
         bad = tmp_path / "bad.py"
         bad.write_text(text)
         proc = spg("library", "add", lib, "--program", bad, check=False)

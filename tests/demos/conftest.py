@@ -1,4 +1,5 @@
 """Shared fixtures of the demonstration tests."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -30,6 +31,7 @@ def env() -> Iterator[TabletopEnv]:
 def rendered_demo(tmp_path_factory: pytest.TempPathFactory, concepts, env) -> tuple[Demonstration, Path]:
     """A rendered staircase(2) demonstration written to disk, and its folder."""
     folder = tmp_path_factory.mktemp("demo")
-    demo = generate_demonstration(concepts, TaskSpec("staircase", (2,), "green", "dice"), 11, n_distractors=4,
-                                  image_dir=folder, env=env)
+    demo = generate_demonstration(
+        concepts, TaskSpec("staircase", (2,), "green", "dice"), 11, n_distractors=4, image_dir=folder, env=env
+    )
     return demo, folder

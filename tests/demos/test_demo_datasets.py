@@ -1,4 +1,5 @@
 """Datasets I, II, III: layout, renamed concepts, sizes."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -11,8 +12,12 @@ from spg.demos.schema import load_demonstration
 
 def test_layout_and_renaming(tmp_path: Path) -> None:
     """I/tower/tower_<size>_0, II/rewot/rewot_<size>_0 with the same scenes, III sizes 6-10."""
-    out = write_datasets(tmp_path, 0, which=("I", "II", "III"), concepts=("tower",), render=False, progress=False)
-    assert [p.relative_to(tmp_path).as_posix() for p in out["I"]] == [f"I/tower/tower_{s}_0/demo.json" for s in (3, 4, 5)]
+    out = write_datasets(
+        tmp_path, 0, which=("I", "II", "III"), concepts=("tower",), render=False, progress=False
+    )
+    assert [p.relative_to(tmp_path).as_posix() for p in out["I"]] == [
+        f"I/tower/tower_{s}_0/demo.json" for s in (3, 4, 5)
+    ]
     assert [p.parent.name for p in out["II"]] == ["rewot_3_0", "rewot_4_0", "rewot_5_0"]
     assert [p.parent.name for p in out["III"]] == [f"tower_{s}_0" for s in range(6, 11)]
     one, two = load_demonstration(out["I"][0]), load_demonstration(out["II"][0])

@@ -1,4 +1,5 @@
 """Physically simulated demonstrations: scenes, keyframes, renaming, user programs, errors."""
+
 from __future__ import annotations
 
 import math
@@ -8,7 +9,13 @@ import numpy as np
 import pytest
 
 from spg.demos.alignment import placement_steps
-from spg.demos.generate import GenerationError, derive_seed, generate_demonstration, program_closure, write_demo_set
+from spg.demos.generate import (
+    GenerationError,
+    derive_seed,
+    generate_demonstration,
+    program_closure,
+    write_demo_set,
+)
 from spg.demos.schema import load_demonstration
 from spg.demos.types import TaskSpec
 
@@ -17,7 +24,9 @@ E = 0.05
 
 def test_tower_demo_keyframes(concepts, env) -> None:
     """tower(3): S0 + 3 settled keyframes, one red cube more on the tower in each, distractors of other colours."""
-    demo = generate_demonstration(concepts, TaskSpec("tower", (3,), "red", "cube"), 1, n_distractors=5, render=False, env=env)
+    demo = generate_demonstration(
+        concepts, TaskSpec("tower", (3,), "red", "cube"), 1, n_distractors=5, render=False, env=env
+    )
     assert len(demo.keyframes) == 4 and demo.images == ()
     assert "tower" in demo.instruction
     steps = placement_steps(demo)
@@ -56,20 +65,23 @@ def test_reproducible_and_seeded(concepts, env) -> None:
 
 def test_object_order_is_shuffled(concepts, env) -> None:
     """The structure's blocks are not simply the first ids of the scene."""
-    demo = generate_demonstration(concepts, TaskSpec("row", (4,), "yellow", "dice"), 3, n_distractors=8, render=False, env=env)
+    demo = generate_demonstration(
+        concepts, TaskSpec("row", (4,), "yellow", "dice"), 3, n_distractors=8, render=False, env=env
+    )
     ids = [o.id for o in demo.initial.objects if (o.color, o.shape) == ("yellow", "dice")]
     assert ids != list(range(len(ids)))
 
 
 def test_renamed_instruction(concepts, env) -> None:
     """instruction_name renames the concept in the instruction (Dataset II), the program stays."""
-    demo = generate_demonstration(concepts, TaskSpec("tower", (2,), "white", "cube"), 2, render=False,
-                                  instruction_name="rewot", env=env)
+    demo = generate_demonstration(
+        concepts, TaskSpec("tower", (2,), "white", "cube"), 2, render=False, instruction_name="rewot", env=env
+    )
     assert "rewot" in demo.instruction and "tower" not in demo.instruction
     assert demo.generator.call.startswith("tower(")
 
 
-USER_PROGRAM = '''
+USER_PROGRAM = """
 def twin_towers(height, objects):
     tower(height, objects)
     move_head('right')
@@ -79,18 +91,22 @@ def twin_towers(height, objects):
 def floating(n, objects):
     move_head('top')
     keep_at_head(obj=objects)
-'''
+"""
 
 
 def test_write_demo_set_with_user_program(tmp_path: Path) -> None:
     """A user program calling a paper concept: folders <name>_<size>_<k>, loadable files, images."""
-    paths = write_demo_set("twin_towers", USER_PROGRAM, "gemini", [2], 2, 9, tmp_path, render=True, n_distractors=3)
+    paths = write_demo_set(
+        "twin_towers", USER_PROGRAM, "gemini", [2], 2, 9, tmp_path, render=True, n_distractors=3
+    )
     assert [p.parent.name for p in paths] == ["gemini_2_0", "gemini_2_1"]
     demo = load_demonstration(paths[0])
     assert "gemini" in demo.instruction and len(demo.keyframes) == 5
     assert (paths[0].parent / "keyframe_04_rgb.png").is_file()
     assert "def twin_towers" in demo.generator.program_source and "def tower" in demo.generator.program_source
-    again = write_demo_set("twin_towers", USER_PROGRAM, "gemini", [2], 1, 9, tmp_path, render=False, n_distractors=3)
+    again = write_demo_set(
+        "twin_towers", USER_PROGRAM, "gemini", [2], 1, 9, tmp_path, render=False, n_distractors=3
+    )
     assert load_demonstration(again[0]).keyframes == demo.keyframes
     assert not list(paths[0].parent.glob("*.png"))
 
@@ -109,7 +125,11 @@ def test_generation_errors(concepts, env, tmp_path: Path) -> None:
 
 def test_helpers(concepts) -> None:
     """Seeds differ per size and index; closures list callees first."""
-    assert derive_seed(0, "tower", (3,), 0) != derive_seed(0, "tower", (3,), 1) != derive_seed(0, "tower", (4,), 0)
+    assert (
+        derive_seed(0, "tower", (3,), 0)
+        != derive_seed(0, "tower", (3,), 1)
+        != derive_seed(0, "tower", (4,), 0)
+    )
     src = program_closure(concepts, "arch_bridge")
     assert src.index("def tower") < src.index("def staircase") < src.index("def arch_bridge")
     assert np.isfinite(derive_seed(1, "x", (5,), 2))

@@ -1,4 +1,5 @@
 """Noise on demonstrations: seeded box jitter, a dropped keyframe, one wrong placement."""
+
 from __future__ import annotations
 
 import math
@@ -64,11 +65,18 @@ def test_drop_keyframe(clean) -> None:
 def test_wrong_placement_in_simulation(concepts, env) -> None:
     """One block ends one cell off the row, physically settled; the noise is recorded."""
     noise = NoiseConfig(wrong_placement=True)
-    demo = generate_demonstration(concepts, TaskSpec("row", (4,), "red", "cube"), 21, render=False, noise=noise, env=env)
-    again = generate_demonstration(concepts, TaskSpec("row", (4,), "red", "cube"), 21, render=False, noise=noise, env=env)
+    demo = generate_demonstration(
+        concepts, TaskSpec("row", (4,), "red", "cube"), 21, render=False, noise=noise, env=env
+    )
+    again = generate_demonstration(
+        concepts, TaskSpec("row", (4,), "red", "cube"), 21, render=False, noise=noise, env=env
+    )
     assert demo == again and "wrong_placement(step=" in demo.generator.noise
     s = demo.start_head
-    cells = {(round((p[0] - s[0]) / E), round((p[1] - s[1]) / E), round((p[2] - s[2]) / E)) for p in demo.generator.placements}
+    cells = {
+        (round((p[0] - s[0]) / E), round((p[1] - s[1]) / E), round((p[2] - s[2]) / E))
+        for p in demo.generator.placements
+    }
     expected = {(i, 0, 0) for i in range(4)}
     assert len(cells - expected) == 1 and len(expected - cells) == 1
     off = (cells - expected).pop()
@@ -88,8 +96,14 @@ def test_choose_wrong_placement() -> None:
 
 def test_all_noise_recorded(concepts, env) -> None:
     """Jitter + drop + wrong: all three described in generator.noise, keyframes one fewer."""
-    demo = generate_demonstration(concepts, TaskSpec("staircase", (3,), "cyan", "dice"), 4, render=False,
-                                  noise=NoiseConfig(0.05, True, True), env=env)
+    demo = generate_demonstration(
+        concepts,
+        TaskSpec("staircase", (3,), "cyan", "dice"),
+        4,
+        render=False,
+        noise=NoiseConfig(0.05, True, True),
+        env=env,
+    )
     note = demo.generator.noise
     assert "box_jitter(sigma=0.05)" in note and "drop_keyframe(index=" in note and "wrong_placement" in note
     assert len(demo.keyframes) == 6

@@ -1,4 +1,5 @@
 """The demonstration file format: round trip, images, and clear errors on malformed files."""
+
 from __future__ import annotations
 
 import json
@@ -12,7 +13,12 @@ from spg.demos.schema import DemoFileError, load_demonstration, load_keyframe_im
 
 def _close(a, b, tol: float = 2e-6) -> bool:
     """Whether two demonstrations agree up to the file's rounding."""
-    if (a.instruction, a.seed, a.images, len(a.keyframes)) != (b.instruction, b.seed, b.images, len(b.keyframes)):
+    if (a.instruction, a.seed, a.images, len(a.keyframes)) != (
+        b.instruction,
+        b.seed,
+        b.images,
+        len(b.keyframes),
+    ):
         return False
     for sa, sb in zip(a.keyframes, b.keyframes):
         for oa, ob in zip(sa.objects, sb.objects):
@@ -20,7 +26,9 @@ def _close(a, b, tol: float = 2e-6) -> bool:
                 return False
             if not np.allclose(oa.box.as_tuple(), ob.box.as_tuple(), atol=tol):
                 return False
-            if not np.allclose(oa.pose.position + oa.pose.orientation, ob.pose.position + ob.pose.orientation, atol=tol):
+            if not np.allclose(
+                oa.pose.position + oa.pose.orientation, ob.pose.position + ob.pose.orientation, atol=tol
+            ):
                 return False
     return np.allclose(a.start_head, b.start_head, atol=tol) and abs(a.edge - b.edge) < tol
 

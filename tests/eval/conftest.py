@@ -1,4 +1,5 @@
 """Shared fixtures of the evaluation tests: reference libraries and one small evaluation."""
+
 from __future__ import annotations
 
 import pytest

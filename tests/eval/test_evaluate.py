@@ -1,4 +1,5 @@
 """evaluate() on tiny libraries: the paper's own programs, a wrong tower, a missing concept."""
+
 from __future__ import annotations
 
 import json
@@ -41,7 +42,9 @@ def test_report_is_json_serialisable(small_report):
 
 def test_wrong_tower_is_caught():
     lib = replaced(paper_library("I"), "tower", WRONG_TOWER)
-    rep = evaluate(lib, ("I",), EvalConfig(physics=False, per_size=1, concepts=("tower", "row")), progress=False)
+    rep = evaluate(
+        lib, ("I",), EvalConfig(physics=False, per_size=1, concepts=("tower", "row")), progress=False
+    )
     acc = {a.paper_concept: a for a in rep.accuracies}
     assert not acc["tower"].correct and acc["tower"].accuracy == pytest.approx(0.1)  # only size 1 agrees
     assert acc["row"].correct
@@ -52,7 +55,9 @@ def test_wrong_tower_is_caught():
 
 def test_missing_concept_scores_zero():
     lib = paper_library("I").restricted(["row"])
-    rep = evaluate(lib, ("I",), EvalConfig(physics=False, per_size=1, concepts=("tower", "row")), progress=False)
+    rep = evaluate(
+        lib, ("I",), EvalConfig(physics=False, per_size=1, concepts=("tower", "row")), progress=False
+    )
     towers = [t for t in rep.tasks if t.paper_concept == "tower"]
     assert all(t.iou == 0.0 and t.missing and "missing" in t.note for t in towers)
     assert {a.paper_concept: a.accuracy for a in rep.accuracies}["tower"] == 0.0
@@ -70,13 +75,18 @@ def test_unknown_dataset_and_missing_library():
 @pytest.mark.skipif(not physics_available(), reason="spg.world.tabletop not available")
 def test_physics_small():
     lib = replaced(paper_library("I"), "tower", WRONG_TOWER)
-    cfg = EvalConfig(physics=True, per_size=1, concepts=("tower", "row"), fast_path=False,
-                     accuracy_sizes=(1, 2, 3))
+    cfg = EvalConfig(
+        physics=True, per_size=1, concepts=("tower", "row"), fast_path=False, accuracy_sizes=(1, 2, 3)
+    )
     rep = evaluate(paper_library("I"), ("I",), cfg, progress=False)
     assert rep.physics_used and all(t.execution == "physics" for t in rep.tasks)
     assert all(t.iou == pytest.approx(1.0) for t in rep.tasks)  # the same actions: the same states
     wrong = evaluate(lib, ("I",), cfg, progress=False)
     assert all(t.iou < 0.5 for t in wrong.tasks if t.paper_concept == "tower")
-    fast = evaluate(paper_library("I"), ("I",), EvalConfig(physics=True, per_size=1, concepts=("row",),
-                                                          accuracy_sizes=(1,)), progress=False)
+    fast = evaluate(
+        paper_library("I"),
+        ("I",),
+        EvalConfig(physics=True, per_size=1, concepts=("row",), accuracy_sizes=(1,)),
+        progress=False,
+    )
     assert all(t.execution == "fast-path" for t in fast.tasks) and any("fast path" in n for n in fast.notes)

@@ -1,4 +1,5 @@
 """MCTS variants curve on exact lattice demonstrations, analytic move_head and policy (fast)."""
+
 from __future__ import annotations
 
 import json
@@ -8,7 +9,13 @@ import pytest
 
 from spg.concepts import CURRICULUM
 from spg.eval.mcts_variants import (
-    CurvePoint, VariantsConfig, VariantsCurve, first_budget_at_best, mcts_variants_section, plot_curve, summary_rows,
+    CurvePoint,
+    VariantsConfig,
+    VariantsCurve,
+    first_budget_at_best,
+    mcts_variants_section,
+    plot_curve,
+    summary_rows,
 )
 from spg.eval.report import ExtraSection
 from tests.library.conftest import write_lattice_dataset
@@ -30,7 +37,9 @@ def _acc(curve: VariantsCurve, variant: str) -> dict[int, float]:
 
 
 def test_every_point_is_recorded(curve):
-    assert {(p.variant, p.budget) for p in curve.points} == {(v, b) for v in VariantsConfig().variants for b in BUDGETS}
+    assert {(p.variant, p.budget) for p in curve.points} == {
+        (v, b) for v in VariantsConfig().variants for b in BUDGETS
+    }
     for p in curve.points:
         assert [c for c, _ in p.correct] == list(CURRICULUM)
         assert p.accuracy == pytest.approx(sum(ok for _, ok in p.correct) / 15)
@@ -64,7 +73,9 @@ def test_exploration_costs_at_tiny_budgets_as_in_the_paper(curve):
 
 
 def test_first_budget_at_best_analytic():
-    pts = tuple(CurvePoint("v", b, a, (), 1.0, 1, 0) for b, a in ((10, 0.2), (100, 0.9), (1000, 0.9), (30, 0.5)))
+    pts = tuple(
+        CurvePoint("v", b, a, (), 1.0, 1, 0) for b, a in ((10, 0.2), (100, 0.9), (1000, 0.9), (30, 0.5))
+    )
     curve = VariantsCurve("I", 0, "analytic", pts, 1.0)
     assert first_budget_at_best(curve, "v") == 100
     assert first_budget_at_best(curve, "other") is None

@@ -1,4 +1,5 @@
 """Scores on crafted scenes: a perfect copy, one block one cell off, nothing built."""
+
 from __future__ import annotations
 
 import pytest

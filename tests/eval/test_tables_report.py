@@ -1,4 +1,5 @@
 """The paper's tables carry its numbers; the HTML report is self-contained and complete."""
+
 from __future__ import annotations
 
 import json
@@ -14,8 +15,22 @@ from spg.eval.tables import MEASURED, markdown_table, paper_tables, rich_table, 
 
 def test_tables_hold_the_papers_numbers(small_report):
     md = "".join(markdown_table(t) for t in paper_tables(small_report))
-    for number in ("0.83", "0.33", "0.78", "0.96 ± 0.00", "2.06 ± 1.02", "13.50 ± 1.65", "7.27", "5.74",
-                   "63.25", "74.72", "0.88", "21.29", "22.73", "NA"):
+    for number in (
+        "0.83",
+        "0.33",
+        "0.78",
+        "0.96 ± 0.00",
+        "2.06 ± 1.02",
+        "13.50 ± 1.65",
+        "7.27",
+        "5.74",
+        "63.25",
+        "74.72",
+        "0.88",
+        "21.29",
+        "22.73",
+        "NA",
+    ):
         assert number in md, number
     data = tables_json(small_report)
     assert [t["key"] for t in data] == ["table1", "table2", "table3", "table4"]
@@ -37,13 +52,24 @@ def test_tables_without_a_report_show_dashes():
 
 def test_report_self_contained(tmp_path, small_report, paper_libs):
     concepts = paper_concepts()
-    pics = concept_pictures(concepts, ["tower", "pyramid"], tmp_path / "pics", sizes=(4, 8),
-                            config=PictureConfig(physics=False))
-    plot = structure_picture(concepts, "x(3, filter('blue', 'lego'))", tmp_path / "x.png", PictureConfig(physics=False))
-    path = write_report(tmp_path / "run", eval_report=small_report, library=paper_libs,
-                        timings={"evaluate": 1.5}, pictures=pics,
-                        extra_sections=[ExtraSection("MCTS variants", "accuracy vs budget", (("plot", plot),),
-                                                     {"mcts+l+p": [[4000, 0.933]]})])
+    pics = concept_pictures(
+        concepts, ["tower", "pyramid"], tmp_path / "pics", sizes=(4, 8), config=PictureConfig(physics=False)
+    )
+    plot = structure_picture(
+        concepts, "x(3, filter('blue', 'lego'))", tmp_path / "x.png", PictureConfig(physics=False)
+    )
+    path = write_report(
+        tmp_path / "run",
+        eval_report=small_report,
+        library=paper_libs,
+        timings={"evaluate": 1.5},
+        pictures=pics,
+        extra_sections=[
+            ExtraSection(
+                "MCTS variants", "accuracy vs budget", (("plot", plot),), {"mcts+l+p": [[4000, 0.933]]}
+            )
+        ],
+    )
     text = path.read_text()
     assert path.name == "report.html" and (tmp_path / "run" / "report.json").exists()
     assert "http://" not in text and "https://" not in text

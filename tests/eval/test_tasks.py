@@ -1,9 +1,16 @@
 """Test tasks: counts, naming, reproducibility, seeds disjoint from learning seeds."""
+
 from __future__ import annotations
 
 from spg.concepts import CURRICULUM, reversed_name
 from spg.eval.tasks import (
-    EVAL_SEED_BASE, all_tasks, dataset_tasks, is_eval_seed, lookup_concept, program_name, task_rng,
+    EVAL_SEED_BASE,
+    all_tasks,
+    dataset_tasks,
+    is_eval_seed,
+    lookup_concept,
+    program_name,
+    task_rng,
 )
 from spg.sketch import parse_instruction
 
@@ -19,7 +26,12 @@ def test_dataset_ii_reverses_names_and_instructions_parse_back():
     for t in dataset_tasks("II", per_size=1):
         assert t.task.concept == reversed_name(t.paper_concept)
         sk = parse_instruction(t.instruction)
-        assert (sk.concept, sk.sizes, sk.color, sk.shape) == (t.task.concept, t.task.sizes, t.task.color, t.task.shape)
+        assert (sk.concept, sk.sizes, sk.color, sk.shape) == (
+            t.task.concept,
+            t.task.sizes,
+            t.task.color,
+            t.task.shape,
+        )
 
 
 def test_reproducible():
@@ -37,6 +49,7 @@ def test_seeds_unique_and_disjoint_from_learning_seeds():
     assert not any(is_eval_seed(s) for s in range(0, 100000, 997))  # what `demos generate --seed S` uses
     # the evaluation generators are seeded by a tagged sequence, never by the bare integer
     import numpy as np
+
     assert task_rng(seeds[0], "layout").random() != np.random.default_rng(seeds[0]).random()
 
 

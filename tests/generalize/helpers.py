@@ -1,4 +1,5 @@
 """Fixtures for generaliser tests: exact lattice demos, oracle plans, and ways to spoil them."""
+
 from __future__ import annotations
 
 import dataclasses
@@ -11,7 +12,6 @@ from spg.core.types import Box, MoveHead, Plan, Scene
 from spg.demos.synthetic import lattice_demo
 from spg.demos.types import Demonstration, TaskSpec
 from spg.generalize import GeneralizeResult, cells_plan, generalize, macro_plan, placed_cells
-
 from spg.lang import ConceptDef, parse_program
 
 
@@ -27,8 +27,12 @@ def with_program(concepts: Mapping[str, ConceptDef], source: str) -> dict[str, C
 
 
 def make_demos(
-    concepts: Mapping[str, ConceptDef], name: str, sizes: Sequence[tuple[int, ...]], seed: int = 0,
-    color: str = "red", shape: str = "cube",
+    concepts: Mapping[str, ConceptDef],
+    name: str,
+    sizes: Sequence[tuple[int, ...]],
+    seed: int = 0,
+    color: str = "red",
+    shape: str = "cube",
 ) -> tuple[list[Demonstration], list[TaskSpec]]:
     """Exact lattice demonstrations of `name` at the given sizes."""
     rng = np.random.default_rng(seed)
@@ -41,7 +45,9 @@ def library_before(name: str) -> tuple[str, ...]:
     return CURRICULUM[: CURRICULUM.index(name)]
 
 
-def oracle_plans(concepts: Mapping[str, ConceptDef], name: str, sizes: tuple[int, ...], macros: Sequence[str]) -> list[Plan]:
+def oracle_plans(
+    concepts: Mapping[str, ConceptDef], name: str, sizes: tuple[int, ...], macros: Sequence[str]
+) -> list[Plan]:
     """Top-k-like plans: the modular macro trace, the store/reset primitive trace, a head-moves-only trace."""
     plans = [macro_plan(concepts, name, sizes, macros), macro_plan(concepts, name, sizes, ())]
     flat = cells_plan(placed_cells(concepts, name, sizes))
@@ -88,8 +94,12 @@ def jitter_demo(demo: Demonstration, rng: np.random.Generator, frac: float = 0.1
 
 
 def learn(
-    name: str, demos: Sequence[Demonstration], tasks: Sequence[TaskSpec], plans: Sequence[Sequence[Plan]],
-    library: Mapping[str, ConceptDef], params: Sequence[str] = ("n",),
+    name: str,
+    demos: Sequence[Demonstration],
+    tasks: Sequence[TaskSpec],
+    plans: Sequence[Sequence[Plan]],
+    library: Mapping[str, ConceptDef],
+    params: Sequence[str] = ("n",),
 ) -> GeneralizeResult:
     """generalize() with the defaults, asserting it found something."""
     result = generalize(name, demos, plans, library, tasks, size_params=params)

@@ -1,4 +1,5 @@
 """Concepts beyond the paper's 15: an L-shape, a wall with two size arguments, single demonstrations."""
+
 from __future__ import annotations
 
 import pytest

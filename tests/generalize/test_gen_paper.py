@@ -1,4 +1,5 @@
 """The 15 paper concepts, learned in curriculum order from oracle plans, match the ground truth."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -31,7 +32,10 @@ def curriculum() -> tuple[dict[str, ConceptDef], dict[str, GeneralizeResult]]:
         demos, tasks = make_demos(truth, name, SIZES, seed=i)
         rng = np.random.default_rng(100 + i)
         plans = [
-            [drop_trailing_moves(shuffle_moves(p, rng)) for p in oracle_plans(truth, name, t.sizes, library_before(name))]
+            [
+                drop_trailing_moves(shuffle_moves(p, rng))
+                for p in oracle_plans(truth, name, t.sizes, library_before(name))
+            ]
             for t in tasks
         ]
         result = learn(name, demos, tasks, plans, learned, params=(truth[name].params[0],))

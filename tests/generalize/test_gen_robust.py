@@ -1,4 +1,5 @@
 """Noisy inputs: shuffled/missing moves, bad alternative plans, a wrong demonstration, jittered boxes."""
+
 from __future__ import annotations
 
 import dataclasses
@@ -10,7 +11,16 @@ from spg.demos.synthetic import lattice_demo
 from spg.demos.types import TaskSpec
 from spg.generalize import generalize, macro_plan, program_accuracy
 
-from .helpers import drop_trailing_moves, gt, jitter_demo, library_before, make_demos, oracle_plans, shuffle_moves, with_program
+from .helpers import (
+    drop_trailing_moves,
+    gt,
+    jitter_demo,
+    library_before,
+    make_demos,
+    oracle_plans,
+    shuffle_moves,
+    with_program,
+)
 
 SIZES = [(3,), (4,), (5,)]
 
@@ -33,7 +43,10 @@ def test_move_order_and_trailing_moves_do_not_matter() -> None:
     rng = np.random.default_rng(0)
     for name in ("boundary", "pyramid", "diagonal_135"):
         demos, tasks = make_demos(truth, name, SIZES, seed=11)
-        plans = [[drop_trailing_moves(shuffle_moves(macro_plan(truth, name, t.sizes, library_before(name)), rng))] for t in tasks]
+        plans = [
+            [drop_trailing_moves(shuffle_moves(macro_plan(truth, name, t.sizes, library_before(name)), rng))]
+            for t in tasks
+        ]
         result = generalize(name, demos, plans, _library(name), tasks)
         assert result.passed, result.reason
         assert program_accuracy(result.best.concept, _library(name), truth[name], truth).accuracy == 1.0
@@ -90,9 +103,11 @@ def test_a_demo_with_a_misplaced_block_is_outvoted() -> None:
     wrong = TaskSpec(name, (4,), "red", "cube")
     demos.insert(1, lattice_demo(bad, wrong, np.random.default_rng(4), program="bad_pyramid"))
     tasks.insert(1, wrong)
-    plans = [oracle_plans(truth, name, tasks[0].sizes, library_before(name)),
-             oracle_plans(bad, "bad_pyramid", (4,), library_before(name)),
-             oracle_plans(truth, name, tasks[2].sizes, library_before(name))]
+    plans = [
+        oracle_plans(truth, name, tasks[0].sizes, library_before(name)),
+        oracle_plans(bad, "bad_pyramid", (4,), library_before(name)),
+        oracle_plans(truth, name, tasks[2].sizes, library_before(name)),
+    ]
     result = generalize(name, demos, plans, _library(name), tasks, size_params=("height",))
     assert result.passed and result.outliers == (1,), (result.best.scores, result.best.source)
     assert 0.9 < result.best.scores[1] < 1.0

@@ -1,14 +1,26 @@
 """Canonical plan tokens and loop compression."""
+
 from __future__ import annotations
 
 from spg.core.types import Direction, KeepAtHead, MakeConcept, MoveHead, Plan, ResetHead, StoreHead
 from spg.generalize.fit import fit_affine, single_guess
 from spg.generalize.forms import Loop, compressions, form_shape, lift, roll_all
-from spg.generalize.tokens import KEEP, SHIFT, Tok, call_tok, canonical_tokens, shift_tok, token_variants, unit_concepts
+from spg.generalize.tokens import (
+    KEEP,
+    SHIFT,
+    Tok,
+    call_tok,
+    canonical_tokens,
+    shift_tok,
+    token_variants,
+    unit_concepts,
+)
 
 from .helpers import gt
 
-R, L, T, F, B = (MoveHead(d) for d in (Direction.RIGHT, Direction.LEFT, Direction.TOP, Direction.FRONT, Direction.BACK))
+R, L, T, F, B = (
+    MoveHead(d) for d in (Direction.RIGHT, Direction.LEFT, Direction.TOP, Direction.FRONT, Direction.BACK)
+)
 K = KeepAtHead()
 
 
@@ -40,7 +52,9 @@ def test_tower_from_primitives_rolls_into_one_loop() -> None:
 
 
 def test_call_sizes_become_affine_in_the_loop_index() -> None:
-    toks = canonical_tokens(plan(MakeConcept("tower", 1), R, MakeConcept("tower", 2), R, MakeConcept("tower", 3)))
+    toks = canonical_tokens(
+        plan(MakeConcept("tower", 1), R, MakeConcept("tower", 2), R, MakeConcept("tower", 3))
+    )
     (loop,) = roll_all(toks, 2)
     assert isinstance(loop, Loop) and loop.body[0].fields == ((1, 1),)
 
@@ -79,5 +93,9 @@ def test_affine_fits() -> None:
     assert fit_affine([5, 7, 9], [(3,), (4,), (5,)]) == (-1, 2)
     assert fit_affine([3, 4, 4], [(3,), (4,), (5,)]) is None
     assert fit_affine([2, 3, 4], [(3, 2), (4, 3), (2, 4)]) == (0, 0, 1)
-    assert single_guess(4, (4,)) == (0, 1) and single_guess(1, (4,)) == (1, 0) and single_guess(7, (4,)) == (-1, 2)
+    assert (
+        single_guess(4, (4,)) == (0, 1)
+        and single_guess(1, (4,)) == (1, 0)
+        and single_guess(7, (4,)) == (-1, 2)
+    )
     assert SHIFT == "shift"

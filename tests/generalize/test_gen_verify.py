@@ -1,4 +1,5 @@
 """Verification scores, the pluggable proposer, and program accuracy itself."""
+
 from __future__ import annotations
 
 import dataclasses
@@ -46,7 +47,11 @@ def test_scores_penalise_wrong_extra_and_unsupported_placements() -> None:
     sideways = verify(defs["tower"], {}, demos, tasks)
     assert all(s < 0.5 for s in sideways.scores[1:])  # only the first block is right
     assert verify(dataclasses.replace(defs["tall"], name="tower"), {}, demos, tasks).scores[0] < 1.0
-    assert verify(dataclasses.replace(defs["floating"], name="tower"), {}, demos, tasks).scores == (0.0, 0.0, 0.0)
+    assert verify(dataclasses.replace(defs["floating"], name="tower"), {}, demos, tasks).scores == (
+        0.0,
+        0.0,
+        0.0,
+    )
     capped = verify(dataclasses.replace(defs["capped"], name="tower"), {}, demos, tasks)
     assert capped.scores[:2] == (1.0, 1.0) and capped.scores[2] == 0.8
     assert capped.score == 1.0 and capped.mean_score < 1.0  # robust score forgives one bad demo
@@ -59,7 +64,9 @@ class ListProposer:
         """Propose these texts in order."""
         self.texts = texts
 
-    def propose(self, sketch_name: str, size_param_names: object, demos_with_plans: object, library: object) -> Iterator[str]:
+    def propose(
+        self, sketch_name: str, size_param_names: object, demos_with_plans: object, library: object
+    ) -> Iterator[str]:
         """Yield the stored texts."""
         yield from self.texts
 

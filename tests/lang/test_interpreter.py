@@ -1,4 +1,5 @@
 """Interpreter semantics: head restored after calls, sets consumed, limits enforced."""
+
 import pytest
 
 from spg.concepts import paper_concepts
@@ -8,7 +9,11 @@ from spg.world.lattice import LatticeBuilder
 
 
 def run(text_or_concepts, call, n_objects=50, config=InterpreterConfig()):
-    concepts = text_or_concepts if isinstance(text_or_concepts, dict) else {c.name: c for c in parse_program(text_or_concepts)}
+    concepts = (
+        text_or_concepts
+        if isinstance(text_or_concepts, dict)
+        else {c.name: c for c in parse_program(text_or_concepts)}
+    )
     b = LatticeBuilder.unlimited(0.05, n_objects)
     Interpreter(concepts, b, config).run(parse_call(call, concepts))
     return b.order

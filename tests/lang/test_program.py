@@ -1,4 +1,5 @@
 """The language rejects everything outside its whitelist, with the line of the offence."""
+
 import pytest
 
 from spg.lang import ProgramError, parse_call, parse_program

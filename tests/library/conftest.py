@@ -1,4 +1,5 @@
 """A Dataset-I/II-shaped folder of exact (lattice) demonstrations, written like the real ones."""
+
 import numpy as np
 import pytest
 
@@ -15,7 +16,9 @@ def write_lattice_dataset(root, dataset, concepts=CURRICULUM, sizes=(3, 4, 5), s
         shown = reversed_name(name) if dataset == "II" else name
         for n in sizes:
             rng = np.random.default_rng([seed, ci, n])
-            task = TaskSpec(shown, (n,), COLORS[int(rng.integers(len(COLORS)))], SHAPES[int(rng.integers(len(SHAPES)))])
+            task = TaskSpec(
+                shown, (n,), COLORS[int(rng.integers(len(COLORS)))], SHAPES[int(rng.integers(len(SHAPES)))]
+            )
             demo = lattice_demo(gt, task, rng, program=name)
             save_demonstration(demo, root / dataset / shown / f"{shown}_{n}_0" / "demo.json")
     return root

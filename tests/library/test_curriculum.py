@@ -1,4 +1,5 @@
 """The curriculum from primitives only learns all 15 concepts exactly, on paper and reversed names."""
+
 import pytest
 
 from spg.concepts import COMPLEX_CONCEPTS, CURRICULUM, paper_concepts

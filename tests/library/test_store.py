@@ -1,4 +1,5 @@
 """Library files: validated on load, never executed, written atomically."""
+
 import json
 import os
 
@@ -33,8 +34,11 @@ def test_a_program_in_the_file_that_leaves_the_language_is_rejected(tmp_path):
 
 @pytest.mark.parametrize(
     "content, fragment",
-    [("{not json", "not a readable JSON"), ('{"concepts": [{"name": "a"}]}', "concepts.0.params"),
-     ('{"format": "other/9"}', "field format")],
+    [
+        ("{not json", "not a readable JSON"),
+        ('{"concepts": [{"name": "a"}]}', "concepts.0.params"),
+        ('{"format": "other/9"}', "field format"),
+    ],
 )
 def test_malformed_files_name_path_and_field(tmp_path, content, fragment):
     p = tmp_path / "bad.json"

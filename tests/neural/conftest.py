@@ -1,4 +1,5 @@
 """A small pre-training run shared by the neural tests (a few hundred demos, few epochs)."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -10,7 +11,10 @@ from spg.neural.fitting import FitConfig
 from spg.neural.train import PretrainConfig, PretrainReport, pretrain
 
 SMALL = PretrainConfig(
-    corpus=CorpusConfig(n_demos=300, seed=7), seed=7, held_out=0.2, threads=1,
+    corpus=CorpusConfig(n_demos=300, seed=7),
+    seed=7,
+    held_out=0.2,
+    threads=1,
     simulator=FitConfig(epochs=12, batch_size=256, lr=3e-3),
     policy=FitConfig(epochs=6, batch_size=256, lr=2e-3),
     classifier=FitConfig(epochs=6, batch_size=256, lr=1e-2),

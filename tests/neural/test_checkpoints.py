@@ -1,4 +1,5 @@
 """Broken checkpoints are one clear CheckpointError naming the file, never a raw traceback."""
+
 from __future__ import annotations
 
 import shutil

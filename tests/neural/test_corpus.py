@@ -1,4 +1,5 @@
 """The twin-tower corpus: structure, ground truth, determinism and the versioned file."""
+
 from __future__ import annotations
 
 import math
@@ -7,7 +8,14 @@ import numpy as np
 import pytest
 
 from spg.neural.boxes import boxes_of_blocks, positions_of_boxes
-from spg.neural.corpus import (CORPUS_VERSION, KEEP_ACTION, CorpusConfig, CorpusError, build_corpus, load_corpus)
+from spg.neural.corpus import (
+    CORPUS_VERSION,
+    KEEP_ACTION,
+    CorpusConfig,
+    CorpusError,
+    build_corpus,
+    load_corpus,
+)
 from spg.neural.datasets import lattice_policy_label, policy_samples, transitions
 from spg.world.config import WorldConfig
 from spg.world.geometry import Camera
@@ -26,7 +34,10 @@ def test_steps_follow_twin_towers(corpus):
     assert (corpus.step_action[~first] == corpus.step_direction[~first]).all()
     text = corpus.instructions(0)
     assert text[0].startswith("put the ") and "start position" in text[0]
-    assert all(("on top of" in corpus.instructions(i)[1]) == (corpus.heights[i, 0] > 1) for i in range(corpus.n_demos))
+    assert all(
+        ("on top of" in corpus.instructions(i)[1]) == (corpus.heights[i, 0] > 1)
+        for i in range(corpus.n_demos)
+    )
     h1 = int(corpus.heights[0, 0])
     assert any(r in text[h1] for r in ("right of", "left of", "behind", "in front of"))
 
@@ -39,10 +50,14 @@ def test_boxes_are_the_camera_projection(corpus):
         assert np.allclose(corpus.head_after[s], exact, atol=1e-6)
     rng = np.random.default_rng(0)
     pts, yaw = rng.uniform(-0.5, 0.5, (20, 3)), rng.uniform(-1, 1, 20)
-    ref = [cam.box_of_block(tuple(p), world.edge, (0, 0, math.sin(y / 2), math.cos(y / 2))).as_tuple()
-           for p, y in zip(pts, yaw)]
+    ref = [
+        cam.box_of_block(tuple(p), world.edge, (0, 0, math.sin(y / 2), math.cos(y / 2))).as_tuple()
+        for p, y in zip(pts, yaw)
+    ]
     assert np.allclose(boxes_of_blocks(cam, pts, world.edge, yaw), ref, atol=1e-12)
-    assert np.allclose(positions_of_boxes(cam, boxes_of_blocks(cam, pts, world.edge), world.edge), pts, atol=1e-7)
+    assert np.allclose(
+        positions_of_boxes(cam, boxes_of_blocks(cam, pts, world.edge), world.edge), pts, atol=1e-7
+    )
 
 
 def test_frames_and_labels(corpus):

@@ -1,4 +1,5 @@
 """The planner with the neural move_head and pi_neural learns the same programs as with analytic ones."""
+
 from __future__ import annotations
 
 from pathlib import Path
@@ -18,8 +19,10 @@ from tests.neural.conftest import SMALL
 def _accuracies(lib_path: Path) -> dict[str, float]:
     gt, lib = paper_concepts(), load_library(lib_path)
     learned = lib.concepts()
-    return {n: program_accuracy(learned[n], learned, gt[n], gt, seeds=(0,)).accuracy if n in learned else 0.0
-            for n in CURRICULUM}
+    return {
+        n: program_accuracy(learned[n], learned, gt[n], gt, seeds=(0,)).accuracy if n in learned else 0.0
+        for n in CURRICULUM
+    }
 
 
 def test_neural_curriculum_matches_analytic(small_run, tmp_path):

@@ -1,12 +1,19 @@
 """Small-corpus training: the learned modules beat trivial baselines by a clear margin."""
+
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
 from spg.core.types import Box, Direction, KeepAtHead, MoveHead
-from spg.neural.adapters import (AnalyticHeadMover, AnalyticOnTable, NeuralFreeSpaceSampler, NeuralHeadMover,
-                                 NeuralOnTable, NeuralPolicy)
+from spg.neural.adapters import (
+    AnalyticHeadMover,
+    AnalyticOnTable,
+    NeuralFreeSpaceSampler,
+    NeuralHeadMover,
+    NeuralOnTable,
+    NeuralPolicy,
+)
 from spg.neural.checkpoints import FILES, load_modules
 from spg.plan.interfaces import HeadMover, PrimitivePolicy
 from spg.world.geometry import Camera
@@ -82,9 +89,17 @@ def test_training_is_deterministic(tmp_path):
     from spg.neural.corpus import CorpusConfig
     from spg.neural.fitting import FitConfig
     from spg.neural.train import PretrainConfig, pretrain
+
     one = FitConfig(epochs=1, batch_size=128, lr=1e-3)
-    cfg = PretrainConfig(corpus=CorpusConfig(n_demos=40, seed=1), threads=1, simulator=one, policy=one,
-                         classifier=one, vae=one, vae_samples_per_scene=2)
+    cfg = PretrainConfig(
+        corpus=CorpusConfig(n_demos=40, seed=1),
+        threads=1,
+        simulator=one,
+        policy=one,
+        classifier=one,
+        vae=one,
+        vae_samples_per_scene=2,
+    )
     a = pretrain(tmp_path / "a", cfg, progress=False)
     b = pretrain(tmp_path / "b", cfg, progress=False)
     assert (a.simulator, a.policy, a.classifier, a.vae) == (b.simulator, b.policy, b.classifier, b.vae)

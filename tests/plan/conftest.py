@@ -1,4 +1,5 @@
 """Shared fixtures for the plan tests: the paper's concepts, per-library macro tables, demo makers."""
+
 from __future__ import annotations
 
 from typing import Callable
@@ -37,11 +38,21 @@ def library(concepts) -> Callable[[str], tuple[dict[str, ConceptDef], MacroTable
 @pytest.fixture(scope="session")
 def make_demo(concepts) -> Callable[..., Demonstration]:
     """A lattice demonstration of concept(size) with distractors."""
-    def make(concept: str, size: int, seed: int = 0, color: str = "red", shape: str = "cube",
-             instruction: str | None = None, n_distractors: int = 6) -> Demonstration:
+
+    def make(
+        concept: str,
+        size: int,
+        seed: int = 0,
+        color: str = "red",
+        shape: str = "cube",
+        instruction: str | None = None,
+        n_distractors: int = 6,
+    ) -> Demonstration:
         task = TaskSpec(concept, (size,), color, shape)
-        return lattice_demo(concepts, task, np.random.default_rng(seed), n_distractors=n_distractors,
-                            instruction=instruction)
+        return lattice_demo(
+            concepts, task, np.random.default_rng(seed), n_distractors=n_distractors, instruction=instruction
+        )
+
     return make
 
 

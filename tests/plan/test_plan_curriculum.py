@@ -1,4 +1,5 @@
 """Every curriculum concept, sizes 3-5: the best mcts+l+p plan rebuilds the demo and is modular."""
+
 from __future__ import annotations
 
 import pytest

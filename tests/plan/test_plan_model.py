@@ -1,4 +1,5 @@
 """The abstract model: validity (support, overlap, table), macro footprints, greedy sizes, caches."""
+
 from __future__ import annotations
 
 import dataclasses
@@ -6,7 +7,7 @@ import dataclasses
 import pytest
 
 from spg.core.types import Direction, KeepAtHead, MakeConcept, MoveHead, Pose, ResetHead, StoreHead
-from spg.plan import AbstractModel, DemoTargets, MacroTable, State
+from spg.plan import AbstractModel, DemoTargets, State
 from spg.world.config import WorldConfig
 from spg.world.geometry import Camera
 
@@ -104,7 +105,7 @@ def test_off_lattice_boxes_still_match(make_demo, library):
     """Physics leaves blocks a few mm off the lattice: similarities drop a little, not to zero."""
     demo = make_demo("tower", 3, seed=2)
     frames = []
-    for k, scene in enumerate(demo.keyframes):
+    for scene in demo.keyframes:
         objs = []
         for o in scene.objects:
             b = o.box

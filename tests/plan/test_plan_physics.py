@@ -1,4 +1,5 @@
 """Plans found on physics-recorded demonstrations (settled, slightly off-lattice boxes) are modular."""
+
 import pytest
 
 from spg.concepts import CURRICULUM

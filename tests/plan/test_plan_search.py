@@ -1,4 +1,5 @@
 """Search behaviour: mismatch flagged, determinism, noise, plug-in policy and head mover, variants."""
+
 from __future__ import annotations
 
 import dataclasses
@@ -33,11 +34,16 @@ def test_unexplainable_demo_gets_a_low_reward_verdict(make_demo, library):
     lib, table = library("staircase")
     demo = make_demo("staircase", 3, seed=1)
     last = demo.keyframes[-1]
-    moved = [o for o in last.objects if o.id not in demo.keyframes[-2].ids
-             or o.pose != demo.keyframes[-2].by_id(o.id).pose]
+    moved = [
+        o
+        for o in last.objects
+        if o.id not in demo.keyframes[-2].ids or o.pose != demo.keyframes[-2].by_id(o.id).pose
+    ]
     wrong = dataclasses.replace(moved[0].box, d=moved[0].box.d + 0.3)  # a wrong placement
     objs = tuple(dataclasses.replace(o, box=wrong) if o.id == moved[0].id else o for o in last.objects)
-    bad = dataclasses.replace(demo, keyframes=demo.keyframes[:-1] + (dataclasses.replace(last, objects=objs),))
+    bad = dataclasses.replace(
+        demo, keyframes=demo.keyframes[:-1] + (dataclasses.replace(last, objects=objs),)
+    )
     result = plan_demonstration(bad, lib, macros=table)
     assert not result.explained and result.verdict.startswith("explains 5 of 6 placements")
 
@@ -84,7 +90,9 @@ def test_library_beats_primitives_only_search_on_a_budget(make_demo, library):
 
 def test_greedy_primitives_fail_on_a_staircase(make_demo, library):
     lib, table = library("staircase")
-    result = plan_demonstration(make_demo("staircase", 4, seed=0), lib, PlanConfig(variant="mcts-l+p"), macros=table)
+    result = plan_demonstration(
+        make_demo("staircase", 4, seed=0), lib, PlanConfig(variant="mcts-l+p"), macros=table
+    )
     assert not result.explained  # the policy cannot move down; only macros/stack could
 
 
@@ -127,7 +135,9 @@ def test_oracle_stand_in_proposals():
     assert policy.propose(at(0, 0, 0.025), at(0.1, 0, 0.025)) == MoveHead(Direction.RIGHT)
     assert policy.propose(at(0, 0, 0.025), at(0, 0, 0.075)) == MoveHead(Direction.TOP)
     assert policy.propose(at(0, 0, 0.025), at(0, -0.05, 0.025)) == MoveHead(Direction.FRONT)
-    assert policy.propose(at(0, 0, 0.025), at(0.05, -0.05, 0.025)) == MoveHead(Direction.RIGHT)  # tie: enum order
+    assert policy.propose(at(0, 0, 0.025), at(0.05, -0.05, 0.025)) == MoveHead(
+        Direction.RIGHT
+    )  # tie: enum order
 
 
 def test_instruction_reader():
@@ -154,10 +164,13 @@ def test_floating_blocks_are_never_planned(concepts):
     from spg.demos.types import TaskSpec
     from spg.lang import parse_program
 
-    hover = parse_program("def hover(n, objects):\n    keep_at_head(objects)\n    move_head('right')\n"
-                          "    move_head('top')\n    keep_at_head(objects)\n")[0]
-    demo = lattice_demo({**concepts, "hover": hover}, TaskSpec("hover", (1,), "red", "cube"),
-                        np.random.default_rng(0))
+    hover = parse_program(
+        "def hover(n, objects):\n    keep_at_head(objects)\n    move_head('right')\n"
+        "    move_head('top')\n    keep_at_head(objects)\n"
+    )[0]
+    demo = lattice_demo(
+        {**concepts, "hover": hover}, TaskSpec("hover", (1,), "red", "cube"), np.random.default_rng(0)
+    )
     for variant in ("mcts+l+p", "mcts+l-p", "mcts-l+p"):
         result = plan_demonstration(demo, {}, PlanConfig(variant=variant, expansions=2000))
         assert not result.explained and result.verdict.startswith("explains 1 of 2 placements")

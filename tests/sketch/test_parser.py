@@ -1,4 +1,5 @@
 """Sketch parser: paper phrasings, number words, unseen names, round trips, error messages."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -30,10 +31,19 @@ TABLE: list[tuple[str, Sketch]] = [
     ("construct a tower with red blocks of height five", S("tower", (5,), "red", "any")),
     ("Build a staircase of size 4 using cyan lego", S("staircase", (4,), "cyan", "lego")),
     ("make a rewot of 3 green dice", S("rewot", (3,), "green", "dice")),
-    ("Could you please construct a pyramid of height 3 out of the yellow cubes?", S("pyramid", (3,), "yellow", "cube")),
+    (
+        "Could you please construct a pyramid of height 3 out of the yellow cubes?",
+        S("pyramid", (3,), "yellow", "cube"),
+    ),
     # concept names
-    ("build an inverted staircase of size 4 with white cubes", S("inverted_staircase", (4,), "white", "cube")),
-    ("build an inverted-staircase of size 4 with white cubes", S("inverted_staircase", (4,), "white", "cube")),
+    (
+        "build an inverted staircase of size 4 with white cubes",
+        S("inverted_staircase", (4,), "white", "cube"),
+    ),
+    (
+        "build an inverted-staircase of size 4 with white cubes",
+        S("inverted_staircase", (4,), "white", "cube"),
+    ),
     ("make a diagonal 45 of size 3 using red cubes", S("diagonal_45", (3,), "red", "cube")),
     ("make a 45 degree diagonal of size 3 using red cubes", S("diagonal_45", (3,), "red", "cube")),
     ("make a 135-degree diagonal of size 3 using red cubes", S("diagonal_135", (3,), "red", "cube")),
@@ -82,7 +92,10 @@ TABLE: list[tuple[str, Sketch]] = [
     ("make a 4 level pyramid made out of magenta dices", S("pyramid", (4,), "magenta", "dice")),
     # politeness and punctuation
     ("Please, build me a tower of height 4 with red cubes!", S("tower", (4,), "red", "cube")),
-    ("Can you make a tower of size 2 using white cubes on the table please?", S("tower", (2,), "white", "cube")),
+    (
+        "Can you make a tower of size 2 using white cubes on the table please?",
+        S("tower", (2,), "white", "cube"),
+    ),
     ("I'd like you to put together a pyramid of size 4 using red cubes.", S("pyramid", (4,), "red", "cube")),
     ("tower of size 3 with red cubes", S("tower", (3,), "red", "cube")),
 ]
@@ -115,20 +128,32 @@ def test_number_words(n: int) -> None:
     assert parse_instruction(f"build a tower of height {n} with red cubes").sizes == (n,)
 
 
-@pytest.mark.parametrize("text,fragment", [
-    ("build a tower of red cubes", 'no size found in "build a tower of red cubes"'),
-    ("", "empty instruction"),
-    ("   ", "empty instruction"),
-    ("build a tower of height using red cubes", 'unexpected "using" after "tower of height"; expected a number'),
-    ("build a tower of size 3 using red spheres", 'ends after "using red spheres"; expected a shape word'),
-    ("build a of size 3 with red cubes", 'no concept name after "build a" (found "of")'),
-    ("construct of size 3 with red cubes", 'no concept name after "construct" (found "of")'),
-    ("build a tower of size 3 using red cubes with blue dice", "two different object filters"),
-    ("build a tower of size 0 using red cubes", "sizes must be at least 1"),
-    ("build a tower of size 3 # red", 'unexpected character "#"'),
-    ("build a tower of size 3 to the right of the blue block", 'unexpected "to"'),
-    ("build a tower of size 3 using red cubes and blue dice", 'after "red cubes and"; expected a number or a phrase starting with "of"/"with"'),
-])
+@pytest.mark.parametrize(
+    "text,fragment",
+    [
+        ("build a tower of red cubes", 'no size found in "build a tower of red cubes"'),
+        ("", "empty instruction"),
+        ("   ", "empty instruction"),
+        (
+            "build a tower of height using red cubes",
+            'unexpected "using" after "tower of height"; expected a number',
+        ),
+        (
+            "build a tower of size 3 using red spheres",
+            'ends after "using red spheres"; expected a shape word',
+        ),
+        ("build a of size 3 with red cubes", 'no concept name after "build a" (found "of")'),
+        ("construct of size 3 with red cubes", 'no concept name after "construct" (found "of")'),
+        ("build a tower of size 3 using red cubes with blue dice", "two different object filters"),
+        ("build a tower of size 0 using red cubes", "sizes must be at least 1"),
+        ("build a tower of size 3 # red", 'unexpected character "#"'),
+        ("build a tower of size 3 to the right of the blue block", 'unexpected "to"'),
+        (
+            "build a tower of size 3 using red cubes and blue dice",
+            'after "red cubes and"; expected a number or a phrase starting with "of"/"with"',
+        ),
+    ],
+)
 def test_errors(text: str, fragment: str) -> None:
     with pytest.raises(SketchError) as info:
         parse_instruction(text)
@@ -196,15 +221,18 @@ def test_phrasings_vary_and_are_unambiguous() -> None:
         assert not [t for t in tree.iter_subtrees() if t.data == "_ambig"], text
 
 
-@pytest.mark.parametrize("task", [
-    TaskSpec("Tower", (3,), "red", "cube"),
-    TaskSpec("size", (3,), "red", "cube"),
-    TaskSpec("tower", (3,), "red", "sphere"),
-    TaskSpec("tower", (0,), "red", "cube"),
-    TaskSpec("tower", (3,), "dark red", "cube"),
-    TaskSpec("cross", (3,), "red", "cube"),
-    TaskSpec("tower", (3,), "grey", "cube"),
-])
+@pytest.mark.parametrize(
+    "task",
+    [
+        TaskSpec("Tower", (3,), "red", "cube"),
+        TaskSpec("size", (3,), "red", "cube"),
+        TaskSpec("tower", (3,), "red", "sphere"),
+        TaskSpec("tower", (0,), "red", "cube"),
+        TaskSpec("tower", (3,), "dark red", "cube"),
+        TaskSpec("cross", (3,), "red", "cube"),
+        TaskSpec("tower", (3,), "grey", "cube"),
+    ],
+)
 def test_unphrasable_tasks_are_refused(task: TaskSpec) -> None:
     with pytest.raises(ValueError):
         instruction_for(task)

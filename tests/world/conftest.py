@@ -1,4 +1,5 @@
 """Shared fixtures of the world tests: one PyBullet tabletop reused across tests."""
+
 from __future__ import annotations
 
 from typing import Iterator

@@ -3,6 +3,7 @@
 The expected cells are derived here from the concepts' geometric descriptions (x = right,
 y = back, z = up; column runs towards the camera), not from the programs under test.
 """
+
 from __future__ import annotations
 
 import numpy as np
@@ -56,9 +57,15 @@ def _pyramid(n: int) -> list[Cell]:
 def expected_cells(concept: str, n: int) -> list[Cell]:
     """The cells (relative to the head start) that concept(n) should fill."""
     simple = {
-        "row": (1, 0, 0), "column": (0, -1, 0), "tower": (0, 0, 1), "inverted_row": (-1, 0, 0),
-        "inverted_column": (0, 1, 0), "diagonal_45": (1, -1, 0), "diagonal_135": (-1, -1, 0),
-        "diagonal_225": (-1, 1, 0), "diagonal_315": (1, 1, 0),
+        "row": (1, 0, 0),
+        "column": (0, -1, 0),
+        "tower": (0, 0, 1),
+        "inverted_row": (-1, 0, 0),
+        "inverted_column": (0, 1, 0),
+        "diagonal_45": (1, -1, 0),
+        "diagonal_135": (-1, -1, 0),
+        "diagonal_225": (-1, 1, 0),
+        "diagonal_315": (1, 1, 0),
     }
     if concept in simple:
         return _line(n, *simple[concept])
@@ -77,7 +84,9 @@ def expected_cells(concept: str, n: int) -> list[Cell]:
     raise KeyError(concept)
 
 
-def build(env: TabletopEnv, concept: str, n: int, seed: int) -> tuple[list[Cell], dict[int, np.ndarray], tuple, list]:
+def build(
+    env: TabletopEnv, concept: str, n: int, seed: int
+) -> tuple[list[Cell], dict[int, np.ndarray], tuple, list]:
     """Lay out a scene for concept(n), execute it physically; expected cells, settled positions, start, trace."""
     cfg, e = env.config, env.config.edge
     rng = np.random.default_rng(seed)

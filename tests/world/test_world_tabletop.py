@@ -1,4 +1,5 @@
 """The PyBullet tabletop: falling blocks, occupied cells, rendering, boxes, cameras, assets."""
+
 from __future__ import annotations
 
 import numpy as np
@@ -17,8 +18,12 @@ E = WorldConfig().edge
 
 def _loose(n: int, shapes=SHAPES, colors=("red", "green", "blue", "yellow")) -> list[BlockSpec]:
     """n blocks spread out on the table, cycling through shapes and colours."""
-    return [BlockSpec(i, colors[i % len(colors)], shapes[i % len(shapes)], (-0.45 + 0.15 * i, -0.25, E / 2), 0.2 * i)
-            for i in range(n)]
+    return [
+        BlockSpec(
+            i, colors[i % len(colors)], shapes[i % len(shapes)], (-0.45 + 0.15 * i, -0.25, E / 2), 0.2 * i
+        )
+        for i in range(n)
+    ]
 
 
 def test_unsupported_placement_falls(env: TabletopEnv) -> None:
@@ -126,7 +131,9 @@ def test_assets_are_generated_deterministically(tmp_path) -> None:
 def test_errors(env: TabletopEnv) -> None:
     """Duplicate ids, unknown colours or shapes, and a closed environment give clear errors."""
     with pytest.raises(ValueError, match="unique"):
-        env.reset(0, [BlockSpec(0, "red", "cube", (0, 0, E / 2)), BlockSpec(0, "red", "cube", (0.2, 0, E / 2))])
+        env.reset(
+            0, [BlockSpec(0, "red", "cube", (0, 0, E / 2)), BlockSpec(0, "red", "cube", (0.2, 0, E / 2))]
+        )
     with pytest.raises(ValueError, match="colour"):
         env.reset(0, [BlockSpec(0, "nocolour", "cube", (0, 0, E / 2))])
     with pytest.raises(ValueError, match="shape"):
