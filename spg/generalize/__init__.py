@@ -1,7 +1,8 @@
 """Generalize: plans of a few demonstrations -> one verified, inductive program (SPEC §4)."""
 
 from spg.generalize.accuracy import AccuracyReport, SizeCheck, program_accuracy
-from spg.generalize.generalize import GeneralizeResult, VerifiedProgram, generalize, robust_score, verify
+from spg.generalize.generalize import GeneralizeResult, VerifiedProgram, generalize, reproduced, verify
+from spg.generalize.guard import GuardConfig, GuardReport, SizeBuild, check_generalisation
 from spg.generalize.proposer import Candidate, DemoPlans, Proposer, SymbolicProposer
 from spg.generalize.tracing import cells_plan, macro_plan, placed_cells
 from spg.generalize.verify import DemoScore, VerifyConfig
@@ -12,16 +13,20 @@ __all__ = [
     "DemoPlans",
     "DemoScore",
     "GeneralizeResult",
+    "GuardConfig",
+    "GuardReport",
     "Proposer",
+    "SizeBuild",
     "SizeCheck",
     "SymbolicProposer",
     "VerifiedProgram",
     "VerifyConfig",
     "cells_plan",
+    "check_generalisation",
     "generalize",
     "macro_plan",
     "placed_cells",
     "program_accuracy",
-    "robust_score",
+    "reproduced",
     "verify",
 ]

@@ -1,10 +1,14 @@
 """Generalize: the top-k plans of each demonstration -> one verified program.
 
 Candidates come from a `Proposer` (symbolic by default); each is parsed and validated, run on
-every demonstration's initial scene and scored against it. The overall score is robust to one
-bad demonstration of three or more (the worst one is left out of the mean). The winner is the
-best robust score, then programs using all their size parameters, the better full mean, fewer
-AST nodes, more library calls, and proposal order.
+every demonstration's initial scene and scored against it. Verification is strict: a program
+explains the demonstrations only if it reproduces every one of them — the same number of blocks
+and a score at or above the threshold — except at most `allow_outliers` of them, which are
+then named. Its score is the mean over the demonstrations it reproduces. Among the programs
+that explain the demonstrations the winner has the best score, then uses all its size
+parameters, then has the shortest description (fewest AST nodes), more library calls, and
+comes first in proposal order; it must also pass the generalisation guard
+(`spg.generalize.guard`: it executes, stands and grows at sizes 1 … largest + 3).
 """
 
 from __future__ import annotations
@@ -16,6 +20,7 @@ from typing import Mapping, Sequence
 from spg.core.types import Box, Plan
 from spg.demos.alignment import placement_steps
 from spg.demos.types import Demonstration, TaskSpec
+from spg.generalize.guard import GuardConfig, GuardReport, check_generalisation
 from spg.generalize.proposer import Candidate, DemoPlans, Proposer, SymbolicProposer
 from spg.generalize.verify import DemoScore, VerifyConfig, run_on_demo
 from spg.lang import ConceptDef, ProgramError, parse_program
@@ -23,7 +28,12 @@ from spg.lang import ConceptDef, ProgramError, parse_program
 
 @dataclass(frozen=True)
 class VerifiedProgram:
-    """A candidate program with its verification scores."""
+    """A candidate program with its verification scores.
+
+    `scores`: per demonstration; `failing`: the demonstrations it does not reproduce (fewer or
+    more blocks than shown, or a score below the threshold); `score`: the mean over the others;
+    `explains`: at most the allowed number of demonstrations fail.
+    """
 
     name: str
     source: str
@@ -38,10 +48,14 @@ class VerifiedProgram:
     proposal_index: int
     details: tuple[DemoScore, ...] = field(default=(), compare=False)
     concept: ConceptDef | None = field(default=None, compare=False, repr=False)
+    failing: tuple[int, ...] = ()
+    explains: bool = False
 
-    def sort_key(self) -> tuple:
+    def sort_key(self) -> tuple[bool, int, float, bool, float, int, int, int]:
         """Smaller is better: the fixed tie-breaking order."""
         return (
+            not self.explains,
+            len(self.failing),
             -round(self.score, 6),
             not self.uses_sizes,
             -round(self.mean_score, 6),
@@ -55,8 +69,11 @@ class VerifiedProgram:
 class GeneralizeResult:
     """The best verified program (if any), how many candidates were tried, and why it may fall short.
 
-    `outliers`: demonstrations the best program does not explain (below the threshold, or clearly
-    below its robust score): the ones that disagree with the majority.
+    `outliers`: demonstrations the best program does not reproduce (when `passed`, at most the
+    allowed number; on a refusal, the demonstrations that contradict the best program).
+    `guard`: the generalisation guard's report on the best program (what it builds at sizes
+    nobody demonstrated); `rejected_by_guard`: programs that explained the demonstrations but
+    failed the guard.
     """
 
     best: VerifiedProgram | None
@@ -66,14 +83,13 @@ class GeneralizeResult:
     reason: str
     outliers: tuple[int, ...]
     ranked: tuple[VerifiedProgram, ...] = ()
+    guard: GuardReport | None = None
+    rejected_by_guard: int = 0
 
 
-def robust_score(scores: Sequence[float]) -> float:
-    """Mean score, leaving the worst demonstration out when there are three or more."""
-    if not scores:
-        return 0.0
-    kept = sorted(scores)[1:] if len(scores) >= 3 else list(scores)
-    return sum(kept) / len(kept)
+def reproduced(detail: DemoScore, threshold: float) -> bool:
+    """Does one execution reproduce one demonstration: as many blocks, score at or above threshold?"""
+    return not detail.error and detail.placed == detail.expected and detail.score >= threshold
 
 
 def _library_calls(concept: ConceptDef, library: Mapping[str, ConceptDef]) -> int:
@@ -113,20 +129,28 @@ def verify(
     plans: tuple[Plan | None, ...] = (),
     config: VerifyConfig = VerifyConfig(),
     steps: Sequence[list[list[Box]]] | None = None,
+    threshold: float = 0.9,
+    allow_outliers: int = 0,
 ) -> VerifiedProgram:
-    """Run a validated concept on every demonstration and score it."""
+    """Run a validated concept on every demonstration and score it.
+
+    `threshold`: the score (0-1) a demonstration needs to count as reproduced;
+    `allow_outliers`: how many demonstrations may fail and the program still explain them.
+    """
     concepts = {**library, concept.name: concept}
     steps = [placement_steps(d) for d in demos] if steps is None else steps
     details = tuple(
         run_on_demo(concepts, concept.name, t, d, config, s) for d, t, s in zip(demos, tasks, steps)
     )
     scores = tuple(s.score for s in details)
+    failing = tuple(i for i, d in enumerate(details) if not reproduced(d, threshold))
+    kept = [s for i, s in enumerate(scores) if i not in failing] or list(scores)
     return VerifiedProgram(
         name=concept.name,
         source=concept.source,
         params=concept.params,
         scores=scores,
-        score=robust_score(scores),
+        score=sum(kept) / max(len(kept), 1),
         mean_score=sum(scores) / max(len(scores), 1),
         plans=plans,
         ast_nodes=sum(1 for _ in ast.walk(concept.node)),
@@ -135,6 +159,8 @@ def verify(
         proposal_index=index,
         details=details,
         concept=concept,
+        failing=failing,
+        explains=len(failing) <= allow_outliers and len(failing) < len(details),
     )
 
 
@@ -150,9 +176,16 @@ def generalize(
     max_candidates: int = 400,
     config: VerifyConfig = VerifyConfig(),
     keep_ranked: int = 5,
-    disagree_margin: float = 0.02,
+    allow_outliers: int = 0,
+    guard: GuardConfig | None = GuardConfig(),
 ) -> GeneralizeResult:
-    """Propose candidate programs for `name` from the plans, verify each on the demos, keep the best."""
+    """Propose candidate programs for `name` from the plans, verify each on the demos, keep the best.
+
+    `threshold`: the score (0-1) each demonstration must reach; `allow_outliers`: how many
+    demonstrations may disagree with the accepted program; `guard`: the generalisation guard
+    (None skips it); `max_candidates`: proposals verified at most; `keep_ranked`: how many of
+    the best programs the result lists.
+    """
     if not (len(demos) == len(plans_per_demo) == len(tasks)):
         raise ValueError("generalize needs one task and one list of plans per demonstration")
     arity = len(tasks[0].sizes) if tasks else 1
@@ -174,19 +207,66 @@ def generalize(
         if concept is None:
             continue
         valid += 1
-        results.append(verify(concept, library_concepts, demos, tasks, tried, cand.plans, config, steps))
-    results.sort(key=VerifiedProgram.sort_key)
-    best = results[0] if results else None
-    if best is None:
-        return GeneralizeResult(None, tried, valid, False, "no valid candidate program was proposed", ())
-    outliers = tuple(
-        i for i, s in enumerate(best.scores) if s < threshold or s < best.score - disagree_margin
-    )
-    passed = best.score >= threshold
-    reason = ""
-    if not passed:
-        per_demo = ", ".join(f"{s:.3f}" for s in best.scores)
-        reason = (
-            f"best candidate scored {best.score:.3f} < threshold {threshold} (per demonstration: {per_demo})"
+        results.append(
+            verify(
+                concept,
+                library_concepts,
+                demos,
+                tasks,
+                tried,
+                cand.plans,
+                config,
+                steps,
+                threshold,
+                allow_outliers,
+            )
         )
-    return GeneralizeResult(best, tried, valid, passed, reason, outliers, tuple(results[:keep_ranked]))
+    results.sort(key=VerifiedProgram.sort_key)
+    if not results:
+        return GeneralizeResult(None, tried, valid, False, "no valid candidate program was proposed", ())
+    seen = [tuple(t.sizes) for t in tasks]
+    rejected = 0
+    first_report: GuardReport | None = None
+    for cand_program in results:
+        if not cand_program.explains:
+            break
+        if guard is None or cand_program.concept is None:
+            return GeneralizeResult(
+                cand_program, tried, valid, True, "", cand_program.failing, tuple(results[:keep_ranked])
+            )
+        report = check_generalisation(cand_program.concept, library_concepts, seen, guard)
+        if report.ok:
+            return GeneralizeResult(
+                cand_program,
+                tried,
+                valid,
+                True,
+                "",
+                cand_program.failing,
+                tuple(results[:keep_ranked]),
+                report,
+                rejected,
+            )
+        rejected += 1
+        first_report = first_report or report
+    best = results[0]
+    if best.explains and first_report is not None:
+        which = "1 program reproduces" if rejected == 1 else f"{rejected} programs reproduce"
+        reason = (
+            f"{which} the demonstrations but does not generalise to sizes nobody demonstrated "
+            f"(the best one at {first_report.reason})"
+        )
+        return GeneralizeResult(
+            best, tried, valid, False, reason, (), tuple(results[:keep_ranked]), first_report, rejected
+        )
+    per_demo = ", ".join(
+        f"{d.score:.3f} ({d.placed} of {d.expected} blocks{', ' + d.error if d.error else ''})"
+        for d in best.details
+    )
+    reason = (
+        f"the best program reproduces {len(best.scores) - len(best.failing)} of {len(best.scores)} "
+        f"demonstrations (per demonstration: {per_demo})"
+    )
+    return GeneralizeResult(
+        best, tried, valid, False, reason, best.failing, tuple(results[:keep_ranked]), None, rejected
+    )

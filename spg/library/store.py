@@ -33,6 +33,9 @@ class ProvenanceModel(BaseModel):
     search: str = ""
     created: str = ""
     notes: str = ""
+    demo_scores: list[float] = Field(default_factory=list)
+    outliers: list[str] = Field(default_factory=list)
+    unseen: list[str] = Field(default_factory=list)
 
 
 class ConceptModel(BaseModel):
@@ -55,7 +58,13 @@ class LibraryModel(BaseModel):
 
 @dataclass(frozen=True)
 class Provenance:
-    """Where a concept came from: demonstrations, chosen plan, verification score."""
+    """Where a concept came from: demonstrations, chosen plan, verification score.
+
+    `demo_scores`: the verification score per demonstration (same order as `demos`);
+    `outliers`: the demonstrations allowed to disagree (`--allow-outliers`), by file path;
+    `unseen`: what the program builds at sizes no demonstration showed (the guard's runs).
+    Libraries written before these fields existed load with them empty.
+    """
 
     origin: str = "hand-written"
     demos: tuple[str, ...] = ()
@@ -64,6 +73,9 @@ class Provenance:
     search: str = ""
     created: str = ""
     notes: str = ""
+    demo_scores: tuple[float, ...] = ()
+    outliers: tuple[str, ...] = ()
+    unseen: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -161,7 +173,16 @@ def load_library(path: str | Path, missing_ok: bool = False) -> Library:
             raise LibraryError(str(err)) from None
         if len(defs) != 1 or defs[0].name != c.name:
             raise LibraryError(f"{p}: field concepts.{i}.source must define exactly the concept {c.name!r}")
-        prov = Provenance(**{**c.provenance.model_dump(), "demos": tuple(c.provenance.demos)})
+        raw_prov = c.provenance
+        prov = Provenance(
+            **{
+                **raw_prov.model_dump(),
+                "demos": tuple(raw_prov.demos),
+                "demo_scores": tuple(raw_prov.demo_scores),
+                "outliers": tuple(raw_prov.outliers),
+                "unseen": tuple(raw_prov.unseen),
+            }
+        )
         library = library.with_entry(LibraryEntry(defs[0], prov))
     return library
 
@@ -174,7 +195,15 @@ def library_model(library: Library) -> LibraryModel:
                 name=e.name,
                 params=list(e.concept.params),
                 source=e.concept.source,
-                provenance=ProvenanceModel(**{**e.provenance.__dict__, "demos": list(e.provenance.demos)}),
+                provenance=ProvenanceModel(
+                    **{
+                        **e.provenance.__dict__,
+                        "demos": list(e.provenance.demos),
+                        "demo_scores": list(e.provenance.demo_scores),
+                        "outliers": list(e.provenance.outliers),
+                        "unseen": list(e.provenance.unseen),
+                    }
+                ),
             )
             for e in library.entries
         ]

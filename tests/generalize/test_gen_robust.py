@@ -66,13 +66,15 @@ def test_modular_plan_wins_over_worse_and_primitive_alternatives() -> None:
     assert program_accuracy(result.best.concept, _library(name), truth[name], truth).accuracy == 1.0
 
 
-def test_a_demo_of_the_wrong_size_is_outvoted() -> None:
+def test_a_demo_of_the_wrong_size_is_refused_by_default_and_outvoted_when_allowed() -> None:
     truth = gt()
     name = "staircase"
     demos, tasks = make_demos(truth, name, [(3,), (4,), (4,)], seed=13)
     tasks[2] = TaskSpec(name, (5,), "red", "cube")  # says 5, shows 4
     plans = [oracle_plans(truth, name, s, library_before(name)) for s in [(3,), (4,), (4,)]]
-    result = generalize(name, demos, plans, _library(name), tasks)
+    strict = generalize(name, demos, plans, _library(name), tasks)
+    assert not strict.passed and strict.outliers == (2,), (strict.best.scores, strict.reason)
+    result = generalize(name, demos, plans, _library(name), tasks, allow_outliers=1)
     assert result.passed and result.outliers == (2,), (result.best.scores, result.outliers)
     assert program_accuracy(result.best.concept, _library(name), truth[name], truth).accuracy == 1.0
 
@@ -95,7 +97,7 @@ def bad_pyramid(height, objects):
 """
 
 
-def test_a_demo_with_a_misplaced_block_is_outvoted() -> None:
+def test_a_demo_with_a_misplaced_block_is_outvoted_when_allowed() -> None:
     truth = gt()
     name = "pyramid"
     bad = with_program(truth, BAD_PYRAMID)
@@ -108,7 +110,11 @@ def test_a_demo_with_a_misplaced_block_is_outvoted() -> None:
         oracle_plans(bad, "bad_pyramid", (4,), library_before(name)),
         oracle_plans(truth, name, tasks[2].sizes, library_before(name)),
     ]
-    result = generalize(name, demos, plans, _library(name), tasks, size_params=("height",))
+    strict = generalize(name, demos, plans, _library(name), tasks, size_params=("height",), threshold=0.99)
+    assert not strict.passed and strict.outliers == (1,), strict.reason
+    result = generalize(
+        name, demos, plans, _library(name), tasks, size_params=("height",), threshold=0.99, allow_outliers=1
+    )
     assert result.passed and result.outliers == (1,), (result.best.scores, result.best.source)
     assert 0.9 < result.best.scores[1] < 1.0
     assert program_accuracy(result.best.concept, _library(name), truth[name], truth).accuracy == 1.0
