@@ -13,12 +13,32 @@ from rich.syntax import Syntax
 from spg.cli.app import app
 from spg.cli.console import stderr_console, stdout_console
 from spg.cli.options import UsageError, plan_config
+from spg.core.errors import BadInputError
 
 
-def _learn_config(search: str, expansions: int, threshold: float, analytic: bool, neural_dir: Path | None):
+def _learn_config(
+    search: str,
+    expansions: int,
+    threshold: float,
+    analytic: bool,
+    neural_dir: Path | None,
+    allow_outliers: int = 0,
+):
     from spg.library.learner import LearnConfig
 
-    return LearnConfig(plan=plan_config(search, expansions, analytic, neural_dir), threshold=threshold)
+    if allow_outliers < 0:
+        raise BadInputError(f"--allow-outliers must be 0 or more, got {allow_outliers}")
+    return LearnConfig(
+        plan=plan_config(search, expansions, analytic, neural_dir),
+        threshold=threshold,
+        allow_outliers=allow_outliers,
+    )
+
+
+ALLOW_OUTLIERS_HELP = (
+    "How many demonstrations may disagree with the stored program (default 0: every one must be "
+    "reproduced); the disagreeing ones are named by file path."
+)
 
 
 @app.command("learn")
@@ -38,6 +58,7 @@ def learn(
     neural_dir: Path | None = typer.Option(
         None, "--neural-dir", help="Checkpoints (default .spg/neural; trained if missing)."
     ),
+    allow_outliers: int = typer.Option(0, "--allow-outliers", help=ALLOW_OUTLIERS_HELP),
     as_json: bool = typer.Option(False, "--json", help="Machine-readable result on stdout."),
 ) -> None:
     """Learn the concept named by the demonstrations' instructions and store it in the library."""
@@ -45,7 +66,7 @@ def learn(
     from spg.library import load_library, save_library
     from spg.library.learner import find_demo_files, learn_concept
 
-    config = _learn_config(search, expansions, threshold, analytic, neural_dir)
+    config = _learn_config(search, expansions, threshold, analytic, neural_dir, allow_outliers)
     files = find_demo_files(dirs)
     demos = [load_demonstration(f) for f in files]
     lib = load_library(library, missing_ok=True)
@@ -61,6 +82,9 @@ def learn(
                     "seconds": outcome.seconds,
                     "candidates_tried": outcome.candidates_tried,
                     "library": str(library),
+                    "scores": dict(zip([str(f) for f in files], outcome.scores)),
+                    "outliers": list(outcome.outliers),
+                    "unseen": list(outcome.unseen),
                     "plans": [
                         {
                             "verdict": p.verdict,
@@ -78,8 +102,12 @@ def learn(
         f"learned [bold]{outcome.entry.name}[/] from {len(demos)} demonstration(s): "
         f"score {outcome.score:.3f}, {outcome.seconds:.2f} s, {outcome.candidates_tried} candidates"
     )
-    for f, p in zip(files, outcome.plans):
-        out.print(f"  [dim]{f}: {p.verdict}[/]")
+    for f, p, sc in zip(files, outcome.plans, outcome.scores):
+        out.print(f"  [dim]{f}: score {sc:.3f}; plan {p.verdict}[/]")
+    for o in outcome.outliers:
+        out.print(f"  [yellow]outlier (allowed to disagree): {o}[/]")
+    if outcome.unseen:
+        out.print("  at sizes no demonstration showed: " + "; ".join(outcome.unseen))
     out.print(Syntax(outcome.entry.concept.source, "python", theme="ansi_light", background_color="default"))
     out.print(f"saved to {library}")
 
@@ -103,6 +131,7 @@ def curriculum(
         None, "--neural-dir", help="Checkpoints (default .spg/neural; trained if missing)."
     ),
     resume: bool = typer.Option(False, "--resume", help="Keep concepts already in the library."),
+    allow_outliers: int = typer.Option(0, "--allow-outliers", help=ALLOW_OUTLIERS_HELP),
     as_json: bool = typer.Option(False, "--json"),
 ) -> None:
     """Learn the 15 concepts in curriculum order, from primitives only, each reusing the ones before."""
@@ -116,7 +145,8 @@ def curriculum(
             f"{data / ds}: no such dataset folder (create it with `spg demos datasets --out {data}`)"
         )
     cfg = CurriculumConfig(
-        learn=_learn_config(search, expansions, threshold, analytic, neural_dir), resume=resume
+        learn=_learn_config(search, expansions, threshold, analytic, neural_dir, allow_outliers),
+        resume=resume,
     )
     out = stdout_console() if not as_json else stderr_console()
     with Progress(
@@ -137,6 +167,8 @@ def curriculum(
             bar.console.print(
                 f"{i:2d}/{n} {rec.learned_as:22s} {status}  {rec.seconds:5.2f} s  [dim]{first}[/]"
             )
+            for o in rec.outliers:
+                bar.console.print(f"      [yellow]outlier (allowed to disagree): {o}[/]")
             bar.update(task, advance=1, now=rec.learned_as)
 
         report = run_curriculum(data, ds, library, cfg, on_step)

@@ -1,4 +1,4 @@
-"""Noisy demonstrations: jittered boxes, a dropped keyframe, one block put one cell off.
+"""Noisy demonstrations: jittered boxes, a dropped keyframe, an occluded block, one block put one cell off.
 
 Box jitter and the dropped keyframe are applied to a recorded demonstration; the wrong
 placement is chosen here on the structure's lattice cells and carried out in the simulator by
@@ -15,6 +15,7 @@ from typing import Sequence
 import numpy as np
 
 from spg.core.types import Box, Scene
+from spg.demos.alignment import moved_objects
 from spg.demos.types import Demonstration
 
 Cell = tuple[int, int, int]
@@ -111,6 +112,22 @@ def jitter_boxes(
         )
         frames.append(Scene(objs))
     return dataclasses.replace(demo, keyframes=tuple(frames))
+
+
+def hide_block(demo: Demonstration, rng: np.random.Generator) -> tuple[Demonstration, tuple[int, int] | None]:
+    """Occlusion: remove one placed block from one intermediate keyframe; the demo and (frame, id)."""
+    g = len(demo.keyframes)
+    if g < 3:
+        return demo, None
+    k = int(rng.integers(1, g - 1))
+    frame = demo.keyframes[k]
+    placed = moved_objects(demo.keyframes[0], frame, demo.edge)
+    if not placed:
+        return demo, None
+    oid = placed[int(rng.integers(len(placed)))]
+    hidden = Scene(tuple(o for o in frame.objects if o.id != oid))
+    frames = demo.keyframes[:k] + (hidden,) + demo.keyframes[k + 1 :]
+    return dataclasses.replace(demo, keyframes=frames), (k, oid)
 
 
 def drop_keyframe(demo: Demonstration, rng: np.random.Generator) -> tuple[Demonstration, int | None]:

@@ -25,6 +25,8 @@ class ConceptRecord:
     score: float
     seconds: float
     message: str = ""
+    outliers: tuple[str, ...] = ()
+    scores: tuple[float, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -107,5 +109,12 @@ def _learn_one(
         return ConceptRecord(paper_name, name, False, "", 0.0, time.perf_counter() - t, msg), library
     library = library.with_entry(outcome.entry)
     return ConceptRecord(
-        paper_name, name, True, outcome.entry.concept.source, outcome.score, outcome.seconds
+        paper_name,
+        name,
+        True,
+        outcome.entry.concept.source,
+        outcome.score,
+        outcome.seconds,
+        outliers=outcome.outliers,
+        scores=outcome.scores,
     ), library

@@ -247,3 +247,54 @@ def test_unreadable_instruction_names_the_file_and_field(tmp_path, spg):
     proc = spg("learn", out, "--library", tmp_path / "lib.json", "--analytic", check=False)
     assert proc.returncode == 1
     assert str(demo) in proc.stderr and "field instruction" in proc.stderr and "Traceback" not in proc.stderr
+
+
+def _mislabelled_staircases(root):
+    import numpy as np
+
+    from spg.demos.schema import save_demonstration
+    from spg.demos.synthetic import lattice_demo
+    from spg.demos.types import TaskSpec
+
+    gt = paper_concepts()
+    rng = np.random.default_rng(4)
+    files = []
+    for n, program in ((3, None), (4, "pyramid"), (5, None)):
+        demo = lattice_demo(gt, TaskSpec("staircase", (n,), "blue", "dice"), rng, program=program)
+        path = root / f"staircase_{n}" / "demo.json"
+        save_demonstration(demo, path)
+        files.append(path)
+    return files
+
+
+def test_learn_refuses_a_mislabelled_demo_then_names_it_with_allow_outliers(tmp_path, spg):
+    files = _mislabelled_staircases(tmp_path / "demos")
+    lib = tmp_path / "lib.json"
+    paper = tmp_path / "paper.py"
+    paper.write_text(paper_concepts()["tower"].source)
+    spg("library", "add", lib, "--program", paper, check=True)
+    before = lib.read_text()
+    refused = spg("learn", tmp_path / "demos", "--library", lib, "--analytic")
+    assert refused.returncode != 0 and "Traceback" not in refused.stderr
+    assert "error:" in refused.stderr and str(files[1]) in refused.stderr, refused.stderr
+    assert "no program reaches the threshold" in refused.stderr
+    assert lib.read_text() == before
+    ok = spg("learn", tmp_path / "demos", "--library", lib, "--analytic", "--allow-outliers", "1", "--json")
+    assert ok.returncode == 0, ok.stderr
+    res = json.loads(ok.stdout)
+    assert res["outliers"] == [str(files[1])] and res["scores"][str(files[0])] == 1.0
+    learned = load_library(lib)
+    assert learned.get("staircase").provenance.outliers == (str(files[1]),)
+    gt = paper_concepts()
+    acc = program_accuracy(
+        learned.get("staircase").concept, learned.concepts(), gt["staircase"], gt, seeds=(0,)
+    )
+    assert acc.accuracy == 1.0
+    text = spg("learn", tmp_path / "demos", "--library", lib, "--analytic", "--allow-outliers", "1")
+    assert f"outlier (allowed to disagree): {files[1]}" in text.stdout.replace("\n", ""), text.stdout
+    assert "no demonstration showed" in text.stdout
+
+
+def test_allow_outliers_must_not_be_negative(tmp_path, spg):
+    proc = spg("learn", tmp_path, "--library", tmp_path / "lib.json", "--analytic", "--allow-outliers", "-1")
+    assert proc.returncode == 2 and "--allow-outliers" in proc.stderr and "Traceback" not in proc.stderr
