@@ -59,6 +59,9 @@ class NoiseSweepConfig:
     """The sweep: jitter levels (fractions of an edge), concepts, demonstration sizes, seeds.
 
     `snap`: the settings of `LearnConfig.snap` to compare (lattice snapping on / off).
+    `kind`: "uniform" — exact lattice demonstrations, every placed box shifted by up to the level
+    (a bound); "physics" — demonstrations recorded in PyBullet with the generator's own jitter
+    (`spg demos generate --noise jitter=LEVEL`: each box side moved by N(0, LEVEL · size)).
     Each concept is learned with the paper's concepts before it in the curriculum as library.
     """
 
@@ -68,6 +71,7 @@ class NoiseSweepConfig:
     seeds: tuple[int, ...] = (0, 1)
     snap: tuple[bool, ...] = (True, False)
     expansions: int = 2000
+    kind: str = "uniform"
 
 
 @dataclass(frozen=True)
@@ -90,10 +94,18 @@ def _learn_accuracy(name: str, frac: float, snap: bool, seed: int, config: Noise
     before = CURRICULUM[: CURRICULUM.index(name)] if name in CURRICULUM else ()
     library = Library(tuple(LibraryEntry(truth[n]) for n in before))
     rng = np.random.default_rng([seed, CURRICULUM.index(name), int(frac * 1000)])
-    demos = [
-        jitter_within(lattice_demo(truth, TaskSpec(name, (n,), "red", "cube"), rng), frac, rng)
-        for n in config.sizes
-    ]
+    tasks = [TaskSpec(name, (n,), "red", "cube") for n in config.sizes]
+    if config.kind == "physics":
+        from spg.demos.generate import generate_demonstration
+        from spg.demos.noise import NoiseConfig
+
+        noise = NoiseConfig(box_jitter=frac)
+        demos = [
+            generate_demonstration(truth, t, int(rng.integers(1 << 30)), render=False, noise=noise)
+            for t in tasks
+        ]
+    else:
+        demos = [jitter_within(lattice_demo(truth, t, rng), frac, rng) for t in tasks]
     learn = LearnConfig(plan=PlanConfig(expansions=config.expansions), snap=snap)
     try:
         outcome = learn_concept(demos, library, learn)
@@ -164,7 +176,7 @@ def plot_sweep(points: Sequence[NoisePoint], path: Path) -> Path:
 
 
 REPORT_SWEEP = NoiseSweepConfig(
-    levels=(0.0, 0.1, 0.2, 0.3, 0.4), concepts=("tower", "staircase"), seeds=(0,), expansions=1000
+    levels=(0.0, 0.2, 0.3, 0.4), concepts=("staircase",), seeds=(0,), expansions=1000
 )
 
 
@@ -176,7 +188,7 @@ def noise_section(run_dir: Path, log: Callable[[str], None]) -> ExtraSection | N
     image = plot_sweep(points, run_dir / "noise_sweep.png")
     lines = [format_point(p) for p in points]
     text = (
-        "Demonstrations of tower and staircase (sizes 3, 4, 5) with every placed box shifted by up to "
+        "Demonstrations of a staircase (sizes 3, 4, 5; tower in the library) with every placed box shifted by up to "
         "the given fraction of a block edge; program accuracy over sizes 1–10 against the paper's "
         "program (a refusal counts 0). With lattice snapping the learner matches each observed box "
         "to its nearest cell. Full sweep: `python benchmarks/bench_noise.py`. "
