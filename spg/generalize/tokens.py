@@ -76,7 +76,13 @@ def canonical_tokens(actions: Plan | Iterable[Action]) -> tuple[Tok, ...]:
             if isinstance(a, KeepAtHead):
                 out.append(Tok(KEEP))
             elif isinstance(a, StoreHead):
-                out.append(Tok(STORE))
+                # keep_at_head does not move the head: storing after the keeps that precede
+                # the store is storing before them (so `keep; store; up ...` lines up with
+                # `store; keep; up ...`).
+                at = len(out)
+                while at > 0 and out[at - 1].kind == KEEP:
+                    at -= 1
+                out.insert(at, Tok(STORE))
             elif isinstance(a, MakeConcept):
                 out.append(call_tok(a.concept, _action_sizes(a)))
             else:
@@ -102,10 +108,48 @@ def unit_concepts(library: Mapping[str, ConceptDef], edge: float = 0.05) -> froz
     return frozenset(names)
 
 
+def _up(t: Tok) -> bool:
+    """Is this a shift straight up (the only move whose way back needs store/reset)?"""
+    return t.kind == SHIFT and t.fields[0] == (0,) and t.fields[1] == (0,) and t.fields[2][0] > 0
+
+
+def bracket_keeps(tokens: Sequence[Tok]) -> tuple[Tok, ...]:
+    """Every column of keeps outside a store/reset bracket wrapped as store, ..., reset.
+
+    A column is a keep followed by (shift up, keep) pairs. A plan that climbs with store/reset
+    (a staircase from primitives) brackets some columns and not others (a lone bottom block,
+    the last column); bracketing all of them builds the same blocks and makes every column
+    the same shape.
+    """
+    out: list[Tok] = []
+    depth, i, seq = 0, 0, list(tokens)
+    while i < len(seq):
+        t = seq[i]
+        if t.kind == STORE:
+            depth += 1
+        elif t.kind == RESET:
+            depth = max(0, depth - 1)
+        if t.kind == KEEP and depth == 0:
+            j = i + 1
+            while j + 1 < len(seq) and _up(seq[j]) and seq[j + 1].kind == KEEP:
+                j += 2
+            out.extend((Tok(STORE), *seq[i:j], Tok(RESET)))
+            i = j
+            continue
+        out.append(t)
+        i += 1
+    return tuple(out)
+
+
 def token_variants(tokens: Sequence[Tok], units: frozenset[str]) -> list[tuple[Tok, ...]]:
-    """The plan as given, with unit calls of size 1 read as keeps, and keeps read as unit calls."""
+    """The plan as given, with unit calls of size 1 read as keeps, and keeps read as unit calls.
+
+    A plan that uses store/reset also comes with its unbracketed keeps bracketed (`bracket_keeps`).
+    """
     raw = tuple(tokens)
     out = [raw]
+    if any(t.kind == STORE for t in raw) and any(t.kind == KEEP for t in raw):
+        out.append(bracket_keeps(raw))
     as_keep = tuple(
         Tok(KEEP) if t.kind == CALL and t.name in units and t.fields == ((1,),) else t for t in raw
     )

@@ -116,6 +116,11 @@ class AbstractModel:
                 return box
         return group[0]
 
+    def next_cell(self, state: State) -> Cell | None:
+        """The lattice cell of the demonstration's next expected block (None once all are placed)."""
+        box = self.next_box(state)
+        return None if box is None else self.cells.cell_of(self.camera.backproject(box))
+
     # ----- transitions -----
     def initial(self) -> State:
         """Head at the demonstration's start, nothing placed."""

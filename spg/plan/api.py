@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
 from typing import Callable, Mapping, Sequence
@@ -137,7 +138,16 @@ def plan_demonstration(
     result = MCTS(model, policy, search).run()
     k = 1 if config.variant == "mcts-l+p" else config.k
     plans = top_plans(model, result.leaves, k)
+    expansions, transitions = result.expansions, result.transitions
+    if config.variant == "mcts+l+p" and not (plans and plans[0].placements_matched >= model.n_expected):
+        # The pruned primitives cannot come back down: search again offering store/reset_head.
+        again = MCTS(model, policy, dataclasses.replace(search, head_stack=True)).run()
+        expansions, transitions = expansions + again.expansions, transitions + again.transitions
+        more = top_plans(model, again.leaves, k)
+        if more and (
+            not plans
+            or (more[0].placements_matched, more[0].reward) > (plans[0].placements_matched, plans[0].reward)
+        ):
+            plans = more
     verdict, ok = _verdict(plans[0] if plans else None, model.n_expected)
-    return PlanResult(
-        plans, result.expansions, time.perf_counter() - t0, verdict, ok, config.variant, result.transitions
-    )
+    return PlanResult(plans, expansions, time.perf_counter() - t0, verdict, ok, config.variant, transitions)

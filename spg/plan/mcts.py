@@ -14,7 +14,7 @@ import math
 import random
 from dataclasses import dataclass
 
-from spg.core.types import Action, Box, KeepAtHead, MakeConcept
+from spg.core.types import Action, Box, Direction, KeepAtHead, MakeConcept, MoveHead
 from spg.plan.abstract_model import MOVES, AbstractModel, Outcome, State
 from spg.plan.interfaces import PrimitivePolicy
 
@@ -23,7 +23,11 @@ VARIANTS: tuple[str, ...] = ("mcts+l+p", "mcts+l-p", "mcts-l+p")
 
 @dataclass(frozen=True)
 class SearchConfig:
-    """Search knobs: variant, expansion budget, discount, UCB constant, seed, early-stop slack."""
+    """Search knobs: variant, expansion budget, discount, UCB constant, seed, early-stop slack.
+
+    `head_stack`: with pruning, also offer store_head/reset_head where they can matter (see
+    `MCTS.head_stack`); `plan_demonstration` turns it on when the first search falls short.
+    """
 
     variant: str = "mcts+l+p"
     expansions: int = 5000
@@ -32,6 +36,7 @@ class SearchConfig:
     seed: int = 0
     extra_expansions: int = 200
     max_idle: int | None = None
+    head_stack: bool = False
 
     def __post_init__(self) -> None:
         """Reject unknown variants early with the list of known ones."""
@@ -159,6 +164,8 @@ class MCTS:
             act = self.propose(s)
             if act is not None:
                 outs.append(model.apply(s, act))
+            if self.config.head_stack:
+                outs.extend(self.head_stack(s, act))
         else:
             outs.extend(model.move(s, m) for m in MOVES)
             outs.extend((model.keep(s), model.store(s), model.reset(s)))
@@ -179,6 +186,23 @@ class MCTS:
             else:
                 merged[key] = ([o.action], o)
         return [(tuple(acts), o) for acts, o in merged.values()]
+
+    def head_stack(self, s: State, proposed: Action | None) -> list[Outcome | None]:
+        """store_head/reset_head beside the pruned primitive, where they can matter.
+
+        The language has no downward move: a structure that goes up and then continues lower
+        (a staircase built from primitives) needs the head stored before going up and reset
+        afterwards. So store_head is offered when the policy proposes moving up, and reset_head
+        when the head stack is not empty and the next expected block lies below the head.
+        """
+        out: list[Outcome | None] = []
+        if isinstance(proposed, MoveHead) and proposed.direction is Direction.TOP:
+            out.append(self.model.store(s))
+        if s.stack:
+            target = self.model.next_cell(s)
+            if target is not None and target[2] < s.head[2]:
+                out.append(self.model.reset(s))
+        return out
 
     def _expand(self, node: Node) -> None:
         """Create all children of a leaf; its value is the best immediate reward (no rollouts)."""
