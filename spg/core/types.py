@@ -175,13 +175,23 @@ class ResetHead:
 
 @dataclass(frozen=True)
 class MakeConcept:
-    """Make_<concept>(size): a macro-action that runs a library concept."""
+    """Make_<concept>(size): a macro-action that runs a library concept.
+
+    `sizes`: every size argument when the concept has several (a slab of width w and depth d);
+    then `size` is the first of them. Empty for a one-size concept.
+    """
 
     concept: str
     size: int
+    sizes: tuple[int, ...] = ()
+
+    @property
+    def args(self) -> tuple[int, ...]:
+        """The size arguments of the call."""
+        return self.sizes or (self.size,)
 
     def __str__(self) -> str:
-        return f"{self.concept}({self.size}, objects)"
+        return f"{self.concept}({', '.join(str(s) for s in self.args)}, objects)"
 
 
 Action = MoveHead | KeepAtHead | StoreHead | ResetHead | MakeConcept

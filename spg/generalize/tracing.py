@@ -47,7 +47,7 @@ class _TracingInterpreter(Interpreter):
                     for a in list(args) + list(kwargs.values())
                     if isinstance(a, int) and not isinstance(a, bool)
                 ]
-                self.actions.append(MakeConcept(name, sizes[0]))
+                self.actions.append(MakeConcept(name, sizes[0], tuple(sizes) if len(sizes) > 1 else ()))
                 self.quiet += 1
                 try:
                     return super()._invoke(name, args, kwargs)

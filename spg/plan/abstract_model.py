@@ -27,7 +27,7 @@ from spg.core.types import (
 )
 from spg.plan.cells import CellSpace
 from spg.plan.interfaces import AnalyticHeadMover, HeadMover
-from spg.plan.macros import MacroTable, Offsets
+from spg.plan.macros import MacroTable, Offsets, Sizes, make_action
 from spg.plan.targets import DemoTargets
 from spg.world.config import WorldConfig
 from spg.world.lattice import Cell
@@ -36,7 +36,7 @@ KEEP = KeepAtHead()
 STORE = StoreHead()
 RESET = ResetHead()
 MOVES: tuple[MoveHead, ...] = tuple(MoveHead(d) for d in Direction)
-Chosen = tuple[int, tuple[Cell, ...], tuple[float, ...]]
+Chosen = tuple[Sizes, tuple[Cell, ...], tuple[float, ...]]
 
 
 @dataclass(frozen=True)
@@ -69,7 +69,7 @@ class ModelLimits:
     match_threshold: float = 0.5
 
 
-def _nested(table: Sequence[tuple[int, Offsets]]) -> bool:
+def _nested(table: Sequence[tuple[Sizes, Offsets]]) -> bool:
     """True when each size's footprint starts with the previous size's footprint."""
     return all(b[1][: len(a[1])] == a[1] for a, b in zip(table, table[1:]))
 
@@ -90,12 +90,12 @@ class AbstractModel:
         self.edge, self.camera, self.n_expected = targets.edge, self.cells.camera, targets.n_expected
         self.mover = head_mover or AnalyticHeadMover(self.edge)
         self.macro_names: tuple[str, ...] = macros.names if macros is not None else ()
-        self._sized = {n: macros.sized(n, self.n_expected) for n in self.macro_names} if macros else {}
+        self._sized = {n: macros.sized_grid(n, self.n_expected) for n in self.macro_names} if macros else {}
         self._offsets = {(n, s): o for n, table in self._sized.items() for s, o in table}
         self._prefix = frozenset(n for n, t in self._sized.items() if _nested(t))
         self._at_head = frozenset(n for n, t in self._sized.items() if all(o[0] == (0, 0, 0) for _, o in t))
         self._steps: dict[tuple[Cell, Direction], Cell | None] = {}
-        self._fitting: dict[tuple[str, int], list[tuple[int, Offsets]]] = {}
+        self._fitting: dict[tuple[str, int], list[tuple[Sizes, Offsets]]] = {}
         self.cell_box, self.similarity = self.cells.cell_box, self.cells.similarity
 
     @property
@@ -199,10 +199,11 @@ class AbstractModel:
             return None
         return Outcome(RESET, State(state.stack[-1], state.stack[:-1], state.placed, state.count), 0.0)
 
-    def make(self, state: State, concept: str, size: int) -> Outcome | None:
-        """Make_<concept>(size) at the head; the head is unchanged afterwards (concept-call rule)."""
-        offs = self._offsets.get((concept, size))
-        return self.place(state, offs, MakeConcept(concept, size)) if offs else None
+    def make(self, state: State, concept: str, size: int | Sizes) -> Outcome | None:
+        """Make_<concept>(size...) at the head; the head is unchanged afterwards (concept-call rule)."""
+        sizes = (size,) if isinstance(size, int) else tuple(size)
+        offs = self._offsets.get((concept, sizes))
+        return self.place(state, offs, make_action(concept, sizes)) if offs else None
 
     def choose_size(self, state: State, concept: str) -> Chosen | None:
         """The greedy size for Make_<concept> here, with its cells and similarities (None if none is valid).
@@ -242,7 +243,7 @@ class AbstractModel:
     def macro(self, state: State, concept: str) -> Outcome | None:
         """Make_<concept> at the greedily chosen size (see `choose_size`), or None."""
         chosen = self.choose_size(state, concept)
-        return None if chosen is None else self._outcome(state, MakeConcept(concept, chosen[0]), *chosen[1:])
+        return None if chosen is None else self._outcome(state, make_action(concept, chosen[0]), *chosen[1:])
 
     def macros(self, state: State) -> list[Outcome]:
         """Every library macro's greedy outcome here; equal footprints share one next state."""
@@ -258,10 +259,10 @@ class AbstractModel:
             size, cells, sims = chosen
             prev = seen.get(cells)
             if prev is None:
-                prev = seen[cells] = self._outcome(state, MakeConcept(name, size), cells, sims)
+                prev = seen[cells] = self._outcome(state, make_action(name, size), cells, sims)
                 out.append(prev)
             else:
-                out.append(Outcome(MakeConcept(name, size), prev.state, prev.reward, cells, sims))
+                out.append(Outcome(make_action(name, size), prev.state, prev.reward, cells, sims))
         return out
 
     def apply(self, state: State, action: Action) -> Outcome | None:
@@ -271,7 +272,7 @@ class AbstractModel:
         if isinstance(action, KeepAtHead):
             return self.keep(state)
         if isinstance(action, MakeConcept):
-            return self.make(state, action.concept, action.size)
+            return self.make(state, action.concept, action.args)
         if isinstance(action, StoreHead):
             return self.store(state)
         if isinstance(action, ResetHead):

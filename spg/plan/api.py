@@ -111,7 +111,7 @@ def plan_demonstration(
     """Search the top-k plans that explain `demo` with the library `concepts`.
 
     `macros` is an optional footprint cache to share across calls (it is rebuilt if it was made
-    for other concepts). Concepts with more than one size parameter are not used as macros.
+    for other concepts). Concepts with several size parameters are macros over all their sizes.
     """
     t0 = time.perf_counter()
     search = config.search()
@@ -126,7 +126,8 @@ def plan_demonstration(
         targets, table if uses_library else None, config.world, config.head_mover, config.limits
     )
     if config.check_instruction and targets.n_expected:
-        sk = (config.sketch or sketch_instruction)(demo.instruction, tuple(table.names))
+        single = tuple(n for n in table.names if table.arity(n) == 1)
+        sk = (config.sketch or sketch_instruction)(demo.instruction, single)
         if sk is not None and sk[0] in concepts:
             plan = _instruction_plan(model, table, *sk)
             verdict, ok = _verdict(plan, model.n_expected, f"{sk[0]}({sk[1]})")

@@ -32,7 +32,7 @@ def plan_program(plan: Plan, name: str = PLAN_CONCEPT) -> str:
         elif isinstance(a, ResetHead):
             lines.append("    reset_head()")
         elif isinstance(a, MakeConcept):
-            lines.append(f"    {a.concept}({a.size}, objects)")
+            lines.append(f"    {a}")
     if len(lines) == 1:
         lines.append("    pass")
     return "\n".join(lines) + "\n"

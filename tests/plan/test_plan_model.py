@@ -80,10 +80,10 @@ def test_greedy_size_scores_matched_minus_mismatched(stair):
     _, model = stair
     s0 = model.initial()
     # staircase(3) demo: (0,0,0), (1,0,0), (1,0,1) ... -> row(2) matches two, row(3) would mismatch.
-    assert model.choose_size(s0, "row")[0] == 2
-    assert model.choose_size(s0, "tower")[0] == 1
+    assert model.choose_size(s0, "row")[0] == (2,)
+    assert model.choose_size(s0, "tower")[0] == (1,)
     s = model.move(model.keep(s0).state, RIGHT).state
-    assert model.choose_size(s, "tower")[0] == 2
+    assert model.choose_size(s, "tower")[0] == (2,)
 
 
 def test_equal_footprints_share_one_state(stair):
