@@ -7,7 +7,7 @@ from typing import Sequence
 
 from spg.generalize.fit import GLin, Sizes, evaluate
 from spg.generalize.forms import Form, Loop, Node
-from spg.generalize.tokens import CALL, KEEP, RESET, SHIFT, STORE, Tok
+from spg.generalize.tokens import CALL, KEEP, RESET, SHIFT, STORE, Number, Tok, as_glin
 
 AXES: tuple[tuple[str, str | None], ...] = (("right", "left"), ("back", "front"), ("top", None))
 LOOP_NAMES: tuple[str, ...] = ("i", "j", "k", "l", "m", "p", "q", "r", "t", "u")
@@ -33,9 +33,9 @@ def observe(form: Form, sizes_list: Sequence[Sizes], limit: int = 20000) -> Obse
                 raise EmitError("form too large to analyse")
             if isinstance(n, Tok):
                 if n.kind == SHIFT:
-                    obs[path + (idx,)].append(tuple(evaluate(f, sizes, env) for f in n.fields))
+                    obs[path + (idx,)].append(tuple(evaluate(as_glin(f), sizes, env) for f in n.fields))
                 continue
-            count = evaluate(n.count, sizes, env)
+            count = evaluate(as_glin(n.count), sizes, env)
             for j in range(max(count, 0)):
                 body = n.body[: len(n.body) - n.omit] if j == count - 1 else n.body
                 walk(body, env + [j], path + (idx,), sizes)
@@ -87,8 +87,8 @@ def _negate(ts: list[tuple[int, tuple[str, ...]]]) -> list[tuple[int, tuple[str,
 def _uses(nodes: Sequence[Node], slot: int) -> bool:
     """Does any number below use the loop variable of the given Lin slot?"""
     for n in nodes:
-        lins = n.fields if isinstance(n, Tok) else (n.count,)
-        if any(len(lin) > slot and any(lin[slot]) for lin in lins):
+        nums = n.fields if isinstance(n, Tok) else (n.count,)
+        if any(len(g) > slot and any(g[slot]) for g in map(as_glin, nums)):
             return True
         if isinstance(n, Loop) and _uses(n.body, slot):
             return True
@@ -105,8 +105,9 @@ class _Writer:
         self.free = [n for n in LOOP_NAMES if n not in size_names and n != "objects"]
         self.lines: list[str] = []
 
-    def expr(self, glin: GLin, loops: Sequence[str], delta: int = 0) -> str:
+    def expr(self, number: Number, loops: Sequence[str], delta: int = 0) -> str:
         """A generalised Lin (plus `delta`) as an expression over sizes and loop variables."""
+        glin = as_glin(number)
         ts = terms(glin, self.size_names, loops)
         if delta:
             ts = terms(((glin[0][0] + delta,) + glin[0][1:],) + tuple(glin[1:]), self.size_names, loops)
@@ -165,8 +166,8 @@ class _Writer:
         pad = INDENT * depth
         seen = self.observed.get(path, [])
         out: list[str] = []
-        for axis, (glin, (pos, neg)) in enumerate(zip(n.fields, AXES)):
-            ts = terms(glin, self.size_names, loops)
+        for axis, (number, (pos, neg)) in enumerate(zip(n.fields, AXES)):
+            ts = terms(as_glin(number), self.size_names, loops)
             vals = [v[axis] for v in seen]
             if not ts:
                 continue

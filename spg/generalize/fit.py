@@ -9,10 +9,9 @@ from __future__ import annotations
 import itertools
 from typing import Sequence
 
-from spg.generalize.forms import Form, numbers, rebuild
+from spg.generalize.forms import Form, lins, rebuild
+from spg.generalize.tokens import Aff, GLin, Number
 
-Aff = tuple[int, ...]
-GLin = tuple[Aff, ...]
 Sizes = tuple[int, ...]
 
 MAX_COEF = 3
@@ -56,13 +55,13 @@ def single_guess(value: int, sizes: Sizes) -> Aff:
 
 def generalise(forms: Sequence[Form], sizes: Sequence[Sizes]) -> Form | None:
     """One form whose Lins are GLins (slot-wise Affs), or None when some number does not fit."""
-    per_demo = [numbers(f) for f in forms]
-    glins: list[GLin] = []
+    per_demo = [[lin.slots for lin in lins(f)] for f in forms]
+    glins: list[Number] = []
     for f in range(len(per_demo[0])):
-        lins = [d[f] for d in per_demo]
+        at = [d[f] for d in per_demo]
         slots = []
-        for slot in range(len(lins[0])):
-            vals = [lin[slot] for lin in lins]
+        for slot in range(len(at[0])):
+            vals = [lin[slot] for lin in at]
             if slot == 0:
                 aff = fit_affine(vals, sizes)
             elif len(set(vals)) == 1:

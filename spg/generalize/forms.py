@@ -11,7 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Iterable, Sequence
 
-from spg.generalize.tokens import CALL, RESET, SHIFT, STORE, Lin, Tok
+from spg.generalize.tokens import CALL, RESET, SHIFT, STORE, Lin, Number, Tok, as_lin
 
 NON_PLACING = frozenset({SHIFT, STORE, RESET})
 
@@ -24,7 +24,7 @@ FRONTIER = 24
 class Loop:
     """`for v in range(count)` over body; the final iteration skips the last `omit` (non-placing) nodes."""
 
-    count: Lin
+    count: Number
     body: tuple[Node, ...]
     omit: int = 0
 
@@ -45,9 +45,9 @@ def form_shape(form: Sequence[Node]) -> tuple:
     return tuple(shape(n) for n in form)
 
 
-def numbers(nodes: Iterable[Node]) -> list[Lin]:
-    """Every Lin of a node sequence in a fixed order (loop count before its body)."""
-    out: list[Lin] = []
+def numbers(nodes: Iterable[Node]) -> list[Number]:
+    """Every number (Lin or GLin) of a node sequence in a fixed order (loop count before its body)."""
+    out: list[Number] = []
     for n in nodes:
         if isinstance(n, Tok):
             out.extend(n.fields)
@@ -57,13 +57,18 @@ def numbers(nodes: Iterable[Node]) -> list[Lin]:
     return out
 
 
-def rebuild(nodes: Sequence[Node], values: Iterable) -> tuple:
-    """The same structure with its Lins replaced, in `numbers` order, by `values`."""
+def lins(nodes: Iterable[Node]) -> list[Lin]:
+    """Every Lin of a node sequence (before fitting), in `numbers` order."""
+    return [as_lin(x) for x in numbers(nodes)]
+
+
+def rebuild(nodes: Sequence[Node], values: Iterable[Number]) -> Form:
+    """The same structure with its numbers replaced, in `numbers` order, by `values`."""
     it = iter(values)
 
-    def go(seq: Sequence[Node]) -> tuple:
+    def go(seq: Sequence[Node]) -> Form:
         """Rebuild one node sequence."""
-        out = []
+        out: list[Node] = []
         for n in seq:
             if isinstance(n, Tok):
                 out.append(Tok(n.kind, n.name, tuple(next(it) for _ in n.fields)))
@@ -100,21 +105,21 @@ def _fits(prev: list[list[Lin]], new: list[Lin]) -> bool:
     j = len(prev)
     for f, lin in enumerate(new):
         first = prev[0][f]
-        if lin[1:] != first[1:]:
+        if lin.coefs != first.coefs:
             return False
         if j >= 2 and f < len(prev[1]):
-            if lin[0] != first[0] + (prev[1][f][0] - first[0]) * j:
+            if lin.const != first.const + (prev[1][f].const - first.const) * j:
                 return False
     return True
 
 
 def _make_loop(body: Sequence[Node], its: list[list[Lin]], omit: int) -> Loop:
     """A loop whose body numbers are (base, slope, inner coefficients...) of the iterations."""
-    lins = []
+    out = []
     for f, base in enumerate(its[0]):
-        slope = its[1][f][0] - base[0] if f < len(its[1]) else 0
-        lins.append((base[0], slope) + base[1:])
-    return Loop((len(its),), rebuild(body, lins), omit)
+        slope = its[1][f].const - base.const if f < len(its[1]) else 0
+        out.append(Lin(base.const, (slope, *base.coefs)))
+    return Loop(Lin(len(its)), rebuild(body, out), omit)
 
 
 def roll_at(nodes: Form, shapes: list[tuple], s: int, p: int) -> tuple[Loop, int] | None:
@@ -125,7 +130,7 @@ def roll_at(nodes: Form, shapes: list[tuple], s: int, p: int) -> tuple[Loop, int
     its: list[list[Lin]] = []
     pos = s
     while pos + p <= len(nodes) and shapes[pos : pos + p] == body_shape:
-        vals = numbers(nodes[pos : pos + p])
+        vals = lins(nodes[pos : pos + p])
         if its and not _fits(its, vals):
             break
         its.append(vals)
@@ -136,7 +141,7 @@ def roll_at(nodes: Form, shapes: list[tuple], s: int, p: int) -> tuple[Loop, int
         trailing += 1
     for k in range(1, trailing + 1) if its else ():
         if shapes[pos : pos + p - k] == body_shape[: p - k]:
-            vals = numbers(nodes[pos : pos + p - k])
+            vals = lins(nodes[pos : pos + p - k])
             if _fits(its, vals):
                 its.append(vals)
                 pos += p - k
@@ -166,8 +171,8 @@ def roll_all(nodes: Form, p: int) -> Form:
 def _instance(loop: Loop) -> tuple[Form, list[Lin]]:
     """The nodes (and their Lins) of a loop's single iteration, at the loop's own depth."""
     body = loop.body[: len(loop.body) - loop.omit]
-    lins = [(lin[0],) + lin[2:] for lin in numbers(body)]
-    return rebuild(body, lins), lins
+    inst = [Lin(lin.const, lin.coefs[1:]) for lin in lins(body)]
+    return rebuild(body, inst), inst
 
 
 def lift(nodes: Form) -> Form:
@@ -201,10 +206,10 @@ def lift(nodes: Form) -> Form:
 
 def _lifted(ref: Loop, plain: Sequence[Node]) -> Loop:
     """A count-1 loop with ref's body: numbers from `plain`, slopes and omitted shift from ref."""
-    ref_lins = numbers(ref.body)
-    lins = [(lin[0], ref_lins[f][1]) + lin[1:] for f, lin in enumerate(numbers(plain))]
-    lins.extend(ref_lins[len(lins) :])
-    return Loop((1,) + ref.count[1:], rebuild(ref.body, lins), ref.omit)
+    ref_lins = lins(ref.body)
+    out = [Lin(lin.const, (ref_lins[f].coefs[0], *lin.coefs)) for f, lin in enumerate(lins(plain))]
+    out.extend(ref_lins[len(out) :])
+    return Loop(Lin(1, as_lin(ref.count).coefs), rebuild(ref.body, out), ref.omit)
 
 
 def compressions(tokens: Sequence[Tok], max_forms: int = 48) -> list[Form]:

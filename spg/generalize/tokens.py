@@ -13,8 +13,45 @@ from spg.core.types import Action, KeepAtHead, MakeConcept, MoveHead, Plan, Rese
 from spg.lang import ConceptDef, ExecutionError, Interpreter, parse_call
 from spg.world.lattice import LatticeBuilder
 
-Lin = tuple[int, ...]
-"""An integer affine form: (constant, coefficient of the loop variable at depth 0, depth 1, ...)."""
+
+@dataclass(frozen=True)
+class Lin:
+    """An integer affine form in the indices of the enclosing loops: `const + sum(coefs[d] * index_d)`.
+
+    `coefs[d]` multiplies the index of the loop at depth d (outermost first). A plan's numbers
+    (a call's size, a shift component) start as constants; loop rolling adds coefficients.
+    """
+
+    const: int
+    coefs: tuple[int, ...] = ()
+
+    @property
+    def slots(self) -> tuple[int, ...]:
+        """(const, coefs...): the slots fitted one by one across demonstrations."""
+        return (self.const, *self.coefs)
+
+
+Aff = tuple[int, ...]
+"""An integer affine function of the size arguments: (a, b_1, ..., b_K) = a + b_1 n_1 + ... + b_K n_K."""
+GLin = tuple[Aff, ...]
+"""A generalised Lin: one Aff per slot of a Lin (its constant, then each loop-index coefficient)."""
+Number = Lin | GLin
+"""A numeric field of a token or a loop count: a Lin in one plan, a GLin after fitting."""
+
+
+def as_lin(x: Number) -> Lin:
+    """The number as a Lin (before fitting); TypeError for a GLin."""
+    if not isinstance(x, Lin):
+        raise TypeError(f"expected a Lin, got {x!r}")
+    return x
+
+
+def as_glin(x: Number) -> GLin:
+    """The number as a GLin (after fitting); TypeError for a Lin."""
+    if isinstance(x, Lin):
+        raise TypeError(f"expected a generalised Lin, got {x!r}")
+    return x
+
 
 CALL, KEEP, STORE, RESET, SHIFT = "call", "keep", "store", "reset", "shift"
 PLACING = frozenset({CALL, KEEP})
@@ -29,17 +66,17 @@ class Tok:
 
     kind: str
     name: str = ""
-    fields: tuple[Lin, ...] = ()
+    fields: tuple[Number, ...] = ()
 
 
 def shift_tok(vector: Sequence[int]) -> Tok:
     """A shift token for an integer (dx, dy, dz)."""
-    return Tok(SHIFT, "", tuple((int(v),) for v in vector))
+    return Tok(SHIFT, "", tuple(Lin(int(v)) for v in vector))
 
 
 def call_tok(name: str, sizes: Sequence[int]) -> Tok:
     """A macro-call token with integer size argument(s)."""
-    return Tok(CALL, name, tuple((int(s),) for s in sizes))
+    return Tok(CALL, name, tuple(Lin(int(s)) for s in sizes))
 
 
 def _action_sizes(action: MakeConcept) -> tuple[int, ...]:
@@ -110,7 +147,10 @@ def unit_concepts(library: Mapping[str, ConceptDef], edge: float = 0.05) -> froz
 
 def _up(t: Tok) -> bool:
     """Is this a shift straight up (the only move whose way back needs store/reset)?"""
-    return t.kind == SHIFT and t.fields[0] == (0,) and t.fields[1] == (0,) and t.fields[2][0] > 0
+    if t.kind != SHIFT:
+        return False
+    dx, dy, dz = (as_lin(f) for f in t.fields)
+    return dx == Lin(0) and dy == Lin(0) and dz.const > 0 and not dz.coefs
 
 
 def bracket_keeps(tokens: Sequence[Tok]) -> tuple[Tok, ...]:
@@ -151,7 +191,7 @@ def token_variants(tokens: Sequence[Tok], units: frozenset[str]) -> list[tuple[T
     if any(t.kind == STORE for t in raw) and any(t.kind == KEEP for t in raw):
         out.append(bracket_keeps(raw))
     as_keep = tuple(
-        Tok(KEEP) if t.kind == CALL and t.name in units and t.fields == ((1,),) else t for t in raw
+        Tok(KEEP) if t.kind == CALL and t.name in units and t.fields == (Lin(1),) else t for t in raw
     )
     out.append(as_keep)
     for name in dict.fromkeys(t.name for t in raw if t.kind == CALL and t.name in units):

@@ -8,6 +8,7 @@ from spg.generalize.forms import Loop, compressions, form_shape, lift, roll_all
 from spg.generalize.tokens import (
     KEEP,
     SHIFT,
+    Lin,
     Tok,
     call_tok,
     canonical_tokens,
@@ -48,7 +49,7 @@ def test_tower_from_primitives_rolls_into_one_loop() -> None:
     toks = canonical_tokens(plan(K, T, K, T, K))
     rolled = roll_all(toks, 2)
     assert len(rolled) == 1 and isinstance(rolled[0], Loop)
-    assert rolled[0].count == (3,) and rolled[0].omit == 1
+    assert rolled[0].count == Lin(3) and rolled[0].omit == 1
 
 
 def test_call_sizes_become_affine_in_the_loop_index() -> None:
@@ -56,7 +57,7 @@ def test_call_sizes_become_affine_in_the_loop_index() -> None:
         plan(MakeConcept("tower", 1), R, MakeConcept("tower", 2), R, MakeConcept("tower", 3))
     )
     (loop,) = roll_all(toks, 2)
-    assert isinstance(loop, Loop) and loop.body[0].fields == ((1, 1),)
+    assert isinstance(loop, Loop) and loop.body[0].fields == (Lin(1, (1,)),)
 
 
 def test_nested_loops_for_a_primitive_pyramid() -> None:
@@ -66,9 +67,9 @@ def test_nested_loops_for_a_primitive_pyramid() -> None:
     top = [f for f in forms if len(f) == 1 and isinstance(f[0], Loop)]
     assert top, forms[:3]
     outer = top[0][0]
-    assert outer.count == (3,)
+    assert outer.count == Lin(3)
     inner = outer.body[0]
-    assert isinstance(inner, Loop) and inner.count == (5, -2)
+    assert isinstance(inner, Loop) and inner.count == Lin(5, (-2,))
 
 
 def test_lift_reads_a_lone_keep_as_a_one_iteration_loop() -> None:
