@@ -30,6 +30,13 @@ def show(
         score = f", score {p.score:.3f}" if p.score is not None else ""
         demos = f", from {len(p.demos)} demonstration(s)" if p.demos else ""
         out.print(f"[bold]{e.name}[/]({', '.join(e.concept.params)})  [dim]{p.origin}{score}{demos}[/]")
+        if p.demo_scores:
+            per = ", ".join(f"{s:.3f}" for s in p.demo_scores)
+            out.print(f"  [dim]per demonstration: {per}[/]")
+        for o in p.outliers:
+            out.print(f"  [yellow]allowed to disagree: {o}[/]")
+        if p.unseen:
+            out.print("  [dim]at sizes no demonstration showed: " + "; ".join(p.unseen) + "[/]")
         out.print(Syntax(e.concept.source, "python", theme="ansi_light", background_color="default"))
 
 

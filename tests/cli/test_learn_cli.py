@@ -293,6 +293,8 @@ def test_learn_refuses_a_mislabelled_demo_then_names_it_with_allow_outliers(tmp_
     text = spg("learn", tmp_path / "demos", "--library", lib, "--analytic", "--allow-outliers", "1")
     assert f"outlier (allowed to disagree): {files[1]}" in text.stdout.replace("\n", ""), text.stdout
     assert "no demonstration showed" in text.stdout
+    shown = spg("library", "show", lib, "staircase", check=True).stdout.replace("\n", "")
+    assert f"allowed to disagree: {files[1]}" in shown and "per demonstration: 1.000" in shown
 
 
 def test_allow_outliers_must_not_be_negative(tmp_path, spg):
