@@ -251,9 +251,13 @@ def generalize(
         first_report = first_report or report
     best = results[0]
     if best.explains and first_report is not None:
-        which = "1 program reproduces" if rejected == 1 else f"{rejected} programs reproduce"
+        which = (
+            "1 program reproduces the demonstrations but does not"
+            if rejected == 1
+            else f"{rejected} programs reproduce the demonstrations but do not"
+        )
         reason = (
-            f"{which} the demonstrations but does not generalise to sizes nobody demonstrated "
+            f"{which} generalise to sizes nobody demonstrated "
             f"(the best one at {first_report.reason})"
         )
         return GeneralizeResult(
