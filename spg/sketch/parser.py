@@ -155,7 +155,7 @@ def _concept_name(concept: _Concept, color_known: bool) -> tuple[str, str | None
     return (f"{name}_{concept.angle}" if concept.angle else name), color
 
 
-def _sketch(parts: list[object], text: str) -> Sketch:
+def _sketch(parts: list[object], text: str, require_size: bool = True) -> Sketch:
     """Assemble parts into a Sketch, or say what is missing or contradictory."""
     concept = next(p for p in parts if isinstance(p, _Concept))
     filters = {(f.color, f.shape) for f in parts if isinstance(f, _Filter)}
@@ -166,7 +166,7 @@ def _sketch(parts: list[object], text: str) -> Sketch:
     sizes = tuple(v for p in parts if isinstance(p, _Size) for v in p.values)
     if not sizes:
         sizes = next((f.count for f in parts if isinstance(f, _Filter) and f.count), ())
-    if not sizes:
+    if not sizes and require_size:
         raise SketchError(f'no size found in "{text}"')
     if any(v < 1 for v in sizes):
         raise SketchError(f'sizes must be at least 1, got {", ".join(map(str, sizes))} in "{text}"')
@@ -245,10 +245,13 @@ def parse_tree(text: str, ambiguity: str = "resolve") -> Tree:
         raise _read_error(err, text.strip(), norm) from None
 
 
-def parse_instruction(text: str) -> Sketch:
-    """The task sketch of a build instruction; SketchError says what could not be read."""
+def parse_instruction(text: str, require_size: bool = True) -> Sketch:
+    """The task sketch of a build instruction; SketchError says what could not be read.
+
+    require_size=False accepts a build part whose size comes from elsewhere (sizes then empty).
+    """
     tree = parse_tree(text)
-    return _sketch(_parts(_ToParts().transform(tree)), text.strip())
+    return _sketch(_parts(_ToParts().transform(tree)), text.strip(), require_size)
 
 
 @cache

@@ -1,0 +1,132 @@
+"""The agent of `spg do`: read an instruction, ground it in the scene, execute, re-check (paper §5, Q4)."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+from spg.agent.checker import Check, check_scene
+from spg.agent.executors import EXECUTORS, Execution
+from spg.agent.grounding import Grounding, ground
+from spg.agent.reading import Reading, read_instruction
+from spg.agent.result import result_json
+from spg.agent.scene_gen import random_scene
+from spg.core.errors import BadInputError, UnknownConceptError
+from spg.core.types import BlockSpec, Vec3
+from spg.lang import ConceptDef
+from spg.world.config import WorldConfig
+
+
+@dataclass(frozen=True)
+class Surroundings:
+    """The scene to act in: its blocks, its world, and a free head start when generated (m)."""
+
+    blocks: tuple[BlockSpec, ...]
+    world: WorldConfig
+    start: Vec3 | None = None
+
+
+@dataclass(frozen=True)
+class DoOutcome:
+    """Everything one instruction led to, with the time (s) of each stage."""
+
+    reading: Reading
+    grounding: Grounding
+    execution: Execution
+    checks: tuple[Check, ...]
+    timings: Mapping[str, float]
+    error: str
+
+    @property
+    def ok(self) -> bool:
+        """Executed without error and every check satisfied."""
+        return not self.error
+
+    def result(self, seed: int) -> dict[str, Any]:
+        """The RESULT.json dict."""
+        return result_json(self.grounding, self.execution, self.checks, seed, self.error)
+
+
+def missing_concepts(reading: Reading, concepts: Mapping[str, ConceptDef]) -> list[str]:
+    """Concepts the instruction names that the library lacks."""
+    return [c for c in reading.concepts_needed if c not in concepts]
+
+
+def unknown_concept_error(names: Sequence[str], library: str, instruction: str) -> UnknownConceptError:
+    """The exit-3 error: names the concept and says how to provide demonstrations."""
+    name = names[0]
+    return UnknownConceptError(
+        f"unknown concept {name!r}: the library {library} does not have it. Give demonstrations: "
+        f"`spg demos generate --concept {name} [--program FILE.py] --sizes 3,4 --count 1 --out demos/{name}` "
+        f"(or record your own), then `spg do {instruction!r} --library {library} --demos demos/{name}`"
+    )
+
+
+def surroundings_for(
+    reading: Reading, concepts: Mapping[str, ConceptDef], seed: int, world: WorldConfig = WorldConfig()
+) -> Surroundings:
+    """A seeded random scene with the blocks the instruction needs plus distractors."""
+    generated = random_scene(reading, concepts, seed, world)
+    return Surroundings(generated.blocks, world, generated.start)
+
+
+def do_instruction(
+    instruction: str | Reading,
+    concepts: Mapping[str, ConceptDef],
+    surroundings: Surroundings | None = None,
+    seed: int = 0,
+    at: tuple[float, float] | None = None,
+    executor: str = "teleport",
+    png: Path | None = None,
+    library_name: str = "the library",
+) -> DoOutcome:
+    """Follow one instruction in a scene (a seeded random one if None).
+
+    Raises InstructionError (exit 2), UnknownConceptError (3) or CannotBeDoneError (4) before
+    anything moves. at: the head start's table cell centre (m); executor: a name in EXECUTORS;
+    png: a close-up picture of the final scene.
+    """
+    if executor not in EXECUTORS:
+        raise BadInputError(f"unknown executor {executor!r} (choose {', '.join(EXECUTORS)})")
+    t0 = time.perf_counter()
+    reading = instruction if isinstance(instruction, Reading) else read_instruction(instruction)
+    missing = missing_concepts(reading, concepts)
+    if missing:
+        raise unknown_concept_error(missing, library_name, reading.text)
+    t1 = time.perf_counter()
+    if surroundings is None:
+        surroundings = surroundings_for(reading, concepts, seed)
+    world = surroundings.world
+    grounding = ground(reading, concepts, surroundings.blocks, world, at, surroundings.start)
+    t2 = time.perf_counter()
+    execution = EXECUTORS[executor](grounding.goal, surroundings.blocks, world, seed, png)
+    t3 = time.perf_counter()
+    goal = grounding.goal
+    checks = check_scene(
+        execution.final,
+        concepts,
+        reading.concept,
+        grounding.sizes,
+        goal.start,
+        goal.edge,
+        reading.filter_kind,
+        reading.constraints,
+        grounding.structure_text,
+    )
+    t4 = time.perf_counter()
+    failed = [c for c in checks if not c.satisfied]
+    error = execution.error
+    if not error and failed:
+        error = "check failed on the final scene: " + "; ".join(
+            f"{c.constraint} ({c.detail})" if c.detail else c.constraint for c in failed
+        )
+    timings = {
+        "parse": t1 - t0,
+        "solve": grounding.solution.seconds,
+        "ground": t2 - t1,
+        "execute": t3 - t2,
+        "check": t4 - t3,
+    }
+    return DoOutcome(reading, grounding, execution, checks, timings, error)

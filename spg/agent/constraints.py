@@ -1,0 +1,314 @@
+"""The constraint language of `spg do`: typed constraint objects, their canonical English and JSON.
+
+Constraints range over the blocks the instruction places (the structure's slots, in build order)
+and their lattice neighbours. Directions are the world's (paper §1 conventions): `left` = -x,
+`right` = +x, `front` = -y (towards the camera), `back` = +y, `top` = +z, `below` = -z.
+"Next to", "near" and "adjacent" mean sharing a face (the six lattice neighbours).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+from spg.sketch.words import number_text
+
+Attribute = Literal["color", "shape"]
+
+# Lattice offset of the neighbour in each direction (cells).
+OFFSETS: dict[str, tuple[int, int, int]] = {
+    "left": (-1, 0, 0),
+    "right": (1, 0, 0),
+    "front": (0, -1, 0),
+    "back": (0, 1, 0),
+    "top": (0, 0, 1),
+    "below": (0, 0, -1),
+}
+FACE_OFFSETS: tuple[tuple[int, int, int], ...] = tuple(OFFSETS.values())
+
+_DIRECTION_TEXT = {
+    "left": "to its left",
+    "right": "to its right",
+    "front": "in front of it",
+    "back": "behind it",
+    "top": "on top of it",
+    "below": "below it",
+}
+_POSITION_TEXT = {
+    "left": "to the left of",
+    "right": "to the right of",
+    "front": "in front of",
+    "back": "behind",
+    "top": "on top of",
+    "below": "below",
+}
+_SHAPE_PLURAL = {"cube": "cubes", "dice": "dice", "lego": "lego"}
+
+
+@dataclass(frozen=True)
+class Kind:
+    """A kind of block: a colour, a shape, or both (None = any)."""
+
+    color: str | None = None
+    shape: str | None = None
+
+    def matches(self, color: str, shape: str) -> bool:
+        """Whether a block of this colour and shape is of this kind."""
+        return (self.color is None or self.color == color) and (self.shape is None or self.shape == shape)
+
+    def text(self, plural: bool = False) -> str:
+        """'red block', 'red dice', 'cube', 'blocks' ..."""
+        noun = self.shape or "block"
+        if plural:
+            noun = _SHAPE_PLURAL.get(noun, "blocks")
+        elif noun == "dice":
+            noun = "die"
+        return f"{self.color} {noun}" if self.color else noun
+
+    def to_json(self) -> dict[str, str | None]:
+        """{"color": ..., "shape": ...}."""
+        return {"color": self.color, "shape": self.shape}
+
+
+def _kinds_text(kinds: tuple[Kind, ...], plural: bool = False, joiner: str = "or") -> str:
+    """'a blue or yellow block' style lists (colours share the noun when shapes agree)."""
+    if len({k.shape for k in kinds}) == 1 and all(k.color for k in kinds):
+        colours = [str(k.color) for k in kinds]
+        head = ", ".join(colours[:-1]) + f" {joiner} " + colours[-1] if len(colours) > 1 else colours[0]
+        return f"{head} {Kind(None, kinds[0].shape).text(plural)}"
+    return f" {joiner} ".join(k.text(plural) for k in kinds)
+
+
+@dataclass(frozen=True)
+class SameAsNeighbour:
+    """Every block with a neighbour in `direction` has the same (or, same=False, a different) attribute."""
+
+    attribute: Attribute
+    direction: str
+    same: bool = True
+    kind: str = "neighbour"
+
+    def text(self) -> str:
+        """Canonical English."""
+        if self.same:
+            return f"every block has the same {self.attribute} as the block {_DIRECTION_TEXT[self.direction]}"
+        return f"no block has the same {self.attribute} as the block {_DIRECTION_TEXT[self.direction]}"
+
+    def args(self) -> dict[str, object]:
+        """Arguments for RESULT.json."""
+        return {"attribute": self.attribute, "direction": self.direction, "same": self.same}
+
+
+@dataclass(frozen=True)
+class NeighbourImplies:
+    """Every block lying `position` a block of `condition` is of `consequence`.
+
+    position 'top': "every block on top of a red block is blue" (the red block is below it).
+    """
+
+    position: str
+    condition: Kind
+    consequence: Kind
+    kind: str = "neighbour_implies"
+
+    @property
+    def reference_offset(self) -> tuple[int, int, int]:
+        """Offset from the constrained block to the block it is related to."""
+        dx, dy, dz = OFFSETS[self.position]
+        return (-dx, -dy, -dz)
+
+    def text(self) -> str:
+        """Canonical English."""
+        cons = self.consequence
+        what = cons.color if cons.color and not cons.shape else f"a {cons.text()}"
+        return f"every block {_POSITION_TEXT[self.position]} a {self.condition.text()} is {what}"
+
+    def args(self) -> dict[str, object]:
+        """Arguments for RESULT.json."""
+        return {
+            "position": self.position,
+            "condition": self.condition.to_json(),
+            "consequence": self.consequence.to_json(),
+        }
+
+
+@dataclass(frozen=True)
+class NotNear:
+    """No block of `subject` shares a face with a block of any of `others`."""
+
+    subject: Kind
+    others: tuple[Kind, ...]
+    kind: str = "not_near"
+
+    def text(self) -> str:
+        """Canonical English."""
+        return f"no {self.subject.text()} is next to a {_kinds_text(self.others)}"
+
+    def args(self) -> dict[str, object]:
+        """Arguments for RESULT.json."""
+        return {"subject": self.subject.to_json(), "others": [k.to_json() for k in self.others]}
+
+
+@dataclass(frozen=True)
+class Alternating:
+    """In build order, blocks cycle through `values` (any start); no values: consecutive blocks differ."""
+
+    attribute: Attribute
+    values: tuple[Kind, ...] = ()
+    kind: str = "alternating"
+
+    def text(self) -> str:
+        """Canonical English."""
+        if not self.values:
+            return f"consecutive blocks (in build order) have different {self.attribute}s"
+        return f"the blocks alternate between {_kinds_text(self.values, True, 'and')} (in build order)"
+
+    def args(self) -> dict[str, object]:
+        """Arguments for RESULT.json."""
+        return {"attribute": self.attribute, "values": [k.to_json() for k in self.values]}
+
+
+CountOp = Literal["exactly", "at least", "at most"]
+
+
+@dataclass(frozen=True)
+class CountOf:
+    """`op` `n` of the blocks are of `subject`."""
+
+    op: CountOp
+    n: int
+    subject: Kind
+    kind: str = "count"
+
+    def holds(self, count: int) -> bool:
+        """Whether a count satisfies the constraint."""
+        if self.op == "exactly":
+            return count == self.n
+        return count >= self.n if self.op == "at least" else count <= self.n
+
+    def text(self) -> str:
+        """Canonical English."""
+        one = self.n == 1
+        verb, noun = ("is", "block") if one else ("are", "blocks")
+        s = self.subject
+        what = s.color if s.color and not s.shape else (f"a {s.text()}" if one else s.text(True))
+        return f"{self.op} {number_text(self.n)} {noun} {verb} {what}"
+
+    def args(self) -> dict[str, object]:
+        """Arguments for RESULT.json."""
+        return {"op": self.op, "n": self.n, "subject": self.subject.to_json()}
+
+
+@dataclass(frozen=True)
+class Only:
+    """Every block is of `subject` ("only lego")."""
+
+    subject: Kind
+    kind: str = "only"
+
+    def text(self) -> str:
+        """Canonical English."""
+        return f"every block is a {self.subject.text()}"
+
+    def args(self) -> dict[str, object]:
+        """Arguments for RESULT.json."""
+        return {"subject": self.subject.to_json()}
+
+
+@dataclass(frozen=True)
+class NoneOf:
+    """No block is of `subject` ("no dice")."""
+
+    subject: Kind
+    kind: str = "none"
+
+    def text(self) -> str:
+        """Canonical English."""
+        return f"no block is a {self.subject.text()}"
+
+    def args(self) -> dict[str, object]:
+        """Arguments for RESULT.json."""
+        return {"subject": self.subject.to_json()}
+
+
+@dataclass(frozen=True)
+class Rest:
+    """Every block not of `others` is of `subject` ("exactly 2 are blue and the rest red")."""
+
+    subject: Kind
+    others: tuple[Kind, ...]
+    kind: str = "rest"
+
+    def text(self) -> str:
+        """Canonical English."""
+        return f"every block that is not a {_kinds_text(self.others)} is a {self.subject.text()}"
+
+    def args(self) -> dict[str, object]:
+        """Arguments for RESULT.json."""
+        return {"subject": self.subject.to_json(), "others": [k.to_json() for k in self.others]}
+
+
+@dataclass(frozen=True)
+class Total:
+    """The structure has exactly `n` blocks (its size is chosen so)."""
+
+    n: int
+    kind: str = "total"
+
+    def text(self) -> str:
+        """Canonical English."""
+        return f"the structure has {number_text(self.n)} blocks in total"
+
+    def args(self) -> dict[str, object]:
+        """Arguments for RESULT.json."""
+        return {"n": self.n}
+
+
+@dataclass(frozen=True)
+class SameSizeAs:
+    """The structure's size equals that of an existing `concept` of `subject` blocks (find_size)."""
+
+    concept: str
+    subject: Kind
+    kind: str = "same_size"
+
+    def text(self) -> str:
+        """Canonical English."""
+        return f"the same size as the existing {self.concept.replace('_', ' ')} of {self.subject.text(True)}"
+
+    def args(self) -> dict[str, object]:
+        """Arguments for RESULT.json."""
+        return {"concept": self.concept, "subject": self.subject.to_json()}
+
+
+Constraint = (
+    SameAsNeighbour
+    | NeighbourImplies
+    | NotNear
+    | Alternating
+    | CountOf
+    | Only
+    | NoneOf
+    | Rest
+    | Total
+    | SameSizeAs
+)
+SIZE_CONSTRAINTS = (Total, SameSizeAs)
+
+
+def constraint_json(c: Constraint) -> dict[str, object]:
+    """{"kind": ..., "text": ..., "args": {...}} for RESULT.json."""
+    return {"kind": c.kind, "text": c.text(), "args": c.args()}
+
+
+def kinds_of(c: Constraint) -> tuple[Kind, ...]:
+    """Every block kind a constraint mentions (to validate colour words)."""
+    if isinstance(c, NeighbourImplies):
+        return (c.condition, c.consequence)
+    if isinstance(c, (NotNear, Rest)):
+        return (c.subject, *c.others)
+    if isinstance(c, Alternating):
+        return c.values
+    if isinstance(c, (CountOf, Only, NoneOf, SameSizeAs)):
+        return (c.subject,)
+    return ()

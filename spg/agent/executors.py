@@ -1,0 +1,116 @@
+"""Executors: make the scene hold a Goal. A name-keyed registry (goal-conditioned planning plugs in here).
+
+- `teleport`: PyBullet; every slot's block is placed at its target in build order (teleport
+  placements, the physics settles after each), starting from the given scene.
+- `lattice`: the analytic lattice (no physics), exact and fast, for tests and dry runs.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, Mapping, Sequence
+
+from spg.agent.goal import Goal
+from spg.core.types import BlockSpec, ExecutionTrace, PlacementRecord, Scene, Vec3
+from spg.lang.builder import ObjectInfo
+from spg.world.config import WorldConfig
+
+
+@dataclass(frozen=True)
+class Move:
+    """One pick-and-place: which block, from where to where it came to rest (m)."""
+
+    object_id: int
+    source: Vec3
+    destination: Vec3
+
+
+@dataclass(frozen=True)
+class Execution:
+    """What an executor did: initial and final scenes, placements, moves, and an error if it failed."""
+
+    initial: Scene
+    final: Scene
+    placements: tuple[PlacementRecord, ...]
+    moves: tuple[Move, ...]
+    error: str = ""
+
+    @property
+    def all_supported(self) -> bool:
+        """Every placement came to rest where it was put."""
+        return all(p.supported for p in self.placements)
+
+
+Executor = Callable[[Goal, Sequence[BlockSpec], WorldConfig, int, "Path | None"], Execution]
+
+
+def teleport_executor(
+    goal: Goal, blocks: Sequence[BlockSpec], world: WorldConfig, seed: int = 0, png: Path | None = None
+) -> Execution:
+    """Place every slot's block at its target in PyBullet, in build order, from the given scene.
+
+    blocks: the scene; world: its configuration (edge, table); seed: recorded; png: a close-up picture.
+    """
+    from spg.world.episode import EpisodeResult, save_closeup
+    from spg.world.tabletop import TabletopEnv
+
+    with TabletopEnv(world) as env:
+        initial = env.reset(seed=seed, blocks=blocks)
+        placements: list[PlacementRecord] = []
+        moves: list[Move] = []
+        error = ""
+        for slot in goal.slots:
+            before = env.position(slot.object_id)
+            out = env.place(slot.object_id, slot.target)
+            placements.append(
+                PlacementRecord(slot.object_id, slot.target, out.final, out.supported, out.reason)
+            )
+            moves.append(Move(slot.object_id, before, out.final))
+            if not out.supported:
+                error = f"block {slot.object_id} (slot {slot.index}): {out.reason}"
+                break
+        final = env.observe()
+        if png is not None:
+            trace = ExecutionTrace(goal.actions, tuple(placements))
+            save_closeup(env, EpisodeResult(goal.call, world.edge, initial, final, trace, error), png, world)
+    return Execution(initial, final, tuple(placements), tuple(moves), error)
+
+
+def lattice_executor(
+    goal: Goal, blocks: Sequence[BlockSpec], world: WorldConfig, seed: int = 0, png: Path | None = None
+) -> Execution:
+    """Place every slot's block at its target on the analytic lattice (support checked geometrically)."""
+    from spg.demos.synthetic import observe
+    from spg.world.geometry import Camera
+    from spg.world.lattice import LatticeBuilder
+
+    del seed, png
+    camera, e = Camera(world.camera), world.edge
+    positions = {b.id: b.position for b in blocks}
+    yaws = {b.id: b.yaw for b in blocks}
+    initial = observe(blocks, positions, yaws, camera, e)
+    builder = LatticeBuilder(
+        [ObjectInfo(b.id, b.color, b.shape) for b in blocks],
+        positions,
+        goal.start,
+        e,
+        (world.table_half_x, world.table_half_y),
+    )
+    now = dict(positions)
+    placements: list[PlacementRecord] = []
+    moves: list[Move] = []
+    error = ""
+    for slot in goal.slots:
+        out = builder.place(slot.object_id, slot.target)
+        placements.append(PlacementRecord(slot.object_id, slot.target, out.final, out.supported, out.reason))
+        moves.append(Move(slot.object_id, now[slot.object_id], out.final))
+        if not out.supported:
+            error = f"block {slot.object_id} (slot {slot.index}): {out.reason}"
+            break
+        now[slot.object_id] = out.final
+        yaws[slot.object_id] = 0.0
+    return Execution(initial, observe(blocks, now, yaws, camera, e), tuple(placements), tuple(moves), error)
+
+
+EXECUTORS: Mapping[str, Executor] = {"teleport": teleport_executor, "lattice": lattice_executor}

@@ -1,0 +1,195 @@
+"""Reading an instruction: the build part (a task sketch) and its constraints, in canonical English.
+
+The first sentence holds the build part ("construct a staircase of size 5"), read by the sketch
+grammar (spg/sketch), and maybe constraint clauses after it ("such that ...", "having the same
+height as ...", "using alternating ..."), read by the constraint grammar (constraints.lark).
+The split point is the earliest word from which the rest reads as constraints while the words
+before it read as a build instruction. Further sentences are constraint clauses.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from spg.agent.constraint_parser import Clause, ConstraintSyntaxError, UsesBlocks, parse_constraints
+from spg.agent.constraints import (
+    SIZE_CONSTRAINTS,
+    Constraint,
+    CountOf,
+    Kind,
+    Rest,
+    SameSizeAs,
+    Total,
+    kinds_of,
+)
+from spg.core.errors import BadInputError
+from spg.lang.program import program_name
+from spg.sketch.parser import normalise_text, parse_instruction
+from spg.sketch.types import ANY, Sketch, SketchError
+from spg.world.config import COLORS, HELD_OUT_COLORS
+
+KNOWN_COLOURS: tuple[str, ...] = COLORS + HELD_OUT_COLORS
+
+
+class InstructionError(BadInputError):
+    """An instruction that cannot be read (exit 2); the message names the words not understood."""
+
+
+@dataclass(frozen=True)
+class Reading:
+    """What the agent read: the build part and the constraints, in the order written."""
+
+    text: str
+    sketch: Sketch
+    constraints: tuple[Constraint, ...]
+
+    @property
+    def concept(self) -> str:
+        """The concept to build, as a program name."""
+        return program_name(self.sketch.concept)
+
+    @property
+    def filter_kind(self) -> Kind:
+        """The build part's object filter as a Kind."""
+        s = self.sketch
+        return Kind(None if s.color == ANY else s.color, None if s.shape == ANY else s.shape)
+
+    @property
+    def size_references(self) -> tuple[SameSizeAs, ...]:
+        """The find_size references ("as tall as the existing tower of white dice")."""
+        return tuple(c for c in self.constraints if isinstance(c, SameSizeAs))
+
+    @property
+    def concepts_needed(self) -> tuple[str, ...]:
+        """Every concept the instruction names (to build, and to recognise in the scene)."""
+        names = [self.concept] + [program_name(r.concept) for r in self.size_references]
+        return tuple(dict.fromkeys(names))
+
+    def understood(self, sizes: tuple[int, ...] | None = None) -> str:
+        """The instruction in canonical English (with the resolved sizes when given)."""
+        sizes = sizes if sizes is not None else self.sketch.sizes
+        what = self.sketch.concept.replace("_", " ")
+        size = f" of size {' by '.join(map(str, sizes))}" if sizes else ""
+        kind = self.filter_kind
+        blocks = kind.text(plural=True) if (kind.color or kind.shape) else "any blocks"
+        text = f"Build a {what}{size} using {blocks}"
+        sized = [c.text() for c in self.constraints if isinstance(c, SIZE_CONSTRAINTS)]
+        if sized:
+            text += " (" + "; ".join(sized) + ")"
+        others = [c.text() for c in self.constraints if not isinstance(c, SIZE_CONSTRAINTS)]
+        if others:
+            text += ", such that " + "; ".join(others)
+        return text + "."
+
+
+_SENTENCE = re.compile(r"[.!?]+")
+
+
+def _sentences(norm: str) -> list[str]:
+    """Sentences of normalised text (without their final punctuation)."""
+    return [s.strip() for s in _SENTENCE.split(norm) if s.strip()]
+
+
+def _split_build(sentence: str, text: str) -> tuple[Sketch, list[Clause]]:
+    """The build part and the constraint clauses of the first sentence."""
+    words = sentence.split()
+    for i in range(1, len(words)):
+        try:
+            found = parse_constraints(" ".join(words[i:]))
+        except ConstraintSyntaxError:
+            continue
+        try:
+            return parse_instruction(" ".join(words[:i]), require_size=False), found
+        except SketchError:
+            continue
+    try:
+        return parse_instruction(sentence, require_size=False), []
+    except SketchError as err:
+        raise InstructionError(_not_understood(words, text, err)) from None
+
+
+def _not_understood(words: list[str], text: str, err: SketchError) -> str:
+    """Name the words after the longest prefix that reads as a build instruction."""
+    for i in range(len(words) - 1, 0, -1):
+        try:
+            parse_instruction(" ".join(words[:i]), require_size=False)
+        except SketchError:
+            continue
+        return (
+            f'cannot read "{text}": did not understand "{" ".join(words[i:])}" after "{" ".join(words[:i])}"'
+        )
+    return str(err)
+
+
+def _clause(sentence: str, text: str) -> list[Clause]:
+    """Constraints of one further sentence."""
+    try:
+        return parse_constraints(sentence)
+    except ConstraintSyntaxError as err:
+        before, after = sentence[: err.position].split(), sentence[err.position :].split()
+        where = f' after "{" ".join(before[-4:])}"' if before else ""
+        raise InstructionError(
+            f'cannot read "{text}": did not understand "{" ".join(after) or sentence}"{where} '
+            f'in the sentence "{sentence}"'
+        ) from None
+
+
+def _check_colours(sketch: Sketch, constraints: list[Constraint], text: str) -> None:
+    """Every colour word must be a colour the world has."""
+    colours = [sketch.color] if sketch.color != ANY else []
+    colours += [k.color for c in constraints for k in kinds_of(c) if k.color]
+    for colour in colours:
+        if colour not in KNOWN_COLOURS:
+            raise InstructionError(
+                f'unknown colour word "{colour.replace("_", " ")}" in "{text}" '
+                f"(known colours: {', '.join(KNOWN_COLOURS)})"
+            )
+
+
+def _fill_rest(constraints: list[Constraint], text: str) -> list[Constraint]:
+    """'the rest red': the rest are the blocks not counted by the counts before it."""
+    out: list[Constraint] = []
+    for c in constraints:
+        if isinstance(c, Rest):
+            counted = tuple(p.subject for p in out if isinstance(p, CountOf))
+            if not counted:
+                raise InstructionError(f'cannot read "{text}": "the rest" needs a count before it')
+            c = Rest(c.subject, counted)
+        out.append(c)
+    return out
+
+
+def _with_filter(sketch: Sketch, kind: Kind, text: str) -> Sketch:
+    """The sketch with an object filter written after the constraints ("... using green blocks")."""
+    color, shape = kind.color or ANY, kind.shape or ANY
+    for mine, theirs in ((sketch.color, color), (sketch.shape, shape)):
+        if mine != ANY and theirs != ANY and mine != theirs:
+            raise InstructionError(f'cannot read "{text}": two different object filters ({mine}, {theirs})')
+    return Sketch(
+        sketch.concept,
+        sketch.sizes,
+        sketch.color if color == ANY else color,
+        sketch.shape if shape == ANY else shape,
+    )
+
+
+def read_instruction(text: str) -> Reading:
+    """Read an instruction; InstructionError (exit 2) names what could not be understood."""
+    norm = normalise_text(text)
+    sentences = _sentences(norm)
+    if not sentences:
+        raise InstructionError("empty instruction")
+    sketch, clauses = _split_build(sentences[0], text.strip())
+    for s in sentences[1:]:
+        clauses += _clause(s, text.strip())
+    for use in (c for c in clauses if isinstance(c, UsesBlocks)):
+        sketch = _with_filter(sketch, use.kind, text.strip())
+    constraints = _fill_rest([c for c in clauses if not isinstance(c, UsesBlocks)], text.strip())
+    _check_colours(sketch, constraints, text.strip())
+    if not sketch.sizes and not any(isinstance(c, (Total, SameSizeAs)) for c in constraints):
+        raise InstructionError(
+            f'no size in "{text.strip()}": say e.g. "of size 4", "of total 6 blocks" or '
+            '"as tall as the existing tower of white dice"'
+        )
+    return Reading(text.strip(), sketch, tuple(dict.fromkeys(constraints)))

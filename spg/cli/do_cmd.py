@@ -1,0 +1,110 @@
+"""`spg do`: follow an instruction with constraints in a scene (paper §5, Q4)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import typer
+
+from spg.cli.app import app
+from spg.cli.console import stderr_console, stdout_console
+from spg.core.errors import BadInputError
+from spg.core.files import write_text_atomic
+
+_HELP = """Follow an instruction with constraints: read it, ground it in the scene with Z3, build it with
+physics, re-check every constraint on the final scene.
+
+Constraints (combine with "and", commas, more sentences): neighbour relations on colour or shape
+("all blocks have the same color as the block to their left", "no block should have the same color
+as the block on top of it", "every block on top of a red block is blue"; left/right/front/back/on
+top/below); near ("no green block is next to a blue or yellow block": next to, near, adjacent all
+mean sharing a face); alternation ("alternating blue and red blocks", "alternating colors", in
+build order); counts ("exactly/at least/at most 2 blocks are blue", "only lego", "no dice", "the
+rest red"); totals ("a tower of total 6 blocks"); sizes from the scene ("having the same height as
+the existing tower of white dice", "as long as the row of red cubes").
+
+Exit codes: 0 done; 2 bad input; 3 unknown concept (give --demos); 4 cannot be done
+(unsatisfiable, not enough blocks, no room). On 2, 3 and 4 nothing moves and no RESULT.json is
+written."""
+
+
+def _parse_at(text: str | None) -> tuple[float, float] | None:
+    """'X,Y' in metres."""
+    if text is None:
+        return None
+    parts = text.split(",")
+    try:
+        if len(parts) != 2:
+            raise ValueError
+        return (float(parts[0]), float(parts[1]))
+    except ValueError:
+        raise BadInputError(f"--at: expected X,Y in metres (e.g. 0.1,-0.05), got {text!r}") from None
+
+
+@app.command("do", help=_HELP)
+def do(
+    instruction: str = typer.Argument(..., help="The instruction, in English."),
+    library: Path = typer.Option(..., "--library", help="Library of learned concepts."),
+    scene: Path | None = typer.Option(
+        None, "--scene", help="Scene file to act in (a RESULT.json too: its final scene)."
+    ),
+    seed: int = typer.Option(0, "--seed", help="Seed of the random scene made without --scene."),
+    at: str | None = typer.Option(
+        None, "--at", help="X,Y (m): the head starts at the table cell centred there (default: a free one)."
+    ),
+    demos: list[Path] = typer.Option(
+        [], "--demos", help="Demonstrations of a concept the library lacks (repeatable); learned first."
+    ),
+    out: Path = typer.Option(..., "--out", help="RESULT.json to write."),
+    png: Path | None = typer.Option(None, "--png", help="Picture of the final scene."),
+    as_json: bool = typer.Option(False, "--json", help="Print RESULT.json on stdout too."),
+    analytic: bool = typer.Option(
+        False, "--analytic", help="Learning with --demos: analytic move_head instead of the neural modules."
+    ),
+    expansions: int = typer.Option(5000, "--expansions", help="Learning with --demos: MCTS budget."),
+) -> None:
+    from spg.agent.agent import Surroundings, do_instruction, missing_concepts, unknown_concept_error
+    from spg.agent.learning import learn_missing
+    from spg.agent.reading import read_instruction
+    from spg.cli.options import plan_config
+    from spg.library import LibraryError, load_library
+    from spg.library.learner import LearnConfig
+    from spg.world.scene_file import load_scene_file
+
+    err = stderr_console()
+    where = _parse_at(at)
+    reading = read_instruction(instruction)
+    try:
+        lib = load_library(library, missing_ok=bool(demos))
+    except LibraryError as exc:
+        raise BadInputError(str(exc)) from None
+    surroundings = None
+    if scene is not None:
+        sf = load_scene_file(scene)
+        surroundings = Surroundings(sf.blocks, sf.world)
+    missing = missing_concepts(reading, lib.concepts())
+    if missing and demos:
+        config = LearnConfig(plan=plan_config("mcts+l+p", expansions, analytic))
+        lib, missing = learn_missing(missing, demos, lib, library, config, log=lambda m: err.print(m))
+    if missing:
+        raise unknown_concept_error(missing, str(library), instruction)
+    outcome = do_instruction(
+        reading, lib.concepts(), surroundings, seed=seed, at=where, png=png, library_name=str(library)
+    )
+    data = outcome.result(seed)
+    write_text_atomic(out, json.dumps(data, indent=1))
+    if as_json:
+        print(json.dumps(data))
+    n = len(outcome.execution.placements)
+    if outcome.error:
+        from spg.lang import ExecutionError
+
+        raise ExecutionError(f"{outcome.error} (the run is in {out})")
+    if not as_json:
+        con = stdout_console()
+        con.print(f"understood: {data['understood']}")
+        con.print(f"call: {data['call']}")
+        for c in outcome.checks:
+            con.print(f"  [green]ok[/] {c.constraint}" if c.satisfied else f"  [red]failed[/] {c.constraint}")
+        con.print(f"{n} blocks placed, all checks satisfied -> {out}" + (f", {png}" if png else ""))
