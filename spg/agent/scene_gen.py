@@ -41,8 +41,8 @@ def _palette(reading: Reading, rng: np.random.Generator) -> tuple[list[str], lis
     shapes = list(dict.fromkeys(k.shape for k in kinds if k.shape))
     if reading.filter_kind.color is None:
         colours += [c for c in rng.permutation(COLORS).tolist() if c not in colours][:3]
-    if reading.filter_kind.shape is None and not shapes:
-        shapes = [str(rng.choice(SHAPES))]
+    if reading.filter_kind.shape is None:
+        shapes += [s for s in rng.permutation(SHAPES).tolist() if s not in shapes]
     return colours, shapes
 
 

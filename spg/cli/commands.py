@@ -3,7 +3,7 @@
 from spg.cli import (  # noqa: F401
     demo_cmd,
     demos_cmd,
-    do_cmd,  # noqa: F401
+    do_cmd,
     eval_cmd,
     execute_cmd,
     learn_cmd,
