@@ -84,17 +84,24 @@ def resolve_sizes(
 
 
 def movable(blocks: Sequence[SceneBlock], reserved: frozenset[int], edge: float) -> list[SceneBlock]:
-    """Blocks that may be used: nothing rests on them and they belong to no structure referred to."""
+    """Loose blocks, the ones the agent may use: on the table, touching no other block, not reserved.
 
-    def covered(b: SceneBlock) -> bool:
-        return any(
-            abs(o.position[0] - b.position[0]) < 0.6 * edge
-            and abs(o.position[1] - b.position[1]) < 0.6 * edge
-            and 0.5 * edge < o.position[2] - b.position[2] < 1.5 * edge
+    What is already built (blocks on or beside others, structures referred to) stays where it is;
+    reusing it is goal-conditioned planning's job.
+    """
+
+    def loose(b: SceneBlock) -> bool:
+        if b.position[2] > 0.75 * edge:
+            return False
+        return not any(
+            o.id != b.id
+            and abs(o.position[0] - b.position[0]) < 1.2 * edge
+            and abs(o.position[1] - b.position[1]) < 1.2 * edge
+            and o.position[2] < 2.0 * edge
             for o in blocks
         )
 
-    return [b for b in blocks if b.id not in reserved and not covered(b)]
+    return [b for b in blocks if b.id not in reserved and loose(b)]
 
 
 def grounded_trace(
