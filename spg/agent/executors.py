@@ -9,12 +9,15 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Mapping, Sequence
+from typing import TYPE_CHECKING, Callable, Mapping, Sequence
 
 from spg.agent.goal import Goal
-from spg.core.types import BlockSpec, ExecutionTrace, PlacementRecord, Scene, Vec3
+from spg.core.types import BlockSpec, PlacementRecord, Scene, Vec3
 from spg.lang.builder import ObjectInfo
 from spg.world.config import WorldConfig
+
+if TYPE_CHECKING:
+    from spg.world.tabletop import TabletopEnv
 
 
 @dataclass(frozen=True)
@@ -52,7 +55,6 @@ def teleport_executor(
 
     blocks: the scene; world: its configuration (edge, table); seed: recorded; png: a close-up picture.
     """
-    from spg.world.episode import EpisodeResult, save_closeup
     from spg.world.tabletop import TabletopEnv
 
     with TabletopEnv(world) as env:
@@ -72,9 +74,36 @@ def teleport_executor(
                 break
         final = env.observe()
         if png is not None:
-            trace = ExecutionTrace(goal.actions, tuple(placements))
-            save_closeup(env, EpisodeResult(goal.call, world.edge, initial, final, trace, error), png, world)
+            save_picture(env, [*goal.context, *(p.final for p in placements)], png, world)
     return Execution(initial, final, tuple(placements), tuple(moves), error)
+
+
+def save_picture(
+    env: TabletopEnv,
+    points: Sequence[Vec3],
+    path: Path,
+    world: WorldConfig,
+    size: tuple[int, int] = (640, 480),
+) -> Path:
+    """Render the scene with a camera framing the given points (m): the structure and what it refers to."""
+    import numpy as np
+    from PIL import Image
+
+    from spg.world.tabletop import closeup_camera
+
+    pts = np.array(points, dtype=float).reshape(-1, 3)
+    if not len(pts):
+        centre, extent = (0.0, 0.0, 0.0), 2 * world.table_half_x
+    else:
+        lo, hi = pts.min(axis=0) - world.edge, pts.max(axis=0) + world.edge
+        c = (lo + hi) / 2
+        centre = (float(c[0]), float(c[1]), float(max(c[2], world.edge)))
+        extent = float(np.max(hi - lo)) * 1.2
+    cam = closeup_camera(centre, extent, world.camera, width=size[0], height=size[1])
+    rgb = env.render(camera=cam)[0]
+    path.parent.mkdir(parents=True, exist_ok=True)
+    Image.fromarray(rgb).save(path)
+    return path
 
 
 def lattice_executor(

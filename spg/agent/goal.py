@@ -28,7 +28,8 @@ class GoalSlot:
 class Goal:
     """A grounded structure: concept call, head start (m), block edge (m), slots in build order.
 
-    actions: the primitive trace of the grounded program (executed on the lattice), for RESULT.json.
+    actions: the primitive trace of the grounded program (executed on the lattice), for RESULT.json;
+    context: centres (m) of blocks the instruction refers to (an existing structure), for pictures.
     """
 
     concept: str
@@ -38,6 +39,7 @@ class Goal:
     edge: float
     slots: tuple[GoalSlot, ...]
     actions: tuple[str, ...] = ()
+    context: tuple[Vec3, ...] = ()
 
     def target_of(self, cell: Cell) -> Vec3:
         """World centre of a lattice cell relative to the start."""

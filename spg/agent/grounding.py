@@ -173,5 +173,6 @@ def ground(
         max(abs(a - b) for a, b in zip(t, g.target)) > 1e-6 for t, g in zip(targets, goal_slots)
     ):
         raise RuntimeError(f"the grounded call {call} does not place its blocks at the slots' cells")
-    goal = Goal(reading.concept, sizes, call, head, e, tuple(goal_slots), actions)
+    context = tuple(by_id[i].position for f in refs for i in f.block_ids)
+    goal = Goal(reading.concept, sizes, call, head, e, tuple(goal_slots), actions, context)
     return Grounding(reading, sizes, refs, slots, solution, goal)

@@ -27,6 +27,7 @@ from spg.core.errors import BadInputError
 from spg.lang.program import program_name
 from spg.sketch.parser import normalise_text, parse_instruction
 from spg.sketch.types import ANY, Sketch, SketchError
+from spg.sketch.words import NUMBER_WORDS, SHAPE_WORDS
 from spg.world.config import COLORS, HELD_OUT_COLORS
 
 KNOWN_COLOURS: tuple[str, ...] = COLORS + HELD_OUT_COLORS
@@ -91,10 +92,26 @@ def _sentences(norm: str) -> list[str]:
     return [s.strip() for s in _SENTENCE.split(norm) if s.strip()]
 
 
+# Words a constraint clause can start with (the grammar's first words, colours, shapes, numbers):
+# only there is a split tried, which keeps reading fast.
+_OPENERS = (
+    frozenset(
+        "such so where with using use by of in make ensure given having made out from all every each any the a an "
+        "no none alternating alternate alternately alternates exactly at not only total that which lying placed "
+        "sitting being as equal color colour colors colours shape shapes".split()
+    )
+    | frozenset(KNOWN_COLOURS)
+    | frozenset(SHAPE_WORDS)
+    | frozenset(NUMBER_WORDS)
+)
+
+
 def _split_build(sentence: str, text: str) -> tuple[Sketch, list[Clause]]:
     """The build part and the constraint clauses of the first sentence."""
     words = sentence.split()
     for i in range(1, len(words)):
+        if words[i] not in _OPENERS and not words[i].isdigit():
+            continue
         try:
             found = parse_constraints(" ".join(words[i:]))
         except ConstraintSyntaxError:

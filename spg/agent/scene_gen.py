@@ -91,7 +91,8 @@ def random_scene(
         for _ in range(200):
             at = choose_start(rng, world, ref_cells)
             pts = [(at[0] + c[0] * e, at[1] + c[1] * e, at[2] + c[2] * e) for c in ref_cells]
-            if all(max(abs(p[0] - k[0]), abs(p[1] - k[1])) > 2.5 * e for p in pts for k in keep):
+            gaps = [max(abs(p[0] - k[0]), abs(p[1] - k[1])) for p in pts for k in keep]
+            if min(gaps) > 2.5 * e and (min(gaps) < 8 * e or _ > 150):
                 break
         else:
             raise SceneError("no room on the table for the structure referred to")

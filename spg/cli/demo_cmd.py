@@ -26,6 +26,7 @@ def demo(
     """Generate data, learn the curriculum (I and II), evaluate (I, II, III), write runs/<time>/report.html."""
     import dataclasses
 
+    from spg.agent.report import instruction_following_section
     from spg.eval.main_job import DemoConfig, new_run_dir, run_main_job
     from spg.eval.mcts_variants import VariantsConfig, mcts_variants_section
 
@@ -38,6 +39,7 @@ def demo(
         out.print(f"  {i:2d}/{n} {rec.learned_as:22s} {status} {rec.seconds:5.2f} s")
 
     cfg = DemoConfig(seed=seed, images=images)
+    cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, instruction_following_section))
     if mcts_variants:
         section = mcts_variants_section(VariantsConfig(seed=seed), cfg.neural_dir, analytic=not cfg.neural)
         cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, section))
