@@ -43,7 +43,10 @@ def size_for_total(
     """The size at which the concept has exactly `total` blocks (CannotBeDoneError if none)."""
     counts: list[int] = []
     for size in range(1, max_size + 1):
-        n = len(footprint(concepts, TaskSpec(concept, (size,), "any", "any"), edge))
+        try:
+            n = len(footprint(concepts, TaskSpec(concept, (size,), "any", "any"), edge))
+        except ExecutionError as err:
+            raise CannotBeDoneError(f"a total number of blocks needs a one-size concept: {err}") from None
         if n == total:
             return size
         counts.append(n)

@@ -74,6 +74,9 @@ def do(
 
     err = stderr_console()
     where = _parse_at(at)
+    for d in demos:
+        if not d.exists():
+            raise BadInputError(f"--demos: {d}: no such folder")
     reading = read_instruction(instruction)
     try:
         lib = load_library(library, missing_ok=bool(demos))

@@ -41,6 +41,11 @@ INSTRUCTIONS = [
     "build a row as long as the existing row of red cubes using green blocks",
     "build a tower of blue lego as tall as the existing tower of yellow lego",
     "build a staircase of magenta dice with the same size as the existing staircase of orange cubes",
+    "build a row of size 4 such that no block has the same shape as the block to its left",
+    "build a tower of size 3 such that every block below a green block is yellow",
+    "build a row of size 5 such that no blue block touches a red block and exactly 2 blocks are red",
+    "build a column of size 3 using alternating green and white dice",
+    "build a pyramid of total 4 blocks using only red lego",
     # combinations
     "build a staircase of size 4 such that all blocks have the same color as the block to their left, "
     "no block has the same color as the block on top of it and no dice",
