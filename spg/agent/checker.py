@@ -15,6 +15,7 @@ import numpy as np
 from spg.agent.constraints import (
     FACE_OFFSETS,
     OFFSETS,
+    AdjacentDiffer,
     Alternating,
     Constraint,
     CountOf,
@@ -98,6 +99,13 @@ def _evaluate(
             other = seen.get(_plus(cell, OFFSETS[c.direction]))
             if other is not None and (_value(o, c.attribute) == _value(other, c.attribute)) != c.same:
                 return False, f"blocks {o.id} and {other.id}"
+        return True, ""
+    if isinstance(c, AdjacentDiffer):
+        for cell, o in seen.items():
+            for off in FACE_OFFSETS:
+                other = seen.get(_plus(cell, off))
+                if other is not None and _value(o, c.attribute) == _value(other, c.attribute):
+                    return False, f"blocks {o.id} and {other.id}"
         return True, ""
     if isinstance(c, NeighbourImplies):
         for cell, o in seen.items():

@@ -11,6 +11,7 @@ from lark import Lark, Token, Transformer, Tree, v_args
 from lark.exceptions import UnexpectedInput
 
 from spg.agent.constraints import (
+    AdjacentDiffer,
     Alternating,
     Attribute,
     Constraint,
@@ -136,6 +137,10 @@ class _ToConstraints(Transformer[Token, Any]):
     @_values
     def differ_neighbour(self, attr: Attribute, direction: str) -> SameAsNeighbour:
         return SameAsNeighbour(attr, direction, False)
+
+    @_values
+    def adjacent_differ(self, attr: Attribute) -> AdjacentDiffer:
+        return AdjacentDiffer(attr)
 
     @_values
     def implies(self, position: str, condition: Kind, consequence: Kind) -> NeighbourImplies:

@@ -100,6 +100,22 @@ class SameAsNeighbour:
 
 
 @dataclass(frozen=True)
+class AdjacentDiffer:
+    """No two blocks sharing a face have the same attribute ("no two neighbouring blocks ...")."""
+
+    attribute: Attribute
+    kind: str = "adjacent_differ"
+
+    def text(self) -> str:
+        """Canonical English."""
+        return f"no two blocks next to each other have the same {self.attribute}"
+
+    def args(self) -> dict[str, object]:
+        """Arguments for RESULT.json."""
+        return {"attribute": self.attribute}
+
+
+@dataclass(frozen=True)
 class NeighbourImplies:
     """Every block lying `position` a block of `condition` is of `consequence`.
 
@@ -283,6 +299,7 @@ class SameSizeAs:
 
 Constraint = (
     SameAsNeighbour
+    | AdjacentDiffer
     | NeighbourImplies
     | NotNear
     | Alternating

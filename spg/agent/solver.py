@@ -17,6 +17,7 @@ import z3
 from spg.agent.constraints import (
     FACE_OFFSETS,
     OFFSETS,
+    AdjacentDiffer,
     Alternating,
     Constraint,
     CountOf,
@@ -134,6 +135,10 @@ def _encode(c: Constraint, e: _Encoding, slots: Sequence[Slot]) -> list[z3.BoolR
     if isinstance(c, SameAsNeighbour):
         pairs = neighbour_pairs(slots, OFFSETS[c.direction])
         return [e.same(c.attribute, i, j) if c.same else e.differ(c.attribute, i, j) for i, j in pairs]
+    if isinstance(c, AdjacentDiffer):
+        return [
+            e.differ(c.attribute, i, j) for off in FACE_OFFSETS[::2] for i, j in neighbour_pairs(slots, off)
+        ]
     if isinstance(c, NeighbourImplies):
         pairs = neighbour_pairs(slots, c.reference_offset)
         return [z3.Implies(e.is_(c.condition, j), e.is_(c.consequence, i)) for i, j in pairs]
@@ -174,7 +179,7 @@ def _attributes_used(constraints: Sequence[Constraint]) -> frozenset[str]:
     """Which attributes (color, shape) the constraints can tell apart."""
     used: set[str] = set()
     for c in constraints:
-        if isinstance(c, SameAsNeighbour) or (isinstance(c, Alternating) and not c.values):
+        if isinstance(c, (SameAsNeighbour, AdjacentDiffer)) or (isinstance(c, Alternating) and not c.values):
             used.add(c.attribute)
         for k in kinds_of(c):
             used |= {a for a, v in (("color", k.color), ("shape", k.shape)) if v is not None}

@@ -20,6 +20,7 @@ INSTRUCTIONS = [
     "build a staircase of size 3 so that each block has a different shape from the block to its right",
     "build a column of size 4 such that all blocks have the same color as the block in front of them",
     "build a tower of size 3 such that all blocks have the same shape as the block below them",
+    "make a pyramid of height 3 where no two neighbouring blocks have the same color",
     # 2. near
     "build a row of size 5. no green block is next to a blue or yellow block. at least 2 blocks are green",
     "build a pyramid of size 2 such that no red block is adjacent to a red block",

@@ -3,6 +3,7 @@
 import pytest
 
 from spg.agent.constraints import (
+    AdjacentDiffer,
     Alternating,
     CountOf,
     Kind,
@@ -55,6 +56,11 @@ def test_paper_lambda3():
         ),
         ("build a row of size 3 where no red cube is adjacent to any green cubes", None),
         ("make a row of 4 blocks with alternating colors", Alternating("color")),
+        ("build a row of size 3 such that adjacent blocks have different shapes", AdjacentDiffer("shape")),
+        (
+            "make a tower of height 5 where no two neighbouring blocks have the same color",
+            AdjacentDiffer("color"),
+        ),
         ("make a tower of size 4 such that each block has the same shape as the block below it", None),
         ("build a tower of size 4 using only lego", Only(Kind(None, "lego"))),
         ("build a tower of size 4. Use no dice.", NoneOf(Kind(None, "dice"))),
