@@ -154,8 +154,10 @@ def ground(
     reserved = frozenset(i for f in refs for i in f.block_ids)
     kind: Kind = reading.filter_kind
     cands = [b for b in movable(scene, reserved, e) if kind.matches(b.color, b.shape)]
+    kept = sum(kind.matches(b.color, b.shape) for b in scene) - len(cands)
+    note = f"; {kept} more matching block(s) are part of something built and are left alone" if kept else ""
     constraints = [c for c in reading.constraints if not isinstance(c, SameSizeAs)]
-    solution = solve(slots, constraints, cands, what)
+    solution = solve(slots, constraints, cands, what, note=note)
     if at is not None:
         head = check_anchor(at, slots, scene, world)
     elif start is not None:

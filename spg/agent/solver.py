@@ -220,11 +220,13 @@ def solve(
     candidates: Sequence[SceneBlock],
     what: str,
     timeout_ms: int = 20_000,
+    note: str = "",
 ) -> Solution:
     """Choose a block for every slot satisfying every constraint (CannotBeDoneError if impossible).
 
     slots: the structure's slots in build order; candidates: the blocks that may be used (already
-    restricted to the build part's filter); what: the structure in words, for messages.
+    restricted to the build part's filter); what: the structure in words, for messages; note:
+    added to not-enough-blocks messages (e.g. which blocks were left out and why).
     """
     t0 = time.perf_counter()
     n = len(slots)
@@ -232,7 +234,7 @@ def solve(
     if n > len(candidates):
         raise CannotBeDoneError(
             f"not enough blocks: {what} needs {n} blocks, the scene has {len(candidates)} that can be used "
-            f"({_supply_text(supply)})"
+            f"({_supply_text(supply)}){note}"
         )
     used = _attributes_used(constraints)
     grouped = Counter(_project(key, used) for key in supply.elements())
@@ -253,7 +255,7 @@ def solve(
     if verdict == z3.unknown:
         raise CannotBeDoneError(f"the constraint solver gave up ({solver.reason_unknown()})")
     if verdict == z3.unsat:
-        raise CannotBeDoneError(_conflict(solver, names, n, supply, what))
+        raise CannotBeDoneError(_conflict(solver, names, n, supply, what) + note)
     model = solver.model()
     chosen = [
         kinds[next(j for j, v in enumerate(row) if z3.is_true(model.eval(v, model_completion=True)))]
