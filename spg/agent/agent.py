@@ -13,10 +13,11 @@ from spg.agent.grounding import Grounding, ground
 from spg.agent.reading import Reading, read_instruction
 from spg.agent.result import result_json
 from spg.agent.scene_gen import random_scene
-from spg.core.errors import BadInputError, UnknownConceptError
+from spg.core.errors import BadInputError, CannotBeDoneError, UnknownConceptError
 from spg.core.types import BlockSpec, Vec3
 from spg.lang import ConceptDef
 from spg.world.config import WorldConfig
+from spg.world.scenes import SceneError
 
 
 @dataclass(frozen=True)
@@ -68,7 +69,10 @@ def surroundings_for(
     reading: Reading, concepts: Mapping[str, ConceptDef], seed: int, world: WorldConfig = WorldConfig()
 ) -> Surroundings:
     """A seeded random scene with the blocks the instruction needs plus distractors."""
-    generated = random_scene(reading, concepts, seed, world)
+    try:
+        generated = random_scene(reading, concepts, seed, world)
+    except SceneError as err:
+        raise CannotBeDoneError(f"no scene can be laid out for this instruction: {err}") from None
     return Surroundings(generated.blocks, world, generated.start)
 
 

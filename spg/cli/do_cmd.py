@@ -68,6 +68,7 @@ def do(
     from spg.agent.learning import learn_missing
     from spg.agent.reading import read_instruction
     from spg.cli.options import plan_config
+    from spg.lang import ExecutionError
     from spg.library import LibraryError, load_library
     from spg.library.learner import LearnConfig
     from spg.world.scene_file import load_scene_file
@@ -101,8 +102,6 @@ def do(
         print(json.dumps(data))
     n = len(outcome.execution.placements)
     if outcome.error:
-        from spg.lang import ExecutionError
-
         raise ExecutionError(f"{outcome.error} (the run is in {out})")
     if not as_json:
         con = stdout_console()

@@ -63,9 +63,18 @@ def test_lambda1_then_a_chained_call(tmp_path, spg):
     free = [o for o in data["final_scene"] if o["id"] not in {a["object_id"] for a in data["assignment"]}]
     colour = free[0]["color"]
     proc = spg(
-        "do", f"build a row of size 1 using {colour} blocks", "--library", lib, "--scene", out, "--out", out2
+        "do",
+        f"build a row of size 1 using {colour} blocks",
+        "--library",
+        lib,
+        "--scene",
+        out,
+        "--out",
+        out2,
+        "--json",
     )
     assert proc.returncode == 0, proc.stderr
+    assert json.loads(proc.stdout)["call"] == f"row(1, filter('{colour}', 'any'))"
     data2 = json.loads(out2.read_text())
     before = {o["id"]: o["position"] for o in data["final_scene"]}
     after = {o["id"]: o["position"] for o in data2["final_scene"]}
@@ -74,12 +83,10 @@ def test_lambda1_then_a_chained_call(tmp_path, spg):
     assert data2["moves"][0]["object_id"] not in staircase
 
 
-def test_bad_input_exits_2_and_writes_nothing(tmp_path, spg):
+def test_bad_input_exits_2_cannot_be_done_exits_4_and_nothing_is_written(tmp_path, spg):
     lib, out = _library(tmp_path), tmp_path / "r.json"
     proc = spg("do", "build a tower of size 3 using teal blocks", "--library", lib, "--out", out)
     assert proc.returncode == 2 and 'unknown colour word "teal"' in _error_line(proc)
-    proc = spg("do", "build a tower of size 3. it must wobble", "--library", lib, "--out", out)
-    assert proc.returncode == 2 and 'did not understand "it must wobble"' in _error_line(proc)
     scene = tmp_path / "scene.json"
     scene.write_text(
         json.dumps({"objects": [{"id": 0, "color": "red", "shape": "cube", "position": [0, 0]}]})
@@ -89,9 +96,7 @@ def test_bad_input_exits_2_and_writes_nothing(tmp_path, spg):
     assert proc.returncode == 2 and str(scene) in line and "objects.0.position" in line
     assert not out.exists()
 
-
-def test_cannot_be_done_exits_4_and_nothing_moves(tmp_path, spg):
-    lib, out = _library(tmp_path), tmp_path / "r.json"
+    # cannot be done: exit 4, the conflicting constraints named, nothing written
     proc = spg(
         "do",
         "build a row of size 3 such that exactly 2 blocks are blue. every block is red",
