@@ -49,7 +49,18 @@ def _shape(value: str) -> str | None:
 
 
 def _share_shape(kinds: list[Kind]) -> tuple[Kind, ...]:
-    """'blue or yellow cubes': colour-only items take the shape of the last item."""
+    """'blue or yellow cubes': colour-only items take the shape of the last item.
+
+    A bare shape right after a colour is that colour's noun ('red' 'blocks' -> red block), so
+    both readings of 'blue and red blocks' give the same kinds.
+    """
+    merged: list[Kind] = []
+    for k in kinds:
+        if k.color is None and merged and merged[-1].shape is None and merged[-1].color is not None:
+            merged[-1] = Kind(merged[-1].color, k.shape)
+        else:
+            merged.append(k)
+    kinds = merged
     last = kinds[-1].shape
     return tuple(Kind(k.color, last) if k.shape is None and k.color else k for k in kinds)
 

@@ -22,7 +22,9 @@ top/below); near ("no green block is next to a blue or yellow block": next to, n
 mean sharing a face); alternation ("alternating blue and red blocks", "alternating colors", in
 build order); counts ("exactly/at least/at most 2 blocks are blue", "only lego", "no dice", "the
 rest red"); totals ("a tower of total 6 blocks"); sizes from the scene ("having the same height as
-the existing tower of white dice", "as long as the row of red cubes").
+the existing tower of white dice", "as long as the row of red cubes"). Constraints range over the
+blocks placed. Only loose blocks (on the table, touching no other block) are used; what is
+already built stays where it is.
 
 Exit codes: 0 done; 2 bad input; 3 unknown concept (give --demos); 4 cannot be done
 (unsatisfiable, not enough blocks, no room). On 2, 3 and 4 nothing moves and no RESULT.json is
