@@ -8,7 +8,6 @@ rendered) keyframe after every placement.
 
 from __future__ import annotations
 
-import dataclasses
 import zlib
 from pathlib import Path
 from typing import Callable, Mapping, Sequence
@@ -17,9 +16,10 @@ import numpy as np
 
 from spg.concepts import paper_concepts
 from spg.core.errors import SpgError
-from spg.core.types import BlockSpec, Vec3
-from spg.demos.noise import NoiseConfig, apply_recorded_noise, choose_wrong_placement
-from spg.demos.schema import save_demonstration, save_keyframe_images
+from spg.core.types import BlockSpec, ExecutionTrace, Vec3
+from spg.demos.noise import NoiseConfig, choose_wrong_placement
+from spg.demos.recording import PlaceCallback, assemble_demonstration, record_episode, structure_drift
+from spg.demos.schema import save_demonstration
 from spg.demos.synthetic import footprint
 from spg.demos.types import Demonstration, GeneratorInfo, TaskSpec
 from spg.lang import ConceptDef, ExecutionError, Interpreter, parse_call, parse_program
@@ -30,7 +30,6 @@ from spg.world.scenes import SceneError, choose_start, distractor_kinds, scatter
 from spg.world.sim_builder import SimBuilder
 from spg.world.tabletop import TabletopEnv
 
-Frame = tuple[np.ndarray, np.ndarray]
 SizeArg = int | tuple[int, ...]
 
 
@@ -138,71 +137,54 @@ def generate_demonstration(
     )
 
     sim = env if env is not None else TabletopEnv(config)
+    trace = ExecutionTrace((), ())
     try:
-        want_images = render and image_dir is not None
-        frames = [sim.reset(seed, blocks)]
-        pictures: list[Frame] = [sim.render()[:2]] if want_images else []
-        placed: list[int] = []
 
-        def record(obj_id: int, _outcome: PlaceOutcome) -> None:
-            """Keyframe after a placement: observe (and render) the settled scene."""
-            placed.append(obj_id)
-            frames.append(sim.observe())
-            if want_images:
-                pictures.append(sim.render()[:2])
-
-        if wrong is None:
-            builder: SimBuilder = SimBuilder(sim, start, record)
-        else:
-            c = wrong[1]
-            builder = _MisplacingBuilder(
-                sim, start, record, wrong[0], (start[0] + c[0] * e, start[1] + c[1] * e, start[2] + c[2] * e)
-            )
-        try:
-            trace = Interpreter(concepts, builder).run(parse_call(call, concepts))
-        except ExecutionError as err:
-            raise GenerationError(f"{call}: {err}") from None
-        for i, p in enumerate(trace.placements):
-            if not p.supported:
-                raise GenerationError(
-                    f"{call}: placement {i + 1} (block {p.object_id}) {p.reason}; "
-                    "the program does not build a standing structure"
+        def drive(on_place: PlaceCallback) -> None:
+            """Execute the call through a SimBuilder; every placement must stand."""
+            nonlocal trace
+            if wrong is None:
+                builder: SimBuilder = SimBuilder(sim, start, on_place)
+            else:
+                c = wrong[1]
+                builder = _MisplacingBuilder(
+                    sim,
+                    start,
+                    on_place,
+                    wrong[0],
+                    (start[0] + c[0] * e, start[1] + c[1] * e, start[2] + c[2] * e),
                 )
-        drift = sim.stability_check(0.5)
-        if drift > sim.physics.disturb_tolerance * e:
-            raise GenerationError(
-                f"{call}: the finished structure does not stand (a block moved {drift:.3f} m)"
+            try:
+                trace = Interpreter(concepts, builder).run(parse_call(call, concepts))
+            except ExecutionError as err:
+                raise GenerationError(f"{call}: {err}") from None
+            for i, p in enumerate(trace.placements):
+                if not p.supported:
+                    raise GenerationError(
+                        f"{call}: placement {i + 1} (block {p.object_id}) {p.reason}; "
+                        "the program does not build a standing structure"
+                    )
+            drift = structure_drift(sim)
+            if drift is not None:
+                raise GenerationError(
+                    f"{call}: the finished structure does not stand (a block moved {drift:.3f} m)"
+                )
+
+        recording = record_episode(sim, seed, blocks, render and image_dir is not None, drive)
+        notes = []
+        if wrong is not None:
+            notes.append(
+                f"wrong_placement(step={wrong[0]}, object={recording.placed[wrong[0]]}, cell={list(wrong[1])})"
             )
+        info = GeneratorInfo(
+            program_closure(concepts, program), call, tuple(p.final for p in trace.placements)
+        )
+        return assemble_demonstration(
+            sim, recording, instruction, start, seed, info, image_dir, noise, rng, notes
+        )
     finally:
         if env is None:
             sim.close()
-
-    notes = []
-    if wrong is not None:
-        notes.append(f"wrong_placement(step={wrong[0]}, object={placed[wrong[0]]}, cell={list(wrong[1])})")
-    demo = Demonstration(
-        instruction=instruction,
-        start_head=start,
-        start_head_box=sim.camera.box_of_block(start, e),
-        edge=e,
-        keyframes=tuple(frames),
-        seed=seed,
-    )
-    demo, more, dropped = apply_recorded_noise(demo, noise, placed, rng)
-    if dropped is not None and pictures:
-        del pictures[dropped]
-    images = (
-        tuple(save_keyframe_images(image_dir, i, rgb, d) for i, (rgb, d) in enumerate(pictures))
-        if image_dir
-        else ()
-    )
-    info = GeneratorInfo(
-        program_closure(concepts, program),
-        call,
-        tuple(p.final for p in trace.placements),
-        "; ".join(notes + more),
-    )
-    return dataclasses.replace(demo, images=images, generator=info)
 
 
 def concepts_with_program(program_text: str | None, source: str = "<program>") -> dict[str, ConceptDef]:
