@@ -10,8 +10,10 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 
 from spg.cli.console import stderr_console, stdout_console
 from spg.cli.options import UsageError, parse_sizes
+from spg.cli.record_cmd import record
 
-app = typer.Typer(no_args_is_help=True, help="Generate demonstrations and datasets.")
+app = typer.Typer(no_args_is_help=True, help="Generate, record and collect demonstrations.")
+app.command("record")(record)
 
 
 def _parse_size_arg(text: str) -> list:

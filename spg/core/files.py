@@ -39,3 +39,24 @@ def write_bytes_atomic(path: str | Path, data: bytes) -> Path:
     with atomic_target(path) as tmp:
         tmp.write_bytes(data)
     return Path(path)
+
+
+@contextlib.contextmanager
+def atomic_directory(path: str | Path) -> Iterator[Path]:
+    """A temp folder beside `path`, renamed to `path` when the block succeeds, removed when it fails.
+
+    `path` must not exist, or be an empty folder (it is replaced); nothing is ever half-written.
+    """
+    import shutil
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(dir=path.parent, prefix=f".{path.name}."))
+    try:
+        yield tmp
+        if path.is_dir() and not any(path.iterdir()):
+            path.rmdir()
+        os.rename(tmp, path)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
