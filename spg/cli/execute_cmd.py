@@ -34,6 +34,31 @@ def write_json_atomic(data: dict, path: Path) -> None:
     write_text_atomic(path, json.dumps(data, indent=1))
 
 
+def result_json(call: str, seed: int, start_head, result) -> dict:
+    """RESULT.json's keys of an executed episode (`spg execute`; the studio's replay uses it too)."""
+    return {
+        "call": call,
+        "seed": seed,
+        "edge": result.edge,
+        "start_head": list(start_head),
+        "error": result.error,
+        "all_supported": result.all_supported,
+        "initial_scene": scene_json(result.initial),
+        "final_scene": scene_json(result.final),
+        "actions": list(result.trace.steps),
+        "placements": [
+            {
+                "object_id": p.object_id,
+                "target": list(p.target),
+                "final": list(p.final),
+                "supported": p.supported,
+                "reason": p.reason,
+            }
+            for p in result.trace.placements
+        ],
+    }
+
+
 def load_concepts(library: Path | None, program: Path | None):
     """Concepts from a library file or a program file (plus the paper's, which it may call)."""
     from spg.concepts import paper_concepts
@@ -73,27 +98,7 @@ def execute(
     config = WorldConfig()
     layout = layout_for(concepts, parsed, np.random.default_rng(seed), config, distractors)
     result = run_episode(concepts, call, layout, config, seed=seed, png=png)
-    data = {
-        "call": call,
-        "seed": seed,
-        "edge": result.edge,
-        "start_head": list(layout.start),
-        "error": result.error,
-        "all_supported": result.all_supported,
-        "initial_scene": scene_json(result.initial),
-        "final_scene": scene_json(result.final),
-        "actions": list(result.trace.steps),
-        "placements": [
-            {
-                "object_id": p.object_id,
-                "target": list(p.target),
-                "final": list(p.final),
-                "supported": p.supported,
-                "reason": p.reason,
-            }
-            for p in result.trace.placements
-        ],
-    }
+    data = result_json(call, seed, layout.start, result)
     write_json_atomic(data, out)
     n = len(result.trace.placements)
     fell = sum(not p.supported for p in result.trace.placements)

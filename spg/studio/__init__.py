@@ -1,0 +1,1 @@
+"""The studio: a local web page to build demonstrations by hand, learn them and watch the result."""
