@@ -110,3 +110,28 @@ def test_at_is_two_numbers() -> None:
     assert parse_at("0.1,-0.05") == (0.1, -0.05) and parse_at(None) is None
     with pytest.raises(BadInputError, match=r"--at: cannot read 'x'"):
         parse_at("x")
+
+
+def test_blocks_come_from_a_scene_file(tmp_path: Path) -> None:
+    e = WorldConfig().edge
+    scene = {
+        "objects": [
+            {"id": 7, "color": "red", "shape": "cube", "position": [0.3, 0.2, e / 2]},
+            {"id": 8, "color": "red", "shape": "cube", "position": [-0.3, 0.2, e / 2]},
+            {"id": 9, "color": "blue", "shape": "cube", "position": [0.0, 0.3, e / 2]},
+        ]
+    }
+    (tmp_path / "scene.json").write_text(json.dumps(scene))
+    (tmp_path / "cells.json").write_text(json.dumps({"cells": [[0, 0, 0], [0, 0, 1]], "blocks": [8, 7]}))
+    r = spg(
+        "demos", "record", "--instruction", "build a tower of size 2 using red cubes", "--cells", tmp_path / "cells.json",
+        "--scene", tmp_path / "scene.json", "--at", "0.1,-0.1", "--no-images", "--out", tmp_path / "d",
+    )  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    demo = load_demonstration(tmp_path / "d" / "demo.json")
+    assert [o.id for o in demo.keyframes[0].objects] == [7, 8, 9]
+    last = {o.id: o.pose.position for o in demo.keyframes[-1].objects}
+    assert np.allclose(last[8], (0.1, -0.1, e / 2), atol=0.005) and np.allclose(
+        last[7], (0.1, -0.1, 1.5 * e), atol=0.005
+    )
+    assert np.allclose(last[9], (0.0, 0.3, e / 2), atol=0.005)

@@ -34,7 +34,7 @@ renderer.setPixelRatio(window.devicePixelRatio || 1);
 const scene = new THREE.Scene();
 scene.background = new THREE.Color(0xdde3ea);
 const camera = new THREE.PerspectiveCamera(world.camera.fov, 1.5, 0.01, 20);
-camera.position.set(0.0, -0.62, 0.52);
+camera.position.set(0.22, -0.6, 0.48);
 const controls = new OrbitControls(camera, canvas);
 controls.target.set(0, 0.04, 0);
 controls.update();
@@ -87,9 +87,13 @@ const pipTexture = (() => {
   return new THREE.CanvasTexture(cv);
 })();
 
+const edgeMaterial = new THREE.LineBasicMaterial({ color: 0x222222, transparent: true, opacity: 0.45 });
+
 function blockMesh(color, shape) {
   const mat = new THREE.MeshLambertMaterial({ color: rgb(color), map: shape === "dice" ? pipTexture : null });
-  const mesh = new THREE.Mesh(new THREE.BoxGeometry(E * 0.98, E * 0.98, E * 0.98), mat);
+  const box = new THREE.BoxGeometry(E * 0.98, E * 0.98, E * 0.98);
+  const mesh = new THREE.Mesh(box, mat);
+  mesh.add(new THREE.LineSegments(new THREE.EdgesGeometry(box), edgeMaterial));
   if (shape === "lego") {
     const stud = new THREE.CylinderGeometry(E * 0.14, E * 0.14, E * 0.14, 16);
     for (const [sx, sy] of [[-1, -1], [-1, 1], [1, -1], [1, 1]]) {
@@ -172,7 +176,7 @@ function cellUnder(event) {
   const r = canvas.getBoundingClientRect();
   pointer.set(((event.clientX - r.left) / r.width) * 2 - 1, -((event.clientY - r.top) / r.height) * 2 + 1);
   raycaster.setFromCamera(pointer, camera);
-  const hits = raycaster.intersectObjects([...building.children, table], true);
+  const hits = raycaster.intersectObjects([...building.children, table], true).filter((h) => h.object.isMesh);
   if (!hits.length || replay.visible) return null;
   const hit = hits[0];
   let obj = hit.object;
@@ -198,6 +202,11 @@ canvas.addEventListener("pointermove", (e) => {
   if (show !== ghost.visible || (show && !ghost.position.equals(cellCentre(cell)))) redraw();
   ghost.visible = show;
   if (show) ghost.position.copy(cellCentre(cell));
+});
+
+canvas.addEventListener("pointerleave", () => {
+  if (ghost.visible) redraw();
+  ghost.visible = false;
 });
 
 // ----- save, learn, run -----
