@@ -1,6 +1,6 @@
 """The cells file of `spg demos record`: the placements a person made, in order.
 
-Two forms (docs/design.md, "Recording demonstrations by hand")::
+Two forms (README, "Teach by showing")::
 
     [[0, 0, 0], [1, 0, 0], [1, 0, 1]]
     {"cells": [[0, 0, 0], [1, 0, 0]], "blocks": [4, 7]}
