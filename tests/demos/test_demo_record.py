@@ -10,7 +10,8 @@ import pytest
 
 from spg.core.types import BlockSpec, ObjectState
 from spg.demos.cells_file import CellsFileError, Placements, load_cells_file, parse_cells
-from spg.demos.record import RecordError, write_hand_demo
+from spg.demos.hand_scene import HandScene
+from spg.demos.record import HandPlan, RecordError, read_instruction, record_plan, write_hand_demo
 from spg.demos.schema import load_demonstration
 from spg.demos.types import Demonstration
 from spg.world.config import WorldConfig
@@ -192,3 +193,15 @@ def test_unreadable_cells_files(tmp_path: Path) -> None:
     good = tmp_path / "good.json"
     good.write_text(json.dumps({"cells": [[0, 0, 0], [0, 0, 1]], "blocks": [3, 1]}))
     assert load_cells_file(good) == Placements(((0, 0, 0), (0, 0, 1)), (3, 1))
+
+
+def test_the_physics_has_the_last_word(tmp_path: Path) -> None:
+    # a plan that skipped the checks: its second block hangs in the air beside the first
+    blocks = tuple(SCENE[:2])
+    plan = HandPlan(
+        read_instruction("build a castle of size 2 using red cubes"),
+        HandScene((0.2, 0.0, Z0), blocks),
+        ((0, (0, 0, 0), (0.2, 0.0, Z0)), (1, (1, 0, 1), (0.2 + E, 0.0, Z0 + E))),
+    )
+    with pytest.raises(RecordError, match=r"step 2 \(cell \[1, 0, 1\], block 1\): fell: came to rest"):
+        record_plan(plan, "build a castle of size 2 using red cubes", 0, WorldConfig(), None)
