@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import typer
@@ -47,6 +48,7 @@ def studio(
     stdout_console().print(
         f"SPG studio on {server.url} (demonstrations in {workspace}, library {config.library}); Ctrl-C stops it"
     )
+    sys.stdout.flush()  # the address must reach a pipe (a script waiting for it) before serving
     try:
         server.serve_forever()
     except KeyboardInterrupt:
