@@ -212,10 +212,9 @@ def record_plan(
                 )
 
         recording = record_episode(sim, seed, plan.scene.blocks, image_dir is not None, drive)
+        # No program made it: the generator block keeps the sketch's call and the placements only.
         info = GeneratorInfo("", plan.sketch.call_text(program_name(plan.sketch.concept)), tuple(finals))
-        return assemble_demonstration(
-            sim, recording, instruction, plan.scene.start, seed, info, image_dir, notes=["recorded by hand"]
-        )
+        return assemble_demonstration(sim, recording, instruction, plan.scene.start, seed, info, image_dir)
     finally:
         if env is None:
             sim.close()
