@@ -28,16 +28,26 @@ def main(out: Path) -> None:
         url = server.url
         for n in (2, 3):
             cells = [{"cell": [0, 0, z], "color": "blue", "shape": "dice"} for z in range(n)]
-            call(url + "api/demos", "POST", {"instruction": f"build a tower of size {n} using blue dice", "placements": cells})
+            call(
+                url + "api/demos",
+                "POST",
+                {"instruction": f"build a tower of size {n} using blue dice", "placements": cells},
+            )
         call(url + "api/learn", "POST", {"concept": "tower"})
         for n in (2, 3, 4):
             cells = [{"cell": [x, 0, z], "color": "red", "shape": "lego"} for x in range(n) for z in range(2)]
-            call(url + "api/demos", "POST", {"instruction": f"build a castle of size {n} using red lego", "placements": cells})
+            call(
+                url + "api/demos",
+                "POST",
+                {"instruction": f"build a castle of size {n} using red lego", "placements": cells},
+            )
         d = chromium_driver()
         try:
             d.get(url)
             wait_for(d, "window.studio && window.studio.ready", 30)
-            d.execute_script("document.getElementById('color').value = 'red'; document.getElementById('shape').value = 'lego'")
+            d.execute_script(
+                "document.getElementById('color').value = 'red'; document.getElementById('shape').value = 'lego'"
+            )
             for x in range(3):
                 for z in range(2):
                     click_cell(d, [x, 0, z])
