@@ -10,8 +10,10 @@ answer is a JSON-ready dict. The HTTP layer (`spg.studio.server`) only routes to
 - `learn(body)`: `{"concept"}` -> learn it from its saved demonstrations into the library
   (written atomically); the program.
 - `library()`: every concept of the library with its source.
-- `run(body)`: `{"instruction", "seed"?}` -> execute the learned concept with physics (the code
-  path of `spg execute`); RESULT.json's keys plus `instruction`, for the replay.
+- `run(body)`: `{"instruction", "seed"?}` -> follow the instruction with the agent of `spg do`
+  (`spg.agent`: read it, solve its constraints with Z3, build it in PyBullet in a seeded random
+  scene, re-check every constraint on the final scene); the RESULT.json of `spg do`, which the
+  page replays. The agent's errors keep their meaning: bad input, unknown concept, cannot be done.
 """
 
 from __future__ import annotations
@@ -21,20 +23,17 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
-import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from spg.cli.execute_cmd import result_json
-from spg.core.errors import BadInputError, UnknownConceptError
+from spg.agent.agent import do_instruction, missing_concepts, surroundings_for, unknown_concept_error
+from spg.agent.reading import read_instruction as read_agent_instruction
+from spg.core.errors import BadInputError
 from spg.demos.cells_file import Placements
 from spg.demos.record import read_instruction, write_hand_demo
 from spg.demos.schema import describe_error, load_demonstration
-from spg.lang import parse_call
-from spg.lang.program import program_name
 from spg.library import Library, load_library, save_library
 from spg.library.learner import LearnConfig, find_demo_files, learn_concept
 from spg.world.config import COLORS, HELD_OUT_COLORS, RGBA, SHAPES, WorldConfig
-from spg.world.episode import layout_for, run_episode
 
 Json = dict[str, Any]
 
@@ -89,7 +88,7 @@ class StudioConfig:
     library: the library file learned into and executed from.
     learn: the learner's configuration (planner, threshold).
     world: the tabletop.
-    distractors: other blocks scattered in each recorded or executed scene.
+    distractors: other blocks scattered in each recorded scene (a run's scene is the agent's).
     """
 
     workspace: Path
@@ -212,23 +211,20 @@ class Studio:
         }
 
     def run(self, data: Any) -> Json:
-        """Execute an instruction with the learned concepts in PyBullet (the code path of `spg execute`)."""
+        """Follow an instruction with the agent of `spg do` in a seeded random scene; its RESULT.json.
+
+        Raises what the agent raises before anything moves: InstructionError (bad input),
+        UnknownConceptError (the library lacks a concept; the agent's message) or
+        CannotBeDoneError (unsatisfiable, too few blocks, no room). A run that executed but failed
+        a check answers its RESULT.json with `error` set, as `spg do` writes it.
+        """
         body: RunBody = parse_body(RunBody, data, "POST /api/run")
-        sketch = read_instruction(body.instruction)
+        reading = read_agent_instruction(body.instruction)
         concepts = self._load_library().concepts()
-        name = program_name(sketch.concept)
-        if name not in concepts:
-            raise UnknownConceptError(
-                f"unknown concept {sketch.concept!r}: save demonstrations of it and learn it first"
-            )
-        call = sketch.call_text(name)
-        world = self.config.world
-        layout = layout_for(
-            concepts,
-            parse_call(call, concepts),
-            np.random.default_rng(body.seed),
-            world,
-            self.config.distractors,
-        )
-        result = run_episode(concepts, call, layout, world, seed=body.seed)
-        return {"instruction": body.instruction, **result_json(call, body.seed, layout.start, result)}
+        library_name = str(self.config.library)
+        missing = missing_concepts(reading, concepts)
+        if missing:  # before a scene is laid out for a concept that is not there
+            raise unknown_concept_error(missing, library_name, body.instruction)
+        surroundings = surroundings_for(reading, concepts, body.seed, self.config.world)
+        outcome = do_instruction(reading, concepts, surroundings, seed=body.seed, library_name=library_name)
+        return outcome.result(body.seed)

@@ -1,4 +1,5 @@
-"""The studio's JSON API, through the standard library's HTTP client: save, learn, run, and every error."""
+"""The studio's JSON API, through the standard library's HTTP client: save, learn, run (the agent of
+`spg do`), and every error."""
 
 from __future__ import annotations
 
@@ -7,13 +8,33 @@ from pathlib import Path
 
 import numpy as np
 
+from spg.concepts import paper_concepts_source
 from spg.demos.schema import load_demonstration
-from spg.library import load_library
+from spg.library import Library, load_library, save_library
 from spg.library.learner import LearningError
+from spg.library.store import add_program
 from spg.studio.server import status_of
 from tests.studio.conftest import call
 
 E = 0.05
+EXECUTE_KEYS = {
+    "call",
+    "seed",
+    "edge",
+    "start_head",
+    "error",
+    "all_supported",
+    "initial_scene",
+    "final_scene",
+    "actions",
+    "placements",
+}
+DO_KEYS = {"instruction", "understood", "constraints", "assignment", "checks", "moves"}
+
+
+def studio_library(tmp_path: Path) -> Path:
+    """Where the studio_url fixture keeps its library."""
+    return tmp_path / "ws" / "library.json"
 
 
 def tower(n: int, color: str = "red", shape: str = "cube") -> dict:
@@ -78,25 +99,58 @@ def test_save_learn_run_round_trip(studio_url: str, tmp_path: Path) -> None:
     status, lib = call(studio_url + "api/library")
     assert status == 200 and lib["concepts"]["tower"] == learned["source"]
 
+    # run: the agent of `spg do` reads it, solves, builds in PyBullet; the answer is its RESULT.json
     status, result = call(
         studio_url + "api/run", "POST", {"instruction": "build a tower of size 6 using blue dice", "seed": 3}
     )
     assert status == 200, result
+    assert EXECUTE_KEYS | DO_KEYS == set(result)
     assert (
         result["call"] == "tower(6, filter('blue', 'dice'))"
+        and result["understood"] == "Build a tower of size 6 using blue dice."
         and result["all_supported"]
         and result["error"] == ""
     )
-    shapes = {o["id"]: (o["color"], o["shape"]) for o in result["initial_scene"]}
-    cells = [
-        tuple(int(v) for v in np.round(np.subtract(p["final"], result["start_head"]) / E))
+    assert [c["satisfied"] for c in result["checks"]] == [True]
+    assert final_cells(result) == [(0, 0, z) for z in range(6)]
+    assert set(final_kinds(result)) == {("blue", "dice")}
+
+
+def final_cells(result: dict) -> list[tuple[int, ...]]:
+    """The lattice cell (from the head's start) where each placed block rests in the final scene."""
+    final = {o["id"]: o["position"] for o in result["final_scene"]}
+    return [
+        tuple(int(v) for v in np.round(np.subtract(final[p["object_id"]], result["start_head"]) / E))
         for p in result["placements"]
     ]
-    assert cells == [(0, 0, z) for z in range(6)]
-    assert {shapes[p["object_id"]] for p in result["placements"]} == {("blue", "dice")}
 
 
-def test_errors_name_the_field_and_use_the_cli_statuses(studio_url: str) -> None:
+def final_kinds(result: dict) -> list[tuple[str, str]]:
+    """(colour, shape) of each placed block, in build order."""
+    kinds = {o["id"]: (o["color"], o["shape"]) for o in result["final_scene"]}
+    return [kinds[p["object_id"]] for p in result["placements"]]
+
+
+def test_run_follows_constraints_with_the_agent(studio_url: str, tmp_path: Path) -> None:
+    save_library(
+        add_program(Library(), paper_concepts_source(), "paper_concepts.spg"), studio_library(tmp_path)
+    )
+    status, result = call(
+        studio_url + "api/run",
+        "POST",
+        {"instruction": "build a row of size 5 using alternating red and blue blocks", "seed": 1},
+    )
+    assert status == 200, result
+    assert result["call"] == "row(5, filter('any', 'any'))" and result["error"] == ""
+    assert [c["kind"] for c in result["constraints"]] == ["alternating"]
+    assert len(result["checks"]) == 2 and all(c["satisfied"] for c in result["checks"])
+    # the final scene itself, not the checks: a row to the right, colours alternating
+    assert final_cells(result) == [(x, 0, 0) for x in range(5)]
+    colours = [c for c, _ in final_kinds(result)]
+    assert set(colours) == {"red", "blue"} and all(a != b for a, b in zip(colours, colours[1:]))
+
+
+def test_errors_name_the_field_and_use_the_cli_statuses(studio_url: str, tmp_path: Path) -> None:
     bad_cell = {
         "instruction": "build a tower of size 1",
         "placements": [{"cell": [0, 0], "color": "red", "shape": "cube"}],
@@ -124,7 +178,21 @@ def test_errors_name_the_field_and_use_the_cli_statuses(studio_url: str) -> None
     status, out = call(studio_url + "api/learn", "POST", {"concept": "../.."})
     assert status == 400
     status, out = call(studio_url + "api/run", "POST", {"instruction": "build a castle of size 3"})
-    assert status == 404 and "unknown concept 'castle'" in out["error"]
+    assert status == 404 and "unknown concept 'castle'" in out["error"] and "--demos" in out["error"]
+    save_library(
+        add_program(Library(), paper_concepts_source(), "paper_concepts.spg"), studio_library(tmp_path)
+    )
+    status, out = call(
+        studio_url + "api/run", "POST", {"instruction": "build a tower of size 3 using teal blocks"}
+    )
+    assert status == 400 and 'unknown colour word "teal"' in out["error"]
+    status, out = call(
+        studio_url + "api/run",
+        "POST",
+        {"instruction": "build a tower of size 3 such that exactly 2 blocks are blue. every block is red"},
+    )
+    assert status == 422
+    assert '"exactly two blocks are blue"' in out["error"] and '"every block is a red block"' in out["error"]
     status, out = call(
         studio_url + "api/run", "POST", {"instruction": "build a tower of size 3", "seed": "x"}
     )

@@ -1,4 +1,5 @@
-"""The studio in a real headless Chromium: place blocks by clicking, save, learn, see the program, run."""
+"""The studio in a real headless Chromium: place blocks by clicking, save, learn, see the program, run
+(the agent of `spg do`) and watch the replay."""
 
 from __future__ import annotations
 
@@ -42,9 +43,16 @@ def test_build_save_learn_and_run_in_the_browser(studio_url: str, tmp_path: Path
         program = d.find_element("id", "program").text
         assert program.startswith("def tower(") and "for " in program and "keep_at_head" in program
 
-        d.find_element("id", "run-instruction").send_keys("build a tower of size 5 using red cubes")
+        # run through the agent of `spg do`: the instruction as read, every check on the final scene
+        d.find_element("id", "run-instruction").send_keys(
+            "build a tower of size 5 such that no block has the same color as the block on top of it"
+        )
         text = status_after(d, "run")
-        assert text == "tower(5, filter('red', 'cube')): 5 blocks placed, all standing", text
+        assert text == "tower(5, filter('any', 'any')): 5 blocks placed, all checks satisfied", text
+        understood = d.find_element("id", "understood").text
+        assert understood.startswith("understood: Build a tower of size 5"), understood
+        checks = [li.text for li in d.find_elements("css selector", "#checks li")]
+        assert len(checks) == 2 and all(c.startswith("ok: ") for c in checks), checks
         wait_for(d, "window.studio.replayDone", 30)
     finally:
         quit_driver(d)

@@ -1,6 +1,7 @@
 // The SPG studio page: a 3-D tabletop (three.js, vendored) to place blocks at lattice cells, and
-// the calls of the studio's JSON API (/api/...) to save, learn and run. World frame as in SPG:
-// metres, x right, y away from the camera, z up; the head starts at the cell centred on (0, 0).
+// the calls of the studio's JSON API (/api/...) to save, learn and run (the agent of `spg do`).
+// World frame as in SPG: metres, x right, y away from the camera, z up; the head starts at the
+// cell centred on (0, 0).
 import * as THREE from "three";
 import { OrbitControls } from "/static/three/OrbitControls.js";
 
@@ -260,16 +261,31 @@ function showBuilding(yes) {
 
 $("back").onclick = () => showBuilding(true);
 
+// The instruction as the agent read it, and every constraint re-checked on the final scene.
+function showChecks(result) {
+  $("understood").textContent = result ? `understood: ${result.understood}` : "";
+  const ul = $("checks");
+  ul.replaceChildren();
+  for (const c of result ? result.checks : []) {
+    const li = document.createElement("li");
+    li.className = c.satisfied ? "ok" : "failed";
+    li.textContent = `${c.satisfied ? "ok" : "failed"}: ${c.constraint}${c.detail ? ` (${c.detail})` : ""}`;
+    ul.appendChild(li);
+  }
+}
+
 $("run").onclick = async () => {
   const instruction = $("run-instruction").value.trim();
   if (!instruction) return say("type an instruction to run", "error");
-  say(`running "${instruction}" with physics …`);
+  say(`following "${instruction}": reading, solving, building with physics …`);
+  showChecks(null);
   try {
     const result = await api("POST", "/api/run", { instruction, seed: Number($("run-seed").value) || 0 });
     startReplay(result);
+    showChecks(result);
     const n = result.placements.length;
     const ok = result.all_supported && !result.error;
-    say(`${result.call}: ${n} block${n === 1 ? "" : "s"} placed, ${ok ? "all standing" : result.error || "some fell"}`, ok ? "ok" : "error");
+    say(`${result.call}: ${n} block${n === 1 ? "" : "s"} placed, ${ok ? "all checks satisfied" : result.error || "some fell"}`, ok ? "ok" : "error");
   } catch (err) {
     say(err.message, "error");
   }
