@@ -35,7 +35,7 @@ def write_json_atomic(data: dict, path: Path) -> None:
 
 
 def result_json(call: str, seed: int, start_head, result) -> dict:
-    """RESULT.json's keys of an executed episode (`spg execute`; the studio's replay uses it too)."""
+    """RESULT.json's keys of an executed episode (`spg execute`)."""
     return {
         "call": call,
         "seed": seed,
