@@ -8,6 +8,7 @@ import typer
 
 from spg.cli.app import app
 from spg.cli.console import stdout_console
+from spg.cli.options import WORKERS_HELP, parallel_config
 
 
 @app.command("demo")
@@ -22,6 +23,7 @@ def demo(
         "--mcts-variants/--no-mcts-variants",
         help="Also measure program accuracy against the expansion budget (about 80 s).",
     ),
+    workers: int | None = typer.Option(None, "--workers", help=WORKERS_HELP),
 ) -> None:
     """Generate data, learn the curriculum (I and II), evaluate (I, II, III), write runs/<time>/report.html."""
     import dataclasses
@@ -37,9 +39,11 @@ def demo(
         status = f"[green]ok[/] {rec.score:.3f}" if rec.ok else f"[red]failed[/] {rec.message}"
         out.print(f"  {i:2d}/{n} {rec.learned_as:22s} {status} {rec.seconds:5.2f} s")
 
-    cfg = DemoConfig(seed=seed, images=images)
+    cfg = DemoConfig(seed=seed, images=images, parallel=parallel_config(workers, "processes", None))
     if mcts_variants:
-        section = mcts_variants_section(VariantsConfig(seed=seed), cfg.neural_dir, analytic=not cfg.neural)
+        section = mcts_variants_section(
+            VariantsConfig(seed=seed), cfg.neural_dir, analytic=not cfg.neural, parallel=cfg.parallel
+        )
         cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, section))
     report = run_main_job(run_dir, cfg, log=lambda m: out.print(f"[bold]{m}[/]"), on_step=on_step)
     out.print(f"report: {report}")

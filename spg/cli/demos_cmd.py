@@ -9,7 +9,14 @@ import typer
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
 from spg.cli.console import stderr_console, stdout_console
-from spg.cli.options import UsageError, parse_sizes
+from spg.cli.options import (
+    BACKEND_HELP,
+    RAY_ADDRESS_HELP,
+    WORKERS_HELP,
+    UsageError,
+    parallel_config,
+    parse_sizes,
+)
 
 app = typer.Typer(no_args_is_help=True, help="Generate demonstrations and datasets.")
 
@@ -88,6 +95,9 @@ def datasets(
     which: str = typer.Option("I,II,III", "--which", help="Any of I, II, III."),
     images: bool = typer.Option(True, "--images/--no-images"),
     noise: str = typer.Option("", "--noise"),
+    workers: int | None = typer.Option(None, "--workers", help=WORKERS_HELP),
+    backend: str = typer.Option("processes", "--backend", help=BACKEND_HELP),
+    ray_address: str | None = typer.Option(None, "--ray-address", help=RAY_ADDRESS_HELP),
 ) -> None:
     """Write the learning demonstrations of Datasets I, II and III for all 15 concepts."""
     from spg.demos.datasets import write_datasets
@@ -100,6 +110,7 @@ def datasets(
         [w.strip() for w in which.split(",") if w.strip()],
         render=images,
         noise=NoiseConfig.parse(noise),
+        parallel=parallel_config(workers, backend, ray_address),
     )
     n = sum(len(v) for v in result.values())
     stdout_console().print(

@@ -9,7 +9,7 @@ import typer
 
 from spg.cli.app import app
 from spg.cli.console import stdout_console
-from spg.cli.options import UsageError
+from spg.cli.options import BACKEND_HELP, RAY_ADDRESS_HELP, WORKERS_HELP, UsageError, parallel_config
 
 
 @app.command("eval")
@@ -33,6 +33,9 @@ def eval_command(
     ),
     seed: int = typer.Option(0, "--seed"),
     as_json: bool = typer.Option(False, "--json"),
+    workers: int | None = typer.Option(None, "--workers", help=WORKERS_HELP),
+    backend: str = typer.Option("processes", "--backend", help=BACKEND_HELP),
+    ray_address: str | None = typer.Option(None, "--ray-address", help=RAY_ADDRESS_HELP),
 ) -> None:
     """Execute the test tasks with the learned library and score them against the paper's programs."""
     from spg.eval.evaluate import evaluate
@@ -59,6 +62,7 @@ def eval_command(
             neural_execution=neural_execution,
         ),
         progress=not as_json,
+        parallel=parallel_config(workers, backend, ray_address),
     )
     if as_json:
         print(json.dumps({"report": report.to_json(), "tables": tables_json(report)}))

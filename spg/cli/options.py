@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from spg.core.errors import SpgError
+
+if TYPE_CHECKING:
+    from spg.parallel import ParallelConfig
 
 SEARCH_VARIANTS = ("mcts+l+p", "mcts+l-p", "mcts-l+p")
 
@@ -61,3 +66,22 @@ def plan_config(
     err = stderr_console()
     mover, policy = planner_parts(ensure_modules(neural_dir, log=lambda m: err.print(f"[yellow]{m}[/]")))
     return PlanConfig(variant=variant, expansions=expansions, seed=seed, k=k, head_mover=mover, policy=policy)
+
+
+def parallel_config(workers: int | None, backend: str, ray_address: str | None) -> ParallelConfig:
+    """--workers (default: the machine's cores), --backend, --ray-address as a ParallelConfig."""
+    from spg.parallel import BACKENDS, ParallelConfig, default_workers
+
+    if backend not in BACKENDS:
+        raise UsageError(f"--backend: unknown back-end {backend!r} (choose {', '.join(BACKENDS.names())})")
+    n = default_workers() if workers is None else workers
+    if n < 1:
+        raise UsageError(f"--workers must be at least 1 (got {n})")
+    return ParallelConfig(workers=n, backend=backend, ray_address=ray_address)
+
+
+WORKERS_HELP = "Processes (or Ray tasks) at once; default: the machine's cores. Results do not depend on it."
+BACKEND_HELP = (
+    "processes (this machine) or ray (a local Ray, or the cluster of --ray-address; pip install 'spg[ray]')."
+)
+RAY_ADDRESS_HELP = "Ray cluster address (default: $SPG_RAY_ADDRESS, else a local Ray)."

@@ -9,7 +9,7 @@ import typer
 
 from spg.cli.app import app
 from spg.cli.console import stdout_console
-from spg.cli.options import UsageError
+from spg.cli.options import BACKEND_HELP, RAY_ADDRESS_HELP, WORKERS_HELP, UsageError, parallel_config
 
 
 @app.command("pretrain")
@@ -25,6 +25,9 @@ def pretrain_command(
         help="lattice (exact settled positions, ~2 s) or sim (recorded through PyBullet, ~4 min).",
     ),
     as_json: bool = typer.Option(False, "--json"),
+    workers: int | None = typer.Option(None, "--workers", help=WORKERS_HELP),
+    backend: str = typer.Option("processes", "--backend", help=BACKEND_HELP),
+    ray_address: str | None = typer.Option(None, "--ray-address", help=RAY_ADDRESS_HELP),
 ) -> None:
     """Pre-train move_head, pi_neural, the on-table classifier and the VAE; print held-out accuracies."""
     import dataclasses
@@ -43,7 +46,9 @@ def pretrain_command(
         corpus=dataclasses.replace(base.corpus, n_demos=demos, seed=seed, source=corpus_source),
     )
     target = out or default_dir()
-    report = pretrain(target, config, progress=not as_json)
+    report = pretrain(
+        target, config, progress=not as_json, parallel=parallel_config(workers, backend, ray_address)
+    )
     if as_json:
         print(
             json.dumps(

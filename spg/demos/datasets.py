@@ -8,6 +8,7 @@ Dataset III: sizes 6-10, for out-of-distribution tests. Layout:
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 from types import MappingProxyType
 from typing import Mapping, Sequence
@@ -18,6 +19,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from spg.concepts import CURRICULUM, reversed_name
 from spg.demos.generate import write_demo_set
 from spg.demos.noise import NoiseConfig
+from spg.parallel import ParallelConfig, run_all
 from spg.world.config import WorldConfig
 
 DATASET_SIZES: Mapping[str, tuple[int, ...]] = MappingProxyType(
@@ -39,6 +41,40 @@ def _check(which: Sequence[str]) -> list[str]:
     return out
 
 
+@dataclass(frozen=True)
+class DatasetJob:
+    """One concept of one dataset: the demonstrations a worker writes (picklable)."""
+
+    dataset: str
+    concept: str
+    out_dir: Path
+    seed: int
+    count: int
+    config: WorldConfig
+    render: bool
+    noise: NoiseConfig
+
+
+def write_dataset_job(job: DatasetJob) -> list[Path]:
+    """A worker's entry point: write one concept's demonstrations of one dataset.
+
+    Every demonstration's seed derives from (seed, concept, size, k), never from the worker.
+    """
+    name = dataset_name(job.dataset, job.concept)
+    return write_demo_set(
+        job.concept,
+        None,
+        name if name != job.concept else None,
+        DATASET_SIZES[job.dataset],
+        job.count,
+        job.seed,
+        job.out_dir / job.dataset / name,
+        config=job.config,
+        render=job.render,
+        noise=job.noise,
+    )
+
+
 def write_datasets(
     out_dir: Path,
     seed: int,
@@ -49,32 +85,21 @@ def write_datasets(
     render: bool = True,
     noise: NoiseConfig = NoiseConfig(),
     progress: bool = True,
+    parallel: ParallelConfig = ParallelConfig(),
 ) -> dict[str, list[Path]]:
     """Generate the chosen datasets under out_dir; the demo.json paths per dataset.
 
     Dataset II reuses Dataset I's seed, so its scenes are Dataset I's with the names reversed.
+    `parallel` spreads the (dataset, concept) jobs over processes or Ray; the files are the same
+    whatever the workers.
     """
     datasets = _check(which)
-    total = sum(len(DATASET_SIZES[d]) * count * len(concepts) for d in datasets)
-    out: dict[str, list[Path]] = {d: [] for d in datasets}
+    jobs = [DatasetJob(d, c, out_dir, seed, count, config, render, noise) for d in datasets for c in concepts]
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
     with Progress(*columns, console=Console(stderr=True), disable=not progress, transient=False) as bar:
-        job = bar.add_task("demonstrations", total=total)
-        for d in datasets:
-            for concept in concepts:
-                name = dataset_name(d, concept)
-                bar.update(job, description=f"Dataset {d}: {name}")
-                out[d] += write_demo_set(
-                    concept,
-                    None,
-                    name if name != concept else None,
-                    DATASET_SIZES[d],
-                    count,
-                    seed,
-                    out_dir / d / name,
-                    config=config,
-                    render=render,
-                    noise=noise,
-                    on_demo=lambda _p: bar.advance(job),
-                )
+        task = bar.add_task(f"demonstrations of Dataset {', '.join(datasets)}", total=len(jobs))
+        written = run_all(write_dataset_job, jobs, parallel, on_done=lambda _i: bar.advance(task))
+    out: dict[str, list[Path]] = {d: [] for d in datasets}
+    for job, paths in zip(jobs, written):
+        out[job.dataset] += paths
     return out

@@ -16,7 +16,9 @@ from __future__ import annotations
 
 import importlib.util
 import time
+from collections.abc import Callable
 from contextlib import nullcontext
+from dataclasses import dataclass
 from typing import Any, Mapping
 
 from rich.console import Console
@@ -38,6 +40,7 @@ from spg.eval.tasks import (
 from spg.generalize import program_accuracy
 from spg.lang import ConceptDef, parse_call
 from spg.library import Library
+from spg.parallel import ParallelConfig, make_runner
 from spg.sketch import SketchError, parse_instruction
 from spg.world.episode import EpisodeResult, layout_for, run_episode, run_lattice_episode
 
@@ -287,52 +290,100 @@ def _open_env(config: EvalConfig) -> object | None:
     return TabletopEnv(config.world)
 
 
+@dataclass(frozen=True)
+class TaskJob:
+    """One test task with what it needs, sent to a worker (picklable)."""
+
+    task: EvalTask
+    learned: Library
+    config: EvalConfig
+
+
+@dataclass(frozen=True)
+class AccuracyJob:
+    """One program-accuracy check, sent to a worker (picklable)."""
+
+    dataset: str
+    paper_concept: str
+    learned: Library
+    config: EvalConfig
+
+
+_WORKER: dict[str, object | None] = {}
+
+
+def _worker_env(config: EvalConfig) -> object | None:
+    """This process's simulator (one PyBullet client per process, opened on first use)."""
+    if "env" not in _WORKER:
+        _WORKER["env"] = _open_env(config)
+        _WORKER["mover"] = _neural_mover() if config.neural_execution and _WORKER["env"] is not None else None
+    return _WORKER["env"]
+
+
+def _close_worker_env() -> None:
+    """Close this process's simulator (the in-process run closes it at the end)."""
+    env = _WORKER.pop("env", None)
+    _WORKER.pop("mover", None)
+    if env is not None:
+        env.close()  # type: ignore[attr-defined]
+
+
+def run_task_job(job: TaskJob) -> TaskRecord:
+    """A worker's entry point for one test task (its randomness comes from the task's seed)."""
+    env = _worker_env(job.config)
+    return run_task(job.task, job.learned.concepts(), paper_concepts(), job.config, env, _WORKER.get("mover"))
+
+
+def run_accuracy_job(job: AccuracyJob) -> ConceptAccuracy:
+    """A worker's entry point for one program-accuracy check."""
+    return concept_accuracy(job.dataset, job.paper_concept, job.learned, paper_concepts(), job.config)
+
+
 def evaluate(
     library: LibraryArg,
     datasets: tuple[str, ...] | list[str] = DATASETS,
     config: EvalConfig = EvalConfig(),
     progress: bool = True,
+    parallel: ParallelConfig = ParallelConfig(),
 ) -> EvalReport:
-    """Run every test task and the program-accuracy checks; aggregate per dataset and kind."""
+    """Run every test task and the program-accuracy checks; aggregate per dataset and kind.
+
+    `parallel` spreads the tasks over processes or Ray; every task draws its randomness from its
+    own seed, so the report is the same whatever the workers.
+    """
     t0 = time.perf_counter()
     datasets = tuple(d.upper() for d in datasets)
     bad = [d for d in datasets if d not in DATASETS]
     if bad:
         raise EvalError(f"unknown dataset(s) {', '.join(bad)} (expected: {', '.join(DATASETS)})")
     libs = {d: library_for(library, d) for d in datasets}
-    gold = paper_concepts()
     names = config.concepts or CURRICULUM
     tasks = all_tasks(datasets, config.per_size, config.seed, names)
-    acc_jobs = [(d, c) for d in datasets if d != "III" for c in names]
+    acc_jobs = [AccuracyJob(d, c, libs[d], config) for d in datasets if d != "III" for c in names]
+    task_jobs = [TaskJob(t, libs[t.dataset], config) for t in tasks]
     notes: list[str] = []
-    env = _open_env(config)
-    mover = _neural_mover() if config.neural_execution and env is not None else None
-    if mover is not None:
+    physics_used = config.physics and physics_available()
+    if config.neural_execution and physics_used:
         notes.append("learned programs executed with the neural move_head (gold programs: analytic)")
-    if config.physics and env is None:
+    if config.physics and not physics_used:
         notes.append(
             "physics requested but spg.world.tabletop is not available: the analytic lattice was used"
         )
-    records: list[TaskRecord] = []
-    accs: list[ConceptAccuracy] = []
+    runner = make_runner(parallel)
     try:
         with _progress(progress) as bar:
-            job = bar.add_task("", total=len(tasks) + len(acc_jobs)) if bar is not None else None
-            for d, c in acc_jobs:
-                if bar is not None:
-                    bar.update(job, description=f"accuracy {d}: {dataset_name(d, c)}")
-                accs.append(concept_accuracy(d, c, libs[d], gold, config))
-                if bar is not None:
-                    bar.advance(job)
-            for task in tasks:
-                if bar is not None:
-                    bar.update(job, description=f"{task.dataset}: {task.task.concept}({task.size})")
-                records.append(run_task(task, libs[task.dataset].concepts(), gold, config, env, mover))
-                if bar is not None:
-                    bar.advance(job)
+            job = bar.add_task("", total=len(task_jobs) + len(acc_jobs)) if bar is not None else None
+
+            def tick(what: str) -> Callable[[int], None] | None:
+                if bar is None:
+                    return None
+                bar.update(job, description=what)
+                return lambda _i: bar.advance(job)
+
+            accs = runner.map(run_accuracy_job, acc_jobs, tick("program accuracy"))
+            records = runner.map(run_task_job, task_jobs, tick(f"test tasks of {', '.join(datasets)}"))
     finally:
-        if env is not None:
-            env.close()  # type: ignore[attr-defined]
+        _close_worker_env()
     notes.extend(_notes(records))
     summaries = tuple(summarise(d, k, records, accs) for d in datasets for k in KINDS)
     return EvalReport(
@@ -341,7 +392,7 @@ def evaluate(
         tuple(records),
         tuple(accs),
         summaries,
-        env is not None,
+        physics_used,
         time.perf_counter() - t0,
         tuple(notes),
     )

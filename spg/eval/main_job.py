@@ -13,6 +13,7 @@ from spg.eval.report import ExtraSection, write_report
 from spg.eval.results import EvalConfig
 from spg.library.curriculum import ConceptRecord, CurriculumConfig, CurriculumReport, run_curriculum
 from spg.library.store import load_library
+from spg.parallel import ParallelConfig, default_workers
 
 Log = Callable[[str], None]
 
@@ -29,6 +30,7 @@ class DemoConfig:
     neural: bool = True
     neural_dir: Path | None = None
     extra_sections: tuple[Callable[[Path, Log], ExtraSection | None], ...] = ()
+    parallel: ParallelConfig = field(default_factory=lambda: ParallelConfig(workers=default_workers()))
 
 
 def new_run_dir(root: Path = Path("runs")) -> Path:
@@ -65,7 +67,7 @@ def run_main_job(
     data = run_dir / "data"
     t = time.perf_counter()
     log("generating the learning demonstrations of Datasets I and II (physics, settled keyframes)")
-    write_datasets(data, config.seed, ("I", "II"), render=config.images)
+    write_datasets(data, config.seed, ("I", "II"), render=config.images, parallel=config.parallel)
     timings["data generation (Datasets I and II learning demos), s"] = time.perf_counter() - t
 
     reports: dict[str, CurriculumReport] = {}
@@ -81,7 +83,12 @@ def run_main_job(
 
     t = time.perf_counter()
     log("evaluating on the test tasks of Datasets I, II, III")
-    report = evaluate(libs, ("I", "II", "III"), EvalConfig(physics=config.physics_eval, fast_path=False))
+    report = evaluate(
+        libs,
+        ("I", "II", "III"),
+        EvalConfig(physics=config.physics_eval, fast_path=False),
+        parallel=config.parallel,
+    )
     timings["evaluation (I, II, III), s"] = time.perf_counter() - t
     if config.neural:
         t = time.perf_counter()
@@ -90,6 +97,7 @@ def run_main_job(
             libs,
             ("I", "II", "III"),
             EvalConfig(physics=config.physics_eval, fast_path=False, neural_execution=True),
+            parallel=config.parallel,
         )
         timings["evaluation with neural move_head execution (I, II, III), s"] = time.perf_counter() - t
         extras.append(_tables_section(neural_report))

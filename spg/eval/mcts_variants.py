@@ -20,7 +20,9 @@ from spg.eval.paper_numbers import MCTS_VARIANTS
 from spg.eval.report import ExtraSection
 from spg.lang import ConceptDef
 from spg.library.store import Library, save_library
+from spg.parallel import ParallelConfig, run_all
 from spg.plan.api import PlanConfig
+from spg.plan.instruction import sketch_instruction
 from spg.plan.macros import MacroTable
 
 Log = Callable[[str], None]
@@ -185,65 +187,85 @@ def _accuracy(dataset: str, paper: str, library: Library, cache: dict[Any, bool]
     return cache[key]
 
 
+@dataclass(frozen=True)
+class VariantJob:
+    """One (variant, budget) point of the figure, sent to a worker (picklable).
+
+    head_mover / policy: the neural modules the planner uses (None: analytic).
+    """
+
+    data_dir: Path
+    config: VariantsConfig
+    variant: str
+    budget: int
+    head_mover: Any = None
+    policy: Any = None
+
+
+# Per-process memo shared by the jobs a process runs: budget- and variant-independent work.
+_MEMO: dict[str, dict[Any, Any]] = {"tables": {}, "accuracy": {}, "demos": {}}
+_sketch = functools.lru_cache(maxsize=None)(sketch_instruction)
+
+
+def run_variant_job(job: VariantJob) -> CurvePoint:
+    """A worker's entry point: learn the curriculum from primitives at one budget, measure it."""
+    from spg.library.curriculum import dataset_names
+
+    config = job.config
+    steps = dataset_names(config.dataset, CURRICULUM)
+    plan = PlanConfig(
+        variant=job.variant,
+        expansions=job.budget,
+        seed=config.seed,
+        head_mover=job.head_mover,
+        policy=job.policy,
+        sketch=_sketch,
+    )
+    library, used, t = Library(), 0, time.perf_counter()
+    for _paper, shown in steps:
+        loaded = _load(Path(job.data_dir) / config.dataset / shown, _MEMO["demos"])
+        library, n = _learn_step(loaded, shown, library, plan, config.threshold, _MEMO["tables"])
+        used += n
+    seconds = time.perf_counter() - t
+    with tempfile.TemporaryDirectory(prefix="spg-variants-") as tmp:
+        save_library(library, Path(tmp) / f"{job.variant}_{job.budget}.json")  # what was learned must save
+    correct = tuple(
+        (paper, _accuracy(config.dataset, paper, library, _MEMO["accuracy"])) for paper, _ in steps
+    )
+    acc = sum(ok for _, ok in correct) / len(correct)
+    return CurvePoint(job.variant, job.budget, acc, correct, round(seconds, 3), used, len(library.entries))
+
+
 def variants_curve(
     data_dir: Path,
     config: VariantsConfig = VariantsConfig(),
     head_mover: Any = None,
     policy: Any = None,
     progress: bool = True,
+    parallel: ParallelConfig = ParallelConfig(),
 ) -> VariantsCurve:
-    """Learn the curriculum once per (variant, budget) and measure the program accuracy of each run."""
+    """Learn the curriculum once per (variant, budget) and measure the program accuracy of each run.
+
+    The points are independent: `parallel` runs them on several processes (same curve).
+    """
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-    from spg.library.curriculum import dataset_names
-    from spg.plan.instruction import sketch_instruction
-
     t0 = time.perf_counter()
-    steps = dataset_names(config.dataset, CURRICULUM)
-    tables: dict[Any, MacroTable] = {}
-    cache: dict[Any, bool] = {}
-    demos: dict[Path, Any] = {}
-    sketch = functools.lru_cache(maxsize=None)(sketch_instruction)
-    points: list[CurvePoint] = []
-    total = sum(len(config.budgets_for(v)) for v in config.variants) * len(steps)
+    jobs = [
+        VariantJob(Path(data_dir), config, variant, budget, head_mover, policy)
+        for variant in config.variants
+        for budget in config.budgets_for(variant)
+    ]
     cols = (
         TextColumn("[bold]mcts variants[/] {task.description}"),
         BarColumn(),
         MofNCompleteColumn(),
         TimeElapsedColumn(),
     )
-    with (
-        tempfile.TemporaryDirectory(prefix="spg-variants-") as tmp,
-        Progress(*cols, console=Console(stderr=True), disable=not progress, transient=False) as bar,
-    ):
-        job = bar.add_task("", total=total)
-        for variant in config.variants:
-            for budget in config.budgets_for(variant):
-                bar.update(job, description=f"{LABELS.get(variant, variant)} @ {budget}")
-                plan = PlanConfig(
-                    variant=variant,
-                    expansions=budget,
-                    seed=config.seed,
-                    head_mover=head_mover,
-                    policy=policy,
-                    sketch=sketch,
-                )
-                library, used, t = Library(), 0, time.perf_counter()
-                for _paper, shown in steps:
-                    loaded = _load(Path(data_dir) / config.dataset / shown, demos)
-                    library, n = _learn_step(loaded, shown, library, plan, config.threshold, tables)
-                    used += n
-                    bar.advance(job)
-                seconds = time.perf_counter() - t
-                save_library(library, Path(tmp) / f"{variant}_{budget}.json")
-                correct = tuple(
-                    (paper, _accuracy(config.dataset, paper, library, cache)) for paper, _ in steps
-                )
-                acc = sum(ok for _, ok in correct) / len(correct)
-                points.append(
-                    CurvePoint(variant, budget, acc, correct, round(seconds, 3), used, len(library.entries))
-                )
+    with Progress(*cols, console=Console(stderr=True), disable=not progress, transient=False) as bar:
+        task = bar.add_task("(variant, budget) curricula", total=len(jobs))
+        points = run_all(run_variant_job, jobs, parallel, on_done=lambda _i: bar.advance(task))
     modules = "analytic" if head_mover is None and policy is None else "neural"
     return VariantsCurve(
         config.dataset, config.seed, modules, tuple(points), round(time.perf_counter() - t0, 3)
@@ -342,7 +364,10 @@ def summary_text(curve: VariantsCurve, caps: tuple[tuple[str, int], ...] = ()) -
 
 
 def mcts_variants_section(
-    config: VariantsConfig = VariantsConfig(), neural_dir: Path | None = None, analytic: bool = False
+    config: VariantsConfig = VariantsConfig(),
+    neural_dir: Path | None = None,
+    analytic: bool = False,
+    parallel: ParallelConfig = ParallelConfig(),
 ) -> Callable[[Path, Log], ExtraSection]:
     """A main-job section maker: curve on run_dir/data, plot and JSON into run_dir."""
 
@@ -364,7 +389,7 @@ def mcts_variants_section(
 
             mover, policy = planner_parts(ensure_modules(neural_dir, log=log))
         log("MCTS variants: learning the curriculum per variant and expansion budget")
-        curve = variants_curve(data, config, mover, policy)
+        curve = variants_curve(data, config, mover, policy, parallel=parallel)
         png = plot_curve(curve, Path(run_dir) / "mcts_variants.png")
         blob = curve.to_json()
         (Path(run_dir) / "mcts_variants.json").write_text(json.dumps(blob, indent=2))

@@ -17,6 +17,7 @@ import numpy as np
 from spg.core.files import atomic_target
 from spg.core.types import Direction
 from spg.neural.boxes import analytic_on_table
+from spg.parallel import ParallelConfig
 from spg.world.config import COLORS, SHAPES, CameraConfig, WorldConfig
 
 CORPUS_VERSION = "spg-twin-towers/1"
@@ -195,8 +196,10 @@ def block_name(color: int, shape: int) -> str:
     return f"{COLORS[color]} {SHAPES[shape]}"
 
 
-def build_corpus(config: CorpusConfig = CorpusConfig()) -> TwinTowerCorpus:
-    """Generate the corpus from `config.source`: 'lattice' (exact, fast) or 'sim' (PyBullet)."""
+def build_corpus(
+    config: CorpusConfig = CorpusConfig(), parallel: ParallelConfig = ParallelConfig()
+) -> TwinTowerCorpus:
+    """Generate the corpus from `config.source`: 'lattice' (exact, fast) or 'sim' (PyBullet, on `parallel`)."""
     if config.source == "lattice":
         from spg.neural.corpus_gen import generate_lattice
 
@@ -204,7 +207,7 @@ def build_corpus(config: CorpusConfig = CorpusConfig()) -> TwinTowerCorpus:
     if config.source == "sim":
         from spg.neural.corpus_sim import generate_sim
 
-        return generate_sim(config)
+        return generate_sim(config, parallel)
     raise ValueError(f"unknown corpus source {config.source!r} (expected 'lattice' or 'sim')")
 
 

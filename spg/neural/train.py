@@ -27,6 +27,7 @@ from spg.neural.evaluate import (
     eval_vae,
 )
 from spg.neural.fitting import FitConfig, fit_classifier, fit_policy, fit_simulator, fit_vae
+from spg.parallel import ParallelConfig
 
 
 @dataclass(frozen=True)
@@ -126,7 +127,7 @@ class PretrainReport:
         return console.file.getvalue()
 
 
-def _corpus(config: PretrainConfig) -> TwinTowerCorpus:
+def _corpus(config: PretrainConfig, parallel: ParallelConfig) -> TwinTowerCorpus:
     """Load the corpus at `corpus_path` when it matches the config, else build it (and save it there)."""
     if config.corpus_path:
         path = Path(config.corpus_path)
@@ -137,10 +138,10 @@ def _corpus(config: PretrainConfig) -> TwinTowerCorpus:
                 corpus = None  # unreadable or of another version: rebuild and overwrite it
             if corpus is not None and corpus.config == config.corpus:
                 return corpus
-        corpus = build_corpus(config.corpus)
+        corpus = build_corpus(config.corpus, parallel)
         corpus.save(path)
         return corpus
-    return build_corpus(config.corpus)
+    return build_corpus(config.corpus, parallel)
 
 
 def _progress(enabled: bool) -> Progress:
@@ -157,16 +158,22 @@ def _progress(enabled: bool) -> Progress:
 
 
 def pretrain(
-    out_dir: str | Path, config: PretrainConfig = PretrainConfig(), progress: bool = True
+    out_dir: str | Path,
+    config: PretrainConfig = PretrainConfig(),
+    progress: bool = True,
+    parallel: ParallelConfig = ParallelConfig(),
 ) -> PretrainReport:
-    """Train ActionSimulator, ReactivePolicy, TableClassifier and VAE; save checkpoints; report held-out accuracy."""
+    """Train ActionSimulator, ReactivePolicy, TableClassifier and VAE; save checkpoints; report held-out accuracy.
+
+    `parallel` replays a simulated corpus (`--corpus-source sim`) on several processes.
+    """
     out_dir = Path(out_dir)
     threads = torch.get_num_threads()
     torch.set_num_threads(config.threads)
     try:
         with torch.random.fork_rng(devices=[]), _progress(progress) as bar:
             torch.manual_seed(config.seed)
-            return _pretrain(out_dir, config, bar, progress)
+            return _pretrain(out_dir, config, bar, progress, parallel)
     finally:
         torch.set_num_threads(threads)
 
@@ -307,14 +314,16 @@ def _train_vae(run: _Run, task: TaskID) -> tuple[VAEMetrics, str]:
     )
 
 
-def _pretrain(out_dir: Path, config: PretrainConfig, bar: Progress, verbose: bool) -> PretrainReport:
+def _pretrain(
+    out_dir: Path, config: PretrainConfig, bar: Progress, verbose: bool, parallel: ParallelConfig
+) -> PretrainReport:
     """The body of `pretrain`, inside a forked torch RNG and a progress display."""
     tasks = {
         k: bar.add_task(k, total=None, start=k == "corpus")
         for k in ("corpus", "move_head", "pi_neural", "on-table", "VAE")
     }
     t0 = time.perf_counter()
-    corpus = _corpus(config)
+    corpus = _corpus(config, parallel)
     bar.update(tasks["corpus"], total=1, completed=1, description=f"corpus · {corpus.n_demos} demos")
     timings = [("corpus", time.perf_counter() - t0)]
     train, test = corpus.split(config.held_out, config.seed)

@@ -1,0 +1,151 @@
+"""Run independent tasks on every core, or on a Ray cluster, with results in task order.
+
+A task is `fn(item)` for a picklable top-level `fn` and a picklable item; whatever carries
+randomness must be derived from the item (its seed), never from the worker, so the results are
+identical whatever the number of workers or the backend (docs/design.md, "Scale").
+
+Back-ends (name-keyed, `BACKENDS`): `processes` (the standard library's process pool; one
+process does the work in order when workers = 1) and `ray` (a local Ray when no address is
+given, a cluster otherwise; `pip install 'spg[ray]'`).
+"""
+
+from __future__ import annotations
+
+import importlib
+import multiprocessing
+import os
+from collections.abc import Callable, Iterable, Sequence
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass
+from typing import Any, Protocol, TypeVar
+
+from spg.core.errors import BadInputError
+from spg.core.registry import Registry
+
+T = TypeVar("T")
+R = TypeVar("R")
+Done = Callable[[int], None]
+
+RAY_ADDRESS_ENV = "SPG_RAY_ADDRESS"
+
+
+def default_workers() -> int:
+    """The machine's cores (the CPUs this process may run on)."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+@dataclass(frozen=True)
+class ParallelConfig:
+    """Where tasks run.
+
+    workers: processes (or Ray tasks in flight) at once; 1 runs in this process, in order.
+    backend: a name in BACKENDS.
+    ray_address: a Ray cluster ('ray://host:10001' or 'auto'); None starts a local Ray
+        (or reads $SPG_RAY_ADDRESS).
+    """
+
+    workers: int = 1
+    backend: str = "processes"
+    ray_address: str | None = None
+
+
+class Runner(Protocol):
+    """Maps a function over items; results in item order."""
+
+    def map(self, fn: Callable[[T], R], items: Sequence[T], on_done: Done | None = None) -> list[R]:
+        """fn(item) for every item; on_done(index) as each finishes (for progress bars)."""
+        ...
+
+
+class ProcessRunner:
+    """The standard library's process pool; in-process when workers = 1.
+
+    Workers are spawned, not forked: a fork of a process whose PyTorch or PyBullet already holds
+    threads or a client can hang; a spawned worker imports what it needs (about a second).
+    """
+
+    def __init__(self, workers: int) -> None:
+        self.workers = max(1, workers)
+
+    def map(self, fn: Callable[[T], R], items: Sequence[T], on_done: Done | None = None) -> list[R]:
+        """fn over items, at most `workers` at a time."""
+        if self.workers == 1 or len(items) <= 1:
+            out = []
+            for i, item in enumerate(items):
+                out.append(fn(item))
+                if on_done is not None:
+                    on_done(i)
+            return out
+        results: list[R | None] = [None] * len(items)
+        ctx = multiprocessing.get_context("spawn")
+        with ProcessPoolExecutor(max_workers=min(self.workers, len(items)), mp_context=ctx) as pool:
+            futures = {pool.submit(fn, item): i for i, item in enumerate(items)}
+            for fut in as_completed(futures):
+                i = futures[fut]
+                results[i] = fut.result()
+                if on_done is not None:
+                    on_done(i)
+        return results  # type: ignore[return-value]  # every slot is filled above
+
+
+class RayRunner:
+    """Ray tasks, `workers` in flight at once, on a local Ray or a cluster."""
+
+    def __init__(self, workers: int, address: str | None) -> None:
+        try:
+            # Typed as Any on purpose: Ray is an optional extra, absent from most environments.
+            ray: Any = importlib.import_module("ray")
+        except ImportError:
+            raise BadInputError(
+                "--backend ray needs Ray, which is an optional extra: pip install 'spg[ray]' "
+                "(or pip install ray)"
+            ) from None
+        self._ray = ray
+        self.workers = max(1, workers)
+        self.address = address or os.environ.get(RAY_ADDRESS_ENV) or None
+        if not ray.is_initialized():
+            if self.address:
+                ray.init(address=self.address, include_dashboard=False, log_to_driver=False)
+            else:
+                ray.init(num_cpus=self.workers, include_dashboard=False, log_to_driver=False)
+
+    def map(self, fn: Callable[[T], R], items: Sequence[T], on_done: Done | None = None) -> list[R]:
+        """fn over items as Ray tasks; at most `workers` in flight."""
+        ray = self._ray
+        remote = ray.remote(num_cpus=1)(fn)
+        results: list[R | None] = [None] * len(items)
+        pending: dict[object, int] = {}
+        todo = list(enumerate(items))
+        while todo or pending:
+            while todo and len(pending) < self.workers:
+                i, item = todo.pop(0)
+                pending[remote.remote(item)] = i
+            ready, _ = ray.wait(list(pending), num_returns=1)
+            for ref in ready:
+                i = pending.pop(ref)
+                results[i] = ray.get(ref)
+                if on_done is not None:
+                    on_done(i)
+        return results  # type: ignore[return-value]  # every slot is filled above
+
+
+BACKENDS: Registry[Callable[[ParallelConfig], Runner]] = Registry("parallel back-end")
+BACKENDS.register("processes", lambda c: ProcessRunner(c.workers))
+BACKENDS.register("ray", lambda c: RayRunner(c.workers, c.ray_address))
+
+
+def make_runner(config: ParallelConfig) -> Runner:
+    """The runner of a configuration (BadInputError for an unknown back-end or a bad count)."""
+    if config.workers < 1:
+        raise BadInputError(f"--workers must be at least 1 (got {config.workers})")
+    return BACKENDS.get(config.backend)(config)
+
+
+def run_all(
+    fn: Callable[[T], R], items: Iterable[T], config: ParallelConfig, on_done: Done | None = None
+) -> list[R]:
+    """fn over items with the configured runner; results in item order."""
+    return make_runner(config).map(fn, list(items), on_done)

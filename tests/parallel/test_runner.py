@@ -1,0 +1,92 @@
+"""The runners: results in item order, identical whatever the workers or the back-end."""
+
+from __future__ import annotations
+
+import dataclasses
+import importlib.util
+
+import numpy as np
+import pytest
+
+from spg.core.errors import BadInputError
+from spg.eval.evaluate import evaluate
+from spg.eval.reference import paper_library, replaced
+from spg.eval.results import EvalConfig
+from spg.parallel import BACKENDS, ParallelConfig, make_runner, run_all
+
+
+def _draw(seed: int) -> float:
+    """A task whose randomness comes from its item only."""
+    return float(np.random.default_rng(seed).normal())
+
+
+def test_processes_keep_item_order_and_values():
+    items = list(range(12))
+    done: list[int] = []
+    serial = run_all(_draw, items, ParallelConfig(workers=1))
+    spread = run_all(_draw, items, ParallelConfig(workers=2), on_done=done.append)
+    assert spread == serial == [_draw(i) for i in items]
+    assert sorted(done) == items
+
+
+def test_bad_backend_and_worker_count_are_user_errors():
+    with pytest.raises(BadInputError, match=r"unknown parallel back-end 'threads' \(choose processes, ray\)"):
+        make_runner(ParallelConfig(backend="threads"))
+    with pytest.raises(BadInputError, match="--workers must be at least 1"):
+        make_runner(ParallelConfig(workers=0))
+    assert BACKENDS.names() == ("processes", "ray")
+
+
+WRONG_STAIRCASE = """
+def staircase(steps, objects):
+    for i in range(steps):
+        tower(i + 2, objects)
+        move_head(dir='right')
+"""
+
+
+def _strip(report):
+    return [dataclasses.replace(r, seconds=0.0) for r in report.tasks], report.accuracies
+
+
+def test_evaluation_is_identical_on_one_and_two_workers():
+    lib = replaced(paper_library("I"), "staircase", WRONG_STAIRCASE)
+    cfg = EvalConfig(physics=True, fast_path=False, per_size=1, concepts=("tower", "staircase"))
+    one = evaluate(lib, ("I",), cfg, progress=False, parallel=ParallelConfig(workers=1))
+    two = evaluate(lib, ("I",), cfg, progress=False, parallel=ParallelConfig(workers=2))
+    assert _strip(one) == _strip(two)
+    wrong = [r for r in one.tasks if r.paper_concept == "staircase"]
+    assert wrong and all(r.iou is not None and r.iou < 1.0 for r in wrong)  # a real, non-trivial score
+
+
+@pytest.mark.skipif(importlib.util.find_spec("ray") is None, reason="ray (the optional extra) is not installed")
+def test_a_local_ray_gives_the_same_results():
+    items = list(range(6))
+    assert run_all(_draw, items, ParallelConfig(workers=2, backend="ray")) == [_draw(i) for i in items]
+
+
+def test_datasets_are_the_same_files_on_one_and_two_workers(tmp_path):
+    from spg.demos.datasets import write_datasets
+
+    kw = dict(which=("I",), concepts=("tower", "row", "staircase"), render=False, progress=False)
+    a = write_datasets(tmp_path / "a", 3, parallel=ParallelConfig(workers=1), **kw)
+    b = write_datasets(tmp_path / "b", 3, parallel=ParallelConfig(workers=2), **kw)
+    rel_a = [p.relative_to(tmp_path / "a") for p in a["I"]]
+    assert rel_a == [p.relative_to(tmp_path / "b") for p in b["I"]] and len(rel_a) == 9
+    assert all(pa.read_text() == pb.read_text() for pa, pb in zip(a["I"], b["I"]))
+
+
+def test_simulated_corpus_is_the_same_on_one_and_two_workers():
+    from spg.neural.corpus import CorpusConfig
+    from spg.neural.corpus_sim import generate_sim
+
+    cfg = CorpusConfig(n_demos=24, seed=5, source="sim")
+    one = generate_sim(cfg, ParallelConfig(workers=1), chunk=5)
+    two = generate_sim(cfg, ParallelConfig(workers=2), chunk=5)
+    for name in ("frame_positions", "frame_boxes", "placed_box", "step_supported"):
+        assert np.array_equal(getattr(one, name), getattr(two, name), equal_nan=True), name
+    # and the physics really ran: settled positions are not the lattice's to the last digit
+    from spg.neural.corpus_gen import generate_lattice
+
+    lattice = generate_lattice(CorpusConfig(n_demos=24, seed=5))
+    assert not np.array_equal(one.frame_positions, lattice.frame_positions, equal_nan=True)
