@@ -28,6 +28,7 @@ from spg.core.types import (
 from spg.plan.cells import CellSpace
 from spg.plan.interfaces import AnalyticHeadMover, HeadMover
 from spg.plan.macros import MacroTable, Offsets
+from spg.plan.relevance import relevant_macros
 from spg.plan.targets import DemoTargets
 from spg.world.config import WorldConfig
 from spg.world.lattice import Cell
@@ -67,6 +68,7 @@ class ModelLimits:
     head_margin: int = 2
     max_stack: int = 3
     match_threshold: float = 0.5
+    prune_macros: bool = True  # offer only macros whose footprint fits the demo (spg.plan.relevance)
 
 
 def _nested(table: Sequence[tuple[int, Offsets]]) -> bool:
@@ -90,6 +92,10 @@ class AbstractModel:
         self.edge, self.camera, self.n_expected = targets.edge, self.cells.camera, targets.n_expected
         self.mover = head_mover or AnalyticHeadMover(self.edge)
         self.macro_names: tuple[str, ...] = macros.names if macros is not None else ()
+        if macros is not None and limits.prune_macros:
+            self.macro_names = relevant_macros(
+                macros, self.macro_names, self.cells.target_cells, self.n_expected
+            )
         self._sized = {n: macros.sized(n, self.n_expected) for n in self.macro_names} if macros else {}
         self._offsets = {(n, s): o for n, table in self._sized.items() for s, o in table}
         self._prefix = frozenset(n for n, t in self._sized.items() if _nested(t))

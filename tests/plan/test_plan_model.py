@@ -8,6 +8,7 @@ import pytest
 
 from spg.core.types import Direction, KeepAtHead, MakeConcept, MoveHead, Pose, ResetHead, StoreHead
 from spg.plan import AbstractModel, DemoTargets, State
+from spg.plan.abstract_model import ModelLimits
 from spg.world.config import WorldConfig
 from spg.world.geometry import Camera
 
@@ -86,8 +87,10 @@ def test_greedy_size_scores_matched_minus_mismatched(stair):
     assert model.choose_size(s, "tower")[0] == 2
 
 
-def test_equal_footprints_share_one_state(stair):
-    _, model = stair
+def test_equal_footprints_share_one_state(stair, library):
+    demo, _ = stair
+    _, table = library("staircase")
+    model = AbstractModel(DemoTargets.from_demo(demo), table, limits=ModelLimits(prune_macros=False))
     outs = model.macros(model.initial())
     size_one = [o for o in outs if len(o.cells) == 1]
     assert len({id(o.state) for o in size_one}) == 1 and len(size_one) >= 5
@@ -117,3 +120,12 @@ def test_off_lattice_boxes_still_match(make_demo, library):
     model = AbstractModel(DemoTargets.from_demo(jittered), None)
     assert model.cells.target_cells == ((0, 0, 0), (0, 0, 1), (0, 0, 2))
     assert 0.5 < model.keep(model.initial()).reward < 1.0
+
+
+def test_macros_that_cannot_fit_the_demo_are_not_offered(stair, library):
+    demo, pruned = stair
+    _, table = library("staircase")
+    full = AbstractModel(DemoTargets.from_demo(demo), table, limits=ModelLimits(prune_macros=False))
+    # a staircase stands in one vertical plane: rows and towers fit its cells, diagonals and columns do not
+    assert {"row", "tower"} <= set(pruned.macro_names)
+    assert {"diagonal_45", "column"} <= set(full.macro_names) - set(pruned.macro_names)
