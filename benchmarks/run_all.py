@@ -1,4 +1,4 @@
-"""`make bench`: every benchmark in turn (plan search, curriculum, evaluation, neural pre-training)."""
+"""`make bench`: every benchmarks/bench_*.py in turn (plan search first), each with its wall time."""
 
 from __future__ import annotations
 
@@ -8,7 +8,8 @@ import time
 from pathlib import Path
 
 HERE = Path(__file__).parent
-BENCHES = ["bench_plan.py", "bench_curriculum.py", "bench_eval.py", "bench_neural.py"]
+FIRST = ["bench_plan.py", "bench_curriculum.py", "bench_eval.py", "bench_neural.py"]
+BENCHES = FIRST + sorted(p.name for p in HERE.glob("bench_*.py") if p.name not in FIRST)
 
 
 def main() -> None:
