@@ -2,7 +2,10 @@
 
 A macro Make_c(size) earns reward only for blocks it lays on the demonstration's cells. Before a
 search, each concept is probed at small sizes: it is kept when, at one of them, its whole
-footprint fits on the demonstration's target cells for some anchoring. Probing runs the
+footprint fits on the demonstration's target cells for some anchoring (one probe is enough, so
+a demonstration with a wrong or a missing block keeps its macros), and never lays two
+blocks in one cell (a footprint that does is invalid at that size and, footprints growing with
+the size, at the larger ones too). Probing runs the
 concept's program at two sizes instead of at every size up to the demonstration's block count,
 so a library of 1 000 concepts costs about 2 000 small lattice executions per table (cached by
 MacroTable across demonstrations), and the search then only offers the few that fit.
@@ -42,6 +45,8 @@ def relevant_macros(
     for name in names:
         probed = [table.offsets(name, s, max_blocks) for s in probe_sizes if s <= max_blocks]
         multi = [o for o in probed if o and len(o) >= 2]
+        if any(len(set(o)) < len(o) for o in multi):
+            continue
         if not multi or any(fits(o, targets) for o in multi):
             keep.append(name)
     return tuple(keep)
