@@ -256,10 +256,7 @@ def generalize(
             if rejected == 1
             else f"{rejected} programs reproduce the demonstrations but do not"
         )
-        reason = (
-            f"{which} generalise to sizes nobody demonstrated "
-            f"(the best one at {first_report.reason})"
-        )
+        reason = f"{which} generalise to sizes nobody demonstrated (the best one at {first_report.reason})"
         return GeneralizeResult(
             best, tried, valid, False, reason, (), tuple(results[:keep_ranked]), first_report, rejected
         )
