@@ -2,7 +2,7 @@
 
 Two sweeps, each with lattice snapping on and off (`LearnConfig.snap`):
 - uniform: exact lattice demonstrations, every placed box shifted by up to the level (of its
-  size; depth: of the block edge), concepts tower, staircase, pyramid, boundary, two seeds;
+  size; depth: of the block edge), concepts tower, staircase, pyramid, boundary;
 - physics: demonstrations recorded in PyBullet with `--noise jitter=LEVEL` (Gaussian sides),
   tower and staircase, one seed.
 A refused concept counts 0 (a refusal is never a wrong program stored).

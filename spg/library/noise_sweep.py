@@ -68,7 +68,7 @@ class NoiseSweepConfig:
     levels: tuple[float, ...] = (0.0, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4)
     concepts: tuple[str, ...] = ("tower", "staircase", "pyramid", "boundary")
     sizes: tuple[int, ...] = (3, 4, 5)
-    seeds: tuple[int, ...] = (0, 1)
+    seeds: tuple[int, ...] = (0,)
     snap: tuple[bool, ...] = (True, False)
     expansions: int = 2000
     kind: str = "uniform"

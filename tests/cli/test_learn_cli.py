@@ -300,3 +300,7 @@ def test_learn_refuses_a_mislabelled_demo_then_names_it_with_allow_outliers(tmp_
 def test_allow_outliers_must_not_be_negative(tmp_path, spg):
     proc = spg("learn", tmp_path, "--library", tmp_path / "lib.json", "--analytic", "--allow-outliers", "-1")
     assert proc.returncode == 2 and "--allow-outliers" in proc.stderr and "Traceback" not in proc.stderr
+    (tmp_path / "I").mkdir()
+    lib = tmp_path / "lib.json"
+    proc = spg("curriculum", "--data", tmp_path, "--library", lib, "--analytic", "--allow-outliers", "-1")
+    assert proc.returncode == 2 and "--allow-outliers" in proc.stderr and not lib.exists()

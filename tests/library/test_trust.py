@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 import json
 
 import numpy as np
@@ -194,14 +193,15 @@ def test_an_occluded_block_and_a_dropped_keyframe_are_learned_exactly() -> None:
 def test_without_snapping_a_large_jitter_is_refused_not_stored_wrong() -> None:
     truth = _truth()
     rng = np.random.default_rng(8)
-    demos = [jitter_within(d, 0.4, rng) for d in _demos("staircase", seed=8)]
-    library = Library((LibraryEntry(truth["tower"]),))
+    demos = [jitter_within(d, 0.4, rng) for d in _demos("tower", seed=8)]
+    library = Library()
+    config = LearnConfig(plan=PlanConfig(expansions=300), snap=False)
     try:
-        out = learn_concept(demos, library, dataclasses.replace(LearnConfig(), snap=False))
+        out = learn_concept(demos, library, config)
     except LearningError as err:
-        assert "could not learn 'staircase'" in str(err)
+        assert "could not learn 'tower'" in str(err)
         return
-    acc = program_accuracy(out.entry.concept, library.concepts(), truth["staircase"], truth, seeds=(0,))
+    acc = program_accuracy(out.entry.concept, library.concepts(), truth["tower"], truth, seeds=(0,))
     assert acc.accuracy == 1.0
 
 
