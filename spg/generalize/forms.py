@@ -31,16 +31,18 @@ class Loop:
 
 Node = Tok | Loop
 Form = tuple[Node, ...]
+Shape = tuple[object, ...]
+"""The structure of a node without its numbers: (kind, name, field count) or ("loop", omit, body shapes)."""
 
 
-def shape(node: Node) -> tuple:
+def shape(node: Node) -> Shape:
     """The structure of a node without its numbers."""
     if isinstance(node, Tok):
         return (node.kind, node.name, len(node.fields))
     return ("loop", node.omit, tuple(shape(b) for b in node.body))
 
 
-def form_shape(form: Sequence[Node]) -> tuple:
+def form_shape(form: Sequence[Node]) -> tuple[Shape, ...]:
     """The structure of a node sequence."""
     return tuple(shape(n) for n in form)
 
@@ -90,12 +92,12 @@ def library_calls(form: Sequence[Node]) -> int:
     return sum((n.kind == CALL) if isinstance(n, Tok) else library_calls(n.body) for n in form)
 
 
-def _is_shift(s: tuple) -> bool:
+def _is_shift(s: Shape) -> bool:
     """Is this the shape of a shift token?"""
     return s[0] == SHIFT
 
 
-def _places(s: tuple) -> bool:
+def _places(s: Shape) -> bool:
     """Does a node of this shape place blocks (a call, a keep, or a loop)?"""
     return s[0] not in NON_PLACING
 
