@@ -30,3 +30,26 @@ def test_a_small_sweep_learns_at_zero_jitter_and_plots(tmp_path) -> None:
     png = plot_sweep(pts, tmp_path / "sweep.png")
     with Image.open(png) as im:
         assert im.size[0] > 300 and im.size[1] > 200
+
+
+def test_snapping_reads_a_far_depth_error_as_the_supported_cell() -> None:
+    import dataclasses
+
+    from spg.core.types import Scene
+    from spg.demos.snap import snap_box
+    from spg.world.config import WorldConfig
+    from spg.world.geometry import Camera
+
+    truth = paper_concepts()
+    demo = lattice_demo(truth, TaskSpec("tower", (3,), "red", "cube"), np.random.default_rng(3))
+    last = demo.keyframes[-1]
+    top = demo.keyframes[-1].objects.index(max(last.objects, key=lambda o: o.pose.position[2]))
+    obj = last.objects[top]
+    far = dataclasses.replace(obj.box, d=obj.box.d + 0.7 * demo.edge)  # beyond half an edge of depth
+    assert (
+        snap_box(far, Camera(WorldConfig().camera), demo.start_head, demo.edge) != obj.box
+    )  # plain rounding
+    objs = list(last.objects)
+    objs[top] = dataclasses.replace(obj, box=far)
+    noisy = dataclasses.replace(demo, keyframes=demo.keyframes[:-1] + (Scene(tuple(objs)),))
+    assert snap_to_lattice(noisy).keyframes[-1].objects == last.objects
