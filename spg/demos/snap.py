@@ -8,8 +8,9 @@ the median of those back-projected points is snapped (independent jitter in each
 averages out). Blocks are snapped in the order they were placed, each to the nearest cell it
 can physically occupy (free, on the table or on a block already standing), so a depth error
 that would put a block behind its column, floating, is read as the cell on top. Jitter below
-half an edge (in position and depth) therefore disappears before planning and verification. A block is snapped only in the keyframes where it has left its
-initial place (the others are scattered on the table, off the lattice).
+half an edge (in position and depth) therefore disappears before planning and verification.
+A block is snapped only in the keyframes where it has left its initial place (the others are
+scattered on the table, off the lattice).
 """
 
 from __future__ import annotations
