@@ -1,0 +1,173 @@
+"""Which block fills which slot, and where a relational goal stands.
+
+Rule (docs/goal.md, "Matching"): for each candidate placement of the structure,
+1. keep every block that already stands right: in a slot's cell (within a fifth of an edge,
+   turned by a multiple of 90 degrees), with the slot's attributes, on kept blocks or the table;
+2. fill the other slots by a minimum-cost assignment (Hungarian method, scipy): a block that
+   must leave the goal's cells anyway costs 0, a loose block 1, a block borrowed from another
+   structure 10 plus 2 per block stacked on it, so blocks are borrowed only when no free one is left.
+Candidate placements of a relational goal put some slot's cell on a block that fits it; the
+planner plans the best few and keeps the shortest plan. An anchored goal has one placement.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+from scipy.optimize import linear_sum_assignment
+
+from spg.core.errors import CannotBeDoneError
+from spg.core.types import BlockSpec, Direction, Vec3
+from spg.goal.geometry import footprints_overlap
+from spg.goal.types import Goal, Relation, Slot
+
+KEEP_TOLERANCE = 0.2  # edges
+KEEP_YAW_DEG = 10.0
+COST_OCCUPANT, COST_LOOSE, COST_BORROW, COST_PER_ABOVE = 0.0, 1.0, 10.0, 2.0
+_FORBIDDEN = 1e9
+
+
+@dataclass(frozen=True)
+class Placement:
+    """A placement of the goal and its assignment.
+
+    origin: world position (m) of the head's start cell, None when nothing is reused and the
+        structure may rise anywhere. assignment: slot index -> object id. kept: slot indices
+        whose block already stands right. occupants: ids of other blocks in the goal's cells.
+    borrowed: ids taken from another structure.
+    """
+
+    origin: Vec3 | None
+    assignment: tuple[tuple[int, int], ...]
+    kept: tuple[int, ...]
+    occupants: tuple[int, ...]
+    borrowed: tuple[int, ...]
+
+    def target(self, slot: Slot, edge: float) -> Vec3:
+        """World position of a slot's cell (needs an origin)."""
+        assert self.origin is not None
+        o = self.origin
+        return (o[0] + slot.cell[0] * edge, o[1] + slot.cell[1] * edge, o[2] + slot.cell[2] * edge)
+
+
+def _aligned(yaw: float) -> bool:
+    """Turned by a multiple of 90 degrees (a cube then looks the same)."""
+    r = math.degrees(yaw) % 90.0
+    return min(r, 90.0 - r) <= KEEP_YAW_DEG
+
+
+def candidate_origins(blocks: Sequence[BlockSpec], goal: Goal, edge: float) -> list[Vec3]:
+    """Origins that put some slot's cell on an aligned block fitting that slot."""
+    seen: set[tuple[int, int, int]] = set()
+    out: list[Vec3] = []
+    for s in goal.slots:
+        for b in blocks:
+            level = (b.position[2] - edge / 2) / edge
+            if (
+                not s.accepts(b.color, b.shape)
+                or not _aligned(b.yaw)
+                or abs(level - s.cell[2]) > KEEP_TOLERANCE
+            ):
+                continue
+            o = (b.position[0] - s.cell[0] * edge, b.position[1] - s.cell[1] * edge, edge / 2)
+            k = (round(o[0] * 1000), round(o[1] * 1000), 0)
+            if k not in seen:
+                seen.add(k)
+                out.append(o)
+    return out
+
+
+def _height_above(oid: int, relations: set[Relation]) -> int:
+    """How many blocks stand on block `oid` (following 'top' relations)."""
+    on = {r.b: r.a for r in relations if r.direction is Direction.TOP}
+    n, cur = 0, oid
+    while cur in on and n < 1000:
+        cur = on[cur]
+        n += 1
+    return n
+
+
+def place_goal(
+    blocks: Sequence[BlockSpec], goal: Goal, origin: Vec3 | None, relations: set[Relation], edge: float
+) -> Placement:
+    """Keep what stands right at `origin`, assign the rest (see the module docstring).
+
+    relations: the initial scene graph (tells loose blocks from structures).
+    Raises CannotBeDoneError naming the attributes short of blocks (needed vs available).
+    """
+    by_id = {b.id: b for b in blocks}
+    fixed = dict(goal.assignment)
+    for oid in fixed.values():
+        if oid not in by_id:
+            raise CannotBeDoneError(f"the assignment names block {oid}, which is not in the scene")
+    assignment: dict[int, int] = {}
+    kept: list[int] = []
+    occupants: set[int] = set()
+    slots = sorted(goal.slots, key=lambda s: (s.cell[2], s.index))
+    if origin is not None:
+        pos = np.array([b.position for b in blocks], float).reshape(-1, 3)
+        yaws = np.array([b.yaw for b in blocks], float)
+        kept_cells: set[tuple[int, int, int]] = set()
+        for s in slots:
+            t = np.array(Placement(origin, (), (), (), ()).target(s, edge))
+            for b in blocks:
+                close = np.max(np.abs(np.array(b.position) - t)) <= KEEP_TOLERANCE * edge
+                wanted = fixed.get(s.index, b.id) == b.id and b.id not in assignment.values()
+                below_ok = s.cell[2] == 0 or (s.cell[0], s.cell[1], s.cell[2] - 1) in kept_cells
+                if close and wanted and s.accepts(b.color, b.shape) and _aligned(b.yaw) and below_ok:
+                    assignment[s.index] = b.id
+                    kept.append(s.index)
+                    kept_cells.add(s.cell)
+                    break
+            hits = footprints_overlap(t, 0.0, pos, yaws, edge)
+            occupants.update(blocks[int(i)].id for i in np.flatnonzero(hits))
+        occupants -= set(assignment.values())
+    for slot_index, oid in fixed.items():
+        assignment.setdefault(slot_index, oid)
+    loose = {b.id for b in blocks} - {r.a for r in relations} - {r.b for r in relations}
+    todo = [s for s in goal.slots if s.index not in assignment]
+    pool = [b for b in blocks if b.id not in assignment.values()]
+    borrowed: list[int] = []
+    if todo:
+        cost = np.full((len(todo), len(pool)), _FORBIDDEN)
+        for j, b in enumerate(pool):
+            if b.id in occupants:
+                c = COST_OCCUPANT
+            elif b.id in loose:
+                c = COST_LOOSE
+            else:
+                c = COST_BORROW + COST_PER_ABOVE * _height_above(b.id, relations)
+            for i, s in enumerate(todo):
+                if s.accepts(b.color, b.shape):
+                    cost[i, j] = c
+        rows, cols = linear_sum_assignment(cost) if len(pool) else (np.zeros(0, int), np.zeros(0, int))
+        done = {int(r): int(c) for r, c in zip(rows, cols) if cost[r, c] < _FORBIDDEN}
+        if len(done) < len(todo):
+            raise CannotBeDoneError(_shortage(goal, blocks, assignment))
+        for i, j in done.items():
+            oid = pool[j].id
+            assignment[todo[i].index] = oid
+            if oid not in loose and oid not in occupants:
+                borrowed.append(oid)
+    return Placement(
+        origin,
+        tuple(sorted(assignment.items())),
+        tuple(sorted(kept)),
+        tuple(sorted(occupants)),
+        tuple(sorted(borrowed)),
+    )
+
+
+def _shortage(goal: Goal, blocks: Sequence[BlockSpec], assigned: dict[int, int]) -> str:
+    """'not enough blocks: 4 red cube needed, 3 available' for the first kind that runs short."""
+    need = Counter(s.wanted for s in goal.slots)
+    for wanted, n in need.items():
+        proto = next(s for s in goal.slots if s.wanted == wanted)
+        have = sum(1 for b in blocks if proto.accepts(b.color, b.shape))
+        if have < n:
+            return f"not enough blocks: {n} {wanted} needed, {have} available"
+    return f"not enough blocks: {len(goal.slots)} needed for {goal.description or 'the goal'}"
