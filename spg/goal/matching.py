@@ -24,9 +24,10 @@ from spg.core.errors import CannotBeDoneError
 from spg.core.types import BlockSpec, Direction, Vec3
 from spg.goal.geometry import footprints_overlap
 from spg.goal.types import Goal, Relation, Slot
+from spg.world.config import WorldConfig
 
 KEEP_TOLERANCE = 0.2  # edges
-KEEP_YAW_DEG = 10.0
+KEEP_YAW_DEG = 3.0  # more and its corners reach into the neighbouring cells (is-clear fails there)
 COST_OCCUPANT, COST_LOOSE, COST_BORROW, COST_PER_ABOVE = 0.0, 1.0, 10.0, 2.0
 _FORBIDDEN = 1e9
 
@@ -37,8 +38,12 @@ class Placement:
 
     origin: world position (m) of the head's start cell, None when nothing is reused and the
         structure may rise anywhere. assignment: slot index -> object id. kept: slot indices
-        whose block already stands right. occupants: ids of other blocks in the goal's cells.
-    borrowed: ids taken from another structure.
+        whose block already stands right. occupants: ids of other blocks in the goal's cells or
+        right above its columns. borrowed: ids taken from another structure.
+    clear_cells: the cells right above the goal's columns (m): they must end up empty, so that
+        the finished structure is not part of another one. in_cells: the occupants inside the
+        goal's own cells (wrong blocks of the structure being repaired).
+    pinned: the first slot is pinned to its cell (a free site chosen for a structure built anew).
     """
 
     origin: Vec3 | None
@@ -46,6 +51,9 @@ class Placement:
     kept: tuple[int, ...]
     occupants: tuple[int, ...]
     borrowed: tuple[int, ...]
+    clear_cells: tuple[Vec3, ...] = ()
+    in_cells: tuple[int, ...] = ()
+    pinned: bool = False
 
     def target(self, slot: Slot, edge: float) -> Vec3:
         """World position of a slot's cell (needs an origin)."""
@@ -81,6 +89,40 @@ def candidate_origins(blocks: Sequence[BlockSpec], goal: Goal, edge: float) -> l
     return out
 
 
+SITE_GAP = 1.6  # edges: a free site keeps every cell this far (centre to centre) from every block
+
+
+def free_origin(blocks: Sequence[BlockSpec], goal: Goal, world: WorldConfig) -> Vec3 | None:
+    """A site for a structure built anew: every cell on the table, clear of every block.
+
+    Among the sites of a half-edge grid, the one nearest the blocks that fit the slots; None
+    when the table has no such room.
+    """
+    e = world.edge
+    cells = np.array([s.cell for s in goal.slots], float) * e
+    lo, hi = cells.min(axis=0), cells.max(axis=0)
+    hx, hy = world.table_half_x - e, world.table_half_y - e
+    xs = np.arange(-hx - lo[0], hx - hi[0] + 1e-9, e / 2)
+    ys = np.arange(-hy - lo[1], hy - hi[1] + 1e-9, e / 2)
+    if len(xs) == 0 or len(ys) == 0:
+        return None
+    gx, gy = np.meshgrid(xs, ys, indexing="ij")
+    sites = np.stack([gx.ravel(), gy.ravel()], axis=1)
+    ok = np.ones(len(sites), bool)
+    pos = np.array([b.position for b in blocks], float).reshape(-1, 3)
+    for c in cells:
+        if len(pos):
+            d = np.linalg.norm(sites[:, None, :] + c[None, None, :2] - pos[None, :, :2], axis=2)
+            ok &= d.min(axis=1) >= SITE_GAP * e
+    if not ok.any():
+        return None
+    fits = [b.position for b in blocks if any(s.accepts(b.color, b.shape) for s in goal.slots)]
+    centre = np.mean(np.array(fits)[:, :2], axis=0) if fits else np.zeros(2)
+    good = sites[ok]
+    best = good[np.argmin(np.linalg.norm(good - centre, axis=1))]
+    return (float(best[0]), float(best[1]), e / 2)
+
+
 def _height_above(oid: int, relations: set[Relation]) -> int:
     """How many blocks stand on block `oid` (following 'top' relations)."""
     on = {r.b: r.a for r in relations if r.direction is Direction.TOP}
@@ -91,8 +133,23 @@ def _height_above(oid: int, relations: set[Relation]) -> int:
     return n
 
 
+def fits_table(goal: Goal, origin: Vec3, world: WorldConfig) -> bool:
+    """Every cell of the goal at this origin lies on the table."""
+    e = world.edge
+    for s in goal.slots:
+        x, y = origin[0] + s.cell[0] * e, origin[1] + s.cell[1] * e
+        if abs(x) > world.table_half_x - e / 2 or abs(y) > world.table_half_y - e / 2:
+            return False
+    return True
+
+
 def place_goal(
-    blocks: Sequence[BlockSpec], goal: Goal, origin: Vec3 | None, relations: set[Relation], edge: float
+    blocks: Sequence[BlockSpec],
+    goal: Goal,
+    origin: Vec3 | None,
+    relations: set[Relation],
+    edge: float,
+    pinned: bool = False,
 ) -> Placement:
     """Keep what stands right at `origin`, assign the rest (see the module docstring).
 
@@ -107,6 +164,8 @@ def place_goal(
     assignment: dict[int, int] = {}
     kept: list[int] = []
     occupants: set[int] = set()
+    in_cells: set[int] = set()
+    clear_cells: list[Vec3] = []
     slots = sorted(goal.slots, key=lambda s: (s.cell[2], s.index))
     if origin is not None:
         pos = np.array([b.position for b in blocks], float).reshape(-1, 3)
@@ -125,6 +184,14 @@ def place_goal(
                     break
             hits = footprints_overlap(t, 0.0, pos, yaws, edge)
             occupants.update(blocks[int(i)].id for i in np.flatnonzero(hits))
+        in_cells = occupants - set(assignment.values())
+        cells = {s.cell for s in goal.slots}
+        for x, y, z in cells:
+            if (x, y, z + 1) not in cells:
+                c = Placement(origin, (), (), (), ()).target(Slot(-1, (x, y, z + 1)), edge)
+                clear_cells.append(c)
+                hits = footprints_overlap(np.array(c), 0.0, pos, yaws, edge)
+                occupants.update(blocks[int(i)].id for i in np.flatnonzero(hits))
         occupants -= set(assignment.values())
     for slot_index, oid in fixed.items():
         assignment.setdefault(slot_index, oid)
@@ -159,6 +226,9 @@ def place_goal(
         tuple(sorted(kept)),
         tuple(sorted(occupants)),
         tuple(sorted(borrowed)),
+        tuple(clear_cells),
+        tuple(sorted(in_cells)),
+        pinned,
     )
 
 

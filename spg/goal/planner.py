@@ -4,10 +4,13 @@
 2. Candidate placements and the slot assignment (`matching`): reuse what already stands right.
 3. Goal relations: the scene graph of the expected final scene over the assigned blocks; an
    anchored goal also pins its first slot to the anchor cell.
+   A structure built anew (nothing to reuse) goes to a free site of the table
+   (`matching.free_origin`), its first slot pinned there.
 4. The relevant-object set O' = closure under Related of the assigned blocks and the blocks in
    the goal's cells; nothing else ever moves.
 5. A* over scene graphs (`search`); the shortest plan over the candidate placements wins
-   (ties: more blocks reused, fewer borrowed).
+   — but blocks of another structure are used or moved only when no plan does without
+   (`borrowed_blocks`); ties go to the placement reusing more blocks.
 """
 
 from __future__ import annotations
@@ -20,7 +23,7 @@ import numpy as np
 from spg.core.errors import CannotBeDoneError
 from spg.core.types import BlockSpec, Vec3
 from spg.goal.grounding import Grounding, make_grounding
-from spg.goal.matching import Placement, candidate_origins, place_goal
+from spg.goal.matching import Placement, candidate_origins, fits_table, free_origin, place_goal
 from spg.goal.scene_graph import related_closure, scene_graph
 from spg.goal.search import Problem, SearchResult, search
 from spg.goal.types import Goal, GoalConfig, GoalPlan, PlannedMove, Relation
@@ -48,6 +51,65 @@ def _park_pool(grounding: Grounding, config: GoalConfig) -> np.ndarray:
     return pool[grounding.on_table(pool)]
 
 
+def _structures(scene_blocks: Sequence[BlockSpec], config: GoalConfig) -> list[set[int]]:
+    """The structures of the scene as it is: connected parts of its scene graph (2 blocks or more)."""
+    e = config.world.edge
+    ids = [b.id for b in scene_blocks]
+    pos = np.array([b.position for b in scene_blocks], float).reshape(-1, 3)
+    yaws = np.array([b.yaw for b in scene_blocks], float)
+    rels = scene_graph(ids, pos, yaws, Camera(config.world.camera), e, config.iou_threshold)
+    left = {r.a for r in rels} | {r.b for r in rels}
+    out = []
+    while left:
+        part = related_closure({left.pop()}, rels)
+        left -= part
+        out.append(part)
+    return out
+
+
+def borrowed_blocks(placement: Placement, moved: set[int], structures: list[set[int]]) -> set[int]:
+    """Blocks of other structures the plan uses or moves.
+
+    A structure is the goal's own when it holds a kept block and nothing but kept blocks and wrong
+    blocks inside the goal's cells (a structure being repaired); every other one is another's.
+    """
+    slot_blocks = {oid for _s, oid in placement.assignment}
+    kept = {oid for s, oid in placement.assignment if s in placement.kept}
+    own_ok = kept | set(placement.in_cells)
+    out: set[int] = set()
+    for part in structures:
+        if part & kept and part <= own_ok:
+            continue
+        out |= part & (slot_blocks | moved)
+    return out
+
+
+def search_problems(
+    scene_blocks: Sequence[BlockSpec], goal: Goal, config: GoalConfig, grounding: Grounding
+) -> list[tuple[Placement, Problem]]:
+    """The candidate placements of the goal, best first, each with its search problem."""
+    world, e = config.world, config.world.edge
+    camera = Camera(world.camera)
+    blocks = list(scene_blocks)
+    ids = tuple(b.id for b in blocks)
+    pos = np.array([b.position for b in blocks], float).reshape(-1, 3)
+    yaws = np.array([b.yaw for b in blocks], float)
+    rels0 = scene_graph(ids, pos, yaws, camera, e, config.iou_threshold)
+    if goal.anchor is not None:
+        placements = [place_goal(blocks, goal, (goal.anchor[0], goal.anchor[1], e / 2), rels0, e)]
+    else:
+        origins = [o for o in candidate_origins(blocks, goal, e) if fits_table(goal, o, world)]
+        placements = [place_goal(blocks, goal, o, rels0, e) for o in origins]
+        placements.sort(key=lambda p: (-len(p.kept), len(p.occupants), len(p.borrowed)))
+        placements = [p for p in placements if p.kept][: config.max_placements]
+        site = free_origin(blocks, goal, world)
+        placements.append(place_goal(blocks, goal, site, rels0, e, pinned=site is not None))
+    pool = _park_pool(grounding, config)
+    return [
+        (p, _problem(ids, pos, yaws, goal, p, rels0, config, camera, grounding, pool)) for p in placements
+    ]
+
+
 def plan_to_goal(
     scene_blocks: Sequence[BlockSpec],
     goal: Goal,
@@ -62,43 +124,33 @@ def plan_to_goal(
     Raises CannotBeDoneError (exit 4) when blocks are short or no plan exists.
     """
     t0 = time.perf_counter()
-    world, e = config.world, config.world.edge
-    grounding = grounding or make_grounding(config.grounding, world, config.neural_dir)
-    camera = Camera(world.camera)
-    blocks = list(scene_blocks)
-    ids = tuple(b.id for b in blocks)
-    pos = np.array([b.position for b in blocks], float).reshape(-1, 3)
-    yaws = np.array([b.yaw for b in blocks], float)
-    rels0 = scene_graph(ids, pos, yaws, camera, e, config.iou_threshold)
-    if goal.anchor is not None:
-        origins: list[Vec3 | None] = [(goal.anchor[0], goal.anchor[1], e / 2)]
-    else:
-        origins = list(candidate_origins(blocks, goal, e))
-    placements = [place_goal(blocks, goal, o, rels0, e) for o in origins]
-    if goal.anchor is None:
-        placements.sort(key=lambda p: (-len(p.kept), len(p.occupants), len(p.borrowed)))
-        placements = [p for p in placements if p.kept][: config.max_placements]
-        placements.append(place_goal(blocks, goal, None, rels0, e))
-    pool = _park_pool(grounding, config)
-    best: tuple[tuple[int, int, int], Placement, SearchResult, Problem] | None = None
+    e = config.world.edge
+    grounding = grounding or make_grounding(config.grounding, config.world, config.neural_dir)
+    best: tuple[tuple[int, int, int, int], Placement, SearchResult, Problem] | None = None
     expansions, error = 0, ""
-    for placement in placements:
-        if best is not None and best[0][0] <= len(goal.slots) - len(placement.kept):
-            continue  # every slot not yet filled needs a move: this placement cannot do better
-        problem = _problem(ids, pos, yaws, goal, placement, rels0, config, camera, grounding, pool)
+    problems = search_problems(scene_blocks, goal, config, grounding)
+    structures = _structures(scene_blocks, config)
+    for placement, problem in problems:
+        if (
+            best is not None
+            and best[0][0] == 0
+            and best[0][1] < len(goal.slots) - max(len(placement.kept), 1)
+        ):
+            continue  # every slot not yet filled (but one, if none is) needs a move: cannot do better
         try:
             result = search(problem, config.heuristic, config.greedy_pruning, config.max_expansions)
         except CannotBeDoneError as err:
             error = str(err)
             continue
         expansions += result.expansions
-        score = (len(result.steps), -len(placement.kept), len(placement.borrowed))
+        borrowed = len(borrowed_blocks(placement, {st.object_id for st in result.steps}, structures))
+        score = (borrowed, len(result.steps), -len(placement.kept), 0)
         if best is None or score < best[0]:
             best = (score, placement, result, problem)
     if best is None:
         raise CannotBeDoneError(f"{goal.description or 'goal'}: {error}")
     _score, placement, result, problem = best
-    attrs = {b.id: (b.color, b.shape) for b in blocks}
+    attrs = {b.id: (b.color, b.shape) for b in scene_blocks}
     moves = tuple(
         PlannedMove(
             s.object_id, s.source, s.target, s.kind, s.direction, s.reference, step_words(s, attrs, e)
@@ -118,7 +170,10 @@ def plan_to_goal(
         expansions=expansions,
         seconds=time.perf_counter() - t0,
         heuristic=config.heuristic,
-        notes=tuple(f"borrowed block {b} from another structure" for b in placement.borrowed),
+        notes=tuple(
+            f"borrowed block {b} from another structure"
+            for b in sorted(borrowed_blocks(placement, moved, structures))
+        ),
     )
 
 
@@ -139,7 +194,7 @@ def _problem(
     slot_of = dict(placement.assignment)
     assigned = set(slot_of.values())
     pins: tuple[tuple[int, Vec3], ...] = ()
-    if goal.anchor is not None:
+    if goal.anchor is not None or placement.pinned:
         first = goal.slots[0]
         pins = ((slot_of[first.index], placement.target(first, e)),)
     relevant = related_closure(assigned | set(placement.occupants), rels0)
@@ -162,4 +217,10 @@ def _problem(
         threshold=config.iou_threshold,
         grounding=grounding,
         park_pool=pool,
+        clear_cells=np.array(placement.clear_cells, float).reshape(-1, 3),
+        targets=(
+            {slot_of[s.index]: placement.target(s, e) for s in goal.slots}
+            if placement.origin is not None
+            else {}
+        ),
     )

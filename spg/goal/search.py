@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import heapq
 import itertools
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Callable
 
 import numpy as np
@@ -53,6 +53,9 @@ class Problem:
     goal_objects: the blocks filling slots. reserved (m, 3): cells place-random keeps away from.
     edge: block edge (m). camera: for the boxes. threshold: relation IoU threshold.
     grounding: on-table check and place-random samples. park_pool (k, 3): candidate free spots.
+    clear_cells (c, 3): cells that must end up empty (above the goal's columns).
+    targets: goal block -> its cell (m) when the placement is known (kept blocks, a pin): moves then
+        put a block into its own cell next to a block already in place; empty = fully relational.
     """
 
     ids: tuple[int, ...]
@@ -68,6 +71,8 @@ class Problem:
     threshold: float
     grounding: Grounding
     park_pool: np.ndarray
+    clear_cells: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    targets: dict[int, Vec3] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -99,7 +104,7 @@ class _Node:
         self.g: int = g
         self.parent: _Node | None = parent
         self.step: Step | None = step
-        self.key: tuple[int, ...] = key
+        self.key: bytes = key
 
 
 def _vec(p: np.ndarray) -> Vec3:
@@ -121,6 +126,21 @@ class _Search:
         self.e = problem.edge
         self._box_cache: dict[tuple[int, int, int], tuple[np.ndarray, np.ndarray]] = {}
         self._table_cache: dict[tuple[int, int, int], bool] = {}
+        self._below: dict[int, int] = {}
+        self._links: dict[int, tuple[Vec3, list[tuple[Direction, int]]]] = {}
+        needed = [np.asarray(t) for t in problem.targets.values()] + list(problem.clear_cells)
+        self._needed = np.array(needed, float).reshape(-1, 3)
+        at_cell = {self._rkey(np.asarray(t)): oid for oid, t in problem.targets.items()}
+        for oid, t in problem.targets.items():
+            under = at_cell.get(self._rkey(np.asarray(t) - np.array([0.0, 0.0, self.e])))
+            if under is not None:
+                self._below[oid] = under
+            links = [(r.direction, r.b) for r in problem.goal if r.a == oid]
+            links += [
+                (_OPPOSITE[r.direction], r.a) for r in problem.goal if r.b == oid and r.direction in _OPPOSITE
+            ]
+            links.sort(key=lambda x: x[0] is not Direction.TOP)  # rest on the block below first
+            self._links[oid] = (t, links)
         pool, res = problem.park_pool, problem.reserved
         self._pool_ok = np.ones(len(pool), bool)
         if len(pool) and len(res):
@@ -147,8 +167,8 @@ class _Search:
             hit = self._table_cache[k] = bool(self.p.grounding.on_table(p[None])[0])
         return hit
 
-    def key_of(self, pos: np.ndarray) -> tuple[int, ...]:
-        return tuple(int(v) for v in np.round(pos[self.movable] * 1e4).ravel())
+    def key_of(self, pos: np.ndarray) -> bytes:
+        return np.round(pos[self.movable] * 1e4).astype(np.int64).tobytes()
 
     # ----- nodes -----
     def root(self) -> _Node:
@@ -188,17 +208,26 @@ class _Search:
 
     def unmet_pins(self, pos: np.ndarray) -> list[tuple[int, Vec3]]:
         lim = 0.25 * self.e
-        return [
-            (oid, at)
-            for oid, at in self.p.pins
-            if float(np.max(np.abs(pos[self.index[oid]] - np.asarray(at)))) > lim
-        ]
+        out = []
+        for oid, at in self.p.pins:
+            p = pos[self.index[oid]]
+            if max(abs(p[0] - at[0]), abs(p[1] - at[1]), abs(p[2] - at[2])) > lim:
+                out.append((oid, at))
+        return out
+
+    def cluttered(self, pos: np.ndarray) -> set[int]:
+        """Ids of blocks standing in a cell that must end up empty."""
+        out: set[int] = set()
+        for c in self.p.clear_cells:
+            near = np.flatnonzero(np.max(np.abs(pos - c), axis=1) < 0.5 * self.e)
+            out.update(self.p.ids[int(i)] for i in near)
+        return out
 
     def h_missing(self, rels: frozenset[Relation], pos: np.ndarray) -> int:
-        return len(self.missing(rels)) + len(self.unmet_pins(pos))
+        return len(self.missing(rels)) + len(self.unmet_pins(pos)) + len(self.cluttered(pos))
 
     def h_matching(self, rels: frozenset[Relation], pos: np.ndarray) -> int:
-        forced = {oid for oid, _ in self.unmet_pins(pos)}
+        forced = {oid for oid, _ in self.unmet_pins(pos)} | self.cluttered(pos)
         used = set(forced)
         matched = 0
         for r in sorted(self.missing(rels)):
@@ -227,6 +256,8 @@ class _Search:
 
     def settled(self, node: _Node, oid: int, memo: dict[int, bool]) -> bool:
         """A goal block whose goal relations (and pin) hold, standing on settled blocks."""
+        if self.p.targets:
+            return self.in_place(node, oid, memo)
         if oid in memo:
             return memo[oid]
         memo[oid] = False
@@ -260,8 +291,7 @@ class _Search:
 
     # ----- successors -----
     def successors(self, node: _Node) -> list[_Node]:
-        e, ids = self.e, self.p.ids
-        movable_ids = self.p.movable
+        ids = self.p.ids
         clear: dict[int, bool] = {}
 
         def is_clear(row: int) -> bool:
@@ -269,21 +299,7 @@ class _Search:
                 clear[row] = self.clear_on_top(node, row)
             return clear[row]
 
-        proposals: list[tuple[int, np.ndarray, Step]] = []
-        for r in sorted(self.missing(node.rels)):
-            step = np.array(r.direction.unit, float) * e
-            ia, ib = self.index[r.a], self.index[r.b]
-            if r.a in movable_ids:
-                t = node.pos[ib] + step
-                proposals.append((ia, t, Step(r.a, _vec(node.pos[ia]), _vec(t), "move", r.direction, r.b)))
-            if r.b in movable_ids and r.direction in _OPPOSITE:
-                t = node.pos[ia] - step
-                d = _OPPOSITE[r.direction]
-                proposals.append((ib, t, Step(r.b, _vec(node.pos[ib]), _vec(t), "move", d, r.a)))
-        for oid, at in self.unmet_pins(node.pos):
-            if oid in movable_ids:
-                i = self.index[oid]
-                proposals.append((i, np.asarray(at, float), Step(oid, _vec(node.pos[i]), at, "place-at")))
+        proposals = self.placed_proposals(node) if self.p.targets else self.relational_proposals(node)
         h_now = self.h_missing(node.rels, node.pos)
         out: list[_Node] = []
         seen: set[tuple[int, tuple[int, int, int]]] = set()
@@ -304,13 +320,79 @@ class _Search:
         d2 = self.park_distances(node)
         for a in self.movable:
             oid = ids[a]
-            if not is_clear(a) or self.settled(node, oid, memo):
+            if not is_clear(a) or self.settled(node, oid, memo) or not self.may_park(node, a):
                 continue
             spot = self.park_spot(d2, a)
             if spot is None:
                 continue
             out.append(self.child(node, a, spot, Step(oid, _vec(node.pos[a]), _vec(spot), "place-random")))
         return out
+
+    def may_park(self, node: _Node, a: int) -> bool:
+        """place-random is worth trying: fully relational, or the block is in the way or stacked.
+
+        With known cells, a block on the table outside every goal cell and every cell to clear
+        is in nobody's way: parking it changes nothing the goal needs.
+        """
+        if not self.p.targets:
+            return True
+        p = node.pos[a]
+        if p[2] > 0.75 * self.e:
+            return True
+        return bool(
+            (np.max(np.abs(self._needed - p), axis=1) < 1.21 * self.e).any()
+        )  # a turned cube reaches 1.21 e
+
+    def in_place(self, node: _Node, oid: int, memo: dict[int, bool]) -> bool:
+        """A block at its target cell, on blocks at theirs (or on the table)."""
+        if oid in memo:
+            return memo[oid]
+        t = self.p.targets.get(oid)
+        p = node.pos[self.index[oid]]
+        ok = t is not None and max(abs(p[0] - t[0]), abs(p[1] - t[1]), abs(p[2] - t[2])) <= 0.25 * self.e
+        below = self._below.get(oid)
+        if ok and below is not None:
+            ok = self.in_place(node, below, memo)
+        memo[oid] = ok
+        return ok
+
+    def placed_proposals(self, node: _Node) -> list[tuple[int, np.ndarray, Step]]:
+        """move(rel, a, b) putting a goal block into its cell next to a block already in place."""
+        out: list[tuple[int, np.ndarray, Step]] = []
+        memo: dict[int, bool] = {}
+        pinned = {oid for oid, _ in self.p.pins}
+        for oid, (t, links) in self._links.items():
+            if oid not in self.p.movable or self.in_place(node, oid, memo):
+                continue
+            i = self.index[oid]
+            if oid in pinned:
+                out.append((i, np.asarray(t), Step(oid, _vec(node.pos[i]), t, "place-at")))
+                continue
+            for d, ref in links:
+                if self.in_place(node, ref, memo):
+                    out.append((i, np.asarray(t), Step(oid, _vec(node.pos[i]), t, "move", d, ref)))
+                    break
+        return out
+
+    def relational_proposals(self, node: _Node) -> list[tuple[int, np.ndarray, Step]]:
+        """move(rel, a, b) creating a missing goal relation, wherever b stands; place-at for pins."""
+        e, movable_ids = self.e, self.p.movable
+        proposals: list[tuple[int, np.ndarray, Step]] = []
+        for r in sorted(self.missing(node.rels)):
+            step = np.array(r.direction.unit, float) * e
+            ia, ib = self.index[r.a], self.index[r.b]
+            if r.a in movable_ids:
+                t = node.pos[ib] + step
+                proposals.append((ia, t, Step(r.a, _vec(node.pos[ia]), _vec(t), "move", r.direction, r.b)))
+            if r.b in movable_ids and r.direction in _OPPOSITE:
+                t = node.pos[ia] - step
+                d = _OPPOSITE[r.direction]
+                proposals.append((ib, t, Step(r.b, _vec(node.pos[ib]), _vec(t), "move", d, r.a)))
+        for oid, at in self.unmet_pins(node.pos):
+            if oid in movable_ids:
+                i = self.index[oid]
+                proposals.append((i, np.asarray(at, float), Step(oid, _vec(node.pos[i]), at, "place-at")))
+        return proposals
 
 
 def search(
@@ -332,7 +414,7 @@ def search(
     frontier: list[tuple[int, int, int, _Node]] = []
     h0 = s.h_fn(root.rels, root.pos)
     heapq.heappush(frontier, (h0, h0, next(counter), root))
-    best: dict[tuple[int, ...], int] = {root.key: 0}
+    best: dict[bytes, int] = {root.key: 0}
     expansions = 0
     while frontier:
         _f, _h, _c, node = heapq.heappop(frontier)
@@ -359,3 +441,35 @@ def search(
 
 
 HEURISTICS: tuple[str, ...] = ("missing-relations", "admissible")
+
+
+def breadth_first(problem: Problem, max_depth: int = 6, max_nodes: int = 200_000) -> SearchResult | None:
+    """Exhaustive breadth-first search over the same actions, no heuristic, no pruning.
+
+    The reference the planner's plan lengths are checked against on small cases: the first goal
+    state found is a shortest plan over the action space. None when none exists within `max_depth`.
+    """
+    s = _Search(problem, "missing-relations", greedy_pruning=False)
+    layer = [s.root()]
+    seen = {layer[0].key}
+    nodes = 0
+    for _depth in range(max_depth + 1):
+        nxt: list[_Node] = []
+        for node in layer:
+            if s.h_missing(node.rels, node.pos) == 0:
+                steps: list[Step] = []
+                cur: _Node | None = node
+                while cur is not None and cur.step is not None:
+                    steps.append(cur.step)
+                    cur = cur.parent
+                return SearchResult(tuple(reversed(steps)), nodes)
+        for node in layer:
+            nodes += 1
+            if nodes > max_nodes:
+                return None
+            for kid in s.successors(node):
+                if kid.key not in seen:
+                    seen.add(kid.key)
+                    nxt.append(kid)
+        layer = nxt
+    return None
