@@ -203,14 +203,14 @@ def place_goal(
         cost = np.full((len(todo), len(pool)), _FORBIDDEN)
         for j, b in enumerate(pool):
             if b.id in occupants:
-                c = COST_OCCUPANT
+                price = COST_OCCUPANT
             elif b.id in loose:
-                c = COST_LOOSE
+                price = COST_LOOSE
             else:
-                c = COST_BORROW + COST_PER_ABOVE * _height_above(b.id, relations)
+                price = COST_BORROW + COST_PER_ABOVE * _height_above(b.id, relations)
             for i, s in enumerate(todo):
                 if s.accepts(b.color, b.shape):
-                    cost[i, j] = c
+                    cost[i, j] = price
         rows, cols = linear_sum_assignment(cost) if len(pool) else (np.zeros(0, int), np.zeros(0, int))
         done = {int(r): int(c) for r, c in zip(rows, cols) if cost[r, c] < _FORBIDDEN}
         if len(done) < len(todo):

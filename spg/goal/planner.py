@@ -51,7 +51,7 @@ def _park_pool(grounding: Grounding, config: GoalConfig) -> np.ndarray:
     return pool[grounding.on_table(pool)]
 
 
-def _structures(scene_blocks: Sequence[BlockSpec], config: GoalConfig) -> list[set[int]]:
+def structures_of(scene_blocks: Sequence[BlockSpec], config: GoalConfig) -> list[set[int]]:
     """The structures of the scene as it is: connected parts of its scene graph (2 blocks or more)."""
     e = config.world.edge
     ids = [b.id for b in scene_blocks]
@@ -129,7 +129,7 @@ def plan_to_goal(
     best: tuple[tuple[int, int, int, int], Placement, SearchResult, Problem] | None = None
     expansions, error = 0, ""
     problems = search_problems(scene_blocks, goal, config, grounding)
-    structures = _structures(scene_blocks, config)
+    structures = structures_of(scene_blocks, config)
     for placement, problem in problems:
         if (
             best is not None
