@@ -44,6 +44,7 @@ class Placement:
         the finished structure is not part of another one. in_cells: the occupants inside the
         goal's own cells (wrong blocks of the structure being repaired).
     pinned: the first slot is pinned to its cell (a free site chosen for a structure built anew).
+    toppers: the occupants of the clear cells (blocks stacked on the structure's columns).
     """
 
     origin: Vec3 | None
@@ -54,6 +55,7 @@ class Placement:
     clear_cells: tuple[Vec3, ...] = ()
     in_cells: tuple[int, ...] = ()
     pinned: bool = False
+    toppers: tuple[int, ...] = ()
 
     def target(self, slot: Slot, edge: float) -> Vec3:
         """World position of a slot's cell (needs an origin)."""
@@ -165,6 +167,7 @@ def place_goal(
     kept: list[int] = []
     occupants: set[int] = set()
     in_cells: set[int] = set()
+    toppers: set[int] = set()
     clear_cells: list[Vec3] = []
     slots = sorted(goal.slots, key=lambda s: (s.cell[2], s.index))
     if origin is not None:
@@ -193,6 +196,7 @@ def place_goal(
                 hits = footprints_overlap(np.array(c), 0.0, pos, yaws, edge)
                 occupants.update(blocks[int(i)].id for i in np.flatnonzero(hits))
         occupants -= set(assignment.values())
+        toppers = occupants - in_cells
     for slot_index, oid in fixed.items():
         assignment.setdefault(slot_index, oid)
     loose = {b.id for b in blocks} - {r.a for r in relations} - {r.b for r in relations}
@@ -229,6 +233,7 @@ def place_goal(
         tuple(clear_cells),
         tuple(sorted(in_cells)),
         pinned,
+        tuple(sorted(toppers)),
     )
 
 

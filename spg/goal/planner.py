@@ -70,15 +70,17 @@ def structures_of(scene_blocks: Sequence[BlockSpec], config: GoalConfig) -> list
 def borrowed_blocks(placement: Placement, moved: set[int], structures: list[set[int]]) -> set[int]:
     """Blocks of other structures the plan uses or moves.
 
-    A structure is the goal's own when it holds a kept block and nothing but kept blocks and wrong
-    blocks inside the goal's cells (a structure being repaired); every other one is another's.
+    A structure is the goal's own (being repaired) when it lies within the goal's cells and the
+    cells right above them, and more of its blocks stand right than sit on top; every other
+    structure is another's.
     """
     slot_blocks = {oid for _s, oid in placement.assignment}
     kept = {oid for s, oid in placement.assignment if s in placement.kept}
-    own_ok = kept | set(placement.in_cells)
+    toppers = set(placement.toppers)
+    own_ok = kept | set(placement.in_cells) | toppers
     out: set[int] = set()
     for part in structures:
-        if part & kept and part <= own_ok:
+        if part <= own_ok and len(part & kept) > len(part & toppers):
             continue
         out |= part & (slot_blocks | moved)
     return out
