@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -15,6 +16,7 @@ from spg.agent.result import result_json
 from spg.agent.scene_gen import random_scene
 from spg.core.errors import BadInputError, CannotBeDoneError, UnknownConceptError
 from spg.core.types import BlockSpec, Vec3
+from spg.goal.agent_bridge import goal_executor, scene_matters
 from spg.lang import ConceptDef
 from spg.world.config import WorldConfig
 from spg.world.scenes import SceneError
@@ -103,9 +105,23 @@ def do_instruction(
     if surroundings is None:
         surroundings = surroundings_for(reading, concepts, seed)
     world = surroundings.world
-    grounding = ground(reading, concepts, surroundings.blocks, world, at, surroundings.start)
+    planning = executor == "teleport" and scene_matters(reading.filter_kind, surroundings.blocks, world)
+    try:
+        grounding = ground(reading, concepts, surroundings.blocks, world, at, surroundings.start, planning)
+    except CannotBeDoneError as err:
+        if planning or executor != "teleport" or at is None or "taken by block" not in str(err):
+            raise
+        planning = True  # the --at cells are taken: goal-conditioned planning clears them
+        grounding = ground(reading, concepts, surroundings.blocks, world, at, surroundings.start, True)
     t2 = time.perf_counter()
-    execution = EXECUTORS[executor](grounding.goal, surroundings.blocks, world, seed, png)
+    if planning:  # blocks that matter to the goal: reuse, repair, clear (spg.goal)
+        execution = goal_executor(
+            grounding.goal, concepts, surroundings.blocks, world, seed, png, at is not None
+        )
+    else:
+        execution = EXECUTORS[executor](grounding.goal, surroundings.blocks, world, seed, png)
+    if execution.goal is not None:
+        grounding = dataclasses.replace(grounding, goal=execution.goal)
     t3 = time.perf_counter()
     goal = grounding.goal
     checks = check_scene(

@@ -38,6 +38,8 @@ class Execution:
     placements: tuple[PlacementRecord, ...]
     moves: tuple[Move, ...]
     error: str = ""
+    goal: Goal | None = None  # the goal as built, when a planner chose blocks and place (spg.goal)
+    words: tuple[str, ...] = ()  # the plan in words, one move each
 
     @property
     def all_supported(self) -> bool:

@@ -141,10 +141,13 @@ def ground(
     world: WorldConfig,
     at: tuple[float, float] | None = None,
     start: Vec3 | None = None,
+    use_built: bool = False,
 ) -> Grounding:
     """Ground the reading in the scene (CannotBeDoneError, exit 4, if it cannot be done).
 
     blocks: the scene; world: its configuration; at: --at X,Y (m); start: a known free start.
+    use_built: goal-conditioned planning follows (spg.goal): blocks already built count as
+    candidates and --at cells may be taken (the planner clears them).
     """
     e = world.edge
     scene = as_scene_blocks(blocks)
@@ -153,13 +156,14 @@ def ground(
     what = structure_text(reading, sizes)
     reserved = frozenset(i for f in refs for i in f.block_ids)
     kind: Kind = reading.filter_kind
-    cands = [b for b in movable(scene, reserved, e) if kind.matches(b.color, b.shape)]
+    pool = [b for b in scene if b.id not in reserved] if use_built else movable(scene, reserved, e)
+    cands = [b for b in pool if kind.matches(b.color, b.shape)]
     kept = sum(kind.matches(b.color, b.shape) for b in scene) - len(cands)
     note = f"; {kept} more matching block(s) are part of something built and are left alone" if kept else ""
     constraints = [c for c in reading.constraints if not isinstance(c, SameSizeAs)]
     solution = solve(slots, constraints, cands, what, note=note)
     if at is not None:
-        head = check_anchor(at, slots, scene, world)
+        head = check_anchor(at, slots, [] if use_built else scene, world)
     elif start is not None:
         head = start
     else:

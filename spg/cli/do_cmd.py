@@ -111,4 +111,6 @@ def do(
         con.print(f"call: {data['call']}")
         for c in outcome.checks:
             con.print(f"  [green]ok[/] {c.constraint}" if c.satisfied else f"  [red]failed[/] {c.constraint}")
+        if outcome.execution.words:
+            con.print("plan: " + ", ".join(outcome.execution.words))
         con.print(f"{n} blocks placed, all checks satisfied -> {out}" + (f", {png}" if png else ""))

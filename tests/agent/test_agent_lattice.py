@@ -174,8 +174,14 @@ def test_at_anchors_the_head_and_refuses_taken_cells(concepts):
         "build a row of size 3", concepts, Surroundings(blocks, world), at=(0.1, 0.2), executor="lattice"
     )
     assert out.grounding.goal.start[:2] == (0.1, 0.2) and out.ok
-    with pytest.raises(CannotBeDoneError, match="taken by block"):
-        do_instruction("build a row of size 3", concepts, Surroundings(blocks, world), at=(-0.8, -0.5))
+    with pytest.raises(CannotBeDoneError, match="taken by block"):  # with physics, spg.goal clears them
+        do_instruction(
+            "build a row of size 3",
+            concepts,
+            Surroundings(blocks, world),
+            at=(-0.8, -0.5),
+            executor="lattice",
+        )
     with pytest.raises(CannotBeDoneError, match="edge of the table"):
         do_instruction("build a row of size 3", concepts, Surroundings(blocks, world), at=(0.88, 0.0))
 

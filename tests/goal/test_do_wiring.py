@@ -1,0 +1,64 @@
+"""`spg do` plans with spg.goal when the scene holds blocks that matter: reuse, repair, clear."""
+
+import json
+import math
+import subprocess
+import sys
+
+from spg.agent.agent import Surroundings, do_instruction
+from spg.concepts import paper_concepts_source
+from spg.goal.scenarios import faulty_tower, row_to_staircase
+from spg.library import Library, save_library
+from spg.library.store import add_program
+from spg.world.config import WorldConfig
+from spg.world.scene_file import scene_to_json
+from tests.goal.conftest import E
+
+
+def test_do_repairs_the_faulty_tower_at_its_cell(concepts):
+    sc = faulty_tower()
+    out = do_instruction(
+        "build a tower of size 3 using red cubes",
+        concepts,
+        Surroundings(sc.blocks, WorldConfig()),
+        at=(0.0, 0.0),
+    )
+    assert out.ok, out.error
+    assert "take the green cube 1 off the tower" in out.execution.words
+    ids = [s.object_id for s in out.grounding.goal.slots]
+    assert ids[0] == 0 and 1 not in ids
+    final = {o.id: o.pose.position for o in out.execution.final.objects}
+    for k, oid in enumerate(ids):
+        assert math.dist(final[oid], (0.0, 0.0, (k + 0.5) * E)) < 0.2 * E
+    data = out.result(0)
+    assert [m["object_id"] for m in data["moves"]] == [m.object_id for m in out.execution.moves]
+    assert len(data["moves"]) == 4 and all(len(m["from"]) == 3 and len(m["to"]) == 3 for m in data["moves"])
+
+
+def test_do_finishes_the_staircase_and_the_cli_prints_the_plan(tmp_path):
+    sc = row_to_staircase()
+    scene = tmp_path / "row.json"
+    scene.write_text(json.dumps(scene_to_json(E, sc.blocks)))
+    lib = tmp_path / "lib.json"
+    save_library(add_program(Library(), paper_concepts_source(), "paper_concepts.spg"), lib)
+    out = tmp_path / "r.json"
+    proc = subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            "from spg.cli.main import run; run()",
+            "do",
+            "build a staircase of size 3 using magenta dice",
+        ]
+        + ["--library", str(lib), "--scene", str(scene), "--out", str(out)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "plan: put the magenta dice" in proc.stdout
+    data = json.loads(out.read_text())
+    assert len(data["moves"]) == 3 and all(c["satisfied"] for c in data["checks"])
+    start = {o["id"]: o["position"] for o in data["initial_scene"]}
+    final = {o["id"]: o["position"] for o in data["final_scene"]}
+    assert all(math.dist(start[i], final[i]) < 0.003 for i in (0, 1, 2, 6, 7))  # the row stays, reused
