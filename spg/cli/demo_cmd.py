@@ -32,6 +32,7 @@ def demo(
     from spg.demos.hand_report import hand_demos_section
     from spg.eval.main_job import DemoConfig, new_run_dir, run_main_job
     from spg.eval.mcts_variants import VariantsConfig, mcts_variants_section
+    from spg.goal.report_section import goal_planning_section
 
     out = stdout_console()
     run_dir = new_run_dir(runs)
@@ -49,6 +50,7 @@ def demo(
         )
         cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, section))
     cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, hand_demos_section))
+    cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, goal_planning_section))
     report = run_main_job(run_dir, cfg, log=lambda m: out.print(f"[bold]{m}[/]"), on_step=on_step)
     out.print(f"report: {report}")
     out.print(f"run folder: {run_dir}")
