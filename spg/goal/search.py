@@ -12,14 +12,20 @@ absent from the state; "admissible", the size of a maximal matching in the graph
 relations plus the unmet pins. Greedy pruning keeps only the moves that lower the missing count
 (a move can only lower it by creating a missing goal relation, so those are the moves generated).
 
-Optimality (docs/goal.md): with "admissible" and no pruning the plan is optimal among plans in
-which every move creates a missing goal relation, meets a pin, or is a place-random. Proof: a
-relation's truth depends only on the positions of its two blocks and a move relocates exactly one
-block, so every missing relation needs a later move of one of its endpoints; the edges of a
-matching share no endpoint, so they need distinct moves, and each unmet pin needs a move of its
-own block, distinct from those (its edges are left out of the matching). Hence h <= the cost to
-go; A* with an admissible heuristic that re-opens states reached more cheaply returns a
-cheapest path in the (finite) graph of states reachable by those actions.
+Move generation: with known cells (every placement but the fully relational fallback, see
+`spg.goal.planner`) a move puts a goal block into its own cell, next to a goal block already in
+place (resting on the one below first): move(rel, a, b) with (rel, a, b) a goal relation; the
+pinned block goes to its cell (place-at); place-random is tried for blocks that stand in a goal
+cell or a cell to clear, or on another block. Fully relational: every move(rel, a, b) creating a
+missing goal relation, wherever b stands.
+
+Optimality (docs/goal.md): with "admissible" and no pruning the plan is a shortest one over these
+actions. Proof: a relation's truth depends only on the positions of its two blocks and a move
+relocates exactly one block, so every missing relation needs a later move of one of its
+endpoints; the edges of a matching share no endpoint, so they need distinct moves; each unmet pin
+and each block in a cell to clear needs a move of its own block, and those blocks are left out of
+the matching. Hence h <= the cost to go; A* with an admissible heuristic that re-opens states
+reached more cheaply returns a cheapest path in the finite graph of states these actions reach.
 """
 
 from __future__ import annotations
