@@ -22,6 +22,8 @@ from spg.goal.planner import plan_to_goal
 from spg.goal.scenarios import Scenario, faulty_tower, row_to_staircase
 from spg.goal.types import GoalConfig
 from spg.library import load_library
+from spg.neural.checkpoints import CheckpointError, load_modules
+from spg.neural.provide import default_dir
 from spg.world.config import WorldConfig
 from spg.world.tabletop import TabletopEnv, closeup_camera
 
@@ -90,11 +92,17 @@ def goal_planning_section(run_dir: Path, log: Callable[[str], None]) -> ExtraSec
     lib_path = Path(run_dir) / "library_I.json"
     concepts = load_library(lib_path).concepts() if lib_path.exists() else paper_concepts()
     source = "the learned library of Dataset I" if lib_path.exists() else "the paper's programs"
+    try:  # the main job has loaded (or pre-trained) them already; never train here
+        load_modules(default_dir())
+        config, grounded = GoalConfig(grounding="neural"), "the pre-trained on-table classifier and VAE"
+    except CheckpointError:
+        config, grounded = GoalConfig(), "the analytic checks (no pre-trained checkpoints found)"
     lines = [
-        f'Goal-conditioned planning from the scene as it is (paper App. "Goal-conditioned Planning with Learnt '
+        'Goal-conditioned planning from the scene as it is (paper App. "Goal-conditioned Planning with Learnt '
         f"Concepts\"), with {source}: the concept's program, executed on the lattice, gives the goal's scene "
         "graph; A* over scene graphs (heuristic: missing goal relations, greedy pruning, relevant-object set) "
-        "plans move(rel, a, b) and place-random; every move is executed in PyBullet. Pictures: before | after.",
+        f"plans move(rel, a, b) and place-random, grounded by {grounded}; every move is executed in PyBullet. "
+        "Pictures: before | after.",
         "",
     ]
     images: list[tuple[str, Path]] = []
@@ -102,7 +110,7 @@ def goal_planning_section(run_dir: Path, log: Callable[[str], None]) -> ExtraSec
     for k, scenario in enumerate((faulty_tower(), row_to_staircase()), start=1):
         log(f"goal-conditioned planning: {scenario.name}")
         png = Path(run_dir) / "goal" / f"scenario{k}.png"
-        more, d = run_scenario(scenario, concepts, png)
+        more, d = run_scenario(scenario, concepts, png, config)
         lines += more
         data.append(d)
         images.append((f"{scenario.name}: before | after", png))
