@@ -23,8 +23,10 @@ mean sharing a face); alternation ("alternating blue and red blocks", "alternati
 build order); counts ("exactly/at least/at most 2 blocks are blue", "only lego", "no dice", "the
 rest red"); totals ("a tower of total 6 blocks"); sizes from the scene ("having the same height as
 the existing tower of white dice", "as long as the row of red cubes"). Constraints range over the
-blocks placed. Only loose blocks (on the table, touching no other block) are used; what is
-already built stays where it is.
+blocks placed. When the scene holds built blocks of the kind asked for, or the --at cells are
+taken, goal-conditioned planning reuses what already stands right, unstacks and restacks to
+replace wrong blocks, clears the cells, and prints the plan in words; otherwise loose blocks are
+used and what is built stays where it is. Structures the instruction refers to never move.
 
 Exit codes: 0 done; 2 bad input; 3 unknown concept (give --demos); 4 cannot be done
 (unsatisfiable, not enough blocks, no room). On 2, 3 and 4 nothing moves and no RESULT.json is
