@@ -115,8 +115,9 @@ def do_instruction(
         grounding = ground(reading, concepts, surroundings.blocks, world, at, surroundings.start, True)
     t2 = time.perf_counter()
     if planning:  # blocks that matter to the goal: reuse, repair, clear (spg.goal)
+        refs = tuple(i for f in grounding.references for i in f.block_ids)  # structures referred to stay
         execution = goal_executor(
-            grounding.goal, concepts, surroundings.blocks, world, seed, png, at is not None
+            grounding.goal, concepts, surroundings.blocks, world, seed, png, at is not None, keep_still=refs
         )
     else:
         execution = EXECUTORS[executor](grounding.goal, surroundings.blocks, world, seed, png)

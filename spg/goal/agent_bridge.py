@@ -34,10 +34,13 @@ def scene_matters(kind: Kind, blocks: Sequence[BlockSpec], world: WorldConfig) -
     return any(kind.matches(b.color, b.shape) and b.id not in loose for b in blocks)
 
 
-def plan_goal(agent_goal: AgentGoal, anchored: bool) -> Goal:
-    """The agent's grounded structure as a goal over attributes (anchored at its start if `--at`)."""
+def plan_goal(agent_goal: AgentGoal, anchored: bool, keep_still: Sequence[int] = ()) -> Goal:
+    """The agent's grounded structure as a goal over attributes (anchored at its start if `--at`).
+
+    keep_still: blocks that must not move (structures the instruction refers to)."""
     slots = tuple(Slot(s.index, s.cell, s.color, s.shape) for s in agent_goal.slots)
-    return Goal(slots, agent_goal.start if anchored else None, description=agent_goal.call)
+    anchor = agent_goal.start if anchored else None
+    return Goal(slots, anchor, description=agent_goal.call, keep_still=tuple(keep_still))
 
 
 def goal_executor(
@@ -48,6 +51,7 @@ def goal_executor(
     seed: int = 0,
     png: Path | None = None,
     anchored: bool = False,
+    keep_still: Sequence[int] = (),
 ) -> Execution:
     """Plan from the scene as it is, execute every move in PyBullet; the Execution carries the goal
     as built (its start where the structure stands, its slots' blocks) and the plan in words.
@@ -55,7 +59,7 @@ def goal_executor(
     Raises CannotBeDoneError (exit 4) before anything moves when no plan exists.
     """
     config = GoalConfig(world=world, seed=seed)
-    plan = plan_to_goal(blocks, plan_goal(agent_goal, anchored), config)
+    plan = plan_to_goal(blocks, plan_goal(agent_goal, anchored, keep_still), config)
     with TabletopEnv(world) as env:
         initial = env.reset(seed=seed, blocks=blocks)
         report = execute_plan(env, plan, config)

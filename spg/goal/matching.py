@@ -201,7 +201,7 @@ def place_goal(
         assignment.setdefault(slot_index, oid)
     loose = {b.id for b in blocks} - {r.a for r in relations} - {r.b for r in relations}
     todo = [s for s in goal.slots if s.index not in assignment]
-    pool = [b for b in blocks if b.id not in assignment.values()]
+    pool = [b for b in blocks if b.id not in assignment.values() and b.id not in goal.keep_still]
     borrowed: list[int] = []
     if todo:
         cost = np.full((len(todo), len(pool)), _FORBIDDEN)

@@ -199,7 +199,7 @@ def _problem(
     if goal.anchor is not None or placement.pinned:
         first = goal.slots[0]
         pins = ((slot_of[first.index], placement.target(first, e)),)
-    relevant = related_closure(assigned | set(placement.occupants), rels0)
+    relevant = related_closure(assigned | set(placement.occupants), rels0) - set(goal.keep_still)
     reserved = (
         np.array([placement.target(s, e) for s in goal.slots], float)
         if placement.origin is not None

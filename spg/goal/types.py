@@ -72,12 +72,14 @@ class Goal:
     assignment: slot index -> object id pairs fixed by the caller (e.g. a constraint solver);
         slots left out are matched by `spg.goal.matching`.
     description: the call the goal came from, for messages.
+    keep_still: ids of blocks that must not move (e.g. a structure the instruction refers to).
     """
 
     slots: tuple[Slot, ...]
     anchor: Vec3 | None = None
     assignment: tuple[tuple[int, int], ...] = ()
     description: str = ""
+    keep_still: tuple[int, ...] = ()
 
 
 @dataclass(frozen=True)

@@ -167,3 +167,17 @@ def test_neural_grounding_plans_and_executes(concepts, env, small_run):
     assert any(m.kind == "place-random" for m in plan.moves)  # a VAE sample
     found = assert_structure(report, goal, sc.blocks)
     assert 1 not in found.values() and len(plan.moves) <= 4
+
+
+def test_blocks_kept_still_never_move(concepts):
+    at = (0.1, 0.1, E / 2)
+    goal = goal_of(concepts, "row(2, filter('red', 'cube'))", anchor=at)
+    blocks = [
+        BlockSpec(0, "white", "dice", at),
+        *scattered([("red", "cube")] * 2, seed=6, first_id=1, keep_out=[at]),
+    ]
+    plan = plan_to_goal(blocks, goal)
+    assert plan.moves[0].object_id == 0  # the white dice is cleared off the anchor cell ...
+    still = Goal(goal.slots, goal.anchor, keep_still=(0,))
+    with pytest.raises(CannotBeDoneError, match="no plan"):  # ... unless it must stay
+        plan_to_goal(blocks, still)
