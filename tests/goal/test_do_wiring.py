@@ -62,3 +62,18 @@ def test_do_finishes_the_staircase_and_the_cli_prints_the_plan(tmp_path):
     start = {o["id"]: o["position"] for o in data["initial_scene"]}
     final = {o["id"]: o["position"] for o in data["final_scene"]}
     assert all(math.dist(start[i], final[i]) < 0.003 for i in (0, 1, 2, 6, 7))  # the row stays, reused
+
+
+def test_do_clears_taken_at_cells(concepts):
+    from spg.core.types import BlockSpec
+    from tests.goal.conftest import scattered
+
+    at = (0.3, -0.2)
+    blocker = BlockSpec(0, "yellow", "lego", (at[0] + E, at[1], E / 2), 0.3)
+    blocks = (blocker, *scattered([("red", "cube")] * 3, seed=8, first_id=1, keep_out=[(at[0], at[1], 0.0)]))
+    out = do_instruction(
+        "build a row of size 3 using red cubes", concepts, Surroundings(blocks, WorldConfig()), at=at
+    )
+    assert out.ok, out.error
+    assert out.execution.words[0] == "move the yellow lego 0 out of the way"
+    assert out.grounding.goal.start[:2] == at and all(c.satisfied for c in out.checks)
