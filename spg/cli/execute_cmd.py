@@ -44,6 +44,7 @@ def load_concepts(library: Path | None, program: Path | None):
         raise UsageError("give exactly one of --library LIB or --program FILE.py")
     if library is not None:
         return load_library(library).concepts()
+    assert program is not None  # exactly one of the two is given
     if not program.exists():
         raise UsageError(f"{program}: no such program file")
     base = paper_concepts()

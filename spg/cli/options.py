@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from spg.core.errors import SpgError
 
 SEARCH_VARIANTS = ("mcts+l+p", "mcts+l-p", "mcts-l+p")
@@ -41,7 +43,7 @@ def plan_config(
     search: str,
     expansions: int,
     analytic: bool,
-    neural_dir: object | None = None,
+    neural_dir: Path | None = None,
     seed: int = 0,
     k: int = 5,
 ):

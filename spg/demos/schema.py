@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 from types import MappingProxyType
-from typing import Annotated, Any, Literal, Mapping
+from typing import Annotated, Any, Callable, Literal, Mapping
 
 import numpy as np
 from PIL import Image
@@ -24,15 +24,15 @@ from pydantic import (
     field_validator,
     model_validator,
 )
-from pydantic_core import PydanticCustomError
+from pydantic_core import ErrorDetails, PydanticCustomError
 
 from spg.core.errors import SpgError
 from spg.core.files import write_text_atomic
 from spg.core.types import Box, ObjectState, Pose, Scene
 from spg.demos.types import Demonstration, GeneratorInfo, KeyframeImages
 
-FORMAT_NAME = "spg-demonstration"
-FORMAT_VERSION = 1
+FORMAT_NAME: Literal["spg-demonstration"] = "spg-demonstration"
+FORMAT_VERSION: Literal[1] = 1
 _DIGITS = 6
 
 
@@ -44,8 +44,8 @@ class DemoFileError(SpgError, ValueError):
         super().__init__(f"{path}: {field + ': ' if field else ''}{message}")
 
 
-def _vector(n: int) -> Any:
-    """A list of exactly n numbers, with a readable error otherwise."""
+def _vector(n: int) -> Callable[[Any], Any]:
+    """A before-validator accepting a list of exactly n numbers, with a readable error otherwise."""
 
     def check(v: Any) -> Any:
         """Accept a list of n numbers."""
@@ -55,12 +55,12 @@ def _vector(n: int) -> Any:
             raise PydanticCustomError("vector", f"expected {n} numbers")
         return list(v)
 
-    return Annotated[list[float], BeforeValidator(check)]
+    return check
 
 
-Vec3Field = _vector(3)
-QuatField = _vector(4)
-BoxField = _vector(5)
+Vec3Field = Annotated[list[float], BeforeValidator(_vector(3))]
+QuatField = Annotated[list[float], BeforeValidator(_vector(4))]
+BoxField = Annotated[list[float], BeforeValidator(_vector(5))]
 
 
 class _Model(BaseModel):
@@ -189,6 +189,18 @@ def to_model(demo: Demonstration) -> DemonstrationModel:
     )
 
 
+def vec3_of(v: list[float]) -> tuple[float, float, float]:
+    """A validated 3-vector as a tuple."""
+    x, y, z = v
+    return (x, y, z)
+
+
+def quat_of(v: list[float]) -> tuple[float, float, float, float]:
+    """A validated quaternion (x, y, z, w) as a tuple."""
+    x, y, z, w = v
+    return (x, y, z, w)
+
+
 def from_model(m: DemonstrationModel) -> Demonstration:
     """The in-memory demonstration of a validated file model."""
 
@@ -197,8 +209,8 @@ def from_model(m: DemonstrationModel) -> Demonstration:
         return Scene(
             tuple(
                 ObjectState(
-                    o.id, o.color, o.shape, Box(*o.box), Pose(tuple(o.position), tuple(o.orientation))
-                )  # type: ignore[arg-type]
+                    o.id, o.color, o.shape, Box(*o.box), Pose(vec3_of(o.position), quat_of(o.orientation))
+                )
                 for o in k.objects
             )
         )
@@ -210,13 +222,13 @@ def from_model(m: DemonstrationModel) -> Demonstration:
         else GeneratorInfo(
             m.generator.program_source,
             m.generator.call,
-            tuple(tuple(p) for p in m.generator.placements),  # type: ignore[misc]
+            tuple(vec3_of(p) for p in m.generator.placements),
             m.generator.noise,
         )
     )
     return Demonstration(
         instruction=m.instruction,
-        start_head=tuple(m.start_head),  # type: ignore[arg-type]
+        start_head=vec3_of(m.start_head),
         start_head_box=Box(*m.start_head_box),
         edge=m.edge,
         keyframes=tuple(scene(k) for k in m.keyframes),
@@ -284,7 +296,7 @@ _MESSAGES: Mapping[str, str | None] = MappingProxyType(
 )
 
 
-def describe_error(err: dict[str, Any]) -> tuple[str, str]:
+def describe_error(err: ErrorDetails) -> tuple[str, str]:
     """(field path, message) of one pydantic error."""
     loc = ".".join(str(p) for p in err["loc"])
     kind = err["type"]
@@ -313,7 +325,7 @@ def load_demonstration(path: Path | str, check_images: bool = True) -> Demonstra
         model = DemonstrationModel.model_validate_json(text)
     except ValidationError as err:
         first = err.errors(include_url=False)[0]
-        field, message = describe_error(first)  # type: ignore[arg-type]
+        field, message = describe_error(first)
         more = err.error_count() - 1
         raise DemoFileError(
             path, field, message + (f" (and {more} more problem{'s' * (more > 1)})" if more else "")

@@ -40,6 +40,7 @@ from spg.lang import ConceptDef, parse_call
 from spg.library import Library
 from spg.sketch import SketchError, parse_instruction
 from spg.world.episode import EpisodeResult, layout_for, run_episode, run_lattice_episode
+from spg.world.tabletop import TabletopEnv
 
 Concepts = Mapping[str, ConceptDef]
 LibraryArg = Library | Mapping[str, Library]
@@ -278,12 +279,10 @@ def _progress(enabled: bool) -> Progress | nullcontext[None]:
     )
 
 
-def _open_env(config: EvalConfig) -> object | None:
+def _open_env(config: EvalConfig) -> TabletopEnv | None:
     """A TabletopEnv reused by every physics episode, or None when physics is off/unavailable."""
     if not config.physics or not physics_available():
         return None
-    from spg.world.tabletop import TabletopEnv
-
     return TabletopEnv(config.world)
 
 
@@ -319,20 +318,20 @@ def evaluate(
         with _progress(progress) as bar:
             job = bar.add_task("", total=len(tasks) + len(acc_jobs)) if bar is not None else None
             for d, c in acc_jobs:
-                if bar is not None:
+                if bar is not None and job is not None:
                     bar.update(job, description=f"accuracy {d}: {dataset_name(d, c)}")
                 accs.append(concept_accuracy(d, c, libs[d], gold, config))
-                if bar is not None:
+                if bar is not None and job is not None:
                     bar.advance(job)
             for task in tasks:
-                if bar is not None:
+                if bar is not None and job is not None:
                     bar.update(job, description=f"{task.dataset}: {task.task.concept}({task.size})")
                 records.append(run_task(task, libs[task.dataset].concepts(), gold, config, env, mover))
-                if bar is not None:
+                if bar is not None and job is not None:
                     bar.advance(job)
     finally:
         if env is not None:
-            env.close()  # type: ignore[attr-defined]
+            env.close()
     notes.extend(_notes(records))
     summaries = tuple(summarise(d, k, records, accs) for d in datasets for k in KINDS)
     return EvalReport(

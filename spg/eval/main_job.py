@@ -10,7 +10,7 @@ from typing import Callable
 
 from spg.concepts import CURRICULUM
 from spg.eval.report import ExtraSection, write_report
-from spg.eval.results import EvalConfig
+from spg.eval.results import EvalConfig, EvalReport
 from spg.library.curriculum import ConceptRecord, CurriculumConfig, CurriculumReport, run_curriculum
 from spg.library.store import load_library
 
@@ -59,8 +59,8 @@ def run_main_job(
     curriculum = config.curriculum
     if config.neural:
         t = time.perf_counter()
-        curriculum, section = _with_neural(curriculum, config.neural_dir, log)
-        extras.append(section)
+        curriculum, neural_section = _with_neural(curriculum, config.neural_dir, log)
+        extras.append(neural_section)
         timings["neural modules (load, or pre-train when missing), s"] = time.perf_counter() - t
     data = run_dir / "data"
     t = time.perf_counter()
@@ -144,7 +144,7 @@ def _with_neural(
     return dataclasses.replace(curriculum, learn=learn), section
 
 
-def _tables_section(report: object) -> ExtraSection:
+def _tables_section(report: EvalReport) -> ExtraSection:
     """The paper's tables for an evaluation in which learned programs ran with the neural move_head."""
     from spg.eval.tables import paper_tables, tables_json
 
@@ -156,6 +156,6 @@ def _tables_section(report: object) -> ExtraSection:
     return ExtraSection(
         "Evaluation with the neural move_head at execution",
         text,
-        data=tables_json(report),  # type: ignore[arg-type]
+        data=tables_json(report),
         tables=tuple(paper_tables(report)),
-    )  # type: ignore[arg-type]
+    )

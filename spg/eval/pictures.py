@@ -3,18 +3,19 @@
 
 from __future__ import annotations
 
-import importlib.util
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Iterable, Mapping, Sequence
 
 import numpy as np
+from PIL import Image
 
 from spg.core.types import Vec3
 from spg.demos.types import TaskSpec
 from spg.lang import ConceptDef, parse_call
 from spg.world.config import RGBA, CameraConfig, WorldConfig
-from spg.world.episode import EpisodeResult, Layout, layout_for, run_lattice_episode
+from spg.world.episode import EpisodeResult, Layout, layout_for, run_episode, run_lattice_episode
+from spg.world.tabletop import TabletopEnv, closeup_camera
 
 SHAPE_EDGE = {"cube": "#222222", "dice": "#000000", "lego": "#444444"}
 
@@ -41,25 +42,10 @@ def _layout(concepts: Mapping[str, ConceptDef], call_text: str, config: PictureC
     return layout_for(concepts, call, np.random.default_rng(config.seed), config.world, config.n_distractors)
 
 
-def _can_render() -> bool:
-    """Whether spg.world.tabletop exists with a TabletopEnv that renders."""
-    if importlib.util.find_spec("spg.world.tabletop") is None:
-        return False
-    from spg.world import tabletop
-
-    env = getattr(tabletop, "TabletopEnv", None)
-    return env is not None and callable(getattr(env, "render", None))
-
-
 def _render_physics(
     concepts: Mapping[str, ConceptDef], call_text: str, out_png: Path, config: PictureConfig
 ) -> bool:
     """Build in PyBullet and save a close-up render; False if the renderer does not cooperate."""
-    from PIL import Image
-
-    from spg.world.episode import run_episode
-    from spg.world.tabletop import TabletopEnv
-
     layout = _layout(concepts, call_text, config)
     env = TabletopEnv(config.world)
     try:
@@ -68,25 +54,18 @@ def _render_physics(
         if not cells:
             return False
         rgb = _close_up(env, cells, config)
-        if rgb is None:
-            return False
         Image.fromarray(np.asarray(rgb, dtype=np.uint8)[..., :3]).save(out_png)
         return True
     finally:
         env.close()
 
 
-def _close_up(env: object, points: list[Vec3], config: PictureConfig) -> np.ndarray | None:
-    """An RGB close-up of the structure (tabletop.closeup_camera), or None if the simulator has none."""
-    from spg.world import tabletop
-
-    closeup = getattr(tabletop, "closeup_camera", None)
-    if closeup is None:
-        return None
+def _close_up(env: TabletopEnv, points: list[Vec3], config: PictureConfig) -> np.ndarray:
+    """An RGB close-up (HxWx3) of the structure whose block centres (m) are `points`."""
     pts = np.asarray(points)
-    centre = tuple(float(v) for v in (pts.min(0) + pts.max(0)) / 2)
+    cx, cy, cz = (float(v) for v in (pts.min(0) + pts.max(0)) / 2)
     extent = float(np.max(pts.max(0) - pts.min(0))) + 2 * config.world.edge
-    cam = closeup(centre, extent, config.view, config.width_px, config.height_px, margin=1.5)
+    cam = closeup_camera((cx, cy, cz), extent, config.view, config.width_px, config.height_px, margin=1.5)
     rgb = env.render(camera=cam)[0]
     return np.asarray(rgb)
 
@@ -98,9 +77,9 @@ def placed_blocks(
     kinds = {o.id: (o.color, o.shape) for o in result.initial.objects}
     out = []
     for p in result.trace.placements:
-        cell = tuple(int(round((p.final[i] - start[i]) / edge)) for i in range(3))
+        i, j, k = (int(round((p.final[a] - start[a]) / edge)) for a in range(3))
         color, shape = kinds.get(p.object_id, ("gray", "cube"))
-        out.append((cell, color, shape, p.supported))  # type: ignore[arg-type]
+        out.append(((i, j, k), color, shape, p.supported))
     return out
 
 
@@ -161,7 +140,7 @@ def structure_picture(
     """A PNG of the structure a call builds: a simulator close-up if available, else voxels."""
     out = Path(out_png)
     out.parent.mkdir(parents=True, exist_ok=True)
-    if config.physics and _can_render():
+    if config.physics:
         try:
             if _render_physics(concepts, call_text, out, config):
                 return out

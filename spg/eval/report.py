@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import asdict, dataclass, field, is_dataclass
+from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any, Mapping, Sequence
@@ -13,6 +13,7 @@ from spg.eval.html_parts import Raw, esc, gallery, highlight, json_block, page, 
 from spg.eval.results import KINDS, EvalReport
 from spg.eval.tables import html_table, paper_tables, tables_json
 from spg.library import Library
+from spg.library.curriculum import ConceptRecord
 
 
 @dataclass(frozen=True)
@@ -33,7 +34,7 @@ class _Parts:
 
     eval_report: EvalReport | None
     libraries: tuple[tuple[str, Library], ...]
-    curriculum: tuple[Any, ...] = ()
+    curriculum: tuple[ConceptRecord, ...] = ()
     timings: tuple[tuple[str, float], ...] = ()
     pictures: tuple[tuple[str, Path], ...] = ()
     extra: tuple[ExtraSection, ...] = field(default_factory=tuple)
@@ -165,22 +166,12 @@ def _programs(label: str, lib: Library) -> str:
     return "".join(out)
 
 
-def _curriculum(records: Sequence[Any]) -> str:
-    """Curriculum steps (ConceptRecord-like objects or dicts)."""
+def _curriculum(records: Sequence[ConceptRecord]) -> str:
+    """Curriculum steps, one row each."""
     rows = []
     for rec in records:
-        d = asdict(rec) if is_dataclass(rec) else dict(rec)
-        ok = Raw('<span class="ok">learned</span>' if d.get("ok") else '<span class="bad">failed</span>')
-        rows.append(
-            [
-                d.get("concept", ""),
-                d.get("learned_as", ""),
-                ok,
-                _fmt(d.get("score")),
-                f"{d.get('seconds', 0.0):.1f}",
-                d.get("message", ""),
-            ]
-        )
+        ok = Raw('<span class="ok">learned</span>' if rec.ok else '<span class="bad">failed</span>')
+        rows.append([rec.concept, rec.learned_as, ok, _fmt(rec.score), f"{rec.seconds:.1f}", rec.message])
     return table(["concept", "learned as", "result", "score", "seconds", "message"], rows)
 
 
@@ -243,7 +234,7 @@ def write_report(
     *,
     eval_report: EvalReport | None,
     library: Library | Mapping[str, Library],
-    curriculum_records: Sequence[Any] | None = None,
+    curriculum_records: Sequence[ConceptRecord] | None = None,
     timings: Mapping[str, float] | None = None,
     pictures: Mapping[str, Path] | None = None,
     extra_sections: Sequence[ExtraSection] | None = None,

@@ -73,7 +73,9 @@ def _pm(mean: float | None, se: float | None) -> str:
 
 def _reported(model: str, nums: tuple[float, ...], fmt: tuple[str, ...]) -> Row:
     """A paper row from its numbers; fmt 'pm' pairs two numbers as mean ± se."""
-    cells, vals, i = [], [], 0
+    cells: list[str] = []
+    vals: list[float] = []
+    i = 0
     for f in fmt:
         if f == "pm":
             cells.append(_pm(nums[i], nums[i + 1]))

@@ -152,7 +152,7 @@ def dataset_tasks(
     n = DEFAULT_PER_SIZE[dataset] if per_size is None else per_size
     if n < 1:
         raise TaskError(f"per_size must be at least 1, got {n}")
-    out = []
+    out: list[EvalTask] = []
     for concept in concepts:
         for size in DATASET_SIZES[dataset] if sizes is None else sizes:
             out.extend(make_task(dataset, concept, size, k, base_seed) for k in range(n))

@@ -111,8 +111,9 @@ def _fresh_scene(rng: np.random.Generator, footprint: Sequence[Cell], world: Wor
 def _size_grid(sizes: Iterable[int | Sizes], arity: int) -> list[Sizes]:
     """Size tuples to test: ints become the full grid over all size parameters."""
     items = list(sizes)
-    if all(isinstance(s, int) for s in items):
-        return [tuple(p) for p in itertools.product(items, repeat=arity)]  # type: ignore[arg-type]
+    ints = [s for s in items if isinstance(s, int)]
+    if len(ints) == len(items):
+        return list(itertools.product(ints, repeat=arity))
     return [tuple(s) if not isinstance(s, int) else (s,) * arity for s in items]
 
 
@@ -132,7 +133,9 @@ def program_accuracy(
     for sz in _size_grid(sizes, len(reference.size_params)):
         ref_call = TaskSpec(reference.name, sz, "any", "any").call_text()
         footprint, ref_error = _cells(ref_concepts, ref_call, None, world)
-        match, n_learned, n_ref, missing, extra, error = True, 0, len(footprint), (), (), ref_error
+        match, n_learned, n_ref, error = True, 0, len(footprint), ref_error
+        missing: tuple[Cell, ...] = ()
+        extra: tuple[Cell, ...] = ()
         for seed in seeds:
             scene = _fresh_scene(np.random.default_rng([seed, *sz]), [c for c, _ in footprint], world)
             ref, ref_err = _cells(

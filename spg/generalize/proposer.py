@@ -115,7 +115,7 @@ class SymbolicProposer:
                     found.append((key, source, tuple(used), subset))
         found.sort(key=lambda x: x[0])
         emitted: set[str] = set()
-        for _, source, used, subset in found:
+        for _, source, chosen, subset in found:
             if source not in emitted:
                 emitted.add(source)
-                yield Candidate(source, used, subset)
+                yield Candidate(source, chosen, subset)

@@ -15,7 +15,7 @@ from spg.core.files import write_text_atomic
 from spg.lang.errors import ProgramError
 from spg.lang.program import ConceptDef, parse_program
 
-LIBRARY_FORMAT = "spg-library/1"
+LIBRARY_FORMAT: Literal["spg-library/1"] = "spg-library/1"
 
 
 class LibraryError(SpgError):
@@ -188,4 +188,4 @@ def save_library(library: Library, path: str | Path) -> None:
 
 def with_provenance(entry: LibraryEntry, **changes: object) -> LibraryEntry:
     """A copy of an entry with some provenance fields changed."""
-    return LibraryEntry(entry.concept, replace(entry.provenance, **changes))  # type: ignore[arg-type]
+    return LibraryEntry(entry.concept, replace(entry.provenance, **changes))  # type: ignore[arg-type]  # replace() rejects unknown field names at run time

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import torch
 import torch.nn as nn
@@ -146,5 +146,18 @@ def load_modules(directory: str | Path) -> NeuralModules:
         world=world,
         directory=directory,
         metrics={name: dict(p["metrics"]) for name, (_, p) in loaded.items()},
-        **{name: m for name, (m, _) in loaded.items()},  # type: ignore[arg-type]
+        action_simulator=_expect(loaded["action_simulator"][0], ActionSimulator, directory),
+        reactive_policy=_expect(loaded["reactive_policy"][0], ReactivePolicy, directory),
+        table_classifier=_expect(loaded["table_classifier"][0], TableClassifier, directory),
+        vae=_expect(loaded["vae"][0], VAE, directory),
     )
+
+
+_T = TypeVar("_T", bound=nn.Module)
+
+
+def _expect(model: nn.Module, cls: type[_T], directory: Path) -> _T:
+    """The loaded module as the class its name promises, or CheckpointError."""
+    if not isinstance(model, cls):
+        raise CheckpointError(f"{directory}: expected a {cls.__name__}, got {type(model).__name__}")
+    return model

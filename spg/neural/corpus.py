@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -89,7 +90,9 @@ class CorpusConfig:
 def world_from_dict(data: dict) -> WorldConfig:
     """Rebuild a WorldConfig from its `asdict` form (lists back to tuples)."""
     w = dict(data)
-    cam = {k: tuple(v) if isinstance(v, list) else v for k, v in dict(w.pop("camera")).items()}
+    cam: dict[str, Any] = {
+        k: tuple(v) if isinstance(v, list) else v for k, v in dict(w.pop("camera")).items()
+    }
     return WorldConfig(camera=CameraConfig(**cam), **w)
 
 
@@ -226,6 +229,10 @@ def assemble(config: CorpusConfig, parts: dict[str, np.ndarray]) -> TwinTowerCor
         )
         for d, o, r, k in zip(demo.tolist(), obj.tolist(), ref.tolist(), dirs.tolist())
     ]
-    return TwinTowerCorpus(
-        config=config, frame_on_table=on_table.reshape(pos.shape[:2]), instruction=np.array(texts), **parts
-    )
+    fields: dict[str, Any] = {
+        **parts,
+        "config": config,
+        "frame_on_table": on_table.reshape(pos.shape[:2]),
+        "instruction": np.array(texts),
+    }
+    return TwinTowerCorpus(**fields)

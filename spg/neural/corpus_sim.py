@@ -11,7 +11,7 @@ import dataclasses
 
 import numpy as np
 
-from spg.core.types import BlockSpec
+from spg.core.types import BlockSpec, Scene, Vec3
 from spg.neural.corpus import CorpusConfig, TwinTowerCorpus, assemble
 from spg.neural.corpus_gen import generate_lattice
 from spg.world.config import COLORS, SHAPES
@@ -34,7 +34,7 @@ def generate_sim(config: CorpusConfig) -> TwinTowerCorpus:
                     b,
                     COLORS[lattice.block_color[i, b]],
                     SHAPES[lattice.block_shape[i, b]],
-                    tuple(float(v) for v in lattice.frame_positions[f0, b]),
+                    _vec3(lattice.frame_positions[f0, b]),
                     float(lattice.block_yaw[i, b]),
                 )
                 for b in range(nb)
@@ -42,7 +42,7 @@ def generate_sim(config: CorpusConfig) -> TwinTowerCorpus:
             _record(env.reset(config.seed * 100_003 + i, specs), positions[f0], boxes[f0])
             for k, s in enumerate(range(int(lattice.step_offsets[i]), int(lattice.step_offsets[i + 1]))):
                 obj = int(lattice.step_object[s])
-                out = env.place(obj, tuple(float(v) for v in lattice.target[s]))
+                out = env.place(obj, _vec3(lattice.target[s]))
                 supported[s] = out.supported
                 _record(env.observe(), positions[f0 + k + 1], boxes[f0 + k + 1])
                 placed[s] = boxes[f0 + k + 1, obj]
@@ -77,8 +77,14 @@ def generate_sim(config: CorpusConfig) -> TwinTowerCorpus:
     )
 
 
-def _record(scene: object, positions: np.ndarray, boxes: np.ndarray) -> None:
+def _record(scene: Scene, positions: np.ndarray, boxes: np.ndarray) -> None:
     """Write a Scene's block positions and boxes into one frame's rows (ids are row indices)."""
-    for obj in scene.objects:  # type: ignore[attr-defined]
+    for obj in scene.objects:
         positions[obj.id] = obj.pose.position
         boxes[obj.id] = obj.box.as_tuple()
+
+
+def _vec3(row: np.ndarray) -> Vec3:
+    """One (3,) row of a position array (m) as a Vec3."""
+    x, y, z = (float(v) for v in row)
+    return (x, y, z)

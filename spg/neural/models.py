@@ -30,6 +30,11 @@ class ActionSimulator(nn.Module):
     units of `delta_scale`, and added to the input box.
     """
 
+    # normalisation buffers, registered by _norm_buffers and saved in the checkpoint
+    box_mean: torch.Tensor
+    box_std: torch.Tensor
+    delta_scale: torch.Tensor
+
     def __init__(self, hidden_size: int = 256) -> None:
         super().__init__()
         self.hidden_size = hidden_size
@@ -62,6 +67,11 @@ class ReactivePolicy(nn.Module):
     next - head (a fixed affine re-coding of the same 10 numbers).
     """
 
+    # normalisation buffers, registered by _norm_buffers and saved in the checkpoint
+    box_mean: torch.Tensor
+    box_std: torch.Tensor
+    diff_scale: torch.Tensor
+
     def __init__(self, action_space: int = N_ACTIONS, hidden_size: int = 256) -> None:
         super().__init__()
         self.action_space = action_space
@@ -85,6 +95,10 @@ class ReactivePolicy(nn.Module):
 
 class TableClassifier(nn.Module):
     """On-table classifier (paper: TableClassifier): box -> logit of 'resting on the table'."""
+
+    # normalisation buffers, registered by _norm_buffers and saved in the checkpoint
+    box_mean: torch.Tensor
+    box_std: torch.Tensor
 
     def __init__(self) -> None:
         super().__init__()
@@ -114,6 +128,10 @@ class TableClassifier(nn.Module):
 
 class VAE(nn.Module):
     """Random-position predictor (paper: VAE) over boxes of blocks resting on the table."""
+
+    # normalisation buffers, registered by _norm_buffers and saved in the checkpoint
+    box_mean: torch.Tensor
+    box_std: torch.Tensor
 
     def __init__(self, input_dim: int = 5, latent_dim: int = 4) -> None:
         super().__init__()

@@ -6,6 +6,7 @@ import io
 import time
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
+from typing import Callable, TypeVar
 
 import numpy as np
 import torch
@@ -121,9 +122,12 @@ class PretrainReport:
         return t
 
     def __str__(self) -> str:
-        console = Console(width=110, file=io.StringIO())
-        console.print(self.table())
-        return console.file.getvalue()
+        buffer = io.StringIO()
+        Console(width=110, file=buffer).print(self.table())
+        return buffer.getvalue()
+
+
+_M = TypeVar("_M")
 
 
 def _corpus(config: PretrainConfig) -> TwinTowerCorpus:
@@ -193,7 +197,7 @@ class _Run:
         name: str,
         model: torch.nn.Module,
         model_config: dict,
-        metrics: object,
+        metrics: SimulatorMetrics | PolicyMetrics | ClassifierMetrics | VAEMetrics,
         fit: FitConfig,
         **extra: object,
     ) -> str:
@@ -328,28 +332,30 @@ def _pretrain(out_dir: Path, config: PretrainConfig, bar: Progress, verbose: boo
         np.random.default_rng(config.seed + 1),
         torch.Generator().manual_seed(config.seed),
     )
-    results = {}
-    for name, step in (
-        ("move_head", _train_simulator),
-        ("pi_neural", _train_policy),
-        ("on-table", _train_classifier),
-        ("VAE", _train_vae),
-    ):
+
+    def timed(name: str, step: Callable[[_Run, TaskID], tuple[_M, str]]) -> tuple[_M, str]:
+        """Run one module's training step, recording its wall time (s)."""
         t0 = time.perf_counter()
-        results[name] = step(run, tasks[name])
+        out = step(run, tasks[name])
         timings.append((name, time.perf_counter() - t0))
+        return out
+
+    simulator = timed("move_head", _train_simulator)
+    policy = timed("pi_neural", _train_policy)
+    classifier = timed("on-table", _train_classifier)
+    vae = timed("VAE", _train_vae)
     report = PretrainReport(
         out_dir=str(out_dir),
         corpus_source=corpus.config.source,
         n_demos=corpus.n_demos,
         n_train_demos=len(train),
         n_test_demos=len(test),
-        simulator=results["move_head"][0],
-        policy=results["pi_neural"][0],
-        classifier=results["on-table"][0],
-        vae=results["VAE"][0],
+        simulator=simulator[0],
+        policy=policy[0],
+        classifier=classifier[0],
+        vae=vae[0],
         seconds=tuple(timings),
-        checkpoints=tuple(r[1] for r in results.values()),
+        checkpoints=(simulator[1], policy[1], classifier[1], vae[1]),
     )
     if verbose:
         bar.console.print(report.table())

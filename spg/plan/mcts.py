@@ -70,9 +70,9 @@ class Node:
         idle: int,
     ) -> None:
         self.state, self.parent, self.alts, self.reward = state, parent, alts, reward
-        self.total = reward + (parent.total if parent is not None else 0.0)
-        self.matched = matched + (parent.matched if parent is not None else 0)
-        self.depth = parent.depth + 1 if parent is not None else 0
+        self.total: float = reward + (parent.total if parent is not None else 0.0)
+        self.matched: int = matched + (parent.matched if parent is not None else 0)
+        self.depth: int = parent.depth + 1 if parent is not None else 0
         self.children: list[Node] | None = None
         self.n, self.v, self.live, self.done, self.idle = 0, 0.0, 0, False, idle
 

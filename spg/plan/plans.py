@@ -15,6 +15,7 @@ from typing import Iterable, Sequence
 from spg.core.types import Action, Direction, KeepAtHead, MakeConcept, MoveHead, Plan, ResetHead, StoreHead
 from spg.plan.abstract_model import AbstractModel, State
 from spg.plan.mcts import Node, is_placing
+from spg.world.lattice import Cell
 
 Step = tuple[Action, ...]  # equivalent actions, representative first
 _EMPTY: frozenset = frozenset()
@@ -44,7 +45,9 @@ def _placements(model: AbstractModel, actions: Sequence[Action]) -> tuple | None
 
 def _drop_idle_stack(model: AbstractModel, steps: list[Step]) -> list[Step]:
     """Remove stores never reset, and store/reset pairs whose reset leaves the head where it is."""
-    head, stack, drop = (0, 0, 0), [], set()
+    head: Cell = (0, 0, 0)
+    stack: list[tuple[Cell, int]] = []
+    drop: set[int] = set()
     for i, st in enumerate(steps):
         a = st[0]
         if isinstance(a, MoveHead):

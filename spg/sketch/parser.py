@@ -131,7 +131,8 @@ class _ToParts(Transformer):
         f = children[-1]
         assert isinstance(f, _Filter)
         count = children[0] if len(children) == 2 else None
-        return _Filter(f.color, f.shape, count)  # type: ignore[arg-type]
+        assert count is None or isinstance(count, tuple), "the grammar's count rule yields a tuple of sizes"
+        return _Filter(f.color, f.shape, count)
 
 
 def _parts(tree: Tree) -> list[object]:
@@ -227,7 +228,7 @@ def _read_error(err: UnexpectedInput, text: str, norm: str) -> SketchError:
             f'cannot read "{text}": unexpected "{err.token}"{where}; expected {_expected(set(err.expected))}'
         )
     if isinstance(err, UnexpectedCharacters):
-        pos = err.pos_in_stream
+        pos = err.pos_in_stream or 0
         return SketchError(
             f'cannot read "{text}": unexpected character "{norm[pos]}" after "{_before(norm, pos)}"'
         )

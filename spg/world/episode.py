@@ -5,7 +5,7 @@ from __future__ import annotations
 import ast
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Mapping
+from typing import TYPE_CHECKING, Mapping
 
 import numpy as np
 
@@ -16,6 +16,11 @@ from spg.lang import ConceptDef, ExecutionError, Interpreter, parse_call
 from spg.lang.program import CallExpr
 from spg.world.config import WorldConfig
 from spg.world.scenes import choose_start, distractor_kinds, scatter_blocks
+from spg.world.sim_builder import SimBuilder
+from spg.world.tabletop import TabletopEnv
+
+if TYPE_CHECKING:
+    from spg.plan.interfaces import HeadMover
 
 
 @dataclass(frozen=True)
@@ -54,9 +59,9 @@ def task_of_call(call: CallExpr) -> TaskSpec:
             vals = [a.value for a in sub.args if isinstance(a, ast.Constant)]
             vals += [k.value.value for k in sub.keywords if isinstance(k.value, ast.Constant)]
             if vals:
-                color = vals[0] or "any"
+                color = str(vals[0] or "any")
             if len(vals) > 1:
-                shape = vals[1] or "any"
+                shape = str(vals[1] or "any")
     return TaskSpec(call.concept, sizes or (1,), str(color), str(shape))
 
 
@@ -116,23 +121,20 @@ def run_episode(
     layout: Layout,
     config: WorldConfig = WorldConfig(),
     seed: int = 0,
-    env: object | None = None,
+    env: TabletopEnv | None = None,
     png: str | Path | None = None,
-    head_mover: object | None = None,
+    head_mover: HeadMover | None = None,
 ) -> EpisodeResult:
     """Execute a call in the PyBullet world over the layout; errors end the run, recorded.
 
     With `png`, a close-up picture of the final scene framing what was placed is saved too.
     """
-    from spg.world.sim_builder import SimBuilder
-    from spg.world.tabletop import TabletopEnv
-
     call = parse_call(call_text, concepts)
     own = env is None
-    sim = TabletopEnv(config) if own else env
+    sim = TabletopEnv(config) if env is None else env
     try:
         initial = sim.reset(seed=seed, blocks=layout.blocks)
-        interp = Interpreter(concepts, SimBuilder(sim, layout.start, mover=head_mover))  # type: ignore[arg-type]
+        interp = Interpreter(concepts, SimBuilder(sim, layout.start, mover=head_mover))
         error = ""
         try:
             trace = interp.run(call)
@@ -149,7 +151,11 @@ def run_episode(
 
 
 def save_closeup(
-    sim: object, result: EpisodeResult, path: Path, config: WorldConfig, size: tuple[int, int] = (640, 480)
+    sim: TabletopEnv,
+    result: EpisodeResult,
+    path: Path,
+    config: WorldConfig,
+    size: tuple[int, int] = (640, 480),
 ) -> Path:
     """Render the final scene with a camera framing the placed blocks (the whole table if none)."""
     from PIL import Image
@@ -167,7 +173,7 @@ def save_closeup(
             float(np.max(hi - lo)) * 1.2,
         )
     cam = closeup_camera(centre, extent, config.camera, width=size[0], height=size[1])
-    rgb = sim.render(camera=cam)[0]  # type: ignore[attr-defined]
+    rgb = sim.render(camera=cam)[0]
     path.parent.mkdir(parents=True, exist_ok=True)
     Image.fromarray(rgb).save(path)
     return path

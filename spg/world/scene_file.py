@@ -24,7 +24,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 
 from spg.core.errors import BadInputError
 from spg.core.types import BlockSpec, Quat, Vec3
-from spg.demos.schema import QuatField, Vec3Field, describe_error
+from spg.demos.schema import QuatField, Vec3Field, describe_error, quat_of
 from spg.world.assets import check_block
 from spg.world.config import WorldConfig
 
@@ -100,7 +100,7 @@ def parse_scene(data: Any, path: Path | str = "<scene>", base: WorldConfig = Wor
     try:
         model = SceneFileModel.model_validate(data)
     except ValidationError as err:
-        field, message = describe_error(err.errors(include_url=False)[0])  # type: ignore[arg-type]
+        field, message = describe_error(err.errors(include_url=False)[0])
         raise SceneFileError(path, field, message) from None
     world = dataclasses.replace(base, edge=model.edge)
     e = model.edge
@@ -127,7 +127,7 @@ def parse_scene(data: Any, path: Path | str = "<scene>", base: WorldConfig = Wor
             raise SceneFileError(
                 path, f"{where}.position", f"z = {z:.3f} is below the table top (at least {e / 2})"
             )
-        quat: Quat = tuple(o.orientation) if o.orientation is not None else (0.0, 0.0, 0.0, 1.0)
+        quat: Quat = quat_of(o.orientation) if o.orientation is not None else (0.0, 0.0, 0.0, 1.0)
         if _tilt_deg(quat) > 10.0:
             raise SceneFileError(
                 path, f"{where}.orientation", "the block is tipped over (only rotations about z)"

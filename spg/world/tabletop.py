@@ -60,8 +60,8 @@ def closeup_camera(
     eye = np.asarray(center, float) + direction * distance
     return dataclasses.replace(
         base,
-        eye=tuple(float(v) for v in eye),
-        target=tuple(float(v) for v in center),
+        eye=_vec3(eye),
+        target=_vec3(center),
         width=width or base.width,
         height=height or base.height,
     )
@@ -203,7 +203,8 @@ class TabletopEnv:
     def pose(self, obj_id: int) -> Pose:
         """An object's current world pose."""
         pos, orn = self._pb.getBasePositionAndOrientation(self.body_of(obj_id), physicsClientId=self._cid())
-        return Pose(tuple(float(v) for v in pos), tuple(float(v) for v in orn))  # type: ignore[arg-type]
+        qx, qy, qz, qw = (float(v) for v in orn)
+        return Pose(_vec3(pos), (qx, qy, qz, qw))
 
     def position(self, obj_id: int) -> Vec3:
         """An object's current centre."""
@@ -354,3 +355,9 @@ class TabletopEnv:
             valid = seg_arr >= 0
             mask[valid] = lut[seg_arr[valid]]
         return rgb, depth, mask
+
+
+def _vec3(values: Sequence[float] | np.ndarray) -> Vec3:
+    """Three numbers (m) as a Vec3."""
+    x, y, z = (float(v) for v in values)
+    return (x, y, z)
