@@ -12,7 +12,8 @@ import tokenize
 from pathlib import Path
 from typing import Any, Iterable, Sequence
 
-PRIMITIVES = frozenset({"filter", "move_head", "assign_head", "keep_at_head", "store_head", "reset_head"})
+from spg.lang.primitives import PRIMITIVE_NAMES as PRIMITIVES
+
 BUILTINS = frozenset({"range"})
 
 CSS = """

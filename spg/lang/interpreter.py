@@ -4,27 +4,16 @@ from __future__ import annotations
 
 import ast
 from dataclasses import dataclass, field
-from typing import Any, Callable, Mapping, Sequence
+from typing import Any, Callable, Mapping, NoReturn, Sequence
 
-from spg.core.types import Direction, ExecutionTrace, PlacementRecord, Vec3
+from spg.core.types import ExecutionTrace, PlacementRecord, Vec3
 from spg.lang.builder import Builder, ObjectInfo
 from spg.lang.errors import ExecutionError
+from spg.lang.primitives import BUILTIN_FUNCTIONS, PRIMITIVES_BY_NAME, ObjSet
 from spg.lang.program import CallExpr, ConceptDef
 
 ANY_WORDS = frozenset({None, "", "any", "block", "blocks", "object", "objects"})
 OBJECT_KEYWORDS = frozenset({"obj", "objs", "objects", "object_set", "blocks", "objset"})
-
-
-class ObjSet:
-    """An ordered, shared, consumable set of object ids (keep_at_head pops from the front)."""
-
-    __slots__ = ("ids",)
-
-    def __init__(self, ids: Sequence[int]) -> None:
-        self.ids = list(ids)
-
-    def __repr__(self) -> str:
-        return f"ObjSet({self.ids})"
 
 
 Selector = Callable[[Sequence[ObjectInfo], Any, Any], list[int]]
@@ -97,7 +86,7 @@ class Interpreter:
                 f"step limit of {self.config.max_steps} exceeded (runaway loop?)", self._line
             )
 
-    def fail(self, message: str) -> None:
+    def fail(self, message: str) -> NoReturn:
         raise ExecutionError(message, self._line)
 
     # ----- statements -----
@@ -109,19 +98,21 @@ class Interpreter:
                 if isinstance(s.value, ast.Call):
                     self.eval(s.value, frame)
             elif isinstance(s, ast.For):
-                args = [self._int(self.eval(a, frame), "range") for a in s.iter.args]  # type: ignore[attr-defined]
+                assert isinstance(s.iter, ast.Call), "validated: for-loops iterate over range(...)"
+                args = [self.int_value(self.eval(a, frame), "range") for a in s.iter.args]
+                var = _name_of(s.target)
                 for value in range(*args):
                     self._tick(s)
-                    frame.names[s.target.id] = value  # type: ignore[attr-defined]
+                    frame.names[var] = value
                     if self.exec_block(s.body, frame):
                         return True
             elif isinstance(s, ast.If):
                 if self.exec_block(s.body if self.eval(s.test, frame) else s.orelse, frame):
                     return True
             elif isinstance(s, ast.Assign):
-                frame.names[s.targets[0].id] = self.eval(s.value, frame)  # type: ignore[attr-defined]
+                frame.names[_name_of(s.targets[0])] = self.eval(s.value, frame)
             elif isinstance(s, ast.AugAssign):
-                name = s.target.id  # type: ignore[attr-defined]
+                name = _name_of(s.target)
                 frame.names[name] = self._binop(s.op, frame.names[name], self.eval(s.value, frame))
             elif isinstance(s, ast.Return):
                 return True
@@ -142,7 +133,7 @@ class Interpreter:
             v = self.eval(e.operand, frame)
             if isinstance(e.op, ast.Not):
                 return not v
-            v = self._int(v, "unary operator")
+            v = self.int_value(v, "unary operator")
             return -v if isinstance(e.op, ast.USub) else v
         if isinstance(e, ast.Compare):
             left = self.eval(e.left, frame)
@@ -164,14 +155,14 @@ class Interpreter:
             return self.eval(e.body if self.eval(e.test, frame) else e.orelse, frame)
         if isinstance(e, ast.Call):
             self._tick(e)
-            name = e.func.id  # type: ignore[attr-defined]
+            name = _name_of(e.func)
             args = [self.eval(a, frame) for a in e.args]
-            kwargs = {kw.arg: self.eval(kw.value, frame) for kw in e.keywords}
-            return self._invoke(name, args, kwargs)  # type: ignore[arg-type]
+            kwargs = {_keyword_of(kw): self.eval(kw.value, frame) for kw in e.keywords}
+            return self._invoke(name, args, kwargs)
         self.fail(f"cannot evaluate {type(e).__name__}")
 
     def _binop(self, op: ast.operator, a: Any, b: Any) -> int:
-        a, b = self._int(a, "arithmetic"), self._int(b, "arithmetic")
+        a, b = self.int_value(a, "arithmetic"), self.int_value(b, "arithmetic")
         if isinstance(op, ast.Add):
             return a + b
         if isinstance(op, ast.Sub):
@@ -184,21 +175,22 @@ class Interpreter:
             self.fail("division by zero")
         return a // b if isinstance(op, ast.FloorDiv) else a % b
 
-    def _int(self, v: Any, what: str) -> int:
+    def int_value(self, v: Any, what: str) -> int:
+        """`v` if it is an integer (not a bool), else ExecutionError naming `what` needed it."""
         if isinstance(v, bool) or not isinstance(v, int):
             self.fail(f"{what} needs an integer, got {type(v).__name__}")
         return v
 
     # ----- calls -----
     def _invoke(self, name: str, args: list[Any], kwargs: dict[str, Any]) -> Any:
-        prim = getattr(self, f"_p_{name}", None)
+        prim = PRIMITIVES_BY_NAME.get(name)
         if prim is not None:
-            return prim(*args, **kwargs) if not kwargs else prim(*args, **_prim_kwargs(name, kwargs))
-        if name in ("min", "max", "abs"):
+            return prim.impl(self, *args, **prim.keywords(kwargs))
+        builtin = BUILTIN_FUNCTIONS.get(name)
+        if builtin is not None:
             if kwargs:
                 self.fail(f"{name} takes no keyword arguments")
-            nums = [self._int(a, name) for a in args]
-            return {"min": min, "max": max, "abs": lambda x: abs(x)}[name](*nums)
+            return builtin(*[self.int_value(a, name) for a in args])
         concept = self.concepts.get(name)
         if concept is None:
             self.fail(f"unknown concept {name!r}")
@@ -219,69 +211,9 @@ class Interpreter:
             self.head = saved
         return None
 
-    def _p_filter(self, color: Any = None, shape: Any = None) -> ObjSet:
-        return ObjSet(self.selector(self.builder.objects(), color, shape))
-
-    def _p_move_head(self, direction: Any) -> None:
-        try:
-            d = direction if isinstance(direction, Direction) else Direction.parse(str(direction))
-        except ValueError as err:
-            self.fail(str(err))
-        self.head = self.builder.move_head(self.head, d)
-        self.trace.append(f"move_head('{d.value}')")
-
-    def _p_assign_head(self, obj: Any) -> None:
-        if isinstance(obj, ObjSet):
-            if not obj.ids:
-                self.fail("assign_head: the object set is empty")
-            obj = obj.ids[0]
-        self.head = self.builder.object_position(self._int(obj, "assign_head"))
-        self.trace.append(f"assign_head({obj})")
-
-    def _p_keep_at_head(self, obj: Any) -> None:
-        if not isinstance(obj, ObjSet):
-            self.fail("keep_at_head needs an object set, e.g. keep_at_head(obj=objects)")
-        if not obj.ids:
-            self.fail("keep_at_head: the object set is empty (too few matching blocks in the scene)")
-        obj_id = obj.ids.pop(0)
-        outcome = self.builder.place(obj_id, self.head)
-        rec = PlacementRecord(obj_id, self.head, outcome.final, outcome.supported, outcome.reason)
-        self.placements.append(rec)
-        self.trace.append(f"keep_at_head({obj_id})")
-        if not outcome.supported and self.config.stop_on_unsupported:
-            self.fail(f"block {obj_id} placed at an unsupported position ({outcome.reason})")
-
-    def _p_store_head(self) -> None:
-        self.stack.append(self.head)
-        self.trace.append("store_head()")
-
-    def _p_reset_head(self) -> None:
-        if not self.stack:
-            self.fail("reset_head with an empty head stack")
-        self.head = self.stack.pop()
-        self.trace.append("reset_head()")
-
-
-_PRIM_KW = {
-    "filter": {"color": "color", "colour": "color", "shape": "shape", "concept": "color"},
-    "move_head": {"dir": "direction", "direction": "direction"},
-    "assign_head": {"obj": "obj", "object": "obj", "objects": "obj"},
-    "keep_at_head": {"obj": "obj", "object": "obj", "objects": "obj"},
-}
-
-
-def _prim_kwargs(name: str, kwargs: dict[str, Any]) -> dict[str, Any]:
-    table = _PRIM_KW.get(name, {})
-    out = {}
-    for k, v in kwargs.items():
-        if k not in table:
-            raise ExecutionError(f"{name} has no parameter {k!r}")
-        out[table[k]] = v
-    return out
-
 
 def _bind(
-    concept: ConceptDef, args: list[Any], kwargs: dict[str, Any], fail: Callable[[str], None]
+    concept: ConceptDef, args: list[Any], kwargs: dict[str, Any], fail: Callable[[str], NoReturn]
 ) -> dict[str, Any]:
     """Bind call arguments; the first (size) parameter also takes any unknown keyword (SPEC §2)."""
     params = concept.params
@@ -300,11 +232,26 @@ def _bind(
         bound[target] = value
     defaults = concept.node.args.defaults
     for param, default in zip(params[len(params) - len(defaults) :], defaults):
-        bound.setdefault(param, default.value)  # type: ignore[attr-defined]
+        assert isinstance(default, ast.Constant), "validated: defaults are integer constants"
+        bound.setdefault(param, default.value)
     missing = [p for p in params if p not in bound]
     if missing:
         fail(f"{concept.name}: missing argument {missing[0]!r}")
     return bound
+
+
+def _name_of(node: ast.expr) -> str:
+    """The identifier of a name node (the validator admits only plain names where this is used)."""
+    if not isinstance(node, ast.Name):
+        raise ExecutionError(f"expected a plain name, got {type(node).__name__}")
+    return node.id
+
+
+def _keyword_of(kw: ast.keyword) -> str:
+    """The name of a keyword argument (the validator rejects `**kwargs`)."""
+    if kw.arg is None:
+        raise ExecutionError("`**kwargs` is not allowed")
+    return kw.arg
 
 
 def _compare(op: ast.cmpop, a: Any, b: Any) -> bool:

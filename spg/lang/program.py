@@ -4,14 +4,13 @@ from __future__ import annotations
 
 import ast
 from dataclasses import dataclass, field
-from typing import Iterable
+from typing import Iterable, NoReturn
 
 from spg.lang.errors import ProgramError
+from spg.lang.primitives import BUILTIN_NAMES, PRIMITIVE_NAMES
 
-PRIMITIVES: frozenset[str] = frozenset(
-    {"filter", "move_head", "assign_head", "keep_at_head", "store_head", "reset_head"}
-)
-BUILTINS: frozenset[str] = frozenset({"range", "min", "max", "abs"})
+PRIMITIVES: frozenset[str] = PRIMITIVE_NAMES
+BUILTINS: frozenset[str] = BUILTIN_NAMES
 RESERVED: frozenset[str] = PRIMITIVES | BUILTINS
 
 _BINOPS = (ast.Add, ast.Sub, ast.Mult, ast.FloorDiv, ast.Mod)
@@ -80,7 +79,9 @@ class CallExpr:
     @property
     def concept(self) -> str:
         """The called concept's name."""
-        return self.node.func.id  # type: ignore[union-attr]
+        func = self.node.func
+        assert isinstance(func, ast.Name), "parse_call admits only plain-name calls"
+        return func.id
 
 
 class _Validator:
@@ -90,7 +91,7 @@ class _Validator:
         self.source = source
         self.callable_names = callable_names
 
-    def fail(self, node: ast.AST, message: str) -> None:
+    def fail(self, node: ast.AST, message: str) -> NoReturn:
         raise ProgramError(message, getattr(node, "lineno", None), self.source)
 
     def check_name(self, node: ast.AST, name: str) -> None:
