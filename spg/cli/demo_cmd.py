@@ -3,11 +3,15 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 
 from spg.cli.app import app
 from spg.cli.console import stdout_console
+
+if TYPE_CHECKING:
+    from spg.library.curriculum import ConceptRecord
 
 
 @app.command("demo")
@@ -33,7 +37,7 @@ def demo(
     run_dir = new_run_dir(runs)
     out.print(f"run folder: {run_dir}")
 
-    def on_step(rec, i, n):
+    def on_step(rec: ConceptRecord, i: int, n: int) -> None:
         status = f"[green]ok[/] {rec.score:.3f}" if rec.ok else f"[red]failed[/] {rec.message}"
         out.print(f"  {i:2d}/{n} {rec.learned_as:22s} {status} {rec.seconds:5.2f} s")
 

@@ -14,10 +14,10 @@ from spg.cli.options import UsageError, parse_sizes
 app = typer.Typer(no_args_is_help=True, help="Generate demonstrations and datasets.")
 
 
-def _parse_size_arg(text: str) -> list:
+def _parse_size_arg(text: str) -> list[int] | list[tuple[int, ...]]:
     """'3,4,5' -> [3,4,5]; '3x2,4x3' -> [(3,2),(4,3)] for two-size concepts."""
     if "x" in text:
-        out = []
+        out: list[tuple[int, ...]] = []
         for part in text.split(","):
             try:
                 out.append(tuple(int(v) for v in part.strip().split("x")))

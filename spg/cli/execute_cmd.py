@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import typer
@@ -13,8 +14,12 @@ from spg.cli.console import stdout_console
 from spg.cli.options import UsageError
 from spg.core.files import write_text_atomic
 
+if TYPE_CHECKING:
+    from spg.core.types import Scene
+    from spg.lang import ConceptDef
 
-def scene_json(scene) -> list[dict]:
+
+def scene_json(scene: Scene) -> list[dict[str, object]]:
     """Every object's id, attributes, box and world pose."""
     return [
         {
@@ -29,12 +34,12 @@ def scene_json(scene) -> list[dict]:
     ]
 
 
-def write_json_atomic(data: dict, path: Path) -> None:
+def write_json_atomic(data: dict[str, object], path: Path) -> None:
     """Write JSON via a temp file and rename, so a crash never leaves half a file."""
     write_text_atomic(path, json.dumps(data, indent=1))
 
 
-def load_concepts(library: Path | None, program: Path | None):
+def load_concepts(library: Path | None, program: Path | None) -> dict[str, ConceptDef]:
     """Concepts from a library file or a program file (plus the paper's, which it may call)."""
     from spg.concepts import paper_concepts
     from spg.lang import parse_program

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from dataclasses import asdict
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
@@ -14,8 +15,14 @@ from spg.cli.app import app
 from spg.cli.console import stderr_console, stdout_console
 from spg.cli.options import UsageError, plan_config
 
+if TYPE_CHECKING:
+    from spg.library.curriculum import ConceptRecord
+    from spg.library.learner import LearnConfig
 
-def _learn_config(search: str, expansions: int, threshold: float, analytic: bool, neural_dir: Path | None):
+
+def _learn_config(
+    search: str, expansions: int, threshold: float, analytic: bool, neural_dir: Path | None
+) -> LearnConfig:
     from spg.library.learner import LearnConfig
 
     return LearnConfig(plan=plan_config(search, expansions, analytic, neural_dir), threshold=threshold)
@@ -131,7 +138,7 @@ def curriculum(
     ) as bar:
         task = bar.add_task("", total=len(cfg.concepts), ds=ds, now="")
 
-        def on_step(rec, i, n):
+        def on_step(rec: ConceptRecord, i: int, n: int) -> None:
             status = f"[green]ok[/] score {rec.score:.3f}" if rec.ok else f"[red]failed[/] {rec.message}"
             first = rec.source.splitlines()[0] if rec.source else ""
             bar.console.print(

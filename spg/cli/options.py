@@ -3,8 +3,12 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from spg.core.errors import SpgError
+
+if TYPE_CHECKING:
+    from spg.plan.api import PlanConfig
 
 SEARCH_VARIANTS = ("mcts+l+p", "mcts+l-p", "mcts-l+p")
 
@@ -46,7 +50,7 @@ def plan_config(
     neural_dir: Path | None = None,
     seed: int = 0,
     k: int = 5,
-):
+) -> PlanConfig:
     """A PlanConfig: neural move_head and pi_neural (pre-trained on demand) unless --analytic."""
     from spg.plan.api import PlanConfig
 

@@ -9,10 +9,10 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from spg.core.types import BlockSpec, ObjectState, Pose, Scene, Vec3
+from spg.core.types import BlockSpec, Direction, ObjectState, Pose, Scene, Vec3
 from spg.demos.types import Demonstration, GeneratorInfo, TaskSpec
 from spg.lang import ConceptDef, Interpreter, parse_call
-from spg.lang.builder import ObjectInfo
+from spg.lang.builder import ObjectInfo, PlaceOutcome
 from spg.sketch.phrasing import instruction_for
 from spg.world.config import WorldConfig
 from spg.world.geometry import Camera
@@ -101,7 +101,16 @@ def lattice_demo(
 class _Recorder:
     """Wraps a LatticeBuilder and records a keyframe after every placement."""
 
-    def __init__(self, inner: LatticeBuilder, blocks, positions, yaws, camera, edge, frames) -> None:
+    def __init__(
+        self,
+        inner: LatticeBuilder,
+        blocks: Sequence[BlockSpec],
+        positions: dict[int, Vec3],
+        yaws: dict[int, float],
+        camera: Camera,
+        edge: float,
+        frames: list[Scene],
+    ) -> None:
         self.inner, self.blocks, self.positions, self.yaws = inner, blocks, positions, yaws
         self.camera, self.frames, self._edge = camera, frames, edge
 
@@ -109,19 +118,19 @@ class _Recorder:
     def edge(self) -> float:
         return self._edge
 
-    def start_head(self):
+    def start_head(self) -> Vec3:
         return self.inner.start_head()
 
-    def objects(self):
+    def objects(self) -> Sequence[ObjectInfo]:
         return self.inner.objects()
 
-    def move_head(self, head, direction):
+    def move_head(self, head: Vec3, direction: Direction) -> Vec3:
         return self.inner.move_head(head, direction)
 
-    def object_position(self, obj_id):
+    def object_position(self, obj_id: int) -> Vec3:
         return self.inner.object_position(obj_id)
 
-    def place(self, obj_id, at):
+    def place(self, obj_id: int, at: Vec3) -> PlaceOutcome:
         out = self.inner.place(obj_id, at)
         self.positions[obj_id] = out.final
         self.yaws[obj_id] = 0.0

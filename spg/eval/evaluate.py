@@ -33,10 +33,10 @@ from spg.eval.tasks import (
     concept_kind,
     dataset_name,
     lookup_concept,
-    program_name,
 )
 from spg.generalize import program_accuracy
 from spg.lang import ConceptDef, parse_call
+from spg.lang.program import program_name
 from spg.library import Library
 from spg.sketch import SketchError, parse_instruction
 from spg.world.episode import EpisodeResult, layout_for, run_episode, run_lattice_episode

@@ -10,7 +10,8 @@ import tokenize
 from typing import Mapping
 
 from spg.concepts import CURRICULUM, paper_concepts_source
-from spg.eval.tasks import dataset_name, program_name
+from spg.eval.tasks import dataset_name
+from spg.lang.program import program_name
 from spg.library import Library, Provenance, add_program
 
 

@@ -39,7 +39,7 @@ class VerifiedProgram:
     details: tuple[DemoScore, ...] = field(default=(), compare=False)
     concept: ConceptDef | None = field(default=None, compare=False, repr=False)
 
-    def sort_key(self) -> tuple:
+    def sort_key(self) -> tuple[object, ...]:
         """Smaller is better: the fixed tie-breaking order."""
         return (
             -round(self.score, 6),

@@ -51,7 +51,7 @@ class Proposer(Protocol):
         ...
 
 
-FormTable = dict[tuple, list[tuple[int, Form]]]
+FormTable = dict[tuple[object, ...], list[tuple[int, Form]]]
 
 
 @dataclass(frozen=True)
@@ -94,7 +94,7 @@ class SymbolicProposer:
         units = unit_concepts(library, self.edge)
         tables = [self.forms(dp.plans, units) for dp in demos_with_plans]
         sizes: list[Sizes] = [tuple(dp.task.sizes) for dp in demos_with_plans]
-        found: list[tuple[tuple, str, tuple[Plan | None, ...], tuple[int, ...]]] = []
+        found: list[tuple[tuple[object, ...], str, tuple[Plan | None, ...], tuple[int, ...]]] = []
         for si, subset in enumerate(self.subsets(len(demos_with_plans))):
             common = set.intersection(*(set(tables[d]) for d in subset))
             seen_sizes = [sizes[d] for d in subset]

@@ -13,7 +13,8 @@ from spg.demos.types import Demonstration
 from spg.lang.program import program_name
 from spg.library.store import Library, LibraryEntry, Provenance, now_iso
 from spg.plan.api import PlanConfig, PlanResult, plan_demonstration
-from spg.sketch.parser import Sketch, parse_instruction
+from spg.sketch.parser import parse_instruction
+from spg.sketch.types import Sketch
 
 
 class LearningError(SpgError):

@@ -75,19 +75,19 @@ class CorpusConfig:
     world: WorldConfig = WorldConfig()
     source: str = "lattice"
 
-    def to_dict(self) -> dict:
+    def to_dict(self) -> dict[str, Any]:
         """Plain-JSON form."""
         return asdict(self)
 
     @classmethod
-    def from_dict(cls, data: dict) -> CorpusConfig:
+    def from_dict(cls, data: dict[str, Any]) -> CorpusConfig:
         """Inverse of `to_dict`."""
         data = dict(data)
         data["world"] = world_from_dict(data["world"])
         return cls(**data)
 
 
-def world_from_dict(data: dict) -> WorldConfig:
+def world_from_dict(data: dict[str, Any]) -> WorldConfig:
     """Rebuild a WorldConfig from its `asdict` form (lists back to tuples)."""
     w = dict(data)
     cam: dict[str, Any] = {

@@ -196,7 +196,7 @@ class _Run:
         self,
         name: str,
         model: torch.nn.Module,
-        model_config: dict,
+        model_config: dict[str, int],
         metrics: SimulatorMetrics | PolicyMetrics | ClassifierMetrics | VAEMetrics,
         fit: FitConfig,
         **extra: object,

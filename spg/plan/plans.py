@@ -18,7 +18,7 @@ from spg.plan.mcts import Node, is_placing
 from spg.world.lattice import Cell
 
 Step = tuple[Action, ...]  # equivalent actions, representative first
-_EMPTY: frozenset = frozenset()
+_EMPTY: frozenset[Cell] = frozenset()
 _AXIS_DIRS = (
     (Direction.LEFT, Direction.RIGHT),
     (Direction.FRONT, Direction.BACK),
@@ -37,7 +37,7 @@ def kind(action: Action) -> str:
     return "store" if isinstance(action, StoreHead) else "reset"
 
 
-def _placements(model: AbstractModel, actions: Sequence[Action]) -> tuple | None:
+def _placements(model: AbstractModel, actions: Sequence[Action]) -> tuple[Cell, ...] | None:
     """The cells a plan fills, in order (None if it is invalid)."""
     outs = model.replay(actions)
     return None if outs is None else tuple(c for o in outs for c in o.cells)
@@ -123,7 +123,7 @@ def label(steps: Sequence[Step]) -> tuple[Action, ...]:
     return tuple(out)
 
 
-def rank_key(plan: Plan) -> tuple:
+def rank_key(plan: Plan) -> tuple[float, int, int, str]:
     """Sort key: reward (desc), length, distinct kinds, text."""
     return (-round(plan.reward, 6), len(plan.actions), len({kind(a) for a in plan.actions}), str(plan))
 

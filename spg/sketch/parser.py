@@ -66,7 +66,7 @@ def normalise_text(text: str) -> str:
 
 
 @v_args(inline=True)
-class _ToParts(Transformer):
+class _ToParts(Transformer[Token, Tree[object]]):
     """Parse tree -> flat list of _Concept / _Size / _Filter parts, in reading order."""
 
     def number(self, tok: Token | str) -> int:
@@ -135,7 +135,7 @@ class _ToParts(Transformer):
         return _Filter(f.color, f.shape, count)
 
 
-def _parts(tree: Tree) -> list[object]:
+def _parts(tree: Tree[object]) -> list[object]:
     """All parts of a transformed tree, in reading order."""
     out: list[object] = []
     for node in tree.iter_subtrees_topdown():
@@ -235,7 +235,7 @@ def _read_error(err: UnexpectedInput, text: str, norm: str) -> SketchError:
     return SketchError(f'cannot read "{text}"')
 
 
-def parse_tree(text: str, ambiguity: str = "resolve") -> Tree:
+def parse_tree(text: str, ambiguity: str = "resolve") -> Tree[Token]:
     """The raw lark parse tree of an instruction (after normalise_text)."""
     norm = normalise_text(text)
     if not norm:
