@@ -13,18 +13,18 @@ from rich.syntax import Syntax
 
 from spg.cli.app import app
 from spg.cli.console import stderr_console, stdout_console
-from spg.cli.options import UsageError, plan_config
+from spg.cli.options import LEARN_DEFAULTS, UsageError, plan_config, search_help
+from spg.library.learner import LearnConfig
+from spg.plan.variants import DEFAULT_VARIANT
 
 if TYPE_CHECKING:
     from spg.library.curriculum import ConceptRecord
-    from spg.library.learner import LearnConfig
 
 
 def _learn_config(
     search: str, expansions: int, threshold: float, analytic: bool, neural_dir: Path | None
 ) -> LearnConfig:
-    from spg.library.learner import LearnConfig
-
+    """The learning configuration the command-line values ask for."""
     return LearnConfig(plan=plan_config(search, expansions, analytic, neural_dir), threshold=threshold)
 
 
@@ -32,10 +32,12 @@ def _learn_config(
 def learn(
     dirs: list[Path] = typer.Argument(..., help="Demonstration folders (or demo.json files) of one concept."),
     library: Path = typer.Option(..., "--library", help="Library file to learn into (created if missing)."),
-    search: str = typer.Option("mcts+l+p", "--search", help="mcts+l+p | mcts+l-p | mcts-l+p"),
-    expansions: int = typer.Option(5000, "--expansions", help="MCTS expansion budget per demonstration."),
+    search: str = typer.Option(DEFAULT_VARIANT, "--search", help=search_help()),
+    expansions: int = typer.Option(
+        LEARN_DEFAULTS.plan.expansions, "--expansions", help="MCTS expansion budget per demonstration."
+    ),
     threshold: float = typer.Option(
-        0.9, "--threshold", help="Minimum verification score to store the program."
+        LEARN_DEFAULTS.threshold, "--threshold", help="Minimum verification score to store the program."
     ),
     analytic: bool = typer.Option(
         False,
@@ -98,9 +100,9 @@ def curriculum(
     data: Path = typer.Option(
         Path("data"), "--data", help="Folder holding the datasets (from `spg demos datasets`)."
     ),
-    search: str = typer.Option("mcts+l+p", "--search"),
-    expansions: int = typer.Option(5000, "--expansions"),
-    threshold: float = typer.Option(0.9, "--threshold"),
+    search: str = typer.Option(DEFAULT_VARIANT, "--search", help=search_help()),
+    expansions: int = typer.Option(LEARN_DEFAULTS.plan.expansions, "--expansions"),
+    threshold: float = typer.Option(LEARN_DEFAULTS.threshold, "--threshold"),
     analytic: bool = typer.Option(
         False,
         "--analytic",

@@ -3,14 +3,17 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING
 
+import spg.neural.provide  # noqa: F401  (registers the "neural" head mover and policy)
+from spg.cli.console import stderr_console
 from spg.core.errors import SpgError
+from spg.library.learner import LearnConfig
+from spg.plan.api import PlanConfig
+from spg.plan.interfaces import HeadMover, PrimitivePolicy
+from spg.plan.parts import HEAD_MOVERS, POLICIES, PartsContext
+from spg.plan.variants import SEARCH_VARIANTS
 
-if TYPE_CHECKING:
-    from spg.plan.api import PlanConfig
-
-SEARCH_VARIANTS = ("mcts+l+p", "mcts+l-p", "mcts-l+p")
+LEARN_DEFAULTS = LearnConfig()  # the CLI's defaults are the library's
 
 
 class UsageError(SpgError):
@@ -36,11 +39,30 @@ def parse_sizes(text: str) -> list[int]:
 
 
 def check_variant(variant: str) -> str:
-    """Validate a --search value."""
+    """Validate a --search value against the registered search variants."""
     v = variant.lower()
     if v not in SEARCH_VARIANTS:
-        raise UsageError(f"--search: unknown variant {variant!r} (choose {', '.join(SEARCH_VARIANTS)})")
+        raise UsageError(
+            f"--search: unknown variant {variant!r} (choose {', '.join(SEARCH_VARIANTS.names())})"
+        )
     return v
+
+
+def search_help() -> str:
+    """The --search help: the registered variants."""
+    return "Search variant: " + " | ".join(SEARCH_VARIANTS.names())
+
+
+def planner_parts_for(
+    analytic: bool, neural_dir: Path | None
+) -> tuple[HeadMover | None, PrimitivePolicy | None]:
+    """The head mover and policy: with --analytic none (the planner's analytic defaults, sized to
+    each demonstration's block edge), else the registered "neural" ones (pre-trained on demand)."""
+    if analytic:
+        return None, None
+    err = stderr_console()
+    ctx = PartsContext(neural_dir=neural_dir, log=lambda m: err.print(f"[yellow]{m}[/]"))
+    return HEAD_MOVERS.get("neural")(ctx), POLICIES.get("neural")(ctx)
 
 
 def plan_config(
@@ -49,21 +71,13 @@ def plan_config(
     analytic: bool,
     neural_dir: Path | None = None,
     seed: int = 0,
-    k: int = 5,
+    k: int = LEARN_DEFAULTS.plan.k,
 ) -> PlanConfig:
     """A PlanConfig: neural move_head and pi_neural (pre-trained on demand) unless --analytic."""
-    from spg.plan.api import PlanConfig
-
     if expansions < 1:
         raise UsageError("--expansions must be at least 1")
     if k < 1:
         raise UsageError("--k must be at least 1")
     variant = check_variant(search)
-    if analytic:
-        return PlanConfig(variant=variant, expansions=expansions, seed=seed, k=k)
-    from spg.cli.console import stderr_console
-    from spg.neural.provide import ensure_modules, planner_parts
-
-    err = stderr_console()
-    mover, policy = planner_parts(ensure_modules(neural_dir, log=lambda m: err.print(f"[yellow]{m}[/]")))
+    mover, policy = planner_parts_for(analytic, neural_dir)
     return PlanConfig(variant=variant, expansions=expansions, seed=seed, k=k, head_mover=mover, policy=policy)

@@ -10,16 +10,17 @@ from rich.table import Table
 
 from spg.cli.app import app
 from spg.cli.console import stdout_console
-from spg.cli.options import plan_config
+from spg.cli.options import LEARN_DEFAULTS, plan_config, search_help
+from spg.plan.variants import DEFAULT_VARIANT
 
 
 @app.command("plan")
 def plan(
     demo: Path = typer.Argument(..., help="A demo.json (or its folder)."),
     library: Path = typer.Option(..., "--library", help="Library whose concepts become macro-actions."),
-    search: str = typer.Option("mcts+l+p", "--search"),
-    expansions: int = typer.Option(5000, "--expansions"),
-    k: int = typer.Option(5, "--k", help="How many plans to print."),
+    search: str = typer.Option(DEFAULT_VARIANT, "--search", help=search_help()),
+    expansions: int = typer.Option(LEARN_DEFAULTS.plan.expansions, "--expansions"),
+    k: int = typer.Option(LEARN_DEFAULTS.plan.k, "--k", help="How many plans to print."),
     seed: int = typer.Option(0, "--seed"),
     png: Path | None = typer.Option(
         None, "--png", help="Picture: the best plan's result beside the demo's last frame."

@@ -19,9 +19,11 @@ from spg.concepts import CURRICULUM, paper_concepts
 from spg.eval.paper_numbers import MCTS_VARIANTS
 from spg.eval.report import ExtraSection
 from spg.lang import ConceptDef
+from spg.library.learner import LearnConfig
 from spg.library.store import Library, save_library
 from spg.plan.api import PlanConfig
 from spg.plan.macros import MacroTable
+from spg.plan.mcts import VARIANTS
 
 Log = Callable[[str], None]
 LABELS: Mapping[str, str] = MappingProxyType(
@@ -37,10 +39,10 @@ class VariantsConfig:
     """Budgets (expansions per demonstration search), variants, dataset, seed; optional per-variant budget caps."""
 
     budgets: tuple[int, ...] = (10, 30, 100, 300, 1000, 3000, 10000)
-    variants: tuple[str, ...] = ("mcts+l+p", "mcts+l-p", "mcts-l+p")
+    variants: tuple[str, ...] = VARIANTS
     dataset: str = "I"
     seed: int = 0
-    threshold: float = 0.9
+    threshold: float = LearnConfig().threshold
     caps: tuple[tuple[str, int], ...] = ()
 
     def budgets_for(self, variant: str) -> tuple[int, ...]:

@@ -8,8 +8,9 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
-from typing import Iterator, Mapping, Protocol, Sequence
+from typing import Callable, Iterator, Mapping, Protocol, Sequence
 
+from spg.core.registry import Registry
 from spg.core.types import Plan
 from spg.demos.types import Demonstration, TaskSpec
 from spg.generalize.emit import EmitError, emit
@@ -119,3 +120,26 @@ class SymbolicProposer:
             if source not in emitted:
                 emitted.add(source)
                 yield Candidate(source, chosen, subset)
+
+
+@dataclass(frozen=True)
+class ProposerOptions:
+    """What a proposer's factory may be told.
+
+    edge: block edge (m) of the demonstrations. llm_url / llm_model: the endpoint and model name
+    of an LLM proposer (None for the offline ones).
+    """
+
+    edge: float = 0.05
+    llm_url: str | None = None
+    llm_model: str | None = None
+
+
+ProposerFactory = Callable[[ProposerOptions], Proposer]
+PROPOSERS: Registry[ProposerFactory] = Registry("proposer")
+
+
+@PROPOSERS.register("symbolic")
+def symbolic_proposer(options: ProposerOptions) -> Proposer:
+    """The offline default: loop induction over plan tokens, affine in the sizes."""
+    return SymbolicProposer(edge=options.edge)

@@ -1,10 +1,21 @@
-"""Neural modules for the planner: load the checkpoints, or retrain when they are missing or corrupt."""
+"""Neural modules for the planner: load the checkpoints, or retrain when they are missing or corrupt.
+
+Registers the neural move_head and pi_neural as "neural" in the planner's part registries
+(spg.plan.parts); importing this module does not import torch.
+"""
 
 from __future__ import annotations
 
 import os
 from pathlib import Path
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Callable
+
+from spg.plan.interfaces import HeadMover, PrimitivePolicy
+from spg.plan.parts import HEAD_MOVERS, POLICIES, PartsContext
+
+if TYPE_CHECKING:
+    from spg.neural.checkpoints import NeuralModules
+    from spg.neural.train import PretrainConfig
 
 Log = Callable[[str], None]
 
@@ -15,9 +26,17 @@ def default_dir() -> Path:
 
 
 def ensure_modules(
-    directory: Path | None = None, log: Log = print, config: Any = None, progress: bool = True
-) -> Any:
-    """Load the pre-trained modules; on a CheckpointError say why and pre-train them afresh."""
+    directory: Path | None = None,
+    log: Log = print,
+    config: PretrainConfig | None = None,
+    progress: bool = True,
+) -> NeuralModules:
+    """Load the pre-trained modules; on a CheckpointError say why and pre-train them afresh.
+
+    directory: the checkpoint folder (None: `default_dir()`). log: where to say so.
+    config: the pre-training settings if training is needed (None: the defaults).
+    """
+    # torch is imported only here, when modules are wanted (the CLI starts without it)
     from spg.neural.checkpoints import CheckpointError, load_modules
     from spg.neural.train import PretrainConfig, pretrain
 
@@ -31,8 +50,20 @@ def ensure_modules(
     return load_modules(d)
 
 
-def planner_parts(modules: Any) -> tuple[Any, Any]:
+def planner_parts(modules: NeuralModules) -> tuple[HeadMover, PrimitivePolicy]:
     """The neural move_head and pi_neural behind the planner's HeadMover / PrimitivePolicy interfaces."""
     from spg.neural.adapters import NeuralHeadMover, NeuralPolicy
 
     return NeuralHeadMover.from_modules(modules), NeuralPolicy.from_modules(modules)
+
+
+@HEAD_MOVERS.register("neural")
+def neural_mover(ctx: PartsContext) -> HeadMover:
+    """move_head by the pre-trained action simulator."""
+    return planner_parts(ensure_modules(ctx.neural_dir, log=ctx.log))[0]
+
+
+@POLICIES.register("neural")
+def neural_policy(ctx: PartsContext) -> PrimitivePolicy:
+    """pi_neural, the pre-trained reactive policy."""
+    return planner_parts(ensure_modules(ctx.neural_dir, log=ctx.log))[1]

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Callable, Mapping, Sequence
 
 from spg.core.types import MakeConcept, Plan
@@ -14,30 +14,36 @@ from spg.plan.instruction import sketch_instruction
 from spg.plan.interfaces import HeadMover, PrimitivePolicy
 from spg.plan.macros import MacroTable
 from spg.plan.mcts import MCTS, SearchConfig
+from spg.plan.parts import POLICIES, PartsContext
 from spg.plan.plans import top_plans
-from spg.plan.pruning import OraclePolicyStandIn
 from spg.plan.targets import DemoTargets
 from spg.world.config import WorldConfig
 
 Sketcher = Callable[[str, Sequence[str]], "tuple[str, int] | None"]
+_SEARCH = SearchConfig()  # the search defaults, stated once (in SearchConfig)
+DEFAULT_POLICY = "oracle-stand-in"  # pi when none is given: the analytic stand-in (spg.plan.parts)
 
 
 @dataclass(frozen=True)
 class PlanConfig:
     """How to search: variant, budget, k, discount, UCB constant, seed, pluggable head mover/policy.
 
+    The search fields (variant … max_idle) mean what they mean in `SearchConfig` and default to
+    its defaults. `k`: plans kept. `head_mover` / `policy`: None for the analytic move_head and
+    the analytic pi stand-in, made for each demonstration's block edge.
     `check_instruction`: when the instruction names a concept already in the library, the
     demonstration is explained by that concept's call (and flagged if the call does not
     reproduce it) instead of being searched.
     """
 
-    variant: str = "mcts+l+p"
-    expansions: int = 5000
+    variant: str = _SEARCH.variant
+    expansions: int = _SEARCH.expansions
     k: int = 5
-    gamma: float = 0.95
-    ucb_c: float = 0.3
-    seed: int = 0
-    extra_expansions: int = 200
+    gamma: float = _SEARCH.gamma
+    ucb_c: float = _SEARCH.ucb_c
+    seed: int = _SEARCH.seed
+    extra_expansions: int = _SEARCH.extra_expansions
+    max_idle: int | None = _SEARCH.max_idle
     head_mover: HeadMover | None = None
     policy: PrimitivePolicy | None = None
     world: WorldConfig = WorldConfig()
@@ -46,9 +52,15 @@ class PlanConfig:
     sketch: Sketcher | None = None
 
     def search(self) -> SearchConfig:
-        """The MCTS part of this configuration."""
+        """The MCTS part of this configuration (every SearchConfig field, by name)."""
         return SearchConfig(
-            self.variant, self.expansions, self.gamma, self.ucb_c, self.seed, self.extra_expansions
+            variant=self.variant,
+            expansions=self.expansions,
+            gamma=self.gamma,
+            ucb_c=self.ucb_c,
+            seed=self.seed,
+            extra_expansions=self.extra_expansions,
+            max_idle=self.max_idle,
         )
 
 
@@ -120,7 +132,8 @@ def plan_demonstration(
         if macros is not None and macros.serves(concepts, demo.edge)
         else MacroTable(concepts, demo.edge)
     )
-    uses_library = config.variant != "mcts-l+p"
+    variant = search.search_variant
+    uses_library = variant.macros
     model = AbstractModel(
         targets, table if uses_library else None, config.world, config.head_mover, config.limits
     )
@@ -133,9 +146,11 @@ def plan_demonstration(
     if not targets.n_expected:
         verdict, ok = _verdict(None, 0)
         return PlanResult((), 0, time.perf_counter() - t0, verdict, ok, config.variant)
-    policy = config.policy or OraclePolicyStandIn(model.camera, demo.edge)
+    policy = config.policy or POLICIES.get(DEFAULT_POLICY)(
+        PartsContext(world=replace(config.world, edge=demo.edge))
+    )
     result = MCTS(model, policy, search).run()
-    k = 1 if config.variant == "mcts-l+p" else config.k
+    k = config.k if variant.tree else 1
     plans = top_plans(model, result.leaves, k)
     verdict, ok = _verdict(plans[0] if plans else None, model.n_expected)
     return PlanResult(

@@ -17,15 +17,16 @@ from dataclasses import dataclass
 from spg.core.types import Action, Box, KeepAtHead, MakeConcept
 from spg.plan.abstract_model import MOVES, AbstractModel, Outcome, State
 from spg.plan.interfaces import PrimitivePolicy
+from spg.plan.variants import DEFAULT_VARIANT, SEARCH_VARIANTS, SearchVariant
 
-VARIANTS: tuple[str, ...] = ("mcts+l+p", "mcts+l-p", "mcts-l+p")
+VARIANTS: tuple[str, ...] = SEARCH_VARIANTS.names()  # the built-in ones; the registry is authoritative
 
 
 @dataclass(frozen=True)
 class SearchConfig:
     """Search knobs: variant, expansion budget, discount, UCB constant, seed, early-stop slack."""
 
-    variant: str = "mcts+l+p"
+    variant: str = DEFAULT_VARIANT
     expansions: int = 5000
     gamma: float = 0.95
     ucb_c: float = 0.3
@@ -34,11 +35,13 @@ class SearchConfig:
     max_idle: int | None = None
 
     def __post_init__(self) -> None:
-        """Reject unknown variants early with the list of known ones."""
-        if self.variant not in VARIANTS:
-            raise ValueError(
-                f"unknown search variant {self.variant!r} (expected one of: {', '.join(VARIANTS)})"
-            )
+        """Reject unknown variants early with the list of known ones (UnknownNameError)."""
+        SEARCH_VARIANTS.get(self.variant)
+
+    @property
+    def search_variant(self) -> SearchVariant:
+        """The registered variant this configuration names."""
+        return SEARCH_VARIANTS.get(self.variant)
 
 
 class Node:
@@ -126,8 +129,8 @@ class MCTS:
         self.model, self.config = model, config
         self.propose = _Proposer(model, policy)
         self.rng = random.Random(config.seed)
-        self.macros = config.variant != "mcts-l+p"
-        self.pruned = config.variant != "mcts+l-p"
+        variant = config.search_variant
+        self.macros, self.pruned, self.tree = variant.macros, variant.pruned, variant.tree
         self.max_idle = config.max_idle if config.max_idle is not None else model.region_span + 2
         self.thr = model.limits.match_threshold
         self.expansions = 0
@@ -225,7 +228,7 @@ class MCTS:
     def run(self) -> SearchResult:
         """Search until the budget, an exhausted tree, or shortly after a full explanation."""
         root = self._new(None, (), None, self.model.initial())
-        if not self.macros:
+        if not self.tree:
             return self._greedy(root)
         cfg = self.config
         while not root.done and self.expansions < cfg.expansions:
@@ -246,7 +249,7 @@ class MCTS:
         return SearchResult(leaves, self.expansions, self.solved_at is not None, self.transitions)
 
     def _greedy(self, root: Node) -> SearchResult:
-        """mcts-l+p: follow the policy's primitive at every step, no search."""
+        """No tree (mcts-l+p): follow the policy's primitive at every step."""
         node = root
         while not node.done and self.expansions < self.config.expansions and node.idle < self.max_idle:
             act = self.propose(node.state)
