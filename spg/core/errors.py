@@ -4,7 +4,7 @@
 class SpgError(Exception):
     """An error with a message meant for the user (bad file, unknown concept, impossible request).
 
-    `exit_code` is the process exit status the CLI uses for it (design doc, "Exit codes"):
+    `exit_code` is the process exit status the CLI uses for it (docs/design.md, "Exit codes"):
     1 by default; 2 bad input; 3 unknown concept without demonstrations; 4 cannot be done.
     """
 

@@ -11,7 +11,7 @@ IDENTITY_QUAT: Quat = (0.0, 0.0, 0.0, 1.0)
 
 
 class Direction(str, Enum):
-    """A world-aligned head direction (SPEC §1): right=+x, back=+y, top=+z."""
+    """A world-aligned head direction (docs/design.md, "The world"): right=+x, back=+y, top=+z."""
 
     RIGHT = "right"
     LEFT = "left"

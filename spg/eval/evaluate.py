@@ -17,11 +17,12 @@ from __future__ import annotations
 import importlib.util
 import time
 from contextlib import nullcontext
-from typing import Any, Mapping
+from typing import Any, Callable, Mapping
 
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
+import spg.neural.provide  # noqa: F401  (registers the neural head mover)
 from spg.concepts import CURRICULUM, paper_concepts
 from spg.core.errors import SpgError
 from spg.eval.metrics import moved_ids, score_state
@@ -38,6 +39,8 @@ from spg.generalize import program_accuracy
 from spg.lang import ConceptDef, parse_call
 from spg.lang.program import program_name
 from spg.library import Library
+from spg.plan.interfaces import HeadMover
+from spg.plan.parts import HEAD_MOVERS, PartsContext
 from spg.sketch import SketchError, parse_instruction
 from spg.world.episode import EpisodeResult, layout_for, run_episode, run_lattice_episode
 from spg.world.tabletop import TabletopEnv
@@ -75,7 +78,9 @@ def same_trace(a: EpisodeResult, b: EpisodeResult) -> bool:
     ]
 
 
-def _safe_run(fn: Any, *args: Any, **kwargs: Any) -> tuple[EpisodeResult | None, str]:
+def _safe_run(
+    fn: Callable[..., EpisodeResult], *args: object, **kwargs: object
+) -> tuple[EpisodeResult | None, str]:
     """Run an episode; any failure of a learned program becomes a message, not an exception."""
     try:
         return fn(*args, **kwargs), ""
@@ -102,8 +107,8 @@ def run_task(
     learned: Concepts,
     gold: Concepts,
     config: EvalConfig,
-    env: object | None = None,
-    learned_mover: object | None = None,
+    env: TabletopEnv | None = None,
+    learned_mover: HeadMover | None = None,
 ) -> TaskRecord:
     """Evaluate one task: grounded sketch -> learned call vs gold call on one layout -> score."""
     t0 = time.perf_counter()
@@ -346,11 +351,9 @@ def evaluate(
     )
 
 
-def _neural_mover() -> object:
+def _neural_mover() -> HeadMover:
     """The pre-trained neural move_head (trained first if no checkpoint exists)."""
-    from spg.neural.provide import ensure_modules, planner_parts
-
-    return planner_parts(ensure_modules(log=lambda m: None))[0]
+    return HEAD_MOVERS.get("neural")(PartsContext(log=lambda m: None))
 
 
 def _notes(records: list[TaskRecord]) -> list[str]:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+import json
 import time
 from dataclasses import dataclass, field
 from datetime import datetime
@@ -9,10 +11,15 @@ from pathlib import Path
 from typing import Callable
 
 from spg.concepts import CURRICULUM
+from spg.demos.datasets import write_datasets
+from spg.eval.evaluate import evaluate
+from spg.eval.pictures import concept_pictures
 from spg.eval.report import ExtraSection, write_report
 from spg.eval.results import EvalConfig, EvalReport
+from spg.eval.tables import paper_tables, tables_json
 from spg.library.curriculum import ConceptRecord, CurriculumConfig, CurriculumReport, run_curriculum
 from spg.library.store import load_library
+from spg.neural.provide import ensure_modules, planner_parts
 
 Log = Callable[[str], None]
 
@@ -50,9 +57,6 @@ def run_main_job(
     on_step: Callable[[ConceptRecord, int, int], None] | None = None,
 ) -> Path:
     """Run everything end to end into run_dir; return the report's path."""
-    from spg.demos.datasets import write_datasets
-    from spg.eval.evaluate import evaluate
-    from spg.eval.pictures import concept_pictures
 
     timings: dict[str, float] = {}
     extras: list[ExtraSection] = []
@@ -120,10 +124,6 @@ def _with_neural(
     curriculum: CurriculumConfig, directory: Path | None, log: Log
 ) -> tuple[CurriculumConfig, ExtraSection]:
     """The curriculum config with the neural move_head and pi_neural, and a report section on them."""
-    import dataclasses
-    import json
-
-    from spg.neural.provide import ensure_modules, planner_parts
 
     log("loading the neural modules (pre-training them if no checkpoint exists)")
     modules = ensure_modules(directory, log=log)
@@ -146,8 +146,6 @@ def _with_neural(
 
 def _tables_section(report: EvalReport) -> ExtraSection:
     """The paper's tables for an evaluation in which learned programs ran with the neural move_head."""
-    from spg.eval.tables import paper_tables, tables_json
-
     text = (
         "The same test tasks, with every learned program executed through the pre-trained neural "
         "move_head (the paper's inference setting; gold programs stay analytic). Its small errors in "

@@ -1,4 +1,4 @@
-"""MCTS variants (paper figure "MCTS Variants", SPEC §7): program accuracy vs expansion budget.
+"""MCTS variants (paper figure "MCTS Variants"; docs/design.md, "Measuring"): program accuracy vs expansion budget.
 
 For every variant and budget the whole curriculum is learned from primitives, each concept on
 top of what that run learned before; the aggregated program accuracy is the share of the 15
@@ -8,6 +8,7 @@ concepts whose learned program builds the paper's structure at every size 1..10.
 from __future__ import annotations
 
 import functools
+import json
 import tempfile
 import time
 from dataclasses import asdict, dataclass
@@ -15,15 +16,36 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Any, Callable, Mapping
 
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
 from spg.concepts import CURRICULUM, paper_concepts
+from spg.demos.datasets import write_datasets
+from spg.demos.schema import load_demonstration
+from spg.demos.types import Demonstration
+from spg.eval.evaluate import concept_accuracy
 from spg.eval.paper_numbers import MCTS_VARIANTS
 from spg.eval.report import ExtraSection
+from spg.eval.results import EvalConfig
 from spg.lang import ConceptDef
-from spg.library.learner import LearnConfig
+from spg.lang.program import program_name
+from spg.library.curriculum import dataset_names
+from spg.library.learner import (
+    LearnConfig,
+    LearningError,
+    attempt_concept,
+    entry_of,
+    find_demo_files,
+    sketches_of,
+)
 from spg.library.store import Library, save_library
+from spg.neural.provide import ensure_modules, planner_parts
 from spg.plan.api import PlanConfig
+from spg.plan.instruction import sketch_instruction
+from spg.plan.interfaces import HeadMover, PrimitivePolicy
 from spg.plan.macros import MacroTable
 from spg.plan.mcts import VARIANTS
+from spg.sketch.types import Sketch
 
 Log = Callable[[str], None]
 LABELS: Mapping[str, str] = MappingProxyType(
@@ -125,20 +147,23 @@ def first_budget_at_best(curve: VariantsCurve, variant: str) -> int | None:
     return next(p.budget for p in pts if p.accuracy >= best - 1e-9)
 
 
+_TableKey = tuple[tuple[tuple[str, str], ...], float]  # (concept names and sources, block edge)
+_AccuracyKey = tuple[str, tuple[tuple[str, str], ...]]  # (paper concept, the library's names and sources)
+_Loaded = tuple[list[Path], list[Demonstration], list[Sketch]] | None  # files, demos, their sketches
+
+
 def _macro_table(
-    tables: dict[Any, MacroTable], concepts: Mapping[str, ConceptDef], edge: float
+    tables: dict[_TableKey, MacroTable], concepts: Mapping[str, ConceptDef], edge: float
 ) -> MacroTable:
     """A footprint cache shared by every search over the same library (across budgets and variants)."""
-    key = (tuple((n, c.source) for n, c in concepts.items()), edge)
+    key: _TableKey = (tuple((n, c.source) for n, c in concepts.items()), edge)
     if key not in tables:
         tables[key] = MacroTable(concepts, edge)
     return tables[key]
 
 
-def _load(folder: Path, cache: dict[Path, Any]) -> Any:
+def _load(folder: Path, cache: dict[Path, _Loaded]) -> _Loaded:
     """(files, demos, sketches) of one concept folder, or None when they cannot be read (cached: budget-independent)."""
-    from spg.demos.schema import load_demonstration
-    from spg.library.learner import LearningError, find_demo_files, sketches_of
 
     if folder not in cache:
         try:
@@ -151,16 +176,14 @@ def _load(folder: Path, cache: dict[Path, Any]) -> Any:
 
 
 def _learn_step(
-    loaded: Any,
+    loaded: _Loaded,
     shown: str,
     library: Library,
     plan: PlanConfig,
     threshold: float,
-    tables: dict[Any, MacroTable],
+    tables: dict[_TableKey, MacroTable],
 ) -> tuple[Library, int]:
     """One curriculum step through the learner, counting expansions; a failure keeps the library."""
-    from spg.lang.program import program_name
-    from spg.library.learner import LearnConfig, attempt_concept, entry_of
 
     if loaded is None:
         return library, 0
@@ -174,12 +197,10 @@ def _learn_step(
     return library.with_entry(entry_of(attempt, [str(f) for f in files], config)), attempt.expansions
 
 
-def _accuracy(dataset: str, paper: str, library: Library, cache: dict[Any, bool]) -> bool:
+def _accuracy(dataset: str, paper: str, library: Library, cache: dict[_AccuracyKey, bool]) -> bool:
     """Whether the learned concept matches the paper's program at every size 1..10 (cached per library)."""
-    from spg.eval.evaluate import concept_accuracy
-    from spg.eval.results import EvalConfig
 
-    key = (paper, tuple((e.name, e.concept.source) for e in library.entries))
+    key: _AccuracyKey = (paper, tuple((e.name, e.concept.source) for e in library.entries))
     if key not in cache:
         cache[key] = concept_accuracy(
             dataset, paper, library, paper_concepts(), EvalConfig(physics=False)
@@ -190,22 +211,17 @@ def _accuracy(dataset: str, paper: str, library: Library, cache: dict[Any, bool]
 def variants_curve(
     data_dir: Path,
     config: VariantsConfig = VariantsConfig(),
-    head_mover: Any = None,
-    policy: Any = None,
+    head_mover: HeadMover | None = None,
+    policy: PrimitivePolicy | None = None,
     progress: bool = True,
 ) -> VariantsCurve:
     """Learn the curriculum once per (variant, budget) and measure the program accuracy of each run."""
-    from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
-
-    from spg.library.curriculum import dataset_names
-    from spg.plan.instruction import sketch_instruction
 
     t0 = time.perf_counter()
     steps = dataset_names(config.dataset, CURRICULUM)
-    tables: dict[Any, MacroTable] = {}
-    cache: dict[Any, bool] = {}
-    demos: dict[Path, Any] = {}
+    tables: dict[_TableKey, MacroTable] = {}
+    cache: dict[_AccuracyKey, bool] = {}
+    demos: dict[Path, _Loaded] = {}
     sketch = functools.lru_cache(maxsize=None)(sketch_instruction)
     points: list[CurvePoint] = []
     total = sum(len(config.budgets_for(v)) for v in config.variants) * len(steps)
@@ -350,20 +366,15 @@ def mcts_variants_section(
 
     def make_section(run_dir: Path, log: Log) -> ExtraSection:
         """Run the curve on the main job's Dataset demos and return the report section."""
-        import json
 
         data = Path(run_dir) / "data"
         if not (data / config.dataset).is_dir():
-            from spg.demos.datasets import write_datasets
-
             log(
                 f"MCTS variants: no Dataset {config.dataset} under {data}; generating it (physics, no images)"
             )
             write_datasets(data, config.seed, (config.dataset,), render=False, progress=False)
         mover = policy = None
         if not analytic:
-            from spg.neural.provide import ensure_modules, planner_parts
-
             mover, policy = planner_parts(ensure_modules(neural_dir, log=log))
         log("MCTS variants: learning the curriculum per variant and expansion budget")
         curve = variants_curve(data, config, mover, policy)

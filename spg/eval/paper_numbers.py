@@ -34,5 +34,5 @@ REVERSED_NAMES = {
 }
 # Figure "MCTS variants": accuracy 0.933 at 4 000 expansions (+L+P); +L-P needs 512 000.
 MCTS_VARIANTS = {"mcts+l+p": (4000, 0.933), "mcts+l-p": (512000, 0.933)}
-# Section 9 of SPEC: the paper's cost.
+# The paper's cost (its "Computational Requirements: Details" appendix).
 MINUTES_PER_CONCEPT_GPU = 12.0

@@ -7,11 +7,11 @@ import math
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Mapping, Sequence
 
 from spg.eval.html_parts import Raw, esc, gallery, highlight, json_block, page, table
 from spg.eval.results import KINDS, EvalReport
-from spg.eval.tables import html_table, paper_tables, tables_json
+from spg.eval.tables import PaperTable, html_table, paper_tables, tables_json
 from spg.library import Library
 from spg.library.curriculum import ConceptRecord
 
@@ -23,9 +23,9 @@ class ExtraSection:
     title: str
     text: str = ""
     images: tuple[tuple[str, Path], ...] = ()
-    data: Any = None
+    data: object = None  # anything json.dumps takes; shown as a JSON block
     preformatted: bool = False
-    tables: tuple[Any, ...] = ()  # PaperTable objects, rendered like the main tables
+    tables: tuple[PaperTable, ...] = ()  # rendered like the main tables
 
 
 @dataclass(frozen=True)
@@ -181,8 +181,6 @@ def _extra(sec: ExtraSection) -> str:
     if sec.text:
         body += f'<pre class="code">{esc(sec.text)}</pre>' if sec.preformatted else f"<p>{esc(sec.text)}</p>"
     if sec.tables:
-        from spg.eval.tables import html_table
-
         body += "".join(html_table(t) for t in sec.tables)
     if sec.images:
         body += gallery(sec.images)

@@ -1,4 +1,4 @@
-"""Test tasks of Datasets I, II and III (SPEC §3): concept, size, blocks, instruction and seed.
+"""Test tasks of Datasets I, II and III (docs/design.md, "Datasets"): concept, size, blocks, instruction and seed.
 
 Seed scheme. Every test task has an integer seed at or above ``EVAL_SEED_BASE`` (10**9):
 

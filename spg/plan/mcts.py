@@ -1,5 +1,6 @@
-"""MCTS plan search (SPEC §4, paper §4.2 and App. "Details for Plan-Search"): no rollouts,
-Q-learning backups V(s) = max_a Q(s,a), Q(s,a) = r + gamma V(s'), UCB selection.
+"""MCTS plan search (docs/design.md, "Sketch → Plan → Generalize"; paper §4 "(Plan)" and App.
+"Details for Plan-Search"): no rollouts, Q-learning backups V(s) = max_a Q(s,a),
+Q(s,a) = r + gamma V(s'), UCB selection.
 
 Variants: `mcts+l+p` (macros A_c plus the one primitive pi proposes), `mcts+l-p` (macros plus
 all primitives), `mcts-l+p` (no search: follow pi greedily). One expansion = one new tree node

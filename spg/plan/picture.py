@@ -14,7 +14,10 @@ from spg.demos.alignment import moved_objects
 from spg.demos.types import Demonstration
 from spg.lang import ConceptDef, parse_program
 from spg.plan.api import PlanResult
+from spg.sketch import SketchError, parse_instruction
 from spg.world.config import WorldConfig
+from spg.world.episode import Layout, run_episode
+from spg.world.tabletop import TabletopEnv, closeup_camera
 
 PLAN_CONCEPT = "best_plan"
 
@@ -52,7 +55,6 @@ def blocks_of(scene: Scene) -> tuple[BlockSpec, ...]:
 
 def _filter_of(demo: Demonstration) -> tuple[str, str]:
     """The instruction's colour and shape (any/any when it does not parse)."""
-    from spg.sketch import SketchError, parse_instruction
 
     try:
         s = parse_instruction(demo.instruction)
@@ -81,8 +83,6 @@ def plan_picture(
     size: tuple[int, int] = (480, 360),
 ) -> Path:
     """Render the demonstration's last frame and the best plan's result side by side (PyBullet)."""
-    from spg.world.episode import Layout, run_episode
-    from spg.world.tabletop import TabletopEnv, closeup_camera
 
     centre, extent = _frame(demo)
     cam = closeup_camera(centre, extent, config.camera, width=size[0], height=size[1])
