@@ -1,4 +1,7 @@
-"""Generalize: plans of a few demonstrations -> one verified, inductive program (paper §4 "(Generalize)"; docs/design.md, "Sketch → Plan → Generalize")."""
+"""Generalize: plans of a few demonstrations -> one verified, inductive program.
+
+Paper §4 "(Generalize)"; docs/design.md, "Sketch → Plan → Generalize".
+"""
 
 from spg.generalize.accuracy import AccuracyReport, SizeCheck, program_accuracy
 from spg.generalize.generalize import GeneralizeResult, VerifiedProgram, generalize, robust_score, verify

@@ -1,4 +1,6 @@
-"""Program accuracy (docs/design.md, "Measuring"; paper "Q1: Concept Learning Accuracy"): a learned program and the reference build the same structure.
+"""Program accuracy: a learned program and the reference build the same structure.
+
+docs/design.md, "Measuring"; paper "Q1: Concept Learning Accuracy".
 
 Both programs run on the same fresh lattice scenes for every size; a size matches when the
 multisets of placed cells (with their support flags) are identical for every seed.

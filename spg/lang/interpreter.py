@@ -215,7 +215,10 @@ class Interpreter:
 def _bind(
     concept: ConceptDef, args: list[Any], kwargs: dict[str, Any], fail: Callable[[str], NoReturn]
 ) -> dict[str, Any]:
-    """Bind call arguments; the first (size) parameter also takes any unknown keyword (docs/design.md, "The program language": size binding)."""
+    """Bind call arguments; the first (size) parameter also takes any unknown keyword.
+
+    docs/design.md, "The program language" (size binding).
+    """
     params = concept.params
     if len(args) > len(params):
         fail(f"{concept.name} takes {len(params)} arguments, got {len(args)}")
