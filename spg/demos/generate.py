@@ -215,10 +215,14 @@ def concepts_with_program(program_text: str | None, source: str = "<program>") -
     return concepts
 
 
+LEARNING_SEED_LIMIT = 10**9  # learning seeds stay below; evaluation seeds (spg.eval.tasks) start here
+
+
 def derive_seed(seed: int, concept: str, sizes: tuple[int, ...], k: int) -> int:
-    """A per-demonstration seed from the set's seed, the concept, its sizes and the demo index."""
+    """A per-demonstration seed in [0, LEARNING_SEED_LIMIT) from the set's seed, the concept, its
+    sizes and the demonstration's index."""
     ss = np.random.SeedSequence([seed, zlib.crc32(concept.encode()), *sizes, k])
-    return int(ss.generate_state(1)[0])
+    return int(ss.generate_state(1, np.uint64)[0] % LEARNING_SEED_LIMIT)
 
 
 def size_label(sizes: tuple[int, ...]) -> str:

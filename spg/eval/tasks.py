@@ -7,9 +7,9 @@ Seed scheme. Every test task has an integer seed at or above ``EVAL_SEED_BASE`` 
 
 and every random draw of a task (its blocks, its instruction, its scene) comes from
 ``np.random.default_rng([EVAL_STREAM, seed, purpose])``. Learning demonstrations are generated
-with small user seeds (``spg demos generate --seed S``: S, S+1, ...; always below 10**9) and
-``default_rng(S)``-style generators, so test scenes are disjoint from learning scenes twice
-over: by the integer range and by the seed-sequence entropy (a list, tagged ``EVAL_STREAM``).
+with seeds from ``spg.demos.generate.derive_seed`` (always below 10**9) and untagged
+generators, so test scenes are disjoint from learning scenes twice over: by the integer range
+and by the seed-sequence entropy (a list, tagged ``EVAL_STREAM``).
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from spg.concepts import COMPLEX_CONCEPTS, CURRICULUM, SIMPLE_CONCEPTS, reversed_name
+from spg.demos.generate import LEARNING_SEED_LIMIT
 from spg.demos.types import TaskSpec
 from spg.lang.program import program_name
 from spg.sketch import instruction_for
@@ -28,7 +29,7 @@ from spg.world.config import COLORS, SHAPES
 DATASETS: tuple[str, ...] = ("I", "II", "III")
 DATASET_SIZES: dict[str, tuple[int, ...]] = {"I": (3, 4, 5), "II": (3, 4, 5), "III": (6, 7, 8, 9, 10)}
 DEFAULT_PER_SIZE: dict[str, int] = {"I": 2, "II": 2, "III": 1}
-EVAL_SEED_BASE = 10**9
+EVAL_SEED_BASE = LEARNING_SEED_LIMIT  # 10**9
 EVAL_STREAM = 0x5E6E7A1  # tags every evaluation rng's seed sequence
 MAX_PER_SIZE = 50
 PURPOSES: tuple[str, ...] = ("task", "instruction", "layout", "physics")

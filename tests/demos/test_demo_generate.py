@@ -5,11 +5,11 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 from spg.demos.alignment import placement_steps
 from spg.demos.generate import (
+    LEARNING_SEED_LIMIT,
     GenerationError,
     derive_seed,
     generate_demonstration,
@@ -132,4 +132,6 @@ def test_helpers(concepts) -> None:
     )
     src = program_closure(concepts, "arch_bridge")
     assert src.index("def tower") < src.index("def staircase") < src.index("def arch_bridge")
-    assert np.isfinite(derive_seed(1, "x", (5,), 2))
+    seeds = [derive_seed(s, "x", (n,), k) for s in range(3) for n in (3, 5) for k in range(3)]
+    assert seeds == [derive_seed(s, "x", (n,), k) for s in range(3) for n in (3, 5) for k in range(3)]
+    assert all(0 <= s < LEARNING_SEED_LIMIT for s in seeds) and len(set(seeds)) == len(seeds)

@@ -9,6 +9,9 @@ import pytest
 from spg.eval.evaluate import EvalError, evaluate, physics_available
 from spg.eval.reference import paper_library, replaced
 from spg.eval.results import EvalConfig
+from spg.library import load_library
+from spg.library.curriculum import CurriculumConfig, run_curriculum
+from tests.library.conftest import write_lattice_dataset
 
 WRONG_TOWER = """
 def tower(height, objects):
@@ -18,7 +21,10 @@ def tower(height, objects):
 """
 
 
-def test_paper_programs_score_perfectly(small_report):
+def test_gold_against_gold_scores_perfectly(small_report):
+    """Gold against gold: the paper's own programs as the "learned" library. Identical programs give
+    identical states, so this pins the scoring's zero point (IoU 1, MSE 0, accuracy 1); that a
+    different, learned program is scored right is the next test's job."""
     for s in small_report.summaries:
         assert s.iou.mean == pytest.approx(1.0) and s.mse_e3.mean == pytest.approx(0.0), s
         if s.dataset != "III":
@@ -27,6 +33,26 @@ def test_paper_programs_score_perfectly(small_report):
     assert {a.dataset for a in small_report.accuracies} == {"I", "II"}  # no accuracy for III
     assert small_report.relative_decrease("simple") == pytest.approx(0.0)
     assert not small_report.physics_used
+
+
+def test_a_learned_library_that_differs_from_gold_is_scored_by_what_it_builds(tmp_path):
+    """Programs learned from lattice demonstrations (their text differs from the paper's) build the
+    gold structures: accuracy 1 and IoU 1, while a wrong program on the same tasks scores below."""
+    concepts = ("row", "tower", "staircase")
+    data = write_lattice_dataset(tmp_path / "data", "I", concepts=concepts)
+    run_curriculum(data, "I", tmp_path / "lib.json", CurriculumConfig(concepts=concepts))
+    learned, gold = load_library(tmp_path / "lib.json"), paper_library("I")
+    assert set(learned.names) == set(concepts)
+    differ = [n for n in concepts if learned.concepts()[n].source != gold.concepts()[n].source]
+    assert differ, "the learned programs are textually the paper's: this would be gold against gold"
+    cfg = EvalConfig(physics=False, per_size=1, concepts=concepts)
+    rep = evaluate(learned, ("I",), cfg, progress=False)
+    assert all(a.correct for a in rep.accuracies) and {a.paper_concept for a in rep.accuracies} == set(
+        concepts
+    )
+    assert all(t.iou == pytest.approx(1.0) and not t.missing for t in rep.tasks)
+    wrong = evaluate(replaced(learned, "tower", WRONG_TOWER), ("I",), cfg, progress=False)
+    assert all(t.iou < 0.5 for t in wrong.tasks if t.paper_concept == "tower")
 
 
 def test_dataset_ii_uses_reversed_names(small_report):
@@ -74,6 +100,8 @@ def test_unknown_dataset_and_missing_library():
 
 @pytest.mark.skipif(not physics_available(), reason="spg.world.tabletop not available")
 def test_physics_small():
+    """In PyBullet: gold against gold gives IoU 1 (the same actions on the same deterministic
+    simulation), a wrong tower scores below 0.5, and the fast path skips the physics run."""
     lib = replaced(paper_library("I"), "tower", WRONG_TOWER)
     cfg = EvalConfig(
         physics=True, per_size=1, concepts=("tower", "row"), fast_path=False, accuracy_sizes=(1, 2, 3)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from spg.concepts import CURRICULUM, reversed_name
+from spg.demos.generate import derive_seed
 from spg.eval.tasks import (
     EVAL_SEED_BASE,
     all_tasks,
@@ -46,7 +47,11 @@ def test_seeds_unique_and_disjoint_from_learning_seeds():
     seeds = [t.seed for t in tasks]
     assert len(set(seeds)) == len(seeds)
     assert all(s >= EVAL_SEED_BASE and is_eval_seed(s) for s in seeds)
-    assert not any(is_eval_seed(s) for s in range(0, 100000, 997))  # what `demos generate --seed S` uses
+    # the seeds `spg demos generate --seed S` gives its demonstrations are never evaluation seeds
+    learning = [
+        derive_seed(s, c, (n,), k) for s in (0, 1, 999) for c in CURRICULUM for n in (3, 6) for k in (0, 2)
+    ]
+    assert len(set(learning)) == len(learning) and not any(is_eval_seed(s) for s in learning)
     # the evaluation generators are seeded by a tagged sequence, never by the bare integer
     import numpy as np
 

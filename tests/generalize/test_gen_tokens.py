@@ -7,7 +7,6 @@ from spg.generalize.fit import fit_affine, single_guess
 from spg.generalize.forms import Loop, compressions, form_shape, lift, roll_all
 from spg.generalize.tokens import (
     KEEP,
-    SHIFT,
     Tok,
     call_tok,
     canonical_tokens,
@@ -98,4 +97,3 @@ def test_affine_fits() -> None:
         and single_guess(1, (4,)) == (1, 0)
         and single_guess(7, (4,)) == (-1, 2)
     )
-    assert SHIFT == "shift"

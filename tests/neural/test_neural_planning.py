@@ -5,13 +5,16 @@ from __future__ import annotations
 from pathlib import Path
 
 from spg.concepts import CURRICULUM, paper_concepts
+from spg.core.types import Box, Direction, Vec3
 from spg.generalize import program_accuracy
 from spg.library import load_library
 from spg.library.curriculum import CurriculumConfig, run_curriculum
 from spg.library.learner import LearnConfig
+from spg.neural.adapters import NeuralHeadMover, NeuralPolicy
 from spg.neural.checkpoints import load_modules
 from spg.neural.provide import ensure_modules, planner_parts
 from spg.plan.api import PlanConfig
+from spg.plan.interfaces import HeadMover, PolicyAction, PrimitivePolicy
 from tests.library.conftest import write_lattice_dataset
 from tests.neural.conftest import SMALL
 
@@ -25,12 +28,32 @@ def _accuracies(lib_path: Path) -> dict[str, float]:
     }
 
 
+class _Counted:
+    """Counts the calls of a head mover's `move` or a policy's `propose` and passes them on."""
+
+    def __init__(self, inner: HeadMover | PrimitivePolicy) -> None:
+        self.inner, self.calls, self.name = inner, 0, getattr(inner, "name", "")
+
+    def move(self, head: Vec3, direction: Direction) -> Vec3:
+        self.calls += 1
+        assert isinstance(self.inner, NeuralHeadMover)
+        return self.inner.move(head, direction)
+
+    def propose(self, head_box: Box, next_box: Box) -> PolicyAction:
+        self.calls += 1
+        assert isinstance(self.inner, NeuralPolicy)
+        return self.inner.propose(head_box, next_box)
+
+
 def test_neural_curriculum_matches_analytic(small_run, tmp_path):
+    """Same accuracy with the neural parts, and the search did consult them (not the analytic defaults)."""
     ckpt, _ = small_run
     data = write_lattice_dataset(tmp_path / "data", "I", seed=3)
-    mover, policy = planner_parts(load_modules(ckpt))
+    neural_mover, neural_policy = planner_parts(load_modules(ckpt))
+    mover, policy = _Counted(neural_mover), _Counted(neural_policy)
     neural = CurriculumConfig(learn=LearnConfig(plan=PlanConfig(head_mover=mover, policy=policy)))
     run_curriculum(data, "I", tmp_path / "neural.json", neural)
+    assert mover.calls > 0 and policy.calls > 0
     run_curriculum(data, "I", tmp_path / "analytic.json", CurriculumConfig())
     acc_neural, acc_analytic = _accuracies(tmp_path / "neural.json"), _accuracies(tmp_path / "analytic.json")
     assert acc_analytic == {n: 1.0 for n in CURRICULUM}

@@ -15,7 +15,6 @@ from spg.neural.adapters import (
     NeuralPolicy,
 )
 from spg.neural.checkpoints import FILES, load_modules
-from spg.plan.interfaces import HeadMover, PrimitivePolicy
 from spg.world.geometry import Camera
 
 
@@ -36,7 +35,9 @@ def test_policy_beats_chance(small_run):
 def test_classifier_and_vae_are_sane(small_run):
     _, report = small_run
     assert report.classifier.accuracy > 0.8
-    assert 0.0 <= report.vae.share_free_on_table <= 1.0 and report.vae.n_samples > 0
+    v = report.vae
+    # a sample both free and on the table is counted in each share (so the metric is consistent)
+    assert v.share_free_on_table <= min(v.share_free, v.share_on_table) and v.n_samples > 0
 
 
 def test_report_lists_checkpoints_and_renders(small_run):
@@ -46,12 +47,11 @@ def test_report_lists_checkpoints_and_renders(small_run):
     assert "move_head" in text and "pi_neural" in text and report.total_seconds > 0
 
 
-def test_adapters_follow_the_planner_protocols(small_run):
+def test_adapters_act_like_their_analytic_counterparts(small_run):
+    """The neural move_head, pi_neural, on-table classifier and free-space sampler, on clear cases."""
     out, _ = small_run
     modules = load_modules(out)
     mover, policy = NeuralHeadMover.from_modules(modules), NeuralPolicy.from_modules(modules)
-    assert policy.name == "pi_neural" and hasattr(policy, "propose")
-    _check_protocol(mover, policy)
     world = modules.world
     cam = Camera(world.camera)
     head = (0.1, 0.05, world.block_z)
@@ -60,18 +60,17 @@ def test_adapters_follow_the_planner_protocols(small_run):
         got = mover.move(head, d)
         assert np.linalg.norm(np.subtract(got, exact.move(head, d))) < 0.5 * world.edge
     box = cam.box_of_block(head, world.edge)
+    # pi_neural keeps when the head box is the next box, else moves towards the next box
+    assert policy.propose(box, box) == KeepAtHead()
+    for d in Direction:
+        assert policy.propose(box, cam.box_of_block(exact.move(head, d), world.edge)) == MoveHead(d)
     above = cam.box_of_block(exact.move(head, Direction.TOP), world.edge)
-    assert policy.propose(box, box) in (KeepAtHead(), *(MoveHead(d) for d in Direction))
-    assert AnalyticOnTable(world).is_on_table(box) and not AnalyticOnTable(world).is_on_table(above)
-    assert isinstance(NeuralOnTable.from_modules(modules).is_on_table(box), bool)
+    for on_table in (AnalyticOnTable(world), NeuralOnTable.from_modules(modules)):
+        assert [on_table.is_on_table(b) for b in (box, above)] == [True, False]
     sampler = NeuralFreeSpaceSampler.from_modules(modules, check_table=False)
-    pos = sampler.sample_position([box], np.random.default_rng(0))
-    assert pos is None or pos[2] == pytest.approx(world.block_z)
-
-
-def _check_protocol(mover: HeadMover, policy: PrimitivePolicy) -> None:
-    """Static typing check point: the adapters are accepted where the planner's protocols are expected."""
-    assert callable(mover.move) and callable(policy.propose)
+    rng = np.random.default_rng(0)
+    placed = [p for p in (sampler.sample_position([box], rng) for _ in range(10)) if p is not None]
+    assert placed and all(p[2] == pytest.approx(world.block_z) for p in placed)
 
 
 def test_checkpoint_round_trip_gives_identical_predictions(small_run):

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from spg.concepts import CURRICULUM, paper_concepts
+from spg.demos.synthetic import footprint
 from spg.demos.types import TaskSpec
 from spg.lang import Interpreter, parse_call
 from spg.world.config import WorldConfig
@@ -136,14 +137,27 @@ def test_size_ten_stands(env: TabletopEnv, concept: str) -> None:
     assert_structure(cells, {i: np.array(env.position(i)) for i in env.placed}, start, env.config.edge)
 
 
-def test_expected_cells_match_descriptions() -> None:
-    """Sanity of the test's own geometry: the brief's worked examples."""
-    assert _boundary(1) == []
-    b4 = _boundary(4)
+def _program_cells(concept: str, n: int) -> list[Cell]:
+    """The lattice cells the paper's program for concept(n) fills, in placement order."""
+    return footprint(CONCEPTS, TaskSpec(concept, (n,), "any", "any"), WorldConfig().edge)
+
+
+@pytest.mark.parametrize("concept", CURRICULUM)
+def test_programs_fill_the_described_cells_on_the_lattice(concept: str) -> None:
+    """The paper's program fills exactly the cells its description gives, sizes 1-10 (no physics)."""
+    for n in range(1, 11):
+        assert sorted(_program_cells(concept, n)) == sorted(expected_cells(concept, n)), (concept, n)
+
+
+def test_worked_examples_hold_for_the_programs() -> None:
+    """The descriptions' worked examples, checked on what the programs build."""
+    assert _program_cells("boundary", 1) == []
+    b4 = _program_cells("boundary", 4)
     assert len(b4) == 12 and (-1, 0, 0) not in b4 and (3, -4, 0) not in b4
-    assert sorted(c[0] for c in _pyramid(3) if c[2] == 0) == [0, 1, 2, 3, 4]
-    assert len(_x(3)) == 12 and {(0, 0, 0), (0, 1, 0), (-1, 0, 0), (-1, 1, 0)} <= set(_x(3))
-    assert expected_cells("diagonal_45", 2) == [(0, 0, 0), (1, -1, 0)]
+    assert sorted(c[0] for c in _program_cells("pyramid", 3) if c[2] == 0) == [0, 1, 2, 3, 4]
+    x3 = _program_cells("x", 3)
+    assert len(x3) == 12 and {(0, 0, 0), (0, 1, 0), (-1, 0, 0), (-1, 1, 0)} <= set(x3)
+    assert _program_cells("diagonal_45", 2) == [(0, 0, 0), (1, -1, 0)]
 
 
 def test_world_config_used(env: TabletopEnv) -> None:
