@@ -15,8 +15,9 @@ from spg.cli.options import UsageError
 from spg.core.files import write_text_atomic
 
 if TYPE_CHECKING:
-    from spg.core.types import Scene
+    from spg.core.types import Scene, Vec3
     from spg.lang import ConceptDef
+    from spg.world.episode import EpisodeResult
 
 
 def scene_json(scene: Scene) -> list[dict[str, object]]:
@@ -37,6 +38,31 @@ def scene_json(scene: Scene) -> list[dict[str, object]]:
 def write_json_atomic(data: dict[str, object], path: Path) -> None:
     """Write JSON via a temp file and rename, so a crash never leaves half a file."""
     write_text_atomic(path, json.dumps(data, indent=1))
+
+
+def result_json(call: str, seed: int, start_head: Vec3, result: EpisodeResult) -> dict[str, object]:
+    """RESULT.json's keys of an executed episode (`spg execute`)."""
+    return {
+        "call": call,
+        "seed": seed,
+        "edge": result.edge,
+        "start_head": list(start_head),
+        "error": result.error,
+        "all_supported": result.all_supported,
+        "initial_scene": scene_json(result.initial),
+        "final_scene": scene_json(result.final),
+        "actions": list(result.trace.steps),
+        "placements": [
+            {
+                "object_id": p.object_id,
+                "target": list(p.target),
+                "final": list(p.final),
+                "supported": p.supported,
+                "reason": p.reason,
+            }
+            for p in result.trace.placements
+        ],
+    }
 
 
 def load_concepts(library: Path | None, program: Path | None) -> dict[str, ConceptDef]:
@@ -79,27 +105,7 @@ def execute(
     config = WorldConfig()
     layout = layout_for(concepts, parsed, np.random.default_rng(seed), config, distractors)
     result = run_episode(concepts, call, layout, config, seed=seed, png=png)
-    data = {
-        "call": call,
-        "seed": seed,
-        "edge": result.edge,
-        "start_head": list(layout.start),
-        "error": result.error,
-        "all_supported": result.all_supported,
-        "initial_scene": scene_json(result.initial),
-        "final_scene": scene_json(result.final),
-        "actions": list(result.trace.steps),
-        "placements": [
-            {
-                "object_id": p.object_id,
-                "target": list(p.target),
-                "final": list(p.final),
-                "supported": p.supported,
-                "reason": p.reason,
-            }
-            for p in result.trace.placements
-        ],
-    }
+    data = result_json(call, seed, layout.start, result)
     write_json_atomic(data, out)
     n = len(result.trace.placements)
     fell = sum(not p.supported for p in result.trace.placements)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import spg.neural.provide  # noqa: F401  (registers the "neural" head mover and policy)
 from spg.cli.console import stderr_console
@@ -12,6 +13,9 @@ from spg.plan.api import PlanConfig
 from spg.plan.interfaces import HeadMover, PrimitivePolicy
 from spg.plan.parts import HEAD_MOVERS, POLICIES, PartsContext
 from spg.plan.variants import SEARCH_VARIANTS
+
+if TYPE_CHECKING:
+    from spg.parallel import ParallelConfig
 
 LEARN_DEFAULTS = LearnConfig()  # the CLI's defaults are the library's
 
@@ -81,3 +85,22 @@ def plan_config(
     variant = check_variant(search)
     mover, policy = planner_parts_for(analytic, neural_dir)
     return PlanConfig(variant=variant, expansions=expansions, seed=seed, k=k, head_mover=mover, policy=policy)
+
+
+def parallel_config(workers: int | None, backend: str, ray_address: str | None) -> ParallelConfig:
+    """--workers (default: the machine's cores), --backend, --ray-address as a ParallelConfig."""
+    from spg.parallel import BACKENDS, ParallelConfig, default_workers
+
+    if backend not in BACKENDS:
+        raise UsageError(f"--backend: unknown back-end {backend!r} (choose {', '.join(BACKENDS.names())})")
+    n = default_workers() if workers is None else workers
+    if n < 1:
+        raise UsageError(f"--workers must be at least 1 (got {n})")
+    return ParallelConfig(workers=n, backend=backend, ray_address=ray_address)
+
+
+WORKERS_HELP = "Processes (or Ray tasks) at once; default: the machine's cores. Results do not depend on it."
+BACKEND_HELP = (
+    "processes (this machine) or ray (a local Ray, or the cluster of --ray-address; pip install 'spg[ray]')."
+)
+RAY_ADDRESS_HELP = "Ray cluster address (default: $SPG_RAY_ADDRESS, else a local Ray)."

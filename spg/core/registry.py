@@ -26,7 +26,7 @@ class UnknownNameError(BadInputError):
 
     def __init__(self, kind: str, name: str, known: tuple[str, ...]) -> None:
         self.kind, self.name, self.known = kind, name, known
-        super().__init__(f"unknown {kind} {name!r} (choose one of: {', '.join(known) or 'none registered'})")
+        super().__init__(f"unknown {kind} {name!r} (choose {', '.join(known) or 'none is registered'})")
 
 
 class Registry(Generic[T]):

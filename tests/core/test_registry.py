@@ -23,7 +23,7 @@ def test_unknown_name_lists_the_choices_and_is_bad_input():
     reg: Registry[int] = Registry("search variant")
     reg.register("a", 1)
     reg.register("b", 2)
-    with pytest.raises(UnknownNameError, match=r"unknown search variant 'c' \(choose one of: a, b\)") as err:
+    with pytest.raises(UnknownNameError, match=r"unknown search variant 'c' \(choose a, b\)") as err:
         reg.get("c")
     assert isinstance(err.value, BadInputError) and err.value.exit_code == 2
 
