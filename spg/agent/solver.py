@@ -274,9 +274,10 @@ def _conflict(
 ) -> str:
     """The message of an unsat core: the conflicting constraints by their text."""
     core = [str(b) for b in solver.unsat_core()]
-    texts = [f'"{names[c].text()}"' for c in core if names.get(c) is not None]  # type: ignore[union-attr]
+    named = [k for k in (names.get(c) for c in core) if k is not None]
+    texts = [f'"{k.text()}"' for k in named]
     if SUPPLY in core:
-        needs = [x for c in core if (x := _needs(names[c], n, supply) if names.get(c) else "")]  # type: ignore[arg-type]
+        needs = [x for k in named if (x := _needs(k, n, supply))]
         why = f" ({'; '.join(needs)})" if needs else ""
         lead = f"not enough blocks: {what} with " + " and ".join(texts) if texts else "not enough blocks"
         return f"{lead} cannot be built from the blocks available{why}: {_supply_text(supply)}"
