@@ -9,6 +9,7 @@ import typer
 
 from spg.cli.app import app
 from spg.cli.console import stderr_console, stdout_console
+from spg.cli.options import LEARN_DEFAULTS
 from spg.core.errors import BadInputError
 from spg.core.files import write_text_atomic
 
@@ -66,7 +67,9 @@ def do(
     analytic: bool = typer.Option(
         False, "--analytic", help="Learning with --demos: analytic move_head instead of the neural modules."
     ),
-    expansions: int = typer.Option(5000, "--expansions", help="Learning with --demos: MCTS budget."),
+    expansions: int = typer.Option(
+        LEARN_DEFAULTS.plan.expansions, "--expansions", help="Learning with --demos: MCTS budget."
+    ),
 ) -> None:
     from spg.agent.agent import Surroundings, do_instruction, missing_concepts, unknown_concept_error
     from spg.agent.learning import learn_missing

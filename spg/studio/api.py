@@ -76,7 +76,7 @@ def parse_body(model: type[_Body], data: Any, what: str) -> Any:
     try:
         return model.model_validate(data)
     except ValidationError as err:
-        field_name, message = describe_error(dict(err.errors(include_url=False)[0]))
+        field_name, message = describe_error(err.errors(include_url=False)[0])
         raise BadInputError(f"{what}: {field_name + ': ' if field_name else ''}{message}") from None
 
 
