@@ -27,7 +27,18 @@ class Node:
 
     __slots__ = ("pos", "yaw", "boxes", "heads", "rels", "g", "parent", "step", "key")
 
-    def __init__(self, pos, yaw, boxes, heads, rels, g, parent, step, key) -> None:
+    def __init__(
+        self,
+        pos: np.ndarray,
+        yaw: np.ndarray,
+        boxes: np.ndarray,
+        heads: np.ndarray,
+        rels: frozenset[Relation],
+        g: int,
+        parent: Node | None,
+        step: Step | None,
+        key: bytes,
+    ) -> None:
         self.pos, self.yaw, self.boxes, self.heads = pos, yaw, boxes, heads
         self.rels: frozenset[Relation] = rels
         self.g: int = g

@@ -8,7 +8,7 @@ Each is planned from the scene as it is, executed in PyBullet, and shown before 
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Mapping
 
 import numpy as np
 from PIL import Image
@@ -21,6 +21,7 @@ from spg.goal.from_program import goal_from_call
 from spg.goal.planner import plan_to_goal
 from spg.goal.scenarios import Scenario, faulty_tower, row_to_staircase
 from spg.goal.types import GoalConfig
+from spg.lang import ConceptDef
 from spg.library import load_library
 from spg.neural.checkpoints import CheckpointError, load_modules
 from spg.neural.provide import default_dir
@@ -44,7 +45,7 @@ def _frame(env: TabletopEnv, points: list[Vec3], world: WorldConfig, size: tuple
 
 
 def run_scenario(
-    scenario: Scenario, concepts: dict, out_png: Path, config: GoalConfig = GoalConfig()
+    scenario: Scenario, concepts: Mapping[str, ConceptDef], out_png: Path, config: GoalConfig = GoalConfig()
 ) -> tuple[list[str], dict[str, object]]:
     """Plan and execute one scenario; a before | after picture at `out_png`; report lines and data."""
     world = config.world
