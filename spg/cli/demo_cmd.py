@@ -3,12 +3,16 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 
 from spg.cli.app import app
 from spg.cli.console import stdout_console
 from spg.cli.options import WORKERS_HELP, parallel_config
+
+if TYPE_CHECKING:
+    from spg.library.curriculum import ConceptRecord
 
 
 @app.command("demo")
@@ -32,13 +36,14 @@ def demo(
     from spg.demos.hand_report import hand_demos_section
     from spg.eval.main_job import DemoConfig, new_run_dir, run_main_job
     from spg.eval.mcts_variants import VariantsConfig, mcts_variants_section
+    from spg.goal.report_section import goal_planning_section
     from spg.library.noise_sweep import noise_section
 
     out = stdout_console()
     run_dir = new_run_dir(runs)
     out.print(f"run folder: {run_dir}")
 
-    def on_step(rec, i, n):
+    def on_step(rec: ConceptRecord, i: int, n: int) -> None:
         status = f"[green]ok[/] {rec.score:.3f}" if rec.ok else f"[red]failed[/] {rec.message}"
         out.print(f"  {i:2d}/{n} {rec.learned_as:22s} {status} {rec.seconds:5.2f} s")
 
@@ -50,6 +55,7 @@ def demo(
         )
         cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, section))
     cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, hand_demos_section))
+    cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, goal_planning_section))
     cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, noise_section))
     report = run_main_job(run_dir, cfg, log=lambda m: out.print(f"[bold]{m}[/]"), on_step=on_step)
     out.print(f"report: {report}")

@@ -9,6 +9,7 @@ import typer
 
 from spg.cli.app import app
 from spg.cli.console import stderr_console, stdout_console
+from spg.cli.options import LEARN_DEFAULTS
 from spg.core.errors import BadInputError
 from spg.core.files import write_text_atomic
 
@@ -23,8 +24,10 @@ mean sharing a face); alternation ("alternating blue and red blocks", "alternati
 build order); counts ("exactly/at least/at most 2 blocks are blue", "only lego", "no dice", "the
 rest red"); totals ("a tower of total 6 blocks"); sizes from the scene ("having the same height as
 the existing tower of white dice", "as long as the row of red cubes"). Constraints range over the
-blocks placed. Only loose blocks (on the table, touching no other block) are used; what is
-already built stays where it is.
+blocks placed. When the scene holds built blocks of the kind asked for, or the --at cells are
+taken, goal-conditioned planning reuses what already stands right, unstacks and restacks to
+replace wrong blocks, clears the cells, and prints the plan in words; otherwise loose blocks are
+used and what is built stays where it is. Structures the instruction refers to never move.
 
 Exit codes: 0 done; 2 bad input; 3 unknown concept (give --demos); 4 cannot be done
 (unsatisfiable, not enough blocks, no room). On 2, 3 and 4 nothing moves and no RESULT.json is
@@ -64,7 +67,9 @@ def do(
     analytic: bool = typer.Option(
         False, "--analytic", help="Learning with --demos: analytic move_head instead of the neural modules."
     ),
-    expansions: int = typer.Option(5000, "--expansions", help="Learning with --demos: MCTS budget."),
+    expansions: int = typer.Option(
+        LEARN_DEFAULTS.plan.expansions, "--expansions", help="Learning with --demos: MCTS budget."
+    ),
 ) -> None:
     from spg.agent.agent import Surroundings, do_instruction, missing_concepts, unknown_concept_error
     from spg.agent.learning import learn_missing
@@ -111,4 +116,6 @@ def do(
         con.print(f"call: {data['call']}")
         for c in outcome.checks:
             con.print(f"  [green]ok[/] {c.constraint}" if c.satisfied else f"  [red]failed[/] {c.constraint}")
+        if outcome.execution.words:
+            con.print("plan: " + ", ".join(outcome.execution.words))
         con.print(f"{n} blocks placed, all checks satisfied -> {out}" + (f", {png}" if png else ""))

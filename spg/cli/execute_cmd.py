@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import typer
@@ -13,8 +14,13 @@ from spg.cli.console import stdout_console
 from spg.cli.options import UsageError
 from spg.core.files import write_text_atomic
 
+if TYPE_CHECKING:
+    from spg.core.types import Scene, Vec3
+    from spg.lang import ConceptDef
+    from spg.world.episode import EpisodeResult
 
-def scene_json(scene) -> list[dict]:
+
+def scene_json(scene: Scene) -> list[dict[str, object]]:
     """Every object's id, attributes, box and world pose."""
     return [
         {
@@ -29,12 +35,12 @@ def scene_json(scene) -> list[dict]:
     ]
 
 
-def write_json_atomic(data: dict, path: Path) -> None:
+def write_json_atomic(data: dict[str, object], path: Path) -> None:
     """Write JSON via a temp file and rename, so a crash never leaves half a file."""
     write_text_atomic(path, json.dumps(data, indent=1))
 
 
-def result_json(call: str, seed: int, start_head, result) -> dict:
+def result_json(call: str, seed: int, start_head: Vec3, result: EpisodeResult) -> dict[str, object]:
     """RESULT.json's keys of an executed episode (`spg execute`)."""
     return {
         "call": call,
@@ -59,7 +65,7 @@ def result_json(call: str, seed: int, start_head, result) -> dict:
     }
 
 
-def load_concepts(library: Path | None, program: Path | None):
+def load_concepts(library: Path | None, program: Path | None) -> dict[str, ConceptDef]:
     """Concepts from a library file or a program file (plus the paper's, which it may call)."""
     from spg.concepts import paper_concepts
     from spg.lang import parse_program
@@ -69,6 +75,7 @@ def load_concepts(library: Path | None, program: Path | None):
         raise UsageError("give exactly one of --library LIB or --program FILE.py")
     if library is not None:
         return load_library(library).concepts()
+    assert program is not None  # exactly one of the two is given
     if not program.exists():
         raise UsageError(f"{program}: no such program file")
     base = paper_concepts()

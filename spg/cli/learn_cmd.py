@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from dataclasses import asdict
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
@@ -12,8 +13,13 @@ from rich.syntax import Syntax
 
 from spg.cli.app import app
 from spg.cli.console import stderr_console, stdout_console
-from spg.cli.options import UsageError, plan_config
+from spg.cli.options import LEARN_DEFAULTS, UsageError, plan_config, search_help
 from spg.core.errors import BadInputError
+from spg.library.learner import LearnConfig
+from spg.plan.variants import DEFAULT_VARIANT
+
+if TYPE_CHECKING:
+    from spg.library.curriculum import ConceptRecord
 
 
 def _learn_config(
@@ -23,9 +29,8 @@ def _learn_config(
     analytic: bool,
     neural_dir: Path | None,
     allow_outliers: int = 0,
-):
-    from spg.library.learner import LearnConfig
-
+) -> LearnConfig:
+    """The learning configuration the command-line values ask for (`allow_outliers` >= 0)."""
     if allow_outliers < 0:
         raise BadInputError(f"--allow-outliers must be 0 or more, got {allow_outliers}")
     return LearnConfig(
@@ -45,10 +50,12 @@ ALLOW_OUTLIERS_HELP = (
 def learn(
     dirs: list[Path] = typer.Argument(..., help="Demonstration folders (or demo.json files) of one concept."),
     library: Path = typer.Option(..., "--library", help="Library file to learn into (created if missing)."),
-    search: str = typer.Option("mcts+l+p", "--search", help="mcts+l+p | mcts+l-p | mcts-l+p"),
-    expansions: int = typer.Option(5000, "--expansions", help="MCTS expansion budget per demonstration."),
+    search: str = typer.Option(DEFAULT_VARIANT, "--search", help=search_help()),
+    expansions: int = typer.Option(
+        LEARN_DEFAULTS.plan.expansions, "--expansions", help="MCTS expansion budget per demonstration."
+    ),
     threshold: float = typer.Option(
-        0.9, "--threshold", help="Minimum verification score to store the program."
+        LEARN_DEFAULTS.threshold, "--threshold", help="Minimum verification score to store the program."
     ),
     analytic: bool = typer.Option(
         False,
@@ -119,9 +126,9 @@ def curriculum(
     data: Path = typer.Option(
         Path("data"), "--data", help="Folder holding the datasets (from `spg demos datasets`)."
     ),
-    search: str = typer.Option("mcts+l+p", "--search"),
-    expansions: int = typer.Option(5000, "--expansions"),
-    threshold: float = typer.Option(0.9, "--threshold"),
+    search: str = typer.Option(DEFAULT_VARIANT, "--search", help=search_help()),
+    expansions: int = typer.Option(LEARN_DEFAULTS.plan.expansions, "--expansions"),
+    threshold: float = typer.Option(LEARN_DEFAULTS.threshold, "--threshold"),
     analytic: bool = typer.Option(
         False,
         "--analytic",
@@ -161,7 +168,7 @@ def curriculum(
     ) as bar:
         task = bar.add_task("", total=len(cfg.concepts), ds=ds, now="")
 
-        def on_step(rec, i, n):
+        def on_step(rec: ConceptRecord, i: int, n: int) -> None:
             status = f"[green]ok[/] score {rec.score:.3f}" if rec.ok else f"[red]failed[/] {rec.message}"
             first = rec.source.splitlines()[0] if rec.source else ""
             bar.console.print(

@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -75,22 +76,24 @@ class CorpusConfig:
     world: WorldConfig = WorldConfig()
     source: str = "lattice"
 
-    def to_dict(self) -> dict:
+    def to_dict(self) -> dict[str, Any]:
         """Plain-JSON form."""
         return asdict(self)
 
     @classmethod
-    def from_dict(cls, data: dict) -> CorpusConfig:
+    def from_dict(cls, data: dict[str, Any]) -> CorpusConfig:
         """Inverse of `to_dict`."""
         data = dict(data)
         data["world"] = world_from_dict(data["world"])
         return cls(**data)
 
 
-def world_from_dict(data: dict) -> WorldConfig:
+def world_from_dict(data: dict[str, Any]) -> WorldConfig:
     """Rebuild a WorldConfig from its `asdict` form (lists back to tuples)."""
     w = dict(data)
-    cam = {k: tuple(v) if isinstance(v, list) else v for k, v in dict(w.pop("camera")).items()}
+    cam: dict[str, Any] = {
+        k: tuple(v) if isinstance(v, list) else v for k, v in dict(w.pop("camera")).items()
+    }
     return WorldConfig(camera=CameraConfig(**cam), **w)
 
 
@@ -229,6 +232,10 @@ def assemble(config: CorpusConfig, parts: dict[str, np.ndarray]) -> TwinTowerCor
         )
         for d, o, r, k in zip(demo.tolist(), obj.tolist(), ref.tolist(), dirs.tolist())
     ]
-    return TwinTowerCorpus(
-        config=config, frame_on_table=on_table.reshape(pos.shape[:2]), instruction=np.array(texts), **parts
-    )
+    fields: dict[str, Any] = {
+        **parts,
+        "config": config,
+        "frame_on_table": on_table.reshape(pos.shape[:2]),
+        "instruction": np.array(texts),
+    }
+    return TwinTowerCorpus(**fields)

@@ -66,7 +66,7 @@ def normalise_text(text: str) -> str:
 
 
 @v_args(inline=True)
-class _ToParts(Transformer):
+class _ToParts(Transformer[Token, Tree[object]]):
     """Parse tree -> flat list of _Concept / _Size / _Filter parts, in reading order."""
 
     def number(self, tok: Token | str) -> int:
@@ -131,10 +131,11 @@ class _ToParts(Transformer):
         f = children[-1]
         assert isinstance(f, _Filter)
         count = children[0] if len(children) == 2 else None
-        return _Filter(f.color, f.shape, count)  # type: ignore[arg-type]
+        assert count is None or isinstance(count, tuple), "the grammar's count rule yields a tuple of sizes"
+        return _Filter(f.color, f.shape, count)
 
 
-def _parts(tree: Tree) -> list[object]:
+def _parts(tree: Tree[object]) -> list[object]:
     """All parts of a transformed tree, in reading order."""
     out: list[object] = []
     for node in tree.iter_subtrees_topdown():
@@ -227,14 +228,14 @@ def _read_error(err: UnexpectedInput, text: str, norm: str) -> SketchError:
             f'cannot read "{text}": unexpected "{err.token}"{where}; expected {_expected(set(err.expected))}'
         )
     if isinstance(err, UnexpectedCharacters):
-        pos = err.pos_in_stream
+        pos = err.pos_in_stream or 0
         return SketchError(
             f'cannot read "{text}": unexpected character "{norm[pos]}" after "{_before(norm, pos)}"'
         )
     return SketchError(f'cannot read "{text}"')
 
 
-def parse_tree(text: str, ambiguity: str = "resolve") -> Tree:
+def parse_tree(text: str, ambiguity: str = "resolve") -> Tree[Token]:
     """The raw lark parse tree of an instruction (after normalise_text)."""
     norm = normalise_text(text)
     if not norm:
