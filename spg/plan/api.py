@@ -28,9 +28,10 @@ DEFAULT_POLICY = "oracle-stand-in"  # pi when none is given: the analytic stand-
 class PlanConfig:
     """How to search: variant, budget, k, discount, UCB constant, seed, pluggable head mover/policy.
 
-    The search fields (variant … max_idle) mean what they mean in `SearchConfig` and default to
-    its defaults. `k`: plans kept. `head_mover` / `policy`: None for the analytic move_head and
-    the analytic pi stand-in, made for each demonstration's block edge.
+    The search fields (variant … head_stack) mean what they mean in `SearchConfig` and default to
+    its defaults (head_stack False: store/reset_head are offered in a second search, only when
+    the first cannot explain the demonstration). `k`: plans kept. `head_mover` / `policy`: None
+    for the analytic move_head and the analytic pi stand-in, made for each demonstration's block edge.
     `check_instruction`: when the instruction names a concept already in the library, the
     demonstration is explained by that concept's call (and flagged if the call does not
     reproduce it) instead of being searched.
@@ -44,6 +45,7 @@ class PlanConfig:
     seed: int = _SEARCH.seed
     extra_expansions: int = _SEARCH.extra_expansions
     max_idle: int | None = _SEARCH.max_idle
+    head_stack: bool = _SEARCH.head_stack
     head_mover: HeadMover | None = None
     policy: PrimitivePolicy | None = None
     world: WorldConfig = WorldConfig()
@@ -61,6 +63,7 @@ class PlanConfig:
             seed=self.seed,
             extra_expansions=self.extra_expansions,
             max_idle=self.max_idle,
+            head_stack=self.head_stack,
         )
 
 
@@ -154,7 +157,8 @@ def plan_demonstration(
     k = config.k if variant.tree else 1
     plans = top_plans(model, result.leaves, k)
     expansions, transitions = result.expansions, result.transitions
-    if variant.pruned and variant.tree and not (plans and plans[0].placements_matched >= model.n_expected):
+    explained = plans and plans[0].placements_matched >= model.n_expected
+    if variant.pruned and variant.tree and not search.head_stack and not explained:
         # The pruned primitives cannot come back down: search again offering store/reset_head.
         again = MCTS(model, policy, replace(search, head_stack=True)).run()
         expansions, transitions = expansions + again.expansions, transitions + again.transitions
