@@ -5,9 +5,9 @@ from __future__ import annotations
 from collections import defaultdict
 from typing import Sequence
 
-from spg.generalize.fit import GLin, Sizes, evaluate
+from spg.generalize.fit import Sizes, evaluate
 from spg.generalize.forms import Form, Loop, Node
-from spg.generalize.tokens import CALL, KEEP, RESET, SHIFT, STORE, Number, Tok, as_glin
+from spg.generalize.tokens import CALL, KEEP, RESET, SHIFT, STORE, GLin, Number, Tok, as_glin
 
 AXES: tuple[tuple[str, str | None], ...] = (("right", "left"), ("back", "front"), ("top", None))
 LOOP_NAMES: tuple[str, ...] = ("i", "j", "k", "l", "m", "p", "q", "r", "t", "u")

@@ -124,7 +124,7 @@ def _make_loop(body: Sequence[Node], its: list[list[Lin]], omit: int) -> Loop:
     return Loop(Lin(len(its)), rebuild(body, out), omit)
 
 
-def roll_at(nodes: Form, shapes: list[tuple], s: int, p: int) -> tuple[Loop, int] | None:
+def roll_at(nodes: Form, shapes: list[Shape], s: int, p: int) -> tuple[Loop, int] | None:
     """The longest loop of period p starting at s, and the position after it."""
     body_shape = shapes[s : s + p]
     if len(body_shape) < p or _is_shift(body_shape[0]) or not any(_places(x) for x in body_shape):
@@ -179,7 +179,7 @@ def _instance(loop: Loop) -> tuple[Form, list[Lin]]:
 
 def lift(nodes: Form) -> Form:
     """Read lone one-iteration instances of loops found in `nodes` as loops of count 1."""
-    refs: dict[tuple, Loop] = {}
+    refs: dict[Shape, Loop] = {}
     for n in nodes:
         if isinstance(n, Loop):
             refs.setdefault(shape(n), n)
