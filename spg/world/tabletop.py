@@ -24,6 +24,7 @@ from spg.world.geometry import Camera
 
 TABLE_RGBA = (0.72, 0.56, 0.38, 1.0)
 TABLE_HEIGHT = 0.7
+LIGHT_DIRECTION = (0.4, -0.6, 1.0)
 
 
 @dataclass(frozen=True)
@@ -323,10 +324,12 @@ class TabletopEnv:
         height: int | None = None,
         camera: CameraConfig | None = None,
         shadow: bool = False,
+        light_direction: tuple[float, float, float] = LIGHT_DIRECTION,
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """RGB (HxWx3 uint8), depth (HxW float32, metres along the view axis), instance mask (object ids, -1).
 
         TinyRenderer, headless. Shadows look nicer but take about twice as long.
+        `light_direction`: the direction towards the light (world frame, any length).
         """
         pb = self._pb
         cfg = camera or self.config.camera
@@ -338,7 +341,7 @@ class TabletopEnv:
             viewMatrix=view,
             projectionMatrix=proj,
             renderer=pb.ER_TINY_RENDERER,
-            lightDirection=[0.4, -0.6, 1.0],
+            lightDirection=list(light_direction),
             shadow=int(shadow),
             physicsClientId=self._cid(),
         )

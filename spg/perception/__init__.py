@@ -1,0 +1,1 @@
+"""Perception: blocks detected from RGB-D keyframes, and the visual grounding of `filter` (paper App.)."""

@@ -1,0 +1,77 @@
+"""Detection from RGB-D renders: one-colour towers split by height, rows split, yawed blocks, accuracy."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from spg.core.types import BlockSpec
+from spg.perception.detect import detect_blocks
+from spg.perception.evaluate import match_detections
+from spg.perception.scenes import SceneRecipe, random_scene, visible_pixels
+from spg.world.config import WorldConfig
+from spg.world.tabletop import TabletopEnv
+
+CONFIG = WorldConfig()
+E = CONFIG.edge
+
+
+@pytest.fixture(scope="module")
+def env():
+    with TabletopEnv(CONFIG) as e:
+        yield e
+
+
+def _detect(env, blocks):
+    truth = env.reset(0, blocks)
+    _rgb, depth, mask = env.render()
+    dets = detect_blocks(depth, CONFIG.camera, E)
+    return truth, dets, match_detections(truth, dets, E, visible_pixels(mask, truth.ids))
+
+
+def test_one_colour_tower_splits_into_its_cubes(env):
+    tower = [BlockSpec(i, "red", "cube", (0.1, 0.05, E * (i + 0.5))) for i in range(5)]
+    truth, dets, score = _detect(env, tower)
+    assert len(dets) == 5
+    assert score.false_positives == 0
+    assert all(m.detection is not None and m.error < 0.003 for m in score.matches)
+    heights = sorted(d.position[2] for d in dets)
+    assert np.allclose(heights, [E * (k + 0.5) for k in range(5)], atol=0.002)
+
+
+def test_row_of_one_colour_and_a_yawed_block(env):
+    row = [BlockSpec(i, "green", "lego", (-0.2 + i * E, 0.2, E / 2)) for i in range(3)]
+    loose = [BlockSpec(3, "green", "lego", (0.3, -0.2, E / 2), yaw=0.5)]
+    _truth, dets, score = _detect(env, row + loose)
+    assert len(dets) == 4 and score.false_positives == 0
+    assert all(m.detection is not None and m.error < 0.005 for m in score.matches)
+    yawed = min(dets, key=lambda d: math.dist(d.position, (0.3, -0.2, E / 2)))
+    assert abs(yawed.yaw - 0.5) < 0.1
+
+
+def test_boxes_agree_with_the_simulator(env):
+    blocks = [
+        BlockSpec(0, "blue", "dice", (0.0, 0.0, E / 2)),
+        BlockSpec(1, "white", "cube", (0.0, 0.0, 1.5 * E)),
+    ]
+    truth, dets, score = _detect(env, blocks)
+    for m in score.matches:
+        assert m.detection is not None
+        assert truth.by_id(m.object_id).box.iou(dets[m.detection].box) > 0.9
+
+
+def test_random_cluttered_scenes_with_occlusion(env):
+    recipe = SceneRecipe(min_blocks=10, max_blocks=20)
+    found = total = fp = 0
+    for seed in range(3):
+        blocks = random_scene(np.random.default_rng([seed, 5]), CONFIG, recipe)
+        _truth, _dets, score = _detect(env, blocks)
+        seen = [m for m in score.matches if m.visible_pixels >= 20]
+        found += sum(m.detection is not None for m in seen)
+        total += len(seen)
+        fp += score.false_positives
+    assert total >= 20
+    assert found / total >= 0.95
+    assert fp <= 1
