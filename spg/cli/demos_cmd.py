@@ -27,6 +27,15 @@ def _parse_size_arg(text: str) -> list:
     return parse_sizes(text)
 
 
+def _observations(text: str) -> str:
+    """The --observations value, checked against the known kinds."""
+    from spg.demos.images_schema import OBSERVATIONS
+
+    if text not in OBSERVATIONS:
+        raise UsageError(f"--observations: expected one of {', '.join(OBSERVATIONS)}, got {text!r}")
+    return text
+
+
 @app.command("generate")
 def generate(
     concept: str = typer.Option(
@@ -45,6 +54,14 @@ def generate(
         None, "--distractors", help="Distractor blocks (default 3-8 at random)."
     ),
     images: bool = typer.Option(True, "--images/--no-images", help="Render RGB-D keyframes."),
+    observations: str = typer.Option(
+        "scene",
+        "--observations",
+        help="scene (objects from the simulator) or images (only RGB-D + camera; learned through perception).",
+    ),
+    color: str | None = typer.Option(
+        None, "--color", help="Colour of the structure's blocks (held-out ones like chocolate too)."
+    ),
 ) -> None:
     """Demonstrate a concept: execute its program with physics on random scenes, keyframe each placement."""
     from spg.demos.generate import write_demo_set
@@ -74,6 +91,8 @@ def generate(
             noise=NoiseConfig.parse(noise),
             program_source=str(program or "<paper>"),
             on_demo=lambda p: bar.advance(job),
+            observations=_observations(observations),
+            color=color,
         )
     noun = "demonstration" if len(paths) == 1 else "demonstrations"
     stdout_console().print(
@@ -88,6 +107,9 @@ def datasets(
     which: str = typer.Option("I,II,III", "--which", help="Any of I, II, III."),
     images: bool = typer.Option(True, "--images/--no-images"),
     noise: str = typer.Option("", "--noise"),
+    observations: str = typer.Option(
+        "scene", "--observations", help="scene or images (only RGB-D + camera)."
+    ),
 ) -> None:
     """Write the learning demonstrations of Datasets I, II and III for all 15 concepts."""
     from spg.demos.datasets import write_datasets
@@ -100,6 +122,7 @@ def datasets(
         [w.strip() for w in which.split(",") if w.strip()],
         render=images,
         noise=NoiseConfig.parse(noise),
+        observations=_observations(observations),
     )
     n = sum(len(v) for v in result.values())
     stdout_console().print(

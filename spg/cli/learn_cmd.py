@@ -41,13 +41,14 @@ def learn(
     as_json: bool = typer.Option(False, "--json", help="Machine-readable result on stdout."),
 ) -> None:
     """Learn the concept named by the demonstrations' instructions and store it in the library."""
-    from spg.demos.schema import load_demonstration
     from spg.library import load_library, save_library
     from spg.library.learner import find_demo_files, learn_concept
+    from spg.perception.provide import demo_reader
 
     config = _learn_config(search, expansions, threshold, analytic, neural_dir)
     files = find_demo_files(dirs)
-    demos = [load_demonstration(f) for f in files]
+    read = demo_reader(neural_dir, stderr_console().print)
+    demos = [read(f) for f in files]
     lib = load_library(library, missing_ok=True)
     outcome = learn_concept(demos, lib, config, sources=[str(f) for f in files])
     save_library(lib.with_entry(outcome.entry), library)
@@ -107,6 +108,7 @@ def curriculum(
 ) -> None:
     """Learn the 15 concepts in curriculum order, from primitives only, each reusing the ones before."""
     from spg.library.curriculum import CurriculumConfig, run_curriculum
+    from spg.perception.provide import demo_reader
 
     ds = dataset.upper()
     if ds not in ("I", "II"):
@@ -139,7 +141,7 @@ def curriculum(
             )
             bar.update(task, advance=1, now=rec.learned_as)
 
-        report = run_curriculum(data, ds, library, cfg, on_step)
+        report = run_curriculum(data, ds, library, cfg, on_step, demo_reader(neural_dir, out.print))
     learned = sum(r.ok for r in report.records)
     if as_json:
         print(

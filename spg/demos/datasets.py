@@ -49,10 +49,12 @@ def write_datasets(
     render: bool = True,
     noise: NoiseConfig = NoiseConfig(),
     progress: bool = True,
+    observations: str = "scene",
 ) -> dict[str, list[Path]]:
     """Generate the chosen datasets under out_dir; the demo.json paths per dataset.
 
     Dataset II reuses Dataset I's seed, so its scenes are Dataset I's with the names reversed.
+    `observations`: "scene" or "images" (images-only keyframes; see spg.demos.images_schema).
     """
     datasets = _check(which)
     total = sum(len(DATASET_SIZES[d]) * count * len(concepts) for d in datasets)
@@ -76,5 +78,6 @@ def write_datasets(
                     render=render,
                     noise=noise,
                     on_demo=lambda _p: bar.advance(job),
+                    observations=observations,
                 )
     return out

@@ -18,6 +18,7 @@ import numpy as np
 from spg.concepts import paper_concepts
 from spg.core.errors import SpgError
 from spg.core.types import BlockSpec, Vec3
+from spg.demos.images_schema import OBSERVATIONS, images_only, save_images_demonstration
 from spg.demos.noise import NoiseConfig, apply_recorded_noise, choose_wrong_placement
 from spg.demos.schema import save_demonstration, save_keyframe_images
 from spg.demos.synthetic import footprint
@@ -25,7 +26,7 @@ from spg.demos.types import Demonstration, GeneratorInfo, TaskSpec
 from spg.lang import ConceptDef, ExecutionError, Interpreter, parse_call, parse_program
 from spg.lang.builder import PlaceOutcome
 from spg.sketch.phrasing import instruction_for
-from spg.world.config import COLORS, SHAPES, WorldConfig
+from spg.world.config import COLORS, RGBA, SHAPES, WorldConfig
 from spg.world.scenes import SceneError, choose_start, distractor_kinds, scatter_blocks
 from spg.world.sim_builder import SimBuilder
 from spg.world.tabletop import TabletopEnv
@@ -258,13 +259,26 @@ def write_demo_set(
     noise: NoiseConfig = NoiseConfig(),
     program_source: str = "<program>",
     on_demo: Callable[[Path], None] | None = None,
+    observations: str = "scene",
+    color: str | None = None,
 ) -> list[Path]:
     """Write out_dir/<name>_<size>_<k>/demo.json (+ images) for every size and k < count; the JSON paths.
 
     `concept` is the program to execute (a paper concept, or one defined in `program_text`);
     `rename` is the name the instructions and folders use instead (Dataset II: rewot).
     Distractors: `n_distractors`, or 3-8 at random per demonstration.
+    `observations`: "scene" (keyframes hold the simulator's objects) or "images" (only RGB-D and
+    the camera; see spg.demos.images_schema). `color`: the colour of the structure's blocks
+    (any known colour, held-out ones such as chocolate included); default one at random.
     """
+    if observations not in OBSERVATIONS:
+        raise GenerationError(
+            f"unknown observations {observations!r} (expected one of: {', '.join(OBSERVATIONS)})"
+        )
+    if observations == "images" and not render:
+        raise GenerationError("images-only demonstrations need rendered keyframes (do not turn images off)")
+    if color is not None and color not in RGBA:
+        raise GenerationError(f"unknown colour {color!r} (known: {', '.join(RGBA)})")
     concepts = concepts_with_program(program_text, program_source)
     if concept not in concepts:
         mine = (
@@ -284,12 +298,8 @@ def write_demo_set(
             for k in range(count):
                 demo_seed = derive_seed(seed, concept, sz, k)
                 pick = np.random.default_rng([demo_seed, 1])
-                task = TaskSpec(
-                    concept,
-                    sz,
-                    COLORS[int(pick.integers(len(COLORS)))],
-                    SHAPES[int(pick.integers(len(SHAPES)))],
-                )
+                drawn = COLORS[int(pick.integers(len(COLORS)))]
+                task = TaskSpec(concept, sz, color or drawn, SHAPES[int(pick.integers(len(SHAPES)))])
                 distractors = int(pick.integers(3, 9)) if n_distractors is None else n_distractors
                 folder = out_dir / f"{name}_{size_label(sz)}_{k}"
                 folder.mkdir(parents=True, exist_ok=True)
@@ -306,7 +316,12 @@ def write_demo_set(
                     image_dir=folder if render else None,
                     env=env,
                 )
-                out.append(save_demonstration(demo, folder / "demo.json"))
+                if observations == "images":
+                    out.append(
+                        save_images_demonstration(images_only(demo, config.camera), folder / "demo.json")
+                    )
+                else:
+                    out.append(save_demonstration(demo, folder / "demo.json"))
                 if on_demo is not None:
                     on_demo(out[-1])
     return out

@@ -309,6 +309,13 @@ def load_demonstration(path: Path | str, check_images: bool = True) -> Demonstra
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as err:
         raise DemoFileError(path, "", f"cannot read the file ({err.__class__.__name__}: {err})") from None
+    if IMAGES_ONLY_MARK in text and _observations(text) == "images":
+        raise DemoFileError(
+            path,
+            "observations",
+            "an images-only demonstration (no objects): read it with spg.demos.images_schema."
+            "read_demonstration_file, or through perception (spg learn / curriculum / eval do)",
+        )
     try:
         model = DemonstrationModel.model_validate_json(text)
     except ValidationError as err:
@@ -327,6 +334,18 @@ def load_demonstration(path: Path | str, check_images: bool = True) -> Demonstra
                         path, f"keyframes.{i}.images.{kind}", f"image file {name!r} not found"
                     )
     return from_model(model)
+
+
+IMAGES_ONLY_MARK = '"observations"'
+
+
+def _observations(text: str) -> str | None:
+    """The top-level "observations" value of a JSON text, if it is a JSON object holding one."""
+    try:
+        data = json.loads(text)
+    except ValueError:
+        return None
+    return data.get("observations") if isinstance(data, dict) else None
 
 
 # ----- images -----

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from spg.core.types import Box, Scene, Vec3
+from spg.world.config import CameraConfig
 
 
 @dataclass(frozen=True)
@@ -57,3 +58,20 @@ class TaskSpec:
         """The grounded sketch as a call, e.g. tower(3, filter('red', 'cube'))."""
         args = ", ".join(str(s) for s in self.sizes)
         return f"{program_name or self.concept}({args}, filter('{self.color}', '{self.shape}'))"
+
+
+@dataclass(frozen=True)
+class ImagesDemonstration:
+    """A demonstration as a camera saw it: instruction, the head's start as an image box, RGB-D keyframes.
+
+    No objects, ids, attributes, poses or boxes: perception (`spg.perception.demos`) rebuilds the
+    keyframe scenes from the images and the camera (intrinsics and extrinsics).
+    """
+
+    instruction: str
+    start_head_box: Box
+    edge: float
+    camera: CameraConfig
+    images: tuple[KeyframeImages, ...]
+    generator: GeneratorInfo | None = field(default=None, compare=False)
+    seed: int = 0

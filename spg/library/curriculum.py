@@ -9,6 +9,7 @@ from typing import Callable, Sequence
 
 from spg.concepts import CURRICULUM, reversed_name
 from spg.demos.schema import load_demonstration
+from spg.demos.types import Demonstration
 from spg.lang.program import program_name
 from spg.library.learner import LearnConfig, LearningError, LearnOutcome, find_demo_files, learn_concept
 from spg.library.store import Library, load_library, save_library
@@ -57,8 +58,12 @@ def run_curriculum(
     library_path: Path,
     config: CurriculumConfig = CurriculumConfig(),
     on_step: Callable[[ConceptRecord, int, int], None] | None = None,
+    load: Callable[[Path], Demonstration] = load_demonstration,
 ) -> CurriculumReport:
     """Learn each concept in order from data_dir/<dataset>/<name>/; the library is saved after each.
+
+    `load` reads one demonstration file (the default reads the simulator's scenes; an
+    images-only dataset needs spg.perception.demos.demo_loader).
 
     The library file is rewritten atomically after every learned concept, so an interrupt
     (Ctrl-C) leaves a valid library holding the concepts learned so far.
@@ -82,7 +87,9 @@ def run_curriculum(
                 "already in the library",
             )
         else:
-            rec, library = _learn_one(data_dir / dataset / name, paper_name, name, library, config.learn)
+            rec, library = _learn_one(
+                data_dir / dataset / name, paper_name, name, library, config.learn, load
+            )
             if rec.ok:
                 save_library(library, library_path)
         records.append(rec)
@@ -92,13 +99,18 @@ def run_curriculum(
 
 
 def _learn_one(
-    folder: Path, paper_name: str, name: str, library: Library, config: LearnConfig
+    folder: Path,
+    paper_name: str,
+    name: str,
+    library: Library,
+    config: LearnConfig,
+    load: Callable[[Path], Demonstration] = load_demonstration,
 ) -> tuple[ConceptRecord, Library]:
     """Learn one concept; failures become records, never exceptions (the curriculum goes on)."""
     t = time.perf_counter()
     try:
         files = find_demo_files([folder])
-        demos = [load_demonstration(f) for f in files]
+        demos = [load(f) for f in files]
         outcome: LearnOutcome = learn_concept(demos, library, config, sources=[str(f) for f in files])
     except LearningError as err:
         return ConceptRecord(paper_name, name, False, "", 0.0, time.perf_counter() - t, str(err)), library

@@ -1,0 +1,187 @@
+"""Images-only demonstrations made into keyframe scenes by perception, for the learner.
+
+Each keyframe is detected and grounded on its own; object identity across keyframes comes from
+matching: a block still where it was keeps its id; a block newly seen where none was is the
+one that left its old place (the vanished block most alike in colour and shape); a block
+hidden by a placement stays where it was last seen. Colour and shape are the most probable
+words averaged over every keyframe that saw the block.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+import torch
+
+from spg.core.types import Box, ObjectState, Pose, Scene, Vec3
+from spg.demos.images_schema import is_images_only, load_images_demonstration
+from spg.demos.schema import load_demonstration, load_keyframe_images
+from spg.demos.types import Demonstration, GeneratorInfo, ImagesDemonstration
+from spg.perception.crops import crops_of
+from spg.perception.detect import Detection, DetectorConfig, detect_blocks
+from spg.perception.grounding import Grounder
+from spg.world.config import CameraConfig
+from spg.world.geometry import Camera
+
+
+@dataclass
+class _Track:
+    """One block followed through the keyframes (mutable while tracking)."""
+
+    id: int
+    position: Vec3
+    yaw: float
+    color_sum: np.ndarray
+    shape_sum: np.ndarray
+    seen: int = 1
+    history: list[tuple[Vec3, float]] = field(default_factory=list)
+
+
+@dataclass(frozen=True)
+class SeenFrame:
+    """One keyframe as perceived: detections and their colour / shape probabilities (N, words)."""
+
+    detections: tuple[Detection, ...]
+    color_probs: np.ndarray
+    shape_probs: np.ndarray
+
+
+def perceive_frame(
+    rgb: np.ndarray,
+    depth: np.ndarray,
+    camera: CameraConfig,
+    edge: float,
+    grounder: Grounder,
+    detector: DetectorConfig,
+) -> SeenFrame:
+    """Detect the blocks of one keyframe and ground their colour and shape."""
+    dets = detect_blocks(depth, camera, edge, detector)
+    crops = torch.from_numpy(crops_of(rgb, dets))
+    with torch.no_grad():
+        cl, sl = grounder(crops) if len(dets) else (torch.zeros(0, 1), torch.zeros(0, 1))
+    return SeenFrame(dets, torch.sigmoid(cl).numpy(), torch.sigmoid(sl).numpy())
+
+
+def _similarity(t: _Track, c: np.ndarray, s: np.ndarray) -> float:
+    """How alike a track and a detection look (dot products of their word probabilities)."""
+    return float(np.dot(t.color_sum / t.seen, c) * np.dot(t.shape_sum / t.seen, s))
+
+
+def track_objects(frames: list[SeenFrame], edge: float) -> list[_Track]:
+    """Follow blocks through keyframes; every track's history holds one (position, yaw) per frame."""
+    tracks: list[_Track] = []
+    for t, frame in enumerate(frames):
+        dets = frame.detections
+        taken_t: set[int] = set()
+        taken_d: set[int] = set()
+        pairs = sorted(
+            (math.dist(tr.position, d.position), ti, di)
+            for ti, tr in enumerate(tracks)
+            for di, d in enumerate(dets)
+        )
+        for dist, ti, di in pairs:
+            if dist > edge / 3.0:
+                break
+            if ti in taken_t or di in taken_d:
+                continue
+            taken_t.add(ti)
+            taken_d.add(di)
+            _observe(tracks[ti], dets[di], frame, di)
+        for di, d in enumerate(dets):
+            if di in taken_d:
+                continue
+            vanished = [ti for ti in range(len(tracks)) if ti not in taken_t]
+            if t > 0 and vanished:
+                best = max(
+                    vanished,
+                    key=lambda ti: _similarity(tracks[ti], frame.color_probs[di], frame.shape_probs[di]),
+                )
+                taken_t.add(best)
+                _observe(tracks[best], d, frame, di)
+            else:
+                tr = _Track(
+                    len(tracks), d.position, d.yaw, frame.color_probs[di].copy(), frame.shape_probs[di].copy()
+                )
+                tr.history = [(d.position, d.yaw)] * t  # first seen now: assume it was there before
+                tracks.append(tr)
+                taken_t.add(len(tracks) - 1)
+        for tr in tracks:
+            tr.history.append((tr.position, tr.yaw))
+    return tracks
+
+
+def _observe(tr: _Track, d: Detection, frame: SeenFrame, di: int) -> None:
+    """Update a track with a detection of it."""
+    tr.position, tr.yaw = d.position, d.yaw
+    tr.color_sum += frame.color_probs[di]
+    tr.shape_sum += frame.shape_probs[di]
+    tr.seen += 1
+
+
+def head_start(box: Box, camera: CameraConfig, edge: float, iterations: int = 4) -> Vec3:
+    """The 3-D head start whose block-sized box is `box` (backprojection, refined by re-projection)."""
+    cam = Camera(camera)
+    target = np.asarray(cam.backproject(box))
+    p = target.copy()
+    for _ in range(iterations):
+        seen = np.asarray(cam.backproject(cam.box_of_block(tuple(p), edge)))
+        p = p + (target - seen)
+    return (float(p[0]), float(p[1]), float(p[2]))
+
+
+def perceive_demonstration(
+    demo: ImagesDemonstration, folder: Path, grounder: Grounder, detector: DetectorConfig = DetectorConfig()
+) -> Demonstration:
+    """The keyframe scenes of an images-only demonstration (its images beside `folder`/demo.json)."""
+    frames = []
+    for images in demo.images:
+        rgb, depth = load_keyframe_images(folder / "demo.json", images)
+        frames.append(perceive_frame(rgb, depth, demo.camera, demo.edge, grounder, detector))
+    tracks = track_objects(frames, demo.edge)
+    cam = Camera(demo.camera)
+    colors, shapes = grounder.config.colors, grounder.config.shapes
+    words = {
+        tr.id: (colors[int(np.argmax(tr.color_sum))], shapes[int(np.argmax(tr.shape_sum))]) for tr in tracks
+    }
+    scenes = []
+    for t in range(len(frames)):
+        objs = []
+        for tr in tracks:
+            pos, yaw = tr.history[t]
+            q = (0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0))
+            c, s = words[tr.id]
+            objs.append(ObjectState(tr.id, c, s, cam.box_of_block(pos, demo.edge, q), Pose(pos, q)))
+        scenes.append(Scene(tuple(objs)))
+    gen = demo.generator
+    return Demonstration(
+        instruction=demo.instruction,
+        start_head=head_start(demo.start_head_box, demo.camera, demo.edge),
+        start_head_box=demo.start_head_box,
+        edge=demo.edge,
+        keyframes=tuple(scenes),
+        images=demo.images,
+        generator=None if gen is None else GeneratorInfo(gen.program_source, gen.call, (), gen.noise),
+        seed=demo.seed,
+    )
+
+
+def demo_loader(grounder: Callable[[], Grounder]) -> Callable[[Path], Demonstration]:
+    """A loader for either kind of demonstration file: images-only ones go through perception.
+
+    `grounder` is called (once) the first time an images-only file needs it.
+    """
+    cache: list[Grounder] = []
+
+    def load(path: Path) -> Demonstration:
+        path = Path(path)
+        if not is_images_only(path):
+            return load_demonstration(path)
+        if not cache:
+            cache.append(grounder())
+        return perceive_demonstration(load_images_demonstration(path), path.parent, cache[0])
+
+    return load

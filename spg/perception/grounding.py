@@ -1,0 +1,153 @@
+"""The visual grounding module (paper App. "Architecture for neural modules", "Disentanglement").
+
+A small CNN over object crops gives a feature; two projections map it into a colour space and a
+shape space, where each word has its own embedding. The probability that an object is `red`
+is sigmoid(scale * cos(colour_proj(f), e_red) + bias), independently per word, so colours and
+shapes are disentangled and a new word (`chocolate`) is one more embedding row that can be
+learned with everything else frozen. `filter(color, shape)` is the product of the two
+probabilities over the scene's objects: a probability mask.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import torch
+import torch.nn as nn
+import torch.nn.functional as F
+
+from spg.perception.crops import CHANNELS
+
+ANY = frozenset({None, "", "any", "block", "blocks", "object", "objects"})
+
+
+@dataclass(frozen=True)
+class GrounderConfig:
+    """Architecture: conv widths, feature size, embedding size, the colour and shape words."""
+
+    colors: tuple[str, ...]
+    shapes: tuple[str, ...]
+    width: int = 32
+    feature: int = 64
+    embed: int = 16
+
+
+class Grounder(nn.Module):
+    """Crops (N, 4, 16, 16) -> colour and shape probabilities per word (independent sigmoids)."""
+
+    def __init__(self, config: GrounderConfig) -> None:
+        super().__init__()
+        self.config = config
+        w = config.width
+        self.encoder = nn.Sequential(
+            nn.Conv2d(CHANNELS, w, 3, padding=1),
+            nn.ReLU(),
+            nn.Conv2d(w, w, 3, padding=1, stride=2),
+            nn.ReLU(),
+            nn.Conv2d(w, 2 * w, 3, padding=1, stride=2),
+            nn.ReLU(),
+            nn.AdaptiveAvgPool2d(1),
+            nn.Flatten(),
+            nn.Linear(2 * w, config.feature),
+            nn.ReLU(),
+        )
+        self.color_proj = nn.Linear(config.feature, config.embed)
+        self.shape_proj = nn.Linear(config.feature, config.embed)
+        self.color_emb = nn.Parameter(torch.randn(len(config.colors), config.embed))
+        self.shape_emb = nn.Parameter(torch.randn(len(config.shapes), config.embed))
+        self.scale = nn.Parameter(torch.tensor(8.0))
+        self.bias = nn.Parameter(torch.tensor(-4.0))
+
+    def features(self, crops: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Unit vectors of each crop in the colour space and in the shape space."""
+        f = self.encoder(crops)
+        return F.normalize(self.color_proj(f), dim=1), F.normalize(self.shape_proj(f), dim=1)
+
+    def logits_against(self, space: torch.Tensor, embeddings: torch.Tensor) -> torch.Tensor:
+        """(N, K) logits of N objects (unit vectors in one space) against K word embeddings."""
+        return self.scale * space @ F.normalize(embeddings, dim=1).T + self.bias
+
+    def forward(self, crops: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """(colour logits (N, colours), shape logits (N, shapes))."""
+        c, s = self.features(crops)
+        return self.logits_against(c, self.color_emb), self.logits_against(s, self.shape_emb)
+
+    def with_color(self, name: str, embedding: torch.Tensor) -> Grounder:
+        """A copy that knows one more colour word, with the given embedding (everything else equal)."""
+        cfg = GrounderConfig(
+            self.config.colors + (name,),
+            self.config.shapes,
+            self.config.width,
+            self.config.feature,
+            self.config.embed,
+        )
+        out = Grounder(cfg)
+        state = dict(self.state_dict())
+        state["color_emb"] = torch.cat([self.color_emb.detach(), embedding.detach().reshape(1, -1)])
+        out.load_state_dict(state)
+        out.eval()
+        return out
+
+
+@dataclass(frozen=True)
+class Attributes:
+    """Per object: probability of each colour word and each shape word (independent, in [0, 1])."""
+
+    colors: dict[str, float]
+    shapes: dict[str, float]
+
+    @property
+    def color(self) -> str:
+        """The most probable colour word."""
+        return max(self.colors, key=lambda k: self.colors[k])
+
+    @property
+    def shape(self) -> str:
+        """The most probable shape word."""
+        return max(self.shapes, key=lambda k: self.shapes[k])
+
+
+def attributes(model: Grounder, crops: torch.Tensor) -> list[Attributes]:
+    """Colour and shape probabilities of each crop."""
+    with torch.no_grad():
+        cl, sl = model(crops)
+    pc, ps = torch.sigmoid(cl), torch.sigmoid(sl)
+    cfg = model.config
+    return [
+        Attributes(
+            {c: float(pc[i, j]) for j, c in enumerate(cfg.colors)},
+            {s: float(ps[i, j]) for j, s in enumerate(cfg.shapes)},
+        )
+        for i in range(len(crops))
+    ]
+
+
+def _word_probability(probs: dict[str, float], word: object) -> float:
+    """P(word) of one object; 'any' is certain; 'die' is 'dice'; an unknown word has probability 0."""
+    if word in ANY:
+        return 1.0
+    key = "dice" if word == "die" else str(word)
+    return probs.get(key, 0.0)
+
+
+def filter_mask(objects: Sequence[Attributes], color: object, shape: object) -> list[float]:
+    """filter(color, shape) as a probability mask over the objects: P(color) * P(shape)."""
+    return [_word_probability(o.colors, color) * _word_probability(o.shapes, shape) for o in objects]
+
+
+def masked_gumbel_select(
+    logits: torch.Tensor, available: torch.Tensor, tau: float, generator: torch.Generator | None = None
+) -> torch.Tensor:
+    """A straight-through gumbel-softmax choice of one available object (one-hot forward, soft backward).
+
+    `logits` (N,): log selection weights (e.g. log of the filter mask); `available` (N,) bool:
+    objects not yet used; `tau`: temperature. Gradients flow into `logits` through the soft sample.
+    """
+    u = torch.rand(logits.shape, generator=generator).clamp(1e-9, 1.0 - 1e-9)
+    g = -torch.log(-torch.log(u))
+    z = (logits + g) / tau
+    z = z.masked_fill(~available, float("-inf"))
+    soft = torch.softmax(z, dim=0)
+    hard = F.one_hot(soft.argmax(), len(soft)).to(soft.dtype)
+    return hard + soft - soft.detach()

@@ -1,0 +1,58 @@
+"""Labelled crops from our own renders: random scenes, detection, each detection matched to its block."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable, Sequence
+
+import numpy as np
+
+from spg.perception.crops import crops_of
+from spg.perception.detect import DetectorConfig, detect_blocks
+from spg.perception.evaluate import match_detections
+from spg.perception.measure import Condition, observe
+from spg.perception.scenes import SceneRecipe, random_scene, visible_pixels
+from spg.world.config import WorldConfig
+from spg.world.tabletop import TabletopEnv
+
+
+@dataclass(frozen=True)
+class CropSet:
+    """Crops (N, 4, 16, 16) with the true colour and shape word of each, and its visible pixels."""
+
+    crops: np.ndarray
+    colors: tuple[str, ...]
+    shapes: tuple[str, ...]
+    visible: np.ndarray
+
+
+def render_crops(
+    seeds: Sequence[int],
+    config: WorldConfig = WorldConfig(),
+    recipe: SceneRecipe = SceneRecipe(),
+    condition: Condition = Condition(),
+    detector: DetectorConfig = DetectorConfig(),
+    on_scene: Callable[[int], None] | None = None,
+) -> CropSet:
+    """Crops of the detected blocks of one random scene per seed, labelled from the simulator."""
+    crops: list[np.ndarray] = []
+    colors: list[str] = []
+    shapes: list[str] = []
+    visible: list[int] = []
+    with TabletopEnv(config) as env:
+        for seed in seeds:
+            rng = np.random.default_rng([seed, 23])
+            truth = env.reset(seed, random_scene(rng, config, recipe))
+            rgb, depth, mask = observe(env, condition, rng)
+            dets = detect_blocks(depth, config.camera, config.edge, detector)
+            score = match_detections(truth, dets, config.edge, visible_pixels(mask, truth.ids))
+            pairs = [(m, truth.by_id(m.object_id)) for m in score.matches if m.detection is not None]
+            if pairs:
+                crops.append(crops_of(rgb, [dets[m.detection] for m, _o in pairs if m.detection is not None]))
+                colors += [o.color for _m, o in pairs]
+                shapes += [o.shape for _m, o in pairs]
+                visible += [m.visible_pixels for m, _o in pairs]
+            if on_scene is not None:
+                on_scene(seed)
+    stacked = np.concatenate(crops) if crops else np.zeros((0, 4, 16, 16), np.float32)
+    return CropSet(stacked, tuple(colors), tuple(shapes), np.asarray(visible))

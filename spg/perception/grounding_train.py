@@ -1,0 +1,204 @@
+"""Training the grounding network from scratch on crops of our renders; its checkpoint; its accuracy."""
+
+from __future__ import annotations
+
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from spg.core.errors import SpgError
+from spg.core.files import atomic_target
+from spg.perception.grounding import Grounder, GrounderConfig
+from spg.perception.grounding_data import CropSet, render_crops
+from spg.perception.scenes import SceneRecipe
+from spg.world.config import COLORS, SHAPES, WorldConfig
+
+CHECKPOINT_FORMAT = "spg-grounding-checkpoint"
+CHECKPOINT_VERSION = 1
+CHECKPOINT_FILE = "grounding.pt"
+
+
+class GroundingCheckpointError(SpgError):
+    """A grounding checkpoint that cannot be used: names the file and the problem (exit 2)."""
+
+
+@dataclass(frozen=True)
+class GroundingTrainConfig:
+    """Training data (scenes rendered) and optimisation; seeds fix the result.
+
+    scenes: random training scenes (about 15 crops each). epochs, batch, lr: Adam.
+    rgb_jitter: std of brightness scaling applied to training crops (augmentation).
+    """
+
+    scenes: int = 200
+    seed: int = 0
+    epochs: int = 40
+    batch: int = 128
+    lr: float = 3e-3
+    rgb_jitter: float = 0.08
+    threads: int = 1
+    colors: tuple[str, ...] = COLORS
+    shapes: tuple[str, ...] = SHAPES
+
+
+@dataclass(frozen=True)
+class GroundingReport:
+    """What training did: crops used, seconds, training accuracies."""
+
+    crops: int
+    seconds: float
+    color_accuracy: float
+    shape_accuracy: float
+
+
+def _targets(words: tuple[str, ...], vocab: tuple[str, ...]) -> torch.Tensor:
+    """Indices of words in a vocabulary."""
+    index = {w: i for i, w in enumerate(vocab)}
+    return torch.tensor([index[w] for w in words], dtype=torch.long)
+
+
+def fit_grounder(data: CropSet, config: GroundingTrainConfig) -> tuple[Grounder, GroundingReport]:
+    """Train a Grounder on labelled crops.
+
+    Loss: cross-entropy over the words of each space (ranks the right word first) plus binary
+    cross-entropy per word (calibrates each word's own probability, which `filter` uses).
+    """
+    torch.set_num_threads(config.threads)
+    torch.manual_seed(config.seed)
+    t0 = time.perf_counter()
+    model = Grounder(GrounderConfig(config.colors, config.shapes))
+    x = torch.from_numpy(data.crops)
+    yc = _targets(data.colors, config.colors)
+    ys = _targets(data.shapes, config.shapes)
+    opt = torch.optim.Adam(model.parameters(), lr=config.lr)
+    gen = torch.Generator().manual_seed(config.seed)
+    n = len(x)
+    for _epoch in range(config.epochs):
+        model.train()
+        order = torch.randperm(n, generator=gen)
+        for i in range(0, n, config.batch):
+            idx = order[i : i + config.batch]
+            xb = x[idx].clone()
+            scale = 1.0 + config.rgb_jitter * torch.randn(len(idx), 1, 1, 1, generator=gen)
+            xb[:, :3] = (xb[:, :3] * scale).clamp(0.0, 1.0)
+            cl, sl = model(xb)
+            loss = (
+                F.cross_entropy(cl, yc[idx])
+                + F.cross_entropy(sl, ys[idx])
+                + F.binary_cross_entropy_with_logits(cl, F.one_hot(yc[idx], len(config.colors)).float())
+                + F.binary_cross_entropy_with_logits(sl, F.one_hot(ys[idx], len(config.shapes)).float())
+            )
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+    model.eval()
+    with torch.no_grad():
+        cl, sl = model(x)
+    report = GroundingReport(
+        n,
+        time.perf_counter() - t0,
+        float((cl.argmax(1) == yc).float().mean()),
+        float((sl.argmax(1) == ys).float().mean()),
+    )
+    return model, report
+
+
+def train_grounding(
+    config: GroundingTrainConfig = GroundingTrainConfig(),
+    world: WorldConfig = WorldConfig(),
+    recipe: SceneRecipe = SceneRecipe(),
+    on_scene: Callable[[int], None] | None = None,
+) -> tuple[Grounder, GroundingReport]:
+    """Render `config.scenes` training scenes (seeds from config.seed), crop, and fit the network."""
+    base = 1_000_000 * (config.seed + 1)
+    data = render_crops(range(base, base + config.scenes), world, recipe, on_scene=on_scene)
+    return fit_grounder(data, config)
+
+
+def save_grounder(
+    model: Grounder, directory: Path, report: GroundingReport, name: str = CHECKPOINT_FILE
+) -> Path:
+    """Write the grounding checkpoint atomically (architecture, words, weights, training report)."""
+    directory.mkdir(parents=True, exist_ok=True)
+    path = directory / name
+    payload = {
+        "format": CHECKPOINT_FORMAT,
+        "version": CHECKPOINT_VERSION,
+        "config": asdict(model.config),
+        "report": asdict(report),
+        "state_dict": model.state_dict(),
+    }
+    with atomic_target(path) as tmp:
+        torch.save(payload, tmp)
+    return path
+
+
+def load_grounder(path: Path) -> Grounder:
+    """A grounding network from its checkpoint, or GroundingCheckpointError naming the file."""
+    if not path.is_file():
+        raise GroundingCheckpointError(
+            f"{path}: grounding checkpoint missing (run `spg pretrain` to create it)"
+        )
+    try:
+        payload: Any = torch.load(path, map_location="cpu", weights_only=True)
+        cfg = payload["config"]
+        if payload.get("format") != CHECKPOINT_FORMAT or payload.get("version") != CHECKPOINT_VERSION:
+            raise ValueError("not an SPG grounding checkpoint of this version")
+        model = Grounder(
+            GrounderConfig(
+                tuple(cfg["colors"]),
+                tuple(cfg["shapes"]),
+                int(cfg["width"]),
+                int(cfg["feature"]),
+                int(cfg["embed"]),
+            )
+        )
+        model.load_state_dict(payload["state_dict"])
+    except Exception as exc:  # torch raises many types for truncated or foreign files
+        raise GroundingCheckpointError(
+            f"{path}: unusable grounding checkpoint ({type(exc).__name__}: {str(exc)[:160]}); re-run `spg pretrain`"
+        ) from None
+    model.eval()
+    return model
+
+
+def ensure_grounder(directory: Path, log: Callable[[str], None] = print) -> Grounder:
+    """The grounding network of `directory`; trained (about a minute) and saved there when missing."""
+    path = directory / CHECKPOINT_FILE
+    if path.is_file():
+        return load_grounder(path)
+    log(f"{path}: no grounding checkpoint -> training the grounding network on renders now")
+    model, report = train_grounding()
+    save_grounder(model, directory, report)
+    log(f"grounding trained on {report.crops} crops in {report.seconds:.0f} s -> {path}")
+    return model
+
+
+def accuracy_table(model: Grounder, data: CropSet) -> dict[str, Any]:
+    """Colour and shape accuracy (argmax) and confusion matrices (rows: truth, columns: predicted)."""
+    with torch.no_grad():
+        cl, sl = model(torch.from_numpy(data.crops))
+    cfg = model.config
+    out: dict[str, Any] = {"n": len(data.crops)}
+    for key, logits, words, vocab in (
+        ("color", cl, data.colors, cfg.colors),
+        ("shape", sl, data.shapes, cfg.shapes),
+    ):
+        truth_vocab = tuple(sorted(set(words), key=lambda w: vocab.index(w) if w in vocab else len(vocab)))
+        pred = logits.argmax(1).numpy()
+        conf = np.zeros((len(truth_vocab), len(vocab)), dtype=int)
+        for t, p in zip(words, pred):
+            conf[truth_vocab.index(t), int(p)] += 1
+        correct = sum(vocab[int(p)] == t for t, p in zip(words, pred))
+        out[key] = {
+            "accuracy": correct / max(len(words), 1),
+            "rows": list(truth_vocab),
+            "columns": list(vocab),
+            "confusion": conf.tolist(),
+        }
+    return out
