@@ -60,6 +60,14 @@ def execute(
     out: Path = typer.Option(..., "--out", help="RESULT.json to write."),
     png: Path | None = typer.Option(None, "--png", help="Picture of the final scene."),
     distractors: int = typer.Option(6, "--distractors"),
+    perception: bool = typer.Option(
+        False, "--perception", help="Evaluate filter with the grounding module on rendered images."
+    ),
+    neural_dir: Path | None = typer.Option(
+        None,
+        "--neural-dir",
+        help="Where the grounding checkpoint is (default $SPG_NEURAL_DIR or .spg/neural).",
+    ),
 ) -> None:
     """Execute a call on a random scene with physics; write the initial/final scenes and the actions."""
     from spg.lang import ExecutionError, parse_call
@@ -72,7 +80,20 @@ def execute(
         raise UsageError(f"--call: sizes must be at least 1 in {call!r}")
     config = WorldConfig()
     layout = layout_for(concepts, parsed, np.random.default_rng(seed), config, distractors)
-    result = run_episode(concepts, call, layout, config, seed=seed, png=png)
+    selectors: list = []
+    selector_for = None
+    if perception:
+        from spg.cli.console import stderr_console
+        from spg.perception.provide import grounder_from
+        from spg.perception.selector import GroundedSelector
+
+        grounder = grounder_from(neural_dir, stderr_console().print)()
+
+        def selector_for(env):
+            selectors.append(GroundedSelector(env, grounder))
+            return selectors[-1]
+
+    result = run_episode(concepts, call, layout, config, seed=seed, png=png, selector_for=selector_for)
     data = {
         "call": call,
         "seed": seed,
@@ -94,6 +115,8 @@ def execute(
             for p in result.trace.placements
         ],
     }
+    if selectors:
+        data["perceived"] = {"filters": selectors[0].to_json()}
     write_json_atomic(data, out)
     n = len(result.trace.placements)
     fell = sum(not p.supported for p in result.trace.placements)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import ast
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Mapping
+from typing import Any, Callable, Mapping
 
 import numpy as np
 
@@ -13,6 +13,7 @@ from spg.core.types import BlockSpec, ExecutionTrace, Scene, Vec3
 from spg.demos.synthetic import footprint
 from spg.demos.types import TaskSpec
 from spg.lang import ConceptDef, ExecutionError, Interpreter, parse_call
+from spg.lang.interpreter import Selector, symbolic_filter
 from spg.lang.program import CallExpr
 from spg.world.config import WorldConfig
 from spg.world.scenes import choose_start, distractor_kinds, scatter_blocks
@@ -119,10 +120,13 @@ def run_episode(
     env: object | None = None,
     png: str | Path | None = None,
     head_mover: object | None = None,
+    selector_for: Callable[[Any], Selector] | None = None,
 ) -> EpisodeResult:
     """Execute a call in the PyBullet world over the layout; errors end the run, recorded.
 
     With `png`, a close-up picture of the final scene framing what was placed is saved too.
+    `selector_for(env)`: how `filter` selects in this environment (default: the simulator's
+    attributes; spg.perception.selector.GroundedSelector grounds it on rendered images).
     """
     from spg.world.sim_builder import SimBuilder
     from spg.world.tabletop import TabletopEnv
@@ -132,7 +136,12 @@ def run_episode(
     sim = TabletopEnv(config) if own else env
     try:
         initial = sim.reset(seed=seed, blocks=layout.blocks)
-        interp = Interpreter(concepts, SimBuilder(sim, layout.start, mover=head_mover))  # type: ignore[arg-type]
+        selector = symbolic_filter if selector_for is None else selector_for(sim)
+        interp = Interpreter(
+            concepts,
+            SimBuilder(sim, layout.start, mover=head_mover),  # type: ignore[arg-type]
+            selector=selector,
+        )
         error = ""
         try:
             trace = interp.run(call)
