@@ -25,8 +25,18 @@ def pretrain_command(
         help="lattice (exact settled positions, ~2 s) or sim (recorded through PyBullet, ~4 min).",
     ),
     as_json: bool = typer.Option(False, "--json"),
+    grounding: bool = typer.Option(
+        True, "--grounding/--no-grounding", help="Also train the visual grounding network on renders."
+    ),
+    grounding_scenes: int = typer.Option(
+        200, "--grounding-scenes", help="Rendered scenes the grounding network trains on (~15 crops each)."
+    ),
 ) -> None:
-    """Pre-train move_head, pi_neural, the on-table classifier and the VAE; print held-out accuracies."""
+    """Pre-train move_head, pi_neural, the on-table classifier and the VAE; print held-out accuracies.
+
+    Then (unless --no-grounding) the visual grounding network: a CNN over object crops trained
+    from scratch on renders of block towers, saved as grounding.pt beside the other checkpoints.
+    """
     import dataclasses
 
     from spg.neural.provide import default_dir
@@ -42,8 +52,20 @@ def pretrain_command(
         seed=seed,
         corpus=dataclasses.replace(base.corpus, n_demos=demos, seed=seed, source=corpus_source),
     )
+    if grounding_scenes < 10:
+        raise UsageError("--grounding-scenes: at least 10 scenes are needed")
     target = out or default_dir()
     report = pretrain(target, config, progress=not as_json)
+    grounding_line = ""
+    if grounding:
+        from spg.perception.grounding_train import GroundingTrainConfig, save_grounder, train_grounding
+
+        model, g = train_grounding(GroundingTrainConfig(scenes=grounding_scenes, seed=seed))
+        save_grounder(model, target, g)
+        grounding_line = (
+            f"grounding: {g.crops} crops, training accuracy colour {g.color_accuracy:.3f} / "
+            f"shape {g.shape_accuracy:.3f}, {g.seconds:.0f} s"
+        )
     if as_json:
         print(
             json.dumps(
@@ -51,10 +73,13 @@ def pretrain_command(
                     "seconds": report.total_seconds,
                     "checkpoints": [str(p) for p in report.checkpoints],
                     "summary": str(report),
+                    "grounding": grounding_line,
                 }
             )
         )
         return
     c = stdout_console()
     c.print(report.table())
+    if grounding_line:
+        c.print(grounding_line)
     c.print(f"checkpoints: {target} ({report.total_seconds:.0f} s)")

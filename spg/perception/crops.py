@@ -1,4 +1,9 @@
-"""Object crops for the grounding network: RGB around a detection plus the mask of its own pixels."""
+"""Object crops for the grounding network: RGB, the mask of the block's own pixels, and height.
+
+The height channel is each pixel's height above the block's centre (from depth and the camera),
+in block edges: lego studs stand out on a brick's top, which colour alone hardly shows at the
+camera's resolution.
+"""
 
 from __future__ import annotations
 
@@ -8,40 +13,58 @@ import numpy as np
 from PIL import Image
 
 from spg.perception.detect import Detection
-from spg.perception.pointcloud import PIXEL_U, PIXEL_V
+from spg.perception.pointcloud import PIXEL_U, PIXEL_V, backproject
+from spg.world.config import CameraConfig
 
 CROP_PX = 16
-CHANNELS = 4
+CHANNELS = 5
 
 
-def crop_of(rgb: np.ndarray, detection: Detection, size: int = CROP_PX, scale: float = 2.2) -> np.ndarray:
-    """(4, size, size) float32: RGB in [0, 1] and the detection's pixel mask, around its box.
-
-    The window is `scale` times the box's larger side (at least `size` / 2 pixels), centred on
-    the box, resampled to size x size; outside the image is black.
-    """
-    h, w, _ = rgb.shape
+def _window(
+    detection: Detection, w: int, h: int, size: int, scale: float
+) -> tuple[float, float, float, float]:
+    """PIL extent (pixel-edge coordinates) of the square window around a detection's box."""
     b = detection.box
     # normalised image coordinates -> PIL pixel-edge coordinates (pixel centres at +0.5)
     cx = (b.x1 + b.x2) / 2.0 * w - PIXEL_U + 0.5
     cy = (b.y1 + b.y2) / 2.0 * h - PIXEL_V + 0.5
     side = max(scale * max((b.x2 - b.x1) * w, (b.y2 - b.y1) * h), size / 2.0)
     half = side / 2.0
-    box = (cx - half, cy - half, cx + half, cy + half)
-    mask = np.zeros(h * w, np.uint8)
-    mask[detection.pixels] = 255
-    img = Image.fromarray(np.ascontiguousarray(rgb, dtype=np.uint8))
-    m = Image.fromarray(mask.reshape(h, w))
-    a = np.asarray(img.transform((size, size), Image.Transform.EXTENT, box, Image.Resampling.BILINEAR))
-    k = np.asarray(m.transform((size, size), Image.Transform.EXTENT, box, Image.Resampling.BILINEAR))
-    out = np.empty((CHANNELS, size, size), np.float32)
-    out[:3] = a.transpose(2, 0, 1) / 255.0
-    out[3] = k / 255.0
-    return out
+    return (cx - half, cy - half, cx + half, cy + half)
 
 
-def crops_of(rgb: np.ndarray, detections: Sequence[Detection], size: int = CROP_PX) -> np.ndarray:
-    """(N, 4, size, size) crops of every detection."""
+def crops_of(
+    rgb: np.ndarray,
+    depth: np.ndarray,
+    camera: CameraConfig,
+    edge: float,
+    detections: Sequence[Detection],
+    size: int = CROP_PX,
+    scale: float = 2.2,
+) -> np.ndarray:
+    """(N, 5, size, size) float32 crops: RGB in [0, 1], own-pixel mask, height above the centre (edges).
+
+    The window is `scale` times the box's larger side (at least `size` / 2 pixels), centred on
+    the box, resampled to size x size; outside the image is black (height 0).
+    """
     if not detections:
         return np.zeros((0, CHANNELS, size, size), np.float32)
-    return np.stack([crop_of(rgb, d, size) for d in detections])
+    h, w, _ = rgb.shape
+    img = Image.fromarray(np.ascontiguousarray(rgb, dtype=np.uint8))
+    z = backproject(depth, camera)[..., 2].astype(np.float32)
+    out = np.empty((len(detections), CHANNELS, size, size), np.float32)
+    for i, d in enumerate(detections):
+        box = _window(d, w, h, size, scale)
+        mask = np.zeros(h * w, np.uint8)
+        mask[d.pixels] = 255
+        m = Image.fromarray(mask.reshape(h, w))
+        height = Image.fromarray(np.clip((z - d.position[2]) / edge, -2.0, 2.0).astype(np.float32), mode="F")
+        a = np.asarray(img.transform((size, size), Image.Transform.EXTENT, box, Image.Resampling.BILINEAR))
+        k = np.asarray(m.transform((size, size), Image.Transform.EXTENT, box, Image.Resampling.BILINEAR))
+        hz = np.asarray(
+            height.transform((size, size), Image.Transform.EXTENT, box, Image.Resampling.BILINEAR)
+        )
+        out[i, :3] = a.transpose(2, 0, 1) / 255.0
+        out[i, 3] = k / 255.0
+        out[i, 4] = hz
+    return out

@@ -29,7 +29,7 @@ from spg.world.geometry import Camera
 
 
 @dataclass
-class _Track:
+class Track:
     """One block followed through the keyframes (mutable while tracking)."""
 
     id: int
@@ -43,9 +43,10 @@ class _Track:
 
 @dataclass(frozen=True)
 class SeenFrame:
-    """One keyframe as perceived: detections and their colour / shape probabilities (N, words)."""
+    """One keyframe as perceived: detections, their crops (N, 5, 16, 16), colour / shape probabilities (N, words)."""
 
     detections: tuple[Detection, ...]
+    crops: np.ndarray
     color_probs: np.ndarray
     shape_probs: np.ndarray
 
@@ -60,21 +61,30 @@ def perceive_frame(
 ) -> SeenFrame:
     """Detect the blocks of one keyframe and ground their colour and shape."""
     dets = detect_blocks(depth, camera, edge, detector)
-    crops = torch.from_numpy(crops_of(rgb, dets))
+    crops = crops_of(rgb, depth, camera, edge, dets)
+    cfg = grounder.config
     with torch.no_grad():
-        cl, sl = grounder(crops) if len(dets) else (torch.zeros(0, 1), torch.zeros(0, 1))
-    return SeenFrame(dets, torch.sigmoid(cl).numpy(), torch.sigmoid(sl).numpy())
+        if dets:
+            cl, sl = grounder(torch.from_numpy(crops))
+        else:
+            cl, sl = torch.zeros(0, len(cfg.colors)), torch.zeros(0, len(cfg.shapes))
+    return SeenFrame(dets, crops, torch.sigmoid(cl).numpy(), torch.sigmoid(sl).numpy())
 
 
-def _similarity(t: _Track, c: np.ndarray, s: np.ndarray) -> float:
+def _similarity(t: Track, c: np.ndarray, s: np.ndarray) -> float:
     """How alike a track and a detection look (dot products of their word probabilities)."""
     return float(np.dot(t.color_sum / t.seen, c) * np.dot(t.shape_sum / t.seen, s))
 
 
-def track_objects(frames: list[SeenFrame], edge: float) -> list[_Track]:
-    """Follow blocks through keyframes; every track's history holds one (position, yaw) per frame."""
-    tracks: list[_Track] = []
+def track_objects(frames: list[SeenFrame], edge: float) -> tuple[list[Track], list[list[int]]]:
+    """Follow blocks through keyframes; every track's history holds one (position, yaw) per frame.
+
+    Also returns, per frame, the track id of each detection.
+    """
+    tracks: list[Track] = []
+    assigned: list[list[int]] = []
     for t, frame in enumerate(frames):
+        ids = [-1] * len(frame.detections)
         dets = frame.detections
         taken_t: set[int] = set()
         taken_d: set[int] = set()
@@ -90,6 +100,7 @@ def track_objects(frames: list[SeenFrame], edge: float) -> list[_Track]:
                 continue
             taken_t.add(ti)
             taken_d.add(di)
+            ids[di] = ti
             _observe(tracks[ti], dets[di], frame, di)
         for di, d in enumerate(dets):
             if di in taken_d:
@@ -101,20 +112,23 @@ def track_objects(frames: list[SeenFrame], edge: float) -> list[_Track]:
                     key=lambda ti: _similarity(tracks[ti], frame.color_probs[di], frame.shape_probs[di]),
                 )
                 taken_t.add(best)
+                ids[di] = best
                 _observe(tracks[best], d, frame, di)
             else:
-                tr = _Track(
+                tr = Track(
                     len(tracks), d.position, d.yaw, frame.color_probs[di].copy(), frame.shape_probs[di].copy()
                 )
                 tr.history = [(d.position, d.yaw)] * t  # first seen now: assume it was there before
                 tracks.append(tr)
                 taken_t.add(len(tracks) - 1)
+                ids[di] = len(tracks) - 1
         for tr in tracks:
             tr.history.append((tr.position, tr.yaw))
-    return tracks
+        assigned.append(ids)
+    return tracks, assigned
 
 
-def _observe(tr: _Track, d: Detection, frame: SeenFrame, di: int) -> None:
+def _observe(tr: Track, d: Detection, frame: SeenFrame, di: int) -> None:
     """Update a track with a detection of it."""
     tr.position, tr.yaw = d.position, d.yaw
     tr.color_sum += frame.color_probs[di]
@@ -133,15 +147,23 @@ def head_start(box: Box, camera: CameraConfig, edge: float, iterations: int = 4)
     return (float(p[0]), float(p[1]), float(p[2]))
 
 
+def perceive_frames(
+    demo: ImagesDemonstration, folder: Path, grounder: Grounder, detector: DetectorConfig = DetectorConfig()
+) -> list[SeenFrame]:
+    """Every keyframe of an images-only demonstration, detected and grounded."""
+    out = []
+    for images in demo.images:
+        rgb, depth = load_keyframe_images(folder / "demo.json", images)
+        out.append(perceive_frame(rgb, depth, demo.camera, demo.edge, grounder, detector))
+    return out
+
+
 def perceive_demonstration(
     demo: ImagesDemonstration, folder: Path, grounder: Grounder, detector: DetectorConfig = DetectorConfig()
 ) -> Demonstration:
     """The keyframe scenes of an images-only demonstration (its images beside `folder`/demo.json)."""
-    frames = []
-    for images in demo.images:
-        rgb, depth = load_keyframe_images(folder / "demo.json", images)
-        frames.append(perceive_frame(rgb, depth, demo.camera, demo.edge, grounder, detector))
-    tracks = track_objects(frames, demo.edge)
+    frames = perceive_frames(demo, folder, grounder, detector)
+    tracks, _ = track_objects(frames, demo.edge)
     cam = Camera(demo.camera)
     colors, shapes = grounder.config.colors, grounder.config.shapes
     words = {

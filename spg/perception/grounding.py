@@ -34,7 +34,7 @@ class GrounderConfig:
 
 
 class Grounder(nn.Module):
-    """Crops (N, 4, 16, 16) -> colour and shape probabilities per word (independent sigmoids)."""
+    """Crops (N, 5, 16, 16) -> colour and shape probabilities per word (independent sigmoids)."""
 
     def __init__(self, config: GrounderConfig) -> None:
         super().__init__()
@@ -137,17 +137,24 @@ def filter_mask(objects: Sequence[Attributes], color: object, shape: object) -> 
 
 
 def masked_gumbel_select(
-    logits: torch.Tensor, available: torch.Tensor, tau: float, generator: torch.Generator | None = None
+    logits: torch.Tensor,
+    available: torch.Tensor,
+    tau: float,
+    generator: torch.Generator | None = None,
+    hard: bool = True,
 ) -> torch.Tensor:
-    """A straight-through gumbel-softmax choice of one available object (one-hot forward, soft backward).
+    """A gumbel-softmax choice of one available object; unavailable ones get probability 0.
 
     `logits` (N,): log selection weights (e.g. log of the filter mask); `available` (N,) bool:
-    objects not yet used; `tau`: temperature. Gradients flow into `logits` through the soft sample.
+    objects not yet used; `tau`: temperature. `hard`: one-hot forward with the soft sample's
+    gradient (straight-through); else the relaxed sample itself. Gradients flow into `logits`.
     """
     u = torch.rand(logits.shape, generator=generator).clamp(1e-9, 1.0 - 1e-9)
     g = -torch.log(-torch.log(u))
     z = (logits + g) / tau
     z = z.masked_fill(~available, float("-inf"))
     soft = torch.softmax(z, dim=0)
-    hard = F.one_hot(soft.argmax(), len(soft)).to(soft.dtype)
-    return hard + soft - soft.detach()
+    if not hard:
+        return soft
+    one_hot = F.one_hot(soft.argmax(), len(soft)).to(soft.dtype)
+    return one_hot + soft - soft.detach()

@@ -7,7 +7,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from spg.perception.crops import crops_of
+from spg.perception.crops import CHANNELS, CROP_PX, crops_of
 from spg.perception.detect import DetectorConfig, detect_blocks
 from spg.perception.evaluate import match_detections
 from spg.perception.measure import Condition, observe
@@ -18,7 +18,7 @@ from spg.world.tabletop import TabletopEnv
 
 @dataclass(frozen=True)
 class CropSet:
-    """Crops (N, 4, 16, 16) with the true colour and shape word of each, and its visible pixels."""
+    """Crops (N, 5, 16, 16) with the true colour and shape word of each, and its visible pixels."""
 
     crops: np.ndarray
     colors: tuple[str, ...]
@@ -48,11 +48,19 @@ def render_crops(
             score = match_detections(truth, dets, config.edge, visible_pixels(mask, truth.ids))
             pairs = [(m, truth.by_id(m.object_id)) for m in score.matches if m.detection is not None]
             if pairs:
-                crops.append(crops_of(rgb, [dets[m.detection] for m, _o in pairs if m.detection is not None]))
+                crops.append(
+                    crops_of(
+                        rgb,
+                        depth,
+                        config.camera,
+                        config.edge,
+                        [dets[m.detection] for m, _o in pairs if m.detection is not None],
+                    )
+                )
                 colors += [o.color for _m, o in pairs]
                 shapes += [o.shape for _m, o in pairs]
                 visible += [m.visible_pixels for m, _o in pairs]
             if on_scene is not None:
                 on_scene(seed)
-    stacked = np.concatenate(crops) if crops else np.zeros((0, 4, 16, 16), np.float32)
+    stacked = np.concatenate(crops) if crops else np.zeros((0, CHANNELS, CROP_PX, CROP_PX), np.float32)
     return CropSet(stacked, tuple(colors), tuple(shapes), np.asarray(visible))

@@ -36,9 +36,15 @@ CONDITIONS: dict[str, Condition] = {
 }
 
 
+VISIBILITY_STEPS = (1, 10, 20, 40)
+
+
 @dataclass(frozen=True)
 class DetectionSummary:
-    """Aggregate over keyframes: counts, precision, recall (all blocks / visible ones), errors (mm)."""
+    """Aggregate over keyframes: counts, precision, recall (all blocks / visible ones), errors (mm).
+
+    `recall_by_visibility`: (pixels, recall over the blocks with at least that many visible pixels).
+    """
 
     condition: str
     frames: int
@@ -54,6 +60,7 @@ class DetectionSummary:
     p95_error_mm: float
     ms_per_frame: float
     ms_per_frame_20: float
+    recall_by_visibility: tuple[tuple[int, float], ...] = ()
 
 
 def observe(
@@ -113,4 +120,12 @@ def measure_detection(
         float(np.percentile(errs, 95)) if len(errs) else float("nan"),
         1000.0 * float(np.mean([t for _n, t in times])),
         1000.0 * float(np.mean(near20)),
+        tuple(
+            (
+                t,
+                sum(m.detection is not None for m in matches if m.visible_pixels >= t)
+                / max(sum(m.visible_pixels >= t for m in matches), 1),
+            )
+            for t in VISIBILITY_STEPS
+        ),
     )

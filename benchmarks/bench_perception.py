@@ -1,0 +1,124 @@
+"""Perception, measured: detection on held-out renders (clean, camera noise, changed light), time per
+keyframe, colour/shape accuracy with confusion matrices, and the new colour word (chocolate).
+
+    PYTHONPATH=. python benchmarks/bench_perception.py [--scenes 500] [--neural-dir DIR] [--out DIR]
+
+The grounding network is read from DIR/grounding.pt (default $SPG_NEURAL_DIR or .spg/neural;
+trained there when missing).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from spg.neural.provide import default_dir
+from spg.perception.crops import crops_of
+from spg.perception.detect import detect_blocks
+from spg.perception.grounding_data import render_crops
+from spg.perception.grounding_train import accuracy_table, ensure_grounder
+from spg.perception.measure import CONDITIONS, measure_detection
+from spg.perception.new_word_eval import new_word_experiment
+from spg.perception.scenes import SceneRecipe, random_scene
+from spg.world.config import WorldConfig
+from spg.world.tabletop import TabletopEnv
+
+
+def _print_confusion(table: dict) -> None:
+    cols = table["columns"]
+    print("      truth \\ predicted " + " ".join(f"{c[:6]:>6s}" for c in cols))
+    for name, row in zip(table["rows"], table["confusion"]):
+        print(f"      {name:>20s} " + " ".join(f"{v:6d}" for v in row))
+
+
+def _timing(grounder, n: int = 40) -> dict[str, float]:
+    """ms per keyframe of 18-22 blocks: detection alone, and detection + crops + grounding."""
+    config = WorldConfig()
+    recipe = SceneRecipe(min_blocks=18, max_blocks=22)
+    frames = []
+    with TabletopEnv(config) as env:
+        for seed in range(n):
+            env.reset(seed, random_scene(np.random.default_rng([seed, 99]), config, recipe))
+            rgb, depth, _ = env.render()
+            frames.append((rgb, depth))
+    t0 = time.perf_counter()
+    for _rgb, depth in frames:
+        detect_blocks(depth, config.camera, config.edge)
+    t1 = time.perf_counter()
+    for rgb, depth in frames:
+        dets = detect_blocks(depth, config.camera, config.edge)
+        with torch.no_grad():
+            grounder(torch.from_numpy(crops_of(rgb, depth, config.camera, config.edge, dets)))
+    t2 = time.perf_counter()
+    return {"detect_ms": 1000 * (t1 - t0) / n, "detect_and_ground_ms": 1000 * (t2 - t1) / n}
+
+
+def main() -> None:
+    """Run every measurement and print the numbers (and write them as JSON with --out)."""
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--scenes", type=int, default=500, help="held-out detection scenes (clean)")
+    ap.add_argument("--robust-scenes", type=int, default=100, help="scenes per robustness condition")
+    ap.add_argument("--ground-scenes", type=int, default=100, help="held-out scenes for colour/shape")
+    ap.add_argument("--neural-dir", type=Path, default=None)
+    ap.add_argument("--out", type=Path, default=Path("benchmarks/out/perception"))
+    args = ap.parse_args()
+    torch.set_num_threads(1)
+    args.out.mkdir(parents=True, exist_ok=True)
+    results: dict = {}
+
+    print("== detection (geometry on the depth point cloud), held-out renders of 3-30 blocks ==")
+    for name, n in (("clean", args.scenes), ("noise", args.robust_scenes), ("light", args.robust_scenes)):
+        t = time.perf_counter()
+        s = measure_detection(range(100_000, 100_000 + n), CONDITIONS[name])
+        results[f"detection_{name}"] = asdict(s)
+        print(
+            f"  {name:5s} {s.frames} frames, {s.blocks} blocks: precision {s.precision:.4f}, recall {s.recall:.4f} "
+            f"(visible >= 6 px: {s.recall_visible:.4f}), median 3-D error {s.median_error_mm:.2f} mm, "
+            f"p95 {s.p95_error_mm:.2f} mm  [{time.perf_counter() - t:.0f} s]"
+        )
+        print(
+            "        recall by visible pixels: "
+            + ", ".join(f">={k}: {v:.4f}" for k, v in s.recall_by_visibility)
+        )
+
+    grounder = ensure_grounder(args.neural_dir or default_dir())
+    print("== time per keyframe (18-22 blocks, one thread) ==")
+    timing = _timing(grounder)
+    results["timing"] = timing
+    print(
+        f"  detection {timing['detect_ms']:.1f} ms, detection + grounding {timing['detect_and_ground_ms']:.1f} ms"
+    )
+
+    print("== colour and shape accuracy (grounding CNN on crops of detected blocks) ==")
+    for name in ("clean", "noise", "light"):
+        data = render_crops(range(200_000, 200_000 + args.ground_scenes), condition=CONDITIONS[name])
+        table = accuracy_table(grounder, data)
+        results[f"grounding_{name}"] = table
+        print(
+            f"  {name:5s} {table['n']} crops: colour {table['color']['accuracy']:.4f}, "
+            f"shape {table['shape']['accuracy']:.4f}"
+        )
+        if name == "clean":
+            _print_confusion(table["color"])
+            _print_confusion(table["shape"])
+
+    print("== a new colour word: chocolate from 3 demonstrations, everything else frozen ==")
+    _model, rep = new_word_experiment(grounder, args.out / "chocolate", test_scenes=60)
+    results["new_word"] = asdict(rep)
+    print(
+        f"  selection accuracy {rep.selection_accuracy:.4f} on {rep.test_crops} crops; colour accuracy of the "
+        f"known colours {rep.color_accuracy_before:.4f} -> {rep.color_accuracy_after:.4f} "
+        f"(forgetting {rep.forgetting_points:.2f} points); figure {rep.figure}"
+    )
+    (args.out / "results.json").write_text(json.dumps(results, indent=1))
+    print(f"results: {args.out / 'results.json'}")
+
+
+if __name__ == "__main__":
+    main()

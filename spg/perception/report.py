@@ -1,0 +1,115 @@
+"""The perception section of the `spg demo` report: detection, colour/shape accuracy, a new colour.
+
+Small samples so the section costs seconds; the full measurements are in
+benchmarks/bench_perception.py. The grounding network is the pre-trained one
+(grounding.pt beside the neural checkpoints) when present, else a small one trained here.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+from spg.eval.report import ExtraSection
+from spg.neural.provide import default_dir
+from spg.perception.grounding import Grounder
+from spg.perception.grounding_data import render_crops
+from spg.perception.grounding_train import (
+    CHECKPOINT_FILE,
+    GroundingTrainConfig,
+    accuracy_table,
+    load_grounder,
+    train_grounding,
+)
+from spg.perception.measure import CONDITIONS, measure_detection
+from spg.perception.new_word import NewWordConfig
+from spg.perception.new_word_eval import new_word_experiment
+
+
+@dataclass(frozen=True)
+class PerceptionSectionConfig:
+    """Sample sizes of the report section (the benchmark uses hundreds)."""
+
+    detection_scenes: int = 12
+    grounding_scenes: int = 10
+    small_model: GroundingTrainConfig = GroundingTrainConfig(scenes=40, epochs=15)
+    new_word_test_scenes: int = 8
+    new_word: NewWordConfig = NewWordConfig(iterations=80)
+    neural_dir: Path | None = None
+
+
+def _confusion_text(table: dict[str, Any]) -> str:
+    """A confusion matrix as fixed-width text (rows: truth, columns: predicted)."""
+    cols = table["columns"]
+    lines = ["truth \\ predicted".rjust(18) + " " + " ".join(f"{c[:7]:>7s}" for c in cols)]
+    for name, row in zip(table["rows"], table["confusion"]):
+        lines.append(f"{name:>18s} " + " ".join(f"{v:7d}" for v in row))
+    return "\n".join(lines)
+
+
+def _grounder(config: PerceptionSectionConfig, log: Callable[[str], None]) -> tuple[Grounder, str]:
+    """The pre-trained grounding network, or a small one trained now (and which it is)."""
+    path = (config.neural_dir or default_dir()) / CHECKPOINT_FILE
+    if path.is_file():
+        return load_grounder(path), f"pre-trained ({path})"
+    log("perception: no pre-trained grounding network; training a small one for the report")
+    model, rep = train_grounding(config.small_model)
+    return (
+        model,
+        f"small, trained for this report on {rep.crops} crops in {rep.seconds:.0f} s "
+        "(`spg pretrain` trains the full one)",
+    )
+
+
+def perception_section(
+    run_dir: Path, log: Callable[[str], None], config: PerceptionSectionConfig = PerceptionSectionConfig()
+) -> ExtraSection | None:
+    """Detection and grounding numbers on held-out renders, their confusion matrices, the chocolate figure."""
+    t0 = time.perf_counter()
+    log("perception: detection and grounding on held-out renders")
+    det = measure_detection(range(300_000, 300_000 + config.detection_scenes), CONDITIONS["clean"])
+    grounder, which = _grounder(config, log)
+    data = render_crops(range(310_000, 310_000 + config.grounding_scenes))
+    acc = accuracy_table(grounder, data)
+    out = run_dir / "perception"
+    out.mkdir(parents=True, exist_ok=True)
+    log("perception: learning the colour word 'chocolate' from 3 demonstrations")
+    _m, word = new_word_experiment(
+        grounder, out, test_scenes=config.new_word_test_scenes, config=config.new_word
+    )
+    text = "\n".join(
+        [
+            f"Detection (geometry on the depth point cloud), {det.frames} held-out scenes of 3-30 blocks, "
+            f"{det.blocks} blocks: precision {det.precision:.3f}, recall {det.recall:.3f} "
+            f"(blocks with >= 20 visible pixels: {dict(det.recall_by_visibility).get(20, float('nan')):.3f}), "
+            f"median 3-D error {det.median_error_mm:.2f} mm, {det.ms_per_frame:.0f} ms per keyframe.",
+            f"Grounding network: {which}. On {acc['n']} crops of detected blocks: colour accuracy "
+            f"{acc['color']['accuracy']:.3f}, shape accuracy {acc['shape']['accuracy']:.3f}.",
+            f"New colour '{word.word}' from {word.demos} images-only tower demonstrations, everything else "
+            f"frozen: selection accuracy {word.selection_accuracy:.3f} on {word.test_crops} crops; colour accuracy "
+            f"of the known colours {word.color_accuracy_before:.3f} -> {word.color_accuracy_after:.3f} "
+            f"(forgetting {word.forgetting_points:.2f} points).",
+            "",
+            "Colour confusion (rows: truth, columns: predicted):",
+            _confusion_text(acc["color"]),
+            "",
+            "Shape confusion:",
+            _confusion_text(acc["shape"]),
+            "",
+            f"(small samples, {time.perf_counter() - t0:.0f} s; full numbers: benchmarks/bench_perception.py)",
+        ]
+    )
+    return ExtraSection(
+        title="Perception: detection, visual grounding, a new colour",
+        text=text,
+        preformatted=True,
+        images=(
+            (
+                f"probability of selecting '{word.word}' blocks rising while magenta stays put",
+                Path(word.figure),
+            ),
+        ),
+        data={"detection": asdict(det), "grounding": acc, "new_word": asdict(word)},
+    )
