@@ -4,7 +4,8 @@ Each keyframe is detected and grounded on its own; object identity across keyfra
 matching: a block still where it was keeps its id; a block newly seen where none was is the
 one that left its old place (the vanished block most alike in colour and shape); a block
 hidden by a placement stays where it was last seen. Colour and shape are the most probable
-words averaged over every keyframe that saw the block.
+words over every keyframe that saw the block (summed log-probabilities: a keyframe where the
+block's top is visible outweighs those where a block on it hides a lego brick's studs).
 """
 
 from __future__ import annotations
@@ -37,6 +38,8 @@ class Track:
     yaw: float
     color_sum: np.ndarray
     shape_sum: np.ndarray
+    color_log: np.ndarray
+    shape_log: np.ndarray
     seen: int = 1
     history: list[tuple[Vec3, float]] = field(default_factory=list)
 
@@ -116,7 +119,13 @@ def track_objects(frames: list[SeenFrame], edge: float) -> tuple[list[Track], li
                 _observe(tracks[best], d, frame, di)
             else:
                 tr = Track(
-                    len(tracks), d.position, d.yaw, frame.color_probs[di].copy(), frame.shape_probs[di].copy()
+                    len(tracks),
+                    d.position,
+                    d.yaw,
+                    frame.color_probs[di].copy(),
+                    frame.shape_probs[di].copy(),
+                    _log(frame.color_probs[di]),
+                    _log(frame.shape_probs[di]),
                 )
                 tr.history = [(d.position, d.yaw)] * t  # first seen now: assume it was there before
                 tracks.append(tr)
@@ -133,7 +142,14 @@ def _observe(tr: Track, d: Detection, frame: SeenFrame, di: int) -> None:
     tr.position, tr.yaw = d.position, d.yaw
     tr.color_sum += frame.color_probs[di]
     tr.shape_sum += frame.shape_probs[di]
+    tr.color_log += _log(frame.color_probs[di])
+    tr.shape_log += _log(frame.shape_probs[di])
     tr.seen += 1
+
+
+def _log(p: np.ndarray) -> np.ndarray:
+    """Log-probabilities, floored (a confident frame counts as strong evidence, an unsure one as weak)."""
+    return np.log(np.clip(p, 1e-4, 1.0))
 
 
 def head_start(box: Box, camera: CameraConfig, edge: float, iterations: int = 4) -> Vec3:
@@ -167,7 +183,7 @@ def perceive_demonstration(
     cam = Camera(demo.camera)
     colors, shapes = grounder.config.colors, grounder.config.shapes
     words = {
-        tr.id: (colors[int(np.argmax(tr.color_sum))], shapes[int(np.argmax(tr.shape_sum))]) for tr in tracks
+        tr.id: (colors[int(np.argmax(tr.color_log))], shapes[int(np.argmax(tr.shape_log))]) for tr in tracks
     }
     scenes = []
     for t in range(len(frames)):

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Callable, Sequence
 
 import numpy as np
 
+from spg.core.types import Scene
 from spg.perception.crops import CHANNELS, CROP_PX, crops_of
 from spg.perception.detect import DetectorConfig, detect_blocks
 from spg.perception.evaluate import match_detections
@@ -18,12 +20,16 @@ from spg.world.tabletop import TabletopEnv
 
 @dataclass(frozen=True)
 class CropSet:
-    """Crops (N, 5, 16, 16) with the true colour and shape word of each, and its visible pixels."""
+    """Crops (N, 5, 16, 16) with the true colour and shape word of each, its visible pixels, and
+    whether a block lies on top of it (`covered`: a lego brick's studs are then hidden, and it
+    looks like a cube).
+    """
 
     crops: np.ndarray
     colors: tuple[str, ...]
     shapes: tuple[str, ...]
     visible: np.ndarray
+    covered: np.ndarray
 
 
 def render_crops(
@@ -39,6 +45,7 @@ def render_crops(
     colors: list[str] = []
     shapes: list[str] = []
     visible: list[int] = []
+    covered: list[bool] = []
     with TabletopEnv(config) as env:
         for seed in seeds:
             rng = np.random.default_rng([seed, 23])
@@ -60,7 +67,17 @@ def render_crops(
                 colors += [o.color for _m, o in pairs]
                 shapes += [o.shape for _m, o in pairs]
                 visible += [m.visible_pixels for m, _o in pairs]
+                covered += [_covered(o.pose.position, truth, config.edge) for _m, o in pairs]
             if on_scene is not None:
                 on_scene(seed)
     stacked = np.concatenate(crops) if crops else np.zeros((0, CHANNELS, CROP_PX, CROP_PX), np.float32)
-    return CropSet(stacked, tuple(colors), tuple(shapes), np.asarray(visible))
+    return CropSet(stacked, tuple(colors), tuple(shapes), np.asarray(visible), np.asarray(covered, bool))
+
+
+def _covered(p: tuple[float, float, float], scene: Scene, edge: float) -> bool:
+    """Whether some block rests on top of the block centred at p."""
+    return any(
+        abs(o.pose.position[2] - p[2] - edge) < edge / 3
+        and math.hypot(o.pose.position[0] - p[0], o.pose.position[1] - p[1]) < edge / 2
+        for o in scene.objects
+    )

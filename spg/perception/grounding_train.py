@@ -180,7 +180,11 @@ def ensure_grounder(directory: Path, log: Callable[[str], None] = print) -> Grou
 
 
 def accuracy_table(model: Grounder, data: CropSet) -> dict[str, Any]:
-    """Colour and shape accuracy (argmax) and confusion matrices (rows: truth, columns: predicted)."""
+    """Colour and shape accuracy (argmax) and confusion matrices (rows: truth, columns: predicted).
+
+    Also the accuracy over the blocks nothing rests on (`accuracy_uncovered`): a covered lego
+    brick hides its studs and looks exactly like a cube.
+    """
     with torch.no_grad():
         cl, sl = model(torch.from_numpy(data.crops))
     cfg = model.config
@@ -195,8 +199,11 @@ def accuracy_table(model: Grounder, data: CropSet) -> dict[str, Any]:
         for t, p in zip(words, pred):
             conf[truth_vocab.index(t), int(p)] += 1
         correct = sum(vocab[int(p)] == t for t, p in zip(words, pred))
+        top = [i for i in range(len(words)) if not data.covered[i]]
         out[key] = {
             "accuracy": correct / max(len(words), 1),
+            "accuracy_uncovered": sum(vocab[int(pred[i])] == words[i] for i in top) / max(len(top), 1),
+            "uncovered": len(top),
             "rows": list(truth_vocab),
             "columns": list(vocab),
             "confusion": conf.tolist(),

@@ -1,0 +1,19 @@
+"""A tiny grounding network trained from scratch in the session (three colours, every shape)."""
+
+from __future__ import annotations
+
+import pytest
+
+from spg.perception.grounding_data import render_crops
+from spg.perception.grounding_train import GroundingTrainConfig, fit_grounder
+from spg.perception.scenes import SceneRecipe
+
+TINY_COLORS = ("red", "blue", "green")
+TINY_RECIPE = SceneRecipe(min_blocks=8, max_blocks=16, colors=TINY_COLORS)
+
+
+@pytest.fixture(scope="session")
+def tiny_grounder():
+    data = render_crops(range(40), recipe=TINY_RECIPE)
+    model, report = fit_grounder(data, GroundingTrainConfig(epochs=15, colors=TINY_COLORS))
+    return model, report
