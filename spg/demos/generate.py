@@ -261,6 +261,7 @@ def write_demo_set(
     on_demo: Callable[[Path], None] | None = None,
     observations: str = "scene",
     color: str | None = None,
+    shape: str | None = None,
 ) -> list[Path]:
     """Write out_dir/<name>_<size>_<k>/demo.json (+ images) for every size and k < count; the JSON paths.
 
@@ -270,6 +271,7 @@ def write_demo_set(
     `observations`: "scene" (keyframes hold the simulator's objects) or "images" (only RGB-D and
     the camera; see spg.demos.images_schema). `color`: the colour of the structure's blocks
     (any known colour, held-out ones such as chocolate included); default one at random.
+    `shape`: the shape of the structure's blocks; default one at random.
     """
     if observations not in OBSERVATIONS:
         raise GenerationError(
@@ -279,6 +281,8 @@ def write_demo_set(
         raise GenerationError("images-only demonstrations need rendered keyframes (do not turn images off)")
     if color is not None and color not in RGBA:
         raise GenerationError(f"unknown colour {color!r} (known: {', '.join(RGBA)})")
+    if shape is not None and shape not in SHAPES:
+        raise GenerationError(f"unknown shape {shape!r} (known: {', '.join(SHAPES)})")
     concepts = concepts_with_program(program_text, program_source)
     if concept not in concepts:
         mine = (
@@ -298,8 +302,8 @@ def write_demo_set(
             for k in range(count):
                 demo_seed = derive_seed(seed, concept, sz, k)
                 pick = np.random.default_rng([demo_seed, 1])
-                drawn = COLORS[int(pick.integers(len(COLORS)))]
-                task = TaskSpec(concept, sz, color or drawn, SHAPES[int(pick.integers(len(SHAPES)))])
+                drawn = COLORS[int(pick.integers(len(COLORS)))], SHAPES[int(pick.integers(len(SHAPES)))]
+                task = TaskSpec(concept, sz, color or drawn[0], shape or drawn[1])
                 distractors = int(pick.integers(3, 9)) if n_distractors is None else n_distractors
                 folder = out_dir / f"{name}_{size_label(sz)}_{k}"
                 folder.mkdir(parents=True, exist_ok=True)

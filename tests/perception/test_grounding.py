@@ -29,11 +29,11 @@ from .conftest import TINY_RECIPE
 CONFIG = WorldConfig()
 E = CONFIG.edge
 SCENE = [
-    BlockSpec(0, "red", "cube", (-0.3, 0.0, E / 2)),
+    BlockSpec(0, "red", "dice", (-0.3, 0.0, E / 2)),
     BlockSpec(1, "blue", "dice", (-0.1, 0.1, E / 2)),
-    BlockSpec(2, "green", "lego", (0.1, 0.0, E / 2)),
-    BlockSpec(3, "red", "lego", (0.3, 0.1, E / 2)),
-    BlockSpec(4, "blue", "cube", (0.3, 0.1, 1.5 * E)),
+    BlockSpec(2, "green", "dice", (0.1, 0.0, E / 2)),
+    BlockSpec(3, "red", "dice", (0.3, 0.1, E / 2)),
+    BlockSpec(4, "blue", "dice", (0.3, 0.1, 1.5 * E)),
 ]
 
 
@@ -63,7 +63,7 @@ def test_filter_is_a_probability_mask_over_the_scene(tiny_grounder):
     assert min(reds) > 0.5 > max(others)
     assert filter_mask(attrs, "any", "any") == [1.0] * len(SCENE)
     assert filter_mask(attrs, "chocolate", "any") == [0.0] * len(SCENE)  # a word it does not know
-    both = filter_mask(attrs, "red", "cube")
+    both = filter_mask(attrs, "red", "dice")
     assert all(b <= r + 1e-9 for b, r in zip(both, red))  # product of the two probabilities
 
 
