@@ -33,6 +33,12 @@ def eval_command(
     ),
     seed: int = typer.Option(0, "--seed"),
     as_json: bool = typer.Option(False, "--json"),
+    perception: bool = typer.Option(
+        False, "--perception", help="Learned programs' filter grounded on rendered images (physics only)."
+    ),
+    neural_dir: Path | None = typer.Option(
+        None, "--neural-dir", help="Where grounding.pt is (default $SPG_NEURAL_DIR or .spg/neural)."
+    ),
 ) -> None:
     """Execute the test tasks with the learned library and score them against the paper's programs."""
     from spg.eval.evaluate import evaluate
@@ -48,6 +54,16 @@ def eval_command(
                 "Dataset II uses reversed names: give --library-ii LIB learned with `spg curriculum --dataset II`"
             )
         libs["II"] = load_library(library_ii)
+    selector_for = None
+    if perception:
+        if not physics:
+            raise UsageError("--perception renders the scene: it needs --physics")
+        from spg.cli.console import stderr_console
+        from spg.perception.provide import grounder_from
+        from spg.perception.selector import GroundedSelector
+
+        grounder = grounder_from(neural_dir, stderr_console().print)()
+        selector_for = lambda env: GroundedSelector(env, grounder)  # noqa: E731
     report = evaluate(
         libs,
         wanted,
@@ -59,6 +75,7 @@ def eval_command(
             neural_execution=neural_execution,
         ),
         progress=not as_json,
+        selector_for=selector_for,
     )
     if as_json:
         print(json.dumps({"report": report.to_json(), "tables": tables_json(report)}))

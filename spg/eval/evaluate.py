@@ -103,8 +103,13 @@ def run_task(
     config: EvalConfig,
     env: object | None = None,
     learned_mover: object | None = None,
+    selector_for: Any = None,
 ) -> TaskRecord:
-    """Evaluate one task: grounded sketch -> learned call vs gold call on one layout -> score."""
+    """Evaluate one task: grounded sketch -> learned call vs gold call on one layout -> score.
+
+    `selector_for(env)`: how the learned program's `filter` selects (e.g. grounded on rendered
+    images by spg.perception.selector.GroundedSelector); default the simulator's attributes.
+    """
     t0 = time.perf_counter()
     gold_call = task.gold_task().call_text()
     world = config.world
@@ -138,6 +143,7 @@ def run_task(
     if (
         physics
         and learned_mover is None
+        and selector_for is None
         and learned_lat is not None
         and config.fast_path
         and same_trace(learned_lat, gold_lat)
@@ -159,7 +165,15 @@ def run_task(
             (None, "")
             if note
             else _safe_run(
-                run_episode, learned, call, layout, world, task.seed, env, head_mover=learned_mover
+                run_episode,
+                learned,
+                call,
+                layout,
+                world,
+                task.seed,
+                env,
+                head_mover=learned_mover,
+                selector_for=selector_for,
             )
         )
     else:
@@ -292,8 +306,12 @@ def evaluate(
     datasets: tuple[str, ...] | list[str] = DATASETS,
     config: EvalConfig = EvalConfig(),
     progress: bool = True,
+    selector_for: Any = None,
 ) -> EvalReport:
-    """Run every test task and the program-accuracy checks; aggregate per dataset and kind."""
+    """Run every test task and the program-accuracy checks; aggregate per dataset and kind.
+
+    `selector_for(env)`: the learned programs' `filter` (see run_task); physics only.
+    """
     t0 = time.perf_counter()
     datasets = tuple(d.upper() for d in datasets)
     bad = [d for d in datasets if d not in DATASETS]
@@ -309,6 +327,11 @@ def evaluate(
     mover = _neural_mover() if config.neural_execution and env is not None else None
     if mover is not None:
         notes.append("learned programs executed with the neural move_head (gold programs: analytic)")
+    if selector_for is not None and env is not None:
+        notes.append(
+            "learned programs' filter grounded by the visual grounding network on rendered RGB-D "
+            "(gold programs: the simulator's attributes)"
+        )
     if config.physics and env is None:
         notes.append(
             "physics requested but spg.world.tabletop is not available: the analytic lattice was used"
@@ -327,7 +350,9 @@ def evaluate(
             for task in tasks:
                 if bar is not None:
                     bar.update(job, description=f"{task.dataset}: {task.task.concept}({task.size})")
-                records.append(run_task(task, libs[task.dataset].concepts(), gold, config, env, mover))
+                records.append(
+                    run_task(task, libs[task.dataset].concepts(), gold, config, env, mover, selector_for)
+                )
                 if bar is not None:
                     bar.advance(job)
     finally:
