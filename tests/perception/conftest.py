@@ -20,3 +20,6 @@ def tiny_grounder():
         data, GroundingTrainConfig(epochs=40, lr=5e-3, colors=TINY_COLORS, shapes=TINY_SHAPES)
     )
     return model, report
+
+
+from tests.cli.conftest import spg  # noqa: E402, F401  (the `spg` entry-point fixture)
