@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 
-from spg.demos.generate import write_demo_set
 from spg.perception.grounding_train import save_grounder
 
 
