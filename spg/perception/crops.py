@@ -50,19 +50,32 @@ def crops_of(
     if not detections:
         return np.zeros((0, CHANNELS, size, size), np.float32)
     h, w, _ = rgb.shape
-    img = Image.fromarray(np.ascontiguousarray(rgb, dtype=np.uint8))
     z = backproject(depth, camera)[..., 2].astype(np.float32)
-    out = np.empty((len(detections), CHANNELS, size, size), np.float32)
+    mask = np.zeros(h * w, np.uint8)
+    out = np.zeros((len(detections), CHANNELS, size, size), np.float32)
     for i, d in enumerate(detections):
-        box = _window(d, w, h, size, scale)
-        mask = np.zeros(h * w, np.uint8)
+        x0, y0, x1, y1 = _window(d, w, h, size, scale)
+        # cut a small window first (PIL then resamples only that), one pixel of margin
+        c0, r0 = max(int(np.floor(x0)) - 1, 0), max(int(np.floor(y0)) - 1, 0)
+        c1, r1 = min(int(np.ceil(x1)) + 1, w), min(int(np.ceil(y1)) + 1, h)
+        if c1 <= c0 or r1 <= r0:
+            continue
         mask[d.pixels] = 255
-        m = Image.fromarray(mask.reshape(h, w))
-        height = Image.fromarray(np.clip((z - d.position[2]) / edge, -2.0, 2.0).astype(np.float32), mode="F")
-        a = np.asarray(img.transform((size, size), Image.Transform.EXTENT, box, Image.Resampling.BILINEAR))
-        k = np.asarray(m.transform((size, size), Image.Transform.EXTENT, box, Image.Resampling.BILINEAR))
+        m2 = mask.reshape(h, w)[r0:r1, c0:c1].copy()
+        mask[d.pixels] = 0
+        box = (x0 - c0, y0 - r0, x1 - c0, y1 - r0)
+        sub = Image.fromarray(np.ascontiguousarray(rgb[r0:r1, c0:c1], dtype=np.uint8))
+        height = np.clip((z[r0:r1, c0:c1] - d.position[2]) / edge, -2.0, 2.0).astype(np.float32)
+        a = np.asarray(sub.transform((size, size), Image.Transform.EXTENT, box, Image.Resampling.BILINEAR))
+        k = np.asarray(
+            Image.fromarray(m2).transform(
+                (size, size), Image.Transform.EXTENT, box, Image.Resampling.BILINEAR
+            )
+        )
         hz = np.asarray(
-            height.transform((size, size), Image.Transform.EXTENT, box, Image.Resampling.BILINEAR)
+            Image.fromarray(height, mode="F").transform(
+                (size, size), Image.Transform.EXTENT, box, Image.Resampling.BILINEAR
+            )
         )
         out[i, :3] = a.transpose(2, 0, 1) / 255.0
         out[i, 3] = k / 255.0

@@ -32,9 +32,9 @@ from spg.perception.new_word_eval import new_word_experiment
 class PerceptionSectionConfig:
     """Sample sizes of the report section (the benchmark uses hundreds)."""
 
-    detection_scenes: int = 12
+    detection_scenes: int = 10
     grounding_scenes: int = 10
-    small_model: GroundingTrainConfig = GroundingTrainConfig(scenes=40, epochs=15)
+    small_model: GroundingTrainConfig = GroundingTrainConfig(scenes=30, epochs=30, batch=32)
     new_word_test_scenes: int = 8
     new_word: NewWordConfig = NewWordConfig(iterations=80)
     neural_dir: Path | None = None
