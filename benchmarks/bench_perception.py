@@ -47,16 +47,21 @@ def _timing(grounder, n: int = 40) -> dict[str, float]:
             env.reset(seed, random_scene(np.random.default_rng([seed, 99]), config, recipe))
             rgb, depth, _ = env.render()
             frames.append((rgb, depth))
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     for _rgb, depth in frames:
         detect_blocks(depth, config.camera, config.edge)
-    t1 = time.perf_counter()
+    t1, c1 = time.perf_counter(), time.process_time()
     for rgb, depth in frames:
         dets = detect_blocks(depth, config.camera, config.edge)
         with torch.no_grad():
             grounder(torch.from_numpy(crops_of(rgb, depth, config.camera, config.edge, dets)))
-    t2 = time.perf_counter()
-    return {"detect_ms": 1000 * (t1 - t0) / n, "detect_and_ground_ms": 1000 * (t2 - t1) / n}
+    t2, c2 = time.perf_counter(), time.process_time()
+    return {
+        "detect_ms": 1000 * (t1 - t0) / n,
+        "detect_and_ground_ms": 1000 * (t2 - t1) / n,
+        "detect_cpu_ms": 1000 * (c1 - c0) / n,
+        "detect_and_ground_cpu_ms": 1000 * (c2 - c1) / n,
+    }
 
 
 def main() -> None:
