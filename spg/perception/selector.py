@@ -3,7 +3,10 @@
 At each `filter(color, shape)` the current scene is rendered, its blocks detected and grounded,
 and every detected block gets the probability mask P(color) * P(shape). The robot acts on what
 it perceived: a detection is linked to the block lying where it was detected (within half an
-edge), and the blocks whose mask reaches the threshold are selected, in scene order.
+edge). The selected set is the masked gumbel-softmax selection at temperature zero: blocks in
+decreasing order of their mask (keep_at_head takes the most probable block left, then the next),
+blocks whose mask is below `min_mask` masked out. So a block the network is unsure of (a lego
+brick read as 60 % cube) is used only when the surer ones run out.
 """
 
 from __future__ import annotations
@@ -64,7 +67,7 @@ class FilterCall:
 class GroundedSelector:
     """A Selector (see spg.lang.interpreter) that grounds filter on rendered RGB-D of `env`.
 
-    threshold: the mask value from which a block is selected.
+    min_mask: blocks whose mask is below this are not selectable at all.
     """
 
     def __init__(
@@ -72,16 +75,16 @@ class GroundedSelector:
         env: TabletopEnv,
         grounder: Grounder,
         detector: DetectorConfig = DetectorConfig(),
-        threshold: float = 0.5,
+        min_mask: float = 0.05,
     ) -> None:
         self.env = env
         self.grounder = grounder
         self.detector = detector
-        self.threshold = threshold
+        self.min_mask = min_mask
         self.calls: list[FilterCall] = []
 
     def __call__(self, objects: Sequence[ObjectInfo], color: Any, shape: Any) -> list[int]:
-        """The ids of the available blocks whose perceived mask reaches the threshold, in scene order."""
+        """The ids of the available blocks with a mask of at least `min_mask`, most probable first."""
         cfg = self.env.config
         rgb, depth, _ = self.env.render()
         frame = perceive_frame(rgb, depth, cfg.camera, cfg.edge, self.grounder, self.detector)
@@ -103,7 +106,10 @@ class GroundedSelector:
             perceived.append(PerceivedObject(oid, d.position, d.box.as_tuple(), a, m))
             if oid is not None:
                 best[oid] = max(best.get(oid, 0.0), m)
-        selected = [o.id for o in objects if best.get(o.id, 0.0) >= self.threshold]
+        order = sorted(
+            (-best[o.id], k, o.id) for k, o in enumerate(objects) if best.get(o.id, 0.0) >= self.min_mask
+        )
+        selected = [oid for _m, _k, oid in order]
         self.calls.append(FilterCall(str(color), str(shape), tuple(perceived), tuple(selected)))
         return selected
 
