@@ -6,8 +6,9 @@ from spg.cli import (  # noqa: F401
     eval_cmd,
     execute_cmd,
     learn_cmd,
+    learn_color_cmd,
     library_cmd,
-    perceive_cmd,  # noqa: F401
+    perceive_cmd,
     plan_cmd,
     pretrain_cmd,
 )
