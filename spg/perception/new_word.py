@@ -6,7 +6,8 @@ at every placement, the block that moved is the one `filter('chocolate', shape)`
 among the blocks still available. Only the new word's embedding is trained: the selection is
 a masked gumbel-softmax over the available blocks' log mask (log P(chocolate) + log P(shape)),
 so the frozen CNN, the projections and every other word's embedding stay exactly as they were.
-Blocks the network is sure have a known colour are negatives for the new word.
+Blocks the network is sure have a known colour are negatives for the new word, and the new
+embedding keeps away from the known colours' embeddings.
 """
 
 from __future__ import annotations
@@ -54,6 +55,7 @@ class NewWordConfig:
     tau: float = 0.5
     seed: int = 0
     known_confidence: float = 0.9
+    separation: float = 0.3
 
 
 @dataclass(frozen=True)
@@ -151,6 +153,8 @@ def learn_color_word(
             if bool(s.known.any()):
                 loss = loss - F.logsigmoid(-logit[s.known]).mean()
         loss = loss / len(steps)
+        known = F.normalize(grounder.color_emb, dim=1) @ F.normalize(new, dim=0)
+        loss = loss + F.relu(known - config.separation).sum()
         opt.zero_grad()
         loss.backward()
         opt.step()
