@@ -1,0 +1,56 @@
+"""A new colour word from images-only demonstrations: learned with everything else frozen."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+import torch
+
+from spg.demos.generate import write_demo_set
+from spg.demos.images_schema import load_images_demonstration
+from spg.demos.schema import load_demonstration
+from spg.perception.demos import perceive_frames
+from spg.perception.new_word import NewWordConfig, NewWordError, learn_color_word
+
+
+def test_chocolate_learned_and_nothing_else_moves(tiny_grounder, tmp_path):
+    model, _ = tiny_grounder
+    imgs = write_demo_set(
+        "tower",
+        None,
+        None,
+        [2, 3],
+        1,
+        11,
+        tmp_path / "i",
+        observations="images",
+        color="chocolate",
+        shape="dice",
+    )
+    truth = write_demo_set(
+        "tower", None, None, [2, 3], 1, 11, tmp_path / "t", color="chocolate", shape="dice"
+    )
+    demos = [(load_images_demonstration(p), p.parent) for p in imgs]
+    result = learn_color_word("chocolate", demos, model, NewWordConfig(iterations=60))
+    new = result.grounder
+    assert new.config.colors == model.config.colors + ("chocolate",)
+    assert result.losses[-1] < result.losses[0]
+    # judged on the first keyframe of the size-3 demonstration, against the simulator's colours
+    frame = perceive_frames(demos[1][0], demos[1][1], model)[0]
+    scene = load_demonstration(truth[1]).initial
+    colors = [
+        min(scene.objects, key=lambda o: math.dist(o.pose.position, d.position)).color
+        for d in frame.detections
+    ]
+    with torch.no_grad():
+        old_logits, _ = model(torch.from_numpy(frame.crops))
+        new_logits, _ = new(torch.from_numpy(frame.crops))
+    assert torch.equal(old_logits, new_logits[:, :-1])  # every known word exactly as before
+    p = torch.sigmoid(new_logits[:, -1]).tolist()
+    choc = [v for v, c in zip(p, colors) if c == "chocolate"]
+    other = [v for v, c in zip(p, colors) if c != "chocolate"]
+    assert len(choc) >= 3 and other
+    assert sum(choc) / len(choc) > 0.5 > sum(other) / len(other)
+    with pytest.raises(NewWordError, match="known already"):
+        learn_color_word("red", demos, model)
