@@ -3,10 +3,11 @@
 At each `filter(color, shape)` the current scene is rendered, its blocks detected and grounded,
 and every detected block gets the probability mask P(color) * P(shape). The robot acts on what
 it perceived: a detection is linked to the block lying where it was detected (within half an
-edge). The selected set is the masked gumbel-softmax selection at temperature zero: blocks in
-decreasing order of their mask (keep_at_head takes the most probable block left, then the next),
-blocks whose mask is below `min_mask` masked out. So a block the network is unsure of (a lego
-brick read as 60 % cube) is used only when the surer ones run out.
+edge). The selected set holds the blocks whose mask reaches `sure` in scene order (as the
+symbolic filter orders them), then the unsure ones (mask between `min_mask` and `sure`) in
+decreasing order of their mask: the masked gumbel-softmax selection at temperature zero, so a
+block the network is unsure of (a lego brick read as 40 % cube) is used only when the sure ones
+run out; blocks below `min_mask` are masked out.
 """
 
 from __future__ import annotations
@@ -67,7 +68,8 @@ class FilterCall:
 class GroundedSelector:
     """A Selector (see spg.lang.interpreter) that grounds filter on rendered RGB-D of `env`.
 
-    min_mask: blocks whose mask is below this are not selectable at all.
+    sure: from this mask on a block is selected in scene order; min_mask: blocks whose mask is
+    below this are not selectable at all.
     """
 
     def __init__(
@@ -75,16 +77,18 @@ class GroundedSelector:
         env: TabletopEnv,
         grounder: Grounder,
         detector: DetectorConfig = DetectorConfig(),
+        sure: float = 0.5,
         min_mask: float = 0.05,
     ) -> None:
         self.env = env
         self.grounder = grounder
         self.detector = detector
+        self.sure = sure
         self.min_mask = min_mask
         self.calls: list[FilterCall] = []
 
     def __call__(self, objects: Sequence[ObjectInfo], color: Any, shape: Any) -> list[int]:
-        """The ids of the available blocks with a mask of at least `min_mask`, most probable first."""
+        """The available blocks that the mask selects: sure ones in scene order, then unsure ones by mask."""
         cfg = self.env.config
         rgb, depth, _ = self.env.render()
         frame = perceive_frame(rgb, depth, cfg.camera, cfg.edge, self.grounder, self.detector)

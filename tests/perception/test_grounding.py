@@ -74,9 +74,9 @@ def test_grounded_selector_picks_the_perceived_blocks(tiny_grounder):
         sel = GroundedSelector(env, model)
         objs = [ObjectInfo(b.id, b.color, b.shape) for b in SCENE]
         blue = sel(objs, "blue", "any")
-        assert sorted(blue) == [1, 4]
+        assert blue == [1, 4]
         masks = {o.object_id: o.mask for o in sel.calls[0].objects}
-        assert masks[blue[0]] >= masks[blue[1]]  # most probable first
+        assert all(masks[b] >= 0.5 for b in blue)  # sure ones, in scene order
         assert sel(objs[:4], "blue", "any") == [1]  # only the available ones
     assert sel.to_json()[0]["filter"] == ["blue", "any"]
     assert len(sel.to_json()[0]["objects"]) == len(SCENE)
