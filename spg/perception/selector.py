@@ -110,10 +110,13 @@ class GroundedSelector:
             perceived.append(PerceivedObject(oid, d.position, d.box.as_tuple(), a, m))
             if oid is not None:
                 best[oid] = max(best.get(oid, 0.0), m)
-        order = sorted(
-            (-best[o.id], k, o.id) for k, o in enumerate(objects) if best.get(o.id, 0.0) >= self.min_mask
+        sure = [o.id for o in objects if best.get(o.id, 0.0) >= self.sure]
+        unsure = sorted(
+            (-best[o.id], k, o.id)
+            for k, o in enumerate(objects)
+            if self.min_mask <= best.get(o.id, 0.0) < self.sure
         )
-        selected = [oid for _m, _k, oid in order]
+        selected = sure + [oid for _m, _k, oid in unsure]
         self.calls.append(FilterCall(str(color), str(shape), tuple(perceived), tuple(selected)))
         return selected
 
