@@ -1,16 +1,18 @@
 """Registers every command module on the `spg` app."""
 
-from spg.cli import (  # noqa: F401
-    demo_cmd,
-    demos_cmd,
-    eval_cmd,
-    execute_cmd,
-    learn_cmd,
-    learn_color_cmd,
-    library_cmd,
-    perceive_cmd,
-    plan_cmd,
-    pretrain_cmd,
+from spg.cli import (
+    demo_cmd,  # noqa: F401
+    demos_cmd,  # noqa: F401
+    do_cmd,  # noqa: F401
+    eval_cmd,  # noqa: F401
+    execute_cmd,  # noqa: F401
+    learn_cmd,  # noqa: F401
+    learn_color_cmd,  # noqa: F401
+    library_cmd,  # noqa: F401
+    perceive_cmd,  # noqa: F401
+    plan_cmd,  # noqa: F401
+    pretrain_cmd,  # noqa: F401
+    studio_cmd,  # noqa: F401
 )
 from spg.cli.app import app
 

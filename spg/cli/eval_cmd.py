@@ -9,7 +9,7 @@ import typer
 
 from spg.cli.app import app
 from spg.cli.console import stdout_console
-from spg.cli.options import UsageError
+from spg.cli.options import BACKEND_HELP, RAY_ADDRESS_HELP, WORKERS_HELP, UsageError, parallel_config
 
 
 @app.command("eval")
@@ -39,6 +39,9 @@ def eval_command(
     neural_dir: Path | None = typer.Option(
         None, "--neural-dir", help="Where grounding.pt is (default $SPG_NEURAL_DIR or .spg/neural)."
     ),
+    workers: int | None = typer.Option(None, "--workers", help=WORKERS_HELP),
+    backend: str = typer.Option("processes", "--backend", help=BACKEND_HELP),
+    ray_address: str | None = typer.Option(None, "--ray-address", help=RAY_ADDRESS_HELP),
 ) -> None:
     """Execute the test tasks with the learned library and score them against the paper's programs."""
     from spg.eval.evaluate import evaluate
@@ -54,16 +57,17 @@ def eval_command(
                 "Dataset II uses reversed names: give --library-ii LIB learned with `spg curriculum --dataset II`"
             )
         libs["II"] = load_library(library_ii)
-    selector_for = None
+    grounding_dir = ""
     if perception:
         if not physics:
             raise UsageError("--perception renders the scene: it needs --physics")
         from spg.cli.console import stderr_console
-        from spg.perception.provide import grounder_from
-        from spg.perception.selector import GroundedSelector
+        from spg.neural.provide import default_dir
+        from spg.perception.grounding_train import ensure_grounder
 
-        grounder = grounder_from(neural_dir, stderr_console().print)()
-        selector_for = lambda env: GroundedSelector(env, grounder)  # noqa: E731
+        directory = neural_dir or default_dir()
+        ensure_grounder(directory, stderr_console().print)  # trained once here, read by every worker
+        grounding_dir = str(directory)
     report = evaluate(
         libs,
         wanted,
@@ -73,9 +77,11 @@ def eval_command(
             per_size=per_size,
             seed=seed,
             neural_execution=neural_execution,
+            perception=perception,
+            grounding_dir=grounding_dir,
         ),
         progress=not as_json,
-        selector_for=selector_for,
+        parallel=parallel_config(workers, backend, ray_address),
     )
     if as_json:
         print(json.dumps({"report": report.to_json(), "tables": tables_json(report)}))

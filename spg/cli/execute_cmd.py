@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import typer
@@ -13,8 +14,13 @@ from spg.cli.console import stdout_console
 from spg.cli.options import UsageError
 from spg.core.files import write_text_atomic
 
+if TYPE_CHECKING:
+    from spg.core.types import Scene, Vec3
+    from spg.lang import ConceptDef
+    from spg.world.episode import EpisodeResult
 
-def scene_json(scene) -> list[dict]:
+
+def scene_json(scene: Scene) -> list[dict[str, object]]:
     """Every object's id, attributes, box and world pose."""
     return [
         {
@@ -29,12 +35,37 @@ def scene_json(scene) -> list[dict]:
     ]
 
 
-def write_json_atomic(data: dict, path: Path) -> None:
+def write_json_atomic(data: dict[str, object], path: Path) -> None:
     """Write JSON via a temp file and rename, so a crash never leaves half a file."""
     write_text_atomic(path, json.dumps(data, indent=1))
 
 
-def load_concepts(library: Path | None, program: Path | None):
+def result_json(call: str, seed: int, start_head: Vec3, result: EpisodeResult) -> dict[str, object]:
+    """RESULT.json's keys of an executed episode (`spg execute`)."""
+    return {
+        "call": call,
+        "seed": seed,
+        "edge": result.edge,
+        "start_head": list(start_head),
+        "error": result.error,
+        "all_supported": result.all_supported,
+        "initial_scene": scene_json(result.initial),
+        "final_scene": scene_json(result.final),
+        "actions": list(result.trace.steps),
+        "placements": [
+            {
+                "object_id": p.object_id,
+                "target": list(p.target),
+                "final": list(p.final),
+                "supported": p.supported,
+                "reason": p.reason,
+            }
+            for p in result.trace.placements
+        ],
+    }
+
+
+def load_concepts(library: Path | None, program: Path | None) -> dict[str, ConceptDef]:
     """Concepts from a library file or a program file (plus the paper's, which it may call)."""
     from spg.concepts import paper_concepts
     from spg.lang import parse_program
@@ -44,6 +75,7 @@ def load_concepts(library: Path | None, program: Path | None):
         raise UsageError("give exactly one of --library LIB or --program FILE.py")
     if library is not None:
         return load_library(library).concepts()
+    assert program is not None  # exactly one of the two is given
     if not program.exists():
         raise UsageError(f"{program}: no such program file")
     base = paper_concepts()
@@ -80,41 +112,22 @@ def execute(
         raise UsageError(f"--call: sizes must be at least 1 in {call!r}")
     config = WorldConfig()
     layout = layout_for(concepts, parsed, np.random.default_rng(seed), config, distractors)
-    selectors: list = []
-    selector_for = None
-    if perception:
-        from spg.cli.console import stderr_console
-        from spg.perception.provide import grounder_from
-        from spg.perception.selector import GroundedSelector
+    from spg.cli.console import stderr_console
+    from spg.perception.provide import grounder_from
+    from spg.perception.selector import GroundedSelector
+    from spg.world.tabletop import TabletopEnv
 
-        grounder = grounder_from(neural_dir, stderr_console().print)()
+    selectors: list[GroundedSelector] = []
+    grounder = grounder_from(neural_dir, stderr_console().print)() if perception else None
 
-        def selector_for(env):
-            selectors.append(GroundedSelector(env, grounder))
-            return selectors[-1]
+    def grounded(env: TabletopEnv) -> GroundedSelector:
+        assert grounder is not None
+        selectors.append(GroundedSelector(env, grounder))
+        return selectors[-1]
 
+    selector_for = grounded if perception else None
     result = run_episode(concepts, call, layout, config, seed=seed, png=png, selector_for=selector_for)
-    data = {
-        "call": call,
-        "seed": seed,
-        "edge": result.edge,
-        "start_head": list(layout.start),
-        "error": result.error,
-        "all_supported": result.all_supported,
-        "initial_scene": scene_json(result.initial),
-        "final_scene": scene_json(result.final),
-        "actions": list(result.trace.steps),
-        "placements": [
-            {
-                "object_id": p.object_id,
-                "target": list(p.target),
-                "final": list(p.final),
-                "supported": p.supported,
-                "reason": p.reason,
-            }
-            for p in result.trace.placements
-        ],
-    }
+    data = result_json(call, seed, layout.start, result)
     if selectors:
         data["perceived"] = {"filters": selectors[0].to_json()}
     write_json_atomic(data, out)

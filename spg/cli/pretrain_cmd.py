@@ -9,7 +9,7 @@ import typer
 
 from spg.cli.app import app
 from spg.cli.console import stdout_console
-from spg.cli.options import UsageError
+from spg.cli.options import BACKEND_HELP, RAY_ADDRESS_HELP, WORKERS_HELP, UsageError, parallel_config
 
 
 @app.command("pretrain")
@@ -31,6 +31,9 @@ def pretrain_command(
     grounding_scenes: int = typer.Option(
         200, "--grounding-scenes", help="Rendered scenes the grounding network trains on (~15 crops each)."
     ),
+    workers: int | None = typer.Option(None, "--workers", help=WORKERS_HELP),
+    backend: str = typer.Option("processes", "--backend", help=BACKEND_HELP),
+    ray_address: str | None = typer.Option(None, "--ray-address", help=RAY_ADDRESS_HELP),
 ) -> None:
     """Pre-train move_head, pi_neural, the on-table classifier and the VAE; print held-out accuracies.
 
@@ -55,7 +58,9 @@ def pretrain_command(
     if grounding_scenes < 10:
         raise UsageError("--grounding-scenes: at least 10 scenes are needed")
     target = out or default_dir()
-    report = pretrain(target, config, progress=not as_json)
+    report = pretrain(
+        target, config, progress=not as_json, parallel=parallel_config(workers, backend, ray_address)
+    )
     grounding_line = ""
     if grounding:
         from spg.perception.grounding_train import GroundingTrainConfig, save_grounder, train_grounding

@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Literal
 
 from pydantic import ConfigDict, Field, ValidationError
+from pydantic_core import ErrorDetails
 
 from spg.core.types import Box
 from spg.demos.schema import (
@@ -135,7 +136,7 @@ def save_images_demonstration(demo: ImagesDemonstration, path: Path) -> Path:
     return path
 
 
-def _describe(err: dict) -> tuple[str, str]:
+def _describe(err: ErrorDetails) -> tuple[str, str]:
     """(field, message) of one validation error, with ground-truth keys named as such."""
     if err["type"] == "extra_forbidden":
         loc = ".".join(str(p) for p in err["loc"])
@@ -153,7 +154,7 @@ def load_images_demonstration(path: Path, check_images: bool = True) -> ImagesDe
         m = ImagesDemonstrationModel.model_validate_json(text)
     except ValidationError as err:
         first = err.errors(include_url=False)[0]
-        field, message = _describe(dict(first))
+        field, message = _describe(first)
         more = err.error_count() - 1
         raise DemoFileError(
             path, field, message + (f" (and {more} more problem{'s' * (more > 1)})" if more else "")
@@ -173,9 +174,9 @@ def load_images_demonstration(path: Path, check_images: bool = True) -> ImagesDe
         start_head_box=Box(*m.start_head_box),
         edge=m.edge,
         camera=CameraConfig(
-            tuple(c.eye),
-            tuple(c.target),
-            tuple(c.up),
+            (c.eye[0], c.eye[1], c.eye[2]),
+            (c.target[0], c.target[1], c.target[2]),
+            (c.up[0], c.up[1], c.up[2]),
             c.fov_deg,
             c.width,
             c.height,

@@ -4,15 +4,16 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import asdict, dataclass, field, is_dataclass
+from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Mapping, Sequence
 
 from spg.eval.html_parts import Raw, esc, gallery, highlight, json_block, page, table
 from spg.eval.results import KINDS, EvalReport
-from spg.eval.tables import html_table, paper_tables, tables_json
+from spg.eval.tables import PaperTable, html_table, paper_tables, tables_json
 from spg.library import Library
+from spg.library.curriculum import ConceptRecord
 
 
 @dataclass(frozen=True)
@@ -22,9 +23,9 @@ class ExtraSection:
     title: str
     text: str = ""
     images: tuple[tuple[str, Path], ...] = ()
-    data: Any = None
+    data: object = None  # anything json.dumps takes; shown as a JSON block
     preformatted: bool = False
-    tables: tuple[Any, ...] = ()  # PaperTable objects, rendered like the main tables
+    tables: tuple[PaperTable, ...] = ()  # rendered like the main tables
 
 
 @dataclass(frozen=True)
@@ -33,7 +34,7 @@ class _Parts:
 
     eval_report: EvalReport | None
     libraries: tuple[tuple[str, Library], ...]
-    curriculum: tuple[Any, ...] = ()
+    curriculum: tuple[ConceptRecord, ...] = ()
     timings: tuple[tuple[str, float], ...] = ()
     pictures: tuple[tuple[str, Path], ...] = ()
     extra: tuple[ExtraSection, ...] = field(default_factory=tuple)
@@ -165,22 +166,12 @@ def _programs(label: str, lib: Library) -> str:
     return "".join(out)
 
 
-def _curriculum(records: Sequence[Any]) -> str:
-    """Curriculum steps (ConceptRecord-like objects or dicts)."""
+def _curriculum(records: Sequence[ConceptRecord]) -> str:
+    """Curriculum steps, one row each."""
     rows = []
     for rec in records:
-        d = asdict(rec) if is_dataclass(rec) else dict(rec)
-        ok = Raw('<span class="ok">learned</span>' if d.get("ok") else '<span class="bad">failed</span>')
-        rows.append(
-            [
-                d.get("concept", ""),
-                d.get("learned_as", ""),
-                ok,
-                _fmt(d.get("score")),
-                f"{d.get('seconds', 0.0):.1f}",
-                d.get("message", ""),
-            ]
-        )
+        ok = Raw('<span class="ok">learned</span>' if rec.ok else '<span class="bad">failed</span>')
+        rows.append([rec.concept, rec.learned_as, ok, _fmt(rec.score), f"{rec.seconds:.1f}", rec.message])
     return table(["concept", "learned as", "result", "score", "seconds", "message"], rows)
 
 
@@ -190,8 +181,6 @@ def _extra(sec: ExtraSection) -> str:
     if sec.text:
         body += f'<pre class="code">{esc(sec.text)}</pre>' if sec.preformatted else f"<p>{esc(sec.text)}</p>"
     if sec.tables:
-        from spg.eval.tables import html_table
-
         body += "".join(html_table(t) for t in sec.tables)
     if sec.images:
         body += gallery(sec.images)
@@ -243,7 +232,7 @@ def write_report(
     *,
     eval_report: EvalReport | None,
     library: Library | Mapping[str, Library],
-    curriculum_records: Sequence[Any] | None = None,
+    curriculum_records: Sequence[ConceptRecord] | None = None,
     timings: Mapping[str, float] | None = None,
     pictures: Mapping[str, Path] | None = None,
     extra_sections: Sequence[ExtraSection] | None = None,

@@ -22,6 +22,10 @@ class EvalConfig:
     n_distractors: int = 6
     fast_path: bool = True  # skip physics when both lattice traces are identical
     neural_execution: bool = False  # learned programs execute with the neural move_head (gold: analytic)
+    perception: bool = (
+        False  # learned programs' filter grounded on rendered images (grounding_dir/grounding.pt)
+    )
+    grounding_dir: str = ""
     accuracy_sizes: tuple[int, ...] = tuple(range(1, 11))
     accuracy_seeds: tuple[int, ...] = (0, 1)
     concepts: tuple[str, ...] = ()  # () -> the paper's 15, in curriculum order

@@ -8,8 +8,9 @@ from __future__ import annotations
 
 import itertools
 from dataclasses import dataclass
-from typing import Iterator, Mapping, Protocol, Sequence
+from typing import Callable, Iterator, Mapping, Protocol, Sequence
 
+from spg.core.registry import Registry
 from spg.core.types import Plan
 from spg.demos.types import Demonstration, TaskSpec
 from spg.generalize.emit import EmitError, emit
@@ -51,7 +52,7 @@ class Proposer(Protocol):
         ...
 
 
-FormTable = dict[tuple, list[tuple[int, Form]]]
+FormTable = dict[tuple[object, ...], list[tuple[int, Form]]]
 
 
 @dataclass(frozen=True)
@@ -94,7 +95,7 @@ class SymbolicProposer:
         units = unit_concepts(library, self.edge)
         tables = [self.forms(dp.plans, units) for dp in demos_with_plans]
         sizes: list[Sizes] = [tuple(dp.task.sizes) for dp in demos_with_plans]
-        found: list[tuple[tuple, str, tuple[Plan | None, ...], tuple[int, ...]]] = []
+        found: list[tuple[tuple[object, ...], str, tuple[Plan | None, ...], tuple[int, ...]]] = []
         for si, subset in enumerate(self.subsets(len(demos_with_plans))):
             common = set.intersection(*(set(tables[d]) for d in subset))
             seen_sizes = [sizes[d] for d in subset]
@@ -115,7 +116,30 @@ class SymbolicProposer:
                     found.append((key, source, tuple(used), subset))
         found.sort(key=lambda x: x[0])
         emitted: set[str] = set()
-        for _, source, used, subset in found:
+        for _, source, chosen, subset in found:
             if source not in emitted:
                 emitted.add(source)
-                yield Candidate(source, used, subset)
+                yield Candidate(source, chosen, subset)
+
+
+@dataclass(frozen=True)
+class ProposerOptions:
+    """What a proposer's factory may be told.
+
+    edge: block edge (m) of the demonstrations. llm_url / llm_model: the endpoint and model name
+    of an LLM proposer (None for the offline ones).
+    """
+
+    edge: float = 0.05
+    llm_url: str | None = None
+    llm_model: str | None = None
+
+
+ProposerFactory = Callable[[ProposerOptions], Proposer]
+PROPOSERS: Registry[ProposerFactory] = Registry("proposer")
+
+
+@PROPOSERS.register("symbolic")
+def symbolic_proposer(options: ProposerOptions) -> Proposer:
+    """The offline default: loop induction over plan tokens, affine in the sizes."""
+    return SymbolicProposer(edge=options.edge)

@@ -11,12 +11,14 @@ from __future__ import annotations
 import json
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from spg.core.files import atomic_target
 from spg.core.types import Direction
 from spg.neural.boxes import analytic_on_table
+from spg.parallel import ParallelConfig
 from spg.world.config import COLORS, SHAPES, CameraConfig, WorldConfig
 
 CORPUS_VERSION = "spg-twin-towers/1"
@@ -74,22 +76,24 @@ class CorpusConfig:
     world: WorldConfig = WorldConfig()
     source: str = "lattice"
 
-    def to_dict(self) -> dict:
+    def to_dict(self) -> dict[str, Any]:
         """Plain-JSON form."""
         return asdict(self)
 
     @classmethod
-    def from_dict(cls, data: dict) -> CorpusConfig:
+    def from_dict(cls, data: dict[str, Any]) -> CorpusConfig:
         """Inverse of `to_dict`."""
         data = dict(data)
         data["world"] = world_from_dict(data["world"])
         return cls(**data)
 
 
-def world_from_dict(data: dict) -> WorldConfig:
+def world_from_dict(data: dict[str, Any]) -> WorldConfig:
     """Rebuild a WorldConfig from its `asdict` form (lists back to tuples)."""
     w = dict(data)
-    cam = {k: tuple(v) if isinstance(v, list) else v for k, v in dict(w.pop("camera")).items()}
+    cam: dict[str, Any] = {
+        k: tuple(v) if isinstance(v, list) else v for k, v in dict(w.pop("camera")).items()
+    }
     return WorldConfig(camera=CameraConfig(**cam), **w)
 
 
@@ -195,8 +199,10 @@ def block_name(color: int, shape: int) -> str:
     return f"{COLORS[color]} {SHAPES[shape]}"
 
 
-def build_corpus(config: CorpusConfig = CorpusConfig()) -> TwinTowerCorpus:
-    """Generate the corpus from `config.source`: 'lattice' (exact, fast) or 'sim' (PyBullet)."""
+def build_corpus(
+    config: CorpusConfig = CorpusConfig(), parallel: ParallelConfig = ParallelConfig()
+) -> TwinTowerCorpus:
+    """Generate the corpus from `config.source`: 'lattice' (exact, fast) or 'sim' (PyBullet, on `parallel`)."""
     if config.source == "lattice":
         from spg.neural.corpus_gen import generate_lattice
 
@@ -204,7 +210,7 @@ def build_corpus(config: CorpusConfig = CorpusConfig()) -> TwinTowerCorpus:
     if config.source == "sim":
         from spg.neural.corpus_sim import generate_sim
 
-        return generate_sim(config)
+        return generate_sim(config, parallel)
     raise ValueError(f"unknown corpus source {config.source!r} (expected 'lattice' or 'sim')")
 
 
@@ -226,6 +232,10 @@ def assemble(config: CorpusConfig, parts: dict[str, np.ndarray]) -> TwinTowerCor
         )
         for d, o, r, k in zip(demo.tolist(), obj.tolist(), ref.tolist(), dirs.tolist())
     ]
-    return TwinTowerCorpus(
-        config=config, frame_on_table=on_table.reshape(pos.shape[:2]), instruction=np.array(texts), **parts
-    )
+    fields: dict[str, Any] = {
+        **parts,
+        "config": config,
+        "frame_on_table": on_table.reshape(pos.shape[:2]),
+        "instruction": np.array(texts),
+    }
+    return TwinTowerCorpus(**fields)
