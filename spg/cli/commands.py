@@ -7,7 +7,9 @@ from spg.cli import (
     eval_cmd,  # noqa: F401
     execute_cmd,  # noqa: F401
     learn_cmd,  # noqa: F401
+    learn_color_cmd,  # noqa: F401
     library_cmd,  # noqa: F401
+    perceive_cmd,  # noqa: F401
     plan_cmd,  # noqa: F401
     pretrain_cmd,  # noqa: F401
     studio_cmd,  # noqa: F401

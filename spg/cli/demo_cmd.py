@@ -38,6 +38,7 @@ def demo(
     from spg.eval.mcts_variants import VariantsConfig, mcts_variants_section
     from spg.goal.report_section import goal_planning_section
     from spg.library.noise_sweep import noise_section
+    from spg.perception.report import perception_section
 
     out = stdout_console()
     run_dir = new_run_dir(runs)
@@ -54,6 +55,7 @@ def demo(
             VariantsConfig(seed=seed), cfg.neural_dir, analytic=not cfg.neural, parallel=cfg.parallel
         )
         cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, section))
+    cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, perception_section))
     cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, hand_demos_section))
     cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, goal_planning_section))
     cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, noise_section))

@@ -33,6 +33,12 @@ def eval_command(
     ),
     seed: int = typer.Option(0, "--seed"),
     as_json: bool = typer.Option(False, "--json"),
+    perception: bool = typer.Option(
+        False, "--perception", help="Learned programs' filter grounded on rendered images (physics only)."
+    ),
+    neural_dir: Path | None = typer.Option(
+        None, "--neural-dir", help="Where grounding.pt is (default $SPG_NEURAL_DIR or .spg/neural)."
+    ),
     workers: int | None = typer.Option(None, "--workers", help=WORKERS_HELP),
     backend: str = typer.Option("processes", "--backend", help=BACKEND_HELP),
     ray_address: str | None = typer.Option(None, "--ray-address", help=RAY_ADDRESS_HELP),
@@ -51,6 +57,17 @@ def eval_command(
                 "Dataset II uses reversed names: give --library-ii LIB learned with `spg curriculum --dataset II`"
             )
         libs["II"] = load_library(library_ii)
+    grounding_dir = ""
+    if perception:
+        if not physics:
+            raise UsageError("--perception renders the scene: it needs --physics")
+        from spg.cli.console import stderr_console
+        from spg.neural.provide import default_dir
+        from spg.perception.grounding_train import ensure_grounder
+
+        directory = neural_dir or default_dir()
+        ensure_grounder(directory, stderr_console().print)  # trained once here, read by every worker
+        grounding_dir = str(directory)
     report = evaluate(
         libs,
         wanted,
@@ -60,6 +77,8 @@ def eval_command(
             per_size=per_size,
             seed=seed,
             neural_execution=neural_execution,
+            perception=perception,
+            grounding_dir=grounding_dir,
         ),
         progress=not as_json,
         parallel=parallel_config(workers, backend, ray_address),

@@ -53,6 +53,7 @@ class DatasetJob:
     config: WorldConfig
     render: bool
     noise: NoiseConfig
+    observations: str = "scene"
 
 
 def write_dataset_job(job: DatasetJob) -> list[Path]:
@@ -72,6 +73,7 @@ def write_dataset_job(job: DatasetJob) -> list[Path]:
         config=job.config,
         render=job.render,
         noise=job.noise,
+        observations=job.observations,
     )
 
 
@@ -85,16 +87,22 @@ def write_datasets(
     render: bool = True,
     noise: NoiseConfig = NoiseConfig(),
     progress: bool = True,
+    observations: str = "scene",
     parallel: ParallelConfig = ParallelConfig(),
 ) -> dict[str, list[Path]]:
     """Generate the chosen datasets under out_dir; the demo.json paths per dataset.
 
     Dataset II reuses Dataset I's seed, so its scenes are Dataset I's with the names reversed.
+    `observations`: "scene" or "images" (images-only keyframes; see spg.demos.images_schema).
     `parallel` spreads the (dataset, concept) jobs over processes or Ray; the files are the same
     whatever the workers.
     """
     datasets = _check(which)
-    jobs = [DatasetJob(d, c, out_dir, seed, count, config, render, noise) for d in datasets for c in concepts]
+    jobs = [
+        DatasetJob(d, c, out_dir, seed, count, config, render, noise, observations)
+        for d in datasets
+        for c in concepts
+    ]
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
     with Progress(*columns, console=Console(stderr=True), disable=not progress, transient=False) as bar:
         task = bar.add_task(f"demonstrations of Dataset {', '.join(datasets)}", total=len(jobs))

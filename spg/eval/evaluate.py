@@ -19,6 +19,7 @@ import time
 from collections.abc import Callable
 from contextlib import nullcontext
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any, Mapping
 
 from rich.console import Console
@@ -39,9 +40,13 @@ from spg.eval.tasks import (
 )
 from spg.generalize import program_accuracy
 from spg.lang import ConceptDef, parse_call
+from spg.lang.interpreter import Selector
 from spg.lang.program import program_name
 from spg.library import Library
 from spg.parallel import ParallelConfig, make_runner
+from spg.perception.grounding import Grounder
+from spg.perception.grounding_train import CHECKPOINT_FILE, load_grounder
+from spg.perception.selector import GroundedSelector
 from spg.plan.interfaces import HeadMover
 from spg.plan.parts import HEAD_MOVERS, PartsContext
 from spg.sketch import SketchError, parse_instruction
@@ -112,8 +117,13 @@ def run_task(
     config: EvalConfig,
     env: TabletopEnv | None = None,
     learned_mover: HeadMover | None = None,
+    selector_for: Callable[[TabletopEnv], Selector] | None = None,
 ) -> TaskRecord:
-    """Evaluate one task: grounded sketch -> learned call vs gold call on one layout -> score."""
+    """Evaluate one task: grounded sketch -> learned call vs gold call on one layout -> score.
+
+    `selector_for(env)`: how the learned program's `filter` selects (e.g. grounded on rendered
+    images by spg.perception.selector.GroundedSelector); default the simulator's attributes.
+    """
     t0 = time.perf_counter()
     gold_call = task.gold_task().call_text()
     world = config.world
@@ -147,6 +157,7 @@ def run_task(
     if (
         physics
         and learned_mover is None
+        and selector_for is None
         and learned_lat is not None
         and config.fast_path
         and same_trace(learned_lat, gold_lat)
@@ -168,7 +179,15 @@ def run_task(
             (None, "")
             if note
             else _safe_run(
-                run_episode, learned, call, layout, world, task.seed, env, head_mover=learned_mover
+                run_episode,
+                learned,
+                call,
+                layout,
+                world,
+                task.seed,
+                env,
+                head_mover=learned_mover,
+                selector_for=selector_for,
             )
         )
     else:
@@ -316,6 +335,7 @@ class AccuracyJob:
 # This process's simulator and neural move_head (one PyBullet client per process), under "env"/"mover".
 _WORKER_ENV: dict[str, TabletopEnv | None] = {}
 _WORKER_MOVER: dict[str, HeadMover | None] = {}
+_WORKER_GROUNDER: dict[str, Grounder] = {}
 
 
 def _worker_env(config: EvalConfig) -> TabletopEnv | None:
@@ -323,6 +343,8 @@ def _worker_env(config: EvalConfig) -> TabletopEnv | None:
     if "env" not in _WORKER_ENV:
         env = _WORKER_ENV["env"] = _open_env(config)
         _WORKER_MOVER["mover"] = _neural_mover() if config.neural_execution and env is not None else None
+        if config.perception and env is not None:
+            _WORKER_GROUNDER["grounder"] = load_grounder(Path(config.grounding_dir) / CHECKPOINT_FILE)
     return _WORKER_ENV["env"]
 
 
@@ -330,6 +352,7 @@ def _close_worker_env() -> None:
     """Close this process's simulator (the in-process run closes it at the end)."""
     env = _WORKER_ENV.pop("env", None)
     _WORKER_MOVER.pop("mover", None)
+    _WORKER_GROUNDER.pop("grounder", None)
     if env is not None:
         env.close()
 
@@ -338,7 +361,9 @@ def run_task_job(job: TaskJob) -> TaskRecord:
     """A worker's entry point for one test task (its randomness comes from the task's seed)."""
     env = _worker_env(job.config)
     mover = _WORKER_MOVER.get("mover")
-    return run_task(job.task, job.learned.concepts(), paper_concepts(), job.config, env, mover)
+    grounder = _WORKER_GROUNDER.get("grounder")
+    selector_for = None if grounder is None else (lambda e: GroundedSelector(e, grounder))
+    return run_task(job.task, job.learned.concepts(), paper_concepts(), job.config, env, mover, selector_for)
 
 
 def run_accuracy_job(job: AccuracyJob) -> ConceptAccuracy:
@@ -372,6 +397,11 @@ def evaluate(
     physics_used = config.physics and physics_available()
     if config.neural_execution and physics_used:
         notes.append("learned programs executed with the neural move_head (gold programs: analytic)")
+    if config.perception and physics_used:
+        notes.append(
+            "learned programs' filter grounded by the visual grounding network on rendered RGB-D "
+            "(gold programs: the simulator's attributes)"
+        )
     if config.physics and not physics_used:
         notes.append(
             "physics requested but spg.world.tabletop is not available: the analytic lattice was used"
