@@ -28,9 +28,23 @@ TABLE_HEIGHT = 0.7
 
 @dataclass(frozen=True)
 class PhysicsConfig:
-    """Physics tuning of the tabletop (defaults keep towers and pyramids of 10 standing)."""
+    """Physics tuning of the tabletop.
+
+    The defaults keep a tower of 20 cubes, a pyramid of 10 (100 blocks) and a boundary of 10
+    standing (tests/world/test_world_fidelity.py). Two solver sub-steps per 1/240 s step are what
+    makes tall towers stand: with one, a column of 15 sways apart while blocks land on it.
+
+    Parameters: `solver_iterations` sequential-impulse iterations per sub-step; `sub_steps`
+    solver sub-steps per time step; `friction`, `spinning_friction` Coulomb coefficients;
+    `restitution` bounciness (0: none); `block_mass` kg; `contact_breaking_threshold` m;
+    `rest_speed` m/s below which a block is at rest; `check_every`, `min_steps` steps between
+    rest checks and before the first; `drop_gap` m above the target a teleported block starts;
+    `fall_tolerance`, `disturb_tolerance` in block edges: how far a placed block may end from its
+    target, and an earlier one may move, before the placement counts as failed.
+    """
 
     solver_iterations: int = 100
+    sub_steps: int = 2
     friction: float = 0.8
     spinning_friction: float = 0.001
     restitution: float = 0.0
@@ -136,6 +150,7 @@ class TabletopEnv:
         pb.setPhysicsEngineParameter(
             fixedTimeStep=self.config.time_step,
             numSolverIterations=ph.solver_iterations,
+            numSubSteps=ph.sub_steps,
             contactBreakingThreshold=ph.contact_breaking_threshold,
             physicsClientId=cid,
         )
