@@ -12,6 +12,8 @@ from spg.cli.app import app
 from spg.cli.console import stdout_console
 from spg.cli.options import UsageError
 from spg.core.files import write_text_atomic
+from spg.robot.pick_place import PandaPlacer
+from spg.robot.registry import DEFAULT_ROBOT, ROBOTS, make_robot
 
 
 def scene_json(scene) -> list[dict]:
@@ -60,19 +62,33 @@ def execute(
     out: Path = typer.Option(..., "--out", help="RESULT.json to write."),
     png: Path | None = typer.Option(None, "--png", help="Picture of the final scene."),
     distractors: int = typer.Option(6, "--distractors"),
+    robot: str = typer.Option(
+        DEFAULT_ROBOT,
+        "--robot",
+        help=f"What places the blocks: {', '.join(ROBOTS)} (teleport: fast; panda: a Franka arm picks and places).",
+    ),
+    video: Path | None = typer.Option(
+        None, "--video", help="Render the build from the camera: FILE.gif or FILE.mp4."
+    ),
 ) -> None:
     """Execute a call on a random scene with physics; write the initial/final scenes and the actions."""
     from spg.lang import ExecutionError, parse_call
+    from spg.robot.results import failed_carries, placement_fields
+    from spg.robot.video import VideoRecorder, check_video_path
     from spg.world.config import WorldConfig
     from spg.world.episode import layout_for, run_episode, task_of_call
+    from spg.world.tabletop import TabletopEnv
 
     concepts = load_concepts(library, program)
     parsed = parse_call(call, concepts)
     if any(s < 1 for s in task_of_call(parsed).sizes):
         raise UsageError(f"--call: sizes must be at least 1 in {call!r}")
     config = WorldConfig()
-    layout = layout_for(concepts, parsed, np.random.default_rng(seed), config, distractors)
-    result = run_episode(concepts, call, layout, config, seed=seed, png=png)
+    recorder = VideoRecorder() if video is not None and check_video_path(video) else None
+    bot = make_robot(robot, on_frame=recorder)
+    layout = layout_for(concepts, parsed, np.random.default_rng(seed), config, distractors, region=bot.region)
+    with TabletopEnv(config, placer=bot.placer) as env:
+        result = run_episode(concepts, call, layout, config, seed=seed, png=png, env=env)
     data = {
         "call": call,
         "seed": seed,
@@ -94,7 +110,27 @@ def execute(
             for p in result.trace.placements
         ],
     }
+    if isinstance(bot.placer, PandaPlacer):
+        data["robot"] = bot.name
+        extra = placement_fields(bot.placer.records, result.trace.placements)
+        for entry, fields in zip(data["placements"], extra):  # type: ignore[arg-type]
+            entry.update(fields)
+        for r in failed_carries(bot.placer.records, result.trace.placements):
+            data["placements"].append(  # type: ignore[attr-defined]
+                {
+                    "object_id": r.object_id,
+                    "target": list(r.target),
+                    "final": next(o["position"] for o in data["final_scene"] if o["id"] == r.object_id),  # type: ignore[attr-defined]
+                    "supported": False,
+                    "reason": result.error,
+                    "grasp": dict(r.grasp),
+                    "placement_error_mm": None,
+                    "duration_s": round(r.duration_s, 3),
+                }
+            )
     write_json_atomic(data, out)
+    if recorder is not None and video is not None:
+        recorder.write(video)
     n = len(result.trace.placements)
     fell = sum(not p.supported for p in result.trace.placements)
     if result.error:
@@ -104,4 +140,5 @@ def execute(
             f"{call}: {fell} of {n} blocks did not stay where they were placed: the structure "
             f"does not stand (details in {out})"
         )
-    stdout_console().print(f"{call}: {n} blocks placed, all standing -> {out}" + (f", {png}" if png else ""))
+    extras = "".join(f", {f}" for f in (png, video) if f)
+    stdout_console().print(f"{call}: {n} blocks placed, all standing -> {out}{extras}")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import ast
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Mapping
+from typing import Callable, Mapping
 
 import numpy as np
 
@@ -15,7 +15,10 @@ from spg.demos.types import TaskSpec
 from spg.lang import ConceptDef, ExecutionError, Interpreter, parse_call
 from spg.lang.program import CallExpr
 from spg.world.config import WorldConfig
-from spg.world.scenes import choose_start, distractor_kinds, scatter_blocks
+from spg.world.scenes import SceneError, choose_start, distractor_kinds, scatter_blocks
+
+Region = Callable[[float, float], bool]
+"""Which block centres (x, y in m) a layout may use, e.g. where a robot arm reaches."""
 
 
 @dataclass(frozen=True)
@@ -77,19 +80,29 @@ def layout_for(
     config: WorldConfig = WorldConfig(),
     n_distractors: int = 6,
     spare: int = 2,
+    region: Region | None = None,
 ) -> Layout:
-    """A random scene with enough blocks for the call, distractors, and a free footprint."""
+    """A random scene with enough blocks for the call, distractors, and a free footprint.
+
+    With `region`, the structure and every block lie where region(x, y) holds.
+    """
     task = task_of_call(call)
     cells = _footprint_of(concepts, call, config.edge)
-    start = choose_start(rng, config, cells)
     e = config.edge
+    start = choose_start(rng, config, cells)
+    tries = 0
+    while region is not None and not all(region(start[0] + c[0] * e, start[1] + c[1] * e) for c in cells):
+        tries += 1
+        if tries > 2000:
+            raise SceneError(f"{call.concept}: the structure does not fit in the region the robot reaches")
+        start = choose_start(rng, config, cells)
     keep_out = [(start[0] + c[0] * e, start[1] + c[1] * e, 0.0) for c in cells]
     kinds = [(_concrete(task.color, rng, "color"), _concrete(task.shape, rng, "shape"))] * (
         len(cells) + spare
     )
     kinds += distractor_kinds(rng, n_distractors, kinds[0])
     order = rng.permutation(len(kinds))
-    return Layout(start, scatter_blocks(rng, config, [kinds[i] for i in order], keep_out))
+    return Layout(start, scatter_blocks(rng, config, [kinds[i] for i in order], keep_out, where=region))
 
 
 def _footprint_of(

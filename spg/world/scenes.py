@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from typing import Callable, Sequence
 
 import numpy as np
 
@@ -42,8 +42,12 @@ def scatter_blocks(
     kinds: Sequence[tuple[str, str]],
     keep_out: Sequence[Vec3],
     first_id: int = 0,
+    where: Callable[[float, float], bool] | None = None,
 ) -> tuple[BlockSpec, ...]:
-    """Lay blocks of the given (color, shape) kinds at random free table positions."""
+    """Lay blocks of the given (color, shape) kinds at random free table positions.
+
+    `where(x, y)`, if given, says which positions (m) are allowed (e.g. those a robot arm reaches).
+    """
     e = config.edge
     min_gap = 1.6 * e
     taken: list[tuple[float, float]] = [(p[0], p[1]) for p in keep_out]
@@ -55,6 +59,7 @@ def scatter_blocks(
             x, y = float(rng.uniform(-hx, hx)), float(rng.uniform(-hy, hy))
             ok = all((x - a) ** 2 + (y - b) ** 2 >= keep_gap**2 for a, b in taken[: len(keep_out)])
             ok = ok and all((x - a) ** 2 + (y - b) ** 2 >= min_gap**2 for a, b in taken[len(keep_out) :])
+            ok = ok and (where is None or where(x, y))
             if ok:
                 break
         else:

@@ -1,8 +1,9 @@
 """The PyBullet tabletop: blocks on a table under real rigid-body physics, one RGB-D camera.
 
 Each environment owns its own DIRECT-mode client (never a GUI, never the global connection).
-Placements teleport a block a hair above its target and step the physics until everything is
-at rest; resting bodies are then put to sleep (as Bullet itself does after a while), so a later
+A placement asks the environment's placer (spg.world.placer; by default it teleports the block
+a hair above its target, spg.robot has an arm) to bring the block there, then steps the physics
+until everything is at rest; resting bodies are then put to sleep (as Bullet itself does after a while), so a later
 placement only simulates the bodies it touches. `stability_check` wakes everything to confirm
 that a structure really stands.
 """
@@ -21,6 +22,7 @@ from spg.lang.builder import PlaceOutcome
 from spg.world.assets import AssetFiles, BlockFactory, check_block, ensure_assets
 from spg.world.config import CameraConfig, WorldConfig
 from spg.world.geometry import Camera
+from spg.world.placer import Placer, TeleportPlacer
 
 TABLE_RGBA = (0.72, 0.56, 0.38, 1.0)
 TABLE_HEIGHT = 0.7
@@ -94,7 +96,9 @@ class TabletopEnv:
         config: WorldConfig = WorldConfig(),
         physics: PhysicsConfig = PhysicsConfig(),
         assets: AssetFiles | None = None,
+        placer: Placer | None = None,
     ) -> None:
+        """`placer` brings blocks to their targets (default: teleporting, spg.world.placer)."""
         from spg.world.bullet import connect_direct, import_pybullet
 
         pb = import_pybullet()
@@ -112,6 +116,7 @@ class TabletopEnv:
         self._placed: list[int] = []
         self._static: tuple[int, int] = (-1, -1)
         self.steps_simulated = 0
+        self.placer: Placer = placer or TeleportPlacer()
 
     # ----- lifecycle -----
     def __enter__(self) -> TabletopEnv:
@@ -174,6 +179,7 @@ class TabletopEnv:
             )
             self._bodies[b.id] = body
         self._objects = {body: oid for oid, body in self._bodies.items()}
+        self.placer.attach(self)
         self.settle()
         return self.observe()
 
@@ -214,6 +220,10 @@ class TabletopEnv:
             return self._bodies[obj_id]
         except KeyError:
             raise KeyError(f"no block with id {obj_id} in the scene") from None
+
+    def object_of(self, body: int) -> int:
+        """The object id of a PyBullet body id (-1 if the body is not a block)."""
+        return self._objects.get(body, -1)
 
     def pose(self, obj_id: int) -> Pose:
         """An object's current world pose."""
@@ -264,6 +274,11 @@ class TabletopEnv:
         self.steps_simulated += steps
         return steps
 
+    def step(self) -> None:
+        """One physics time step (config.time_step s), e.g. while a robot arm moves."""
+        self._pb.stepSimulation(physicsClientId=self._cid())
+        self.steps_simulated += 1
+
     def _wake(self, body: int) -> None:
         """Wake a body so the next steps simulate it."""
         self._pb.changeDynamics(
@@ -295,10 +310,17 @@ class TabletopEnv:
                 return oid
         return None
 
+    def teleport(self, obj_id: int, position: Vec3) -> None:
+        """Reset a block's pose to `position` (yaw 0), at rest, and wake it (no physics in between)."""
+        pb, cid, body = self._pb, self._cid(), self.body_of(obj_id)
+        pb.resetBasePositionAndOrientation(body, list(position), [0.0, 0.0, 0.0, 1.0], physicsClientId=cid)
+        pb.resetBaseVelocity(body, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0], physicsClientId=cid)
+        self._wake(body)
+
     def place(self, obj_id: int, target: Vec3) -> PlaceOutcome:
-        """Put a block (yaw 0) a hair above `target`, let the physics settle, report whether it stands."""
-        pb, cid, e, ph = self._pb, self._cid(), self.config.edge, self.physics
-        body = self.body_of(obj_id)
+        """Have the placer bring a block (yaw 0) to `target`, let the physics settle, report whether it stands."""
+        e, ph = self.config.edge, self.physics
+        self.body_of(obj_id)
         if obj_id in self._placed:
             self._placed.remove(obj_id)
         self._placed.append(obj_id)
@@ -310,11 +332,7 @@ class TabletopEnv:
                 self.position(obj_id), False, f"the target is occupied by block {blocker}: not placed"
             )
         others = {i: np.array(self.position(i)) for i in self._placed if i != obj_id}
-        pb.resetBasePositionAndOrientation(
-            body, [target[0], target[1], target[2] + ph.drop_gap], [0.0, 0.0, 0.0, 1.0], physicsClientId=cid
-        )
-        pb.resetBaseVelocity(body, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0], physicsClientId=cid)
-        self._wake(body)
+        self.placer.carry(self, obj_id, target)
         self.settle()
         final = self.position(obj_id)
         miss = math.dist(final, target)

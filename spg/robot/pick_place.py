@@ -1,0 +1,511 @@
+"""PandaPlacer: the arm picks a block from where it lies and puts it on its target, in physics.
+
+One placement: rise to a transit height above everything standing between the block and its
+target, go over the block, down to an approach height, slowly down around it, close the fingers
+(the grasp holds by friction), lift, carry it across at the transit height, down to its target
+(yaw aligned with the lattice), open the fingers, retreat upwards; the environment then settles.
+Every waypoint of the plan is checked against the scene first (the arm and the block it holds
+may not come near a block they are not handling), so the arm never sweeps through what is built.
+A failed grasp or a dropped block is retried once from where the block lies, then reported as
+an error naming the block.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from typing import Callable
+
+import numpy as np
+
+from spg.core.types import Vec3
+from spg.lang.errors import ExecutionError
+from spg.robot.config import RobotConfig
+from spg.robot.panda import FINGERS, HandPose, Joints, PandaArm
+from spg.robot.workspace import reach_ring
+from spg.world.bullet import import_pybullet
+from spg.world.tabletop import TabletopEnv
+
+FrameHook = Callable[[TabletopEnv], None]
+
+
+class RobotError(ExecutionError):
+    """The arm could not do a placement (grasp failed twice, out of reach, no collision-free path)."""
+
+
+class _Attempt(Exception):
+    """One attempt failed; the reason is the message. Retried once."""
+
+
+@dataclass(frozen=True)
+class CarryRecord:
+    """What the arm did for one placement: the grasp, its duration in simulated seconds."""
+
+    object_id: int
+    target: Vec3
+    grasp: dict[str, object]
+    duration_s: float
+
+
+@dataclass
+class _Plan:
+    """Joint-space waypoints and the least seconds to reach each from the previous one."""
+
+    path: list[Joints] = field(default_factory=list)
+    seconds: list[float] = field(default_factory=list)
+
+
+def _wrap(a: float) -> float:
+    """An angle wrapped into [-pi, pi)."""
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def _yaw_of(quat: tuple[float, ...] | np.ndarray) -> tuple[float, bool]:
+    """A block's yaw (rad, from a horizontal body axis) and whether one body axis is vertical."""
+    pb = import_pybullet()
+    r = np.array(pb.getMatrixFromQuaternion(list(quat))).reshape(3, 3)
+    vertical = int(np.argmax(np.abs(r[2, :])))
+    upright = abs(r[2, vertical]) > 0.985
+    axis = r[:, (vertical + 1) % 3]
+    return math.atan2(axis[1], axis[0]), upright
+
+
+def _hand_yaw(quat: np.ndarray) -> float:
+    """The yaw of a hand pointing down: the angle of its x axis in the table plane."""
+    pb = import_pybullet()
+    r = np.array(pb.getMatrixFromQuaternion(list(quat))).reshape(3, 3)
+    return math.atan2(r[1, 0], r[0, 0])
+
+
+class PandaPlacer:
+    """A Franka Panda that picks and places blocks for a TabletopEnv (spg.world.placer.Placer)."""
+
+    name = "panda"
+
+    def __init__(
+        self, config: RobotConfig = RobotConfig(), on_frame: FrameHook | None = None, frame_every: int = 24
+    ):
+        """`on_frame(env)` is called every `frame_every` physics steps (e.g. to record a video)."""
+        self.config = config
+        self.on_frame = on_frame
+        self.frame_every = frame_every
+        self.records: list[CarryRecord] = []
+        self._arm: PandaArm | None = None
+        self._env: TabletopEnv | None = None
+        self._box = -1
+        self._steps = 0
+        self.why = ""
+        self._local = (0.0, 0.0)
+        self._rel = 0.0
+        self._release_above = 0.0
+
+    # ----- Placer protocol -----
+    def attach(self, env: TabletopEnv) -> None:
+        """Load the arm into the freshly reset world; forget earlier records."""
+        pb, cid, e = import_pybullet(), env.client, env.config.edge
+        assert cid is not None
+        self._env = env
+        self._arm = PandaArm(pb, cid, self.config, lambda: self._step(env))
+        self._arm.go_home()
+        half = [e * 0.48, e * 0.48, e / 2]
+        self._box = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=cid)
+        self.records = []
+
+    def carry(self, env: TabletopEnv, obj_id: int, target: Vec3) -> None:
+        """Pick block `obj_id` where it lies and put it at `target`; record the grasp and the time."""
+        arm = self._arm_of(env)
+        start = env.steps_simulated
+        self._check_reach(env, obj_id, env.position(obj_id), "lies")
+        self._check_reach(env, obj_id, target, "has its target")
+        reasons: list[str] = []
+        grasp: dict[str, object] = {}
+        for attempt in (1, 2):
+            try:
+                grasp = self._pick(env, obj_id, target)
+                self._put(env, obj_id, target)
+                grasp.update(ok=True, attempts=attempt, first_try=attempt == 1)
+                if reasons:
+                    grasp["retried_after"] = reasons[0]
+                break
+            except _Attempt as err:
+                reasons.append(str(err))
+                self._recover(env, arm)
+        else:
+            duration = (env.steps_simulated - start) * env.config.time_step
+            self.records.append(
+                CarryRecord(obj_id, target, {"ok": False, "attempts": 2, "reasons": reasons}, duration)
+            )
+            raise RobotError(f"the panda could not move block {obj_id}: " + "; then ".join(reasons))
+        env.settle()
+        duration = (env.steps_simulated - start) * env.config.time_step
+        self.records.append(CarryRecord(obj_id, target, grasp, duration))
+
+    # ----- internals -----
+    def _arm_of(self, env: TabletopEnv) -> PandaArm:
+        """The arm attached to `env` (reset attaches it)."""
+        if self._arm is None or self._env is not env:
+            raise RuntimeError("PandaPlacer used before the environment was reset with it")
+        return self._arm
+
+    def _step(self, env: TabletopEnv) -> None:
+        """One physics step; a frame for the recorder every frame_every steps."""
+        env.step()
+        self._steps += 1
+        if self.on_frame is not None and self._steps % self.frame_every == 0:
+            self.on_frame(env)
+
+    def _check_reach(self, env: TabletopEnv, obj_id: int, where: Vec3, what: str) -> None:
+        """A clear error when a block or its target is out of the arm's ring or too high."""
+        c = self.config
+        top = where[2] + env.config.edge / 2
+        ring = dataclasses.replace(reach_ring(c), margin=0.0)
+        if not ring(where[0], where[1]) or top - c.grasp_depth > c.max_hand_height:
+            raise RobotError(
+                f"block {obj_id} {what} at ({where[0]:.3f}, {where[1]:.3f}, {where[2]:.3f}), out of the "
+                f"arm's reach ({c.reach_inner:.2f}-{c.reach_outer:.2f} m from its base, not behind it, grasp "
+                f"points up to {c.max_hand_height:.2f} m high)"
+            )
+
+    def _others(self, env: TabletopEnv, obj_id: int) -> list[int]:
+        """Bodies of every block but `obj_id`."""
+        return [env.body_of(s.id) for s in env.specs if s.id != obj_id]
+
+    def _transit_height(self, env: TabletopEnv, obj_id: int, a: Vec3, b: Vec3) -> float:
+        """Grasp-point height (m) that carries the held block `clearance` above every block near the arc a-b."""
+        e, c = env.config.edge, self.config
+        pts = np.array([w[0][:2] for w in self._arc(a, b, 0.0, 0.0, 1.0)] + [a[:2]])
+        top = 0.0
+        for s in env.specs:
+            if s.id == obj_id:
+                continue
+            p = env.position(s.id)
+            if float(np.min(np.hypot(pts[:, 0] - p[0], pts[:, 1] - p[1]))) < 0.14:
+                top = max(top, p[2] + e / 2)
+        h = max(top, a[2] + e / 2, b[2] + e / 2) + c.clearance + e - c.grasp_depth
+        return min(h, c.max_hand_height + e)
+
+    def _plan(
+        self,
+        env: TabletopEnv,
+        arm: PandaArm,
+        waypoints: list[tuple[Vec3, float, float]],
+        ignore: set[int],
+        held: int | None,
+        held_offset: float,
+        start: Joints | None = None,
+    ) -> _Plan | None:
+        """IK and collision check for Cartesian waypoints (grasp point, yaw, hand speed m/s); None if blocked.
+
+        Checks each waypoint and the joint-space midpoint before it: the arm within
+        config.check_margin of a block not in `ignore`, or the held block overlapping another,
+        rejects the plan. `held_offset` is the held block's centre below the grasp point (m).
+        """
+        pb, cid = import_pybullet(), env.client
+        bodies = [env.body_of(s.id) for s in env.specs if env.body_of(s.id) not in ignore]
+        held_body = env.body_of(held) if held is not None else -1
+        saved = arm.begin_plan()
+        if start is not None:
+            arm.reset_joints(start)
+        plan = _Plan([arm.joints()], [])
+        self.why = ""
+        try:
+            prev_pos = arm.hand_pose()[0]
+            for pos, yaw, speed in waypoints:
+                q = arm.solve(HandPose(pos, yaw), plan.path[-1])
+                if q is None:
+                    self.why = f"out of reach at {tuple(round(v, 3) for v in pos)}"
+                    return None
+                mid = tuple((np.array(q) + np.array(plan.path[-1])) / 2)
+                for check in (mid, q):
+                    arm.reset_joints(check)
+                    hit = arm.touching(bodies, self.config.check_margin)
+                    if hit:
+                        self.why = f"the arm would touch block {env.object_of(hit[0])}"
+                        return None
+                    if held is not None and self._held_hits(pb, cid, arm, held_body, bodies, held_offset):
+                        self.why = "the held block would hit another"
+                        return None
+                plan.path.append(q)
+                plan.seconds.append(float(np.linalg.norm(np.array(pos) - prev_pos)) / speed)
+                prev_pos = np.array(pos)
+            return plan
+        finally:
+            arm.end_plan(saved)
+
+    def _held_hits(
+        self, pb: object, cid: int | None, arm: PandaArm, held_body: int, bodies: list[int], offset: float
+    ) -> bool:
+        """Whether the held block, where the hand in its current kinematic state would hold it, overlaps a block."""
+        pos, quat = arm.hand_pose()
+        yaw = _hand_yaw(quat)
+        lx, ly = self._local
+        centre = [
+            float(pos[0] + math.cos(yaw) * lx - math.sin(yaw) * ly),
+            float(pos[1] + math.sin(yaw) * lx + math.cos(yaw) * ly),
+            float(pos[2] - offset),
+        ]
+        turn = yaw + self._rel
+        orn = [0.0, 0.0, math.sin(turn / 2), math.cos(turn / 2)]
+        for b in bodies:
+            if b == held_body:
+                continue
+            pts = pb.getClosestPoints(  # type: ignore[attr-defined]
+                -1,
+                b,
+                0.0,
+                collisionShapeA=self._box,
+                collisionShapePositionA=centre,
+                collisionShapeOrientationA=orn,
+                physicsClientId=cid,
+            )
+            if any(p[8] < -0.003 for p in pts or ()):
+                return True
+        return False
+
+    def _segment(
+        self, a: Vec3, b: Vec3, yaw_a: float, yaw_b: float, speed: float
+    ) -> list[tuple[Vec3, float, float]]:
+        """Cartesian waypoints every 4 cm on the straight line from a to b, the yaw turning evenly."""
+        n = max(1, int(math.ceil(math.dist(a, b) / 0.04)))
+        d = _wrap(yaw_b - yaw_a)
+        return [
+            (tuple(float(a[i] + (b[i] - a[i]) * k / n) for i in range(3)), yaw_a + d * k / n, speed)  # type: ignore[misc]
+            for k in range(1, n + 1)
+        ]
+
+    def _arc(
+        self, a: Vec3, b: Vec3, yaw_a: float, yaw_b: float, speed: float
+    ) -> list[tuple[Vec3, float, float]]:
+        """Waypoints about every 4 cm from a to b around the base (angle, radius, height and yaw evenly).
+
+        The hand stays out of the base's column, as an arm sweeping its first joint does; the
+        yaw turns with the sweep.
+        """
+        bx, by = self.config.base
+        ra, rb = math.hypot(a[0] - bx, a[1] - by), math.hypot(b[0] - bx, b[1] - by)
+        # angles from the arm's zero direction, never wrapped: the sweep stays off the first
+        # joint's blind spot behind the base
+        yaw0 = self.config.base_yaw
+        ta = yaw0 + _wrap(math.atan2(a[1] - by, a[0] - bx) - yaw0)
+        tb = yaw0 + _wrap(math.atan2(b[1] - by, b[0] - bx) - yaw0)
+        dt = tb - ta
+        length = abs(dt) * max(ra, rb) + abs(rb - ra) + abs(b[2] - a[2])
+        n = max(1, int(math.ceil(length / 0.04)))
+        # the hand's yaw relative to the arm's direction changes evenly (the wrist never winds up)
+        rel_a, rel_b = _wrap(yaw_a - self._natural(a)), _wrap(yaw_b - self._natural(b))
+        out = []
+        for k in range(1, n + 1):
+            f = k / n
+            r, t = ra + (rb - ra) * f, ta + dt * f
+            pos = (bx + r * math.cos(t), by + r * math.sin(t), a[2] + (b[2] - a[2]) * f)
+            out.append((pos, t + rel_a + (rel_b - rel_a) * f, speed))
+        return out
+
+    def _natural(self, p: Vec3 | np.ndarray) -> float:
+        """The hand yaw (rad) the wrist is most at ease with over a point: turned with the arm's direction."""
+        return math.atan2(p[1] - self.config.base[1], p[0] - self.config.base[0])
+
+    def _yaw_choices(self, base_yaw: float, at: Vec3 | np.ndarray) -> list[float]:
+        """The hand yaws base_yaw + k 90 deg, nearest to the natural one first, at most 100 deg from it."""
+        nat = self._natural(at)
+        out = [_wrap(base_yaw + k * math.pi / 2) for k in range(4)]
+        out = [y for y in out if abs(_wrap(y - nat)) <= math.radians(100)]
+        return sorted(out, key=lambda y: abs(_wrap(y - nat)))
+
+    def _rise(self, hand: np.ndarray, yaw: float, h: float) -> list[tuple[Vec3, float, float]]:
+        """Straight up from the hand's position to height `h` (nothing if it is that high already)."""
+        if float(hand[2]) >= h:
+            return []
+        here = (float(hand[0]), float(hand[1]), float(hand[2]))
+        return self._segment(here, (here[0], here[1], h), yaw, yaw, self.config.hand_speed)
+
+    def _pick(self, env: TabletopEnv, obj_id: int, target: Vec3) -> dict[str, object]:
+        """Go to the block, grasp it, lift it to the transit height; the grasp's details."""
+        arm, c, e = self._arm_of(env), self.config, env.config.edge
+        pose = env.pose(obj_id)
+        block_yaw, upright = _yaw_of(pose.orientation)
+        if not upright:
+            raise _Attempt(f"block {obj_id} lies tilted: no top-down grasp")
+        p = pose.position
+        top = p[2] + e / 2
+        grasp_z = top - c.grasp_depth
+        hand, hquat = arm.hand_pose()
+        hyaw = _hand_yaw(hquat)
+        h = self._transit_height(env, obj_id, (float(hand[0]), float(hand[1]), 0.0), p)
+        appr = top + c.approach
+        body = env.body_of(obj_id)
+        plan = None
+        for yaw in self._yaw_choices(block_yaw, p):
+            route = self._rise(hand, hyaw, h) + self._arc(
+                (float(hand[0]), float(hand[1]), max(h, float(hand[2]))),
+                (p[0], p[1], h),
+                hyaw,
+                yaw,
+                c.hand_speed,
+            )
+            route += self._segment((p[0], p[1], h), (p[0], p[1], appr), yaw, yaw, c.hand_speed)
+            route += self._segment((p[0], p[1], appr), (p[0], p[1], grasp_z), yaw, yaw, c.slow_speed)
+            plan = self._plan(env, arm, route, {body}, None, 0.0)
+            if plan is not None:
+                break
+        if plan is None:
+            raise _Attempt(
+                f"no collision-free way to grasp block {obj_id} at ({p[0]:.3f}, {p[1]:.3f}): {self.why}"
+            )
+        arm.set_fingers(c.finger_open)
+        arm.follow(plan.path, plan.seconds, env.config.time_step)
+        arm.move_fingers(0.0, 50)
+        opening = arm.finger_opening()
+        touching = [arm.contacts(body, f) for f in FINGERS]
+        info: dict[str, object] = {
+            "yaw_deg": round(math.degrees(yaw), 1),
+            "finger_opening_mm": round(1000 * opening, 1),
+            "finger_contacts": touching,
+        }
+        if min(touching) == 0 or opening < 0.8 * e:
+            raise _Attempt(
+                f"grasp of block {obj_id} missed (fingers closed to {1000 * opening:.0f} mm, contacts {touching})"
+            )
+        z0 = env.position(obj_id)[2]
+        self._local = (0.0, 0.0)
+        lift = self._segment((p[0], p[1], grasp_z), (p[0], p[1], min(appr, h)), yaw, yaw, c.slow_speed)
+        lift += self._segment(lift[-1][0], (p[0], p[1], h), yaw, yaw, c.hand_speed)
+        up = self._plan(env, arm, lift, {body}, obj_id, e / 2 - c.grasp_depth)
+        if up is None:
+            up = self._plan(env, arm, lift, {body}, None, 0.0)
+        if up is None:
+            raise _Attempt(f"no collision-free way to lift block {obj_id}: {self.why}")
+        arm.follow(up.path, up.seconds, env.config.time_step)
+        if env.position(obj_id)[2] - z0 < 0.5 * (h - grasp_z):
+            raise _Attempt(f"block {obj_id} slipped out of the fingers while lifting")
+        return info
+
+    def _grip_frame(self, env: TabletopEnv, obj_id: int) -> tuple[float, float, tuple[float, float]]:
+        """How the hand holds the block now: its yaw relative to the hand (rad), its centre's depth
+        below the grasp point (m), and its horizontal offset in the hand's frame (m)."""
+        hand, hquat = self._arm_of(env).hand_pose()
+        hyaw = _hand_yaw(hquat)
+        block_yaw, _ = _yaw_of(env.pose(obj_id).orientation)
+        at = env.position(obj_id)
+        dx, dy = at[0] - hand[0], at[1] - hand[1]
+        local = (math.cos(hyaw) * dx + math.sin(hyaw) * dy, -math.sin(hyaw) * dx + math.cos(hyaw) * dy)
+        return _wrap(block_yaw - hyaw), float(hand[2] - at[2]), local
+
+    def _hand_over(self, target: Vec3, yaw: float, local: tuple[float, float]) -> tuple[float, float]:
+        """Where the grasp point goes so that the block it holds `local` off-centre is over `target`."""
+        return (
+            target[0] - (math.cos(yaw) * local[0] - math.sin(yaw) * local[1]),
+            target[1] - (math.sin(yaw) * local[0] + math.cos(yaw) * local[1]),
+        )
+
+    def _put(self, env: TabletopEnv, obj_id: int, target: Vec3) -> None:
+        """Carry the held block over its target, lower it (lattice-aligned), let go, retreat.
+
+        Two stages: across to the approach height over the target; there the grip is measured
+        again (a block may turn a little in the fingers on the way) and the hand corrects its
+        yaw and position on the way down.
+        """
+        arm, c, e = self._arm_of(env), self.config, env.config.edge
+        body = env.body_of(obj_id)
+        hand, hquat = arm.hand_pose()
+        hyaw = _hand_yaw(hquat)
+        rel, offset, local = self._grip_frame(env, obj_id)
+        self._local, self._rel = local, rel
+        h = self._transit_height(env, obj_id, (float(hand[0]), float(hand[1]), 0.0), target)
+        appr = target[2] + e / 2 + c.approach + offset
+        plan = None
+        for yaw in self._yaw_choices(-rel, target):
+            tx, ty = self._hand_over(target, yaw, local)
+            route = self._rise(hand, hyaw, h) + self._arc(
+                (float(hand[0]), float(hand[1]), max(h, float(hand[2]))), (tx, ty, h), hyaw, yaw, c.hand_speed
+            )
+            route += self._segment((tx, ty, h), (tx, ty, appr), yaw, yaw, c.hand_speed)
+            plan = self._plan(env, arm, route, {body}, obj_id, offset)
+            if plan is not None and self._descent(
+                env, arm, obj_id, target, yaw, local, offset, plan.path[-1]
+            ):
+                break
+            plan = None
+        if plan is None:
+            raise RobotError(
+                f"no collision-free way to put block {obj_id} at {tuple(round(v, 3) for v in target)}: {self.why}"
+            )
+        arm.follow(plan.path, plan.seconds, env.config.time_step)
+        arm.converge(plan.path[-1], tol=0.0005, cap=48)
+        if (
+            np.linalg.norm(np.array(env.position(obj_id)) - np.array((target[0], target[1], appr - offset)))
+            > 0.5 * e
+        ):
+            raise _Attempt(f"block {obj_id} dropped on the way to its target")
+        rel, offset, local = self._grip_frame(env, obj_id)
+        self._local, self._rel = local, rel
+        _, hquat = arm.hand_pose()
+        yaw = min(
+            (_wrap(-rel + k * math.pi / 2) for k in range(4)), key=lambda y: abs(_wrap(y - _hand_yaw(hquat)))
+        )
+        down = self._descent(env, arm, obj_id, target, yaw, local, offset, arm.joints())
+        if down is None:
+            raise RobotError(
+                f"no collision-free way to put block {obj_id} at {tuple(round(v, 3) for v in target)}: {self.why}"
+            )
+        arm.follow(down.path, down.seconds, env.config.time_step)
+        arm.converge(down.path[-1], tol=0.0005, cap=48)
+        hand_now = arm.hand_pose()[0]
+        release = np.array((target[0], target[1], target[2] + self._release_above))
+        if np.linalg.norm(np.array(env.position(obj_id)) - release) > 0.4 * e:
+            raise _Attempt(f"block {obj_id} dropped on the way to its target")
+        arm.move_fingers(c.finger_open, 30)
+        self._local = (0.0, 0.0)
+        here = (float(hand_now[0]), float(hand_now[1]), float(hand_now[2]))
+        back = self._segment(
+            here, (here[0], here[1], target[2] + e + c.approach + offset), yaw, yaw, c.slow_speed
+        )
+        up = self._plan(env, arm, back, {body, *self._others(env, obj_id)}, None, 0.0)
+        if up is not None:
+            arm.follow(up.path, up.seconds, env.config.time_step)
+
+    def _descent(
+        self,
+        env: TabletopEnv,
+        arm: PandaArm,
+        obj_id: int,
+        target: Vec3,
+        yaw: float,
+        local: tuple[float, float],
+        offset: float,
+        start: Joints,
+    ) -> _Plan | None:
+        """A checked straight descent from the approach height to the release point (a little higher
+        if the fingers would otherwise touch a neighbour), from joint angles `start`."""
+        c, e = self.config, env.config.edge
+        saved = arm.begin_plan()
+        arm.reset_joints(start)
+        here = arm.hand_pose()[0]
+        arm.end_plan(saved)
+        tx, ty = self._hand_over(target, yaw, local)
+        appr = target[2] + e / 2 + c.approach + offset
+        for lift in (0.0, 0.01, 0.02, 0.03):
+            z = target[2] + offset + c.release_gap + lift
+            route = self._segment(
+                (float(here[0]), float(here[1]), float(here[2])), (tx, ty, appr), yaw, yaw, c.slow_speed
+            )
+            route += self._segment((tx, ty, appr), (tx, ty, z), yaw, yaw, c.slow_speed)
+            plan = self._plan(env, arm, route, {env.body_of(obj_id)}, obj_id, offset, start=start)
+            if plan is not None:
+                self._release_above = c.release_gap + lift
+                return plan
+        return None
+
+    def _recover(self, env: TabletopEnv, arm: PandaArm) -> None:
+        """After a failed attempt: open the fingers and rise straight up, ready to try again."""
+        c, e = self.config, env.config.edge
+        arm.move_fingers(c.finger_open, 30)
+        hand, hquat = arm.hand_pose()
+        here = (float(hand[0]), float(hand[1]), float(hand[2]))
+        yaw = _hand_yaw(hquat)
+        route = self._segment(here, (here[0], here[1], here[2] + 2 * e), yaw, yaw, c.slow_speed)
+        plan = self._plan(env, arm, route, set(self._others(env, -1)), None, 0.0)
+        if plan is not None:
+            arm.follow(plan.path, plan.seconds, env.config.time_step)
+        env.settle()

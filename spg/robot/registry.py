@@ -1,0 +1,67 @@
+"""Robots by name: what places the blocks (teleporting, or an arm) and where scenes must lie.
+
+The CLI reads its `--robot` choices from ROBOTS; adding a robot is one entry here.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from types import MappingProxyType
+from typing import Callable, Mapping
+
+from spg.core.errors import BadInputError
+from spg.core.types import Vec3
+from spg.robot.config import RobotConfig
+from spg.robot.pick_place import FrameHook, PandaPlacer
+from spg.robot.workspace import reach_ring
+from spg.world.episode import Region
+from spg.world.placer import Placer, TeleportPlacer
+from spg.world.tabletop import TabletopEnv
+
+
+@dataclass(frozen=True)
+class Robot:
+    """A robot ready to plug into a TabletopEnv: its placer and the table region it reaches (None: all)."""
+
+    name: str
+    placer: Placer
+    region: Region | None
+
+
+class _FramedTeleport(TeleportPlacer):
+    """Teleporting that hands a frame to `on_frame` after every placement (for a video)."""
+
+    def __init__(self, on_frame: FrameHook) -> None:
+        self.on_frame = on_frame
+
+    def carry(self, env: TabletopEnv, obj_id: int, target: Vec3) -> None:
+        """Teleport, settle, then one frame."""
+        super().carry(env, obj_id, target)
+        env.settle()
+        self.on_frame(env)
+
+
+def _teleport(on_frame: FrameHook | None) -> Robot:
+    """No robot: blocks are teleported (the default and fast path); one frame per placement."""
+    return Robot("teleport", TeleportPlacer() if on_frame is None else _FramedTeleport(on_frame), None)
+
+
+def _panda(on_frame: FrameHook | None) -> Robot:
+    """The Franka Panda of pybullet_data on the table's centre (spg.robot.config.RobotConfig)."""
+    config = RobotConfig()
+    return Robot("panda", PandaPlacer(config, on_frame=on_frame), reach_ring(config))
+
+
+ROBOTS: Mapping[str, Callable[[FrameHook | None], Robot]] = MappingProxyType(
+    {"teleport": _teleport, "panda": _panda}
+)
+DEFAULT_ROBOT = "teleport"
+
+
+def make_robot(name: str, on_frame: FrameHook | None = None) -> Robot:
+    """The robot registered as `name`; `on_frame(env)` is called every few simulated steps of an arm."""
+    try:
+        factory = ROBOTS[name]
+    except KeyError:
+        raise BadInputError(f"--robot: unknown robot {name!r} (known: {', '.join(ROBOTS)})") from None
+    return factory(on_frame)
