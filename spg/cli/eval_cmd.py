@@ -10,6 +10,7 @@ import typer
 from spg.cli.app import app
 from spg.cli.console import stdout_console
 from spg.cli.options import UsageError
+from spg.robot.registry import DEFAULT_ROBOT, ROBOTS, check_robot
 
 
 @app.command("eval")
@@ -33,6 +34,11 @@ def eval_command(
     ),
     seed: int = typer.Option(0, "--seed"),
     as_json: bool = typer.Option(False, "--json"),
+    robot: str = typer.Option(
+        DEFAULT_ROBOT,
+        "--robot",
+        help=f"What places the blocks in physics: {', '.join(ROBOTS)} (panda: scenes laid out within its reach).",
+    ),
 ) -> None:
     """Execute the test tasks with the learned library and score them against the paper's programs."""
     from spg.eval.evaluate import evaluate
@@ -57,6 +63,7 @@ def eval_command(
             per_size=per_size,
             seed=seed,
             neural_execution=neural_execution,
+            robot=check_robot(robot),
         ),
         progress=not as_json,
     )

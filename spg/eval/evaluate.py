@@ -38,6 +38,7 @@ from spg.eval.tasks import (
 from spg.generalize import program_accuracy
 from spg.lang import ConceptDef, parse_call
 from spg.library import Library
+from spg.robot.registry import make_robot, robot_region
 from spg.sketch import SketchError, parse_instruction
 from spg.world.episode import EpisodeResult, layout_for, run_episode, run_lattice_episode
 
@@ -110,7 +111,12 @@ def run_task(
     world = config.world
     try:
         layout = layout_for(
-            gold, parse_call(gold_call, gold), task.rng("layout"), world, config.n_distractors
+            gold,
+            parse_call(gold_call, gold),
+            task.rng("layout"),
+            world,
+            config.n_distractors,
+            region=robot_region(config.robot) if config.physics else None,
         )
     except (SpgError, ValueError) as err:
         return _record(
@@ -284,7 +290,7 @@ def _open_env(config: EvalConfig) -> object | None:
         return None
     from spg.world.tabletop import TabletopEnv
 
-    return TabletopEnv(config.world)
+    return TabletopEnv(config.world, placer=make_robot(config.robot).placer)
 
 
 def evaluate(

@@ -26,6 +26,9 @@ class EvalConfig:
     accuracy_seeds: tuple[int, ...] = (0, 1)
     concepts: tuple[str, ...] = ()  # () -> the paper's 15, in curriculum order
     world: WorldConfig = field(default_factory=WorldConfig)
+    robot: str = (
+        "teleport"  # what places blocks in physics (spg.robot.registry); panda: scenes within its reach
+    )
 
     def to_json(self) -> dict[str, object]:
         """JSON-serialisable form (the world config abbreviated to its edge)."""

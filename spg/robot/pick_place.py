@@ -116,12 +116,19 @@ class PandaPlacer:
         """Pick block `obj_id` where it lies and put it at `target`; record the grasp and the time."""
         arm = self._arm_of(env)
         start = env.steps_simulated
-        self._check_reach(env, obj_id, env.position(obj_id), "lies")
-        self._check_reach(env, obj_id, target, "has its target")
+        for problem in (
+            self._reach_problem(env, obj_id, env.position(obj_id), "lies"),
+            self._reach_problem(env, obj_id, target, "has its target"),
+        ):
+            if problem:
+                raise RobotError(problem)
         reasons: list[str] = []
         grasp: dict[str, object] = {}
         for attempt in (1, 2):
             try:
+                problem = self._reach_problem(env, obj_id, env.position(obj_id), "now lies")
+                if problem:
+                    raise _Attempt(problem)
                 grasp = self._pick(env, obj_id, target)
                 self._put(env, obj_id, target)
                 grasp.update(ok=True, attempts=attempt, first_try=attempt == 1)
@@ -155,17 +162,18 @@ class PandaPlacer:
         if self.on_frame is not None and self._steps % self.frame_every == 0:
             self.on_frame(env)
 
-    def _check_reach(self, env: TabletopEnv, obj_id: int, where: Vec3, what: str) -> None:
-        """A clear error when a block or its target is out of the arm's ring or too high."""
+    def _reach_problem(self, env: TabletopEnv, obj_id: int, where: Vec3, what: str) -> str:
+        """A clear message when a block or its target is out of the arm's ring or too high ("" if not)."""
         c = self.config
         top = where[2] + env.config.edge / 2
         ring = dataclasses.replace(reach_ring(c), margin=0.0)
         if not ring(where[0], where[1]) or top - c.grasp_depth > c.max_hand_height:
-            raise RobotError(
+            return (
                 f"block {obj_id} {what} at ({where[0]:.3f}, {where[1]:.3f}, {where[2]:.3f}), out of the "
                 f"arm's reach ({c.reach_inner:.2f}-{c.reach_outer:.2f} m from its base, not behind it, grasp "
                 f"points up to {c.max_hand_height:.2f} m high)"
             )
+        return ""
 
     def _others(self, env: TabletopEnv, obj_id: int) -> list[int]:
         """Bodies of every block but `obj_id`."""

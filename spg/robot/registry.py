@@ -58,10 +58,18 @@ ROBOTS: Mapping[str, Callable[[FrameHook | None], Robot]] = MappingProxyType(
 DEFAULT_ROBOT = "teleport"
 
 
+def check_robot(name: str) -> str:
+    """`name` if a robot is registered under it, else a BadInputError naming the flag and the choices."""
+    if name not in ROBOTS:
+        raise BadInputError(f"--robot: unknown robot {name!r} (known: {', '.join(ROBOTS)})")
+    return name
+
+
 def make_robot(name: str, on_frame: FrameHook | None = None) -> Robot:
     """The robot registered as `name`; `on_frame(env)` is called every few simulated steps of an arm."""
-    try:
-        factory = ROBOTS[name]
-    except KeyError:
-        raise BadInputError(f"--robot: unknown robot {name!r} (known: {', '.join(ROBOTS)})") from None
-    return factory(on_frame)
+    return ROBOTS[check_robot(name)](on_frame)
+
+
+def robot_region(name: str) -> Region | None:
+    """The table region the robot `name` reaches (None: the whole table), for laying out scenes."""
+    return make_robot(name).region
