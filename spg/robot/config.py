@@ -24,7 +24,9 @@ class RobotConfig:
     down; `clearance` (m) kept above everything standing when carrying a block across;
     `grasp_depth` (m) of the grasp point below a block's top; `release_gap` (m) above its
     target at which a block is let go; `finger_open` opening of each finger (m, at most 0.04);
-    `finger_force` (N) per finger; `finger_friction` Coulomb coefficient of the finger pads;
+    `finger_force` (N) per finger (gentle: squeezing harder makes a block pinched between the
+    small pads turn in the grip; 6 N holds a 0.1 kg block with a wide margin);
+    `finger_friction` Coulomb coefficient of the finger pads;
     `joint_speed` (rad/s) and `hand_speed` (m/s) limits; `slow_speed` (m/s) for the last
     centimetres down and up; `check_margin` (m) between the arm and any block not being
     handled that the collision check demands.
@@ -39,10 +41,10 @@ class RobotConfig:
     max_hand_height: float = 0.62
     approach: float = 0.06
     clearance: float = 0.04
-    grasp_depth: float = 0.014
+    grasp_depth: float = 0.022
     release_gap: float = 0.002
     finger_open: float = 0.035
-    finger_force: float = 40.0
+    finger_force: float = 6.0
     finger_friction: float = 1.5
     joint_speed: float = 2.0
     hand_speed: float = 0.6

@@ -249,14 +249,19 @@ class PandaArm:
 
     # ----- planning helpers (kinematic only) -----
     def begin_plan(self) -> tuple[list[float], list[float]]:
-        """Remember the true joint state before borrowing the kinematics for checks; give it to end_plan."""
-        states = self._pb.getJointStates(self.body, ARM_JOINTS, physicsClientId=self._cid)
+        """Remember the true joint state (arm and fingers) before borrowing the kinematics for checks."""
+        states = self._pb.getJointStates(self.body, ARM_JOINTS + FINGERS, physicsClientId=self._cid)
         return [float(s[0]) for s in states], [float(s[1]) for s in states]
 
     def end_plan(self, saved: tuple[list[float], list[float]]) -> None:
         """Give back the joint state (angles and velocities) taken by begin_plan."""
-        for j, (p, v) in enumerate(zip(*saved)):
+        for j, p, v in zip(ARM_JOINTS + FINGERS, *saved):
             self._pb.resetJointState(self.body, j, p, v, physicsClientId=self._cid)
+
+    def pose_fingers(self, each: float) -> None:
+        """Set both fingers' travel (m) kinematically, for a check inside begin_plan .. end_plan."""
+        for f in FINGERS:
+            self._pb.resetJointState(self.body, f, each, 0.0, physicsClientId=self._cid)
 
     def touching(self, bodies: Sequence[int], margin: float) -> list[int]:
         """Those of `bodies` within `margin` m of any link of the arm in its current kinematic state."""

@@ -202,12 +202,15 @@ class PandaPlacer:
         held: int | None,
         held_offset: float,
         start: Joints | None = None,
+        fingers: float | None = None,
     ) -> _Plan | None:
         """IK and collision check for Cartesian waypoints (grasp point, yaw, hand speed m/s); None if blocked.
 
         Checks each waypoint and the joint-space midpoint before it: the arm within
         config.check_margin of a block not in `ignore`, or the held block overlapping another,
-        rejects the plan. `held_offset` is the held block's centre below the grasp point (m).
+        rejects the plan. `held_offset` is the held block's centre below the grasp point (m);
+        `start` joint angles to plan from (default: the arm's); `fingers` the finger travel (m) to
+        check with (default: as they are), e.g. opened as they will be to let go.
         """
         pb, cid = import_pybullet(), env.client
         bodies = [env.body_of(s.id) for s in env.specs if env.body_of(s.id) not in ignore]
@@ -215,6 +218,8 @@ class PandaPlacer:
         saved = arm.begin_plan()
         if start is not None:
             arm.reset_joints(start)
+        if fingers is not None:
+            arm.pose_fingers(fingers)
         plan = _Plan([arm.joints()], [])
         self.why = ""
         try:
@@ -376,7 +381,10 @@ class PandaPlacer:
                 f"grasp of block {obj_id} missed (fingers closed to {1000 * opening:.0f} mm, contacts {touching})"
             )
         z0 = env.position(obj_id)[2]
-        self._local = (0.0, 0.0)
+        self._rel, _, self._local = self._grip_frame(env, obj_id)
+        info["turned_in_fingers_deg"] = round(
+            math.degrees(_wrap(self._rel + math.pi / 4) % (math.pi / 2) - math.pi / 4), 1
+        )
         lift = self._segment((p[0], p[1], grasp_z), (p[0], p[1], min(appr, h)), yaw, yaw, c.slow_speed)
         lift += self._segment(lift[-1][0], (p[0], p[1], h), yaw, yaw, c.hand_speed)
         up = self._plan(env, arm, lift, {body}, obj_id, e / 2 - c.grasp_depth)
@@ -463,8 +471,8 @@ class PandaPlacer:
         release = np.array((target[0], target[1], target[2] + self._release_above))
         if np.linalg.norm(np.array(env.position(obj_id)) - release) > 0.4 * e:
             raise _Attempt(f"block {obj_id} dropped on the way to its target")
-        arm.move_fingers(c.finger_open, 30)
-        self._local = (0.0, 0.0)
+        arm.move_fingers(self._release_open(e), 30)
+        self._local, self._rel = (0.0, 0.0), 0.0
         here = (float(hand_now[0]), float(hand_now[1]), float(hand_now[2]))
         back = self._segment(
             here, (here[0], here[1], target[2] + e + c.approach + offset), yaw, yaw, c.slow_speed
@@ -472,6 +480,15 @@ class PandaPlacer:
         up = self._plan(env, arm, back, {body, *self._others(env, obj_id)}, None, 0.0)
         if up is not None:
             arm.follow(up.path, up.seconds, env.config.time_step)
+
+    def _release_open(self, edge: float) -> float:
+        """Each finger's travel (m) to let the held block go: 5 mm clear of it, no wider (neighbours).
+
+        A block held turned (by `self._rel`) spans more than its edge between the fingers.
+        """
+        turn = self._rel % (math.pi / 2)
+        span = 0.48 * edge * (abs(math.cos(turn)) + abs(math.sin(turn)))
+        return min(self.config.finger_open, span + 0.005)
 
     def _descent(
         self,
@@ -499,7 +516,16 @@ class PandaPlacer:
                 (float(here[0]), float(here[1]), float(here[2])), (tx, ty, appr), yaw, yaw, c.slow_speed
             )
             route += self._segment((tx, ty, appr), (tx, ty, z), yaw, yaw, c.slow_speed)
-            plan = self._plan(env, arm, route, {env.body_of(obj_id)}, obj_id, offset, start=start)
+            plan = self._plan(
+                env,
+                arm,
+                route,
+                {env.body_of(obj_id)},
+                obj_id,
+                offset,
+                start=start,
+                fingers=self._release_open(e),
+            )
             if plan is not None:
                 self._release_above = c.release_gap + lift
                 return plan

@@ -43,7 +43,7 @@ def test_panda_stacks_a_tower_of_three() -> None:
 
 
 def test_a_failed_grasp_is_retried_once_then_named() -> None:
-    """A block with frictionless faces squirts out of the closing fingers: retried once, then named."""
+    """A block with frictionless faces slips out of the fingers: retried once, then named."""
     bot = make_robot("panda")
     call = "tower(1, filter('red', 'cube'))"
     layout = layout_for(CONCEPTS, parse_call(call, CONCEPTS), np.random.default_rng(1), region=bot.region)
@@ -53,7 +53,8 @@ def test_a_failed_grasp_is_retried_once_then_named() -> None:
         pb = import_pybullet()
         pb.changeDynamics(env.body_of(block), -1, lateralFriction=0.0, physicsClientId=env.client)
         with pytest.raises(
-            RobotError, match=rf"could not move block {block}: grasp of block {block} missed .*; then"
+            RobotError,
+            match=rf"could not move block {block}: block {block} slipped .*; then block {block} slipped",
         ):
             env.place(block, layout.start)
     assert isinstance(bot.placer, PandaPlacer)
