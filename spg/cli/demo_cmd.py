@@ -28,6 +28,7 @@ def demo(
 
     from spg.eval.main_job import DemoConfig, new_run_dir, run_main_job
     from spg.eval.mcts_variants import VariantsConfig, mcts_variants_section
+    from spg.robot.report import robot_section
 
     out = stdout_console()
     run_dir = new_run_dir(runs)
@@ -41,6 +42,7 @@ def demo(
     if mcts_variants:
         section = mcts_variants_section(VariantsConfig(seed=seed), cfg.neural_dir, analytic=not cfg.neural)
         cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, section))
+    cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, robot_section))
     report = run_main_job(run_dir, cfg, log=lambda m: out.print(f"[bold]{m}[/]"), on_step=on_step)
     out.print(f"report: {report}")
     out.print(f"run folder: {run_dir}")

@@ -17,7 +17,10 @@ class RobotConfig:
     and works in the ring `reach_inner`..`reach_outer` around its base (scenes are laid out
     there when the arm builds, spg.robot.workspace).
 
-    Parameters: `base` (x, y) of the base on the table top (m); `base_yaw` (rad);
+    Parameters: `base` (x, y) of the base on the table top (m); `base_yaw` (rad) the direction
+    the arm faces with its first joint at 0 (towards the camera: the joint's +-170 deg range
+    leaves a blind wedge behind the base, `blind_half_angle` rad either side of straight back,
+    where nothing is laid out); `home` where the hand waits, (dx, dy) from the base and height (m);
     `reach_inner`, `reach_outer` horizontal radii (m) of the ring the hand reaches top-down at
     table height; `max_hand_height` highest grasp point (m above the table) it reaches;
     `approach` height (m) above a block's top at which the hand stops before going straight
