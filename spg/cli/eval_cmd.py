@@ -9,7 +9,7 @@ import typer
 
 from spg.cli.app import app
 from spg.cli.console import stdout_console
-from spg.cli.options import UsageError
+from spg.cli.options import BACKEND_HELP, RAY_ADDRESS_HELP, WORKERS_HELP, UsageError, parallel_config
 from spg.robot.registry import DEFAULT_ROBOT, ROBOTS, check_robot
 
 
@@ -34,6 +34,9 @@ def eval_command(
     ),
     seed: int = typer.Option(0, "--seed"),
     as_json: bool = typer.Option(False, "--json"),
+    workers: int | None = typer.Option(None, "--workers", help=WORKERS_HELP),
+    backend: str = typer.Option("processes", "--backend", help=BACKEND_HELP),
+    ray_address: str | None = typer.Option(None, "--ray-address", help=RAY_ADDRESS_HELP),
     robot: str = typer.Option(
         DEFAULT_ROBOT,
         "--robot",
@@ -66,6 +69,7 @@ def eval_command(
             robot=check_robot(robot),
         ),
         progress=not as_json,
+        parallel=parallel_config(workers, backend, ray_address),
     )
     if as_json:
         print(json.dumps({"report": report.to_json(), "tables": tables_json(report)}))

@@ -12,7 +12,6 @@ from spg.cli.app import app
 from spg.cli.console import stdout_console
 from spg.cli.options import UsageError
 from spg.core.files import write_text_atomic
-from spg.robot.pick_place import PandaPlacer
 from spg.robot.registry import DEFAULT_ROBOT, ROBOTS, make_robot
 
 
@@ -34,6 +33,31 @@ def scene_json(scene) -> list[dict]:
 def write_json_atomic(data: dict, path: Path) -> None:
     """Write JSON via a temp file and rename, so a crash never leaves half a file."""
     write_text_atomic(path, json.dumps(data, indent=1))
+
+
+def result_json(call: str, seed: int, start_head, result) -> dict:
+    """RESULT.json's keys of an executed episode (`spg execute`)."""
+    return {
+        "call": call,
+        "seed": seed,
+        "edge": result.edge,
+        "start_head": list(start_head),
+        "error": result.error,
+        "all_supported": result.all_supported,
+        "initial_scene": scene_json(result.initial),
+        "final_scene": scene_json(result.final),
+        "actions": list(result.trace.steps),
+        "placements": [
+            {
+                "object_id": p.object_id,
+                "target": list(p.target),
+                "final": list(p.final),
+                "supported": p.supported,
+                "reason": p.reason,
+            }
+            for p in result.trace.placements
+        ],
+    }
 
 
 def load_concepts(library: Path | None, program: Path | None):
@@ -73,7 +97,7 @@ def execute(
 ) -> None:
     """Execute a call on a random scene with physics; write the initial/final scenes and the actions."""
     from spg.lang import ExecutionError, parse_call
-    from spg.robot.results import failed_carries, placement_fields
+    from spg.robot.results import add_robot_fields
     from spg.robot.video import VideoRecorder, check_video_path
     from spg.world.config import WorldConfig
     from spg.world.episode import layout_for, run_episode, task_of_call
@@ -89,45 +113,8 @@ def execute(
     layout = layout_for(concepts, parsed, np.random.default_rng(seed), config, distractors, region=bot.region)
     with TabletopEnv(config, placer=bot.placer) as env:
         result = run_episode(concepts, call, layout, config, seed=seed, png=png, env=env)
-    data = {
-        "call": call,
-        "seed": seed,
-        "edge": result.edge,
-        "start_head": list(layout.start),
-        "error": result.error,
-        "all_supported": result.all_supported,
-        "initial_scene": scene_json(result.initial),
-        "final_scene": scene_json(result.final),
-        "actions": list(result.trace.steps),
-        "placements": [
-            {
-                "object_id": p.object_id,
-                "target": list(p.target),
-                "final": list(p.final),
-                "supported": p.supported,
-                "reason": p.reason,
-            }
-            for p in result.trace.placements
-        ],
-    }
-    if isinstance(bot.placer, PandaPlacer):
-        data["robot"] = bot.name
-        extra = placement_fields(bot.placer.records, result.trace.placements)
-        for entry, fields in zip(data["placements"], extra):  # type: ignore[arg-type]
-            entry.update(fields)
-        for r in failed_carries(bot.placer.records, result.trace.placements):
-            data["placements"].append(  # type: ignore[attr-defined]
-                {
-                    "object_id": r.object_id,
-                    "target": list(r.target),
-                    "final": next(o["position"] for o in data["final_scene"] if o["id"] == r.object_id),  # type: ignore[attr-defined]
-                    "supported": False,
-                    "reason": result.error,
-                    "grasp": dict(r.grasp),
-                    "placement_error_mm": None,
-                    "duration_s": round(r.duration_s, 3),
-                }
-            )
+    data = result_json(call, seed, layout.start, result)
+    add_robot_fields(data, bot, result.trace.placements, result.final, result.error)
     write_json_atomic(data, out)
     if recorder is not None and video is not None:
         recorder.write(video)

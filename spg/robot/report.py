@@ -47,7 +47,8 @@ def robot_section(
         f"{call} built by the Franka Panda (pybullet_data) in PyBullet: inverse kinematics, joint-space "
         "motion checked against the scene, a friction grasp by the two fingers (no constraint holds the "
         f"block), release, settle. {len(rows)} placements, "
-        f"{sum(bool(r['grasp'].get('ok')) for r in rows)} grasped; {sim:.1f} s simulated in {wall:.1f} s wall "
+        f"{sum(r.grasp.get('ok') is True for r in bot.placer.records)} grasped; "
+        f"{sim:.1f} s simulated in {wall:.1f} s wall "
         f"(video included). {'Error: ' + result.error if result.error else ''}"
     )
     data = [

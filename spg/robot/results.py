@@ -5,8 +5,9 @@ from __future__ import annotations
 import math
 from typing import Sequence
 
-from spg.core.types import PlacementRecord
-from spg.robot.pick_place import CarryRecord
+from spg.core.types import PlacementRecord, Scene
+from spg.robot.pick_place import CarryRecord, PandaPlacer
+from spg.robot.registry import Robot
 
 
 def placement_fields(
@@ -41,3 +42,39 @@ def failed_carries(
     """Records of carries that failed and so never became a placement (the run stopped there)."""
     done = {(p.object_id, tuple(p.target)) for p in placements}
     return [r for r in records if not r.grasp.get("ok") and (r.object_id, tuple(r.target)) not in done]
+
+
+def add_robot_fields(
+    data: dict[str, object],
+    robot: Robot,
+    placements: Sequence[PlacementRecord],
+    final: Scene,
+    error: str,
+) -> None:
+    """Add the arm's keys to a RESULT.json dict in place (nothing for teleporting).
+
+    `robot` names the robot; every placement gets `grasp`, `placement_error_mm`, `duration_s`;
+    a carry that failed (and so stopped the run, `error`) is appended as an unsupported placement
+    (`final`: the scene at the end, for where the block lies).
+    """
+    if not isinstance(robot.placer, PandaPlacer):
+        return
+    data["robot"] = robot.name
+    entries = data["placements"]
+    assert isinstance(entries, list)
+    for entry, fields in zip(entries, placement_fields(robot.placer.records, placements)):
+        entry.update(fields)
+    finals = {o.id: list(o.pose.position) for o in final.objects}
+    for r in failed_carries(robot.placer.records, placements):
+        entries.append(
+            {
+                "object_id": r.object_id,
+                "target": list(r.target),
+                "final": finals.get(r.object_id),
+                "supported": False,
+                "reason": error,
+                "grasp": dict(r.grasp),
+                "placement_error_mm": None,
+                "duration_s": round(r.duration_s, 3),
+            }
+        )

@@ -15,7 +15,7 @@ from spg.demos.types import TaskSpec
 from spg.lang import ConceptDef, ExecutionError, Interpreter, parse_call
 from spg.lang.program import CallExpr
 from spg.world.config import WorldConfig
-from spg.world.scenes import SceneError, choose_start, distractor_kinds, scatter_blocks
+from spg.world.scenes import SceneError, choose_start_within, distractor_kinds, scatter_blocks
 
 Region = Callable[[float, float], bool]
 """Which block centres (x, y in m) a layout may use, e.g. where a robot arm reaches."""
@@ -89,13 +89,10 @@ def layout_for(
     task = task_of_call(call)
     cells = _footprint_of(concepts, call, config.edge)
     e = config.edge
-    start = choose_start(rng, config, cells)
-    tries = 0
-    while region is not None and not all(region(start[0] + c[0] * e, start[1] + c[1] * e) for c in cells):
-        tries += 1
-        if tries > 2000:
-            raise SceneError(f"{call.concept}: the structure does not fit in the region the robot reaches")
-        start = choose_start(rng, config, cells)
+    try:
+        start = choose_start_within(rng, config, cells, region)
+    except SceneError as err:
+        raise SceneError(f"{call.concept}: {err}") from None
     keep_out = [(start[0] + c[0] * e, start[1] + c[1] * e, 0.0) for c in cells]
     kinds = [(_concrete(task.color, rng, "color"), _concrete(task.shape, rng, "shape"))] * (
         len(cells) + spare

@@ -36,6 +36,22 @@ def choose_start(rng: np.random.Generator, config: WorldConfig, footprint: Seque
     return (float(np.clip(x, lo_x, hi_x)), float(np.clip(y, lo_y, hi_y)), config.block_z)
 
 
+def choose_start_within(
+    rng: np.random.Generator,
+    config: WorldConfig,
+    footprint: Sequence[Cell],
+    region: Callable[[float, float], bool] | None,
+    tries: int = 2000,
+) -> Vec3:
+    """choose_start, redrawn until every cell of the footprint lies where `region(x, y)` holds (m)."""
+    e = config.edge
+    for _ in range(tries):
+        start = choose_start(rng, config, footprint)
+        if region is None or all(region(start[0] + c[0] * e, start[1] + c[1] * e) for c in footprint):
+            return start
+    raise SceneError("the structure does not fit in the region the robot reaches")
+
+
 def scatter_blocks(
     rng: np.random.Generator,
     config: WorldConfig,
