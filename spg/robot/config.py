@@ -46,7 +46,7 @@ class RobotConfig:
     clearance: float = 0.04
     grasp_depth: float = 0.022
     release_gap: float = 0.002
-    finger_open: float = 0.035
+    finger_open: float = 0.03
     finger_force: float = 6.0
     finger_friction: float = 1.5
     joint_speed: float = 2.0

@@ -179,19 +179,46 @@ class PandaPlacer:
         """Bodies of every block but `obj_id`."""
         return [env.body_of(s.id) for s in env.specs if s.id != obj_id]
 
-    def _transit_height(self, env: TabletopEnv, obj_id: int, a: Vec3, b: Vec3) -> float:
-        """Grasp-point height (m) that carries the held block `clearance` above every block near the arc a-b."""
+    def _transit(
+        self,
+        env: TabletopEnv,
+        obj_id: int,
+        hand: np.ndarray,
+        end: tuple[float, float],
+        yaw_a: float,
+        yaw_b: float,
+        floor_end: float,
+    ) -> list[tuple[Vec3, float, float]]:
+        """From the hand up and around the base to above `end`, following what stands below.
+
+        Each waypoint's grasp-point height carries a held block `clearance` above every block
+        (but `obj_id`) within 14 cm of it, a running maximum over the neighbouring waypoints
+        keeps the path from dipping beside a tower; it ends no lower than `floor_end` (m).
+        """
         e, c = env.config.edge, self.config
-        pts = np.array([w[0][:2] for w in self._arc(a, b, 0.0, 0.0, 1.0)] + [a[:2]])
-        top = 0.0
-        for s in env.specs:
-            if s.id == obj_id:
+        here = (float(hand[0]), float(hand[1]), float(hand[2]))
+        arc = self._arc(here, (end[0], end[1], here[2]), yaw_a, yaw_b, c.hand_speed)
+        pts = np.array([here[:2]] + [w[0][:2] for w in arc])
+        tops = np.zeros(len(pts))
+        for spec in env.specs:
+            if spec.id == obj_id:
                 continue
-            p = env.position(s.id)
-            if float(np.min(np.hypot(pts[:, 0] - p[0], pts[:, 1] - p[1]))) < 0.14:
-                top = max(top, p[2] + e / 2)
-        h = max(top, a[2] + e / 2, b[2] + e / 2) + c.clearance + e - c.grasp_depth
-        return min(h, c.max_hand_height + e)
+            q = env.position(spec.id)
+            near = np.hypot(pts[:, 0] - q[0], pts[:, 1] - q[1]) < 0.14
+            tops[near] = np.maximum(tops[near], q[2] + e / 2)
+        need = tops + c.clearance + e - c.grasp_depth
+        need[-1] = max(need[-1], floor_end)
+        k = 3
+        height = np.array([need[max(0, i - k) : i + k + 1].max() for i in range(len(need))])
+        height = np.minimum(height, c.max_hand_height + e)
+        route = self._rise(hand, yaw_a, float(height[0]))
+        start = max(here[2], float(height[0]))
+        for i, (pos, yaw, speed) in enumerate(arc, start=1):
+            z = float(height[i]) if i < len(arc) else float(height[-1])
+            if i == 1:
+                z = max(z, min(start, z + 0.05))
+            route.append(((pos[0], pos[1], z), yaw, speed))
+        return route
 
     def _plan(
         self,
@@ -345,18 +372,12 @@ class PandaPlacer:
         grasp_z = top - c.grasp_depth
         hand, hquat = arm.hand_pose()
         hyaw = _hand_yaw(hquat)
-        h = self._transit_height(env, obj_id, (float(hand[0]), float(hand[1]), 0.0), p)
         appr = top + c.approach
         body = env.body_of(obj_id)
         plan = None
         for yaw in self._yaw_choices(block_yaw, p):
-            route = self._rise(hand, hyaw, h) + self._arc(
-                (float(hand[0]), float(hand[1]), max(h, float(hand[2]))),
-                (p[0], p[1], h),
-                hyaw,
-                yaw,
-                c.hand_speed,
-            )
+            route = self._transit(env, obj_id, hand, (p[0], p[1]), hyaw, yaw, appr)
+            h = route[-1][0][2]
             route += self._segment((p[0], p[1], h), (p[0], p[1], appr), yaw, yaw, c.hand_speed)
             route += self._segment((p[0], p[1], appr), (p[0], p[1], grasp_z), yaw, yaw, c.slow_speed)
             plan = self._plan(env, arm, route, {body}, None, 0.0)
@@ -428,14 +449,12 @@ class PandaPlacer:
         hyaw = _hand_yaw(hquat)
         rel, offset, local = self._grip_frame(env, obj_id)
         self._local, self._rel = local, rel
-        h = self._transit_height(env, obj_id, (float(hand[0]), float(hand[1]), 0.0), target)
         appr = target[2] + e / 2 + c.approach + offset
         plan = None
         for yaw in self._yaw_choices(-rel, target):
             tx, ty = self._hand_over(target, yaw, local)
-            route = self._rise(hand, hyaw, h) + self._arc(
-                (float(hand[0]), float(hand[1]), max(h, float(hand[2]))), (tx, ty, h), hyaw, yaw, c.hand_speed
-            )
+            route = self._transit(env, obj_id, hand, (tx, ty), hyaw, yaw, appr)
+            h = route[-1][0][2]
             route += self._segment((tx, ty, h), (tx, ty, appr), yaw, yaw, c.hand_speed)
             plan = self._plan(env, arm, route, {body}, obj_id, offset)
             if plan is not None and self._descent(
