@@ -23,6 +23,7 @@ from spg.core.types import Vec3
 from spg.lang.errors import ExecutionError
 from spg.robot.config import RobotConfig
 from spg.robot.panda import FINGERS, HandPose, Joints, PandaArm
+from spg.robot.routes import Waypoint, arc, hand_over, hand_yaw, segment, wrap, yaw_choices, yaw_of
 from spg.robot.workspace import reach_ring
 from spg.world.bullet import import_pybullet
 from spg.world.tabletop import TabletopEnv
@@ -54,28 +55,6 @@ class _Plan:
 
     path: list[Joints] = field(default_factory=list)
     seconds: list[float] = field(default_factory=list)
-
-
-def _wrap(a: float) -> float:
-    """An angle wrapped into [-pi, pi)."""
-    return (a + math.pi) % (2 * math.pi) - math.pi
-
-
-def _yaw_of(quat: tuple[float, ...] | np.ndarray) -> tuple[float, bool]:
-    """A block's yaw (rad, from a horizontal body axis) and whether one body axis is vertical."""
-    pb = import_pybullet()
-    r = np.array(pb.getMatrixFromQuaternion(list(quat))).reshape(3, 3)
-    vertical = int(np.argmax(np.abs(r[2, :])))
-    upright = abs(r[2, vertical]) > 0.985
-    axis = r[:, (vertical + 1) % 3]
-    return math.atan2(axis[1], axis[0]), upright
-
-
-def _hand_yaw(quat: np.ndarray) -> float:
-    """The yaw of a hand pointing down: the angle of its x axis in the table plane."""
-    pb = import_pybullet()
-    r = np.array(pb.getMatrixFromQuaternion(list(quat))).reshape(3, 3)
-    return math.atan2(r[1, 0], r[0, 0])
 
 
 class PandaPlacer:
@@ -188,7 +167,7 @@ class PandaPlacer:
         yaw_a: float,
         yaw_b: float,
         floor_end: float,
-    ) -> list[tuple[Vec3, float, float]]:
+    ) -> list[Waypoint]:
         """From the hand up and around the base to above `end`, following what stands below.
 
         Each waypoint's grasp-point height carries a held block `clearance` above every block
@@ -224,7 +203,7 @@ class PandaPlacer:
         self,
         env: TabletopEnv,
         arm: PandaArm,
-        waypoints: list[tuple[Vec3, float, float]],
+        waypoints: list[Waypoint],
         ignore: set[int],
         held: int | None,
         held_offset: float,
@@ -278,7 +257,7 @@ class PandaPlacer:
     ) -> bool:
         """Whether the held block, where the hand in its current kinematic state would hold it, overlaps a block."""
         pos, quat = arm.hand_pose()
-        yaw = _hand_yaw(quat)
+        yaw = hand_yaw(quat)
         lx, ly = self._local
         centre = [
             float(pos[0] + math.cos(yaw) * lx - math.sin(yaw) * ly),
@@ -303,57 +282,23 @@ class PandaPlacer:
                 return True
         return False
 
-    def _segment(
-        self, a: Vec3, b: Vec3, yaw_a: float, yaw_b: float, speed: float
-    ) -> list[tuple[Vec3, float, float]]:
-        """Cartesian waypoints every 4 cm on the straight line from a to b, the yaw turning evenly."""
-        n = max(1, int(math.ceil(math.dist(a, b) / 0.04)))
-        d = _wrap(yaw_b - yaw_a)
-        return [
-            (tuple(float(a[i] + (b[i] - a[i]) * k / n) for i in range(3)), yaw_a + d * k / n, speed)  # type: ignore[misc]
-            for k in range(1, n + 1)
-        ]
+    def _segment(self, a: Vec3, b: Vec3, yaw_a: float, yaw_b: float, speed: float) -> list[Waypoint]:
+        """Straight-line waypoints (spg.robot.routes.segment)."""
+        return segment(a, b, yaw_a, yaw_b, speed)
 
-    def _arc(
-        self, a: Vec3, b: Vec3, yaw_a: float, yaw_b: float, speed: float
-    ) -> list[tuple[Vec3, float, float]]:
-        """Waypoints about every 4 cm from a to b around the base (angle, radius, height and yaw evenly).
-
-        The hand stays out of the base's column, as an arm sweeping its first joint does; the
-        yaw turns with the sweep.
-        """
-        bx, by = self.config.base
-        ra, rb = math.hypot(a[0] - bx, a[1] - by), math.hypot(b[0] - bx, b[1] - by)
-        # angles from the arm's zero direction, never wrapped: the sweep stays off the first
-        # joint's blind spot behind the base
-        yaw0 = self.config.base_yaw
-        ta = yaw0 + _wrap(math.atan2(a[1] - by, a[0] - bx) - yaw0)
-        tb = yaw0 + _wrap(math.atan2(b[1] - by, b[0] - bx) - yaw0)
-        dt = tb - ta
-        length = abs(dt) * max(ra, rb) + abs(rb - ra) + abs(b[2] - a[2])
-        n = max(1, int(math.ceil(length / 0.04)))
-        # the hand's yaw relative to the arm's direction changes evenly (the wrist never winds up)
-        rel_a, rel_b = _wrap(yaw_a - self._natural(a)), _wrap(yaw_b - self._natural(b))
-        out = []
-        for k in range(1, n + 1):
-            f = k / n
-            r, t = ra + (rb - ra) * f, ta + dt * f
-            pos = (bx + r * math.cos(t), by + r * math.sin(t), a[2] + (b[2] - a[2]) * f)
-            out.append((pos, t + rel_a + (rel_b - rel_a) * f, speed))
-        return out
-
-    def _natural(self, p: Vec3 | np.ndarray) -> float:
-        """The hand yaw (rad) the wrist is most at ease with over a point: turned with the arm's direction."""
-        return math.atan2(p[1] - self.config.base[1], p[0] - self.config.base[0])
+    def _arc(self, a: Vec3, b: Vec3, yaw_a: float, yaw_b: float, speed: float) -> list[Waypoint]:
+        """Waypoints around this arm's base (spg.robot.routes.arc)."""
+        return arc(self.config.base, self.config.base_yaw, a, b, yaw_a, yaw_b, speed)
 
     def _yaw_choices(self, base_yaw: float, at: Vec3 | np.ndarray) -> list[float]:
-        """The hand yaws base_yaw + k 90 deg, nearest to the natural one first, at most 100 deg from it."""
-        nat = self._natural(at)
-        out = [_wrap(base_yaw + k * math.pi / 2) for k in range(4)]
-        out = [y for y in out if abs(_wrap(y - nat)) <= math.radians(100)]
-        return sorted(out, key=lambda y: abs(_wrap(y - nat)))
+        """Hand yaws over `at` for a block turned `base_yaw` (spg.robot.routes.yaw_choices)."""
+        return yaw_choices(self.config.base, base_yaw, at)
 
-    def _rise(self, hand: np.ndarray, yaw: float, h: float) -> list[tuple[Vec3, float, float]]:
+    def _hand_over(self, target: Vec3, yaw: float, local: tuple[float, float]) -> tuple[float, float]:
+        """Where the grasp point goes (spg.robot.routes.hand_over)."""
+        return hand_over(target, yaw, local)
+
+    def _rise(self, hand: np.ndarray, yaw: float, h: float) -> list[Waypoint]:
         """Straight up from the hand's position to height `h` (nothing if it is that high already)."""
         if float(hand[2]) >= h:
             return []
@@ -364,14 +309,14 @@ class PandaPlacer:
         """Go to the block, grasp it, lift it to the transit height; the grasp's details."""
         arm, c, e = self._arm_of(env), self.config, env.config.edge
         pose = env.pose(obj_id)
-        block_yaw, upright = _yaw_of(pose.orientation)
+        block_yaw, upright = yaw_of(pose.orientation)
         if not upright:
             raise _Attempt(f"block {obj_id} lies tilted: no top-down grasp")
         p = pose.position
         top = p[2] + e / 2
         grasp_z = top - c.grasp_depth
         hand, hquat = arm.hand_pose()
-        hyaw = _hand_yaw(hquat)
+        hyaw = hand_yaw(hquat)
         appr = top + c.approach
         body = env.body_of(obj_id)
         plan = None
@@ -404,7 +349,7 @@ class PandaPlacer:
         z0 = env.position(obj_id)[2]
         self._rel, _, self._local = self._grip_frame(env, obj_id)
         info["turned_in_fingers_deg"] = round(
-            math.degrees(_wrap(self._rel + math.pi / 4) % (math.pi / 2) - math.pi / 4), 1
+            math.degrees(wrap(self._rel + math.pi / 4) % (math.pi / 2) - math.pi / 4), 1
         )
         lift = self._segment((p[0], p[1], grasp_z), (p[0], p[1], min(appr, h)), yaw, yaw, c.slow_speed)
         lift += self._segment(lift[-1][0], (p[0], p[1], h), yaw, yaw, c.hand_speed)
@@ -422,19 +367,12 @@ class PandaPlacer:
         """How the hand holds the block now: its yaw relative to the hand (rad), its centre's depth
         below the grasp point (m), and its horizontal offset in the hand's frame (m)."""
         hand, hquat = self._arm_of(env).hand_pose()
-        hyaw = _hand_yaw(hquat)
-        block_yaw, _ = _yaw_of(env.pose(obj_id).orientation)
+        hyaw = hand_yaw(hquat)
+        block_yaw, _ = yaw_of(env.pose(obj_id).orientation)
         at = env.position(obj_id)
         dx, dy = at[0] - hand[0], at[1] - hand[1]
         local = (math.cos(hyaw) * dx + math.sin(hyaw) * dy, -math.sin(hyaw) * dx + math.cos(hyaw) * dy)
-        return _wrap(block_yaw - hyaw), float(hand[2] - at[2]), local
-
-    def _hand_over(self, target: Vec3, yaw: float, local: tuple[float, float]) -> tuple[float, float]:
-        """Where the grasp point goes so that the block it holds `local` off-centre is over `target`."""
-        return (
-            target[0] - (math.cos(yaw) * local[0] - math.sin(yaw) * local[1]),
-            target[1] - (math.sin(yaw) * local[0] + math.cos(yaw) * local[1]),
-        )
+        return wrap(block_yaw - hyaw), float(hand[2] - at[2]), local
 
     def _put(self, env: TabletopEnv, obj_id: int, target: Vec3) -> None:
         """Carry the held block over its target, lower it (lattice-aligned), let go, retreat.
@@ -446,7 +384,7 @@ class PandaPlacer:
         arm, c, e = self._arm_of(env), self.config, env.config.edge
         body = env.body_of(obj_id)
         hand, hquat = arm.hand_pose()
-        hyaw = _hand_yaw(hquat)
+        hyaw = hand_yaw(hquat)
         rel, offset, local = self._grip_frame(env, obj_id)
         self._local, self._rel = local, rel
         appr = target[2] + e / 2 + c.approach + offset
@@ -477,7 +415,7 @@ class PandaPlacer:
         self._local, self._rel = local, rel
         _, hquat = arm.hand_pose()
         yaw = min(
-            (_wrap(-rel + k * math.pi / 2) for k in range(4)), key=lambda y: abs(_wrap(y - _hand_yaw(hquat)))
+            (wrap(-rel + k * math.pi / 2) for k in range(4)), key=lambda y: abs(wrap(y - hand_yaw(hquat)))
         )
         down = self._descent(env, arm, obj_id, target, yaw, local, offset, arm.joints())
         if down is None:
@@ -556,7 +494,7 @@ class PandaPlacer:
         arm.move_fingers(c.finger_open, 30)
         hand, hquat = arm.hand_pose()
         here = (float(hand[0]), float(hand[1]), float(hand[2]))
-        yaw = _hand_yaw(hquat)
+        yaw = hand_yaw(hquat)
         route = self._segment(here, (here[0], here[1], here[2] + 2 * e), yaw, yaw, c.slow_speed)
         plan = self._plan(env, arm, route, set(self._others(env, -1)), None, 0.0)
         if plan is not None:

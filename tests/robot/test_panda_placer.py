@@ -9,8 +9,9 @@ import pytest
 
 from spg.concepts import paper_concepts
 from spg.lang import parse_call
-from spg.robot.pick_place import PandaPlacer, RobotError, _yaw_of
+from spg.robot.pick_place import PandaPlacer, RobotError
 from spg.robot.registry import make_robot
+from spg.robot.routes import yaw_of
 from spg.world.bullet import import_pybullet
 from spg.world.episode import layout_for, run_episode
 from spg.world.tabletop import TabletopEnv
@@ -31,7 +32,7 @@ def test_panda_stacks_a_tower_of_three() -> None:
         assert len(placed) == 3 and [p.target[2] for p in placed] == pytest.approx([0.025, 0.075, 0.125])
         for p in placed:
             assert math.dist(p.final, p.target) < 0.005
-            yaw, upright = _yaw_of(env.pose(p.object_id).orientation)
+            yaw, upright = yaw_of(env.pose(p.object_id).orientation)
             assert upright and abs((math.degrees(yaw) + 45) % 90 - 45) < 3.0
         assert isinstance(bot.placer, PandaPlacer)
         assert [r.grasp["ok"] and r.grasp["first_try"] for r in bot.placer.records] == [True] * 3
