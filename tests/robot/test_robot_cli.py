@@ -63,3 +63,15 @@ def test_unknown_robot_and_bad_video_name_are_bad_input(tmp_path, spg) -> None:
         and ".gif or .mp4" in proc.stderr + proc.stdout
     )
     assert not (tmp_path / "r.json").exists()
+
+
+def test_do_with_the_panda_records_grasps_and_satisfies_the_checks(tmp_path, spg) -> None:
+    prog, lib, out = tmp_path / "paper.py", tmp_path / "lib.json", tmp_path / "do.json"
+    prog.write_text(paper_concepts_source())
+    spg("library", "add", lib, "--program", prog, check=True)
+    text = "Construct a tower of total 3 blocks using alternating blue and red blocks."
+    spg("do", text, "--library", lib, "--robot", "panda", "--seed", "1", "--out", out, check=True)
+    data = json.loads(out.read_text())
+    assert data["robot"] == "panda" and all(c["satisfied"] for c in data["checks"])
+    assert [p["grasp"]["ok"] for p in data["placements"]] == [True] * 3
+    assert all(p["placement_error_mm"] < 5.0 and p["duration_s"] > 1.0 for p in data["placements"])
