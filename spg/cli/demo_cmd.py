@@ -32,6 +32,7 @@ def demo(
     from spg.demos.hand_report import hand_demos_section
     from spg.eval.main_job import DemoConfig, new_run_dir, run_main_job
     from spg.eval.mcts_variants import VariantsConfig, mcts_variants_section
+    from spg.goal.report_section import goal_planning_section
     from spg.robot.report import robot_section
 
     out = stdout_console()
@@ -50,6 +51,7 @@ def demo(
         )
         cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, section))
     cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, hand_demos_section))
+    cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, goal_planning_section))
     cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, robot_section))
     report = run_main_job(run_dir, cfg, log=lambda m: out.print(f"[bold]{m}[/]"), on_step=on_step)
     out.print(f"report: {report}")
