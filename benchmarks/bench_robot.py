@@ -46,10 +46,10 @@ def main() -> None:
     bot = make_robot("panda")
     assert isinstance(bot.placer, PandaPlacer)
     with TabletopEnv() as tele_env, TabletopEnv(placer=bot.placer) as arm_env:
-        for ci, concept in enumerate(args.concepts.split(",")):
+        for concept in args.concepts.split(","):
             for size in (int(s) for s in args.sizes.split(",")):
                 call = TaskSpec(concept, (size,), "blue", "lego").call_text()
-                rng = np.random.default_rng(1000 * args.seed + 10 * ci + size)
+                rng = np.random.default_rng(1000 * args.seed + 10 * CURRICULUM.index(concept) + size)
                 layout = layout_for(concepts, parse_call(call, concepts), rng, region=bot.region)
                 t0 = time.perf_counter()
                 ref = run_episode(concepts, call, layout, env=tele_env, seed=args.seed)
@@ -87,13 +87,15 @@ def main() -> None:
                 table.add_row(
                     f"{concept}({size})",
                     str(n),
-                    "yes" if same else f"[red]no[/] {got.error[:60]}",
+                    "yes" if same else "[red]no[/]",
                     f"{first}/{n}",
                     f"{np.mean(errs):.1f}" if errs else "-",
                     f"{sim / max(n, 1):.2f}",
                     f"{wall / max(n, 1):.2f}",
                     f"{(t1 - t0) / max(n, 1):.3f}",
                 )
+                if got.error:
+                    console.print(f"  {concept}({size}): {got.error}", highlight=False)
                 for p in got.trace.placements:
                     if not p.supported:
                         console.print(f"  {concept}({size}) block {p.object_id}: {p.reason}", highlight=False)

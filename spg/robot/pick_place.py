@@ -387,19 +387,23 @@ class PandaPlacer:
         hyaw = hand_yaw(hquat)
         rel, offset, local = self._grip_frame(env, obj_id)
         self._local, self._rel = local, rel
-        appr = target[2] + e / 2 + c.approach + offset
+        low = target[2] + e / 2 + c.approach + offset
         plan = None
-        for yaw in self._yaw_choices(-rel, target):
-            tx, ty = self._hand_over(target, yaw, local)
-            route = self._transit(env, obj_id, hand, (tx, ty), hyaw, yaw, appr)
-            h = route[-1][0][2]
-            route += self._segment((tx, ty, h), (tx, ty, appr), yaw, yaw, c.hand_speed)
-            plan = self._plan(env, arm, route, {body}, obj_id, offset)
-            if plan is not None and self._descent(
-                env, arm, obj_id, target, yaw, local, offset, plan.path[-1]
-            ):
+        # beside a taller neighbour the hand (wider than a block) stops higher and lets go higher
+        for appr in (low, *np.arange(low + 0.03, c.max_hand_height + 0.01, 0.03)):
+            for yaw in self._yaw_choices(-rel, target):
+                tx, ty = self._hand_over(target, yaw, local)
+                route = self._transit(env, obj_id, hand, (tx, ty), hyaw, yaw, appr)
+                h = route[-1][0][2]
+                route += self._segment((tx, ty, h), (tx, ty, appr), yaw, yaw, c.hand_speed)
+                plan = self._plan(env, arm, route, {body}, obj_id, offset)
+                if plan is not None and self._descent(
+                    env, arm, obj_id, target, yaw, local, offset, plan.path[-1]
+                ):
+                    break
+                plan = None
+            if plan is not None:
                 break
-            plan = None
         if plan is None:
             raise RobotError(
                 f"no collision-free way to put block {obj_id} at {tuple(round(v, 3) for v in target)}: {self.why}"
@@ -466,9 +470,11 @@ class PandaPlacer:
         here = arm.hand_pose()[0]
         arm.end_plan(saved)
         tx, ty = self._hand_over(target, yaw, local)
-        appr = target[2] + e / 2 + c.approach + offset
-        for lift in (0.0, 0.01, 0.02, 0.03):
+        appr = max(target[2] + e / 2 + c.approach + offset, float(here[2]))
+        for lift in (0.0, 0.01, 0.02, 0.03, *np.arange(0.045, 0.23, 0.015)):
             z = target[2] + offset + c.release_gap + lift
+            if z > appr:
+                break
             route = self._segment(
                 (float(here[0]), float(here[1]), float(here[2])), (tx, ty, appr), yaw, yaw, c.slow_speed
             )
