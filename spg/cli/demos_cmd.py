@@ -23,10 +23,10 @@ app = typer.Typer(no_args_is_help=True, help="Generate, record and collect demon
 app.command("record")(record)
 
 
-def _parse_size_arg(text: str) -> list:
+def _parse_size_arg(text: str) -> list[int] | list[tuple[int, ...]]:
     """'3,4,5' -> [3,4,5]; '3x2,4x3' -> [(3,2),(4,3)] for two-size concepts."""
     if "x" in text:
-        out = []
+        out: list[tuple[int, ...]] = []
         for part in text.split(","):
             try:
                 out.append(tuple(int(v) for v in part.strip().split("x")))

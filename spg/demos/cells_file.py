@@ -74,7 +74,7 @@ def parse_cells(data: Any, path: Path | str = "<cells>") -> Placements:
         model = _CellsObject.model_validate(data)
     except ValidationError as err:
         first = err.errors(include_url=False)[0]
-        _, message = describe_error(dict(first))
+        _, message = describe_error(first)
         if first["type"] in ("too_short", "too_long") and len(first["loc"]) == 2:
             message = "a cell is three integers [x, y, z]"
         if first["type"] == "extra_forbidden":

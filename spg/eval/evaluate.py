@@ -24,6 +24,7 @@ from typing import Any, Mapping
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
+import spg.neural.provide  # noqa: F401  (registers the neural head mover)
 from spg.concepts import CURRICULUM, paper_concepts
 from spg.core.errors import SpgError
 from spg.eval.metrics import moved_ids, score_state
@@ -35,15 +36,18 @@ from spg.eval.tasks import (
     concept_kind,
     dataset_name,
     lookup_concept,
-    program_name,
 )
 from spg.generalize import program_accuracy
 from spg.lang import ConceptDef, parse_call
+from spg.lang.program import program_name
 from spg.library import Library
 from spg.parallel import ParallelConfig, make_runner
+from spg.plan.interfaces import HeadMover
+from spg.plan.parts import HEAD_MOVERS, PartsContext
 from spg.robot.registry import make_robot, robot_region
 from spg.sketch import SketchError, parse_instruction
 from spg.world.episode import EpisodeResult, layout_for, run_episode, run_lattice_episode
+from spg.world.tabletop import TabletopEnv
 
 Concepts = Mapping[str, ConceptDef]
 LibraryArg = Library | Mapping[str, Library]
@@ -78,7 +82,9 @@ def same_trace(a: EpisodeResult, b: EpisodeResult) -> bool:
     ]
 
 
-def _safe_run(fn: Any, *args: Any, **kwargs: Any) -> tuple[EpisodeResult | None, str]:
+def _safe_run(
+    fn: Callable[..., EpisodeResult], *args: object, **kwargs: object
+) -> tuple[EpisodeResult | None, str]:
     """Run an episode; any failure of a learned program becomes a message, not an exception."""
     try:
         return fn(*args, **kwargs), ""
@@ -105,8 +111,8 @@ def run_task(
     learned: Concepts,
     gold: Concepts,
     config: EvalConfig,
-    env: object | None = None,
-    learned_mover: object | None = None,
+    env: TabletopEnv | None = None,
+    learned_mover: HeadMover | None = None,
 ) -> TaskRecord:
     """Evaluate one task: grounded sketch -> learned call vs gold call on one layout -> score."""
     t0 = time.perf_counter()
@@ -287,12 +293,10 @@ def _progress(enabled: bool) -> Progress | nullcontext[None]:
     )
 
 
-def _open_env(config: EvalConfig) -> object | None:
+def _open_env(config: EvalConfig) -> TabletopEnv | None:
     """A TabletopEnv reused by every physics episode, or None when physics is off/unavailable."""
     if not config.physics or not physics_available():
         return None
-    from spg.world.tabletop import TabletopEnv
-
     return TabletopEnv(config.world, placer=make_robot(config.robot).placer)
 
 
@@ -315,29 +319,32 @@ class AccuracyJob:
     config: EvalConfig
 
 
-_WORKER: dict[str, object | None] = {}
+# This process's simulator and neural move_head (one PyBullet client per process), under "env"/"mover".
+_WORKER_ENV: dict[str, TabletopEnv | None] = {}
+_WORKER_MOVER: dict[str, HeadMover | None] = {}
 
 
-def _worker_env(config: EvalConfig) -> object | None:
+def _worker_env(config: EvalConfig) -> TabletopEnv | None:
     """This process's simulator (one PyBullet client per process, opened on first use)."""
-    if "env" not in _WORKER:
-        _WORKER["env"] = _open_env(config)
-        _WORKER["mover"] = _neural_mover() if config.neural_execution and _WORKER["env"] is not None else None
-    return _WORKER["env"]
+    if "env" not in _WORKER_ENV:
+        env = _WORKER_ENV["env"] = _open_env(config)
+        _WORKER_MOVER["mover"] = _neural_mover() if config.neural_execution and env is not None else None
+    return _WORKER_ENV["env"]
 
 
 def _close_worker_env() -> None:
     """Close this process's simulator (the in-process run closes it at the end)."""
-    env = _WORKER.pop("env", None)
-    _WORKER.pop("mover", None)
+    env = _WORKER_ENV.pop("env", None)
+    _WORKER_MOVER.pop("mover", None)
     if env is not None:
-        env.close()  # type: ignore[attr-defined]
+        env.close()
 
 
 def run_task_job(job: TaskJob) -> TaskRecord:
     """A worker's entry point for one test task (its randomness comes from the task's seed)."""
     env = _worker_env(job.config)
-    return run_task(job.task, job.learned.concepts(), paper_concepts(), job.config, env, _WORKER.get("mover"))
+    mover = _WORKER_MOVER.get("mover")
+    return run_task(job.task, job.learned.concepts(), paper_concepts(), job.config, env, mover)
 
 
 def run_accuracy_job(job: AccuracyJob) -> ConceptAccuracy:
@@ -381,7 +388,7 @@ def evaluate(
             job = bar.add_task("", total=len(task_jobs) + len(acc_jobs)) if bar is not None else None
 
             def tick(what: str) -> Callable[[int], None] | None:
-                if bar is None:
+                if bar is None or job is None:
                     return None
                 bar.update(job, description=what)
                 return lambda _i: bar.advance(job)
@@ -404,11 +411,9 @@ def evaluate(
     )
 
 
-def _neural_mover() -> object:
+def _neural_mover() -> HeadMover:
     """The pre-trained neural move_head (trained first if no checkpoint exists)."""
-    from spg.neural.provide import ensure_modules, planner_parts
-
-    return planner_parts(ensure_modules(log=lambda m: None))[0]
+    return HEAD_MOVERS.get("neural")(PartsContext(log=lambda m: None))
 
 
 def _notes(records: list[TaskRecord]) -> list[str]:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+import json
 import time
 from dataclasses import dataclass, field
 from datetime import datetime
@@ -9,10 +11,15 @@ from pathlib import Path
 from typing import Callable
 
 from spg.concepts import CURRICULUM
+from spg.demos.datasets import write_datasets
+from spg.eval.evaluate import evaluate
+from spg.eval.pictures import concept_pictures
 from spg.eval.report import ExtraSection, write_report
-from spg.eval.results import EvalConfig
+from spg.eval.results import EvalConfig, EvalReport
+from spg.eval.tables import paper_tables, tables_json
 from spg.library.curriculum import ConceptRecord, CurriculumConfig, CurriculumReport, run_curriculum
 from spg.library.store import load_library
+from spg.neural.provide import ensure_modules, planner_parts
 from spg.parallel import ParallelConfig, default_workers
 
 Log = Callable[[str], None]
@@ -52,17 +59,14 @@ def run_main_job(
     on_step: Callable[[ConceptRecord, int, int], None] | None = None,
 ) -> Path:
     """Run everything end to end into run_dir; return the report's path."""
-    from spg.demos.datasets import write_datasets
-    from spg.eval.evaluate import evaluate
-    from spg.eval.pictures import concept_pictures
 
     timings: dict[str, float] = {}
     extras: list[ExtraSection] = []
     curriculum = config.curriculum
     if config.neural:
         t = time.perf_counter()
-        curriculum, section = _with_neural(curriculum, config.neural_dir, log)
-        extras.append(section)
+        curriculum, neural_section = _with_neural(curriculum, config.neural_dir, log)
+        extras.append(neural_section)
         timings["neural modules (load, or pre-train when missing), s"] = time.perf_counter() - t
     data = run_dir / "data"
     t = time.perf_counter()
@@ -128,10 +132,6 @@ def _with_neural(
     curriculum: CurriculumConfig, directory: Path | None, log: Log
 ) -> tuple[CurriculumConfig, ExtraSection]:
     """The curriculum config with the neural move_head and pi_neural, and a report section on them."""
-    import dataclasses
-    import json
-
-    from spg.neural.provide import ensure_modules, planner_parts
 
     log("loading the neural modules (pre-training them if no checkpoint exists)")
     modules = ensure_modules(directory, log=log)
@@ -152,10 +152,8 @@ def _with_neural(
     return dataclasses.replace(curriculum, learn=learn), section
 
 
-def _tables_section(report: object) -> ExtraSection:
+def _tables_section(report: EvalReport) -> ExtraSection:
     """The paper's tables for an evaluation in which learned programs ran with the neural move_head."""
-    from spg.eval.tables import paper_tables, tables_json
-
     text = (
         "The same test tasks, with every learned program executed through the pre-trained neural "
         "move_head (the paper's inference setting; gold programs stay analytic). Its small errors in "
@@ -164,6 +162,6 @@ def _tables_section(report: object) -> ExtraSection:
     return ExtraSection(
         "Evaluation with the neural move_head at execution",
         text,
-        data=tables_json(report),  # type: ignore[arg-type]
+        data=tables_json(report),
         tables=tuple(paper_tables(report)),
-    )  # type: ignore[arg-type]
+    )
