@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import dataclasses
+import functools
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Mapping, Sequence
 
 from spg.agent.checker import Check, check_scene
-from spg.agent.executors import EXECUTORS, Execution
+from spg.agent.executors import EXECUTORS, Execution, teleport_executor
 from spg.agent.grounding import Grounding, ground
 from spg.agent.reading import Reading, read_instruction
 from spg.agent.result import result_json
@@ -19,7 +20,11 @@ from spg.core.types import BlockSpec, Vec3
 from spg.goal.agent_bridge import goal_executor, scene_matters
 from spg.lang import ConceptDef
 from spg.world.config import WorldConfig
+from spg.world.episode import Region
 from spg.world.scenes import SceneError
+
+if TYPE_CHECKING:
+    from spg.robot.registry import Robot
 
 
 @dataclass(frozen=True)
@@ -68,11 +73,15 @@ def unknown_concept_error(names: Sequence[str], library: str, instruction: str) 
 
 
 def surroundings_for(
-    reading: Reading, concepts: Mapping[str, ConceptDef], seed: int, world: WorldConfig = WorldConfig()
+    reading: Reading,
+    concepts: Mapping[str, ConceptDef],
+    seed: int,
+    world: WorldConfig = WorldConfig(),
+    region: Region | None = None,
 ) -> Surroundings:
-    """A seeded random scene with the blocks the instruction needs plus distractors."""
+    """A seeded random scene with the blocks the instruction needs plus distractors (within `region`)."""
     try:
-        generated = random_scene(reading, concepts, seed, world)
+        generated = random_scene(reading, concepts, seed, world, region=region)
     except SceneError as err:
         raise CannotBeDoneError(f"no scene can be laid out for this instruction: {err}") from None
     return Surroundings(generated.blocks, world, generated.start)
@@ -87,12 +96,14 @@ def do_instruction(
     executor: str = "teleport",
     png: Path | None = None,
     library_name: str = "the library",
+    robot: Robot | None = None,
 ) -> DoOutcome:
     """Follow one instruction in a scene (a seeded random one if None).
 
     Raises InstructionError (exit 2), UnknownConceptError (3) or CannotBeDoneError (4) before
     anything moves. at: the head start's table cell centre (m); executor: a name in EXECUTORS;
-    png: a close-up picture of the final scene.
+    png: a close-up picture of the final scene; robot: what places the blocks in physics
+    (spg.robot.registry; its region bounds a random scene), for the teleport executor.
     """
     if executor not in EXECUTORS:
         raise BadInputError(f"unknown executor {executor!r} (choose {', '.join(EXECUTORS)})")
@@ -103,7 +114,7 @@ def do_instruction(
         raise unknown_concept_error(missing, library_name, reading.text)
     t1 = time.perf_counter()
     if surroundings is None:
-        surroundings = surroundings_for(reading, concepts, seed)
+        surroundings = surroundings_for(reading, concepts, seed, region=robot.region if robot else None)
     world = surroundings.world
     planning = executor == "teleport" and scene_matters(reading.filter_kind, surroundings.blocks, world)
     try:
@@ -114,13 +125,25 @@ def do_instruction(
         planning = True  # the --at cells are taken: goal-conditioned planning clears them
         grounding = ground(reading, concepts, surroundings.blocks, world, at, surroundings.start, True)
     t2 = time.perf_counter()
+    placer = robot.placer if robot is not None else None
     if planning:  # blocks that matter to the goal: reuse, repair, clear (spg.goal)
         refs = tuple(i for f in grounding.references for i in f.block_ids)  # structures referred to stay
         execution = goal_executor(
-            grounding.goal, concepts, surroundings.blocks, world, seed, png, at is not None, keep_still=refs
+            grounding.goal,
+            concepts,
+            surroundings.blocks,
+            world,
+            seed,
+            png,
+            at is not None,
+            keep_still=refs,
+            placer=placer,
         )
     else:
-        execution = EXECUTORS[executor](grounding.goal, surroundings.blocks, world, seed, png)
+        run = EXECUTORS[executor]
+        if placer is not None and executor == "teleport":
+            run = functools.partial(teleport_executor, placer=placer)
+        execution = run(grounding.goal, surroundings.blocks, world, seed, png)
     if execution.goal is not None:
         grounding = dataclasses.replace(grounding, goal=execution.goal)
     t3 = time.perf_counter()

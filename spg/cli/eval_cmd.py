@@ -10,6 +10,7 @@ import typer
 from spg.cli.app import app
 from spg.cli.console import stdout_console
 from spg.cli.options import BACKEND_HELP, RAY_ADDRESS_HELP, WORKERS_HELP, UsageError, parallel_config
+from spg.robot.registry import DEFAULT_ROBOT, ROBOTS, check_robot
 
 
 @app.command("eval")
@@ -42,6 +43,11 @@ def eval_command(
     workers: int | None = typer.Option(None, "--workers", help=WORKERS_HELP),
     backend: str = typer.Option("processes", "--backend", help=BACKEND_HELP),
     ray_address: str | None = typer.Option(None, "--ray-address", help=RAY_ADDRESS_HELP),
+    robot: str = typer.Option(
+        DEFAULT_ROBOT,
+        "--robot",
+        help=f"What places the blocks in physics: {', '.join(ROBOTS)} (panda: scenes laid out within its reach).",
+    ),
 ) -> None:
     """Execute the test tasks with the learned library and score them against the paper's programs."""
     from spg.eval.evaluate import evaluate
@@ -79,6 +85,7 @@ def eval_command(
             neural_execution=neural_execution,
             perception=perception,
             grounding_dir=grounding_dir,
+            robot=check_robot(robot),
         ),
         progress=not as_json,
         parallel=parallel_config(workers, backend, ray_address),

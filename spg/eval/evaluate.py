@@ -49,6 +49,7 @@ from spg.perception.grounding_train import CHECKPOINT_FILE, load_grounder
 from spg.perception.selector import GroundedSelector
 from spg.plan.interfaces import HeadMover
 from spg.plan.parts import HEAD_MOVERS, PartsContext
+from spg.robot.registry import make_robot, robot_region
 from spg.sketch import SketchError, parse_instruction
 from spg.world.episode import EpisodeResult, layout_for, run_episode, run_lattice_episode
 from spg.world.tabletop import TabletopEnv
@@ -129,7 +130,12 @@ def run_task(
     world = config.world
     try:
         layout = layout_for(
-            gold, parse_call(gold_call, gold), task.rng("layout"), world, config.n_distractors
+            gold,
+            parse_call(gold_call, gold),
+            task.rng("layout"),
+            world,
+            config.n_distractors,
+            region=robot_region(config.robot) if config.physics else None,
         )
     except (SpgError, ValueError) as err:
         return _record(
@@ -310,7 +316,7 @@ def _open_env(config: EvalConfig) -> TabletopEnv | None:
     """A TabletopEnv reused by every physics episode, or None when physics is off/unavailable."""
     if not config.physics or not physics_available():
         return None
-    return TabletopEnv(config.world)
+    return TabletopEnv(config.world, placer=make_robot(config.robot).placer)
 
 
 @dataclass(frozen=True)

@@ -25,6 +25,7 @@ from spg.goal.planner import plan_to_goal
 from spg.goal.types import Goal, GoalConfig, Slot
 from spg.lang import ConceptDef
 from spg.world.config import WorldConfig
+from spg.world.placer import Placer
 from spg.world.tabletop import TabletopEnv
 
 
@@ -52,15 +53,17 @@ def goal_executor(
     png: Path | None = None,
     anchored: bool = False,
     keep_still: Sequence[int] = (),
+    placer: Placer | None = None,
 ) -> Execution:
     """Plan from the scene as it is, execute every move in PyBullet; the Execution carries the goal
     as built (its start where the structure stands, its slots' blocks) and the plan in words.
 
-    Raises CannotBeDoneError (exit 4) before anything moves when no plan exists.
+    Raises CannotBeDoneError (exit 4) before anything moves when no plan exists. `placer` moves
+    the blocks (default: teleporting; spg.robot's arm picks and places each move).
     """
     config = GoalConfig(world=world, seed=seed)
     plan = plan_to_goal(blocks, plan_goal(agent_goal, anchored, keep_still), config)
-    with TabletopEnv(world) as env:
+    with TabletopEnv(world, placer=placer) as env:
         initial = env.reset(seed=seed, blocks=blocks)
         report = execute_plan(env, plan, config)
         if png is not None:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from typing import Callable, Sequence
 
 import numpy as np
 
@@ -36,14 +36,34 @@ def choose_start(rng: np.random.Generator, config: WorldConfig, footprint: Seque
     return (float(np.clip(x, lo_x, hi_x)), float(np.clip(y, lo_y, hi_y)), config.block_z)
 
 
+def choose_start_within(
+    rng: np.random.Generator,
+    config: WorldConfig,
+    footprint: Sequence[Cell],
+    region: Callable[[float, float], bool] | None,
+    tries: int = 2000,
+) -> Vec3:
+    """choose_start, redrawn until every cell of the footprint lies where `region(x, y)` holds (m)."""
+    e = config.edge
+    for _ in range(tries):
+        start = choose_start(rng, config, footprint)
+        if region is None or all(region(start[0] + c[0] * e, start[1] + c[1] * e) for c in footprint):
+            return start
+    raise SceneError("the structure does not fit in the region the robot reaches")
+
+
 def scatter_blocks(
     rng: np.random.Generator,
     config: WorldConfig,
     kinds: Sequence[tuple[str, str]],
     keep_out: Sequence[Vec3],
     first_id: int = 0,
+    where: Callable[[float, float], bool] | None = None,
 ) -> tuple[BlockSpec, ...]:
-    """Lay blocks of the given (color, shape) kinds at random free table positions."""
+    """Lay blocks of the given (color, shape) kinds at random free table positions.
+
+    `where(x, y)`, if given, says which positions (m) are allowed (e.g. those a robot arm reaches).
+    """
     e = config.edge
     min_gap = 1.6 * e
     taken: list[tuple[float, float]] = [(p[0], p[1]) for p in keep_out]
@@ -55,6 +75,7 @@ def scatter_blocks(
             x, y = float(rng.uniform(-hx, hx)), float(rng.uniform(-hy, hy))
             ok = all((x - a) ** 2 + (y - b) ** 2 >= keep_gap**2 for a, b in taken[: len(keep_out)])
             ok = ok and all((x - a) ** 2 + (y - b) ** 2 >= min_gap**2 for a, b in taken[len(keep_out) :])
+            ok = ok and (where is None or where(x, y))
             if ok:
                 break
         else:
