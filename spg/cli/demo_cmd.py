@@ -26,6 +26,7 @@ def demo(
     """Generate data, learn the curriculum (I and II), evaluate (I, II, III), write runs/<time>/report.html."""
     import dataclasses
 
+    from spg.baselines.demo import demo_baselines
     from spg.eval.main_job import DemoConfig, new_run_dir, run_main_job
     from spg.eval.mcts_variants import VariantsConfig, mcts_variants_section
 
@@ -37,7 +38,7 @@ def demo(
         status = f"[green]ok[/] {rec.score:.3f}" if rec.ok else f"[red]failed[/] {rec.message}"
         out.print(f"  {i:2d}/{n} {rec.learned_as:22s} {status} {rec.seconds:5.2f} s")
 
-    cfg = DemoConfig(seed=seed, images=images)
+    cfg = DemoConfig(seed=seed, images=images, baselines=demo_baselines)
     if mcts_variants:
         section = mcts_variants_section(VariantsConfig(seed=seed), cfg.neural_dir, analytic=not cfg.neural)
         cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, section))

@@ -32,6 +32,12 @@ def eval_command(
         None, "--per-size", help="Scenes per size (default I/II: 2, III: 1)."
     ),
     seed: int = typer.Option(0, "--seed"),
+    baseline: Path | None = typer.Option(
+        None, "--baseline", help="A model from `spg baseline train`: measured SD / SD+G rows beside ours."
+    ),
+    baseline_ii: Path | None = typer.Option(
+        None, "--baseline-ii", help="Baseline trained on Dataset II (default: --baseline for every dataset)."
+    ),
     as_json: bool = typer.Option(False, "--json"),
 ) -> None:
     """Execute the test tasks with the learned library and score them against the paper's programs."""
@@ -60,6 +66,8 @@ def eval_command(
         ),
         progress=not as_json,
     )
+    if baseline is not None:
+        report = _with_baselines(report, wanted, baseline, baseline_ii, physics, per_size, seed)
     if as_json:
         print(json.dumps({"report": report.to_json(), "tables": tables_json(report)}))
         return
@@ -68,6 +76,25 @@ def eval_command(
         out.print(rich_table(t))
     for note in report.notes:
         out.print(f"[dim]note: {note}[/]")
+    for b in report.baselines:
+        out.print(f"[dim]note: {b.model} (measured): {b.description}[/]")
     out.print(
         f"{len(report.tasks)} tasks in {report.seconds:.1f} s ({'physics' if report.physics_used else 'lattice'})"
     )
+
+
+def _with_baselines(report, wanted, baseline: Path, baseline_ii: Path | None, physics, per_size, seed):
+    """The report with measured baseline rows (models loaded through the kinds registry)."""
+    import dataclasses
+
+    from spg.baselines.evaluate import baseline_notes, evaluate_baseline
+    from spg.baselines.registry import KINDS
+    from spg.eval.results import EvalConfig
+
+    model = KINDS["neural"].load(baseline)
+    models = {d: model for d in wanted}
+    if baseline_ii is not None and "II" in wanted:
+        models["II"] = KINDS["neural"].load(baseline_ii)
+    rows = evaluate_baseline(models, wanted, EvalConfig(physics=physics, per_size=per_size, seed=seed))
+    notes = (*report.notes, *baseline_notes(rows, models))
+    return dataclasses.replace(report, baselines=rows, notes=notes)

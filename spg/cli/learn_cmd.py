@@ -15,10 +15,36 @@ from spg.cli.console import stderr_console, stdout_console
 from spg.cli.options import UsageError, plan_config
 
 
-def _learn_config(search: str, expansions: int, threshold: float, analytic: bool, neural_dir: Path | None):
+def _learn_config(
+    search: str,
+    expansions: int,
+    threshold: float,
+    analytic: bool,
+    neural_dir: Path | None,
+    proposer: str = "symbolic",
+    llm_url: str | None = None,
+    llm_model: str | None = None,
+):
+    from spg.generalize.registry import ProposerOptions, make_proposer
     from spg.library.learner import LearnConfig
+    from spg.llm.client import LLMConfig
 
-    return LearnConfig(plan=plan_config(search, expansions, analytic, neural_dir), threshold=threshold)
+    err = stderr_console()
+    llm = LLMConfig(llm_url, llm_model or "") if llm_url else None
+    chosen = make_proposer(proposer, ProposerOptions(llm, log=lambda m: err.print(f"[yellow]{m}[/]")))
+    return LearnConfig(
+        plan=plan_config(search, expansions, analytic, neural_dir), threshold=threshold, proposer=chosen
+    )
+
+
+def _proposer_option():
+    from spg.generalize.registry import PROPOSERS
+
+    return typer.Option("symbolic", "--proposer", help="Generalize with: " + " | ".join(PROPOSERS))
+
+
+LLM_URL = typer.Option(None, "--llm-url", help="OpenAI-compatible base URL (key: $SPG_LLM_API_KEY).")
+LLM_MODEL = typer.Option(None, "--llm-model", help="Model name for --llm-url.")
 
 
 @app.command("learn")
@@ -39,13 +65,16 @@ def learn(
         None, "--neural-dir", help="Checkpoints (default .spg/neural; trained if missing)."
     ),
     as_json: bool = typer.Option(False, "--json", help="Machine-readable result on stdout."),
+    proposer: str = _proposer_option(),
+    llm_url: str | None = LLM_URL,
+    llm_model: str | None = LLM_MODEL,
 ) -> None:
     """Learn the concept named by the demonstrations' instructions and store it in the library."""
     from spg.demos.schema import load_demonstration
     from spg.library import load_library, save_library
     from spg.library.learner import find_demo_files, learn_concept
 
-    config = _learn_config(search, expansions, threshold, analytic, neural_dir)
+    config = _learn_config(search, expansions, threshold, analytic, neural_dir, proposer, llm_url, llm_model)
     files = find_demo_files(dirs)
     demos = [load_demonstration(f) for f in files]
     lib = load_library(library, missing_ok=True)
@@ -104,6 +133,9 @@ def curriculum(
     ),
     resume: bool = typer.Option(False, "--resume", help="Keep concepts already in the library."),
     as_json: bool = typer.Option(False, "--json"),
+    proposer: str = _proposer_option(),
+    llm_url: str | None = LLM_URL,
+    llm_model: str | None = LLM_MODEL,
 ) -> None:
     """Learn the 15 concepts in curriculum order, from primitives only, each reusing the ones before."""
     from spg.library.curriculum import CurriculumConfig, run_curriculum
@@ -116,7 +148,10 @@ def curriculum(
             f"{data / ds}: no such dataset folder (create it with `spg demos datasets --out {data}`)"
         )
     cfg = CurriculumConfig(
-        learn=_learn_config(search, expansions, threshold, analytic, neural_dir), resume=resume
+        learn=_learn_config(
+            search, expansions, threshold, analytic, neural_dir, proposer, llm_url, llm_model
+        ),
+        resume=resume,
     )
     out = stdout_console() if not as_json else stderr_console()
     with Progress(

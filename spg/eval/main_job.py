@@ -10,7 +10,7 @@ from typing import Callable
 
 from spg.concepts import CURRICULUM
 from spg.eval.report import ExtraSection, write_report
-from spg.eval.results import EvalConfig
+from spg.eval.results import EvalConfig, MeasuredBaseline
 from spg.library.curriculum import ConceptRecord, CurriculumConfig, CurriculumReport, run_curriculum
 from spg.library.store import load_library
 
@@ -29,6 +29,8 @@ class DemoConfig:
     neural: bool = True
     neural_dir: Path | None = None
     extra_sections: tuple[Callable[[Path, Log], ExtraSection | None], ...] = ()
+    # measured baseline rows for Tables 1-4 (and report notes), from the run folder's data
+    baselines: Callable[[Path, Log], tuple[tuple[MeasuredBaseline, ...], tuple[str, ...]]] | None = None
 
 
 def new_run_dir(root: Path = Path("runs")) -> Path:
@@ -83,6 +85,13 @@ def run_main_job(
     log("evaluating on the test tasks of Datasets I, II, III")
     report = evaluate(libs, ("I", "II", "III"), EvalConfig(physics=config.physics_eval, fast_path=False))
     timings["evaluation (I, II, III), s"] = time.perf_counter() - t
+    if config.baselines is not None:
+        import dataclasses
+
+        t = time.perf_counter()
+        rows, notes = config.baselines(run_dir, log)
+        report = dataclasses.replace(report, baselines=rows, notes=(*report.notes, *notes))
+        timings["baselines SD, SD+G (train small models, evaluate), s"] = time.perf_counter() - t
     if config.neural:
         t = time.perf_counter()
         log("evaluating again, the learned programs executing with the neural move_head")

@@ -127,6 +127,49 @@ class GroupSummary:
 
 
 @dataclass(frozen=True)
+class MeasuredBaseline:
+    """A baseline measured on the same tasks: its per-dataset/kind summaries and how it was made.
+
+    `accuracy_label` says what its accuracy column holds (a baseline without a program cannot
+    have program accuracy); `training` maps dataset -> the model's training record (data size,
+    seconds ...); `execution` is 'physics' or 'lattice'.
+    """
+
+    model: str
+    description: str
+    summaries: tuple[GroupSummary, ...]
+    tasks: tuple[TaskRecord, ...]
+    accuracies: tuple[ConceptAccuracy, ...]
+    accuracy_label: str
+    training: dict[str, dict[str, object]]
+    seconds: float
+    execution: str
+
+    def summary(self, dataset: str, kind: str) -> GroupSummary | None:
+        """The summary of one dataset and kind, if evaluated."""
+        return next((s for s in self.summaries if s.dataset == dataset and s.kind == kind), None)
+
+    def relative_decrease(self, kind: str) -> float | None:
+        """R.D.% of IoU from Dataset I to Dataset III for one kind, if both were evaluated."""
+        a, b = self.summary("I", kind), self.summary("III", kind)
+        if a is None or b is None or a.iou.n == 0 or b.iou.n == 0:
+            return None
+        return relative_decrease(a.iou.mean, b.iou.mean)
+
+    def summaries_json(self) -> list[dict[str, object]]:
+        """Its summaries shaped like EvalReport.summaries, each tagged with the model and 'measured'."""
+        return [
+            {
+                **s.to_json(),
+                "model": self.model,
+                "source": "measured",
+                "accuracy_meaning": self.accuracy_label,
+            }
+            for s in self.summaries
+        ]
+
+
+@dataclass(frozen=True)
 class EvalReport:
     """Everything an evaluation measured."""
 
@@ -138,6 +181,7 @@ class EvalReport:
     physics_used: bool
     seconds: float
     notes: tuple[str, ...] = ()
+    baselines: tuple[MeasuredBaseline, ...] = ()
 
     def summary(self, dataset: str, kind: str) -> GroupSummary | None:
         """The summary of one dataset and kind, if evaluated."""
@@ -165,6 +209,19 @@ class EvalReport:
             },
             "accuracies": [a.to_json() for a in self.accuracies],
             "tasks": [t.to_json() for t in self.tasks],
+            "baselines": [row for b in self.baselines for row in b.summaries_json()],
+            "baseline_runs": [
+                {
+                    "model": b.model,
+                    "description": b.description,
+                    "source": "measured",
+                    "execution": b.execution,
+                    "seconds": b.seconds,
+                    "accuracy_meaning": b.accuracy_label,
+                    "training": b.training,
+                }
+                for b in self.baselines
+            ],
         }
 
 

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from rich.table import Table as RichTable
 
 from spg.eval import paper_numbers as paper
-from spg.eval.results import EvalReport, GroupSummary
+from spg.eval.results import EvalReport, GroupSummary, MeasuredBaseline
 
 MEASURED = "SPG (ours, measured)"
 NA = "NA"
@@ -106,19 +106,38 @@ def _measured(cells: list[str], values: list[float | None]) -> Row:
     return Row(MEASURED, tuple(cells), tuple(values), "measured")
 
 
+def _baselines(report: EvalReport | None) -> tuple[MeasuredBaseline, ...]:
+    """The baselines measured in the same run (none without a report)."""
+    return report.baselines if report is not None else ()
+
+
+def _baseline_row(b: MeasuredBaseline, cells: list[str], values: list[float | None]) -> Row:
+    """A measured baseline's row."""
+    return Row(f"{b.model} (measured)", tuple(cells), tuple(values), "measured")
+
+
+def _t1_values(src: EvalReport | MeasuredBaseline | None) -> list[float | None]:
+    """Table 1's numbers of one source: accuracy simple, complex."""
+    return [_acc(src.summary("I", k)) if src else None for k in ("simple", "complex")]
+
+
 def table1(report: EvalReport | None) -> PaperTable:
     """Table 1: program accuracy (Dataset I), simple and complex."""
     s, c = (report.summary("I", "simple"), report.summary("I", "complex")) if report else (None, None)
     rows = [_measured([_f(_acc(s)), _f(_acc(c))], [_acc(s), _acc(c)])]
+    for b in _baselines(report):
+        v = _t1_values(b)
+        rows.append(_baseline_row(b, [_f(x) for x in v], v))
     rows += [_reported(m, v, ("n", "n")) for m, v in paper.PROGRAM_ACCURACY.items()]
     rows += [Row(m, (NA, NA), (None, None), "reported") for m in paper.PROGRAM_ACCURACY_NOT_APPLICABLE]
+    note = "Measured: a concept counts as correct when it builds the gold structure at every size 1..10."
+    if _baselines(report):
+        note += (
+            " Measured baselines have no program: their cells hold structure accuracy (the predicted "
+            "structure equals the gold one block for block at every size 1..10)."
+        )
     return PaperTable(
-        "table1",
-        "Table 1: Program Accuracy (Dataset I)",
-        (),
-        ("Simple", "Complex"),
-        tuple(rows),
-        "Measured: a concept counts as correct when it builds the gold structure at every size 1..10.",
+        "table1", "Table 1: Program Accuracy (Dataset I)", (), ("Simple", "Complex"), tuple(rows), note
     )
 
 
@@ -128,6 +147,10 @@ def table2(report: EvalReport | None) -> PaperTable:
     nums = [*_iou(s), *_mse(s), *_iou(c), *_mse(c)]
     cells = [_pm(nums[0], nums[1]), _pm(nums[2], nums[3]), _pm(nums[4], nums[5]), _pm(nums[6], nums[7])]
     rows = [_measured(cells, nums)]
+    for bl in _baselines(report):
+        bs, bc = bl.summary("I", "simple"), bl.summary("I", "complex")
+        bn = [*_iou(bs), *_mse(bs), *_iou(bc), *_mse(bc)]
+        rows.append(_baseline_row(bl, [_pm(bn[i], bn[i + 1]) for i in range(0, 8, 2)], bn))
     rows += [_reported(m, a + b, ("pm",) * 4) for m, (a, b) in paper.IN_DISTRIBUTION.items()]
     return PaperTable(
         "table2",
@@ -138,14 +161,30 @@ def table2(report: EvalReport | None) -> PaperTable:
     )
 
 
-def table3(report: EvalReport | None) -> PaperTable:
-    """Table 3: OOD (Dataset III) IoU, R.D.% from Table 2, MSE."""
+def _t3_values(src: EvalReport | MeasuredBaseline | None) -> list[float | None]:
+    """Table 3's numbers of one source: IoU, R.D.%, MSE for simple then complex."""
     vals: list[float | None] = []
     for kind in ("simple", "complex"):
-        s = report.summary("III", kind) if report else None
-        rd = report.relative_decrease(kind) if report else None
+        s = src.summary("III", kind) if src else None
+        rd = src.relative_decrease(kind) if src else None
         vals += [_iou(s)[0], rd, _mse(s)[0]]
-    rows = [_measured([_f(v) for v in vals], vals)]
+    return vals
+
+
+def _t4_values(src: EvalReport | MeasuredBaseline | None) -> list[float | None]:
+    """Table 4's numbers of one source: accuracy, IoU, MSE for simple then complex."""
+    vals: list[float | None] = []
+    for kind in ("simple", "complex"):
+        s = src.summary("II", kind) if src else None
+        vals += [_acc(s), _iou(s)[0], _mse(s)[0]]
+    return vals
+
+
+def table3(report: EvalReport | None) -> PaperTable:
+    """Table 3: OOD (Dataset III) IoU, R.D.% from Table 2, MSE."""
+    rows = [_measured([_f(v) for v in _t3_values(report)], _t3_values(report))]
+    for b in _baselines(report):
+        rows.append(_baseline_row(b, [_f(v) for v in _t3_values(b)], _t3_values(b)))
     rows += [_reported(m, a + b, ("n",) * 6) for m, (a, b) in paper.OUT_OF_DISTRIBUTION.items()]
     return PaperTable(
         "table3",
@@ -159,11 +198,9 @@ def table3(report: EvalReport | None) -> PaperTable:
 
 def table4(report: EvalReport | None) -> PaperTable:
     """Table 4: Dataset II (reversed names): accuracy, IoU, MSE."""
-    vals: list[float | None] = []
-    for kind in ("simple", "complex"):
-        s = report.summary("II", kind) if report else None
-        vals += [_acc(s), _iou(s)[0], _mse(s)[0]]
-    rows = [_measured([_f(v) for v in vals], vals)]
+    rows = [_measured([_f(v) for v in _t4_values(report)], _t4_values(report))]
+    for b in _baselines(report):
+        rows.append(_baseline_row(b, [_f(v) for v in _t4_values(b)], _t4_values(b)))
     rows += [_reported(m, a + b, ("n",) * 6) for m, (a, b) in paper.REVERSED_NAMES.items()]
     return PaperTable(
         "table4",

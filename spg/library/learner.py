@@ -6,7 +6,7 @@ import dataclasses
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Sequence
+from typing import TYPE_CHECKING, Any, Sequence
 
 from spg.core.errors import SpgError
 from spg.demos.types import Demonstration
@@ -14,6 +14,9 @@ from spg.lang.program import program_name
 from spg.library.store import Library, LibraryEntry, Provenance, now_iso
 from spg.plan.api import PlanConfig, PlanResult, plan_demonstration
 from spg.sketch.parser import Sketch, parse_instruction
+
+if TYPE_CHECKING:
+    from spg.generalize.proposer import Proposer
 
 
 class LearningError(SpgError):
@@ -26,6 +29,7 @@ class LearnConfig:
 
     plan: PlanConfig = field(default_factory=PlanConfig)
     threshold: float = 0.9
+    proposer: Proposer | None = None  # None: the symbolic proposer (spg.generalize.registry)
 
 
 @dataclass(frozen=True)
@@ -83,7 +87,7 @@ def attempt_concept(
     macros: Any = None,
 ) -> Attempt:
     """Plan every demonstration over the library (without the concept itself), then generalize."""
-    from spg.generalize import generalize
+    from spg.generalize import SymbolicProposer, generalize
 
     name = program_name(sketches[0].concept)
     others = {k: v for k, v in library.concepts().items() if k != name and name not in v.calls()}
@@ -97,6 +101,7 @@ def attempt_concept(
         [p.plans for p in plans],
         others,
         [s.to_task() for s in sketches],
+        proposer=config.proposer or SymbolicProposer(),
         threshold=config.threshold,
     )
     return Attempt(name, plans, result)

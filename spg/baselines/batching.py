@@ -1,0 +1,54 @@
+"""Examples -> padded tensors for the StructDiffusion-style transformer."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Sequence
+
+import numpy as np
+import torch
+
+from spg.baselines.features import Example, encode_words
+from spg.baselines.model import POSITION_SCALE, TARGET_SCALE
+
+
+@dataclass(frozen=True)
+class Batch:
+    """Padded tensors of several examples (see StructTransformer.forward for the shapes)."""
+
+    words: torch.Tensor
+    colors: torch.Tensor
+    shapes: torch.Tensor
+    positions: torch.Tensor
+    moved: torch.Tensor
+    targets: torch.Tensor  # scaled by TARGET_SCALE, relative to the head's start
+    mask: torch.Tensor
+
+    def repeat(self, k: int) -> Batch:
+        """Every example k times (for drawing k samples at once)."""
+        return Batch(*(x.repeat_interleave(k, dim=0) for x in self.__dict__.values()))
+
+
+def collate(examples: Sequence[Example], vocab: Sequence[str]) -> Batch:
+    """Pad words and objects to the longest example."""
+    b = len(examples)
+    toks = [encode_words(e.instruction, vocab) for e in examples]
+    w = max(len(t) for t in toks)
+    n = max(max(len(e.ids) for e in examples), 1)
+    words = torch.zeros(b, w, dtype=torch.long)
+    colors = torch.zeros(b, n, dtype=torch.long)
+    shapes = torch.zeros(b, n, dtype=torch.long)
+    positions = torch.zeros(b, n, 3)
+    moved = torch.zeros(b, n, dtype=torch.bool)
+    targets = torch.zeros(b, n, 3)
+    mask = torch.zeros(b, n, dtype=torch.bool)
+    for i, (e, t) in enumerate(zip(examples, toks)):
+        k = len(e.ids)
+        words[i, : len(t)] = torch.tensor(t)
+        colors[i, :k] = torch.tensor(e.colors)
+        shapes[i, :k] = torch.tensor(e.shapes)
+        positions[i, :k] = torch.from_numpy(np.asarray(e.positions, dtype=np.float32) / POSITION_SCALE)
+        moved[i, :k] = torch.from_numpy(np.asarray(e.moved, dtype=bool))
+        targets[i, :k] = torch.from_numpy(np.asarray(e.targets, dtype=np.float32) / TARGET_SCALE)
+        mask[i, :k] = True
+    return Batch(words, colors, shapes, positions, moved, targets, mask)

@@ -1,0 +1,80 @@
+"""Registries: baseline kinds (the choices of `spg baseline train --kind`) and evaluated variants.
+
+Kept free of torch: the CLI reads the choices at start-up; a kind's trainer and loader import
+their module (and torch) only when called.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Callable, Sequence
+
+if TYPE_CHECKING:
+    from spg.baselines.checkpoint import NeuralBaseline
+    from spg.baselines.train import TrainConfig
+    from spg.demos.types import Demonstration
+
+Log = Callable[[str], None]
+
+
+@dataclass(frozen=True)
+class BaselineKind:
+    """A trainable baseline: a one-line description, its trainer and its loader."""
+
+    description: str
+    train: Callable[[Sequence[Demonstration], TrainConfig, str, Log, Sequence[str]], NeuralBaseline]
+    load: Callable[[str | Path], NeuralBaseline]
+
+
+def _train_neural(
+    demos: Sequence[Demonstration], config: TrainConfig, kind: str, log: Log, sources: Sequence[str]
+) -> NeuralBaseline:
+    """Train the StructDiffusion-style model (imports torch on first use)."""
+    from spg.baselines.train import train_baseline
+
+    return train_baseline(demos, config, kind, log, sources)
+
+
+def _load_neural(path: str | Path) -> NeuralBaseline:
+    """Load a StructDiffusion-style model file (imports torch on first use)."""
+    from spg.baselines.checkpoint import load_baseline
+
+    return load_baseline(path)
+
+
+KINDS: dict[str, BaselineKind] = {
+    "neural": BaselineKind(
+        "StructDiffusion-style transformer: language + object tokens -> block selection and a DDPM "
+        "over target positions",
+        _train_neural,
+        _load_neural,
+    ),
+}
+
+
+@dataclass(frozen=True)
+class Variant:
+    """How a trained model is used at evaluation.
+
+    grounder: the blocks to move are given (the gold structure's blocks: the paper's perfect
+    object grounder) instead of chosen by the selector; samples: diffusion samples drawn, the
+    most physically plausible kept (analytic support/overlap check; 1 = no rejection).
+    """
+
+    model: str
+    grounder: bool
+    samples: int
+    description: str
+
+
+VARIANTS: dict[str, Variant] = {
+    "SD": Variant("SD", False, 1, "the selector chooses the blocks; one diffusion sample"),
+    "SD+G": Variant(
+        "SD+G",
+        True,
+        4,
+        "perfect grounder (the gold structure's blocks) and 4 diffusion samples, the most plausible "
+        "kept (analytic check: every block on the table or on a block, no overlaps)",
+    ),
+}

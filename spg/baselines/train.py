@@ -1,0 +1,144 @@
+"""Train the neural baseline on learning demonstrations (the same ones SPG learns from)."""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Callable, Sequence
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from spg.baselines.batching import Batch, collate
+from spg.baselines.checkpoint import BaselineError, NeuralBaseline
+from spg.baselines.features import ATTR_COLORS, ATTR_SHAPES, MAX_WORDS, Example, build_vocab, demo_example
+from spg.baselines.model import ModelConfig, Schedule, StructTransformer
+from spg.demos.schema import load_demonstration
+from spg.demos.types import Demonstration
+from spg.library.learner import find_demo_files
+
+Log = Callable[[str], None]
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """How to train: optimiser steps per network, batch size, learning rate, width, depth, seed.
+
+    steps: Adam steps for each of the two networks; batch: examples per step; lr: learning
+    rate; d_model/layers: transformer width and depth; diffusion_steps: DDPM steps; seed: torch
+    and numpy seed.
+    """
+
+    steps: int = 3000
+    batch: int = 16
+    lr: float = 1e-3
+    d_model: int = 64
+    layers: int = 2
+    diffusion_steps: int = 50
+    seed: int = 0
+
+
+SMALL = TrainConfig(steps=300, batch=16, d_model=32, layers=2, diffusion_steps=20)
+
+
+def load_demos(paths: Sequence[Path]) -> tuple[list[Demonstration], list[Path]]:
+    """Every demo.json below the given folders (BaselineError when there is none)."""
+    try:
+        files = find_demo_files(list(paths))
+    except Exception as err:  # LearningError: no such folder / no demo.json
+        raise BaselineError(str(err)) from None
+    demos = [load_demonstration(f, check_images=False) for f in files]
+    usable = [(d, f) for d, f in zip(demos, files) if d.keyframes and d.keyframes[0].objects]
+    if not usable:
+        raise BaselineError(
+            f"{', '.join(map(str, paths))}: no demonstration with object states (images-only "
+            "demonstrations carry no positions to learn from)"
+        )
+    return [d for d, _ in usable], [f for _, f in usable]
+
+
+def _batches(examples: Sequence[Example], size: int, rng: np.random.Generator) -> list[int]:
+    """Indices of one random batch."""
+    return [int(i) for i in rng.integers(len(examples), size=size)]
+
+
+def _select_loss(model: StructTransformer, b: Batch) -> torch.Tensor:
+    """Binary cross-entropy of the block selection over real objects."""
+    zeros_t = torch.zeros(b.words.shape[0], dtype=torch.long)
+    logits = model(b.words, b.colors, b.shapes, b.positions, b.mask & False, b.targets * 0, zeros_t, b.mask)
+    return F.binary_cross_entropy_with_logits(logits[b.mask], b.moved[b.mask].float())
+
+
+def _denoise_loss(model: StructTransformer, b: Batch, ab: torch.Tensor, gen: torch.Generator) -> torch.Tensor:
+    """DDPM epsilon loss over the selected (moved) blocks at random diffusion steps."""
+    t = torch.randint(len(ab), (b.words.shape[0],), generator=gen)
+    eps = torch.randn(b.targets.shape, generator=gen)
+    a = ab[t][:, None, None]
+    noisy = a.sqrt() * b.targets + (1 - a).sqrt() * eps
+    pred = model(b.words, b.colors, b.shapes, b.positions, b.moved, noisy, t, b.mask)
+    sel = b.moved & b.mask
+    return F.mse_loss(pred[sel], eps[sel])
+
+
+def train_baseline(
+    demos: Sequence[Demonstration],
+    config: TrainConfig = TrainConfig(),
+    kind: str = "neural",
+    log: Log = lambda m: None,
+    sources: Sequence[str] = (),
+) -> NeuralBaseline:
+    """Train the selector and the diffusion model; the result carries its training record."""
+    torch.set_num_threads(1)
+    torch.manual_seed(config.seed)
+    rng = np.random.default_rng(config.seed)
+    gen = torch.Generator().manual_seed(config.seed)
+    t0 = time.perf_counter()
+    examples = [demo_example(d) for d in demos]
+    examples = [e for e in examples if e.moved.any()]
+    if not examples:
+        raise BaselineError("no demonstration moves any block: nothing to learn")
+    vocab = build_vocab(e.instruction for e in examples)
+    base = ModelConfig(
+        len(vocab),
+        len(ATTR_COLORS),
+        len(ATTR_SHAPES),
+        d_model=config.d_model,
+        layers=config.layers,
+        max_words=MAX_WORDS,
+    )
+    selector = StructTransformer(dataclasses.replace(base, head="select"))
+    denoiser = StructTransformer(base)
+    ab = Schedule(config.diffusion_steps).alphas_bar()
+    losses: dict[str, float] = {}
+    for name, model in (("select", selector), ("denoise", denoiser)):
+        opt = torch.optim.Adam(model.parameters(), lr=config.lr)
+        sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, max(config.steps, 1))
+        model.train()
+        running = 0.0
+        for step in range(config.steps):
+            b = collate([examples[i] for i in _batches(examples, config.batch, rng)], vocab)
+            loss = _select_loss(model, b) if name == "select" else _denoise_loss(model, b, ab, gen)
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            sched.step()
+            value = float(loss.detach())
+            running = 0.98 * running + 0.02 * value if step else value
+            if (step + 1) % max(config.steps // 4, 1) == 0:
+                log(f"{name}: step {step + 1}/{config.steps}, loss {running:.4f}")
+        model.eval()
+        losses[name] = running
+    seconds = time.perf_counter() - t0
+    training = {
+        "demonstrations": len(demos),
+        "examples": len(examples),
+        "examples_seen": 2 * config.steps * config.batch,
+        "seconds": round(seconds, 2),
+        "final_loss": losses,
+        "config": asdict(config),
+        "sources": [str(s) for s in sources][:200],
+    }
+    return NeuralBaseline(kind, vocab, selector, denoiser, config.diffusion_steps, training)

@@ -1,0 +1,46 @@
+"""`spg baseline train`: train a baseline (the paper's purely neural StructDiffusion rows)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+from spg.baselines.registry import KINDS
+from spg.cli.console import stderr_console, stdout_console
+from spg.cli.options import UsageError
+
+app = typer.Typer(no_args_is_help=True, help="Baselines measured beside SPG (spg eval --baseline).")
+
+
+@app.command("train")
+def train(
+    kind: str = typer.Option("neural", "--kind", help="Baseline kind: " + " | ".join(KINDS)),
+    data: list[Path] = typer.Option(..., "--data", help="Learning demonstrations (e.g. data/I); repeatable."),
+    out: Path = typer.Option(..., "--out", help="Model file to write (atomically), e.g. model.pt."),
+    seed: int = typer.Option(0, "--seed"),
+    steps: int = typer.Option(3000, "--steps", help="Optimiser steps per network."),
+    small: bool = typer.Option(False, "--small", help="A small, fast model (400 steps, width 32)."),
+) -> None:
+    """Train on the same learning demonstrations SPG learns from; print data size and time."""
+    import dataclasses
+
+    from spg.baselines.checkpoint import save_baseline
+    from spg.baselines.train import SMALL, TrainConfig, load_demos
+
+    if kind not in KINDS:
+        raise UsageError(f"--kind: unknown baseline kind {kind!r} (choose {', '.join(KINDS)})")
+    if steps < 1:
+        raise UsageError("--steps must be at least 1")
+    config = dataclasses.replace(SMALL if small else TrainConfig(steps=steps), seed=seed)
+    demos, files = load_demos(data)
+    err = stderr_console()
+    model = KINDS[kind].train(
+        demos, config, kind, lambda m: err.print(f"[dim]{m}[/]"), [str(f) for f in files]
+    )
+    save_baseline(model, out)
+    t = model.training
+    stdout_console().print(
+        f"trained baseline [bold]{kind}[/] on {t['demonstrations']} demonstrations "
+        f"({t['examples_seen']} examples seen in {2 * config.steps} steps) in {t['seconds']:.1f} s -> {out}"
+    )

@@ -1,0 +1,45 @@
+"""Fixtures: a STUB LLM server (tests/llm/stub_server.py) and exact lattice demonstrations."""
+
+import numpy as np
+import pytest
+
+from spg.concepts import paper_concepts
+from spg.demos.schema import save_demonstration
+from spg.demos.synthetic import lattice_demo
+from spg.demos.types import TaskSpec
+from tests.llm.stub_server import StubLLM
+
+
+@pytest.fixture
+def stub_llm():
+    with StubLLM() as stub:
+        yield stub
+
+
+@pytest.fixture(scope="session")
+def tower_demos(tmp_path_factory):
+    """Three exact tower demonstrations (sizes 3, 4, 5) written as demo.json files."""
+    root = tmp_path_factory.mktemp("tower")
+    gt = paper_concepts()
+    for n in (3, 4, 5):
+        rng = np.random.default_rng([5, n])
+        demo = lattice_demo(gt, TaskSpec("tower", (n,), "red", "cube"), rng, program="tower")
+        save_demonstration(demo, root / f"tower_{n}" / "demo.json")
+    return root
+
+
+@pytest.fixture
+def spg_cli():
+    """The real `spg` entry point in a subprocess (it reaches the stub over 127.0.0.1)."""
+    import subprocess
+    import sys
+
+    def call(*args):
+        return subprocess.run(
+            [sys.executable, "-c", "from spg.cli.main import run; run()", *map(str, args)],
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
+
+    return call
