@@ -8,7 +8,7 @@ import time
 from pathlib import Path
 
 HERE = Path(__file__).parent
-BENCHES = ["bench_plan.py", "bench_curriculum.py", "bench_eval.py", "bench_neural.py"]
+BENCHES = ["bench_plan.py", "bench_curriculum.py", "bench_eval.py", "bench_neural.py", "bench_baseline.py"]
 
 
 def main() -> None:

@@ -9,7 +9,7 @@ import numpy as np
 import torch
 
 from spg.baselines.features import Example, encode_words
-from spg.baselines.model import POSITION_SCALE, TARGET_SCALE
+from spg.baselines.model import MAX_RANK, POSITION_SCALE, TARGET_SCALE
 
 
 @dataclass(frozen=True)
@@ -23,6 +23,7 @@ class Batch:
     moved: torch.Tensor
     targets: torch.Tensor  # scaled by TARGET_SCALE, relative to the head's start
     mask: torch.Tensor
+    rank: torch.Tensor  # (B, N) order of each moved block among the moved ones (scene order), else 0
 
     def repeat(self, k: int) -> Batch:
         """Every example k times (for drawing k samples at once)."""
@@ -42,6 +43,7 @@ def collate(examples: Sequence[Example], vocab: Sequence[str]) -> Batch:
     moved = torch.zeros(b, n, dtype=torch.bool)
     targets = torch.zeros(b, n, 3)
     mask = torch.zeros(b, n, dtype=torch.bool)
+    rank = torch.zeros(b, n, dtype=torch.long)
     for i, (e, t) in enumerate(zip(examples, toks)):
         k = len(e.ids)
         words[i, : len(t)] = torch.tensor(t)
@@ -51,4 +53,8 @@ def collate(examples: Sequence[Example], vocab: Sequence[str]) -> Batch:
         moved[i, :k] = torch.from_numpy(np.asarray(e.moved, dtype=bool))
         targets[i, :k] = torch.from_numpy(np.asarray(e.targets, dtype=np.float32) / TARGET_SCALE)
         mask[i, :k] = True
-    return Batch(words, colors, shapes, positions, moved, targets, mask)
+        order = np.cumsum(np.asarray(e.moved, dtype=np.int64)) - 1
+        rank[i, :k] = torch.from_numpy(
+            np.where(np.asarray(e.moved, dtype=bool), order, 0).clip(0, MAX_RANK - 1)
+        )
+    return Batch(words, colors, shapes, positions, moved, targets, mask, rank)

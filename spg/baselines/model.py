@@ -9,7 +9,8 @@ diffusion model, Liu et al. 2023):
   (DDPM, epsilon prediction); the time step is one more token.
 
 Tokens: every word of the instruction (learned embedding + position), the time step, and every
-object (colour + shape embeddings, its position, whether it is selected, its noisy target).
+object (colour + shape embeddings, its position, whether it is selected, its order among the
+selected blocks -- the order filter() takes them in --, its noisy target).
 Positions are in block edges relative to the head's start, divided by ``POSITION_SCALE``;
 targets divided by ``TARGET_SCALE`` so the diffusion works on numbers of order one.
 """
@@ -24,6 +25,7 @@ import torch.nn as nn
 
 POSITION_SCALE = 10.0  # edges
 TARGET_SCALE = 4.0  # edges
+MAX_RANK = 128  # moved blocks told apart by their order in the scene (the order filter() takes them)
 HEADS: tuple[str, ...] = ("select", "denoise")
 
 
@@ -70,6 +72,7 @@ class StructTransformer(nn.Module):
         self.shape = nn.Embedding(config.n_shapes, d)
         self.position = nn.Linear(3, d)
         self.selected = nn.Embedding(2, d)
+        self.rank = nn.Embedding(MAX_RANK, d)
         self.noisy = nn.Linear(3, d)
         self.time = nn.Sequential(nn.Linear(d, d), nn.SiLU(), nn.Linear(d, d))
         layer = nn.TransformerEncoderLayer(
@@ -88,12 +91,14 @@ class StructTransformer(nn.Module):
         noisy: torch.Tensor,
         t: torch.Tensor,
         object_mask: torch.Tensor,
+        rank: torch.Tensor | None = None,
     ) -> torch.Tensor:
         """Per-object outputs.
 
         words (B, W) word ids (0 = padding); colors, shapes (B, N) attribute ids; positions (B, N, 3)
         scaled positions; selected (B, N) 0/1; noisy (B, N, 3) scaled noisy targets (ignored where
-        not selected); t (B,) diffusion steps; object_mask (B, N) True for real objects.
+        not selected); t (B,) diffusion steps; object_mask (B, N) True for real objects; rank (B, N)
+        each selected block's order among the selected ones (None: all 0).
         Returns (B, N) logits (select) or (B, N, 3) predicted noise (denoise).
         """
         b, w = words.shape
@@ -107,6 +112,7 @@ class StructTransformer(nn.Module):
             + self.position(positions)
             + self.selected(sel)
             + self.noisy(noisy) * sel[..., None].float()
+            + self.rank(rank if rank is not None else torch.zeros_like(sel)) * sel[..., None].float()
             + self.kind.weight[2]
         )
         tokens = torch.cat([word_tok, time_tok, obj_tok], dim=1)

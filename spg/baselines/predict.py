@@ -71,7 +71,7 @@ def sample_targets(
     with torch.no_grad():
         for t in reversed(range(model.diffusion_steps)):
             tt = torch.full((k,), t, dtype=torch.long)
-            eps = model.denoiser(b.words, b.colors, b.shapes, b.positions, b.moved, x, tt, b.mask)
+            eps = model.denoiser(b.words, b.colors, b.shapes, b.positions, b.moved, x, tt, b.mask, b.rank)
             a, beta = ab[t], betas[t]
             a_prev = ab[t - 1] if t > 0 else torch.tensor(1.0)
             x0 = ((x - (1 - a).sqrt() * eps) / a.sqrt()).clamp(-6.0, 6.0)

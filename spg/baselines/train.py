@@ -78,7 +78,7 @@ def _denoise_loss(model: StructTransformer, b: Batch, ab: torch.Tensor, gen: tor
     eps = torch.randn(b.targets.shape, generator=gen)
     a = ab[t][:, None, None]
     noisy = a.sqrt() * b.targets + (1 - a).sqrt() * eps
-    pred = model(b.words, b.colors, b.shapes, b.positions, b.moved, noisy, t, b.mask)
+    pred = model(b.words, b.colors, b.shapes, b.positions, b.moved, noisy, t, b.mask, b.rank)
     sel = b.moved & b.mask
     return F.mse_loss(pred[sel], eps[sel])
 
