@@ -61,7 +61,7 @@ def main() -> None:
         models,
         ("I", "II", "III"),
         EvalConfig(physics=not args.lattice, per_size=args.per_size),
-        BaselineEvalConfig(),
+        BaselineEvalConfig(early_exit=False),
     )
     console.print(f"evaluation ({rows[0].execution}): {time.perf_counter() - t0:.1f} s")
     out = Table(title="Neural baseline, measured beside the paper's rows")

@@ -49,7 +49,9 @@ class BaselineEvalConfig:
     variants: tuple[str, ...] = tuple(VARIANTS)
     accuracy_seeds: tuple[int, ...] = (0, 1)
     accuracy: bool = True
-    early_exit: bool = False  # stop a concept's structure check at its first failing size
+    early_exit: bool = (
+        True  # stop a concept's structure check at its first failing size (binary verdict exact)
+    )
 
 
 def _relabel(initial: Scene, final: Scene, gold: Scene, edge: float) -> Scene:

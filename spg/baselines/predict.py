@@ -124,6 +124,7 @@ def predict(
     samples: diffusion samples drawn, the most plausible kept (1: no rejection); table_z: z in
     edges relative to the head's start of a block resting on the table; seed: sampling seed.
     """
+    torch.set_num_threads(1)  # tiny matrices: more threads only spin (measured 7x slower on 2 shared cores)
     if grounded is None:
         moved = select(model, example)
     else:

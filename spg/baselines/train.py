@@ -41,7 +41,7 @@ class TrainConfig:
     seed: int = 0
 
 
-SMALL = TrainConfig(steps=300, batch=16, d_model=32, layers=2, diffusion_steps=20)
+SMALL = TrainConfig(steps=200, batch=16, d_model=32, layers=2, diffusion_steps=10)
 
 
 def load_demos(paths: Sequence[Path]) -> tuple[list[Demonstration], list[Path]]:

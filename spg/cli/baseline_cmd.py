@@ -8,7 +8,6 @@ import typer
 
 from spg.baselines.registry import KINDS
 from spg.cli.console import stderr_console, stdout_console
-from spg.cli.options import UsageError
 
 app = typer.Typer(no_args_is_help=True, help="Baselines measured beside SPG (spg eval --baseline).")
 
@@ -19,20 +18,25 @@ def train(
     data: list[Path] = typer.Option(..., "--data", help="Learning demonstrations (e.g. data/I); repeatable."),
     out: Path = typer.Option(..., "--out", help="Model file to write (atomically), e.g. model.pt."),
     seed: int = typer.Option(0, "--seed"),
-    steps: int = typer.Option(3000, "--steps", help="Optimiser steps per network."),
-    small: bool = typer.Option(False, "--small", help="A small, fast model (400 steps, width 32)."),
+    steps: int | None = typer.Option(
+        None, "--steps", help="Optimiser steps per network (default 3000; --small 200)."
+    ),
+    small: bool = typer.Option(
+        False, "--small", help="A small, fast model (200 steps, width 32, 10 diffusion steps)."
+    ),
 ) -> None:
     """Train on the same learning demonstrations SPG learns from; print data size and time."""
     import dataclasses
 
-    from spg.baselines.checkpoint import save_baseline
+    from spg.baselines.checkpoint import BaselineError, save_baseline
     from spg.baselines.train import SMALL, TrainConfig, load_demos
 
     if kind not in KINDS:
-        raise UsageError(f"--kind: unknown baseline kind {kind!r} (choose {', '.join(KINDS)})")
-    if steps < 1:
-        raise UsageError("--steps must be at least 1")
-    config = dataclasses.replace(SMALL if small else TrainConfig(steps=steps), seed=seed)
+        raise BaselineError(f"--kind: unknown baseline kind {kind!r} (choose {', '.join(KINDS)})")
+    if steps is not None and steps < 1:
+        raise BaselineError("--steps must be at least 1")
+    base = SMALL if small else TrainConfig()
+    config = dataclasses.replace(base, seed=seed, steps=steps or base.steps)
     demos, files = load_demos(data)
     err = stderr_console()
     model = KINDS[kind].train(

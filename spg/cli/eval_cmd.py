@@ -54,6 +54,7 @@ def eval_command(
                 "Dataset II uses reversed names: give --library-ii LIB learned with `spg curriculum --dataset II`"
             )
         libs["II"] = load_library(library_ii)
+    models = _baseline_models(wanted, baseline, baseline_ii) if baseline is not None else None
     report = evaluate(
         libs,
         wanted,
@@ -66,8 +67,8 @@ def eval_command(
         ),
         progress=not as_json,
     )
-    if baseline is not None:
-        report = _with_baselines(report, wanted, baseline, baseline_ii, physics, per_size, seed)
+    if models is not None:
+        report = _with_baselines(report, wanted, models, physics, per_size, seed)
     if as_json:
         print(json.dumps({"report": report.to_json(), "tables": tables_json(report)}))
         return
@@ -83,18 +84,24 @@ def eval_command(
     )
 
 
-def _with_baselines(report, wanted, baseline: Path, baseline_ii: Path | None, physics, per_size, seed):
-    """The report with measured baseline rows (models loaded through the kinds registry)."""
-    import dataclasses
-
-    from spg.baselines.evaluate import baseline_notes, evaluate_baseline
+def _baseline_models(wanted, baseline: Path, baseline_ii: Path | None):
+    """dataset -> baseline model (loaded first, so a bad file fails before the evaluation runs)."""
     from spg.baselines.registry import KINDS
-    from spg.eval.results import EvalConfig
 
     model = KINDS["neural"].load(baseline)
     models = {d: model for d in wanted}
     if baseline_ii is not None and "II" in wanted:
         models["II"] = KINDS["neural"].load(baseline_ii)
+    return models
+
+
+def _with_baselines(report, wanted, models, physics, per_size, seed):
+    """The report with measured baseline rows and notes on how they were made."""
+    import dataclasses
+
+    from spg.baselines.evaluate import baseline_notes, evaluate_baseline
+    from spg.eval.results import EvalConfig
+
     rows = evaluate_baseline(models, wanted, EvalConfig(physics=physics, per_size=per_size, seed=seed))
     notes = (*report.notes, *baseline_notes(rows, models))
     return dataclasses.replace(report, baselines=rows, notes=notes)
