@@ -13,6 +13,7 @@ from typing import Any
 import torch
 
 from spg.baselines.model import ModelConfig, StructTransformer
+from spg.baselines.registry import KINDS
 from spg.core.errors import BadInputError
 from spg.core.files import atomic_target
 
@@ -35,6 +36,7 @@ class NeuralBaseline:
     diffusion_steps: int
     training: dict[str, Any]
     path: Path | None = None
+    objective: str = "diffusion"  # "diffusion": denoiser predicts noise; "regression": it predicts targets
 
 
 def save_baseline(model: NeuralBaseline, path: str | Path) -> Path:
@@ -45,6 +47,7 @@ def save_baseline(model: NeuralBaseline, path: str | Path) -> Path:
         "kind": model.kind,
         "vocab": list(model.vocab),
         "diffusion_steps": model.diffusion_steps,
+        "objective": model.objective,
         "selector_config": model.selector.config.to_dict(),
         "denoiser_config": model.denoiser.config.to_dict(),
         "selector": model.selector.state_dict(),
@@ -84,11 +87,14 @@ def load_baseline(path: str | Path) -> NeuralBaseline:
         steps = int(payload["diffusion_steps"])
         kind = str(payload["kind"])
         training = dict(payload.get("training") or {})
+        objective = str(payload.get("objective", "diffusion"))
     except Exception as exc:  # noqa: BLE001 - any mismatch is a bad file
         first = str(exc).splitlines()[0][:200] if str(exc) else ""
         raise BaselineError(
             f"{path}: weights do not fit the baseline ({type(exc).__name__}: {first})"
         ) from None
+    if kind not in KINDS:
+        raise BaselineError(f"{path}: field kind: unknown baseline kind {kind!r} (known: {', '.join(KINDS)})")
     sel.eval()
     den.eval()
-    return NeuralBaseline(kind, vocab, sel, den, steps, training, path)
+    return NeuralBaseline(kind, vocab, sel, den, steps, training, path, objective)

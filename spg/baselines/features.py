@@ -14,6 +14,7 @@ import numpy as np
 from spg.core.types import Scene, Vec3
 from spg.demos.types import Demonstration
 from spg.sketch.parser import normalise_text
+from spg.sketch.words import NUMBER_WORDS, number_value
 from spg.world.config import COLORS, HELD_OUT_COLORS, SHAPES
 
 PAD, UNK = "<pad>", "<unk>"
@@ -24,9 +25,18 @@ MOVE_TOLERANCE = 0.25  # edges: a block that moved further than this is part of 
 
 
 def words(instruction: str) -> list[str]:
-    """The instruction's words, normalised as the sketch parser normalises them."""
-    text = normalise_text(instruction)
-    return [w.strip(".,;:!?()") for w in text.split() if w.strip(".,;:!?()")][:MAX_WORDS]
+    """The instruction's words, normalised as the sketch parser normalises them.
+
+    The tokenizer's only world knowledge: number words are written as digits ("three" -> "3")
+    and underscores split words ("arch_bridge" -> "arch", "bridge").
+    """
+    text = normalise_text(instruction).replace("_", " ")
+    out = []
+    for w in text.split():
+        w = w.strip(".,;:!?()")
+        if w:
+            out.append(str(number_value(w)) if w in NUMBER_WORDS[1:] else w)
+    return out[:MAX_WORDS]
 
 
 def build_vocab(instructions: Iterable[str]) -> tuple[str, ...]:

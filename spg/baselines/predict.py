@@ -64,6 +64,21 @@ def sample_targets(
         example.targets,
     )
     b: Batch = collate([ex], model.vocab).repeat(k)
+    if model.objective == "regression":  # one deterministic answer, k times
+        with torch.no_grad():
+            zero_t = torch.zeros(k, dtype=torch.long)
+            out = model.denoiser(
+                b.words,
+                b.colors,
+                b.shapes,
+                b.positions,
+                b.moved,
+                torch.zeros_like(b.targets),
+                zero_t,
+                b.mask,
+                b.rank,
+            )
+        return out[:, : len(example.ids)].numpy().astype(np.float64) * TARGET_SCALE
     sched = Schedule(model.diffusion_steps)
     ab, betas = sched.alphas_bar(), sched.betas()
     gen = torch.Generator().manual_seed(int(seed) % (2**63))

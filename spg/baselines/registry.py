@@ -36,6 +36,17 @@ def _train_neural(
     return train_baseline(demos, config, kind, log, sources)
 
 
+def _train_regression(
+    demos: Sequence[Demonstration], config: TrainConfig, kind: str, log: Log, sources: Sequence[str]
+) -> NeuralBaseline:
+    """The same transformer regressing the targets directly (no diffusion; one answer per scene)."""
+    import dataclasses
+
+    from spg.baselines.train import train_baseline
+
+    return train_baseline(demos, dataclasses.replace(config, objective="regression"), kind, log, sources)
+
+
 def _load_neural(path: str | Path) -> NeuralBaseline:
     """Load a StructDiffusion-style model file (imports torch on first use)."""
     from spg.baselines.checkpoint import load_baseline
@@ -48,6 +59,12 @@ KINDS: dict[str, BaselineKind] = {
         "StructDiffusion-style transformer: language + object tokens -> block selection and a DDPM "
         "over target positions",
         _train_neural,
+        _load_neural,
+    ),
+    "neural-regression": BaselineKind(
+        "the same transformer regressing target positions directly (for the diffusion-vs-regression "
+        "comparison; SD+G then has one sample, nothing to reject)",
+        _train_regression,
         _load_neural,
     ),
 }

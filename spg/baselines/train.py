@@ -39,8 +39,10 @@ class TrainConfig:
     layers: int = 2
     diffusion_steps: int = 50
     seed: int = 0
+    objective: str = "diffusion"  # "diffusion" (DDPM noise prediction) | "regression" (targets directly)
 
 
+OBJECTIVES: tuple[str, ...] = ("diffusion", "regression")
 SMALL = TrainConfig(steps=200, batch=16, d_model=32, layers=2, diffusion_steps=10)
 
 
@@ -83,6 +85,16 @@ def _denoise_loss(model: StructTransformer, b: Batch, ab: torch.Tensor, gen: tor
     return F.mse_loss(pred[sel], eps[sel])
 
 
+def _regress_loss(model: StructTransformer, b: Batch) -> torch.Tensor:
+    """Direct regression: the moved blocks' targets from clean inputs (no noise, step 0)."""
+    t = torch.zeros(b.words.shape[0], dtype=torch.long)
+    pred = model(
+        b.words, b.colors, b.shapes, b.positions, b.moved, torch.zeros_like(b.targets), t, b.mask, b.rank
+    )
+    sel = b.moved & b.mask
+    return F.mse_loss(pred[sel], b.targets[sel])
+
+
 def train_baseline(
     demos: Sequence[Demonstration],
     config: TrainConfig = TrainConfig(),
@@ -91,6 +103,10 @@ def train_baseline(
     sources: Sequence[str] = (),
 ) -> NeuralBaseline:
     """Train the selector and the diffusion model; the result carries its training record."""
+    if config.objective not in OBJECTIVES:
+        raise BaselineError(
+            f"unknown objective {config.objective!r} (expected one of: {', '.join(OBJECTIVES)})"
+        )
     torch.set_num_threads(1)
     torch.manual_seed(config.seed)
     rng = np.random.default_rng(config.seed)
@@ -120,7 +136,12 @@ def train_baseline(
         running = 0.0
         for step in range(config.steps):
             b = collate([examples[i] for i in _batches(examples, config.batch, rng)], vocab)
-            loss = _select_loss(model, b) if name == "select" else _denoise_loss(model, b, ab, gen)
+            if name == "select":
+                loss = _select_loss(model, b)
+            elif config.objective == "regression":
+                loss = _regress_loss(model, b)
+            else:
+                loss = _denoise_loss(model, b, ab, gen)
             opt.zero_grad()
             loss.backward()
             opt.step()
@@ -141,4 +162,6 @@ def train_baseline(
         "config": asdict(config),
         "sources": [str(s) for s in sources][:200],
     }
-    return NeuralBaseline(kind, vocab, selector, denoiser, config.diffusion_steps, training)
+    return NeuralBaseline(
+        kind, vocab, selector, denoiser, config.diffusion_steps, training, None, config.objective
+    )

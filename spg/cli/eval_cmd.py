@@ -86,12 +86,12 @@ def eval_command(
 
 def _baseline_models(wanted, baseline: Path, baseline_ii: Path | None):
     """dataset -> baseline model (loaded first, so a bad file fails before the evaluation runs)."""
-    from spg.baselines.registry import KINDS
+    from spg.baselines.checkpoint import load_baseline
 
-    model = KINDS["neural"].load(baseline)
+    model = load_baseline(baseline)
     models = {d: model for d in wanted}
     if baseline_ii is not None and "II" in wanted:
-        models["II"] = KINDS["neural"].load(baseline_ii)
+        models["II"] = load_baseline(baseline_ii)
     return models
 
 
