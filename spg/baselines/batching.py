@@ -23,7 +23,7 @@ class Batch:
     moved: torch.Tensor
     targets: torch.Tensor  # scaled by TARGET_SCALE, relative to the head's start
     mask: torch.Tensor
-    rank: torch.Tensor  # (B, N) order of each moved block among the moved ones (scene order), else 0
+    rank: torch.Tensor  # (B, N) each moved block's slot (Example.slots), else 0
 
     def repeat(self, k: int) -> Batch:
         """Every example k times (for drawing k samples at once)."""

@@ -56,7 +56,10 @@ class Example:
     """One scene to rearrange: instruction, objects (attributes, positions), which move and where.
 
     `positions` and `targets` are (n, 3) arrays in edges relative to the head's start; `moved`
-    marks the blocks of the structure; `targets` of unmoved blocks equal their positions.
+    marks the blocks of the structure; `targets` of unmoved blocks equal their positions;
+    `order` (n,) is each moved block's slot 0, 1, ... (training: the order the demonstration
+    placed them in; prediction: scene order, since blocks of one kind are interchangeable), -1
+    for the others.
     """
 
     instruction: str
@@ -66,6 +69,14 @@ class Example:
     positions: np.ndarray
     moved: np.ndarray
     targets: np.ndarray
+    order: np.ndarray | None = None
+
+    def slots(self) -> np.ndarray:
+        """`order`, or scene order of the moved blocks when none was recorded; -1 for unmoved."""
+        if self.order is not None:
+            return self.order
+        ranks = np.cumsum(self.moved.astype(np.int64)) - 1
+        return np.where(self.moved, ranks, -1)
 
 
 def _index(values: Sequence[str], value: str) -> int:
@@ -102,4 +113,17 @@ def demo_example(demo: Demonstration) -> Example:
     by_id = {i: k for k, i in enumerate(scene_arrays(last, demo.start_head, demo.edge)[0])}
     targets = np.array([final[by_id[i]] for i in base.ids]).reshape(-1, 3)
     moved = np.linalg.norm(targets - base.positions, axis=1) > MOVE_TOLERANCE
-    return Example(base.instruction, base.ids, base.colors, base.shapes, base.positions, moved, targets)
+    first = np.full(len(base.ids), len(demo.keyframes), dtype=np.int64)
+    for k, frame in enumerate(demo.keyframes[1:], start=1):
+        ids, pos = scene_arrays(frame, demo.start_head, demo.edge)
+        at = dict(zip(ids, pos))
+        for j, i in enumerate(base.ids):
+            if first[j] == len(demo.keyframes) and np.linalg.norm(at[i] - base.positions[j]) > MOVE_TOLERANCE:
+                first[j] = k
+    order = np.full(len(base.ids), -1, dtype=np.int64)
+    placed = sorted((int(first[j]), j) for j in range(len(base.ids)) if moved[j])
+    for slot, (_, j) in enumerate(placed):
+        order[j] = slot
+    return Example(
+        base.instruction, base.ids, base.colors, base.shapes, base.positions, moved, targets, order
+    )

@@ -9,8 +9,9 @@ diffusion model, Liu et al. 2023):
   (DDPM, epsilon prediction); the time step is one more token.
 
 Tokens: every word of the instruction (learned embedding + position), the time step, and every
-object (colour + shape embeddings, its position, whether it is selected, its order among the
-selected blocks -- the order filter() takes them in --, its noisy target).
+object (colour + shape embeddings, its position, whether it is selected, its slot among the
+selected blocks -- learned from the order the demonstration placed them in; at prediction the
+scene order, blocks of one kind being interchangeable --, its noisy target).
 Positions are in block edges relative to the head's start, divided by ``POSITION_SCALE``;
 targets divided by ``TARGET_SCALE`` so the diffusion works on numbers of order one.
 """
@@ -25,7 +26,7 @@ import torch.nn as nn
 
 POSITION_SCALE = 10.0  # edges
 TARGET_SCALE = 4.0  # edges
-MAX_RANK = 128  # moved blocks told apart by their order in the scene (the order filter() takes them)
+MAX_RANK = 128  # slots of the selected blocks (see features.Example.slots)
 HEADS: tuple[str, ...] = ("select", "denoise")
 
 
@@ -98,7 +99,7 @@ class StructTransformer(nn.Module):
         words (B, W) word ids (0 = padding); colors, shapes (B, N) attribute ids; positions (B, N, 3)
         scaled positions; selected (B, N) 0/1; noisy (B, N, 3) scaled noisy targets (ignored where
         not selected); t (B,) diffusion steps; object_mask (B, N) True for real objects; rank (B, N)
-        each selected block's order among the selected ones (None: all 0).
+        each selected block's slot (None: all 0).
         Returns (B, N) logits (select) or (B, N, 3) predicted noise (denoise).
         """
         b, w = words.shape

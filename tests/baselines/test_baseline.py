@@ -21,6 +21,10 @@ def test_training_example_marks_the_structure_blocks(tiny_data):
     z = np.sort(ex.targets[ex.moved][:, 2])
     assert np.allclose(np.diff(z), 1.0, atol=0.05)  # stacked: one edge apart
     assert np.allclose(ex.targets[~ex.moved], ex.positions[~ex.moved])
+    slots = ex.slots()
+    assert sorted(slots[ex.moved]) == [0, 1, 2] and set(slots[~ex.moved]) == {-1}
+    by_slot = ex.targets[ex.moved][np.argsort(slots[ex.moved])]
+    assert np.all(np.diff(by_slot[:, 2]) > 0.9)  # slots follow the placement order: bottom first
 
 
 def test_training_lowers_the_losses_and_records_its_data(tiny_model):
