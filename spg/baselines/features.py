@@ -113,15 +113,18 @@ def demo_example(demo: Demonstration) -> Example:
     by_id = {i: k for k, i in enumerate(scene_arrays(last, demo.start_head, demo.edge)[0])}
     targets = np.array([final[by_id[i]] for i in base.ids]).reshape(-1, 3)
     moved = np.linalg.norm(targets - base.positions, axis=1) > MOVE_TOLERANCE
-    first = np.full(len(base.ids), len(demo.keyframes), dtype=np.int64)
+    placed_at = np.full(len(base.ids), len(demo.keyframes), dtype=np.int64)
     for k, frame in enumerate(demo.keyframes[1:], start=1):
         ids, pos = scene_arrays(frame, demo.start_head, demo.edge)
         at = dict(zip(ids, pos))
         for j, i in enumerate(base.ids):
-            if first[j] == len(demo.keyframes) and np.linalg.norm(at[i] - base.positions[j]) > MOVE_TOLERANCE:
-                first[j] = k
+            if (
+                placed_at[j] == len(demo.keyframes)
+                and np.linalg.norm(at[i] - base.positions[j]) > MOVE_TOLERANCE
+            ):
+                placed_at[j] = k
     order = np.full(len(base.ids), -1, dtype=np.int64)
-    placed = sorted((int(first[j]), j) for j in range(len(base.ids)) if moved[j])
+    placed = sorted((int(placed_at[j]), j) for j in range(len(base.ids)) if moved[j])
     for slot, (_, j) in enumerate(placed):
         order[j] = slot
     return Example(
