@@ -17,7 +17,7 @@ from __future__ import annotations
 import time
 from collections import defaultdict
 from dataclasses import dataclass
-from typing import Any, Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Mapping, Sequence
 
 import numpy as np
 
@@ -38,6 +38,9 @@ from spg.sketch import instruction_for
 from spg.world.config import COLORS, SHAPES, WorldConfig
 from spg.world.episode import Layout, layout_for, run_episode, run_lattice_episode
 from spg.world.geometry import Camera
+
+if TYPE_CHECKING:
+    from spg.world.tabletop import TabletopEnv
 
 ACCURACY_LABEL = "structure accuracy (sizes 1-10, lattice): the baseline has no program"
 
@@ -138,13 +141,13 @@ def _lattice_final(
 
 
 def _physics_final(
-    env: object, layout: Layout, seed: int, placements: Sequence[tuple[int, tuple[float, float, float]]]
+    env: TabletopEnv, layout: Layout, seed: int, placements: Sequence[tuple[int, tuple[float, float, float]]]
 ) -> Scene:
     """Place the blocks one by one (lowest first) in PyBullet and observe the settled scene."""
-    env.reset(seed=seed, blocks=layout.blocks)  # type: ignore[attr-defined]
+    env.reset(seed=seed, blocks=layout.blocks)
     for i, target in placements:
-        env.place(i, target)  # type: ignore[attr-defined]
-    return env.observe()  # type: ignore[attr-defined]
+        env.place(i, target)
+    return env.observe()
 
 
 def _record(task: EvalTask, model: str, **kw: Any) -> TaskRecord:
@@ -160,7 +163,7 @@ def _task_records(
     gold: Mapping[str, ConceptDef],
     variants: Sequence[Variant],
     config: EvalConfig,
-    env: object | None,
+    env: TabletopEnv | None,
 ) -> list[TaskRecord]:
     """Every variant's record for one task (the gold run shared)."""
     t0 = time.perf_counter()
@@ -301,7 +304,7 @@ def evaluate_baseline(
             records.extend(_task_records(task, models, gold, variants, config, env))
     finally:
         if env is not None:
-            env.close()  # type: ignore[attr-defined]
+            env.close()
     accs: list[ConceptAccuracy] = []
     if options.accuracy:
         for d in (d for d in datasets if d != "III"):
@@ -344,7 +347,7 @@ def evaluate_baseline(
     return tuple(out)
 
 
-def _open_env(config: EvalConfig) -> object | None:
+def _open_env(config: EvalConfig) -> TabletopEnv | None:
     """A TabletopEnv when physics is on (and installed), else None (the lattice)."""
     from spg.eval.evaluate import physics_available
 

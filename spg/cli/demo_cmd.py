@@ -3,11 +3,16 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 
 from spg.cli.app import app
 from spg.cli.console import stdout_console
+from spg.cli.options import WORKERS_HELP, parallel_config
+
+if TYPE_CHECKING:
+    from spg.library.curriculum import ConceptRecord
 
 
 @app.command("demo")
@@ -22,26 +27,40 @@ def demo(
         "--mcts-variants/--no-mcts-variants",
         help="Also measure program accuracy against the expansion budget (about 80 s).",
     ),
+    workers: int | None = typer.Option(None, "--workers", help=WORKERS_HELP),
 ) -> None:
     """Generate data, learn the curriculum (I and II), evaluate (I, II, III), write runs/<time>/report.html."""
     import dataclasses
 
+    from spg.agent.report import instruction_following_section
     from spg.baselines.demo import demo_baselines
+    from spg.demos.hand_report import hand_demos_section
     from spg.eval.main_job import DemoConfig, new_run_dir, run_main_job
     from spg.eval.mcts_variants import VariantsConfig, mcts_variants_section
+    from spg.goal.report_section import goal_planning_section
 
     out = stdout_console()
     run_dir = new_run_dir(runs)
     out.print(f"run folder: {run_dir}")
 
-    def on_step(rec, i, n):
+    def on_step(rec: ConceptRecord, i: int, n: int) -> None:
         status = f"[green]ok[/] {rec.score:.3f}" if rec.ok else f"[red]failed[/] {rec.message}"
         out.print(f"  {i:2d}/{n} {rec.learned_as:22s} {status} {rec.seconds:5.2f} s")
 
-    cfg = DemoConfig(seed=seed, images=images, baselines=demo_baselines)
+    cfg = DemoConfig(
+        seed=seed,
+        images=images,
+        parallel=parallel_config(workers, "processes", None),
+        baselines=demo_baselines,
+    )
+    cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, instruction_following_section))
     if mcts_variants:
-        section = mcts_variants_section(VariantsConfig(seed=seed), cfg.neural_dir, analytic=not cfg.neural)
+        section = mcts_variants_section(
+            VariantsConfig(seed=seed), cfg.neural_dir, analytic=not cfg.neural, parallel=cfg.parallel
+        )
         cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, section))
+    cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, hand_demos_section))
+    cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, goal_planning_section))
     report = run_main_job(run_dir, cfg, log=lambda m: out.print(f"[bold]{m}[/]"), on_step=on_step)
     out.print(f"report: {report}")
     out.print(f"run folder: {run_dir}")

@@ -9,15 +9,24 @@ import typer
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
 from spg.cli.console import stderr_console, stdout_console
-from spg.cli.options import UsageError, parse_sizes
+from spg.cli.options import (
+    BACKEND_HELP,
+    RAY_ADDRESS_HELP,
+    WORKERS_HELP,
+    UsageError,
+    parallel_config,
+    parse_sizes,
+)
+from spg.cli.record_cmd import record
 
-app = typer.Typer(no_args_is_help=True, help="Generate demonstrations and datasets.")
+app = typer.Typer(no_args_is_help=True, help="Generate, record and collect demonstrations.")
+app.command("record")(record)
 
 
-def _parse_size_arg(text: str) -> list:
+def _parse_size_arg(text: str) -> list[int] | list[tuple[int, ...]]:
     """'3,4,5' -> [3,4,5]; '3x2,4x3' -> [(3,2),(4,3)] for two-size concepts."""
     if "x" in text:
-        out = []
+        out: list[tuple[int, ...]] = []
         for part in text.split(","):
             try:
                 out.append(tuple(int(v) for v in part.strip().split("x")))
@@ -88,6 +97,9 @@ def datasets(
     which: str = typer.Option("I,II,III", "--which", help="Any of I, II, III."),
     images: bool = typer.Option(True, "--images/--no-images"),
     noise: str = typer.Option("", "--noise"),
+    workers: int | None = typer.Option(None, "--workers", help=WORKERS_HELP),
+    backend: str = typer.Option("processes", "--backend", help=BACKEND_HELP),
+    ray_address: str | None = typer.Option(None, "--ray-address", help=RAY_ADDRESS_HELP),
 ) -> None:
     """Write the learning demonstrations of Datasets I, II and III for all 15 concepts."""
     from spg.demos.datasets import write_datasets
@@ -100,6 +112,7 @@ def datasets(
         [w.strip() for w in which.split(",") if w.strip()],
         render=images,
         noise=NoiseConfig.parse(noise),
+        parallel=parallel_config(workers, backend, ray_address),
     )
     n = sum(len(v) for v in result.values())
     stdout_console().print(

@@ -4,12 +4,17 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 
 from spg.cli.app import app
 from spg.cli.console import stdout_console
-from spg.cli.options import UsageError
+from spg.cli.options import BACKEND_HELP, RAY_ADDRESS_HELP, WORKERS_HELP, UsageError, parallel_config
+
+if TYPE_CHECKING:
+    from spg.baselines.checkpoint import NeuralBaseline
+    from spg.eval.results import EvalReport
 
 
 @app.command("eval")
@@ -39,6 +44,9 @@ def eval_command(
         None, "--baseline-ii", help="Baseline trained on Dataset II (default: --baseline for every dataset)."
     ),
     as_json: bool = typer.Option(False, "--json"),
+    workers: int | None = typer.Option(None, "--workers", help=WORKERS_HELP),
+    backend: str = typer.Option("processes", "--backend", help=BACKEND_HELP),
+    ray_address: str | None = typer.Option(None, "--ray-address", help=RAY_ADDRESS_HELP),
 ) -> None:
     """Execute the test tasks with the learned library and score them against the paper's programs."""
     from spg.eval.evaluate import evaluate
@@ -66,6 +74,7 @@ def eval_command(
             neural_execution=neural_execution,
         ),
         progress=not as_json,
+        parallel=parallel_config(workers, backend, ray_address),
     )
     if models is not None:
         report = _with_baselines(report, wanted, models, physics, per_size, seed)
@@ -84,7 +93,9 @@ def eval_command(
     )
 
 
-def _baseline_models(wanted, baseline: Path, baseline_ii: Path | None):
+def _baseline_models(
+    wanted: list[str], baseline: Path, baseline_ii: Path | None
+) -> dict[str, NeuralBaseline]:
     """dataset -> baseline model (loaded first, so a bad file fails before the evaluation runs)."""
     from spg.baselines.checkpoint import load_baseline
 
@@ -95,7 +106,14 @@ def _baseline_models(wanted, baseline: Path, baseline_ii: Path | None):
     return models
 
 
-def _with_baselines(report, wanted, models, physics, per_size, seed):
+def _with_baselines(
+    report: EvalReport,
+    wanted: list[str],
+    models: dict[str, NeuralBaseline],
+    physics: bool,
+    per_size: int | None,
+    seed: int,
+) -> EvalReport:
     """The report with measured baseline rows and notes on how they were made."""
     import dataclasses
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from dataclasses import asdict
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import typer
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
@@ -12,7 +13,12 @@ from rich.syntax import Syntax
 
 from spg.cli.app import app
 from spg.cli.console import stderr_console, stdout_console
-from spg.cli.options import UsageError, plan_config
+from spg.cli.options import LEARN_DEFAULTS, UsageError, plan_config, search_help
+from spg.library.learner import LearnConfig
+from spg.plan.variants import DEFAULT_VARIANT
+
+if TYPE_CHECKING:
+    from spg.library.curriculum import ConceptRecord
 
 
 def _learn_config(
@@ -24,23 +30,28 @@ def _learn_config(
     proposer: str = "symbolic",
     llm_url: str | None = None,
     llm_model: str | None = None,
-):
-    from spg.generalize.registry import ProposerOptions, make_proposer
-    from spg.library.learner import LearnConfig
-    from spg.llm.client import LLMConfig
+) -> LearnConfig:
+    """The learning configuration the command-line values ask for (the proposer from PROPOSERS)."""
+    from spg.generalize.proposer import ProposerOptions
+    from spg.llm.registry import make_proposer
 
     err = stderr_console()
-    llm = LLMConfig(llm_url, llm_model or "") if llm_url else None
-    chosen = make_proposer(proposer, ProposerOptions(llm, log=lambda m: err.print(f"[yellow]{m}[/]")))
+    options = ProposerOptions(
+        llm_url=llm_url, llm_model=llm_model, log=lambda m: err.print(f"[yellow]{m}[/]")
+    )
     return LearnConfig(
-        plan=plan_config(search, expansions, analytic, neural_dir), threshold=threshold, proposer=chosen
+        plan=plan_config(search, expansions, analytic, neural_dir),
+        threshold=threshold,
+        proposer=make_proposer(proposer, options),
     )
 
 
-def _proposer_option():
-    from spg.generalize.registry import PROPOSERS
+def _proposer_option() -> Any:
+    """--proposer, its choices read from the registry (the LLM ones registered by spg.llm.registry)."""
+    import spg.llm.registry  # noqa: F401  (registers llm, llm-scene-graph)
+    from spg.generalize.proposer import PROPOSERS
 
-    return typer.Option("symbolic", "--proposer", help="Generalize with: " + " | ".join(PROPOSERS))
+    return typer.Option("symbolic", "--proposer", help="Generalize with: " + " | ".join(PROPOSERS.names()))
 
 
 LLM_URL = typer.Option(None, "--llm-url", help="OpenAI-compatible base URL (key: $SPG_LLM_API_KEY).")
@@ -51,10 +62,12 @@ LLM_MODEL = typer.Option(None, "--llm-model", help="Model name for --llm-url.")
 def learn(
     dirs: list[Path] = typer.Argument(..., help="Demonstration folders (or demo.json files) of one concept."),
     library: Path = typer.Option(..., "--library", help="Library file to learn into (created if missing)."),
-    search: str = typer.Option("mcts+l+p", "--search", help="mcts+l+p | mcts+l-p | mcts-l+p"),
-    expansions: int = typer.Option(5000, "--expansions", help="MCTS expansion budget per demonstration."),
+    search: str = typer.Option(DEFAULT_VARIANT, "--search", help=search_help()),
+    expansions: int = typer.Option(
+        LEARN_DEFAULTS.plan.expansions, "--expansions", help="MCTS expansion budget per demonstration."
+    ),
     threshold: float = typer.Option(
-        0.9, "--threshold", help="Minimum verification score to store the program."
+        LEARN_DEFAULTS.threshold, "--threshold", help="Minimum verification score to store the program."
     ),
     analytic: bool = typer.Option(
         False,
@@ -120,9 +133,9 @@ def curriculum(
     data: Path = typer.Option(
         Path("data"), "--data", help="Folder holding the datasets (from `spg demos datasets`)."
     ),
-    search: str = typer.Option("mcts+l+p", "--search"),
-    expansions: int = typer.Option(5000, "--expansions"),
-    threshold: float = typer.Option(0.9, "--threshold"),
+    search: str = typer.Option(DEFAULT_VARIANT, "--search", help=search_help()),
+    expansions: int = typer.Option(LEARN_DEFAULTS.plan.expansions, "--expansions"),
+    threshold: float = typer.Option(LEARN_DEFAULTS.threshold, "--threshold"),
     analytic: bool = typer.Option(
         False,
         "--analytic",
@@ -166,7 +179,7 @@ def curriculum(
     ) as bar:
         task = bar.add_task("", total=len(cfg.concepts), ds=ds, now="")
 
-        def on_step(rec, i, n):
+        def on_step(rec: ConceptRecord, i: int, n: int) -> None:
             status = f"[green]ok[/] score {rec.score:.3f}" if rec.ok else f"[red]failed[/] {rec.message}"
             first = rec.source.splitlines()[0] if rec.source else ""
             bar.console.print(

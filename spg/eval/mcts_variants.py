@@ -1,4 +1,4 @@
-"""MCTS variants (paper figure "MCTS Variants", SPEC §7): program accuracy vs expansion budget.
+"""MCTS variants (paper figure "MCTS Variants"; docs/design.md, "Measuring"): program accuracy vs expansion budget.
 
 For every variant and budget the whole curriculum is learned from primitives, each concept on
 top of what that run learned before; the aggregated program accuracy is the share of the 15
@@ -8,6 +8,7 @@ concepts whose learned program builds the paper's structure at every size 1..10.
 from __future__ import annotations
 
 import functools
+import json
 import tempfile
 import time
 from dataclasses import asdict, dataclass
@@ -15,13 +16,37 @@ from pathlib import Path
 from types import MappingProxyType
 from typing import Any, Callable, Mapping
 
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
 from spg.concepts import CURRICULUM, paper_concepts
+from spg.demos.datasets import write_datasets
+from spg.demos.schema import load_demonstration
+from spg.demos.types import Demonstration
+from spg.eval.evaluate import concept_accuracy
 from spg.eval.paper_numbers import MCTS_VARIANTS
 from spg.eval.report import ExtraSection
+from spg.eval.results import EvalConfig
 from spg.lang import ConceptDef
+from spg.lang.program import program_name
+from spg.library.curriculum import dataset_names
+from spg.library.learner import (
+    LearnConfig,
+    LearningError,
+    attempt_concept,
+    entry_of,
+    find_demo_files,
+    sketches_of,
+)
 from spg.library.store import Library, save_library
+from spg.neural.provide import ensure_modules, planner_parts
+from spg.parallel import ParallelConfig, run_all
 from spg.plan.api import PlanConfig
+from spg.plan.instruction import sketch_instruction
+from spg.plan.interfaces import HeadMover, PrimitivePolicy
 from spg.plan.macros import MacroTable
+from spg.plan.mcts import VARIANTS
+from spg.sketch.types import Sketch
 
 Log = Callable[[str], None]
 LABELS: Mapping[str, str] = MappingProxyType(
@@ -37,10 +62,10 @@ class VariantsConfig:
     """Budgets (expansions per demonstration search), variants, dataset, seed; optional per-variant budget caps."""
 
     budgets: tuple[int, ...] = (10, 30, 100, 300, 1000, 3000, 10000)
-    variants: tuple[str, ...] = ("mcts+l+p", "mcts+l-p", "mcts-l+p")
+    variants: tuple[str, ...] = VARIANTS
     dataset: str = "I"
     seed: int = 0
-    threshold: float = 0.9
+    threshold: float = LearnConfig().threshold
     caps: tuple[tuple[str, int], ...] = ()
 
     def budgets_for(self, variant: str) -> tuple[int, ...]:
@@ -123,20 +148,23 @@ def first_budget_at_best(curve: VariantsCurve, variant: str) -> int | None:
     return next(p.budget for p in pts if p.accuracy >= best - 1e-9)
 
 
+_TableKey = tuple[tuple[tuple[str, str], ...], float]  # (concept names and sources, block edge)
+_AccuracyKey = tuple[str, tuple[tuple[str, str], ...]]  # (paper concept, the library's names and sources)
+_Loaded = tuple[list[Path], list[Demonstration], list[Sketch]] | None  # files, demos, their sketches
+
+
 def _macro_table(
-    tables: dict[Any, MacroTable], concepts: Mapping[str, ConceptDef], edge: float
+    tables: dict[_TableKey, MacroTable], concepts: Mapping[str, ConceptDef], edge: float
 ) -> MacroTable:
     """A footprint cache shared by every search over the same library (across budgets and variants)."""
-    key = (tuple((n, c.source) for n, c in concepts.items()), edge)
+    key: _TableKey = (tuple((n, c.source) for n, c in concepts.items()), edge)
     if key not in tables:
         tables[key] = MacroTable(concepts, edge)
     return tables[key]
 
 
-def _load(folder: Path, cache: dict[Path, Any]) -> Any:
+def _load(folder: Path, cache: dict[Path, _Loaded]) -> _Loaded:
     """(files, demos, sketches) of one concept folder, or None when they cannot be read (cached: budget-independent)."""
-    from spg.demos.schema import load_demonstration
-    from spg.library.learner import LearningError, find_demo_files, sketches_of
 
     if folder not in cache:
         try:
@@ -149,16 +177,14 @@ def _load(folder: Path, cache: dict[Path, Any]) -> Any:
 
 
 def _learn_step(
-    loaded: Any,
+    loaded: _Loaded,
     shown: str,
     library: Library,
     plan: PlanConfig,
     threshold: float,
-    tables: dict[Any, MacroTable],
+    tables: dict[_TableKey, MacroTable],
 ) -> tuple[Library, int]:
     """One curriculum step through the learner, counting expansions; a failure keeps the library."""
-    from spg.lang.program import program_name
-    from spg.library.learner import LearnConfig, attempt_concept, entry_of
 
     if loaded is None:
         return library, 0
@@ -172,12 +198,10 @@ def _learn_step(
     return library.with_entry(entry_of(attempt, [str(f) for f in files], config)), attempt.expansions
 
 
-def _accuracy(dataset: str, paper: str, library: Library, cache: dict[Any, bool]) -> bool:
+def _accuracy(dataset: str, paper: str, library: Library, cache: dict[_AccuracyKey, bool]) -> bool:
     """Whether the learned concept matches the paper's program at every size 1..10 (cached per library)."""
-    from spg.eval.evaluate import concept_accuracy
-    from spg.eval.results import EvalConfig
 
-    key = (paper, tuple((e.name, e.concept.source) for e in library.entries))
+    key: _AccuracyKey = (paper, tuple((e.name, e.concept.source) for e in library.entries))
     if key not in cache:
         cache[key] = concept_accuracy(
             dataset, paper, library, paper_concepts(), EvalConfig(physics=False)
@@ -185,65 +209,82 @@ def _accuracy(dataset: str, paper: str, library: Library, cache: dict[Any, bool]
     return cache[key]
 
 
+@dataclass(frozen=True)
+class VariantJob:
+    """One (variant, budget) point of the figure, sent to a worker (picklable).
+
+    head_mover / policy: the neural modules the planner uses (None: analytic).
+    """
+
+    data_dir: Path
+    config: VariantsConfig
+    variant: str
+    budget: int
+    head_mover: HeadMover | None = None
+    policy: PrimitivePolicy | None = None
+
+
+# Per-process memo shared by the jobs a process runs: budget- and variant-independent work.
+_MEMO: dict[str, dict[Any, Any]] = {"tables": {}, "accuracy": {}, "demos": {}}
+_sketch = functools.lru_cache(maxsize=None)(sketch_instruction)
+
+
+def run_variant_job(job: VariantJob) -> CurvePoint:
+    """A worker's entry point: learn the curriculum from primitives at one budget, measure it."""
+
+    config = job.config
+    steps = dataset_names(config.dataset, CURRICULUM)
+    plan = PlanConfig(
+        variant=job.variant,
+        expansions=job.budget,
+        seed=config.seed,
+        head_mover=job.head_mover,
+        policy=job.policy,
+        sketch=_sketch,
+    )
+    library, used, t = Library(), 0, time.perf_counter()
+    for _paper, shown in steps:
+        loaded = _load(Path(job.data_dir) / config.dataset / shown, _MEMO["demos"])
+        library, n = _learn_step(loaded, shown, library, plan, config.threshold, _MEMO["tables"])
+        used += n
+    seconds = time.perf_counter() - t
+    with tempfile.TemporaryDirectory(prefix="spg-variants-") as tmp:
+        save_library(library, Path(tmp) / f"{job.variant}_{job.budget}.json")  # what was learned must save
+    correct = tuple(
+        (paper, _accuracy(config.dataset, paper, library, _MEMO["accuracy"])) for paper, _ in steps
+    )
+    acc = sum(ok for _, ok in correct) / len(correct)
+    return CurvePoint(job.variant, job.budget, acc, correct, round(seconds, 3), used, len(library.entries))
+
+
 def variants_curve(
     data_dir: Path,
     config: VariantsConfig = VariantsConfig(),
-    head_mover: Any = None,
-    policy: Any = None,
+    head_mover: HeadMover | None = None,
+    policy: PrimitivePolicy | None = None,
     progress: bool = True,
+    parallel: ParallelConfig = ParallelConfig(),
 ) -> VariantsCurve:
-    """Learn the curriculum once per (variant, budget) and measure the program accuracy of each run."""
-    from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+    """Learn the curriculum once per (variant, budget) and measure the program accuracy of each run.
 
-    from spg.library.curriculum import dataset_names
-    from spg.plan.instruction import sketch_instruction
+    The points are independent: `parallel` runs them on several processes (same curve).
+    """
 
     t0 = time.perf_counter()
-    steps = dataset_names(config.dataset, CURRICULUM)
-    tables: dict[Any, MacroTable] = {}
-    cache: dict[Any, bool] = {}
-    demos: dict[Path, Any] = {}
-    sketch = functools.lru_cache(maxsize=None)(sketch_instruction)
-    points: list[CurvePoint] = []
-    total = sum(len(config.budgets_for(v)) for v in config.variants) * len(steps)
+    jobs = [
+        VariantJob(Path(data_dir), config, variant, budget, head_mover, policy)
+        for variant in config.variants
+        for budget in config.budgets_for(variant)
+    ]
     cols = (
         TextColumn("[bold]mcts variants[/] {task.description}"),
         BarColumn(),
         MofNCompleteColumn(),
         TimeElapsedColumn(),
     )
-    with (
-        tempfile.TemporaryDirectory(prefix="spg-variants-") as tmp,
-        Progress(*cols, console=Console(stderr=True), disable=not progress, transient=False) as bar,
-    ):
-        job = bar.add_task("", total=total)
-        for variant in config.variants:
-            for budget in config.budgets_for(variant):
-                bar.update(job, description=f"{LABELS.get(variant, variant)} @ {budget}")
-                plan = PlanConfig(
-                    variant=variant,
-                    expansions=budget,
-                    seed=config.seed,
-                    head_mover=head_mover,
-                    policy=policy,
-                    sketch=sketch,
-                )
-                library, used, t = Library(), 0, time.perf_counter()
-                for _paper, shown in steps:
-                    loaded = _load(Path(data_dir) / config.dataset / shown, demos)
-                    library, n = _learn_step(loaded, shown, library, plan, config.threshold, tables)
-                    used += n
-                    bar.advance(job)
-                seconds = time.perf_counter() - t
-                save_library(library, Path(tmp) / f"{variant}_{budget}.json")
-                correct = tuple(
-                    (paper, _accuracy(config.dataset, paper, library, cache)) for paper, _ in steps
-                )
-                acc = sum(ok for _, ok in correct) / len(correct)
-                points.append(
-                    CurvePoint(variant, budget, acc, correct, round(seconds, 3), used, len(library.entries))
-                )
+    with Progress(*cols, console=Console(stderr=True), disable=not progress, transient=False) as bar:
+        task = bar.add_task("(variant, budget) curricula", total=len(jobs))
+        points = run_all(run_variant_job, jobs, parallel, on_done=lambda _i: bar.advance(task))
     modules = "analytic" if head_mover is None and policy is None else "neural"
     return VariantsCurve(
         config.dataset, config.seed, modules, tuple(points), round(time.perf_counter() - t0, 3)
@@ -342,29 +383,27 @@ def summary_text(curve: VariantsCurve, caps: tuple[tuple[str, int], ...] = ()) -
 
 
 def mcts_variants_section(
-    config: VariantsConfig = VariantsConfig(), neural_dir: Path | None = None, analytic: bool = False
+    config: VariantsConfig = VariantsConfig(),
+    neural_dir: Path | None = None,
+    analytic: bool = False,
+    parallel: ParallelConfig = ParallelConfig(),
 ) -> Callable[[Path, Log], ExtraSection]:
     """A main-job section maker: curve on run_dir/data, plot and JSON into run_dir."""
 
     def make_section(run_dir: Path, log: Log) -> ExtraSection:
         """Run the curve on the main job's Dataset demos and return the report section."""
-        import json
 
         data = Path(run_dir) / "data"
         if not (data / config.dataset).is_dir():
-            from spg.demos.datasets import write_datasets
-
             log(
                 f"MCTS variants: no Dataset {config.dataset} under {data}; generating it (physics, no images)"
             )
             write_datasets(data, config.seed, (config.dataset,), render=False, progress=False)
         mover = policy = None
         if not analytic:
-            from spg.neural.provide import ensure_modules, planner_parts
-
             mover, policy = planner_parts(ensure_modules(neural_dir, log=log))
         log("MCTS variants: learning the curriculum per variant and expansion budget")
-        curve = variants_curve(data, config, mover, policy)
+        curve = variants_curve(data, config, mover, policy, parallel=parallel)
         png = plot_curve(curve, Path(run_dir) / "mcts_variants.png")
         blob = curve.to_json()
         (Path(run_dir) / "mcts_variants.json").write_text(json.dumps(blob, indent=2))

@@ -13,7 +13,8 @@ from spg.demos.types import Demonstration
 from spg.lang.program import program_name
 from spg.library.store import Library, LibraryEntry, Provenance, now_iso
 from spg.plan.api import PlanConfig, PlanResult, plan_demonstration
-from spg.sketch.parser import Sketch, parse_instruction
+from spg.sketch.parser import parse_instruction
+from spg.sketch.types import Sketch
 
 if TYPE_CHECKING:
     from spg.generalize.proposer import Proposer
@@ -29,7 +30,9 @@ class LearnConfig:
 
     plan: PlanConfig = field(default_factory=PlanConfig)
     threshold: float = 0.9
-    proposer: Proposer | None = None  # None: the symbolic proposer (spg.generalize.registry)
+    proposer: Proposer | None = (
+        None  # None: the symbolic proposer (choices: spg.generalize.proposer.PROPOSERS)
+    )
 
 
 @dataclass(frozen=True)

@@ -6,6 +6,7 @@ import io
 import time
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
+from typing import Callable, TypeVar
 
 import numpy as np
 import torch
@@ -27,6 +28,7 @@ from spg.neural.evaluate import (
     eval_vae,
 )
 from spg.neural.fitting import FitConfig, fit_classifier, fit_policy, fit_simulator, fit_vae
+from spg.parallel import ParallelConfig
 
 
 @dataclass(frozen=True)
@@ -121,12 +123,15 @@ class PretrainReport:
         return t
 
     def __str__(self) -> str:
-        console = Console(width=110, file=io.StringIO())
-        console.print(self.table())
-        return console.file.getvalue()
+        buffer = io.StringIO()
+        Console(width=110, file=buffer).print(self.table())
+        return buffer.getvalue()
 
 
-def _corpus(config: PretrainConfig) -> TwinTowerCorpus:
+_M = TypeVar("_M")
+
+
+def _corpus(config: PretrainConfig, parallel: ParallelConfig) -> TwinTowerCorpus:
     """Load the corpus at `corpus_path` when it matches the config, else build it (and save it there)."""
     if config.corpus_path:
         path = Path(config.corpus_path)
@@ -137,10 +142,10 @@ def _corpus(config: PretrainConfig) -> TwinTowerCorpus:
                 corpus = None  # unreadable or of another version: rebuild and overwrite it
             if corpus is not None and corpus.config == config.corpus:
                 return corpus
-        corpus = build_corpus(config.corpus)
+        corpus = build_corpus(config.corpus, parallel)
         corpus.save(path)
         return corpus
-    return build_corpus(config.corpus)
+    return build_corpus(config.corpus, parallel)
 
 
 def _progress(enabled: bool) -> Progress:
@@ -157,16 +162,22 @@ def _progress(enabled: bool) -> Progress:
 
 
 def pretrain(
-    out_dir: str | Path, config: PretrainConfig = PretrainConfig(), progress: bool = True
+    out_dir: str | Path,
+    config: PretrainConfig = PretrainConfig(),
+    progress: bool = True,
+    parallel: ParallelConfig = ParallelConfig(),
 ) -> PretrainReport:
-    """Train ActionSimulator, ReactivePolicy, TableClassifier and VAE; save checkpoints; report held-out accuracy."""
+    """Train ActionSimulator, ReactivePolicy, TableClassifier and VAE; save checkpoints; report held-out accuracy.
+
+    `parallel` replays a simulated corpus (`--corpus-source sim`) on several processes.
+    """
     out_dir = Path(out_dir)
     threads = torch.get_num_threads()
     torch.set_num_threads(config.threads)
     try:
         with torch.random.fork_rng(devices=[]), _progress(progress) as bar:
             torch.manual_seed(config.seed)
-            return _pretrain(out_dir, config, bar, progress)
+            return _pretrain(out_dir, config, bar, progress, parallel)
     finally:
         torch.set_num_threads(threads)
 
@@ -192,8 +203,8 @@ class _Run:
         self,
         name: str,
         model: torch.nn.Module,
-        model_config: dict,
-        metrics: object,
+        model_config: dict[str, int],
+        metrics: SimulatorMetrics | PolicyMetrics | ClassifierMetrics | VAEMetrics,
         fit: FitConfig,
         **extra: object,
     ) -> str:
@@ -307,14 +318,16 @@ def _train_vae(run: _Run, task: TaskID) -> tuple[VAEMetrics, str]:
     )
 
 
-def _pretrain(out_dir: Path, config: PretrainConfig, bar: Progress, verbose: bool) -> PretrainReport:
+def _pretrain(
+    out_dir: Path, config: PretrainConfig, bar: Progress, verbose: bool, parallel: ParallelConfig
+) -> PretrainReport:
     """The body of `pretrain`, inside a forked torch RNG and a progress display."""
     tasks = {
         k: bar.add_task(k, total=None, start=k == "corpus")
         for k in ("corpus", "move_head", "pi_neural", "on-table", "VAE")
     }
     t0 = time.perf_counter()
-    corpus = _corpus(config)
+    corpus = _corpus(config, parallel)
     bar.update(tasks["corpus"], total=1, completed=1, description=f"corpus · {corpus.n_demos} demos")
     timings = [("corpus", time.perf_counter() - t0)]
     train, test = corpus.split(config.held_out, config.seed)
@@ -328,28 +341,30 @@ def _pretrain(out_dir: Path, config: PretrainConfig, bar: Progress, verbose: boo
         np.random.default_rng(config.seed + 1),
         torch.Generator().manual_seed(config.seed),
     )
-    results = {}
-    for name, step in (
-        ("move_head", _train_simulator),
-        ("pi_neural", _train_policy),
-        ("on-table", _train_classifier),
-        ("VAE", _train_vae),
-    ):
+
+    def timed(name: str, step: Callable[[_Run, TaskID], tuple[_M, str]]) -> tuple[_M, str]:
+        """Run one module's training step, recording its wall time (s)."""
         t0 = time.perf_counter()
-        results[name] = step(run, tasks[name])
+        out = step(run, tasks[name])
         timings.append((name, time.perf_counter() - t0))
+        return out
+
+    simulator = timed("move_head", _train_simulator)
+    policy = timed("pi_neural", _train_policy)
+    classifier = timed("on-table", _train_classifier)
+    vae = timed("VAE", _train_vae)
     report = PretrainReport(
         out_dir=str(out_dir),
         corpus_source=corpus.config.source,
         n_demos=corpus.n_demos,
         n_train_demos=len(train),
         n_test_demos=len(test),
-        simulator=results["move_head"][0],
-        policy=results["pi_neural"][0],
-        classifier=results["on-table"][0],
-        vae=results["VAE"][0],
+        simulator=simulator[0],
+        policy=policy[0],
+        classifier=classifier[0],
+        vae=vae[0],
         seconds=tuple(timings),
-        checkpoints=tuple(r[1] for r in results.values()),
+        checkpoints=(simulator[1], policy[1], classifier[1], vae[1]),
     )
     if verbose:
         bar.console.print(report.table())

@@ -66,7 +66,7 @@ def normalise_text(text: str) -> str:
 
 
 @v_args(inline=True)
-class _ToParts(Transformer):
+class _ToParts(Transformer[Token, Tree[object]]):
     """Parse tree -> flat list of _Concept / _Size / _Filter parts, in reading order."""
 
     def number(self, tok: Token | str) -> int:
@@ -131,10 +131,11 @@ class _ToParts(Transformer):
         f = children[-1]
         assert isinstance(f, _Filter)
         count = children[0] if len(children) == 2 else None
-        return _Filter(f.color, f.shape, count)  # type: ignore[arg-type]
+        assert count is None or isinstance(count, tuple), "the grammar's count rule yields a tuple of sizes"
+        return _Filter(f.color, f.shape, count)
 
 
-def _parts(tree: Tree) -> list[object]:
+def _parts(tree: Tree[object]) -> list[object]:
     """All parts of a transformed tree, in reading order."""
     out: list[object] = []
     for node in tree.iter_subtrees_topdown():
@@ -155,7 +156,7 @@ def _concept_name(concept: _Concept, color_known: bool) -> tuple[str, str | None
     return (f"{name}_{concept.angle}" if concept.angle else name), color
 
 
-def _sketch(parts: list[object], text: str) -> Sketch:
+def _sketch(parts: list[object], text: str, require_size: bool = True) -> Sketch:
     """Assemble parts into a Sketch, or say what is missing or contradictory."""
     concept = next(p for p in parts if isinstance(p, _Concept))
     filters = {(f.color, f.shape) for f in parts if isinstance(f, _Filter)}
@@ -166,7 +167,7 @@ def _sketch(parts: list[object], text: str) -> Sketch:
     sizes = tuple(v for p in parts if isinstance(p, _Size) for v in p.values)
     if not sizes:
         sizes = next((f.count for f in parts if isinstance(f, _Filter) and f.count), ())
-    if not sizes:
+    if not sizes and require_size:
         raise SketchError(f'no size found in "{text}"')
     if any(v < 1 for v in sizes):
         raise SketchError(f'sizes must be at least 1, got {", ".join(map(str, sizes))} in "{text}"')
@@ -227,14 +228,14 @@ def _read_error(err: UnexpectedInput, text: str, norm: str) -> SketchError:
             f'cannot read "{text}": unexpected "{err.token}"{where}; expected {_expected(set(err.expected))}'
         )
     if isinstance(err, UnexpectedCharacters):
-        pos = err.pos_in_stream
+        pos = err.pos_in_stream or 0
         return SketchError(
             f'cannot read "{text}": unexpected character "{norm[pos]}" after "{_before(norm, pos)}"'
         )
     return SketchError(f'cannot read "{text}"')
 
 
-def parse_tree(text: str, ambiguity: str = "resolve") -> Tree:
+def parse_tree(text: str, ambiguity: str = "resolve") -> Tree[Token]:
     """The raw lark parse tree of an instruction (after normalise_text)."""
     norm = normalise_text(text)
     if not norm:
@@ -245,10 +246,13 @@ def parse_tree(text: str, ambiguity: str = "resolve") -> Tree:
         raise _read_error(err, text.strip(), norm) from None
 
 
-def parse_instruction(text: str) -> Sketch:
-    """The task sketch of a build instruction; SketchError says what could not be read."""
+def parse_instruction(text: str, require_size: bool = True) -> Sketch:
+    """The task sketch of a build instruction; SketchError says what could not be read.
+
+    require_size=False accepts a build part whose size comes from elsewhere (sizes then empty).
+    """
     tree = parse_tree(text)
-    return _sketch(_parts(_ToParts().transform(tree)), text.strip())
+    return _sketch(_parts(_ToParts().transform(tree)), text.strip(), require_size)
 
 
 @cache

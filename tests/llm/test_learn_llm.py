@@ -9,12 +9,13 @@ import json
 
 import pytest
 
+from spg.core.registry import UnknownNameError
 from spg.demos.schema import load_demonstration
-from spg.generalize.registry import ProposerError, ProposerOptions, make_proposer
+from spg.generalize.proposer import ProposerOptions
 from spg.lang import parse_call
 from spg.library import Library, load_library
 from spg.library.learner import LearnConfig, LearningError, find_demo_files, learn_concept
-from spg.llm.client import LLMConfig
+from spg.llm.registry import ProposerError, make_proposer
 from spg.plan.api import PlanConfig
 from spg.world.episode import layout_for, run_lattice_episode
 
@@ -29,7 +30,7 @@ ROW = "def tower(n, objects):\n    for i in range(n):\n        keep_at_head(obj=
 
 def _learn(stub, tower_demos, answer, log):
     stub.answers.append(answer)
-    proposer = make_proposer("llm", ProposerOptions(LLMConfig(stub.url, "stub"), log=log.append))
+    proposer = make_proposer("llm", ProposerOptions(llm_url=stub.url, llm_model="stub", log=log.append))
     files = find_demo_files([tower_demos])
     demos = [load_demonstration(f) for f in files]
     return learn_concept(demos, Library(), LearnConfig(PlanConfig(expansions=300), proposer=proposer))
@@ -76,7 +77,7 @@ def test_wrong_answer_is_rejected_by_verification(stub_llm, tower_demos):
 def test_llm_proposer_needs_url_and_model():
     with pytest.raises(ProposerError, match="--llm-url URL and --llm-model NAME"):
         make_proposer("llm")
-    with pytest.raises(ProposerError, match="unknown proposer 'gpt'"):
+    with pytest.raises(UnknownNameError, match="unknown proposer 'gpt'"):
         make_proposer("gpt")
 
 
