@@ -34,7 +34,7 @@ def main() -> None:
     ap.add_argument("--per-size", type=int, default=None)
     ap.add_argument("--seed", type=int, default=0)
     args = ap.parse_args()
-    console = Console()
+    console = Console(width=200)  # the table is wide: never truncate its numbers
     data = args.data
     if data is None:
         from spg.demos.datasets import write_datasets
