@@ -33,6 +33,7 @@ def demo(
     import dataclasses
 
     from spg.agent.report import instruction_following_section
+    from spg.baselines.demo import demo_baselines
     from spg.demos.hand_report import hand_demos_section
     from spg.eval.main_job import DemoConfig, new_run_dir, run_main_job
     from spg.eval.mcts_variants import VariantsConfig, mcts_variants_section
@@ -49,7 +50,12 @@ def demo(
         status = f"[green]ok[/] {rec.score:.3f}" if rec.ok else f"[red]failed[/] {rec.message}"
         out.print(f"  {i:2d}/{n} {rec.learned_as:22s} {status} {rec.seconds:5.2f} s")
 
-    cfg = DemoConfig(seed=seed, images=images, parallel=parallel_config(workers, "processes", None))
+    cfg = DemoConfig(
+        seed=seed,
+        images=images,
+        parallel=parallel_config(workers, "processes", None),
+        baselines=demo_baselines,
+    )
     cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, instruction_following_section))
     if mcts_variants:
         section = mcts_variants_section(

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 
@@ -11,6 +12,10 @@ from spg.cli.app import app
 from spg.cli.console import stdout_console
 from spg.cli.options import BACKEND_HELP, RAY_ADDRESS_HELP, WORKERS_HELP, UsageError, parallel_config
 from spg.robot.registry import DEFAULT_ROBOT, ROBOTS, check_robot
+
+if TYPE_CHECKING:
+    from spg.baselines.checkpoint import NeuralBaseline
+    from spg.eval.results import EvalReport
 
 
 @app.command("eval")
@@ -33,6 +38,12 @@ def eval_command(
         None, "--per-size", help="Scenes per size (default I/II: 2, III: 1)."
     ),
     seed: int = typer.Option(0, "--seed"),
+    baseline: Path | None = typer.Option(
+        None, "--baseline", help="A model from `spg baseline train`: measured SD / SD+G rows beside ours."
+    ),
+    baseline_ii: Path | None = typer.Option(
+        None, "--baseline-ii", help="Baseline trained on Dataset II (default: --baseline for every dataset)."
+    ),
     as_json: bool = typer.Option(False, "--json"),
     perception: bool = typer.Option(
         False, "--perception", help="Learned programs' filter grounded on rendered images (physics only)."
@@ -74,6 +85,7 @@ def eval_command(
         directory = neural_dir or default_dir()
         ensure_grounder(directory, stderr_console().print)  # trained once here, read by every worker
         grounding_dir = str(directory)
+    models = _baseline_models(wanted, baseline, baseline_ii) if baseline is not None else None
     report = evaluate(
         libs,
         wanted,
@@ -90,6 +102,8 @@ def eval_command(
         progress=not as_json,
         parallel=parallel_config(workers, backend, ray_address),
     )
+    if models is not None:
+        report = _with_baselines(report, wanted, models, physics, per_size, seed)
     if as_json:
         print(json.dumps({"report": report.to_json(), "tables": tables_json(report)}))
         return
@@ -98,6 +112,40 @@ def eval_command(
         out.print(rich_table(t))
     for note in report.notes:
         out.print(f"[dim]note: {note}[/]")
+    for b in report.baselines:
+        out.print(f"[dim]note: {b.model} (measured): {b.description}[/]")
     out.print(
         f"{len(report.tasks)} tasks in {report.seconds:.1f} s ({'physics' if report.physics_used else 'lattice'})"
     )
+
+
+def _baseline_models(
+    wanted: list[str], baseline: Path, baseline_ii: Path | None
+) -> dict[str, NeuralBaseline]:
+    """dataset -> baseline model (loaded first, so a bad file fails before the evaluation runs)."""
+    from spg.baselines.checkpoint import load_baseline
+
+    model = load_baseline(baseline)
+    models = {d: model for d in wanted}
+    if baseline_ii is not None and "II" in wanted:
+        models["II"] = load_baseline(baseline_ii)
+    return models
+
+
+def _with_baselines(
+    report: EvalReport,
+    wanted: list[str],
+    models: dict[str, NeuralBaseline],
+    physics: bool,
+    per_size: int | None,
+    seed: int,
+) -> EvalReport:
+    """The report with measured baseline rows and notes on how they were made."""
+    import dataclasses
+
+    from spg.baselines.evaluate import baseline_notes, evaluate_baseline
+    from spg.eval.results import EvalConfig
+
+    rows = evaluate_baseline(models, wanted, EvalConfig(physics=physics, per_size=per_size, seed=seed))
+    notes = (*report.notes, *baseline_notes(rows, models))
+    return dataclasses.replace(report, baselines=rows, notes=notes)

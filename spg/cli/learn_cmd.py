@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from dataclasses import asdict
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import typer
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
@@ -29,14 +29,26 @@ def _learn_config(
     analytic: bool,
     neural_dir: Path | None,
     allow_outliers: int = 0,
+    proposer: str = "symbolic",
+    llm_url: str | None = None,
+    llm_model: str | None = None,
 ) -> LearnConfig:
-    """The learning configuration the command-line values ask for (`allow_outliers` >= 0)."""
+    """The learning configuration the command-line values ask for (`allow_outliers` >= 0; the proposer
+    from PROPOSERS)."""
+    from spg.generalize.proposer import ProposerOptions
+    from spg.llm.registry import make_proposer
+
     if allow_outliers < 0:
         raise BadInputError(f"--allow-outliers must be 0 or more, got {allow_outliers}")
+    err = stderr_console()
+    options = ProposerOptions(
+        llm_url=llm_url, llm_model=llm_model, log=lambda m: err.print(f"[yellow]{m}[/]")
+    )
     return LearnConfig(
         plan=plan_config(search, expansions, analytic, neural_dir),
         threshold=threshold,
         allow_outliers=allow_outliers,
+        proposer=make_proposer(proposer, options),
     )
 
 
@@ -44,6 +56,18 @@ ALLOW_OUTLIERS_HELP = (
     "How many demonstrations may disagree with the stored program (default 0: every one must be "
     "reproduced); the disagreeing ones are named by file path."
 )
+
+
+def _proposer_option() -> Any:
+    """--proposer, its choices read from the registry (the LLM ones registered by spg.llm.registry)."""
+    import spg.llm.registry  # noqa: F401  (registers llm, llm-scene-graph)
+    from spg.generalize.proposer import PROPOSERS
+
+    return typer.Option("symbolic", "--proposer", help="Generalize with: " + " | ".join(PROPOSERS.names()))
+
+
+LLM_URL = typer.Option(None, "--llm-url", help="OpenAI-compatible base URL (key: $SPG_LLM_API_KEY).")
+LLM_MODEL = typer.Option(None, "--llm-model", help="Model name for --llm-url.")
 
 
 @app.command("learn")
@@ -67,13 +91,18 @@ def learn(
     ),
     allow_outliers: int = typer.Option(0, "--allow-outliers", help=ALLOW_OUTLIERS_HELP),
     as_json: bool = typer.Option(False, "--json", help="Machine-readable result on stdout."),
+    proposer: str = _proposer_option(),
+    llm_url: str | None = LLM_URL,
+    llm_model: str | None = LLM_MODEL,
 ) -> None:
     """Learn the concept named by the demonstrations' instructions and store it in the library."""
     from spg.library import load_library, save_library
     from spg.library.learner import find_demo_files, learn_concept
     from spg.perception.provide import demo_reader
 
-    config = _learn_config(search, expansions, threshold, analytic, neural_dir, allow_outliers)
+    config = _learn_config(
+        search, expansions, threshold, analytic, neural_dir, allow_outliers, proposer, llm_url, llm_model
+    )
     files = find_demo_files(dirs)
     read = demo_reader(neural_dir, stderr_console().print)
     demos = [read(f) for f in files]
@@ -141,6 +170,9 @@ def curriculum(
     resume: bool = typer.Option(False, "--resume", help="Keep concepts already in the library."),
     allow_outliers: int = typer.Option(0, "--allow-outliers", help=ALLOW_OUTLIERS_HELP),
     as_json: bool = typer.Option(False, "--json"),
+    proposer: str = _proposer_option(),
+    llm_url: str | None = LLM_URL,
+    llm_model: str | None = LLM_MODEL,
 ) -> None:
     """Learn the 15 concepts in curriculum order, from primitives only, each reusing the ones before."""
     from spg.library.curriculum import CurriculumConfig, run_curriculum
@@ -154,7 +186,9 @@ def curriculum(
             f"{data / ds}: no such dataset folder (create it with `spg demos datasets --out {data}`)"
         )
     cfg = CurriculumConfig(
-        learn=_learn_config(search, expansions, threshold, analytic, neural_dir, allow_outliers),
+        learn=_learn_config(
+            search, expansions, threshold, analytic, neural_dir, allow_outliers, proposer, llm_url, llm_model
+        ),
         resume=resume,
     )
     out = stdout_console() if not as_json else stderr_console()

@@ -15,7 +15,7 @@ from spg.demos.datasets import write_datasets
 from spg.eval.evaluate import evaluate
 from spg.eval.pictures import concept_pictures
 from spg.eval.report import ExtraSection, write_report
-from spg.eval.results import EvalConfig, EvalReport
+from spg.eval.results import EvalConfig, EvalReport, MeasuredBaseline
 from spg.eval.tables import paper_tables, tables_json
 from spg.library.curriculum import ConceptRecord, CurriculumConfig, CurriculumReport, run_curriculum
 from spg.library.store import load_library
@@ -38,6 +38,8 @@ class DemoConfig:
     neural_dir: Path | None = None
     extra_sections: tuple[Callable[[Path, Log], ExtraSection | None], ...] = ()
     parallel: ParallelConfig = field(default_factory=lambda: ParallelConfig(workers=default_workers()))
+    # measured baseline rows for Tables 1-4 (and report notes), from the run folder's data
+    baselines: Callable[[Path, Log], tuple[tuple[MeasuredBaseline, ...], tuple[str, ...]]] | None = None
 
 
 def new_run_dir(root: Path = Path("runs")) -> Path:
@@ -94,6 +96,13 @@ def run_main_job(
         parallel=config.parallel,
     )
     timings["evaluation (I, II, III), s"] = time.perf_counter() - t
+    if config.baselines is not None:
+        import dataclasses
+
+        t = time.perf_counter()
+        rows, notes = config.baselines(run_dir, log)
+        report = dataclasses.replace(report, baselines=rows, notes=(*report.notes, *notes))
+        timings["baselines SD, SD+G (train small models, evaluate), s"] = time.perf_counter() - t
     if config.neural:
         t = time.perf_counter()
         log("evaluating again, the learned programs executing with the neural move_head")

@@ -7,7 +7,7 @@ execution, so an LLM backend can plug in behind the same `Proposer` protocol.
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Callable, Iterator, Mapping, Protocol, Sequence
 
 from spg.core.registry import Registry
@@ -127,12 +127,15 @@ class ProposerOptions:
     """What a proposer's factory may be told.
 
     edge: block edge (m) of the demonstrations. llm_url / llm_model: the endpoint and model name
-    of an LLM proposer (None for the offline ones).
+    of an LLM proposer (None for the offline ones). attempts: answers an LLM proposer asks for;
+    log: where it reports refused answers.
     """
 
     edge: float = 0.05
     llm_url: str | None = None
     llm_model: str | None = None
+    attempts: int = 1
+    log: Callable[[str], None] = field(default=lambda m: None, compare=False)
 
 
 ProposerFactory = Callable[[ProposerOptions], Proposer]

@@ -6,18 +6,21 @@ import dataclasses
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Sequence
+from typing import TYPE_CHECKING, Sequence
 
 from spg.core.errors import SpgError
 from spg.demos.snap import snap_to_lattice
 from spg.demos.types import Demonstration
-from spg.generalize import GeneralizeResult, GuardConfig, VerifiedProgram, generalize
+from spg.generalize import GeneralizeResult, GuardConfig, SymbolicProposer, VerifiedProgram, generalize
 from spg.lang.program import program_name
 from spg.library.store import Library, LibraryEntry, Provenance, now_iso
 from spg.plan.api import PlanConfig, PlanResult, plan_demonstration
 from spg.plan.macros import MacroTable
 from spg.sketch.parser import parse_instruction
 from spg.sketch.types import Sketch
+
+if TYPE_CHECKING:
+    from spg.generalize.proposer import Proposer
 
 
 class LearningError(SpgError):
@@ -40,6 +43,9 @@ class LearnConfig:
     allow_outliers: int = 0
     snap: bool = True
     guard: GuardConfig | None = field(default_factory=GuardConfig)
+    proposer: Proposer | None = (
+        None  # None: the symbolic proposer (choices: spg.generalize.proposer.PROPOSERS)
+    )
 
 
 @dataclass(frozen=True)
@@ -120,6 +126,7 @@ def attempt_concept(
         [p.plans for p in plans],
         others,
         [s.to_task() for s in sketches],
+        proposer=config.proposer or SymbolicProposer(),
         threshold=config.threshold,
         allow_outliers=config.allow_outliers,
         guard=config.guard,
