@@ -69,7 +69,7 @@ def test_malicious_answer_is_refused_and_never_run(stub_llm, tower_demos, tmp_pa
 
 def test_wrong_answer_is_rejected_by_verification(stub_llm, tower_demos):
     log = []
-    with pytest.raises(LearningError, match=r"below the threshold"):
+    with pytest.raises(LearningError, match=r"no program reaches the threshold 0.9 on every demonstration"):
         _learn(stub_llm, tower_demos, ROW, log)
     assert log == []  # valid language: refused by verification, not by the validator
 
