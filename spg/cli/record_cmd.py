@@ -41,7 +41,11 @@ def record(
         None, "--at", help="Head start X,Y in metres (default: random free place)."
     ),
     seed: int = typer.Option(0, "--seed", help="Seed of the random scene and head start."),
-    observations: str = typer.Option("full", "--observations", help="full | images"),
+    observations: str = typer.Option(
+        "full",
+        "--observations",
+        help="full (objects from the simulator) | images (only RGB-D + camera; learned through perception).",
+    ),
     images: bool = typer.Option(True, "--images/--no-images", help="Render RGB-D keyframes."),
     out: Path = typer.Option(..., "--out", help="Demonstration folder to write (new or empty)."),
 ) -> None:
@@ -54,12 +58,6 @@ def record(
     if observations not in OBSERVATIONS:
         raise BadInputError(
             f"--observations: expected one of {', '.join(OBSERVATIONS)}, got {observations!r}"
-        )
-    if observations == "images":
-        raise BadInputError(
-            "--observations images: images-only observations need the images-only demonstration "
-            "format (issue 11, `spg demos generate --observations images`), which is not in this "
-            "build yet; use --observations full"
         )
     t0 = time.perf_counter()
     placements = load_cells_file(cells)
@@ -74,6 +72,7 @@ def record(
         config=loaded.world if loaded is not None else WorldConfig(),
         render=images,
         source=str(cells),
+        images_only_file=observations == "images",
     )
     n = len(placements.cells)
     stdout_console().print(

@@ -29,6 +29,7 @@ from spg.demos.hand_scene import (
     start_clear_of,
     target_of,
 )
+from spg.demos.images_schema import images_only, save_images_demonstration
 from spg.demos.recording import PlaceCallback, assemble_demonstration, record_episode, structure_drift
 from spg.demos.schema import save_demonstration
 from spg.demos.types import Demonstration, GeneratorInfo
@@ -232,6 +233,7 @@ def write_hand_demo(
     render: bool = True,
     n_distractors: int = 6,
     source: str = "<cells>",
+    images_only_file: bool = False,
 ) -> Path:
     """Record a hand-made demonstration into out_dir (demo.json + keyframe PNGs), atomically; its JSON path.
 
@@ -240,8 +242,15 @@ def write_hand_demo(
     at: the head's start (x, y) in world metres (None: random, keeping the cells on the table and
         clear of the scene's blocks).
     kinds: per step, the (colour, shape) to use (the studio's picks); default the filter's.
+    images_only_file: write an images-only demonstration (RGB-D keyframes and the camera, no
+        objects, poses or boxes; the same writer as `spg demos generate --observations images`),
+        which a learner reads through perception. Needs `render`.
     """
     sketch = read_instruction(instruction)
+    if images_only_file and not render:
+        raise BadInputError(
+            "--observations images: images-only demonstrations need rendered keyframes (drop --no-images)"
+        )
     if out_dir.exists() and (not out_dir.is_dir() or any(out_dir.iterdir())):
         raise BadInputError(f"--out {out_dir}: already exists and is not empty; choose a new folder")
     if kinds is not None and len(kinds) != len(placements.cells):
@@ -258,5 +267,8 @@ def write_hand_demo(
     plan = check_steps(sketch, placements, scene, config, kinds, source)
     with atomic_directory(out_dir) as tmp:
         demo = record_plan(plan, instruction, seed, config, tmp if render else None, source)
-        save_demonstration(demo, tmp / "demo.json")
+        if images_only_file:
+            save_images_demonstration(images_only(demo, config.camera), tmp / "demo.json")
+        else:
+            save_demonstration(demo, tmp / "demo.json")
     return out_dir / "demo.json"

@@ -89,7 +89,11 @@ def test_a_concept_shown_by_cells_is_learned_and_executes_exactly_at_unseen_size
     [
         ([[0, 0, 0], [0, 0, 2]], (), r"step 2 \(cell \[0, 0, 2\]\): would float"),
         ([[0, 0.5, 0]], (), r"cells.0.1 \(step 1\): expected an integer"),
-        ([[0, 0, 0]], ("--observations", "images"), r"images-only observations need"),
+        (
+            [[0, 0, 0]],
+            ("--observations", "images", "--no-images"),
+            r"images-only demonstrations need rendered",
+        ),
     ],
 )
 def test_refusals_are_one_error_line_and_nothing_is_written(
