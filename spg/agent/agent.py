@@ -6,7 +6,7 @@ import dataclasses
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Callable, Mapping, Sequence
 
 from spg.agent.checker import Check, check_scene
 from spg.agent.executors import EXECUTORS, Execution
@@ -20,6 +20,11 @@ from spg.goal.agent_bridge import goal_executor, scene_matters
 from spg.lang import ConceptDef
 from spg.world.config import WorldConfig
 from spg.world.scenes import SceneError
+
+if TYPE_CHECKING:
+    from spg.perception.scene_blocks import PerceivedScene
+
+Perceive = Callable[[Sequence[BlockSpec], WorldConfig], "PerceivedScene"]
 
 
 @dataclass(frozen=True)
@@ -41,6 +46,7 @@ class DoOutcome:
     checks: tuple[Check, ...]
     timings: Mapping[str, float]
     error: str
+    perceived: PerceivedScene | None = None
 
     @property
     def ok(self) -> bool:
@@ -49,7 +55,10 @@ class DoOutcome:
 
     def result(self, seed: int) -> dict[str, Any]:
         """The RESULT.json dict."""
-        return result_json(self.grounding, self.execution, self.checks, seed, self.error)
+        data = result_json(self.grounding, self.execution, self.checks, seed, self.error)
+        if self.perceived is not None:
+            data["perceived"] = self.perceived.to_json()
+        return data
 
 
 def missing_concepts(reading: Reading, concepts: Mapping[str, ConceptDef]) -> list[str]:
@@ -87,12 +96,16 @@ def do_instruction(
     executor: str = "teleport",
     png: Path | None = None,
     library_name: str = "the library",
+    perceive: Perceive | None = None,
 ) -> DoOutcome:
     """Follow one instruction in a scene (a seeded random one if None).
 
     Raises InstructionError (exit 2), UnknownConceptError (3) or CannotBeDoneError (4) before
     anything moves. at: the head start's table cell centre (m); executor: a name in EXECUTORS;
-    png: a close-up picture of the final scene.
+    png: a close-up picture of the final scene. perceive: when given (`--perception`), the
+    blocks the agent reasons over (slot assignment, planning) are what it returns for the scene's
+    blocks (e.g. `spg.perception.scene_blocks.perceive_blocks`: detection and grounding of the
+    rendered initial scene); execution and the checks stay on the simulator's ground truth.
     """
     if executor not in EXECUTORS:
         raise BadInputError(f"unknown executor {executor!r} (choose {', '.join(EXECUTORS)})")
@@ -105,14 +118,16 @@ def do_instruction(
     if surroundings is None:
         surroundings = surroundings_for(reading, concepts, seed)
     world = surroundings.world
-    planning = executor == "teleport" and scene_matters(reading.filter_kind, surroundings.blocks, world)
+    perceived = perceive(surroundings.blocks, world) if perceive is not None else None
+    seen = perceived.blocks if perceived is not None else surroundings.blocks
+    planning = executor == "teleport" and scene_matters(reading.filter_kind, seen, world)
     try:
-        grounding = ground(reading, concepts, surroundings.blocks, world, at, surroundings.start, planning)
+        grounding = ground(reading, concepts, seen, world, at, surroundings.start, planning)
     except CannotBeDoneError as err:
         if planning or executor != "teleport" or at is None or "taken by block" not in str(err):
             raise
         planning = True  # the --at cells are taken: goal-conditioned planning clears them
-        grounding = ground(reading, concepts, surroundings.blocks, world, at, surroundings.start, True)
+        grounding = ground(reading, concepts, seen, world, at, surroundings.start, True)
     t2 = time.perf_counter()
     if planning:  # blocks that matter to the goal: reuse, repair, clear (spg.goal)
         refs = tuple(i for f in grounding.references for i in f.block_ids)  # structures referred to stay
@@ -150,4 +165,4 @@ def do_instruction(
         "execute": t3 - t2,
         "check": t4 - t3,
     }
-    return DoOutcome(reading, grounding, execution, checks, timings, error)
+    return DoOutcome(reading, grounding, execution, checks, timings, error, perceived)

@@ -70,6 +70,17 @@ def do(
     expansions: int = typer.Option(
         LEARN_DEFAULTS.plan.expansions, "--expansions", help="Learning with --demos: MCTS budget."
     ),
+    perception: bool = typer.Option(
+        False,
+        "--perception",
+        help="Reason over the colours and shapes the grounding module sees in the rendered scene "
+        "(RESULT.json adds `perceived`; its scenes stay the simulator's ground truth).",
+    ),
+    neural_dir: Path | None = typer.Option(
+        None,
+        "--neural-dir",
+        help="Where the grounding checkpoint is (default $SPG_NEURAL_DIR or .spg/neural).",
+    ),
 ) -> None:
     from spg.agent.agent import Surroundings, do_instruction, missing_concepts, unknown_concept_error
     from spg.agent.learning import learn_missing
@@ -100,8 +111,21 @@ def do(
         lib, missing = learn_missing(missing, demos, lib, library, config, log=lambda m: err.print(m))
     if missing:
         raise unknown_concept_error(missing, str(library), instruction)
+    perceive = None
+    if perception:
+        from spg.perception.provide import grounder_from
+        from spg.perception.scene_blocks import scene_perceiver
+
+        perceive = scene_perceiver(grounder_from(neural_dir, err.print)())
     outcome = do_instruction(
-        reading, lib.concepts(), surroundings, seed=seed, at=where, png=png, library_name=str(library)
+        reading,
+        lib.concepts(),
+        surroundings,
+        seed=seed,
+        at=where,
+        png=png,
+        library_name=str(library),
+        perceive=perceive,
     )
     data = outcome.result(seed)
     write_text_atomic(out, json.dumps(data, indent=1))

@@ -41,3 +41,6 @@ def stack(kind, n, x, y, first_id, world=WorldConfig(), step=(0, 0, 1)):
         )
         for k in range(n)
     ]
+
+
+from tests.perception.conftest import tiny_grounder  # noqa: E402, F401  (the tiny grounding network)
