@@ -3,12 +3,18 @@
 from __future__ import annotations
 
 import dataclasses
+import json
 from typing import Sequence
 
 from spg.agent.agent import Surroundings, do_instruction
+from spg.concepts import paper_concepts_source
 from spg.core.types import BlockSpec
+from spg.library import Library, save_library
+from spg.library.store import add_program
+from spg.perception.grounding_train import save_grounder
 from spg.perception.scene_blocks import PerceivedScene, scene_perceiver
 from spg.world.config import WorldConfig
+from spg.world.scene_file import scene_to_json
 
 
 def row_of(kinds: Sequence[tuple[str, str]], world: WorldConfig = WorldConfig()) -> tuple[BlockSpec, ...]:
@@ -61,3 +67,22 @@ def test_colour_constraint_grounded_by_the_tiny_network_holds_on_the_true_scene(
     assert data["perceived"]["unseen"] == [] and {o["object_id"] for o in seen} == {b.id for b in blocks}
     truth = {b.id: b.color for b in blocks}
     assert all(o["color"] == truth[o["object_id"]] for o in seen)
+
+
+def test_spg_do_perception_writes_perceived_beside_the_ground_truth(tmp_path, tiny_grounder, spg) -> None:
+    model, report = tiny_grounder
+    save_grounder(model, tmp_path / "neural", report)
+    lib = tmp_path / "lib.json"
+    save_library(add_program(Library(), paper_concepts_source(), "paper_concepts.spg"), lib)
+    blocks = row_of([("red", "dice")] * 3 + [("green", "dice")] * 3)
+    scene = tmp_path / "scene.json"
+    scene.write_text(json.dumps(scene_to_json(WorldConfig().edge, blocks)))
+    out = tmp_path / "RESULT.json"
+    text = "build a tower of size 3 using dice. exactly 2 blocks are green"
+    args = ("--library", lib, "--scene", scene, "--out", out, "--neural-dir", tmp_path / "neural")
+    spg("do", text, *args, "--perception", check=True)
+    data = json.loads(out.read_text())
+    assert data["error"] == "" and all(c["satisfied"] for c in data["checks"])
+    assert len(data["perceived"]["initial_scene"]) == 6
+    final = {o["id"]: o["color"] for o in data["final_scene"]}
+    assert sorted(final[a["object_id"]] for a in data["assignment"]) == ["green", "green", "red"]
