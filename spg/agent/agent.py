@@ -3,13 +3,14 @@
 from __future__ import annotations
 
 import dataclasses
+import functools
 import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Callable, Mapping, Sequence
 
 from spg.agent.checker import Check, check_scene
-from spg.agent.executors import EXECUTORS, Execution
+from spg.agent.executors import EXECUTORS, Execution, teleport_executor
 from spg.agent.grounding import Grounding, ground
 from spg.agent.reading import Reading, read_instruction
 from spg.agent.result import result_json
@@ -19,10 +20,12 @@ from spg.core.types import BlockSpec, Vec3
 from spg.goal.agent_bridge import goal_executor, scene_matters
 from spg.lang import ConceptDef
 from spg.world.config import WorldConfig
+from spg.world.episode import Region
 from spg.world.scenes import SceneError
 
 if TYPE_CHECKING:
     from spg.perception.scene_blocks import PerceivedScene
+    from spg.robot.registry import Robot
 
 Perceive = Callable[[Sequence[BlockSpec], WorldConfig], "PerceivedScene"]
 
@@ -77,11 +80,15 @@ def unknown_concept_error(names: Sequence[str], library: str, instruction: str) 
 
 
 def surroundings_for(
-    reading: Reading, concepts: Mapping[str, ConceptDef], seed: int, world: WorldConfig = WorldConfig()
+    reading: Reading,
+    concepts: Mapping[str, ConceptDef],
+    seed: int,
+    world: WorldConfig = WorldConfig(),
+    region: Region | None = None,
 ) -> Surroundings:
-    """A seeded random scene with the blocks the instruction needs plus distractors."""
+    """A seeded random scene with the blocks the instruction needs plus distractors (within `region`)."""
     try:
-        generated = random_scene(reading, concepts, seed, world)
+        generated = random_scene(reading, concepts, seed, world, region=region)
     except SceneError as err:
         raise CannotBeDoneError(f"no scene can be laid out for this instruction: {err}") from None
     return Surroundings(generated.blocks, world, generated.start)
@@ -97,15 +104,18 @@ def do_instruction(
     png: Path | None = None,
     library_name: str = "the library",
     perceive: Perceive | None = None,
+    robot: Robot | None = None,
 ) -> DoOutcome:
     """Follow one instruction in a scene (a seeded random one if None).
 
     Raises InstructionError (exit 2), UnknownConceptError (3) or CannotBeDoneError (4) before
     anything moves. at: the head start's table cell centre (m); executor: a name in EXECUTORS;
-    png: a close-up picture of the final scene. perceive: when given (`--perception`), the
-    blocks the agent reasons over (slot assignment, planning) are what it returns for the scene's
-    blocks (e.g. `spg.perception.scene_blocks.perceive_blocks`: detection and grounding of the
-    rendered initial scene); execution and the checks stay on the simulator's ground truth.
+    png: a close-up picture of the final scene; robot: what places the blocks in physics
+    (spg.robot.registry; its region bounds a random scene), for the teleport executor.
+    perceive: when given (`--perception`), the blocks the agent reasons over (slot assignment,
+    planning) are what it returns for the scene's blocks (e.g. `perceive_blocks` of
+    spg.perception.scene_blocks: detection and grounding of the rendered initial scene);
+    execution and the checks stay on the simulator's ground truth.
     """
     if executor not in EXECUTORS:
         raise BadInputError(f"unknown executor {executor!r} (choose {', '.join(EXECUTORS)})")
@@ -116,7 +126,7 @@ def do_instruction(
         raise unknown_concept_error(missing, library_name, reading.text)
     t1 = time.perf_counter()
     if surroundings is None:
-        surroundings = surroundings_for(reading, concepts, seed)
+        surroundings = surroundings_for(reading, concepts, seed, region=robot.region if robot else None)
     world = surroundings.world
     perceived = perceive(surroundings.blocks, world) if perceive is not None else None
     seen = perceived.blocks if perceived is not None else surroundings.blocks
@@ -129,13 +139,25 @@ def do_instruction(
         planning = True  # the --at cells are taken: goal-conditioned planning clears them
         grounding = ground(reading, concepts, seen, world, at, surroundings.start, True)
     t2 = time.perf_counter()
+    placer = robot.placer if robot is not None else None
     if planning:  # blocks that matter to the goal: reuse, repair, clear (spg.goal)
         refs = tuple(i for f in grounding.references for i in f.block_ids)  # structures referred to stay
         execution = goal_executor(
-            grounding.goal, concepts, surroundings.blocks, world, seed, png, at is not None, keep_still=refs
+            grounding.goal,
+            concepts,
+            surroundings.blocks,
+            world,
+            seed,
+            png,
+            at is not None,
+            keep_still=refs,
+            placer=placer,
         )
     else:
-        execution = EXECUTORS[executor](grounding.goal, surroundings.blocks, world, seed, png)
+        run = EXECUTORS[executor]
+        if placer is not None and executor == "teleport":
+            run = functools.partial(teleport_executor, placer=placer)
+        execution = run(grounding.goal, surroundings.blocks, world, seed, png)
     if execution.goal is not None:
         grounding = dataclasses.replace(grounding, goal=execution.goal)
     t3 = time.perf_counter()

@@ -17,6 +17,7 @@ from spg.lang.builder import ObjectInfo
 from spg.world.config import WorldConfig
 
 if TYPE_CHECKING:
+    from spg.world.placer import Placer
     from spg.world.tabletop import TabletopEnv
 
 
@@ -51,22 +52,33 @@ Executor = Callable[[Goal, Sequence[BlockSpec], WorldConfig, int, "Path | None"]
 
 
 def teleport_executor(
-    goal: Goal, blocks: Sequence[BlockSpec], world: WorldConfig, seed: int = 0, png: Path | None = None
+    goal: Goal,
+    blocks: Sequence[BlockSpec],
+    world: WorldConfig,
+    seed: int = 0,
+    png: Path | None = None,
+    placer: Placer | None = None,
 ) -> Execution:
     """Place every slot's block at its target in PyBullet, in build order, from the given scene.
 
-    blocks: the scene; world: its configuration (edge, table); seed: recorded; png: a close-up picture.
+    blocks: the scene; world: its configuration (edge, table); seed: recorded; png: a close-up
+    picture; placer: what brings each block (default: teleporting; spg.robot has an arm).
     """
+    from spg.lang import ExecutionError
     from spg.world.tabletop import TabletopEnv
 
-    with TabletopEnv(world) as env:
+    with TabletopEnv(world, placer=placer) as env:
         initial = env.reset(seed=seed, blocks=blocks)
         placements: list[PlacementRecord] = []
         moves: list[Move] = []
         error = ""
         for slot in goal.slots:
             before = env.position(slot.object_id)
-            out = env.place(slot.object_id, slot.target)
+            try:
+                out = env.place(slot.object_id, slot.target)
+            except ExecutionError as err:  # e.g. an arm's grasp failed twice
+                error = f"block {slot.object_id} (slot {slot.index}): {err}"
+                break
             placements.append(
                 PlacementRecord(slot.object_id, slot.target, out.final, out.supported, out.reason)
             )

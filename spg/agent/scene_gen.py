@@ -22,7 +22,8 @@ from spg.core.types import BlockSpec, Vec3
 from spg.lang import ConceptDef
 from spg.lang.program import program_name
 from spg.world.config import COLORS, SHAPES, WorldConfig
-from spg.world.scenes import SceneError, choose_start, distractor_kinds, scatter_blocks
+from spg.world.episode import Region
+from spg.world.scenes import SceneError, choose_start_within, distractor_kinds, scatter_blocks
 
 
 @dataclass(frozen=True)
@@ -53,10 +54,12 @@ def random_scene(
     world: WorldConfig = WorldConfig(),
     n_distractors: int = 6,
     spare: int = 2,
+    region: Region | None = None,
 ) -> GeneratedScene:
     """A scene holding what the instruction needs; CannotBeDoneError if the constraints conflict.
 
-    seed: the random seed; n_distractors: other blocks; spare: extra blocks of the needed kinds.
+    seed: the random seed; n_distractors: other blocks; spare: extra blocks of the needed kinds;
+    region: where blocks may lie (e.g. where a robot arm reaches; default: the whole table).
     """
     rng = np.random.default_rng(seed)
     e = world.edge
@@ -81,7 +84,7 @@ def random_scene(
     kinds = list(solve(slots, constraints, pool, what).kinds)
     kinds += [kinds[int(rng.integers(len(kinds)))] for _ in range(spare)]
     cells = [s.cell for s in slots]
-    start = choose_start(rng, world, cells)
+    start = choose_start_within(rng, world, cells, region)
     keep: list[Vec3] = [(start[0] + c[0] * e, start[1] + c[1] * e, 0.0) for c in cells]
     blocks: list[BlockSpec] = []
     for ref in refs:
@@ -89,7 +92,7 @@ def random_scene(
         colour = ref.subject.color or str(rng.choice(COLORS))
         shape = ref.subject.shape or str(rng.choice(SHAPES))
         for _ in range(200):
-            at = choose_start(rng, world, ref_cells)
+            at = choose_start_within(rng, world, ref_cells, region)
             pts = [(at[0] + c[0] * e, at[1] + c[1] * e, at[2] + c[2] * e) for c in ref_cells]
             gaps = [max(abs(p[0] - k[0]), abs(p[1] - k[1])) for p in pts for k in keep]
             if min(gaps) > 2.5 * e and (min(gaps) < 8 * e or _ > 150):
@@ -101,5 +104,5 @@ def random_scene(
         keep += [(p[0], p[1], 0.0) for p in pts]
     kinds += distractor_kinds(rng, n_distractors, kinds[0])
     order = rng.permutation(len(kinds))
-    loose = scatter_blocks(rng, world, [kinds[i] for i in order], keep, first_id=len(blocks))
+    loose = scatter_blocks(rng, world, [kinds[i] for i in order], keep, first_id=len(blocks), where=region)
     return GeneratedScene(tuple(blocks) + loose, start)

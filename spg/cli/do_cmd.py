@@ -12,6 +12,9 @@ from spg.cli.console import stderr_console, stdout_console
 from spg.cli.options import LEARN_DEFAULTS
 from spg.core.errors import BadInputError
 from spg.core.files import write_text_atomic
+from spg.robot.registry import DEFAULT_ROBOT, ROBOTS, make_robot
+from spg.robot.results import add_robot_fields
+from spg.robot.video import VideoRecorder, check_video_path
 
 _HELP = """Follow an instruction with constraints: read it, ground it in the scene with Z3, build it with
 physics, re-check every constraint on the final scene.
@@ -81,6 +84,14 @@ def do(
         "--neural-dir",
         help="Where the grounding checkpoint is (default $SPG_NEURAL_DIR or .spg/neural).",
     ),
+    robot: str = typer.Option(
+        DEFAULT_ROBOT,
+        "--robot",
+        help=f"What places the blocks: {', '.join(ROBOTS)} (panda: a Franka arm; random scenes within its reach).",
+    ),
+    video: Path | None = typer.Option(
+        None, "--video", help="Render the build from the camera: FILE.gif or FILE.mp4."
+    ),
 ) -> None:
     from spg.agent.agent import Surroundings, do_instruction, missing_concepts, unknown_concept_error
     from spg.agent.learning import learn_missing
@@ -93,6 +104,8 @@ def do(
 
     err = stderr_console()
     where = _parse_at(at)
+    recorder = VideoRecorder() if video is not None and check_video_path(video) else None
+    bot = make_robot(robot, on_frame=recorder)
     for d in demos:
         if not d.exists():
             raise BadInputError(f"--demos: {d}: no such folder")
@@ -126,9 +139,14 @@ def do(
         png=png,
         library_name=str(library),
         perceive=perceive,
+        robot=bot,
     )
     data = outcome.result(seed)
+    ex = outcome.execution
+    add_robot_fields(data, bot, ex.placements, ex.final, outcome.error)
     write_text_atomic(out, json.dumps(data, indent=1))
+    if recorder is not None and video is not None and recorder.frames:
+        recorder.write(video)
     if as_json:
         print(json.dumps(data))
     n = len(outcome.execution.placements)

@@ -13,6 +13,7 @@ from spg.cli.app import app
 from spg.cli.console import stdout_console
 from spg.cli.options import UsageError
 from spg.core.files import write_text_atomic
+from spg.robot.registry import DEFAULT_ROBOT, ROBOTS, make_robot
 
 if TYPE_CHECKING:
     from spg.core.types import Scene, Vec3
@@ -100,22 +101,34 @@ def execute(
         "--neural-dir",
         help="Where the grounding checkpoint is (default $SPG_NEURAL_DIR or .spg/neural).",
     ),
+    robot: str = typer.Option(
+        DEFAULT_ROBOT,
+        "--robot",
+        help=f"What places the blocks: {', '.join(ROBOTS)} (teleport: fast; panda: a Franka arm picks and places).",
+    ),
+    video: Path | None = typer.Option(
+        None, "--video", help="Render the build from the camera: FILE.gif or FILE.mp4."
+    ),
 ) -> None:
     """Execute a call on a random scene with physics; write the initial/final scenes and the actions."""
     from spg.lang import ExecutionError, parse_call
+    from spg.robot.results import add_robot_fields
+    from spg.robot.video import VideoRecorder, check_video_path
     from spg.world.config import WorldConfig
     from spg.world.episode import layout_for, run_episode, task_of_call
+    from spg.world.tabletop import TabletopEnv
 
     concepts = load_concepts(library, program)
     parsed = parse_call(call, concepts)
     if any(s < 1 for s in task_of_call(parsed).sizes):
         raise UsageError(f"--call: sizes must be at least 1 in {call!r}")
     config = WorldConfig()
-    layout = layout_for(concepts, parsed, np.random.default_rng(seed), config, distractors)
+    recorder = VideoRecorder() if video is not None and check_video_path(video) else None
+    bot = make_robot(robot, on_frame=recorder)
+    layout = layout_for(concepts, parsed, np.random.default_rng(seed), config, distractors, region=bot.region)
     from spg.cli.console import stderr_console
     from spg.perception.provide import grounder_from
     from spg.perception.selector import GroundedSelector
-    from spg.world.tabletop import TabletopEnv
 
     selectors: list[GroundedSelector] = []
     grounder = grounder_from(neural_dir, stderr_console().print)() if perception else None
@@ -126,11 +139,17 @@ def execute(
         return selectors[-1]
 
     selector_for = grounded if perception else None
-    result = run_episode(concepts, call, layout, config, seed=seed, png=png, selector_for=selector_for)
+    with TabletopEnv(config, placer=bot.placer) as env:
+        result = run_episode(
+            concepts, call, layout, config, seed=seed, png=png, env=env, selector_for=selector_for
+        )
     data = result_json(call, seed, layout.start, result)
+    add_robot_fields(data, bot, result.trace.placements, result.final, result.error)
     if selectors:
         data["perceived"] = {"filters": selectors[0].to_json()}
     write_json_atomic(data, out)
+    if recorder is not None and video is not None:
+        recorder.write(video)
     n = len(result.trace.placements)
     fell = sum(not p.supported for p in result.trace.placements)
     if result.error:
@@ -140,4 +159,5 @@ def execute(
             f"{call}: {fell} of {n} blocks did not stay where they were placed: the structure "
             f"does not stand (details in {out})"
         )
-    stdout_console().print(f"{call}: {n} blocks placed, all standing -> {out}" + (f", {png}" if png else ""))
+    extras = "".join(f", {f}" for f in (png, video) if f)
+    stdout_console().print(f"{call}: {n} blocks placed, all standing -> {out}{extras}")
