@@ -73,6 +73,17 @@ def do(
     expansions: int = typer.Option(
         LEARN_DEFAULTS.plan.expansions, "--expansions", help="Learning with --demos: MCTS budget."
     ),
+    perception: bool = typer.Option(
+        False,
+        "--perception",
+        help="Reason over the colours and shapes the grounding module sees in the rendered scene "
+        "(RESULT.json adds `perceived`; its scenes stay the simulator's ground truth).",
+    ),
+    neural_dir: Path | None = typer.Option(
+        None,
+        "--neural-dir",
+        help="Where the grounding checkpoint is (default $SPG_NEURAL_DIR or .spg/neural).",
+    ),
     robot: str = typer.Option(
         DEFAULT_ROBOT,
         "--robot",
@@ -113,6 +124,12 @@ def do(
         lib, missing = learn_missing(missing, demos, lib, library, config, log=lambda m: err.print(m))
     if missing:
         raise unknown_concept_error(missing, str(library), instruction)
+    perceive = None
+    if perception:
+        from spg.perception.provide import grounder_from
+        from spg.perception.scene_blocks import scene_perceiver
+
+        perceive = scene_perceiver(grounder_from(neural_dir, err.print)())
     outcome = do_instruction(
         reading,
         lib.concepts(),
@@ -121,6 +138,7 @@ def do(
         at=where,
         png=png,
         library_name=str(library),
+        perceive=perceive,
         robot=bot,
     )
     data = outcome.result(seed)
