@@ -372,6 +372,11 @@ def run_task_job(job: TaskJob) -> TaskRecord:
     return run_task(job.task, job.learned.concepts(), paper_concepts(), job.config, env, mover, selector_for)
 
 
+def run_eval_job(job: AccuracyJob | TaskJob) -> ConceptAccuracy | TaskRecord:
+    """A worker's entry point for either kind of evaluation job."""
+    return run_accuracy_job(job) if isinstance(job, AccuracyJob) else run_task_job(job)
+
+
 def run_accuracy_job(job: AccuracyJob) -> ConceptAccuracy:
     """A worker's entry point for one program-accuracy check."""
     return concept_accuracy(job.dataset, job.paper_concept, job.learned, paper_concepts(), job.config)
@@ -423,10 +428,13 @@ def evaluate(
                 bar.update(job, description=what)
                 return lambda _i: bar.advance(job)
 
-            accs = runner.map(run_accuracy_job, acc_jobs, tick("program accuracy"))
-            records = runner.map(run_task_job, task_jobs, tick(f"test tasks of {', '.join(datasets)}"))
+            # One map over both kinds of job: a process pool (and its workers' start-up) serves both.
+            jobs: list[AccuracyJob | TaskJob] = [*acc_jobs, *task_jobs]
+            done = runner.map(run_eval_job, jobs, tick(f"accuracy and test tasks of {', '.join(datasets)}"))
     finally:
         _close_worker_env()
+    accs = [r for r in done if isinstance(r, ConceptAccuracy)]
+    records = [r for r in done if isinstance(r, TaskRecord)]
     notes.extend(_notes(records))
     summaries = tuple(summarise(d, k, records, accs) for d in datasets for k in KINDS)
     return EvalReport(
