@@ -32,7 +32,7 @@ _RELATION = {
     Direction.BACK: "behind",
     Direction.FRONT: "in front of",
 }
-_ARRAYS = (
+ARRAYS = (
     "heights",
     "side",
     "start",
@@ -58,6 +58,8 @@ _ARRAYS = (
     "frame_positions",
     "frame_on_table",
 )
+# The arrays `assemble` derives from the others (not generated).
+DERIVED: tuple[str, ...] = ("instruction", "frame_on_table")
 
 
 class CorpusError(ValueError):
@@ -160,7 +162,7 @@ class TwinTowerCorpus:
         """Write as a compressed .npz with the version tag, atomically (temp + os.replace)."""
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
-        arrays = {name: getattr(self, name) for name in _ARRAYS}
+        arrays = {name: getattr(self, name) for name in ARRAYS}
         arrays["version"] = np.array(self.version)
         arrays["config"] = np.array(json.dumps(self.config.to_dict()))
         with atomic_target(path, suffix=".tmp.npz") as tmp:  # savez appends .npz to other names
@@ -179,7 +181,7 @@ def load_corpus(path: str | Path) -> TwinTowerCorpus:
             if version != CORPUS_VERSION:
                 raise CorpusError(f"{path}: corpus version {version!r}, expected {CORPUS_VERSION!r}")
             config = CorpusConfig.from_dict(json.loads(str(data["config"])))
-            arrays = {name: data[name] for name in _ARRAYS}
+            arrays = {name: data[name] for name in ARRAYS}
     except CorpusError:
         raise
     except Exception as exc:  # zip, key, json and value errors all mean the same to a caller

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from spg.core.types import BlockSpec, Scene, Vec3
-from spg.neural.corpus import CorpusConfig, TwinTowerCorpus, assemble
+from spg.neural.corpus import ARRAYS, DERIVED, CorpusConfig, TwinTowerCorpus, assemble
 from spg.neural.corpus_gen import generate_lattice
 from spg.parallel import ParallelConfig, run_all
 from spg.world.config import COLORS, SHAPES, WorldConfig
@@ -104,35 +104,14 @@ def generate_sim(
             for k, (obj, _target) in enumerate(job.demos[j][1]):
                 supported[s0 + k] = result.supported[j][k]
                 placed[s0 + k] = boxes[f0 + k + 1, obj]
-    parts = {
-        name: getattr(lattice, name)
-        for name in (
-            "heights",
-            "side",
-            "start",
-            "n_blocks",
-            "block_color",
-            "block_shape",
-            "block_yaw",
-            "step_offsets",
-            "frame_offsets",
-            "step_demo",
-            "step_index",
-            "step_object",
-            "step_ref",
-            "step_direction",
-            "step_action",
-            "head_before",
-            "head_after",
-            "target",
-        )
+    replayed = {
+        "placed_box": placed,
+        "step_supported": supported,
+        "frame_boxes": boxes,
+        "frame_positions": positions,
     }
-    return assemble(
-        config,
-        dict(
-            parts, placed_box=placed, step_supported=supported, frame_boxes=boxes, frame_positions=positions
-        ),
-    )
+    parts = {name: getattr(lattice, name) for name in ARRAYS if name not in DERIVED and name not in replayed}
+    return assemble(config, {**parts, **replayed})
 
 
 def _vec(row: np.ndarray) -> Vec3:
