@@ -27,6 +27,7 @@ from spg.demos.schema import (
     _Model,
     _observations,
     describe_error,
+    file_error,
     load_demonstration,
     write_atomic,
 )
@@ -153,12 +154,7 @@ def load_images_demonstration(path: Path, check_images: bool = True) -> ImagesDe
     try:
         m = ImagesDemonstrationModel.model_validate_json(text)
     except ValidationError as err:
-        first = err.errors(include_url=False)[0]
-        field, message = _describe(first)
-        more = err.error_count() - 1
-        raise DemoFileError(
-            path, field, message + (f" (and {more} more problem{'s' * (more > 1)})" if more else "")
-        ) from None
+        raise file_error(path, err, _describe) from None
     if check_images:
         for i, k in enumerate(m.keyframes):
             for kind in ("rgb", "depth"):

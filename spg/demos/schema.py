@@ -314,6 +314,17 @@ def describe_error(err: ErrorDetails) -> tuple[str, str]:
     return loc, _MESSAGES.get(kind) or err["msg"]
 
 
+def file_error(
+    path: Path, err: ValidationError, describe: Callable[[ErrorDetails], tuple[str, str]] = describe_error
+) -> DemoFileError:
+    """The DemoFileError of a failed validation: the first problem's field and message, and how many more."""
+    field, message = describe(err.errors(include_url=False)[0])
+    more = err.error_count() - 1
+    return DemoFileError(
+        path, field, message + (f" (and {more} more problem{'s' * (more > 1)})" if more else "")
+    )
+
+
 def load_demonstration(path: Path | str, check_images: bool = True) -> Demonstration:
     """Read and validate a demonstration file; DemoFileError (path + field) when it is malformed."""
     path = Path(path)
@@ -331,12 +342,7 @@ def load_demonstration(path: Path | str, check_images: bool = True) -> Demonstra
     try:
         model = DemonstrationModel.model_validate_json(text)
     except ValidationError as err:
-        first = err.errors(include_url=False)[0]
-        field, message = describe_error(first)
-        more = err.error_count() - 1
-        raise DemoFileError(
-            path, field, message + (f" (and {more} more problem{'s' * (more > 1)})" if more else "")
-        ) from None
+        raise file_error(path, err) from None
     if check_images:
         for i, k in enumerate(model.keyframes):
             for kind in ("rgb", "depth"):
