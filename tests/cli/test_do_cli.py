@@ -5,24 +5,12 @@ import json
 from spg.concepts import paper_concepts_source
 from spg.library import Library, save_library
 from spg.library.store import add_program
+from tests.contract import DO_KEYS, EXECUTE_KEYS
 
 LAMBDA1 = (
     "Construct a staircase of size 5 such that all blocks have the same color as the block to their left. "
     "No block should have the same color as the block on top of it."
 )
-EXECUTE_KEYS = {
-    "call",
-    "seed",
-    "edge",
-    "start_head",
-    "error",
-    "all_supported",
-    "initial_scene",
-    "final_scene",
-    "actions",
-    "placements",
-}
-DO_KEYS = {"instruction", "understood", "constraints", "assignment", "checks", "moves"}
 
 
 def _library(tmp_path, keep=None):

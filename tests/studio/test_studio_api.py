@@ -14,22 +14,10 @@ from spg.library import Library, load_library, save_library
 from spg.library.learner import LearningError
 from spg.library.store import add_program
 from spg.studio.server import status_of
+from tests.contract import DO_KEYS, EXECUTE_KEYS
 from tests.studio.conftest import call
 
 E = 0.05
-EXECUTE_KEYS = {
-    "call",
-    "seed",
-    "edge",
-    "start_head",
-    "error",
-    "all_supported",
-    "initial_scene",
-    "final_scene",
-    "actions",
-    "placements",
-}
-DO_KEYS = {"instruction", "understood", "constraints", "assignment", "checks", "moves"}
 
 
 def studio_library(tmp_path: Path) -> Path:
