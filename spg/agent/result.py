@@ -8,22 +8,7 @@ from spg.agent.checker import Check
 from spg.agent.constraints import constraint_json
 from spg.agent.executors import Execution
 from spg.agent.grounding import Grounding
-from spg.core.types import Scene
-
-
-def scene_json(scene: Scene) -> list[dict[str, Any]]:
-    """Every object's id, attributes, box and world pose."""
-    return [
-        {
-            "id": o.id,
-            "color": o.color,
-            "shape": o.shape,
-            "box": list(o.box.as_tuple()),
-            "position": list(o.pose.position),
-            "orientation": list(o.pose.orientation),
-        }
-        for o in scene.objects
-    ]
+from spg.world.scene_file import scene_json
 
 
 def result_json(

@@ -14,26 +14,12 @@ from spg.cli.console import stdout_console
 from spg.cli.options import UsageError
 from spg.core.files import write_text_atomic
 from spg.robot.registry import DEFAULT_ROBOT, ROBOTS, make_robot
+from spg.world.scene_file import scene_json
 
 if TYPE_CHECKING:
-    from spg.core.types import Scene, Vec3
+    from spg.core.types import Vec3
     from spg.lang import ConceptDef
     from spg.world.episode import EpisodeResult
-
-
-def scene_json(scene: Scene) -> list[dict[str, object]]:
-    """Every object's id, attributes, box and world pose."""
-    return [
-        {
-            "id": o.id,
-            "color": o.color,
-            "shape": o.shape,
-            "box": list(o.box.as_tuple()),
-            "position": list(o.pose.position),
-            "orientation": list(o.pose.orientation),
-        }
-        for o in scene.objects
-    ]
 
 
 def write_json_atomic(data: dict[str, object], path: Path) -> None:

@@ -23,7 +23,7 @@ from typing import Any
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from spg.core.errors import BadInputError
-from spg.core.types import BlockSpec, Quat, Vec3
+from spg.core.types import BlockSpec, Quat, Scene, Vec3
 from spg.demos.schema import QuatField, Vec3Field, describe_error, quat_of
 from spg.world.assets import check_block
 from spg.world.config import WorldConfig
@@ -197,3 +197,18 @@ def scene_to_json(edge: float, blocks: tuple[BlockSpec, ...] | list[BlockSpec]) 
             for b in blocks
         ],
     }
+
+
+def scene_json(scene: Scene) -> list[dict[str, Any]]:
+    """A settled scene as RESULT.json writes it: every object's id, attributes, box and world pose."""
+    return [
+        {
+            "id": o.id,
+            "color": o.color,
+            "shape": o.shape,
+            "box": list(o.box.as_tuple()),
+            "position": list(o.pose.position),
+            "orientation": list(o.pose.orientation),
+        }
+        for o in scene.objects
+    ]
