@@ -342,6 +342,14 @@ class AccuracyJob:
 _WORKER_ENV: dict[str, TabletopEnv | None] = {}
 _WORKER_MOVER: dict[str, HeadMover | None] = {}
 _WORKER_GROUNDER: dict[str, Grounder] = {}
+_GOLD: dict[str, Concepts] = {}
+
+
+def _gold() -> Concepts:
+    """The paper's programs, parsed once per process (every task of a worker reads the same)."""
+    if "paper" not in _GOLD:
+        _GOLD["paper"] = paper_concepts()
+    return _GOLD["paper"]
 
 
 def _worker_env(config: EvalConfig) -> TabletopEnv | None:
@@ -369,7 +377,7 @@ def run_task_job(job: TaskJob) -> TaskRecord:
     mover = _WORKER_MOVER.get("mover")
     grounder = _WORKER_GROUNDER.get("grounder")
     selector_for = None if grounder is None else (lambda e: GroundedSelector(e, grounder))
-    return run_task(job.task, job.learned.concepts(), paper_concepts(), job.config, env, mover, selector_for)
+    return run_task(job.task, job.learned.concepts(), _gold(), job.config, env, mover, selector_for)
 
 
 def run_eval_job(job: AccuracyJob | TaskJob) -> ConceptAccuracy | TaskRecord:
@@ -379,7 +387,23 @@ def run_eval_job(job: AccuracyJob | TaskJob) -> ConceptAccuracy | TaskRecord:
 
 def run_accuracy_job(job: AccuracyJob) -> ConceptAccuracy:
     """A worker's entry point for one program-accuracy check."""
-    return concept_accuracy(job.dataset, job.paper_concept, job.learned, paper_concepts(), job.config)
+    return concept_accuracy(job.dataset, job.paper_concept, job.learned, _gold(), job.config)
+
+
+def job_cost(job: AccuracyJob | TaskJob) -> tuple[int, int]:
+    """A job's expected cost, for ordering only: its largest size, complex concepts first.
+
+    A task's physics time grows with its blocks (a pyramid or arch bridge of size 10 takes
+    seconds, a tower of 3 a tenth of that); a program-accuracy check is a few lattice runs.
+    """
+    if isinstance(job, AccuracyJob):
+        return (0, 0)
+    return (max(job.task.task.sizes), int(job.task.kind == "complex"))
+
+
+def longest_first(jobs: list[AccuracyJob | TaskJob]) -> list[int]:
+    """Job indices, the most expensive first (stable): workers finish together, no long tail."""
+    return sorted(range(len(jobs)), key=lambda i: job_cost(jobs[i]), reverse=True)
 
 
 def evaluate(
@@ -430,7 +454,15 @@ def evaluate(
 
             # One map over both kinds of job: a process pool (and its workers' start-up) serves both.
             jobs: list[AccuracyJob | TaskJob] = [*acc_jobs, *task_jobs]
-            done = runner.map(run_eval_job, jobs, tick(f"accuracy and test tasks of {', '.join(datasets)}"))
+            order = longest_first(jobs)
+            ran = runner.map(
+                run_eval_job,
+                [jobs[i] for i in order],
+                tick(f"accuracy and test tasks of {', '.join(datasets)}"),
+            )
+            done: list[ConceptAccuracy | TaskRecord] = [ran[0]] * len(jobs)
+            for k, i in enumerate(order):
+                done[i] = ran[k]
     finally:
         _close_worker_env()
     accs = [r for r in done if isinstance(r, ConceptAccuracy)]

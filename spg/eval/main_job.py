@@ -20,7 +20,7 @@ from spg.eval.tables import paper_tables, tables_json
 from spg.library.curriculum import ConceptRecord, CurriculumConfig, CurriculumReport, run_curriculum
 from spg.library.store import load_library
 from spg.neural.provide import ensure_modules, planner_parts
-from spg.parallel import ParallelConfig, default_workers
+from spg.parallel import ParallelConfig, default_workers, imported_spg_modules, warm_up
 
 Log = Callable[[str], None]
 
@@ -65,6 +65,10 @@ def run_main_job(
     timings: dict[str, float] = {}
     extras: list[ExtraSection] = []
     curriculum = config.curriculum
+    if config.parallel.workers > 1 and config.parallel.backend == "processes":
+        # The fork server imports torch, PyBullet and spg while the neural modules load; every
+        # pool below (data, evaluations, sweeps) then forks its workers from it in milliseconds.
+        warm_up(imported_spg_modules())
     if config.neural:
         t = time.perf_counter()
         curriculum, neural_section = _with_neural(curriculum, config.neural_dir, log)

@@ -8,8 +8,11 @@ from spg.parallel.runner import (
     RayRunner,
     Runner,
     default_workers,
+    imported_spg_modules,
     make_runner,
     run_all,
+    start_method,
+    warm_up,
 )
 
 __all__ = [
@@ -20,6 +23,9 @@ __all__ = [
     "RayRunner",
     "Runner",
     "default_workers",
+    "imported_spg_modules",
     "make_runner",
     "run_all",
+    "start_method",
+    "warm_up",
 ]

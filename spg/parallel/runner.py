@@ -14,9 +14,11 @@ from __future__ import annotations
 import importlib
 import multiprocessing
 import os
+import sys
 from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
+from multiprocessing import forkserver
 from typing import Any, Protocol, TypeVar
 
 from spg.core.errors import BadInputError
@@ -60,11 +62,51 @@ class Runner(Protocol):
         ...
 
 
+def _adopt_environment(environ: dict[str, str]) -> None:
+    """A worker's initializer: the parent's environment at the time the pool started.
+
+    A forkserver child inherits the fork server's environment, which is the parent's when the
+    server started; a variable set since (e.g. $SPG_NEURAL_DIR) must still reach the task.
+    (The working directory and sys.path come with every new process already.)
+    """
+    if dict(os.environ) != environ:
+        os.environ.clear()
+        os.environ.update(environ)
+
+
+def start_method() -> str:
+    """'forkserver' where the platform has it, else 'spawn' (never a plain fork; see ProcessRunner)."""
+    return "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn"
+
+
+def imported_spg_modules() -> list[str]:
+    """The spg modules this process has imported: what its tasks' workers will need too."""
+    return sorted(m for m in sys.modules if m == "spg" or m.startswith("spg."))
+
+
+def warm_up(modules: Sequence[str]) -> None:
+    """Start the fork server now, importing `modules` once in it, in the background.
+
+    Every later pool's worker is a fork of that server, so it starts with the modules imported
+    (torch, PyBullet, spg ...) instead of importing them itself. The preload list counts only
+    for the first start of the server in this process; later calls change nothing.
+    """
+    if start_method() != "forkserver":
+        return
+    multiprocessing.get_context("forkserver").set_forkserver_preload(list(modules))
+    forkserver.ensure_running()
+
+
 class ProcessRunner:
     """The standard library's process pool; in-process when workers = 1.
 
-    Workers are spawned, not forked: a fork of a process whose PyTorch or PyBullet already holds
-    threads or a client can hang; a spawned worker imports what it needs (about a second).
+    Workers are forked from a fork server (spawned where there is none), never from this
+    process: a fork of a process whose PyTorch or PyBullet already holds threads or a client can
+    hang. The fork server is a fresh process that imports once the task's module and the spg
+    modules this process had imported when the first pool started (or what `warm_up` named);
+    it holds no threads or clients, and it lives on, so every pool's workers start in
+    milliseconds instead of each re-importing torch and PyBullet (about 2-3 s a worker). Each
+    worker takes this process's environment.
     """
 
     def __init__(self, workers: int) -> None:
@@ -80,8 +122,14 @@ class ProcessRunner:
                     on_done(i)
             return out
         results: list[R | None] = [None] * len(items)
-        ctx = multiprocessing.get_context("spawn")
-        with ProcessPoolExecutor(max_workers=min(self.workers, len(items)), mp_context=ctx) as pool:
+        warm_up([fn.__module__, *imported_spg_modules()])
+        ctx = multiprocessing.get_context(start_method())
+        with ProcessPoolExecutor(
+            max_workers=min(self.workers, len(items)),
+            mp_context=ctx,
+            initializer=_adopt_environment,
+            initargs=(dict(os.environ),),
+        ) as pool:
             futures = {pool.submit(fn, item): i for i, item in enumerate(items)}
             for fut in as_completed(futures):
                 i = futures[fut]
