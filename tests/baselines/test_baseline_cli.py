@@ -1,20 +1,10 @@
 """`spg baseline train` and `spg eval --baseline`, as a user runs them."""
 
 import json
-import subprocess
-import sys
 
 from spg.eval.reference import paper_library
 from spg.library import save_library
-
-
-def _spg(*args):
-    return subprocess.run(
-        [sys.executable, "-c", "from spg.cli.main import run; run()", *map(str, args)],
-        capture_output=True,
-        text=True,
-        timeout=600,
-    )
+from tests.cli.conftest import run_in_process as _spg
 
 
 def test_train_then_eval_with_measured_baseline_rows(tiny_data, tmp_path):

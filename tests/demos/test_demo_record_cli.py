@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 import re
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -21,16 +20,12 @@ from spg.library import Library
 from spg.library.learner import LearnConfig, find_demo_files, learn_concept
 from spg.world.config import WorldConfig
 from spg.world.episode import layout_for, run_episode
+from tests.cli.conftest import run_in_process
 
 
 def spg(*args: object) -> subprocess.CompletedProcess[str]:
-    """Run the real `spg` entry point, as a user would."""
-    return subprocess.run(
-        [sys.executable, "-c", "from spg.cli.main import run; run()", *map(str, args)],
-        capture_output=True,
-        text=True,
-        timeout=300,
-    )
+    """Run the real `spg` entry point, as a user would (in this process: tests/cli/conftest.py)."""
+    return run_in_process(*args)
 
 
 def learn(folder: Path, library: Library) -> Library:

@@ -2,8 +2,6 @@
 
 import json
 import math
-import subprocess
-import sys
 
 from spg.agent.agent import Surroundings, do_instruction
 from spg.concepts import paper_concepts_source
@@ -12,6 +10,7 @@ from spg.library import Library, save_library
 from spg.library.store import add_program
 from spg.world.config import WorldConfig
 from spg.world.scene_file import scene_to_json
+from tests.cli.conftest import run_in_process
 from tests.goal.conftest import E
 
 
@@ -42,18 +41,10 @@ def test_do_finishes_the_staircase_and_the_cli_prints_the_plan(tmp_path):
     lib = tmp_path / "lib.json"
     save_library(add_program(Library(), paper_concepts_source(), "paper_concepts.spg"), lib)
     out = tmp_path / "r.json"
-    proc = subprocess.run(
-        [
-            sys.executable,
-            "-c",
-            "from spg.cli.main import run; run()",
-            "do",
-            "build a staircase of size 3 using magenta dice",
-        ]
-        + ["--library", str(lib), "--scene", str(scene), "--out", str(out)],
-        capture_output=True,
-        text=True,
-        timeout=300,
+    proc = run_in_process(
+        "do",
+        "build a staircase of size 3 using magenta dice",
+        *["--library", str(lib), "--scene", str(scene), "--out", str(out)],
     )
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert "plan: put the magenta dice" in proc.stdout

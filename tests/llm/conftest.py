@@ -30,16 +30,10 @@ def tower_demos(tmp_path_factory):
 
 @pytest.fixture
 def spg_cli():
-    """The real `spg` entry point in a subprocess (it reaches the stub over 127.0.0.1)."""
-    import subprocess
-    import sys
+    """The real `spg` entry point, in this process (it reaches the stub over 127.0.0.1)."""
+    from tests.cli.conftest import run_in_process
 
     def call(*args):
-        return subprocess.run(
-            [sys.executable, "-c", "from spg.cli.main import run; run()", *map(str, args)],
-            capture_output=True,
-            text=True,
-            timeout=300,
-        )
+        return run_in_process(*args)
 
     return call

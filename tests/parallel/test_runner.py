@@ -13,11 +13,7 @@ from spg.eval.evaluate import evaluate
 from spg.eval.reference import paper_library, replaced
 from spg.eval.results import EvalConfig
 from spg.parallel import BACKENDS, ParallelConfig, make_runner, run_all
-
-
-def _draw(seed: int) -> float:
-    """A task whose randomness comes from its item only."""
-    return float(np.random.default_rng(seed).normal())
+from tests.parallel.draws import draw as _draw
 
 
 def test_processes_keep_item_order_and_values():

@@ -1,0 +1,12 @@
+"""A task whose randomness comes from its item only, in a module that imports numpy alone.
+
+A worker (a Ray worker above all) imports the module of the function it runs; this one costs it
+no torch or PyBullet import.
+"""
+
+import numpy as np
+
+
+def draw(seed: int) -> float:
+    """One normal draw from the item's own generator."""
+    return float(np.random.default_rng(seed).normal())
