@@ -41,6 +41,7 @@ def demo(
     from spg.library.noise_sweep import noise_section
     from spg.perception.report import perception_section
     from spg.robot.report import robot_section
+    from spg.scale import cost_curves_section
 
     out = stdout_console()
     run_dir = new_run_dir(runs)
@@ -67,6 +68,7 @@ def demo(
     cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, goal_planning_section))
     cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, noise_section))
     cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, robot_section))
+    cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, cost_curves_section))
     report = run_main_job(run_dir, cfg, log=lambda m: out.print(f"[bold]{m}[/]"), on_step=on_step)
     out.print(f"report: {report}")
     out.print(f"run folder: {run_dir}")

@@ -19,10 +19,14 @@ from spg.eval.results import EvalConfig, EvalReport, MeasuredBaseline
 from spg.eval.tables import paper_tables, tables_json
 from spg.library.curriculum import ConceptRecord, CurriculumConfig, CurriculumReport, run_curriculum
 from spg.library.store import load_library
-from spg.neural.provide import ensure_modules, planner_parts
-from spg.parallel import ParallelConfig, default_workers, imported_spg_modules, warm_up
+from spg.neural.checkpoints import FILES as CHECKPOINT_FILES
+from spg.neural.provide import default_dir, ensure_modules, planner_parts
+from spg.parallel import ParallelConfig, default_workers, in_background, warm_up
 
 Log = Callable[[str], None]
+# The modules of the demo's process pools' tasks (data, evaluation, sweep, corpus), imported once in
+# the fork server its workers are forked from.
+POOL_MODULES = ("spg.eval.main_job", "spg.demos.datasets", "spg.eval.evaluate", "spg.eval.mcts_variants")
 
 
 @dataclass(frozen=True)
@@ -40,6 +44,33 @@ class DemoConfig:
     parallel: ParallelConfig = field(default_factory=lambda: ParallelConfig(workers=default_workers()))
     # measured baseline rows for Tables 1-4 (and report notes), from the run folder's data
     baselines: Callable[[Path, Log], tuple[tuple[MeasuredBaseline, ...], tuple[str, ...]]] | None = None
+
+
+@dataclass(frozen=True)
+class LearningData:
+    """The learning demonstrations of Datasets I and II to write (picklable, for a worker).
+
+    out_dir: the run's data folder. seed: the base seed. images: render RGB-D keyframes.
+    parallel: where the (dataset, concept) jobs run.
+    """
+
+    out_dir: Path
+    seed: int
+    images: bool
+    parallel: ParallelConfig
+    progress: bool = True
+
+
+def write_learning_data(job: LearningData) -> None:
+    """Write Datasets I and II's learning demonstrations (physics, settled keyframes)."""
+    write_datasets(
+        job.out_dir, job.seed, ("I", "II"), render=job.images, parallel=job.parallel, progress=job.progress
+    )
+
+
+def checkpoints_present(directory: Path) -> bool:
+    """Whether every neural module's checkpoint file is there (a corrupt one is found on loading)."""
+    return all((directory / name).is_file() for name in CHECKPOINT_FILES.values())
 
 
 def new_run_dir(root: Path = Path("runs")) -> Path:
@@ -65,20 +96,44 @@ def run_main_job(
     timings: dict[str, float] = {}
     extras: list[ExtraSection] = []
     curriculum = config.curriculum
-    if config.parallel.workers > 1 and config.parallel.backend == "processes":
+
+    def took(what: str, since: float) -> None:
+        """Record a step's wall time for the report's Timings table, and say it in the log."""
+        seconds = timings[f"{what}, s"] = time.perf_counter() - since
+        log(f"  {what}: {seconds:.1f} s")
+
+    processes = config.parallel.workers > 1 and config.parallel.backend == "processes"
+    if processes:
         # The fork server imports torch, PyBullet and spg while the neural modules load; every
         # pool below (data, evaluations, sweeps) then forks its workers from it in milliseconds.
-        warm_up(imported_spg_modules())
+        warm_up(POOL_MODULES)
+    data = run_dir / "data"
+    job = LearningData(data, config.seed, config.images, config.parallel)
+    background = None
+    if config.neural and processes and not checkpoints_present(config.neural_dir or default_dir()):
+        # Pre-training trains on one thread: the learning demonstrations are generated meanwhile
+        # in one other process (the same files: every demonstration's seed is its own).
+        log("generating the learning demonstrations of Datasets I and II in the background")
+        background = in_background(
+            write_learning_data, dataclasses.replace(job, parallel=ParallelConfig(), progress=False)
+        )
+    t = time.perf_counter()
     if config.neural:
-        t = time.perf_counter()
         curriculum, neural_section = _with_neural(curriculum, config.neural_dir, log)
         extras.append(neural_section)
-        timings["neural modules (load, or pre-train when missing), s"] = time.perf_counter() - t
-    data = run_dir / "data"
+        took("neural modules (load, or pre-train when missing)", t)
     t = time.perf_counter()
-    log("generating the learning demonstrations of Datasets I and II (physics, settled keyframes)")
-    write_datasets(data, config.seed, ("I", "II"), render=config.images, parallel=config.parallel)
-    timings["data generation (Datasets I and II learning demos), s"] = time.perf_counter() - t
+    if background is not None:
+        future, stop = background
+        try:
+            future.result()
+        finally:
+            stop()
+        took("data generation: waited for after pre-training (it ran alongside)", t)
+    else:
+        log("generating the learning demonstrations of Datasets I and II (physics, settled keyframes)")
+        write_learning_data(job)
+        took("data generation (Datasets I and II learning demos)", t)
 
     reports: dict[str, CurriculumReport] = {}
     libs = {}
@@ -87,7 +142,7 @@ def run_main_job(
         log(f"learning the curriculum of Dataset {ds} from primitives only")
         path = run_dir / f"library_{ds}.json"
         reports[ds] = run_curriculum(data, ds, path, curriculum, on_step)
-        timings[f"curriculum Dataset {ds} (15 concepts), s"] = time.perf_counter() - t
+        took(f"curriculum Dataset {ds} (15 concepts)", t)
         libs[ds] = load_library(path)
     libs["III"] = libs["I"]
 
@@ -99,14 +154,12 @@ def run_main_job(
         EvalConfig(physics=config.physics_eval, fast_path=False),
         parallel=config.parallel,
     )
-    timings["evaluation (I, II, III), s"] = time.perf_counter() - t
+    took("evaluation (I, II, III)", t)
     if config.baselines is not None:
-        import dataclasses
-
         t = time.perf_counter()
         rows, notes = config.baselines(run_dir, log)
         report = dataclasses.replace(report, baselines=rows, notes=(*report.notes, *notes))
-        timings["baselines SD, SD+G (train small models, evaluate), s"] = time.perf_counter() - t
+        took("baselines SD, SD+G (train small models, evaluate)", t)
     if config.neural:
         t = time.perf_counter()
         log("evaluating again, the learned programs executing with the neural move_head")
@@ -116,17 +169,19 @@ def run_main_job(
             EvalConfig(physics=config.physics_eval, fast_path=False, neural_execution=True),
             parallel=config.parallel,
         )
-        timings["evaluation with neural move_head execution (I, II, III), s"] = time.perf_counter() - t
+        took("evaluation with neural move_head execution (I, II, III)", t)
         extras.append(_tables_section(neural_report))
 
     t = time.perf_counter()
     log("rendering each learned concept at an in-distribution and an out-of-distribution size")
     names = [n for n in CURRICULUM if n in libs["I"].names]
     pictures = concept_pictures(libs["I"].concepts(), names, run_dir / "pictures", sizes=config.picture_sizes)
-    timings["pictures, s"] = time.perf_counter() - t
+    took("pictures", t)
 
     for make in config.extra_sections:
+        t = time.perf_counter()
         section = make(run_dir, log)
+        took(f"report section: {section.title if section is not None else make.__name__}", t)
         if section is not None:
             extras.append(section)
     records = [r for ds in ("I", "II") for r in reports[ds].records]

@@ -14,9 +14,8 @@ from __future__ import annotations
 import importlib
 import multiprocessing
 import os
-import sys
 from collections.abc import Callable, Iterable, Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from concurrent.futures import Future, ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from multiprocessing import forkserver
 from typing import Any, Protocol, TypeVar
@@ -79,11 +78,6 @@ def start_method() -> str:
     return "forkserver" if "forkserver" in multiprocessing.get_all_start_methods() else "spawn"
 
 
-def imported_spg_modules() -> list[str]:
-    """The spg modules this process has imported: what its tasks' workers will need too."""
-    return sorted(m for m in sys.modules if m == "spg" or m.startswith("spg."))
-
-
 def warm_up(modules: Sequence[str]) -> None:
     """Start the fork server now, importing `modules` once in it, in the background.
 
@@ -97,16 +91,31 @@ def warm_up(modules: Sequence[str]) -> None:
     forkserver.ensure_running()
 
 
+def in_background(fn: Callable[[T], R], item: T) -> tuple[Future[R], Callable[[], None]]:
+    """fn(item) in one worker process (forked from the fork server) while this process goes on.
+
+    Returns the future of its result and a function that shuts the worker down (call it once
+    the result is in, or to give up). For overlapping two stages of which one leaves a core idle.
+    """
+    warm_up([fn.__module__])
+    pool = ProcessPoolExecutor(
+        max_workers=1,
+        mp_context=multiprocessing.get_context(start_method()),
+        initializer=_adopt_environment,
+        initargs=(dict(os.environ),),
+    )
+    return pool.submit(fn, item), lambda: pool.shutdown(cancel_futures=True)
+
+
 class ProcessRunner:
     """The standard library's process pool; in-process when workers = 1.
 
     Workers are forked from a fork server (spawned where there is none), never from this
     process: a fork of a process whose PyTorch or PyBullet already holds threads or a client can
-    hang. The fork server is a fresh process that imports once the task's module and the spg
-    modules this process had imported when the first pool started (or what `warm_up` named);
-    it holds no threads or clients, and it lives on, so every pool's workers start in
-    milliseconds instead of each re-importing torch and PyBullet (about 2-3 s a worker). Each
-    worker takes this process's environment.
+    hang. The fork server is a fresh process that imports once the first pool's task module (or
+    what `warm_up` named before); it holds no threads or clients, and it lives on, so every
+    pool's workers start in milliseconds instead of each re-importing torch and PyBullet (about
+    2-3 s a worker). Each worker takes this process's environment.
     """
 
     def __init__(self, workers: int) -> None:
@@ -122,7 +131,7 @@ class ProcessRunner:
                     on_done(i)
             return out
         results: list[R | None] = [None] * len(items)
-        warm_up([fn.__module__, *imported_spg_modules()])
+        warm_up([fn.__module__])
         ctx = multiprocessing.get_context(start_method())
         with ProcessPoolExecutor(
             max_workers=min(self.workers, len(items)),

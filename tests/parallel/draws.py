@@ -4,9 +4,16 @@ A worker (a Ray worker above all) imports the module of the function it runs; th
 no torch or PyBullet import.
 """
 
+import os
+
 import numpy as np
 
 
 def draw(seed: int) -> float:
     """One normal draw from the item's own generator."""
     return float(np.random.default_rng(seed).normal())
+
+
+def env_value(name: str) -> str | None:
+    """The worker's value of an environment variable."""
+    return os.environ.get(name)

@@ -88,3 +88,23 @@ def test_simulated_corpus_is_the_same_on_one_and_two_workers():
 
     lattice = generate_lattice(CorpusConfig(n_demos=24, seed=5))
     assert not np.array_equal(one.frame_positions, lattice.frame_positions, equal_nan=True)
+
+
+def test_workers_see_the_environment_of_the_moment_their_pool_starts(monkeypatch):
+    from tests.parallel.draws import env_value
+
+    two = ParallelConfig(workers=2)
+    monkeypatch.setenv("SPG_TEST_RUNNER_VAR", "before")
+    assert run_all(env_value, ["SPG_TEST_RUNNER_VAR"] * 2, two) == ["before"] * 2  # the fork server is up now
+    monkeypatch.setenv("SPG_TEST_RUNNER_VAR", "after")
+    assert run_all(env_value, ["SPG_TEST_RUNNER_VAR"] * 2, two) == ["after"] * 2
+
+
+def test_one_call_in_the_background():
+    from spg.parallel import in_background
+
+    future, stop = in_background(_draw, 11)
+    try:
+        assert future.result(timeout=120) == _draw(11)
+    finally:
+        stop()
