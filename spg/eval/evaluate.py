@@ -20,7 +20,7 @@ from collections.abc import Callable
 from contextlib import nullcontext
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping
+from typing import TYPE_CHECKING, Any, Mapping
 
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
@@ -44,15 +44,15 @@ from spg.lang.interpreter import Selector
 from spg.lang.program import program_name
 from spg.library import Library
 from spg.parallel import ParallelConfig, make_runner
-from spg.perception.grounding import Grounder
-from spg.perception.grounding_train import CHECKPOINT_FILE, load_grounder
-from spg.perception.selector import GroundedSelector
 from spg.plan.interfaces import HeadMover
 from spg.plan.parts import HEAD_MOVERS, PartsContext
 from spg.robot.registry import make_robot, robot_region
 from spg.sketch import SketchError, parse_instruction
 from spg.world.episode import EpisodeResult, layout_for, run_episode, run_lattice_episode
 from spg.world.tabletop import TabletopEnv
+
+if TYPE_CHECKING:
+    from spg.perception.grounding import Grounder
 
 Concepts = Mapping[str, ConceptDef]
 LibraryArg = Library | Mapping[str, Library]
@@ -358,8 +358,26 @@ def _worker_env(config: EvalConfig) -> TabletopEnv | None:
         env = _WORKER_ENV["env"] = _open_env(config)
         _WORKER_MOVER["mover"] = _neural_mover() if config.neural_execution and env is not None else None
         if config.perception and env is not None:
-            _WORKER_GROUNDER["grounder"] = load_grounder(Path(config.grounding_dir) / CHECKPOINT_FILE)
+            _WORKER_GROUNDER["grounder"] = _load_grounder(Path(config.grounding_dir))
     return _WORKER_ENV["env"]
+
+
+def _load_grounder(directory: Path) -> Grounder:
+    """The visual grounding network of `directory`.
+
+    spg.perception (and torch, 2 s of every worker's start-up) is imported only here, when an
+    evaluation grounds its programs on images.
+    """
+    from spg.perception.grounding_train import CHECKPOINT_FILE, load_grounder
+
+    return load_grounder(directory / CHECKPOINT_FILE)
+
+
+def _grounded_selectors(grounder: Grounder) -> Callable[[TabletopEnv], Selector]:
+    """The learned programs' `filter`, grounded by `grounder` on each environment's images."""
+    from spg.perception.selector import GroundedSelector
+
+    return lambda env: GroundedSelector(env, grounder)
 
 
 def _close_worker_env() -> None:
@@ -376,7 +394,7 @@ def run_task_job(job: TaskJob) -> TaskRecord:
     env = _worker_env(job.config)
     mover = _WORKER_MOVER.get("mover")
     grounder = _WORKER_GROUNDER.get("grounder")
-    selector_for = None if grounder is None else (lambda e: GroundedSelector(e, grounder))
+    selector_for = None if grounder is None else _grounded_selectors(grounder)
     return run_task(job.task, job.learned.concepts(), _gold(), job.config, env, mover, selector_for)
 
 

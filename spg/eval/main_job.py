@@ -26,7 +26,13 @@ from spg.parallel import ParallelConfig, default_workers, in_background, warm_up
 Log = Callable[[str], None]
 # The modules of the demo's process pools' tasks (data, evaluation, sweep, corpus), imported once in
 # the fork server its workers are forked from.
-POOL_MODULES = ("spg.eval.main_job", "spg.demos.datasets", "spg.eval.evaluate", "spg.eval.mcts_variants")
+POOL_MODULES = (
+    "spg.eval.main_job",
+    "spg.demos.datasets",
+    "spg.eval.evaluate",
+    "spg.eval.mcts_variants",
+    "spg.neural.checkpoints",  # torch, for the neural move_head the workers load
+)
 
 
 @dataclass(frozen=True)

@@ -1,7 +1,6 @@
 """A Dataset-I/II-shaped folder of exact (lattice) demonstrations, written like the real ones."""
 
 import numpy as np
-import pytest
 
 from spg.concepts import CURRICULUM, paper_concepts, reversed_name
 from spg.demos.schema import save_demonstration
@@ -21,12 +20,4 @@ def write_lattice_dataset(root, dataset, concepts=CURRICULUM, sizes=(3, 4, 5), s
             )
             demo = lattice_demo(gt, task, rng, program=name)
             save_demonstration(demo, root / dataset / shown / f"{shown}_{n}_0" / "demo.json")
-    return root
-
-
-@pytest.fixture(scope="session")
-def lattice_datasets(tmp_path_factory):
-    root = tmp_path_factory.mktemp("datasets")
-    write_lattice_dataset(root, "I")
-    write_lattice_dataset(root, "II")
     return root

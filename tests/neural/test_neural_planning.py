@@ -15,7 +15,6 @@ from spg.neural.checkpoints import load_modules
 from spg.neural.provide import ensure_modules, planner_parts
 from spg.plan.api import PlanConfig
 from spg.plan.interfaces import HeadMover, PolicyAction, PrimitivePolicy
-from tests.library.conftest import write_lattice_dataset
 from tests.neural.conftest import SMALL
 
 
@@ -45,17 +44,16 @@ class _Counted:
         return self.inner.propose(head_box, next_box)
 
 
-def test_neural_curriculum_matches_analytic(small_run, tmp_path):
+def test_neural_curriculum_matches_analytic(small_run, lattice_datasets, curricula, tmp_path):
     """Same accuracy with the neural parts, and the search did consult them (not the analytic defaults)."""
     ckpt, _ = small_run
-    data = write_lattice_dataset(tmp_path / "data", "I", seed=3)
     neural_mover, neural_policy = planner_parts(load_modules(ckpt))
     mover, policy = _Counted(neural_mover), _Counted(neural_policy)
     neural = CurriculumConfig(learn=LearnConfig(plan=PlanConfig(head_mover=mover, policy=policy)))
-    run_curriculum(data, "I", tmp_path / "neural.json", neural)
+    run_curriculum(lattice_datasets, "I", tmp_path / "neural.json", neural)
     assert mover.calls > 0 and policy.calls > 0
-    run_curriculum(data, "I", tmp_path / "analytic.json", CurriculumConfig())
-    acc_neural, acc_analytic = _accuracies(tmp_path / "neural.json"), _accuracies(tmp_path / "analytic.json")
+    _, analytic = curricula("I")  # the same demonstrations, learned with the analytic parts
+    acc_neural, acc_analytic = _accuracies(tmp_path / "neural.json"), _accuracies(analytic)
     assert acc_analytic == {n: 1.0 for n in CURRICULUM}
     assert acc_neural == acc_analytic
 
