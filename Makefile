@@ -26,7 +26,7 @@ check: env
 	$(BIN)/mypy
 
 test: env
-	$(BIN)/python -m pytest -n 2
+	$(BIN)/python -m pytest -n 2 --dist worksteal
 
 bench: env
 	$(BIN)/python benchmarks/run_all.py
