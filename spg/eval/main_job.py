@@ -125,16 +125,17 @@ def run_main_job(
         )
     t = time.perf_counter()
     if config.neural:
-        curriculum, neural_section = _with_neural(curriculum, config.neural_dir, log)
+        try:
+            curriculum, neural_section = _with_neural(curriculum, config.neural_dir, log)
+        except BaseException:
+            if background is not None:
+                background.stop()
+            raise
         extras.append(neural_section)
         took("neural modules (load, or pre-train when missing)", t)
     t = time.perf_counter()
     if background is not None:
-        future, stop = background
-        try:
-            future.result()
-        finally:
-            stop()
+        background.result()
         took("data generation: waited for after pre-training (it ran alongside)", t)
     else:
         log("generating the learning demonstrations of Datasets I and II (physics, settled keyframes)")

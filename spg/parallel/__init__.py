@@ -3,6 +3,7 @@
 from spg.parallel.runner import (
     BACKENDS,
     RAY_ADDRESS_ENV,
+    Background,
     ParallelConfig,
     ProcessRunner,
     RayRunner,
@@ -18,6 +19,7 @@ from spg.parallel.runner import (
 __all__ = [
     "BACKENDS",
     "RAY_ADDRESS_ENV",
+    "Background",
     "ParallelConfig",
     "ProcessRunner",
     "RayRunner",

@@ -15,10 +15,10 @@ import importlib
 import multiprocessing
 import os
 from collections.abc import Callable, Iterable, Sequence
-from concurrent.futures import Future, ProcessPoolExecutor, as_completed
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from multiprocessing import forkserver
-from typing import Any, Protocol, TypeVar
+from typing import Any, Generic, Protocol, TypeVar
 
 from spg.core.errors import BadInputError
 from spg.core.registry import Registry
@@ -91,20 +91,35 @@ def warm_up(modules: Sequence[str]) -> None:
     forkserver.ensure_running()
 
 
-def in_background(fn: Callable[[T], R], item: T) -> tuple[Future[R], Callable[[], None]]:
+class Background(Generic[R]):
+    """One call running in a worker process (see `in_background`)."""
+
+    def __init__(self, fn: Callable[[T], R], item: T) -> None:
+        warm_up([fn.__module__])
+        ctx = multiprocessing.get_context(start_method())
+        self._pool = ctx.Pool(1, initializer=_adopt_environment, initargs=(dict(os.environ),))
+        self._result = self._pool.apply_async(fn, (item,))
+
+    def result(self, timeout: float | None = None) -> R:
+        """Wait for the call's result (its exception is raised here); then the worker is closed."""
+        try:
+            return self._result.get(timeout)
+        finally:
+            self.stop()
+
+    def stop(self) -> None:
+        """End the worker now, finished or not (nothing is left running; safe to call twice)."""
+        self._pool.terminate()
+        self._pool.join()
+
+
+def in_background(fn: Callable[[T], R], item: T) -> Background[R]:
     """fn(item) in one worker process (forked from the fork server) while this process goes on.
 
-    Returns the future of its result and a function that shuts the worker down (call it once
-    the result is in, or to give up). For overlapping two stages of which one leaves a core idle.
+    For overlapping two stages of which one leaves a core idle. `.result()` waits for it;
+    `.stop()` ends it early (e.g. when the stage beside it failed).
     """
-    warm_up([fn.__module__])
-    pool = ProcessPoolExecutor(
-        max_workers=1,
-        mp_context=multiprocessing.get_context(start_method()),
-        initializer=_adopt_environment,
-        initargs=(dict(os.environ),),
-    )
-    return pool.submit(fn, item), lambda: pool.shutdown(cancel_futures=True)
+    return Background(fn, item)
 
 
 class ProcessRunner:

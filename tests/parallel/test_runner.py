@@ -103,8 +103,18 @@ def test_workers_see_the_environment_of_the_moment_their_pool_starts(monkeypatch
 def test_one_call_in_the_background():
     from spg.parallel import in_background
 
-    future, stop = in_background(_draw, 11)
-    try:
-        assert future.result(timeout=120) == _draw(11)
-    finally:
-        stop()
+    assert in_background(_draw, 11).result(timeout=120) == _draw(11)
+    with pytest.raises(ValueError, match="negative"):  # the worker's exception comes back
+        in_background(_draw, -1).result(timeout=120)
+
+
+def test_a_background_call_can_be_stopped_before_it_ends():
+    import time
+
+    from spg.parallel import in_background
+
+    call = in_background(time.sleep, 60)
+    t = time.perf_counter()
+    call.stop()
+    call.stop()  # twice is harmless
+    assert time.perf_counter() - t < 20  # ended, not waited for
