@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 from spg.concepts import CURRICULUM, paper_concepts
@@ -16,6 +17,17 @@ from spg.neural.provide import ensure_modules, planner_parts
 from spg.plan.api import PlanConfig
 from spg.plan.interfaces import HeadMover, PolicyAction, PrimitivePolicy
 from tests.neural.conftest import SMALL
+
+# Retraining is what is checked, not what it learns: the smallest run that trains every module.
+TINY = replace(
+    SMALL,
+    corpus=replace(SMALL.corpus, n_demos=60),
+    hidden_size=32,
+    simulator=replace(SMALL.simulator, epochs=1),
+    policy=replace(SMALL.policy, epochs=1),
+    classifier=replace(SMALL.classifier, epochs=1),
+    vae=replace(SMALL.vae, epochs=1),
+)
 
 
 def _accuracies(lib_path: Path) -> dict[str, float]:
@@ -66,7 +78,7 @@ def test_corrupt_checkpoint_is_reported_and_retrained(small_run, tmp_path):
         (bad / f.name).write_bytes(f.read_bytes())
     (bad / "reactive_policy.pt").write_bytes(b"not a checkpoint")
     messages: list[str] = []
-    modules = ensure_modules(bad, log=messages.append, config=SMALL, progress=False)
+    modules = ensure_modules(bad, log=messages.append, config=TINY, progress=False)
     assert "reactive_policy.pt" in messages[0] and "pre-training" in messages[0]
     assert modules.reactive_policy is not None
     load_modules(bad)  # the retrained set now loads cleanly

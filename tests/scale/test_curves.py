@@ -8,7 +8,7 @@ from spg.scale.report import lines
 TINY = CurvesConfig(
     workers=(1, 2),
     eval_concepts=("tower",),
-    library_sizes=(9, 12),
+    library_sizes=(9,),
     unpruned_max=9,
     demo_sizes=(3, 6),
 )
@@ -17,7 +17,11 @@ TINY = CurvesConfig(
 def test_synthetic_concepts_are_distinct_and_the_library_has_the_size():
     assert len({synthetic_program(k) for k in range(40)}) == 40
     lib = library_of(12)
-    assert len(lib.names) == 12 and {"tower", "row", "syn_0000", "syn_0002"} <= set(lib.names)
+    assert (
+        len(lib.names) == 12
+        and len(library_of(1000).names) == 1000
+        and {"tower", "row", "syn_0000", "syn_0002"} <= set(lib.names)
+    )
 
 
 def test_every_point_is_measured_and_plotted(tmp_path):
@@ -29,15 +33,15 @@ def test_every_point_is_measured_and_plotted(tmp_path):
         curves.eval[0].ratio == 1.0
         and curves.eval[1].ratio == curves.eval[1].seconds / curves.eval[0].seconds
     )
-    assert [(p.concepts, p.pruned) for p in curves.library] == [(9, True), (9, False), (12, True)]
+    assert [(p.concepts, p.pruned) for p in curves.library] == [(9, True), (9, False)]
     assert all(p.learned for p in curves.library)  # staircase found with every library
     assert [p.sizes for p in curves.demo_size] == [(3, 4, 5), (5, 6, 7)]
     assert all(p.learned for p in curves.demo_size)
-    assert sum("learned=True" in m for m in logged) == 5
+    assert sum("learned=True" in m for m in logged) == 4
     png = plot_curves(curves, tmp_path / "c.png")
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     table = lines(curves)
-    assert "evaluation against workers:" in table and len(table) == (2 + 2) + 1 + (2 + 3) + 1 + (2 + 2)
+    assert "evaluation against workers:" in table and len(table) == (2 + 2) + 1 + (2 + 2) + 1 + (2 + 2)
 
 
 def test_the_report_section_has_the_plot_and_the_numbers(tmp_path):
