@@ -22,7 +22,7 @@ from spg.core.types import BlockSpec, Vec3
 from spg.lang import ConceptDef
 from spg.lang.program import program_name
 from spg.world.config import COLORS, SHAPES, WorldConfig
-from spg.world.episode import Region
+from spg.world.episode import Region, loose_region
 from spg.world.scenes import SceneError, choose_start_within, distractor_kinds, scatter_blocks
 
 
@@ -104,5 +104,8 @@ def random_scene(
         keep += [(p[0], p[1], 0.0) for p in pts]
     kinds += distractor_kinds(rng, n_distractors, kinds[0])
     order = rng.permutation(len(kinds))
-    loose = scatter_blocks(rng, world, [kinds[i] for i in order], keep, first_id=len(blocks), where=region)
+    built = [(start[0] + c[0] * e, start[1] + c[1] * e, start[2] + c[2] * e) for c in cells]
+    built += [b.position for b in blocks]
+    where = loose_region(region, built)
+    loose = scatter_blocks(rng, world, [kinds[i] for i in order], keep, first_id=len(blocks), where=where)
     return GeneratedScene(tuple(blocks) + loose, start)

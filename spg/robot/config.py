@@ -32,7 +32,10 @@ class RobotConfig:
     `finger_friction` Coulomb coefficient of the finger pads;
     `joint_speed` (rad/s) and `hand_speed` (m/s) limits; `slow_speed` (m/s) for the last
     centimetres down and up; `check_margin` (m) between the arm and any block not being
-    handled that the collision check demands.
+    handled that the collision check demands; `grip_shift` (m) how far off-centre, along the
+    hand's thin side, the fingers may hold a block when the hand centred on it would not fit
+    beside a taller neighbour of its target (the 7 cm hand is wider than a 5 cm block; the 2.8 cm
+    finger pads stay on the block's face up to about 1 cm).
     """
 
     base: tuple[float, float] = (0.0, 0.0)
@@ -53,3 +56,4 @@ class RobotConfig:
     hand_speed: float = 0.6
     slow_speed: float = 0.2
     check_margin: float = 0.002
+    grip_shift: float = 0.010

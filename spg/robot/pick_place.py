@@ -14,13 +14,14 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable
 
 import numpy as np
 
 from spg.core.types import Vec3
 from spg.lang.errors import ExecutionError
+from spg.robot.collision import HELD_SHRINK, Grip, Plan, SceneCheck
 from spg.robot.config import RobotConfig
 from spg.robot.panda import FINGERS, HandPose, Joints, PandaArm
 from spg.robot.routes import Waypoint, arc, hand_over, hand_yaw, segment, wrap, yaw_choices, yaw_of
@@ -49,14 +50,6 @@ class CarryRecord:
     duration_s: float
 
 
-@dataclass
-class _Plan:
-    """Joint-space waypoints and the least seconds to reach each from the previous one."""
-
-    path: list[Joints] = field(default_factory=list)
-    seconds: list[float] = field(default_factory=list)
-
-
 class PandaPlacer:
     """A Franka Panda that picks and places blocks for a TabletopEnv (spg.world.placer.Placer)."""
 
@@ -72,23 +65,19 @@ class PandaPlacer:
         self.records: list[CarryRecord] = []
         self._arm: PandaArm | None = None
         self._env: TabletopEnv | None = None
-        self._box = -1
+        self._check: SceneCheck | None = None
         self._steps = 0
-        self.why = ""
-        self._local = (0.0, 0.0)
-        self._rel = 0.0
         self._release_above = 0.0
 
     # ----- Placer protocol -----
     def attach(self, env: TabletopEnv) -> None:
         """Load the arm into the freshly reset world; forget earlier records."""
-        pb, cid, e = import_pybullet(), env.client, env.config.edge
+        pb, cid = import_pybullet(), env.client
         assert cid is not None
         self._env = env
         self._arm = PandaArm(pb, cid, self.config, lambda: self._step(env))
         self._arm.go_home()
-        half = [e * 0.48, e * 0.48, e / 2]
-        self._box = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=cid)
+        self._check = SceneCheck(env, self._arm, self.config.check_margin)
         self.records = []
 
     def carry(self, env: TabletopEnv, obj_id: int, target: Vec3) -> None:
@@ -133,6 +122,12 @@ class PandaPlacer:
         if self._arm is None or self._env is not env:
             raise RuntimeError("PandaPlacer used before the environment was reset with it")
         return self._arm
+
+    def _check_of(self) -> SceneCheck:
+        """The collision checker of the attached environment."""
+        if self._check is None:
+            raise RuntimeError("PandaPlacer used before the environment was reset with it")
+        return self._check
 
     def _step(self, env: TabletopEnv) -> None:
         """One physics step; a frame for the recorder every frame_every steps."""
@@ -199,89 +194,6 @@ class PandaPlacer:
             route.append(((pos[0], pos[1], z), yaw, speed))
         return route
 
-    def _plan(
-        self,
-        env: TabletopEnv,
-        arm: PandaArm,
-        waypoints: list[Waypoint],
-        ignore: set[int],
-        held: int | None,
-        held_offset: float,
-        start: Joints | None = None,
-        fingers: float | None = None,
-    ) -> _Plan | None:
-        """IK and collision check for Cartesian waypoints (grasp point, yaw, hand speed m/s); None if blocked.
-
-        Checks each waypoint and the joint-space midpoint before it: the arm within
-        config.check_margin of a block not in `ignore`, or the held block overlapping another,
-        rejects the plan. `held_offset` is the held block's centre below the grasp point (m);
-        `start` joint angles to plan from (default: the arm's); `fingers` the finger travel (m) to
-        check with (default: as they are), e.g. opened as they will be to let go.
-        """
-        pb, cid = import_pybullet(), env.client
-        bodies = [env.body_of(s.id) for s in env.specs if env.body_of(s.id) not in ignore]
-        held_body = env.body_of(held) if held is not None else -1
-        saved = arm.begin_plan()
-        if start is not None:
-            arm.reset_joints(start)
-        if fingers is not None:
-            arm.pose_fingers(fingers)
-        plan = _Plan([arm.joints()], [])
-        self.why = ""
-        try:
-            prev_pos = arm.hand_pose()[0]
-            for pos, yaw, speed in waypoints:
-                q = arm.solve(HandPose(pos, yaw), plan.path[-1])
-                if q is None:
-                    self.why = f"out of reach at {tuple(round(v, 3) for v in pos)}"
-                    return None
-                mid = tuple((np.array(q) + np.array(plan.path[-1])) / 2)
-                for check in (mid, q):
-                    arm.reset_joints(check)
-                    hit = arm.touching(bodies, self.config.check_margin)
-                    if hit:
-                        self.why = f"the arm would touch block {env.object_of(hit[0])}"
-                        return None
-                    if held is not None and self._held_hits(pb, cid, arm, held_body, bodies, held_offset):
-                        self.why = "the held block would hit another"
-                        return None
-                plan.path.append(q)
-                plan.seconds.append(float(np.linalg.norm(np.array(pos) - prev_pos)) / speed)
-                prev_pos = np.array(pos)
-            return plan
-        finally:
-            arm.end_plan(saved)
-
-    def _held_hits(
-        self, pb: object, cid: int | None, arm: PandaArm, held_body: int, bodies: list[int], offset: float
-    ) -> bool:
-        """Whether the held block, where the hand in its current kinematic state would hold it, overlaps a block."""
-        pos, quat = arm.hand_pose()
-        yaw = hand_yaw(quat)
-        lx, ly = self._local
-        centre = [
-            float(pos[0] + math.cos(yaw) * lx - math.sin(yaw) * ly),
-            float(pos[1] + math.sin(yaw) * lx + math.cos(yaw) * ly),
-            float(pos[2] - offset),
-        ]
-        turn = yaw + self._rel
-        orn = [0.0, 0.0, math.sin(turn / 2), math.cos(turn / 2)]
-        for b in bodies:
-            if b == held_body:
-                continue
-            pts = pb.getClosestPoints(  # type: ignore[attr-defined]
-                -1,
-                b,
-                0.0,
-                collisionShapeA=self._box,
-                collisionShapePositionA=centre,
-                collisionShapeOrientationA=orn,
-                physicsClientId=cid,
-            )
-            if any(p[8] < -0.003 for p in pts or ()):
-                return True
-        return False
-
     def _segment(self, a: Vec3, b: Vec3, yaw_a: float, yaw_b: float, speed: float) -> list[Waypoint]:
         """Straight-line waypoints (spg.robot.routes.segment)."""
         return segment(a, b, yaw_a, yaw_b, speed)
@@ -306,8 +218,14 @@ class PandaPlacer:
         return self._segment(here, (here[0], here[1], h), yaw, yaw, self.config.hand_speed)
 
     def _pick(self, env: TabletopEnv, obj_id: int, target: Vec3) -> dict[str, object]:
-        """Go to the block, grasp it, lift it to the transit height; the grasp's details."""
+        """Go to the block, grasp it, lift it to the transit height; the grasp's details.
+
+        The grip is chosen for the target: centred on the block if the hand can then set it down
+        there, else off-centre along the hand's thin side (config.grip_shift) so that the hand,
+        wider than a block, keeps clear of a taller neighbour of the target.
+        """
         arm, c, e = self._arm_of(env), self.config, env.config.edge
+        check = self._check_of()
         pose = env.pose(obj_id)
         block_yaw, upright = yaw_of(pose.orientation)
         if not upright:
@@ -320,17 +238,21 @@ class PandaPlacer:
         appr = top + c.approach
         body = env.body_of(obj_id)
         plan = None
-        for yaw in self._yaw_choices(block_yaw, p):
-            route = self._transit(env, obj_id, hand, (p[0], p[1]), hyaw, yaw, appr)
-            h = route[-1][0][2]
-            route += self._segment((p[0], p[1], h), (p[0], p[1], appr), yaw, yaw, c.hand_speed)
-            route += self._segment((p[0], p[1], appr), (p[0], p[1], grasp_z), yaw, yaw, c.slow_speed)
-            plan = self._plan(env, arm, route, {body}, None, 0.0)
+        for shift in self._grip_shifts(env, obj_id, target):
+            for yaw in self._yaw_choices(block_yaw, p):
+                gx, gy = self._hand_over(p, yaw, (shift, 0.0))
+                route = self._transit(env, obj_id, hand, (gx, gy), hyaw, yaw, appr)
+                h = route[-1][0][2]
+                route += self._segment((gx, gy, h), (gx, gy, appr), yaw, yaw, c.hand_speed)
+                route += self._segment((gx, gy, appr), (gx, gy, grasp_z), yaw, yaw, c.slow_speed)
+                plan = check.plan(route, {body})
+                if plan is not None:
+                    break
             if plan is not None:
                 break
         if plan is None:
             raise _Attempt(
-                f"no collision-free way to grasp block {obj_id} at ({p[0]:.3f}, {p[1]:.3f}): {self.why}"
+                f"no collision-free way to grasp block {obj_id} at ({p[0]:.3f}, {p[1]:.3f}): {check.why}"
             )
         arm.set_fingers(c.finger_open)
         arm.follow(plan.path, plan.seconds, env.config.time_step)
@@ -341,38 +263,62 @@ class PandaPlacer:
             "yaw_deg": round(math.degrees(yaw), 1),
             "finger_opening_mm": round(1000 * opening, 1),
             "finger_contacts": touching,
+            "off_centre_mm": round(1000 * shift, 1),
         }
         if min(touching) == 0 or opening < 0.8 * e:
             raise _Attempt(
                 f"grasp of block {obj_id} missed (fingers closed to {1000 * opening:.0f} mm, contacts {touching})"
             )
         z0 = env.position(obj_id)[2]
-        self._rel, _, self._local = self._grip_frame(env, obj_id)
+        grip = self._grip_frame(env, obj_id)
         info["turned_in_fingers_deg"] = round(
-            math.degrees(wrap(self._rel + math.pi / 4) % (math.pi / 2) - math.pi / 4), 1
+            math.degrees(wrap(grip.rel + math.pi / 4) % (math.pi / 2) - math.pi / 4), 1
         )
-        lift = self._segment((p[0], p[1], grasp_z), (p[0], p[1], min(appr, h)), yaw, yaw, c.slow_speed)
-        lift += self._segment(lift[-1][0], (p[0], p[1], h), yaw, yaw, c.hand_speed)
-        up = self._plan(env, arm, lift, {body}, obj_id, e / 2 - c.grasp_depth)
+        lift = self._segment((gx, gy, grasp_z), (gx, gy, min(appr, h)), yaw, yaw, c.slow_speed)
+        lift += self._segment(lift[-1][0], (gx, gy, h), yaw, yaw, c.hand_speed)
+        up = check.plan(lift, {body}, obj_id, grip) or check.plan(lift, {body})
         if up is None:
-            up = self._plan(env, arm, lift, {body}, None, 0.0)
-        if up is None:
-            raise _Attempt(f"no collision-free way to lift block {obj_id}: {self.why}")
+            raise _Attempt(f"no collision-free way to lift block {obj_id}: {check.why}")
         arm.follow(up.path, up.seconds, env.config.time_step)
         if env.position(obj_id)[2] - z0 < 0.5 * (h - grasp_z):
             raise _Attempt(f"block {obj_id} slipped out of the fingers while lifting")
         return info
 
-    def _grip_frame(self, env: TabletopEnv, obj_id: int) -> tuple[float, float, tuple[float, float]]:
-        """How the hand holds the block now: its yaw relative to the hand (rad), its centre's depth
-        below the grasp point (m), and its horizontal offset in the hand's frame (m)."""
+    def _grip_shifts(self, env: TabletopEnv, obj_id: int, target: Vec3) -> list[float]:
+        """Grip offsets (m, block centre from the grasp point along the hand's x axis) to try, best first.
+
+        Centred first if the hand holding the block so can set it down at `target` (a dry run of
+        the descent from the approach height, for every lattice yaw); else the shifted grips
+        that can, then centred (the put will say what blocks it).
+        """
+        arm, c, e = self._arm_of(env), self.config, env.config.edge
+        offset = e / 2 - c.grasp_depth
+        d = c.grip_shift
+        fits: list[float] = []
+        for shift in (0.0, d, -d):
+            grip = Grip(0.0, offset, (shift, 0.0))
+            for yaw in self._yaw_choices(0.0, target):
+                tx, ty = self._hand_over(target, yaw, grip.local)
+                appr = target[2] + e / 2 + c.approach + offset
+                saved = arm.begin_plan()
+                start = arm.solve(HandPose((tx, ty, appr), yaw), arm.joints())
+                arm.end_plan(saved)
+                if start is not None and self._descent(env, obj_id, target, yaw, grip, start):
+                    fits.append(shift)
+                    break
+            if fits == [0.0]:
+                return fits
+        return fits + [0.0] if 0.0 not in fits else fits
+
+    def _grip_frame(self, env: TabletopEnv, obj_id: int) -> Grip:
+        """How the hand holds the block now (measured from the simulated poses)."""
         hand, hquat = self._arm_of(env).hand_pose()
         hyaw = hand_yaw(hquat)
         block_yaw, _ = yaw_of(env.pose(obj_id).orientation)
         at = env.position(obj_id)
         dx, dy = at[0] - hand[0], at[1] - hand[1]
         local = (math.cos(hyaw) * dx + math.sin(hyaw) * dy, -math.sin(hyaw) * dx + math.cos(hyaw) * dy)
-        return wrap(block_yaw - hyaw), float(hand[2] - at[2]), local
+        return Grip(wrap(block_yaw - hyaw), float(hand[2] - at[2]), local)
 
     def _put(self, env: TabletopEnv, obj_id: int, target: Vec3) -> None:
         """Carry the held block over its target, lower it (lattice-aligned), let go, retreat.
@@ -382,49 +328,49 @@ class PandaPlacer:
         yaw and position on the way down.
         """
         arm, c, e = self._arm_of(env), self.config, env.config.edge
+        check = self._check_of()
         body = env.body_of(obj_id)
         hand, hquat = arm.hand_pose()
         hyaw = hand_yaw(hquat)
-        rel, offset, local = self._grip_frame(env, obj_id)
-        self._local, self._rel = local, rel
-        low = target[2] + e / 2 + c.approach + offset
+        grip = self._grip_frame(env, obj_id)
+        low = target[2] + e / 2 + c.approach + grip.offset
         plan = None
         # beside a taller neighbour the hand (wider than a block) stops higher and lets go higher
         for appr in (low, *np.arange(low + 0.03, c.max_hand_height + 0.01, 0.03)):
-            for yaw in self._yaw_choices(-rel, target):
-                tx, ty = self._hand_over(target, yaw, local)
+            for yaw in self._yaw_choices(-grip.rel, target):
+                tx, ty = self._hand_over(target, yaw, grip.local)
                 route = self._transit(env, obj_id, hand, (tx, ty), hyaw, yaw, appr)
                 h = route[-1][0][2]
                 route += self._segment((tx, ty, h), (tx, ty, appr), yaw, yaw, c.hand_speed)
-                plan = self._plan(env, arm, route, {body}, obj_id, offset)
-                if plan is not None and self._descent(
-                    env, arm, obj_id, target, yaw, local, offset, plan.path[-1]
-                ):
+                plan = check.plan(route, {body}, obj_id, grip)
+                if plan is not None and self._descent(env, obj_id, target, yaw, grip, plan.path[-1]):
                     break
                 plan = None
             if plan is not None:
                 break
         if plan is None:
             raise RobotError(
-                f"no collision-free way to put block {obj_id} at {tuple(round(v, 3) for v in target)}: {self.why}"
+                f"no collision-free way to put block {obj_id} at {tuple(round(v, 3) for v in target)}: {check.why}"
             )
         arm.follow(plan.path, plan.seconds, env.config.time_step)
         arm.converge(plan.path[-1], tol=0.0005, cap=48)
         if (
-            np.linalg.norm(np.array(env.position(obj_id)) - np.array((target[0], target[1], appr - offset)))
+            np.linalg.norm(
+                np.array(env.position(obj_id)) - np.array((target[0], target[1], appr - grip.offset))
+            )
             > 0.5 * e
         ):
             raise _Attempt(f"block {obj_id} dropped on the way to its target")
-        rel, offset, local = self._grip_frame(env, obj_id)
-        self._local, self._rel = local, rel
+        grip = self._grip_frame(env, obj_id)
         _, hquat = arm.hand_pose()
         yaw = min(
-            (wrap(-rel + k * math.pi / 2) for k in range(4)), key=lambda y: abs(wrap(y - hand_yaw(hquat)))
+            (wrap(-grip.rel + k * math.pi / 2) for k in range(4)),
+            key=lambda y: abs(wrap(y - hand_yaw(hquat))),
         )
-        down = self._descent(env, arm, obj_id, target, yaw, local, offset, arm.joints())
+        down = self._descent(env, obj_id, target, yaw, grip, arm.joints())
         if down is None:
             raise RobotError(
-                f"no collision-free way to put block {obj_id} at {tuple(round(v, 3) for v in target)}: {self.why}"
+                f"no collision-free way to put block {obj_id} at {tuple(round(v, 3) for v in target)}: {check.why}"
             )
         arm.follow(down.path, down.seconds, env.config.time_step)
         arm.converge(down.path[-1], tol=0.0005, cap=48)
@@ -432,62 +378,47 @@ class PandaPlacer:
         release = np.array((target[0], target[1], target[2] + self._release_above))
         if np.linalg.norm(np.array(env.position(obj_id)) - release) > 0.4 * e:
             raise _Attempt(f"block {obj_id} dropped on the way to its target")
-        arm.move_fingers(self._release_open(e), 30)
-        self._local, self._rel = (0.0, 0.0), 0.0
+        arm.move_fingers(self._release_open(e, grip), 30)
         here = (float(hand_now[0]), float(hand_now[1]), float(hand_now[2]))
         back = self._segment(
-            here, (here[0], here[1], target[2] + e + c.approach + offset), yaw, yaw, c.slow_speed
+            here, (here[0], here[1], target[2] + e + c.approach + grip.offset), yaw, yaw, c.slow_speed
         )
-        up = self._plan(env, arm, back, {body, *self._others(env, obj_id)}, None, 0.0)
+        up = check.plan(back, {body, *self._others(env, obj_id)})
         if up is not None:
             arm.follow(up.path, up.seconds, env.config.time_step)
 
-    def _release_open(self, edge: float) -> float:
+    def _release_open(self, edge: float, grip: Grip) -> float:
         """Each finger's travel (m) to let the held block go: 5 mm clear of it, no wider (neighbours).
 
-        A block held turned (by `self._rel`) spans more than its edge between the fingers.
+        A block held turned (by `grip.rel`) spans more than its edge between the fingers.
         """
-        turn = self._rel % (math.pi / 2)
-        span = 0.48 * edge * (abs(math.cos(turn)) + abs(math.sin(turn)))
+        turn = grip.rel % (math.pi / 2)
+        span = HELD_SHRINK * edge * (abs(math.cos(turn)) + abs(math.sin(turn)))
         return min(self.config.finger_open, span + 0.005)
 
     def _descent(
-        self,
-        env: TabletopEnv,
-        arm: PandaArm,
-        obj_id: int,
-        target: Vec3,
-        yaw: float,
-        local: tuple[float, float],
-        offset: float,
-        start: Joints,
-    ) -> _Plan | None:
+        self, env: TabletopEnv, obj_id: int, target: Vec3, yaw: float, grip: Grip, start: Joints
+    ) -> Plan | None:
         """A checked straight descent from the approach height to the release point (a little higher
-        if the fingers would otherwise touch a neighbour), from joint angles `start`."""
-        c, e = self.config, env.config.edge
+        if the hand would otherwise touch a neighbour), from joint angles `start`, hand turned `yaw`
+        (rad), the block held as `grip` says; sets the release height it found."""
+        arm, c, e = self._arm_of(env), self.config, env.config.edge
         saved = arm.begin_plan()
         arm.reset_joints(start)
         here = arm.hand_pose()[0]
         arm.end_plan(saved)
-        tx, ty = self._hand_over(target, yaw, local)
-        appr = max(target[2] + e / 2 + c.approach + offset, float(here[2]))
+        tx, ty = self._hand_over(target, yaw, grip.local)
+        appr = max(target[2] + e / 2 + c.approach + grip.offset, float(here[2]))
         for lift in (0.0, 0.01, 0.02, 0.03, *np.arange(0.045, 0.23, 0.015)):
-            z = target[2] + offset + c.release_gap + lift
+            z = target[2] + grip.offset + c.release_gap + lift
             if z > appr:
                 break
             route = self._segment(
                 (float(here[0]), float(here[1]), float(here[2])), (tx, ty, appr), yaw, yaw, c.slow_speed
             )
             route += self._segment((tx, ty, appr), (tx, ty, z), yaw, yaw, c.slow_speed)
-            plan = self._plan(
-                env,
-                arm,
-                route,
-                {env.body_of(obj_id)},
-                obj_id,
-                offset,
-                start=start,
-                fingers=self._release_open(e),
+            plan = self._check_of().plan(
+                route, {env.body_of(obj_id)}, obj_id, grip, start=start, fingers=self._release_open(e, grip)
             )
             if plan is not None:
                 self._release_above = c.release_gap + lift
@@ -502,7 +433,7 @@ class PandaPlacer:
         here = (float(hand[0]), float(hand[1]), float(hand[2]))
         yaw = hand_yaw(hquat)
         route = self._segment(here, (here[0], here[1], here[2] + 2 * e), yaw, yaw, c.slow_speed)
-        plan = self._plan(env, arm, route, set(self._others(env, -1)), None, 0.0)
+        plan = self._check_of().plan(route, set(self._others(env, -1)))
         if plan is not None:
             arm.follow(plan.path, plan.seconds, env.config.time_step)
         env.settle()

@@ -5,7 +5,7 @@ from __future__ import annotations
 import ast
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Callable, Mapping
+from typing import TYPE_CHECKING, Any, Callable, Mapping, Protocol, Sequence, runtime_checkable
 
 import numpy as np
 
@@ -25,6 +25,28 @@ if TYPE_CHECKING:
 
 Region = Callable[[float, float], bool]
 """Which block centres (x, y in m) a layout may use, e.g. where a robot arm reaches."""
+
+
+@runtime_checkable
+class ArmWorkspace(Protocol):
+    """The Region of a robot arm that can also say where a loose block leaves the arm room to reach it.
+
+    An arm reaches a block from its base: its forearm passes over what stands between, so a
+    loose block in the "shadow" of a tall structure cannot be picked (spg.robot.workspace).
+    """
+
+    def __call__(self, x: float, y: float) -> bool:
+        """Whether a block centred at (x, y) (m) may lie there."""
+        ...
+
+    def around(self, structure: Sequence[Vec3]) -> Region:
+        """The region for loose blocks once `structure` (block centres, m) is built."""
+        ...
+
+
+def loose_region(region: Region | None, structure: Sequence[Vec3]) -> Region | None:
+    """Where loose blocks may lie beside `structure` (block centres, m): `region`, narrowed if it is an arm's."""
+    return region.around(structure) if isinstance(region, ArmWorkspace) else region
 
 
 @dataclass(frozen=True)
@@ -100,12 +122,14 @@ def layout_for(
     except SceneError as err:
         raise SceneError(f"{call.concept}: {err}") from None
     keep_out = [(start[0] + c[0] * e, start[1] + c[1] * e, 0.0) for c in cells]
+    built = [(start[0] + c[0] * e, start[1] + c[1] * e, start[2] + c[2] * e) for c in cells]
     kinds = [(_concrete(task.color, rng, "color"), _concrete(task.shape, rng, "shape"))] * (
         len(cells) + spare
     )
     kinds += distractor_kinds(rng, n_distractors, kinds[0])
     order = rng.permutation(len(kinds))
-    return Layout(start, scatter_blocks(rng, config, [kinds[i] for i in order], keep_out, where=region))
+    where = loose_region(region, built)
+    return Layout(start, scatter_blocks(rng, config, [kinds[i] for i in order], keep_out, where=where))
 
 
 def _footprint_of(
