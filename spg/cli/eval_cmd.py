@@ -10,7 +10,15 @@ import typer
 
 from spg.cli.app import app
 from spg.cli.console import stdout_console
-from spg.cli.options import BACKEND_HELP, RAY_ADDRESS_HELP, WORKERS_HELP, UsageError, parallel_config
+from spg.cli.options import (
+    BACKEND_HELP,
+    RAY_ADDRESS_HELP,
+    WORKERS_HELP,
+    UsageError,
+    parallel_config,
+    parse_sizes,
+)
+from spg.concepts import CURRICULUM
 from spg.robot.registry import DEFAULT_ROBOT, ROBOTS, check_robot
 
 if TYPE_CHECKING:
@@ -25,6 +33,12 @@ def eval_command(
         None, "--library-ii", help="Library learned on Dataset II (reversed names)."
     ),
     datasets: str = typer.Option("I,II,III", "--datasets"),
+    concepts: str = typer.Option(
+        "", "--concepts", help="Only these paper concepts, e.g. tower,row (default: all 15)."
+    ),
+    sizes: str = typer.Option(
+        "", "--sizes", help="Only these sizes, e.g. 3 or 3-5 (default: each dataset's)."
+    ),
     physics: bool = typer.Option(
         True, "--physics/--no-physics", help="Execute with PyBullet (default) or on the lattice."
     ),
@@ -66,6 +80,11 @@ def eval_command(
     from spg.eval.tables import paper_tables, rich_table, tables_json
     from spg.library import load_library
 
+    names = tuple(c.strip() for c in concepts.split(",") if c.strip())
+    unknown = [c for c in names if c not in CURRICULUM]
+    if unknown:
+        raise UsageError(f"--concepts: unknown concept {unknown[0]!r} (the paper's: {', '.join(CURRICULUM)})")
+    task_sizes = tuple(parse_sizes(sizes)) if sizes else ()
     wanted = [d.strip().upper() for d in datasets.split(",") if d.strip()]
     libs = {"I": load_library(library), "III": load_library(library)}
     if "II" in wanted:
@@ -98,6 +117,8 @@ def eval_command(
             perception=perception,
             grounding_dir=grounding_dir,
             robot=check_robot(robot),
+            concepts=names,
+            sizes=task_sizes,
         ),
         progress=not as_json,
         parallel=parallel_config(workers, backend, ray_address),

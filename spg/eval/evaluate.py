@@ -401,7 +401,7 @@ def evaluate(
         raise EvalError(f"unknown dataset(s) {', '.join(bad)} (expected: {', '.join(DATASETS)})")
     libs = {d: library_for(library, d) for d in datasets}
     names = config.concepts or CURRICULUM
-    tasks = all_tasks(datasets, config.per_size, config.seed, names)
+    tasks = all_tasks(datasets, config.per_size, config.seed, names, config.sizes or None)
     acc_jobs = [AccuracyJob(d, c, libs[d], config) for d in datasets if d != "III" for c in names]
     task_jobs = [TaskJob(t, libs[t.dataset], config) for t in tasks]
     notes: list[str] = []

@@ -29,6 +29,7 @@ class EvalConfig:
     accuracy_sizes: tuple[int, ...] = tuple(range(1, 11))
     accuracy_seeds: tuple[int, ...] = (0, 1)
     concepts: tuple[str, ...] = ()  # () -> the paper's 15, in curriculum order
+    sizes: tuple[int, ...] = ()  # () -> each dataset's sizes (I, II: 3-5; III: 6-10)
     world: WorldConfig = field(default_factory=WorldConfig)
     robot: str = (
         "teleport"  # what places blocks in physics (spg.robot.registry); panda: scenes within its reach

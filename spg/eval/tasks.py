@@ -165,10 +165,11 @@ def all_tasks(
     per_size: int | None = None,
     base_seed: int = 0,
     concepts: Iterable[str] = CURRICULUM,
+    sizes: Sequence[int] | None = None,
 ) -> tuple[EvalTask, ...]:
-    """Tasks of several datasets, in dataset order."""
+    """Tasks of several datasets, in dataset order (`sizes`: None, each dataset's own)."""
     names = tuple(concepts)
-    return tuple(t for d in datasets for t in dataset_tasks(d, per_size, base_seed, names))
+    return tuple(t for d in datasets for t in dataset_tasks(d, per_size, base_seed, names, sizes))
 
 
 def kind_concepts(kind: str) -> tuple[str, ...]:
