@@ -152,6 +152,7 @@ def do_instruction(
             at is not None,
             keep_still=refs,
             placer=placer,
+            workspace=robot.region if robot is not None else None,
         )
     else:
         run = EXECUTORS[executor]

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 from pathlib import Path
-from typing import Mapping, Sequence
+from typing import Callable, Mapping, Sequence
 
 from spg.agent.constraints import Kind
 from spg.agent.executors import Execution, Move, save_picture
@@ -54,14 +54,16 @@ def goal_executor(
     anchored: bool = False,
     keep_still: Sequence[int] = (),
     placer: Placer | None = None,
+    workspace: Callable[[float, float], bool] | None = None,
 ) -> Execution:
     """Plan from the scene as it is, execute every move in PyBullet; the Execution carries the goal
     as built (its start where the structure stands, its slots' blocks) and the plan in words.
 
     Raises CannotBeDoneError (exit 4) before anything moves when no plan exists. `placer` moves
-    the blocks (default: teleporting; spg.robot's arm picks and places each move).
+    the blocks (default: teleporting; spg.robot's arm picks and places each move); `workspace(x, y)`
+    where it reaches (m; no block is parked nor structure begun outside it; None: the whole table).
     """
-    config = GoalConfig(world=world, seed=seed)
+    config = GoalConfig(world=world, seed=seed, workspace=workspace)
     plan = plan_to_goal(blocks, plan_goal(agent_goal, anchored, keep_still), config)
     with TabletopEnv(world, placer=placer) as env:
         initial = env.reset(seed=seed, blocks=blocks)

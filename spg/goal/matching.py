@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 from collections import Counter
 from dataclasses import dataclass
-from typing import Sequence
+from typing import Callable, Sequence
 
 import numpy as np
 from scipy.optimize import linear_sum_assignment
@@ -94,11 +94,17 @@ def candidate_origins(blocks: Sequence[BlockSpec], goal: Goal, edge: float) -> l
 SITE_GAP = 1.6  # edges: a free site keeps every cell this far (centre to centre) from every block
 
 
-def free_origin(blocks: Sequence[BlockSpec], goal: Goal, world: WorldConfig) -> Vec3 | None:
+def free_origin(
+    blocks: Sequence[BlockSpec],
+    goal: Goal,
+    world: WorldConfig,
+    workspace: Callable[[float, float], bool] | None = None,
+) -> Vec3 | None:
     """A site for a structure built anew: every cell on the table, clear of every block.
 
     Among the sites of a half-edge grid, the one nearest the blocks that fit the slots; None
-    when the table has no such room.
+    when the table has no such room. `workspace(x, y)`: where cell centres (m) may be (a
+    robot's reach; None: anywhere on the table).
     """
     e = world.edge
     cells = np.array([s.cell for s in goal.slots], float) * e
@@ -113,6 +119,8 @@ def free_origin(blocks: Sequence[BlockSpec], goal: Goal, world: WorldConfig) -> 
     ok = np.ones(len(sites), bool)
     pos = np.array([b.position for b in blocks], float).reshape(-1, 3)
     for c in cells:
+        if workspace is not None:
+            ok &= np.array([workspace(float(x + c[0]), float(y + c[1])) for x, y in sites], bool)
         if len(pos):
             d = np.linalg.norm(sites[:, None, :] + c[None, None, :2] - pos[None, :, :2], axis=2)
             ok &= d.min(axis=1) >= SITE_GAP * e
@@ -135,12 +143,16 @@ def _height_above(oid: int, relations: set[Relation]) -> int:
     return n
 
 
-def fits_table(goal: Goal, origin: Vec3, world: WorldConfig) -> bool:
-    """Every cell of the goal at this origin lies on the table."""
+def fits_table(
+    goal: Goal, origin: Vec3, world: WorldConfig, workspace: Callable[[float, float], bool] | None = None
+) -> bool:
+    """Every cell of the goal at this origin lies on the table (and in `workspace`, a robot's reach, if given)."""
     e = world.edge
     for s in goal.slots:
         x, y = origin[0] + s.cell[0] * e, origin[1] + s.cell[1] * e
         if abs(x) > world.table_half_x - e / 2 or abs(y) > world.table_half_y - e / 2:
+            return False
+        if workspace is not None and not workspace(x, y):
             return False
     return True
 

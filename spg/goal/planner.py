@@ -45,10 +45,15 @@ def goal_relations(goal: Goal, placement: Placement, config: GoalConfig) -> set[
 
 
 def _park_pool(grounding: Grounding, config: GoalConfig) -> np.ndarray:
-    """Candidate place-random spots: samples of the grounding that it judges on the table."""
+    """Candidate place-random spots: samples of the grounding that it judges on the table (and
+    within config.workspace, the robot's reach, if there is one)."""
     rng = np.random.default_rng(config.seed)
     pool = grounding.sample_table(PARK_POOL, rng)
-    return pool[grounding.on_table(pool)]
+    pool = pool[grounding.on_table(pool)]
+    if config.workspace is not None:
+        reach = config.workspace
+        pool = pool[np.array([reach(float(p[0]), float(p[1])) for p in pool], bool).reshape(-1)]
+    return pool
 
 
 def structures_of(scene_blocks: Sequence[BlockSpec], config: GoalConfig) -> list[set[int]]:
@@ -100,11 +105,12 @@ def search_problems(
     if goal.anchor is not None:
         placements = [place_goal(blocks, goal, (goal.anchor[0], goal.anchor[1], e / 2), rels0, e)]
     else:
-        origins = [o for o in candidate_origins(blocks, goal, e) if fits_table(goal, o, world)]
+        reach = config.workspace
+        origins = [o for o in candidate_origins(blocks, goal, e) if fits_table(goal, o, world, reach)]
         placements = [place_goal(blocks, goal, o, rels0, e) for o in origins]
         placements.sort(key=lambda p: (-len(p.kept), len(p.occupants), len(p.borrowed)))
         placements = [p for p in placements if p.kept][: config.max_placements]
-        site = free_origin(blocks, goal, world)
+        site = free_origin(blocks, goal, world, reach)
         placements.append(place_goal(blocks, goal, site, rels0, e, pinned=site is not None))
     pool = _park_pool(grounding, config)
     return [

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import NamedTuple
+from typing import Callable, NamedTuple
 
 from spg.core.types import Direction, Vec3
 from spg.lang.interpreter import ANY_WORDS
@@ -96,6 +96,9 @@ class GoalConfig:
     max_expansions: search budget per candidate placement.
     max_placements: how many candidate placements of a relational goal are planned.
     seed: seeds the place-random samples.
+    workspace: where a robot arm reaches, `workspace(x, y)` for a block centre (m) (e.g.
+        spg.robot.workspace.ReachRing); with one, no block is parked and no structure is begun
+        outside it. None: the whole table (teleporting).
     """
 
     world: WorldConfig = WorldConfig()
@@ -107,6 +110,7 @@ class GoalConfig:
     max_expansions: int = 20_000
     max_placements: int = 4
     seed: int = 0
+    workspace: Callable[[float, float], bool] | None = None
 
 
 @dataclass(frozen=True)
