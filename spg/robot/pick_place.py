@@ -166,19 +166,29 @@ class PandaPlacer:
         """From the hand up and around the base to above `end`, following what stands below.
 
         Each waypoint's grasp-point height carries a held block `clearance` above every block
-        (but `obj_id`) within 14 cm of it, a running maximum over the neighbouring waypoints
-        keeps the path from dipping beside a tower; it ends no lower than `floor_end` (m).
+        (but `obj_id`) within 14 cm of it, and above every tall block the forearm passes over
+        there (in the waypoint's shadow, spg.robot.workspace.ReachRing.shadowed); a running
+        maximum over the neighbouring waypoints keeps the path from dipping beside a tower; it
+        ends no lower than `floor_end` (m).
         """
-        e, c = env.config.edge, self.config
+        e, c, ring = env.config.edge, self.config, reach_ring(self.config)
         here = (float(hand[0]), float(hand[1]), float(hand[2]))
         arc = self._arc(here, (end[0], end[1], here[2]), yaw_a, yaw_b, c.hand_speed)
         pts = np.array([here[:2]] + [w[0][:2] for w in arc])
+        rel = pts - np.array(c.base)
+        r = np.maximum(np.hypot(rel[:, 0], rel[:, 1]), 1e-9)
+        ux, uy = rel[:, 0] / r, rel[:, 1] / r
         tops = np.zeros(len(pts))
         for spec in env.specs:
             if spec.id == obj_id:
                 continue
             q = env.position(spec.id)
             near = np.hypot(pts[:, 0] - q[0], pts[:, 1] - q[1]) < 0.14
+            if q[2] > ring.shadow_height:
+                qx, qy = q[0] - c.base[0], q[1] - c.base[1]
+                along = qx * ux + qy * uy
+                lateral = np.abs(qx * uy - qy * ux)
+                near |= (along < r) & (along >= r - ring.shadow_depth) & (lateral < ring.shadow_half_width)
             tops[near] = np.maximum(tops[near], q[2] + e / 2)
         need = tops + c.clearance + e - c.grasp_depth
         need[-1] = max(need[-1], floor_end)
