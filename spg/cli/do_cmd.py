@@ -12,6 +12,7 @@ from spg.cli.console import stderr_console, stdout_console
 from spg.cli.options import LEARN_DEFAULTS
 from spg.core.errors import BadInputError
 from spg.core.files import write_text_atomic
+from spg.replay.recorder import ReplayRecorder
 from spg.robot.registry import DEFAULT_ROBOT, ROBOTS, make_robot
 from spg.robot.results import add_robot_fields
 from spg.robot.video import VideoRecorder, check_video_path
@@ -92,6 +93,11 @@ def do(
     video: Path | None = typer.Option(
         None, "--video", help="Render the build from the camera: FILE.gif or FILE.mp4."
     ),
+    replay: Path | None = typer.Option(
+        None,
+        "--replay",
+        help="A 3-D replay to rotate in the rerun viewer: FILE.rrd (needs the extra: pip install 'spg[replay]').",
+    ),
 ) -> None:
     from spg.agent.agent import Surroundings, do_instruction, missing_concepts, unknown_concept_error
     from spg.agent.learning import learn_missing
@@ -105,7 +111,8 @@ def do(
     err = stderr_console()
     where = _parse_at(at)
     recorder = VideoRecorder() if video is not None and check_video_path(video) else None
-    bot = make_robot(robot, on_frame=recorder)
+    replayer = ReplayRecorder(replay) if replay is not None else None
+    bot = make_robot(robot, on_frame=recorder, on_step=replayer)
     for d in demos:
         if not d.exists():
             raise BadInputError(f"--demos: {d}: no such folder")
@@ -147,6 +154,8 @@ def do(
     write_text_atomic(out, json.dumps(data, indent=1))
     if recorder is not None and video is not None and recorder.frames:
         recorder.write(video)
+    if replayer is not None and replayer.steps_logged:
+        replayer.close()
     if as_json:
         print(json.dumps(data))
     n = len(outcome.execution.placements)

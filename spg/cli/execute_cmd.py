@@ -95,9 +95,15 @@ def execute(
     video: Path | None = typer.Option(
         None, "--video", help="Render the build from the camera: FILE.gif or FILE.mp4."
     ),
+    replay: Path | None = typer.Option(
+        None,
+        "--replay",
+        help="A 3-D replay to rotate in the rerun viewer: FILE.rrd (needs the extra: pip install 'spg[replay]').",
+    ),
 ) -> None:
     """Execute a call on a random scene with physics; write the initial/final scenes and the actions."""
     from spg.lang import ExecutionError, parse_call
+    from spg.replay.recorder import ReplayRecorder
     from spg.robot.results import add_robot_fields
     from spg.robot.video import VideoRecorder, check_video_path
     from spg.world.config import WorldConfig
@@ -110,7 +116,8 @@ def execute(
         raise UsageError(f"--call: sizes must be at least 1 in {call!r}")
     config = WorldConfig()
     recorder = VideoRecorder() if video is not None and check_video_path(video) else None
-    bot = make_robot(robot, on_frame=recorder)
+    replayer = ReplayRecorder(replay) if replay is not None else None
+    bot = make_robot(robot, on_frame=recorder, on_step=replayer)
     layout = layout_for(concepts, parsed, np.random.default_rng(seed), config, distractors, region=bot.region)
     from spg.cli.console import stderr_console
     from spg.perception.provide import grounder_from
@@ -136,6 +143,8 @@ def execute(
     write_json_atomic(data, out)
     if recorder is not None and video is not None:
         recorder.write(video)
+    if replayer is not None:
+        replayer.close()
     n = len(result.trace.placements)
     fell = sum(not p.supported for p in result.trace.placements)
     if result.error:
@@ -145,5 +154,5 @@ def execute(
             f"{call}: {fell} of {n} blocks did not stay where they were placed: the structure "
             f"does not stand (details in {out})"
         )
-    extras = "".join(f", {f}" for f in (png, video) if f)
+    extras = "".join(f", {f}" for f in (png, video, replay) if f)
     stdout_console().print(f"{call}: {n} blocks placed, all standing -> {out}{extras}")

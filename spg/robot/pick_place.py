@@ -56,10 +56,16 @@ class PandaPlacer:
     name = "panda"
 
     def __init__(
-        self, config: RobotConfig = RobotConfig(), on_frame: FrameHook | None = None, frame_every: int = 24
+        self,
+        config: RobotConfig = RobotConfig(),
+        on_frame: FrameHook | None = None,
+        frame_every: int = 24,
+        on_step: FrameHook | None = None,
     ):
-        """`on_frame(env)` is called every `frame_every` physics steps (e.g. to record a video)."""
+        """`on_frame(env)` is called every `frame_every` physics steps (e.g. to record a video),
+        `on_step(env)` after every one (e.g. a replay recorder)."""
         self.config = config
+        self.on_step = on_step
         self.on_frame = on_frame
         self.frame_every = frame_every
         self.records: list[CarryRecord] = []
@@ -75,6 +81,7 @@ class PandaPlacer:
         pb, cid = import_pybullet(), env.client
         assert cid is not None
         self._env = env
+        env.step_hook = self.on_step
         self._arm = PandaArm(pb, cid, self.config, lambda: self._step(env))
         self._arm.go_home()
         self._check = SceneCheck(env, self._arm, self.config.check_margin)

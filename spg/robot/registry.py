@@ -31,7 +31,8 @@ class Robot:
 class _FramedTeleport(TeleportPlacer):
     """Teleporting that hands a frame to `on_frame` after every placement (for a video)."""
 
-    def __init__(self, on_frame: FrameHook) -> None:
+    def __init__(self, on_frame: FrameHook, on_step: FrameHook | None = None) -> None:
+        super().__init__(on_step)
         self.on_frame = on_frame
 
     def carry(self, env: TabletopEnv, obj_id: int, target: Vec3) -> None:
@@ -41,18 +42,19 @@ class _FramedTeleport(TeleportPlacer):
         self.on_frame(env)
 
 
-def _teleport(on_frame: FrameHook | None) -> Robot:
+def _teleport(on_frame: FrameHook | None, on_step: FrameHook | None) -> Robot:
     """No robot: blocks are teleported (the default and fast path); one frame per placement."""
-    return Robot("teleport", TeleportPlacer() if on_frame is None else _FramedTeleport(on_frame), None)
+    placer = TeleportPlacer(on_step) if on_frame is None else _FramedTeleport(on_frame, on_step)
+    return Robot("teleport", placer, None)
 
 
-def _panda(on_frame: FrameHook | None) -> Robot:
+def _panda(on_frame: FrameHook | None, on_step: FrameHook | None) -> Robot:
     """The Franka Panda of pybullet_data on the table's centre (spg.robot.config.RobotConfig)."""
     config = RobotConfig()
-    return Robot("panda", PandaPlacer(config, on_frame=on_frame), reach_ring(config))
+    return Robot("panda", PandaPlacer(config, on_frame=on_frame, on_step=on_step), reach_ring(config))
 
 
-ROBOTS: Mapping[str, Callable[[FrameHook | None], Robot]] = MappingProxyType(
+ROBOTS: Mapping[str, Callable[[FrameHook | None, FrameHook | None], Robot]] = MappingProxyType(
     {"teleport": _teleport, "panda": _panda}
 )
 DEFAULT_ROBOT = "teleport"
@@ -65,9 +67,10 @@ def check_robot(name: str) -> str:
     return name
 
 
-def make_robot(name: str, on_frame: FrameHook | None = None) -> Robot:
-    """The robot registered as `name`; `on_frame(env)` is called every few simulated steps of an arm."""
-    return ROBOTS[check_robot(name)](on_frame)
+def make_robot(name: str, on_frame: FrameHook | None = None, on_step: FrameHook | None = None) -> Robot:
+    """The robot registered as `name`; `on_frame(env)` is called every few simulated steps of an
+    arm (once per placement when teleporting), `on_step(env)` after every simulated step."""
+    return ROBOTS[check_robot(name)](on_frame, on_step)
 
 
 def robot_region(name: str) -> Region | None:

@@ -7,12 +7,15 @@ placer too: it picks the block from where it lies and puts it down with its fing
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Protocol
+from typing import TYPE_CHECKING, Callable, Protocol
 
 from spg.core.types import Vec3
 
 if TYPE_CHECKING:
     from spg.world.tabletop import TabletopEnv
+
+StepHook = Callable[["TabletopEnv"], None]
+"""Called with the environment after every simulated step (TabletopEnv.step_hook)."""
 
 
 class Placer(Protocol):
@@ -38,8 +41,13 @@ class TeleportPlacer:
 
     name = "teleport"
 
+    def __init__(self, on_step: StepHook | None = None) -> None:
+        """`on_step(env)` is called after every simulated step (e.g. a replay recorder)."""
+        self.on_step = on_step
+
     def attach(self, env: TabletopEnv) -> None:
-        """Nothing to load."""
+        """Nothing to load; hand the environment the step hook."""
+        env.step_hook = self.on_step
 
     def carry(self, env: TabletopEnv, obj_id: int, target: Vec3) -> None:
         """Reset the block's pose `env.physics.drop_gap` above the target, at rest, and wake it."""

@@ -13,7 +13,7 @@ from __future__ import annotations
 import dataclasses
 import math
 from dataclasses import dataclass
-from typing import Sequence
+from typing import Callable, Sequence
 
 import numpy as np
 
@@ -117,7 +117,10 @@ class TabletopEnv:
         self._placed: list[int] = []
         self._static: tuple[int, int] = (-1, -1)
         self.steps_simulated = 0
+        self.resets = 0
         self.placer: Placer = placer or TeleportPlacer()
+        self.step_hook: Callable[[TabletopEnv], None] | None = None
+        """Called after every simulated step (e.g. a 3-D replay recorder); placers set it on attach."""
 
     # ----- lifecycle -----
     def __enter__(self) -> TabletopEnv:
@@ -161,6 +164,7 @@ class TabletopEnv:
             physicsClientId=cid,
         )
         self.seed = seed
+        self.resets += 1
         self.specs = tuple(blocks)
         self._placed = []
         self._static = self._build_table()
@@ -268,18 +272,22 @@ class TabletopEnv:
         while steps < cap:
             for _ in range(min(ph.check_every, cap - steps)):
                 pb.stepSimulation(physicsClientId=cid)
+                self.steps_simulated += 1
+                if self.step_hook is not None:
+                    self.step_hook(self)
             steps += min(ph.check_every, cap - steps)
             if steps >= ph.min_steps and self._at_rest():
                 break
         for body in self._bodies.values():
             pb.changeDynamics(body, -1, activationState=pb.ACTIVATION_STATE_SLEEP, physicsClientId=cid)
-        self.steps_simulated += steps
         return steps
 
     def step(self) -> None:
         """One physics time step (config.time_step s), e.g. while a robot arm moves."""
         self._pb.stepSimulation(physicsClientId=self._cid())
         self.steps_simulated += 1
+        if self.step_hook is not None:
+            self.step_hook(self)
 
     def _wake(self, body: int) -> None:
         """Wake a body so the next steps simulate it."""
@@ -294,8 +302,7 @@ class TabletopEnv:
             self._wake(body)
         n = int(round(seconds / self.config.time_step))
         for _ in range(n):
-            self._pb.stepSimulation(physicsClientId=self._cid())
-        self.steps_simulated += n
+            self.step()
         self.settle()
         return max(
             (float(np.linalg.norm(np.array(self.position(i)) - p)) for i, p in before.items()), default=0.0
