@@ -7,7 +7,6 @@ import math
 import sys
 
 import numpy as np
-import pyarrow as pa
 import pytest
 
 from spg.concepts import paper_concepts, paper_concepts_source
@@ -18,11 +17,12 @@ from spg.robot.registry import make_robot
 from spg.world.bullet import import_pybullet
 from spg.world.episode import layout_for, run_episode
 from spg.world.tabletop import TabletopEnv
+from tests.replay.conftest import need
 
 
 def _read(path) -> dict[str, list[dict[str, object]]]:
     """entity path -> its rows (sim_time in ns, the component columns), read with rerun's RrdReader."""
-    rr = pytest.importorskip("rerun")
+    rr, pa = need("rerun"), need("pyarrow")
     rows: dict[str, list[dict[str, object]]] = {}
     for chunk in rr.chunk.RrdReader(path).stream().to_chunks():
         batch = chunk.to_record_batch()
@@ -43,7 +43,7 @@ def _last_translation(rows: list[dict[str, object]]) -> list[float]:
 
 
 def test_execute_writes_a_replay_whose_blocks_end_where_the_result_says(tmp_path, spg) -> None:
-    pytest.importorskip("rerun")
+    need("rerun")
     prog, out, rrd = tmp_path / "paper.py", tmp_path / "r.json", tmp_path / "build.rrd"
     prog.write_text(paper_concepts_source())
     call = "tower(2, filter('blue', 'lego'))"
@@ -71,7 +71,7 @@ def test_execute_writes_a_replay_whose_blocks_end_where_the_result_says(tmp_path
 
 
 def test_the_arm_is_in_the_replay_with_its_links_moving(tmp_path) -> None:
-    pytest.importorskip("rerun")
+    need("rerun")
     concepts = paper_concepts()
     rrd = tmp_path / "arm.rrd"
     recorder = ReplayRecorder(rrd)
