@@ -12,6 +12,8 @@ import pytest
 from spg.concepts import paper_concepts, paper_concepts_source
 from spg.core.errors import BadInputError
 from spg.lang import parse_call
+from spg.library import Library, save_library
+from spg.library.store import add_program
 from spg.replay.recorder import ReplayRecorder, check_replay_path
 from spg.robot.registry import make_robot
 from spg.world.bullet import import_pybullet
@@ -112,3 +114,16 @@ def test_without_rerun_the_flag_says_how_to_install_it(monkeypatch, tmp_path) ->
 def test_a_replay_file_must_end_in_rrd(tmp_path) -> None:
     with pytest.raises(BadInputError, match=r"--replay .*x\.gif: the file must end in \.rrd"):
         check_replay_path(tmp_path / "x.gif")
+
+
+def test_do_writes_a_replay_where_every_moved_block_ends_on_its_placement(tmp_path, spg) -> None:
+    need("rerun")
+    lib, out, rrd = tmp_path / "lib.json", tmp_path / "r.json", tmp_path / "do.rrd"
+    save_library(add_program(Library(), paper_concepts_source(), "paper_concepts.spg"), lib)
+    text = "build a tower of size 2 using red blocks"
+    spg("do", text, "--library", lib, "--seed", "4", "--out", out, "--replay", rrd, check=True)
+    data = json.loads(out.read_text())
+    assert data["error"] == "" and len(data["placements"]) == 2
+    rows = _read(rrd)
+    for p in data["placements"]:
+        assert math.dist(_last_translation(rows[f"/world/blocks/{p['object_id']}"]), p["final"]) < 1e-3
