@@ -284,7 +284,14 @@ def variants_curve(
     )
     with Progress(*cols, console=Console(stderr=True), disable=not progress, transient=False) as bar:
         task = bar.add_task("(variant, budget) curricula", total=len(jobs))
-        points = run_all(run_variant_job, jobs, parallel, on_done=lambda _i: bar.advance(task))
+        # The largest budgets first, so the workers finish together (points come back in job order).
+        order = sorted(range(len(jobs)), key=lambda i: jobs[i].budget, reverse=True)
+        ran = run_all(
+            run_variant_job, [jobs[i] for i in order], parallel, on_done=lambda _i: bar.advance(task)
+        )
+        points = [ran[0]] * len(jobs)
+        for k, i in enumerate(order):
+            points[i] = ran[k]
     modules = "analytic" if head_mover is None and policy is None else "neural"
     return VariantsCurve(
         config.dataset, config.seed, modules, tuple(points), round(time.perf_counter() - t0, 3)
