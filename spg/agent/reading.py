@@ -44,6 +44,8 @@ class Reading:
     text: str
     sketch: Sketch
     constraints: tuple[Constraint, ...]
+    reader: str = "grammar"
+    reader_model: str = ""
 
     @property
     def concept(self) -> str:
@@ -82,6 +84,10 @@ class Reading:
         if others:
             text += ", such that " + "; ".join(others)
         return text + "."
+
+    def reader_json(self) -> dict[str, str]:
+        """Which reader read the instruction, for RESULT.json: {"name": ..., "model": ...}."""
+        return {"name": self.reader, **({"model": self.reader_model} if self.reader_model else {})}
 
 
 _SENTENCE = re.compile(r"[.!?]+")
@@ -203,10 +209,21 @@ def read_instruction(text: str) -> Reading:
     for use in (c for c in clauses if isinstance(c, UsesBlocks)):
         sketch = _with_filter(sketch, use.kind, text.strip())
     constraints = _fill_rest([c for c in clauses if not isinstance(c, UsesBlocks)], text.strip())
+    return checked_reading(text, sketch, constraints)
+
+
+def checked_reading(
+    text: str, sketch: Sketch, constraints: list[Constraint], reader: str = "grammar", model: str = ""
+) -> Reading:
+    """The Reading of a sketch and constraints, whatever read them: every colour word must be known,
+    and the size must be said (or come from a total or the scene); InstructionError otherwise.
+
+    reader: the name of what read the instruction ("grammar", "llm"); model: the LLM's name, if any.
+    """
     _check_colours(sketch, constraints, text.strip())
     if not sketch.sizes and not any(isinstance(c, (Total, SameSizeAs)) for c in constraints):
         raise InstructionError(
             f'no size in "{text.strip()}": say e.g. "of size 4", "of total 6 blocks" or '
             '"as tall as the existing tower of white dice"'
         )
-    return Reading(text.strip(), sketch, tuple(dict.fromkeys(constraints)))
+    return Reading(text.strip(), sketch, tuple(dict.fromkeys(constraints)), reader, model)

@@ -11,6 +11,17 @@ from spg.agent.grounding import Grounding
 from spg.world.scene_file import scene_json
 
 
+def understood_text(grounding: Grounding) -> str:
+    """The reading in canonical English; when another reader than the grammar read it, which one."""
+    reading = grounding.reading
+    text = reading.understood(grounding.sizes)
+    if reading.reader != "grammar":
+        text += f" (read by the {reading.reader} reader" + (
+            f", model {reading.reader_model})" if reading.reader_model else ")"
+        )
+    return text
+
+
 def result_json(
     grounding: Grounding, execution: Execution, checks: Sequence[Check], seed: int, error: str
 ) -> dict[str, Any]:
@@ -37,7 +48,8 @@ def result_json(
             for p in execution.placements
         ],
         "instruction": grounding.reading.text,
-        "understood": grounding.reading.understood(grounding.sizes),
+        "understood": understood_text(grounding),
+        "reader": grounding.reading.reader_json(),
         "constraints": [constraint_json(c) for c in grounding.reading.constraints],
         "assignment": [
             {"slot": s.index, "object_id": s.object_id, "cell": list(s.cell), "target": list(s.target)}

@@ -92,14 +92,22 @@ def do(
     video: Path | None = typer.Option(
         None, "--video", help="Render the build from the camera: FILE.gif or FILE.mp4."
     ),
+    llm_url: str | None = typer.Option(
+        None,
+        "--llm-url",
+        help="Read the instruction with an LLM at this OpenAI-compatible URL (key: $SPG_LLM_API_KEY); "
+        "its JSON answer is validated into typed constraints, a refused answer is exit 2.",
+    ),
+    llm_model: str | None = typer.Option(None, "--llm-model", help="Model name for --llm-url."),
 ) -> None:
     from spg.agent.agent import Surroundings, do_instruction, missing_concepts, unknown_concept_error
     from spg.agent.learning import learn_missing
-    from spg.agent.reading import read_instruction
+    from spg.agent.readers import READERS, ReaderOptions
     from spg.cli.options import plan_config
     from spg.lang import ExecutionError
     from spg.library import LibraryError, load_library
     from spg.library.learner import LearnConfig
+    from spg.llm import reading as _llm_reading  # noqa: F401  (registers the reader `llm`)
     from spg.world.scene_file import load_scene_file
 
     err = stderr_console()
@@ -109,7 +117,8 @@ def do(
     for d in demos:
         if not d.exists():
             raise BadInputError(f"--demos: {d}: no such folder")
-    reading = read_instruction(instruction)
+    reader_name = "llm" if llm_url or llm_model else "grammar"
+    reading = READERS.get(reader_name)(ReaderOptions(llm_url, llm_model))(instruction)
     try:
         lib = load_library(library, missing_ok=bool(demos))
     except LibraryError as exc:

@@ -7,7 +7,7 @@ from typing import Mapping
 
 from spg.lang import ConceptDef, ProgramError, parse_program
 
-_FENCE = re.compile(r"```[ \t]*(?:python|py)?[ \t]*\n(.*?)```", re.DOTALL | re.IGNORECASE)
+_FENCE = re.compile(r"```[ \t]*(?:python|py|json)?[ \t]*\n(.*?)```", re.DOTALL | re.IGNORECASE)
 
 
 def code_of(answer: str) -> str:

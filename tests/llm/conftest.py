@@ -43,3 +43,27 @@ def spg_cli():
         )
 
     return call
+
+
+@pytest.fixture
+def spg_inproc(capsys, monkeypatch):
+    """The real `spg` entry point (spg.cli.main.run) in this process: (exit code, stdout, stderr).
+
+    In-process so the STUB server's thread answers it and no interpreter start-up is paid.
+    """
+    import sys
+
+    from spg.cli.main import run
+
+    def call(*args):
+        monkeypatch.setattr(sys, "argv", ["spg", *map(str, args)])
+        capsys.readouterr()
+        try:
+            run()
+            code = 0
+        except SystemExit as exc:
+            code = exc.code if isinstance(exc.code, int) else 1
+        out = capsys.readouterr()
+        return code, out.out, out.err
+
+    return call

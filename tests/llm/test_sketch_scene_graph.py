@@ -1,4 +1,4 @@
-"""LLM Sketch, constraint reading and the scene-graph baseline prompt, against the STUB server."""
+"""LLM Sketch and the scene-graph baseline prompt, against the STUB server (constraint reading: test_do_llm)."""
 
 import pytest
 
@@ -8,7 +8,7 @@ from spg.library.learner import find_demo_files
 from spg.llm.client import ChatClient, LLMConfig
 from spg.llm.proposer import SceneGraphProposer
 from spg.llm.scene_graph import demo_relations, relation_name
-from spg.llm.sketch import llm_sketch, read_constraints
+from spg.llm.sketch import llm_sketch
 from spg.sketch.types import SketchError
 
 
@@ -33,17 +33,6 @@ def test_llm_sketch_refuses_what_our_parser_refuses(stub_llm, answer):
     stub_llm.answers.append(answer)
     with pytest.raises(SketchError, match="LLM's sketch"):
         llm_sketch(_client(stub_llm), "build a tower of 3 red cubes")
-
-
-def test_constraint_reading_is_checked_json(stub_llm):
-    stub_llm.answers.append(
-        '{"structure": "build a tower of 4 blocks", "constraints": ["no two red blocks touch"]}'
-    )
-    r = read_constraints(_client(stub_llm), "build a tower of 4 blocks where no two red blocks touch")
-    assert r.structure == "build a tower of 4 blocks" and r.constraints == ("no two red blocks touch",)
-    stub_llm.answers.append('{"structure": 3}')
-    with pytest.raises(SketchError, match="field 'structure'"):
-        read_constraints(_client(stub_llm), "x")
 
 
 def test_relations_of_a_tower_demo_and_the_baseline_prompt(stub_llm, tower_demos):
