@@ -36,7 +36,9 @@ def _learn_config(
     """The learning configuration the command-line values ask for (`allow_outliers` >= 0; the proposer
     from PROPOSERS)."""
     from spg.generalize.proposer import ProposerOptions
+    from spg.llm.client import ChatClient, LLMConfig
     from spg.llm.registry import make_proposer
+    from spg.llm.sketch import sketcher
 
     if allow_outliers < 0:
         raise BadInputError(f"--allow-outliers must be 0 or more, got {allow_outliers}")
@@ -44,11 +46,19 @@ def _learn_config(
     options = ProposerOptions(
         llm_url=llm_url, llm_model=llm_model, log=lambda m: err.print(f"[yellow]{m}[/]")
     )
+    if llm_url and not llm_model:
+        raise BadInputError("--llm-url: give --llm-model NAME too")
+    llm = ChatClient(LLMConfig(llm_url, llm_model or "")) if llm_url else None
+    name = proposer.lower()
     return LearnConfig(
         plan=plan_config(search, expansions, analytic, neural_dir),
         threshold=threshold,
         allow_outliers=allow_outliers,
-        proposer=make_proposer(proposer, options),
+        proposer=make_proposer(name, options),
+        proposer_name=name,
+        sketcher=sketcher(llm) if llm else None,
+        sketcher_name="llm" if llm else "grammar",
+        llm_model=llm_model if llm and llm_model else "",
     )
 
 
@@ -66,7 +76,12 @@ def _proposer_option() -> Any:
     return typer.Option("symbolic", "--proposer", help="Generalize with: " + " | ".join(PROPOSERS.names()))
 
 
-LLM_URL = typer.Option(None, "--llm-url", help="OpenAI-compatible base URL (key: $SPG_LLM_API_KEY).")
+LLM_URL = typer.Option(
+    None,
+    "--llm-url",
+    help="OpenAI-compatible base URL (key: $SPG_LLM_API_KEY): the LLM reads the instructions into "
+    "signatures (Sketch) and, with --proposer llm|llm-scene-graph, proposes the programs.",
+)
 LLM_MODEL = typer.Option(None, "--llm-model", help="Model name for --llm-url.")
 
 

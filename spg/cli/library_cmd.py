@@ -30,6 +30,9 @@ def show(
         score = f", score {p.score:.3f}" if p.score is not None else ""
         demos = f", from {len(p.demos)} demonstration(s)" if p.demos else ""
         out.print(f"[bold]{e.name}[/]({', '.join(e.concept.params)})  [dim]{p.origin}{score}{demos}[/]")
+        if p.proposer or p.sketcher:
+            model = f" (model {p.llm_model})" if p.llm_model else ""
+            out.print(f"  [dim]sketch: {p.sketcher or '?'}; proposer: {p.proposer or '?'}{model}[/]")
         if p.demo_scores:
             per = ", ".join(f"{s:.3f}" for s in p.demo_scores)
             out.print(f"  [dim]per demonstration: {per}[/]")

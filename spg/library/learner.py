@@ -6,7 +6,7 @@ import dataclasses
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Sequence
+from typing import TYPE_CHECKING, Callable, Sequence
 
 from spg.core.errors import SpgError
 from spg.demos.snap import snap_to_lattice
@@ -21,6 +21,9 @@ from spg.sketch.types import Sketch
 
 if TYPE_CHECKING:
     from spg.generalize.proposer import Proposer
+
+
+Sketcher = Callable[[str], Sketch]
 
 
 class LearningError(SpgError):
@@ -46,6 +49,10 @@ class LearnConfig:
     proposer: Proposer | None = (
         None  # None: the symbolic proposer (choices: spg.generalize.proposer.PROPOSERS)
     )
+    proposer_name: str = ""
+    sketcher: Sketcher | None = None
+    sketcher_name: str = "grammar"
+    llm_model: str = ""
 
 
 @dataclass(frozen=True)
@@ -62,14 +69,18 @@ class LearnOutcome:
     unseen: tuple[str, ...] = ()
 
 
-def sketches_of(demos: Sequence[Demonstration], sources: Sequence[str]) -> list[Sketch]:
-    """Parse every demonstration's instruction; all must name the same concept."""
+def sketches_of(
+    demos: Sequence[Demonstration], sources: Sequence[str], sketcher: Sketcher | None = None
+) -> list[Sketch]:
+    """Read every demonstration's instruction (with `sketcher`, else our grammar); all must name the
+    same concept. A refused reading is a LearningError naming the demonstration."""
     from spg.sketch.types import SketchError
 
+    read = sketcher or parse_instruction
     sketches = []
     for demo, src in zip(demos, sources):
         try:
-            sketches.append(parse_instruction(demo.instruction))
+            sketches.append(read(demo.instruction))
         except SketchError as err:
             raise LearningError(f"{src}: field instruction: {err}") from None
     names = {s.concept for s in sketches}
@@ -157,6 +168,10 @@ def entry_of(attempt: Attempt, sources: Sequence[str], config: LearnConfig) -> L
         demo_scores=tuple(round(s, 4) for s in best.scores),
         outliers=tuple(str(sources[i]) for i in attempt.result.outliers),
         unseen=unseen_builds(attempt),
+        proposer=config.proposer_name
+        or ("symbolic" if config.proposer is None else type(config.proposer).__name__),
+        sketcher=config.sketcher_name,
+        llm_model=config.llm_model,
     )
     return LibraryEntry(best.concept, prov)
 
@@ -211,7 +226,7 @@ def learn_concept(
         raise LearningError(f"the verification threshold must lie in [0, 1], got {config.threshold}")
     if config.allow_outliers < 0:
         raise LearningError(f"--allow-outliers must be 0 or more, got {config.allow_outliers}")
-    attempt = attempt_concept(demos, sketches_of(demos, sources), library, config)
+    attempt = attempt_concept(demos, sketches_of(demos, sources, config.sketcher), library, config)
     best = attempt.result.best
     if not attempt.passed(config.threshold) or best is None:
         raise LearningError(refusal(attempt, sources, config))

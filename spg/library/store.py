@@ -36,6 +36,9 @@ class ProvenanceModel(BaseModel):
     demo_scores: list[float] = Field(default_factory=list)
     outliers: list[str] = Field(default_factory=list)
     unseen: list[str] = Field(default_factory=list)
+    proposer: str = ""
+    sketcher: str = ""
+    llm_model: str = ""
 
 
 class ConceptModel(BaseModel):
@@ -63,6 +66,9 @@ class Provenance:
     `demo_scores`: the verification score per demonstration (same order as `demos`);
     `outliers`: the demonstrations allowed to disagree (`--allow-outliers`), by file path;
     `unseen`: what the program builds at sizes no demonstration showed (the guard's runs).
+    `proposer`: what proposed the program (a PROPOSERS name: "symbolic", "llm", "llm-scene-graph");
+    `sketcher`: what read the instructions into signatures ("grammar" or "llm"); `llm_model`:
+    the model's name when an LLM took part.
     Libraries written before these fields existed load with them empty.
     """
 
@@ -76,6 +82,9 @@ class Provenance:
     demo_scores: tuple[float, ...] = ()
     outliers: tuple[str, ...] = ()
     unseen: tuple[str, ...] = ()
+    proposer: str = ""
+    sketcher: str = ""
+    llm_model: str = ""
 
 
 @dataclass(frozen=True)
