@@ -12,13 +12,15 @@ from typing import Any
 
 import torch
 
+from spg.baselines.discriminator import DiscriminatorConfig, StructureDiscriminator
 from spg.baselines.model import ModelConfig, StructTransformer
 from spg.baselines.registry import KINDS
 from spg.core.errors import BadInputError
 from spg.core.files import atomic_target
 
 CHECKPOINT_FORMAT = "spg-baseline-checkpoint"
-CHECKPOINT_VERSION = 1
+CHECKPOINT_VERSION = 2  # 2: + the SD+G discriminator; version 1 files load without one
+READABLE_VERSIONS = (1, 2)
 
 
 class BaselineError(BadInputError):
@@ -37,6 +39,7 @@ class NeuralBaseline:
     training: dict[str, Any]
     path: Path | None = None
     objective: str = "diffusion"  # "diffusion": denoiser predicts noise; "regression": it predicts targets
+    discriminator: StructureDiscriminator | None = None  # the learned SD+G check (None: not trained)
 
 
 def save_baseline(model: NeuralBaseline, path: str | Path) -> Path:
@@ -53,6 +56,8 @@ def save_baseline(model: NeuralBaseline, path: str | Path) -> Path:
         "selector": model.selector.state_dict(),
         "denoiser": model.denoiser.state_dict(),
         "training": dict(model.training),
+        "discriminator_config": model.discriminator.config.to_dict() if model.discriminator else None,
+        "discriminator": model.discriminator.state_dict() if model.discriminator else None,
     }
     path = Path(path)
     with atomic_target(path) as tmp:
@@ -73,10 +78,10 @@ def load_baseline(path: str | Path) -> NeuralBaseline:
         raise BaselineError(
             f"{path}: field format: not an SPG baseline model (expected {CHECKPOINT_FORMAT!r})"
         )
-    if payload.get("version") != CHECKPOINT_VERSION:
+    if payload.get("version") not in READABLE_VERSIONS:
         raise BaselineError(
-            f"{path}: field version: {payload.get('version')!r}, this SPG reads version "
-            f"{CHECKPOINT_VERSION}; re-train with `spg baseline train`"
+            f"{path}: field version: {payload.get('version')!r}, this SPG reads versions "
+            f"{', '.join(map(str, READABLE_VERSIONS))}; re-train with `spg baseline train`"
         )
     try:
         sel = StructTransformer(ModelConfig(**payload["selector_config"]))
@@ -88,6 +93,11 @@ def load_baseline(path: str | Path) -> NeuralBaseline:
         kind = str(payload["kind"])
         training = dict(payload.get("training") or {})
         objective = str(payload.get("objective", "diffusion"))
+        disc = None
+        if payload.get("discriminator") is not None:
+            disc = StructureDiscriminator(DiscriminatorConfig(**payload["discriminator_config"]))
+            disc.load_state_dict(payload["discriminator"])
+            disc.eval()
     except Exception as exc:  # noqa: BLE001 - any mismatch is a bad file
         first = str(exc).splitlines()[0][:200] if str(exc) else ""
         raise BaselineError(
@@ -97,4 +107,4 @@ def load_baseline(path: str | Path) -> NeuralBaseline:
         raise BaselineError(f"{path}: field kind: unknown baseline kind {kind!r} (known: {', '.join(KINDS)})")
     sel.eval()
     den.eval()
-    return NeuralBaseline(kind, vocab, sel, den, steps, training, path, objective)
+    return NeuralBaseline(kind, vocab, sel, den, steps, training, path, objective, disc)

@@ -24,7 +24,7 @@ import numpy as np
 from spg.baselines.checkpoint import NeuralBaseline
 from spg.baselines.features import scene_example
 from spg.baselines.predict import Prediction, predict
-from spg.baselines.registry import VARIANTS, Variant
+from spg.baselines.registry import REPORT_VARIANTS, VARIANTS, Variant
 from spg.concepts import CURRICULUM, paper_concepts
 from spg.core.errors import SpgError
 from spg.core.types import Scene, box_iou
@@ -49,7 +49,7 @@ ACCURACY_LABEL = "structure accuracy (sizes 1-10, lattice): the baseline has no 
 class BaselineEvalConfig:
     """Which variants to score, and the program-accuracy stand-in's seeds (fewer: faster)."""
 
-    variants: tuple[str, ...] = tuple(VARIANTS)
+    variants: tuple[str, ...] = REPORT_VARIANTS
     accuracy_seeds: tuple[int, ...] = (0, 1)
     accuracy: bool = True
     early_exit: bool = (
@@ -113,7 +113,7 @@ def _predict(
     """The variant's prediction for one scene."""
     ex = scene_example(instruction, initial, layout.start, world.edge)
     grounded = frozenset(gold_moved) if v.grounder else None
-    return predict(model, ex, _table_z(layout.start[2], world), grounded, v.samples, seed)
+    return predict(model, ex, _table_z(layout.start[2], world), grounded, v.samples, seed, v.discriminator)
 
 
 def _world_targets(
@@ -216,7 +216,12 @@ def _task_records(
                 mse_e3=s.mse_e3,
                 n_objects=s.n_objects,
                 execution="physics" if env is not None else "lattice",
-                note=f"plausibility {p.plausibility:.2f}, {p.rejected} of {p.samples} samples rejected",
+                note=(
+                    f"{v.discriminator} discriminator: score {p.plausibility:.2f}, {p.rejected} of "
+                    f"{p.samples} samples ranked lower"
+                    if p.samples > 1
+                    else "one sample"
+                ),
                 seconds=time.perf_counter() - t0,
             )
         )

@@ -1,29 +1,34 @@
 """Sample target positions with the trained baseline, and (the +G variant) reject implausible ones.
 
-The +G variant's check is analytic, not learned (StructDiffusion's discriminator is a learned
-classifier): among several diffusion samples it keeps the one in which the most blocks rest on
-the table or on another block and none overlap (``plausibility``).
+Among several diffusion samples the +G variant keeps the one a discriminator ranks first. The
+discriminators are registered in DISCRIMINATORS: ``learned`` (the default; the classifier of
+spg.baselines.discriminator, trained with the model, as StructDiffusion's) and ``analytic``
+(``plausibility``: the fraction of moved blocks resting on the table or on a block, none
+overlapping).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 import torch
 
 from spg.baselines.batching import Batch, collate
-from spg.baselines.checkpoint import NeuralBaseline
+from spg.baselines.checkpoint import BaselineError, NeuralBaseline
+from spg.baselines.discriminator import score_arrangements
 from spg.baselines.features import Example
 from spg.baselines.model import TARGET_SCALE, Schedule
+from spg.core.registry import Registry
 
 
 @dataclass(frozen=True)
 class Prediction:
     """Which blocks move and where (edges relative to the head's start), and the check's verdict.
 
-    `plausibility` is the fraction of moved blocks that are supported and overlap nothing (of the
-    chosen sample); `samples` how many were drawn; `rejected` how many scored lower.
+    `plausibility` is the discriminator's score of the chosen sample (1.0 when only one was
+    drawn); `samples` how many were drawn; `rejected` how many scored lower.
     """
 
     moved_ids: tuple[int, ...]
@@ -125,6 +130,33 @@ def plausibility(positions: np.ndarray, moved: np.ndarray, targets: np.ndarray, 
     return ok / len(idx)
 
 
+Discriminator = Callable[[NeuralBaseline, np.ndarray, np.ndarray, np.ndarray, float], np.ndarray]
+DISCRIMINATORS: Registry[Discriminator] = Registry("SD+G discriminator")
+
+
+@DISCRIMINATORS.register("analytic")
+def analytic_scores(
+    model: NeuralBaseline, positions: np.ndarray, moved: np.ndarray, draws: np.ndarray, table_z: float
+) -> np.ndarray:
+    """`plausibility` of each sample (0..1; higher: more blocks supported and none overlapping)."""
+    return np.array([plausibility(positions, moved, d, table_z) for d in draws])
+
+
+@DISCRIMINATORS.register("learned")
+def learned_scores(
+    model: NeuralBaseline, positions: np.ndarray, moved: np.ndarray, draws: np.ndarray, table_z: float
+) -> np.ndarray:
+    """The trained discriminator's probability that each sample is a real arrangement."""
+    if model.discriminator is None:
+        where = f"{model.path}: " if model.path else ""
+        raise BaselineError(
+            f"{where}this baseline model has no learned discriminator (trained before checkpoint "
+            "version 2); re-train it with `spg baseline train`, or rank with the analytic check"
+        )
+    logits = score_arrangements(model.discriminator, positions, moved, draws, table_z)
+    return 1.0 / (1.0 + np.exp(-logits))
+
+
 def predict(
     model: NeuralBaseline,
     example: Example,
@@ -132,12 +164,14 @@ def predict(
     grounded: frozenset[int] | None = None,
     samples: int = 1,
     seed: int = 0,
+    discriminator: str = "learned",
 ) -> Prediction:
     """Blocks and targets for one scene.
 
     grounded: the blocks to move (a perfect grounder, SD+G) or None (the selector chooses, SD);
-    samples: diffusion samples drawn, the most plausible kept (1: no rejection); table_z: z in
-    edges relative to the head's start of a block resting on the table; seed: sampling seed.
+    samples: diffusion samples drawn, the one `discriminator` (a DISCRIMINATORS name) ranks first
+    kept (1: no ranking, the score still reported); table_z: z in edges relative to the head's
+    start of a block resting on the table; seed: sampling seed.
     """
     torch.set_num_threads(1)  # tiny matrices: more threads only spin (measured 7x slower on 2 shared cores)
     if grounded is None:
@@ -147,7 +181,8 @@ def predict(
     if not moved.any():
         return Prediction((), example.positions.copy(), 1.0, 0, 0)
     draws = sample_targets(model, example, moved, max(samples, 1), seed)
-    scores = [plausibility(example.positions, moved, d, table_z) for d in draws]
+    rank = DISCRIMINATORS.get(discriminator)
+    scores = list(rank(model, example.positions, moved, draws, table_z)) if len(draws) > 1 else [1.0]
     best = int(np.argmax(scores))
     targets = example.positions.copy()
     targets[moved] = draws[best][moved]

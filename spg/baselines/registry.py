@@ -76,13 +76,16 @@ class Variant:
 
     grounder: the blocks to move are given (the gold structure's blocks: the paper's perfect
     object grounder) instead of chosen by the selector; samples: diffusion samples drawn, the
-    most physically plausible kept (analytic support/overlap check; 1 = no rejection).
+    one the discriminator ranks first kept (1 = no rejection); discriminator: the name of the
+    ranking in spg.baselines.predict.DISCRIMINATORS ("learned": the trained classifier, as
+    StructDiffusion's; "analytic": support/overlap rules).
     """
 
     model: str
     grounder: bool
     samples: int
     description: str
+    discriminator: str = "learned"
 
 
 VARIANTS: dict[str, Variant] = {
@@ -91,7 +94,18 @@ VARIANTS: dict[str, Variant] = {
         "SD+G",
         True,
         4,
-        "perfect grounder (the gold structure's blocks) and 4 diffusion samples, the most plausible "
-        "kept (analytic check: every block on the table or on a block, no overlaps)",
+        "perfect grounder (the gold structure's blocks) and 4 diffusion samples, the one the learned "
+        "discriminator (a transformer trained on the demonstrations' keyframes against perturbed ones) "
+        "ranks most plausible kept",
+        "learned",
+    ),
+    "SD+G(analytic)": Variant(
+        "SD+G(analytic)",
+        True,
+        4,
+        "as SD+G, the samples ranked by an analytic check instead (every block on the table or on a "
+        "block, no overlaps)",
+        "analytic",
     ),
 }
+REPORT_VARIANTS: tuple[str, ...] = ("SD", "SD+G")  # the rows of the report (the paper's two)

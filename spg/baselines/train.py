@@ -14,6 +14,7 @@ import torch.nn.functional as F
 
 from spg.baselines.batching import Batch, collate
 from spg.baselines.checkpoint import BaselineError, NeuralBaseline
+from spg.baselines.discriminator import DiscriminatorConfig, train_discriminator
 from spg.baselines.features import ATTR_COLORS, ATTR_SHAPES, MAX_WORDS, Example, build_vocab, demo_example
 from spg.baselines.model import ModelConfig, Schedule, StructTransformer
 from spg.demos.schema import load_demonstration
@@ -40,10 +41,11 @@ class TrainConfig:
     diffusion_steps: int = 50
     seed: int = 0
     objective: str = "diffusion"  # "diffusion" (DDPM noise prediction) | "regression" (targets directly)
+    discriminator_steps: int = 1000  # Adam steps of the SD+G discriminator (0: none is trained)
 
 
 OBJECTIVES: tuple[str, ...] = ("diffusion", "regression")
-SMALL = TrainConfig(steps=200, batch=16, d_model=32, layers=2, diffusion_steps=10)
+SMALL = TrainConfig(steps=200, batch=16, d_model=32, layers=2, diffusion_steps=10, discriminator_steps=300)
 
 
 def load_demos(paths: Sequence[Path]) -> tuple[list[Demonstration], list[Path]]:
@@ -102,7 +104,8 @@ def train_baseline(
     log: Log = lambda m: None,
     sources: Sequence[str] = (),
 ) -> NeuralBaseline:
-    """Train the selector and the diffusion model; the result carries its training record."""
+    """Train the selector, the diffusion model and the SD+G discriminator; the result carries its
+    training record."""
     if config.objective not in OBJECTIVES:
         raise BaselineError(
             f"unknown objective {config.objective!r} (expected one of: {', '.join(OBJECTIVES)})"
@@ -152,6 +155,12 @@ def train_baseline(
                 log(f"{name}: step {step + 1}/{config.steps}, loss {running:.4f}")
         model.eval()
         losses[name] = running
+    discriminator, disc_record = None, None
+    if config.discriminator_steps > 0:
+        discriminator, disc_record = train_discriminator(
+            demos, DiscriminatorConfig(steps=config.discriminator_steps, seed=config.seed)
+        )
+        log(f"discriminator: held-out accuracy {disc_record['held_out_accuracy']}")
     seconds = time.perf_counter() - t0
     training = {
         "demonstrations": len(demos),
@@ -159,9 +168,18 @@ def train_baseline(
         "examples_seen": 2 * config.steps * config.batch,
         "seconds": round(seconds, 2),
         "final_loss": losses,
+        "discriminator": disc_record,
         "config": asdict(config),
         "sources": [str(s) for s in sources][:200],
     }
     return NeuralBaseline(
-        kind, vocab, selector, denoiser, config.diffusion_steps, training, None, config.objective
+        kind,
+        vocab,
+        selector,
+        denoiser,
+        config.diffusion_steps,
+        training,
+        None,
+        config.objective,
+        discriminator,
     )

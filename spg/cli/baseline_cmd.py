@@ -24,6 +24,12 @@ def train(
     small: bool = typer.Option(
         False, "--small", help="A small, fast model (200 steps, width 32, 10 diffusion steps)."
     ),
+    discriminator_steps: int | None = typer.Option(
+        None,
+        "--discriminator-steps",
+        help="Steps of the SD+G learned discriminator (default 1000; --small 300; 0: none, SD+G then "
+        "needs the analytic ranking).",
+    ),
 ) -> None:
     """Train on the same learning demonstrations SPG learns from; print data size and time."""
     import dataclasses
@@ -35,8 +41,15 @@ def train(
         raise BaselineError(f"--kind: unknown baseline kind {kind!r} (choose {', '.join(KINDS)})")
     if steps is not None and steps < 1:
         raise BaselineError("--steps must be at least 1")
+    if discriminator_steps is not None and discriminator_steps < 0:
+        raise BaselineError("--discriminator-steps must be 0 or more")
     base = SMALL if small else TrainConfig()
-    config = dataclasses.replace(base, seed=seed, steps=steps or base.steps)
+    config = dataclasses.replace(
+        base,
+        seed=seed,
+        steps=steps or base.steps,
+        discriminator_steps=base.discriminator_steps if discriminator_steps is None else discriminator_steps,
+    )
     demos, files = load_demos(data)
     err = stderr_console()
     model = KINDS[kind].train(
@@ -44,7 +57,14 @@ def train(
     )
     save_baseline(model, out)
     t = model.training
+    disc = t.get("discriminator")
+    extra = (
+        f"; discriminator: {disc['states']} real states, {disc['examples_seen']} examples seen, "
+        f"held-out accuracy {disc['held_out_accuracy']}"
+        if disc
+        else ""
+    )
     stdout_console().print(
         f"trained baseline [bold]{kind}[/] on {t['demonstrations']} demonstrations "
-        f"({t['examples_seen']} examples seen in {2 * config.steps} steps) in {t['seconds']:.1f} s -> {out}"
+        f"({t['examples_seen']} examples seen in {2 * config.steps} steps{extra}) in {t['seconds']:.1f} s -> {out}"
     )

@@ -6,7 +6,7 @@ from spg.baselines.train import TrainConfig, load_demos, train_baseline
 from tests.library.conftest import write_lattice_dataset
 
 CONCEPTS = ("row", "tower", "staircase")
-TINY = TrainConfig(steps=150, batch=8, d_model=16, layers=1, diffusion_steps=8)
+TINY = TrainConfig(steps=150, batch=8, d_model=16, layers=1, diffusion_steps=8, discriminator_steps=300)
 
 
 @pytest.fixture(scope="session")

@@ -33,9 +33,12 @@ def test_train_then_eval_with_measured_baseline_rows(tiny_data, tmp_path):
         "30",
         "--seed",
         "1",
+        "--discriminator-steps",
+        "40",
     )
     assert r.returncode == 0, r.stderr
     assert "on 9 demonstrations" in r.stdout and model.is_file()
+    assert "discriminator: " in r.stdout and "real states" in r.stdout
     lib = tmp_path / "lib.json"
     save_library(paper_library("I"), lib)
     r = _spg(
