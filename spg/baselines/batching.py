@@ -25,6 +25,16 @@ class Batch:
     mask: torch.Tensor
     rank: torch.Tensor  # (B, N) each moved block's slot (Example.slots), else 0
 
+    def rows(self, idx: torch.Tensor) -> Batch:
+        """The batch of rows `idx` (repeats allowed), trimmed to their longest words and objects."""
+        words, mask = self.words[idx], self.mask[idx]
+        w = max(int((words != 0).sum(1).max()), 1) if len(idx) else 1
+        n = max(int(mask.sum(1).max()), 1) if len(idx) else 1
+        return Batch(
+            words[:, :w], self.colors[idx, :n], self.shapes[idx, :n], self.positions[idx, :n],
+            self.moved[idx, :n], self.targets[idx, :n], mask[:, :n], self.rank[idx, :n],
+        )  # fmt: skip
+
     def repeat(self, k: int) -> Batch:
         """Every example k times (for drawing k samples at once)."""
         return Batch(*(x.repeat_interleave(k, dim=0) for x in self.__dict__.values()))

@@ -188,8 +188,15 @@ def _jitter(batch: States, sigma: float, gen: torch.Generator) -> States:
 
 
 def _take(states: States, idx: torch.Tensor) -> States:
-    """A batch of the given rows."""
-    return States(states.positions[idx], states.member[idx], states.mask[idx])
+    """A batch of the given rows, trimmed to their largest scene."""
+    mask = states.mask[idx]
+    n = max(int(mask.sum(1).max()), 1)
+    return States(states.positions[idx, :n], states.member[idx, :n], mask[:, :n])
+
+
+def _slice(states: States, rows: slice) -> States:
+    """Some rows of a batch (same width)."""
+    return States(states.positions[rows], states.member[rows], states.mask[rows])
 
 
 def train_discriminator(
@@ -212,10 +219,9 @@ def train_discriminator(
     model.train()
     running = 0.0
     for step in range(config.steps):
-        real = _take(states, torch.randint(total, (half,), generator=gen))
-        fake = perturb(_take(states, torch.randint(total, (half,), generator=gen)), gen)
-        real = _jitter(real, config.jitter, gen)
-        fake = _jitter(fake, config.jitter, gen)
+        both = _take(states, torch.randint(total, (2 * half,), generator=gen))
+        real = _jitter(_slice(both, slice(0, half)), config.jitter, gen)
+        fake = _jitter(perturb(_slice(both, slice(half, 2 * half)), gen), config.jitter, gen)
         logits = model(
             torch.cat([real.positions, fake.positions]),
             torch.cat([real.member, fake.member]),

@@ -38,9 +38,34 @@ class Prediction:
     rejected: int
 
 
-def select(model: NeuralBaseline, example: Example) -> np.ndarray:
-    """The selector's choice of blocks (probability > 0.5), as a boolean mask."""
-    b = collate([example], model.vocab)
+@dataclass(frozen=True)
+class Query:
+    """One scene to predict for.
+
+    example: the scene (spg.baselines.features.scene_example); table_z: z in edges relative to the
+    head's start of a block resting on the table; grounded: the blocks to move (a perfect
+    grounder, SD+G) or None (the selector chooses, SD); samples: diffusion samples drawn; seed:
+    the seed of this scene's noise (its samples do not depend on the other scenes of a batch).
+    """
+
+    example: Example
+    table_z: float
+    grounded: frozenset[int] | None = None
+    samples: int = 1
+    seed: int = 0
+
+
+def _with_moved(example: Example, moved: np.ndarray) -> Example:
+    """The example with the blocks to move marked."""
+    e = example
+    return Example(e.instruction, e.ids, e.colors, e.shapes, e.positions, moved, e.targets)
+
+
+def select_many(model: NeuralBaseline, examples: list[Example]) -> list[np.ndarray]:
+    """The selector's choice of blocks (probability > 0.5) per example, as boolean masks (one pass)."""
+    if not examples:
+        return []
+    b = collate(examples, model.vocab)
     with torch.no_grad():
         logits = model.selector(
             b.words,
@@ -49,59 +74,102 @@ def select(model: NeuralBaseline, example: Example) -> np.ndarray:
             b.positions,
             b.mask & False,
             b.targets * 0,
-            torch.zeros(1, dtype=torch.long),
+            torch.zeros(len(examples), dtype=torch.long),
             b.mask,
         )
-    return (logits[0, : len(example.ids)] > 0).numpy()
+    return [(logits[i, : len(e.ids)] > 0).numpy() for i, e in enumerate(examples)]
+
+
+def select(model: NeuralBaseline, example: Example) -> np.ndarray:
+    """The selector's choice of blocks for one example."""
+    return select_many(model, [example])[0]
+
+
+def _noise(
+    shape: tuple[int, int, int], counts: list[tuple[int, int]], gens: list[torch.Generator]
+) -> torch.Tensor:
+    """Gaussian noise (rows, N, 3), each query's block drawn from its own generator (k rows, n objects)."""
+    out = torch.zeros(shape)
+    row = 0
+    for (k, n), g in zip(counts, gens):
+        out[row : row + k, :n] = torch.randn((k, n, 3), generator=g)
+        row += k
+    return out
+
+
+CHUNK = 64  # rows per forward pass: scenes of similar size together, so little is padded
+
+
+def sample_many(
+    model: NeuralBaseline, examples: list[Example], ks: list[int], seeds: list[int]
+) -> list[np.ndarray]:
+    """k DDPM samples of each example's moved blocks' targets: a list of (k, n, 3) arrays in edges
+    relative to the head's start. Examples are batched by size (CHUNK rows at a time); each
+    example's noise comes from its own seed, so its samples do not depend on the batch."""
+    order = sorted(range(len(examples)), key=lambda i: (len(examples[i].ids), i))
+    out: dict[int, np.ndarray] = {}
+    start = 0
+    while start < len(order):
+        chunk: list[int] = []
+        rows = 0
+        while start < len(order) and (not chunk or rows + ks[order[start]] <= CHUNK):
+            chunk.append(order[start])
+            rows += ks[order[start]]
+            start += 1
+        got = _sample_batch(
+            model, [examples[i] for i in chunk], [ks[i] for i in chunk], [seeds[i] for i in chunk]
+        )
+        out.update(zip(chunk, got))
+    return [out[i] for i in range(len(examples))]
+
+
+def _sample_batch(
+    model: NeuralBaseline, examples: list[Example], ks: list[int], seeds: list[int]
+) -> list[np.ndarray]:
+    """`sample_many` for one batch."""
+    rows = torch.repeat_interleave(torch.arange(len(examples)), torch.tensor(ks))
+    b: Batch = collate(examples, model.vocab).rows(rows)
+    total = int(rows.shape[0])
+    if model.objective == "regression":  # one deterministic answer, k times
+        with torch.no_grad():
+            x = model.denoiser(
+                b.words, b.colors, b.shapes, b.positions, b.moved, torch.zeros_like(b.targets),
+                torch.zeros(total, dtype=torch.long), b.mask, b.rank,
+            )  # fmt: skip
+    else:
+        sched = Schedule(model.diffusion_steps)
+        ab, betas = sched.alphas_bar(), sched.betas()
+        gens = [torch.Generator().manual_seed(int(s) % (2**63)) for s in seeds]
+        counts = [(k, len(e.ids)) for k, e in zip(ks, examples)]
+        shape = (total, b.targets.shape[1], 3)
+        x = _noise(shape, counts, gens)
+        with torch.no_grad():
+            for t in reversed(range(model.diffusion_steps)):
+                tt = torch.full((total,), t, dtype=torch.long)
+                eps = model.denoiser(b.words, b.colors, b.shapes, b.positions, b.moved, x, tt, b.mask, b.rank)
+                a, beta = ab[t], betas[t]
+                a_prev = ab[t - 1] if t > 0 else torch.tensor(1.0)
+                x0 = ((x - (1 - a).sqrt() * eps) / a.sqrt()).clamp(-6.0, 6.0)
+                mean = (a_prev.sqrt() * beta / (1 - a)) * x0 + (
+                    (1 - beta).sqrt() * (1 - a_prev) / (1 - a)
+                ) * x
+                if t > 0:
+                    var = beta * (1 - a_prev) / (1 - a)
+                    x = mean + var.sqrt() * _noise(shape, counts, gens)
+                else:
+                    x = mean
+    out, row = [], 0
+    for k, e in zip(ks, examples):
+        out.append(x[row : row + k, : len(e.ids)].numpy().astype(np.float64) * TARGET_SCALE)
+        row += k
+    return out
 
 
 def sample_targets(
     model: NeuralBaseline, example: Example, moved: np.ndarray, k: int, seed: int
 ) -> np.ndarray:
-    """k DDPM samples of the moved blocks' targets: (k, n, 3) in edges relative to the head's start."""
-    ex = Example(
-        example.instruction,
-        example.ids,
-        example.colors,
-        example.shapes,
-        example.positions,
-        moved,
-        example.targets,
-    )
-    b: Batch = collate([ex], model.vocab).repeat(k)
-    if model.objective == "regression":  # one deterministic answer, k times
-        with torch.no_grad():
-            zero_t = torch.zeros(k, dtype=torch.long)
-            out = model.denoiser(
-                b.words,
-                b.colors,
-                b.shapes,
-                b.positions,
-                b.moved,
-                torch.zeros_like(b.targets),
-                zero_t,
-                b.mask,
-                b.rank,
-            )
-        return out[:, : len(example.ids)].numpy().astype(np.float64) * TARGET_SCALE
-    sched = Schedule(model.diffusion_steps)
-    ab, betas = sched.alphas_bar(), sched.betas()
-    gen = torch.Generator().manual_seed(int(seed) % (2**63))
-    x = torch.randn(b.targets.shape, generator=gen)
-    with torch.no_grad():
-        for t in reversed(range(model.diffusion_steps)):
-            tt = torch.full((k,), t, dtype=torch.long)
-            eps = model.denoiser(b.words, b.colors, b.shapes, b.positions, b.moved, x, tt, b.mask, b.rank)
-            a, beta = ab[t], betas[t]
-            a_prev = ab[t - 1] if t > 0 else torch.tensor(1.0)
-            x0 = ((x - (1 - a).sqrt() * eps) / a.sqrt()).clamp(-6.0, 6.0)
-            mean = (a_prev.sqrt() * beta / (1 - a)) * x0 + ((1 - beta).sqrt() * (1 - a_prev) / (1 - a)) * x
-            if t > 0:
-                var = beta * (1 - a_prev) / (1 - a)
-                x = mean + var.sqrt() * torch.randn(x.shape, generator=gen)
-            else:
-                x = mean
-    return x[:, : len(example.ids)].numpy().astype(np.float64) * TARGET_SCALE
+    """k DDPM samples of one example's moved blocks' targets: (k, n, 3), edges from the head's start."""
+    return sample_many(model, [_with_moved(example, moved)], [k], [seed])[0]
 
 
 def plausibility(positions: np.ndarray, moved: np.ndarray, targets: np.ndarray, table_z: float) -> float:
@@ -157,6 +225,52 @@ def learned_scores(
     return 1.0 / (1.0 + np.exp(-logits))
 
 
+def predict_many(
+    model: NeuralBaseline, queries: list[Query], discriminator: str = "learned"
+) -> list[Prediction]:
+    """Blocks and targets for many scenes: one selector pass and one batched diffusion run.
+
+    discriminator: the DISCRIMINATORS name ranking each query's samples (the first-ranked kept;
+    with one sample, nothing is ranked and the score is 1.0).
+    """
+    torch.set_num_threads(1)  # tiny matrices: more threads only spin (measured 7x slower on 2 shared cores)
+    rank = DISCRIMINATORS.get(discriminator)
+    free = [i for i, q in enumerate(queries) if q.grounded is None]
+    chosen = dict(zip(free, select_many(model, [queries[i].example for i in free])))
+    moved = [
+        chosen[i] if q.grounded is None else np.array([j in q.grounded for j in q.example.ids], dtype=bool)
+        for i, q in enumerate(queries)
+    ]
+    live = [i for i, m in enumerate(moved) if m.any()]
+    draws = dict(
+        zip(
+            live,
+            sample_many(
+                model,
+                [_with_moved(queries[i].example, moved[i]) for i in live],
+                [max(queries[i].samples, 1) for i in live],
+                [queries[i].seed for i in live],
+            ),
+        )
+    )
+    out = []
+    for i, q in enumerate(queries):
+        ex = q.example
+        if i not in draws:
+            out.append(Prediction((), ex.positions.copy(), 1.0, 0, 0))
+            continue
+        d, m = draws[i], moved[i]
+        scores = list(rank(model, ex.positions, m, d, q.table_z)) if len(d) > 1 else [1.0]
+        best = int(np.argmax(scores))
+        targets = ex.positions.copy()
+        targets[m] = d[best][m]
+        ids = tuple(j for j, mm in zip(ex.ids, m) if mm)
+        out.append(
+            Prediction(ids, targets, float(scores[best]), len(d), sum(sc < scores[best] for sc in scores))
+        )
+    return out
+
+
 def predict(
     model: NeuralBaseline,
     example: Example,
@@ -166,26 +280,5 @@ def predict(
     seed: int = 0,
     discriminator: str = "learned",
 ) -> Prediction:
-    """Blocks and targets for one scene.
-
-    grounded: the blocks to move (a perfect grounder, SD+G) or None (the selector chooses, SD);
-    samples: diffusion samples drawn, the one `discriminator` (a DISCRIMINATORS name) ranks first
-    kept (1: no ranking, the score still reported); table_z: z in edges relative to the head's
-    start of a block resting on the table; seed: sampling seed.
-    """
-    torch.set_num_threads(1)  # tiny matrices: more threads only spin (measured 7x slower on 2 shared cores)
-    if grounded is None:
-        moved = select(model, example)
-    else:
-        moved = np.array([i in grounded for i in example.ids], dtype=bool)
-    if not moved.any():
-        return Prediction((), example.positions.copy(), 1.0, 0, 0)
-    draws = sample_targets(model, example, moved, max(samples, 1), seed)
-    rank = DISCRIMINATORS.get(discriminator)
-    scores = list(rank(model, example.positions, moved, draws, table_z)) if len(draws) > 1 else [1.0]
-    best = int(np.argmax(scores))
-    targets = example.positions.copy()
-    targets[moved] = draws[best][moved]
-    ids = tuple(i for i, m in zip(example.ids, moved) if m)
-    rejected = sum(s < scores[best] for s in scores)
-    return Prediction(ids, targets, float(scores[best]), len(draws), rejected)
+    """Blocks and targets for one scene (see Query for the parameters, predict_many for the ranking)."""
+    return predict_many(model, [Query(example, table_z, grounded, samples, seed)], discriminator)[0]

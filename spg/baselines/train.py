@@ -42,10 +42,19 @@ class TrainConfig:
     seed: int = 0
     objective: str = "diffusion"  # "diffusion" (DDPM noise prediction) | "regression" (targets directly)
     discriminator_steps: int = 1000  # Adam steps of the SD+G discriminator (0: none is trained)
+    discriminator_batch: int = 32  # arrangements per discriminator step (half real, half perturbed)
 
 
 OBJECTIVES: tuple[str, ...] = ("diffusion", "regression")
-SMALL = TrainConfig(steps=200, batch=16, d_model=32, layers=2, diffusion_steps=10, discriminator_steps=300)
+SMALL = TrainConfig(
+    steps=200,
+    batch=8,
+    d_model=32,
+    layers=2,
+    diffusion_steps=10,
+    discriminator_steps=200,
+    discriminator_batch=16,
+)
 
 
 def load_demos(paths: Sequence[Path]) -> tuple[list[Demonstration], list[Path]]:
@@ -132,13 +141,14 @@ def train_baseline(
     denoiser = StructTransformer(base)
     ab = Schedule(config.diffusion_steps).alphas_bar()
     losses: dict[str, float] = {}
+    every = collate(examples, vocab)  # padded once; a step's batch is rows of it
     for name, model in (("select", selector), ("denoise", denoiser)):
         opt = torch.optim.Adam(model.parameters(), lr=config.lr)
         sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, max(config.steps, 1))
         model.train()
         running = 0.0
         for step in range(config.steps):
-            b = collate([examples[i] for i in _batches(examples, config.batch, rng)], vocab)
+            b = every.rows(torch.tensor(_batches(examples, config.batch, rng), dtype=torch.long))
             if name == "select":
                 loss = _select_loss(model, b)
             elif config.objective == "regression":
@@ -158,7 +168,10 @@ def train_baseline(
     discriminator, disc_record = None, None
     if config.discriminator_steps > 0:
         discriminator, disc_record = train_discriminator(
-            demos, DiscriminatorConfig(steps=config.discriminator_steps, seed=config.seed)
+            demos,
+            DiscriminatorConfig(
+                steps=config.discriminator_steps, batch=config.discriminator_batch, seed=config.seed
+            ),
         )
         log(f"discriminator: held-out accuracy {disc_record['held_out_accuracy']}")
     seconds = time.perf_counter() - t0
