@@ -6,6 +6,10 @@ scores SD and SD+G on the test tasks of Datasets I, II, III (physics unless --la
 prints the measured rows beside the paper's reported ones, with training time and data size.
 
     .venv/bin/python benchmarks/bench_baseline.py [--data DIR] [--steps N] [--lattice] [--per-size N]
+        [--variants SD,SD+G,SD+G(analytic)] [--discriminator-steps N] [--datasets I,II,III]
+
+SD+G ranks its samples with the learned discriminator; SD+G(analytic) with the analytic
+support/overlap check (the comparison of the two).
 """
 
 from __future__ import annotations
@@ -20,6 +24,7 @@ from rich.console import Console
 from rich.table import Table
 
 from spg.baselines.evaluate import BaselineEvalConfig, baseline_notes, evaluate_baseline
+from spg.baselines.registry import VARIANTS
 from spg.baselines.train import TrainConfig, load_demos, train_baseline
 from spg.eval import paper_numbers as paper
 from spg.eval.results import EvalConfig
@@ -33,7 +38,20 @@ def main() -> None:
     ap.add_argument("--lattice", action="store_true", help="score on the lattice instead of physics")
     ap.add_argument("--per-size", type=int, default=None)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument(
+        "--variants",
+        default=",".join(VARIANTS),
+        help=f"variants to score (default all: {', '.join(VARIANTS)}; the report's rows: SD, SD+G)",
+    )
+    ap.add_argument("--discriminator-steps", type=int, default=TrainConfig.discriminator_steps)
+    ap.add_argument("--datasets", default="I,II,III", help="datasets to score (III uses the model of I)")
+    ap.add_argument("--no-accuracy", action="store_true", help="skip the structure-accuracy columns (faster)")
     args = ap.parse_args()
+    variants = tuple(v.strip() for v in args.variants.split(",") if v.strip())
+    unknown = [v for v in variants if v not in VARIANTS]
+    if unknown:
+        ap.error(f"--variants: unknown {', '.join(unknown)} (choose {', '.join(VARIANTS)})")
+    datasets = tuple(d.strip().upper() for d in args.datasets.split(",") if d.strip())
     console = Console(width=200)  # the table is wide: never truncate its numbers
     data = args.data
     if data is None:
@@ -45,9 +63,11 @@ def main() -> None:
         console.print(
             f"learning demonstrations of I and II generated in {time.perf_counter() - t:.1f} s: {data}"
         )
-    cfg = dataclasses.replace(TrainConfig(), steps=args.steps, seed=args.seed)
+    cfg = dataclasses.replace(
+        TrainConfig(), steps=args.steps, seed=args.seed, discriminator_steps=args.discriminator_steps
+    )
     models = {}
-    for ds in ("I", "II"):
+    for ds in sorted({"I" if d == "III" else d for d in datasets}):
         demos, files = load_demos([data / ds])
         models[ds] = train_baseline(demos, cfg, sources=[str(f) for f in files])
         t = models[ds].training
@@ -55,13 +75,14 @@ def main() -> None:
             f"Dataset {ds}: trained on {t['demonstrations']} demonstrations, {t['examples_seen']} examples "
             f"seen, {t['seconds']:.1f} s, final losses {t['final_loss']}"
         )
-    models["III"] = models["I"]
+    if "I" in models:
+        models["III"] = models["I"]
     t0 = time.perf_counter()
     rows = evaluate_baseline(
         models,
-        ("I", "II", "III"),
+        datasets,
         EvalConfig(physics=not args.lattice, per_size=args.per_size),
-        BaselineEvalConfig(early_exit=False),
+        BaselineEvalConfig(variants=variants, early_exit=False, accuracy=not args.no_accuracy),
     )
     console.print(f"evaluation ({rows[0].execution}): {time.perf_counter() - t0:.1f} s")
     out = Table(title="Neural baseline, measured beside the paper's rows")
@@ -82,17 +103,36 @@ def main() -> None:
         out.add_column(col, justify="right")
     for r in rows:
         s = {(x.dataset, x.kind): x for x in r.summaries}
-        rd = [r.relative_decrease(k) for k in ("simple", "complex")]
+
+        def cell(ds: str, what: str, s: dict = s) -> list[str]:
+            """The simple and complex cells of one dataset ('—' when not scored)."""
+            out_cells = []
+            for k in ("simple", "complex"):
+                x = s.get((ds, k))
+                if x is None:
+                    out_cells.append("—")
+                elif what == "accuracy":
+                    out_cells.append("—" if x.accuracy is None else f"{x.accuracy:.2f}")
+                else:
+                    out_cells.append(f"{getattr(x, what).mean:.2f}")
+            return out_cells
+
+        rd = [
+            r.relative_decrease(k) if ("III", k) in s and ("I", k) in s else None
+            for k in ("simple", "complex")
+        ]
         out.add_row(
             f"{r.model} (measured)",
             "measured",
-            *(f"{s[('I', k)].iou.mean:.2f}" for k in ("simple", "complex")),
-            *(f"{s[('I', k)].mse_e3.mean:.2f}" for k in ("simple", "complex")),
-            *(f"{s[('III', k)].iou.mean:.2f}" for k in ("simple", "complex")),
+            *cell("I", "iou"),
+            *cell("I", "mse_e3"),
+            *cell("III", "iou"),
             " / ".join("—" if v is None else f"{v:.1f}" for v in rd),
-            *(f"{s[('II', k)].iou.mean:.2f}" for k in ("simple", "complex")),
-            " / ".join(f"{s[('I', k)].accuracy:.2f}" for k in ("simple", "complex")),
+            *cell("II", "iou"),
+            " / ".join(cell("I", "accuracy")),
         )
+        if r.model not in paper.IN_DISTRIBUTION:
+            continue
         (a, b), (c, d) = paper.IN_DISTRIBUTION[r.model], paper.OUT_OF_DISTRIBUTION[r.model]
         out.add_row(
             f"{r.model} (paper)",

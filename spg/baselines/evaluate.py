@@ -248,10 +248,17 @@ def baseline_notes(rows: Sequence[MeasuredBaseline], models: Mapping[str, Neural
         seen.add(id(m))
         t = m.training
         used = ", ".join(k for k, v in models.items() if v is m)
+        disc = t.get("discriminator")
+        learned = (
+            f"; its SD+G discriminator learned from {disc['states']} demonstration keyframes against perturbed "
+            f"copies ({disc['examples_seen']} examples seen; held-out accuracy {disc['held_out_accuracy']})"
+            if isinstance(disc, dict)
+            else "; no learned discriminator (checkpoint version 1)"
+        )
         out.append(
             f"baseline model for Dataset {used}: {m.path or 'in memory'}, trained on "
             f"{t.get('demonstrations')} learning demonstrations ({t.get('examples_seen')} examples seen) "
-            f"in {t.get('seconds')} s"
+            f"in {t.get('seconds')} s" + learned
         )
     out.append(
         "baseline accuracy columns hold structure accuracy: the baseline has no program; the predicted "

@@ -73,6 +73,10 @@ def test_train_then_eval_with_measured_baseline_rows(tiny_data, tmp_path):
         "SD+G (measured)",
     ]
     assert any("trained on 9 learning demonstrations" in n for n in data["report"]["notes"])
+    assert any("SD+G discriminator learned from" in n for n in data["report"]["notes"])
+    assert any(
+        "SD+G: perfect grounder" in n and "learned discriminator" in n for n in data["report"]["notes"]
+    )
 
 
 def test_bad_inputs_are_one_line_errors(tmp_path):
