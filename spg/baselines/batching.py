@@ -63,8 +63,7 @@ def collate(examples: Sequence[Example], vocab: Sequence[str]) -> Batch:
         moved[i, :k] = torch.from_numpy(np.asarray(e.moved, dtype=bool))
         targets[i, :k] = torch.from_numpy(np.asarray(e.targets, dtype=np.float32) / TARGET_SCALE)
         mask[i, :k] = True
-        order = np.cumsum(np.asarray(e.moved, dtype=np.int64)) - 1
-        rank[i, :k] = torch.from_numpy(
-            np.where(np.asarray(e.moved, dtype=bool), order, 0).clip(0, MAX_RANK - 1)
-        )
+        # each moved block's slot: the demonstration's placement order in training, scene order at
+        # prediction (Example.slots); the k-th slot is the k-th cell the structure fills
+        rank[i, :k] = torch.from_numpy(np.asarray(e.slots(), dtype=np.int64).clip(0, MAX_RANK - 1))
     return Batch(words, colors, shapes, positions, moved, targets, mask, rank)

@@ -38,7 +38,8 @@ class NeuralBaseline:
     diffusion_steps: int
     training: dict[str, Any]
     path: Path | None = None
-    objective: str = "diffusion"  # "diffusion": denoiser predicts noise; "regression": it predicts targets
+    objective: str = "diffusion"  # "diffusion": denoiser predicts noise; "diffusion-x0": the clean targets
+    # (DDPM); "regression": the targets directly
     discriminator: StructureDiscriminator | None = None  # the learned SD+G check (None: not trained)
 
 

@@ -149,7 +149,10 @@ def _sample_batch(
                 eps = model.denoiser(b.words, b.colors, b.shapes, b.positions, b.moved, x, tt, b.mask, b.rank)
                 a, beta = ab[t], betas[t]
                 a_prev = ab[t - 1] if t > 0 else torch.tensor(1.0)
-                x0 = ((x - (1 - a).sqrt() * eps) / a.sqrt()).clamp(-6.0, 6.0)
+                if model.objective == "diffusion-x0":  # the denoiser predicts the clean targets
+                    x0 = eps.clamp(-6.0, 6.0)
+                else:
+                    x0 = ((x - (1 - a).sqrt() * eps) / a.sqrt()).clamp(-6.0, 6.0)
                 mean = (a_prev.sqrt() * beta / (1 - a)) * x0 + (
                     (1 - beta).sqrt() * (1 - a_prev) / (1 - a)
                 ) * x

@@ -16,7 +16,7 @@ from spg.baselines.batching import Batch, collate
 from spg.baselines.checkpoint import BaselineError, NeuralBaseline
 from spg.baselines.discriminator import DiscriminatorConfig, train_discriminator
 from spg.baselines.features import ATTR_COLORS, ATTR_SHAPES, MAX_WORDS, Example, build_vocab, demo_example
-from spg.baselines.model import ModelConfig, Schedule, StructTransformer
+from spg.baselines.model import POSITION_SCALE, ModelConfig, Schedule, StructTransformer
 from spg.demos.schema import load_demonstration
 from spg.demos.types import Demonstration
 from spg.library.learner import find_demo_files
@@ -40,12 +40,16 @@ class TrainConfig:
     layers: int = 2
     diffusion_steps: int = 50
     seed: int = 0
-    objective: str = "diffusion"  # "diffusion" (DDPM noise prediction) | "regression" (targets directly)
+    objective: str = "diffusion"  # "diffusion" (DDPM, noise prediction) | "diffusion-x0" (DDPM, the denoiser
+    # predicts the clean targets) | "regression" (targets directly, no noise)
     discriminator_steps: int = 1000  # Adam steps of the SD+G discriminator (0: none is trained)
     discriminator_batch: int = 32  # arrangements per discriminator step (half real, half perturbed)
+    word_dropout: float = 0.0  # probability that a training word is replaced by <unk> (regularisation)
+    scene_jitter: float = 0.0  # edges: every object's initial x, y shifted by up to this (augmentation)
+    distractor_dropout: float = 0.0  # probability that a block outside the structure is left out
 
 
-OBJECTIVES: tuple[str, ...] = ("diffusion", "regression")
+OBJECTIVES: tuple[str, ...] = ("diffusion", "diffusion-x0", "regression")
 SMALL = TrainConfig(
     steps=200,
     batch=8,
@@ -78,6 +82,21 @@ def _batches(examples: Sequence[Example], size: int, rng: np.random.Generator) -
     return [int(i) for i in rng.integers(len(examples), size=size)]
 
 
+def _drop_words(b: Batch, p: float, gen: torch.Generator) -> Batch:
+    """The batch with each real word replaced by <unk> (index 1) with probability p."""
+    drop = (torch.rand(b.words.shape, generator=gen) < p) & (b.words != 0)
+    return dataclasses.replace(b, words=torch.where(drop, torch.ones_like(b.words), b.words))
+
+
+def _augment_scene(b: Batch, jitter: float, dropout: float, gen: torch.Generator) -> Batch:
+    """Initial positions shifted in x, y by up to `jitter` edges, blocks outside the structure left
+    out with probability `dropout`: the targets do not depend on either, so the model may not either."""
+    shift = (torch.rand(b.positions.shape, generator=gen) * 2 - 1) * (jitter / POSITION_SCALE)
+    shift[..., 2] = 0.0
+    drop = (torch.rand(b.mask.shape, generator=gen) < dropout) & ~b.moved
+    return dataclasses.replace(b, positions=b.positions + shift * b.mask[..., None], mask=b.mask & ~drop)
+
+
 def _select_loss(model: StructTransformer, b: Batch) -> torch.Tensor:
     """Binary cross-entropy of the block selection over real objects."""
     zeros_t = torch.zeros(b.words.shape[0], dtype=torch.long)
@@ -85,15 +104,18 @@ def _select_loss(model: StructTransformer, b: Batch) -> torch.Tensor:
     return F.binary_cross_entropy_with_logits(logits[b.mask], b.moved[b.mask].float())
 
 
-def _denoise_loss(model: StructTransformer, b: Batch, ab: torch.Tensor, gen: torch.Generator) -> torch.Tensor:
-    """DDPM epsilon loss over the selected (moved) blocks at random diffusion steps."""
+def _denoise_loss(
+    model: StructTransformer, b: Batch, ab: torch.Tensor, gen: torch.Generator, x0: bool = False
+) -> torch.Tensor:
+    """DDPM loss over the selected (moved) blocks at random diffusion steps: on the noise, or (x0)
+    on the clean targets."""
     t = torch.randint(len(ab), (b.words.shape[0],), generator=gen)
     eps = torch.randn(b.targets.shape, generator=gen)
     a = ab[t][:, None, None]
     noisy = a.sqrt() * b.targets + (1 - a).sqrt() * eps
     pred = model(b.words, b.colors, b.shapes, b.positions, b.moved, noisy, t, b.mask, b.rank)
     sel = b.moved & b.mask
-    return F.mse_loss(pred[sel], eps[sel])
+    return F.mse_loss(pred[sel], (b.targets if x0 else eps)[sel])
 
 
 def _regress_loss(model: StructTransformer, b: Batch) -> torch.Tensor:
@@ -149,12 +171,16 @@ def train_baseline(
         running = 0.0
         for step in range(config.steps):
             b = every.rows(torch.tensor(_batches(examples, config.batch, rng), dtype=torch.long))
+            if config.word_dropout > 0:
+                b = _drop_words(b, config.word_dropout, gen)
+            if config.scene_jitter > 0 or config.distractor_dropout > 0:
+                b = _augment_scene(b, config.scene_jitter, config.distractor_dropout, gen)
             if name == "select":
                 loss = _select_loss(model, b)
             elif config.objective == "regression":
                 loss = _regress_loss(model, b)
             else:
-                loss = _denoise_loss(model, b, ab, gen)
+                loss = _denoise_loss(model, b, ab, gen, config.objective == "diffusion-x0")
             opt.zero_grad()
             loss.backward()
             opt.step()

@@ -27,6 +27,26 @@ def test_training_example_marks_the_structure_blocks(tiny_data):
     assert np.all(np.diff(by_slot[:, 2]) > 0.9)  # slots follow the placement order: bottom first
 
 
+def test_training_batches_carry_the_placement_order_as_slots(tiny_data):
+    import dataclasses
+
+    from spg.baselines.batching import collate
+    from spg.baselines.features import build_vocab
+
+    demos, _ = load_demos([tiny_data / "I" / "staircase"])
+    ex = demo_example(demos[-1])
+    moved = np.flatnonzero(ex.moved)
+    # a demonstration that placed its blocks in the reverse of scene order
+    order = np.full(len(ex.ids), -1)
+    order[moved] = np.arange(len(moved))[::-1]
+    ex = dataclasses.replace(ex, order=order)
+    b = collate([ex], build_vocab([ex.instruction]))
+    assert list(b.rank[0, : len(ex.ids)].numpy()[moved]) == list(order[moved])
+    # without a recorded order (prediction), the slots are the scene order
+    plain = collate([dataclasses.replace(ex, order=None)], build_vocab([ex.instruction]))
+    assert list(plain.rank[0, : len(ex.ids)].numpy()[moved]) == list(range(len(moved)))
+
+
 def test_training_lowers_the_losses_and_records_its_data(tiny_model):
     t = tiny_model.training
     assert t["demonstrations"] == 3 * len(CONCEPTS) and t["examples_seen"] == 2 * 150 * 8

@@ -46,7 +46,8 @@ def library(tmp_path):
     return path
 
 
-def test_do_builds_what_the_model_read(stub_llm, spg_inproc, library, tmp_path):
+def test_do_builds_what_the_model_read(stub_llm, spg_inproc, library, tmp_path, monkeypatch):
+    monkeypatch.setenv("SPG_LLM_API_KEY", "test-key-not-secret")
     out = tmp_path / "r.json"
     stub_llm.answers.append(f"```json\n{ANSWER}\n```")
     code, _, err = spg_inproc(
@@ -69,6 +70,7 @@ def test_do_builds_what_the_model_read(stub_llm, spg_inproc, library, tmp_path):
     assert set(colours) == {"red", "blue"} and all(a != b for a, b in zip(colours, colours[1:]))
     body = stub_llm.requests[0]["body"]
     assert body["model"] == "stub-model" and INSTRUCTION in body["messages"][-1]["content"]
+    assert stub_llm.requests[0]["headers"]["Authorization"] == "Bearer test-key-not-secret"
 
 
 @pytest.mark.parametrize(
