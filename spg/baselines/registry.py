@@ -57,7 +57,7 @@ def _load_neural(path: str | Path) -> NeuralBaseline:
 KINDS: dict[str, BaselineKind] = {
     "neural": BaselineKind(
         "StructDiffusion-style transformer: language + object tokens -> block selection and a DDPM "
-        "over target positions",
+        "over target positions (the denoiser predicts the clean targets), a learned discriminator for SD+G",
         _train_neural,
         _load_neural,
     ),

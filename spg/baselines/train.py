@@ -40,13 +40,15 @@ class TrainConfig:
     layers: int = 2
     diffusion_steps: int = 50
     seed: int = 0
-    objective: str = "diffusion"  # "diffusion" (DDPM, noise prediction) | "diffusion-x0" (DDPM, the denoiser
+    objective: str = (
+        "diffusion-x0"  # "diffusion" (DDPM, noise prediction) | "diffusion-x0" (DDPM, the denoiser
+    )
     # predicts the clean targets) | "regression" (targets directly, no noise)
     discriminator_steps: int = 1000  # Adam steps of the SD+G discriminator (0: none is trained)
     discriminator_batch: int = 32  # arrangements per discriminator step (half real, half perturbed)
     word_dropout: float = 0.0  # probability that a training word is replaced by <unk> (regularisation)
-    scene_jitter: float = 0.0  # edges: every object's initial x, y shifted by up to this (augmentation)
-    distractor_dropout: float = 0.0  # probability that a block outside the structure is left out
+    scene_jitter: float = 4.0  # edges: every object's initial x, y shifted by up to this (augmentation)
+    distractor_dropout: float = 0.3  # probability that a block outside the structure is left out
 
 
 OBJECTIVES: tuple[str, ...] = ("diffusion", "diffusion-x0", "regression")

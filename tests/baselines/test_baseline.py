@@ -114,3 +114,41 @@ def test_evaluation_rows_beside_ours_in_the_tables(tiny_model):
     shape = set(rows[0].summaries[0].to_json()) | {"model", "source", "accuracy_meaning"}
     assert all(set(b) == shape and b["source"] == "measured" for b in data["baselines"])
     assert data["baseline_runs"][0]["training"]["I"]["demonstrations"] == 9
+
+
+def test_the_tiny_model_reproduces_its_training_structures_roughly(tiny_model, tiny_data):
+    """SD+G on its own training scenes: each block within about an edge of a gold cell (matched)."""
+    from scipy.optimize import linear_sum_assignment
+
+    from spg.baselines.predict import Query, predict_many
+
+    assert tiny_model.objective == "diffusion-x0"
+    demos, _ = load_demos([tiny_data / "I"])
+    errors = []
+    for d in demos:
+        ex = demo_example(d)
+        table_z = (d.edge / 2 - d.start_head[2]) / d.edge
+        moved = frozenset(i for i, m in zip(ex.ids, ex.moved) if m)
+        p = predict_many(tiny_model, [Query(ex, table_z, moved, 1, 0)])[0]
+        cost = np.abs(p.targets[ex.moved][:, None] - ex.targets[ex.moved][None]).max(axis=2)
+        rows, cols = linear_sum_assignment(cost)
+        errors.append(cost[rows, cols].mean())
+    assert np.mean(errors) < 1.2  # edges; noise prediction at this size is off by ~20 edges
+
+
+def test_scene_augmentation_moves_and_drops_only_what_the_targets_do_not_depend_on(tiny_data):
+    from spg.baselines.batching import collate
+    from spg.baselines.features import build_vocab
+    from spg.baselines.train import _augment_scene
+
+    demos, _ = load_demos([tiny_data / "I"])
+    examples = [demo_example(d) for d in demos]
+    b = collate(examples, build_vocab(e.instruction for e in examples))
+    a = _augment_scene(b, 4.0, 0.5, torch.Generator().manual_seed(0))
+    shift = (a.positions - b.positions) * 10.0  # POSITION_SCALE: back to edges
+    assert torch.all(shift[..., 2] == 0) and shift[..., :2].abs().max() <= 4.0 + 1e-5
+    assert shift[..., :2].abs().max() > 1.0  # something moved
+    assert torch.equal(a.mask & b.moved, b.mask & b.moved)  # no structure block is dropped
+    dropped = b.mask & ~a.mask
+    assert dropped.any() and not (dropped & b.moved).any()
+    assert torch.equal(a.targets, b.targets) and torch.equal(a.rank, b.rank)
