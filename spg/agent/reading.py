@@ -85,10 +85,6 @@ class Reading:
             text += ", such that " + "; ".join(others)
         return text + "."
 
-    def reader_json(self) -> dict[str, str]:
-        """Which reader read the instruction, for RESULT.json: {"name": ..., "model": ...}."""
-        return {"name": self.reader, **({"model": self.reader_model} if self.reader_model else {})}
-
 
 _SENTENCE = re.compile(r"[.!?]+")
 

@@ -12,7 +12,8 @@ from spg.world.scene_file import scene_json
 
 
 def understood_text(grounding: Grounding) -> str:
-    """The reading in canonical English; when another reader than the grammar read it, which one."""
+    """The reading in canonical English; when another reader than our grammar read it (an LLM), it
+    ends with which one: "(read by the llm reader, model NAME)"."""
     reading = grounding.reading
     text = reading.understood(grounding.sizes)
     if reading.reader != "grammar":
@@ -49,7 +50,6 @@ def result_json(
         ],
         "instruction": grounding.reading.text,
         "understood": understood_text(grounding),
-        "reader": grounding.reading.reader_json(),
         "constraints": [constraint_json(c) for c in grounding.reading.constraints],
         "assignment": [
             {"slot": s.index, "object_id": s.object_id, "cell": list(s.cell), "target": list(s.target)}

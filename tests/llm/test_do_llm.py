@@ -57,7 +57,6 @@ def test_do_builds_what_the_model_read(stub_llm, spg_inproc, library, tmp_path, 
     assert code == 0, err
     data = json.loads(out.read_text())
     assert EXECUTE_KEYS | DO_KEYS <= set(data)
-    assert data["reader"] == {"name": "llm", "model": "stub-model"}
     assert data["understood"].endswith("(read by the llm reader, model stub-model)")
     assert data["call"] == "tower(4, filter('any', 'any'))"
     assert [c["kind"] for c in data["constraints"]] == ["alternating"]
@@ -105,17 +104,14 @@ def test_a_refused_answer_is_exit_2_and_nothing_is_written(
     assert not out.exists()
 
 
-def test_without_llm_url_the_grammar_reads_and_says_so(spg_inproc, library, tmp_path):
+def test_without_llm_url_the_grammar_reads_it(spg_inproc, library, tmp_path):
     out = tmp_path / "r.json"
     code, _, err = spg_inproc(
         "do", "build a tower of size 2 using red cubes", "--library", library, "--out", out
     )
     assert code == 0, err
     data = json.loads(out.read_text())
-    assert (
-        data["reader"] == {"name": "grammar"}
-        and data["understood"] == "Build a tower of size 2 using red cubes."
-    )
+    assert data["understood"] == "Build a tower of size 2 using red cubes."  # no "(read by ...)" ending
 
 
 @pytest.mark.parametrize(
