@@ -25,6 +25,16 @@ class Batch:
     mask: torch.Tensor
     rank: torch.Tensor  # (B, N) each moved block's slot (Example.slots), else 0
 
+    def rows(self, idx: torch.Tensor) -> Batch:
+        """The batch of rows `idx` (repeats allowed), trimmed to their longest words and objects."""
+        words, mask = self.words[idx], self.mask[idx]
+        w = max(int((words != 0).sum(1).max()), 1) if len(idx) else 1
+        n = max(int(mask.sum(1).max()), 1) if len(idx) else 1
+        return Batch(
+            words[:, :w], self.colors[idx, :n], self.shapes[idx, :n], self.positions[idx, :n],
+            self.moved[idx, :n], self.targets[idx, :n], mask[:, :n], self.rank[idx, :n],
+        )  # fmt: skip
+
     def repeat(self, k: int) -> Batch:
         """Every example k times (for drawing k samples at once)."""
         return Batch(*(x.repeat_interleave(k, dim=0) for x in self.__dict__.values()))
@@ -53,8 +63,7 @@ def collate(examples: Sequence[Example], vocab: Sequence[str]) -> Batch:
         moved[i, :k] = torch.from_numpy(np.asarray(e.moved, dtype=bool))
         targets[i, :k] = torch.from_numpy(np.asarray(e.targets, dtype=np.float32) / TARGET_SCALE)
         mask[i, :k] = True
-        order = np.cumsum(np.asarray(e.moved, dtype=np.int64)) - 1
-        rank[i, :k] = torch.from_numpy(
-            np.where(np.asarray(e.moved, dtype=bool), order, 0).clip(0, MAX_RANK - 1)
-        )
+        # each moved block's slot: the demonstration's placement order in training, scene order at
+        # prediction (Example.slots); the k-th slot is the k-th cell the structure fills
+        rank[i, :k] = torch.from_numpy(np.asarray(e.slots(), dtype=np.int64).clip(0, MAX_RANK - 1))
     return Batch(words, colors, shapes, positions, moved, targets, mask, rank)
