@@ -2,7 +2,8 @@
 
 The height channel is each pixel's height above the block's centre (from depth and the camera),
 in block edges: lego studs stand out on a brick's top, which colour alone hardly shows at the
-camera's resolution.
+camera's resolution. Crops are the image's own pixels (no resampling): a die's pips are one or
+two pixels wide.
 """
 
 from __future__ import annotations
@@ -23,11 +24,17 @@ CHANNELS = 5
 def _window(
     detection: Detection, w: int, h: int, size: int, scale: float
 ) -> tuple[float, float, float, float]:
-    """PIL extent (pixel-edge coordinates) of the square window around a detection's box."""
+    """PIL extent (pixel-edge coordinates) of the square window around a detection's box.
+
+    scale 0: `size` image pixels on a side, on the pixel grid (the crop copies pixels, no blur).
+    """
     b = detection.box
     # normalised image coordinates -> PIL pixel-edge coordinates (pixel centres at +0.5)
     cx = (b.x1 + b.x2) / 2.0 * w - PIXEL_U + 0.5
     cy = (b.y1 + b.y2) / 2.0 * h - PIXEL_V + 0.5
+    if scale <= 0.0:
+        x0, y0 = round(cx - size / 2.0), round(cy - size / 2.0)
+        return (float(x0), float(y0), float(x0 + size), float(y0 + size))
     side = max(scale * max((b.x2 - b.x1) * w, (b.y2 - b.y1) * h), size / 2.0)
     half = side / 2.0
     return (cx - half, cy - half, cx + half, cy + half)
@@ -40,12 +47,14 @@ def crops_of(
     edge: float,
     detections: Sequence[Detection],
     size: int = CROP_PX,
-    scale: float = 2.2,
+    scale: float = 0.0,
 ) -> np.ndarray:
     """(N, 5, size, size) float32 crops: RGB in [0, 1], own-pixel mask, height above the centre (edges).
 
-    The window is `scale` times the box's larger side (at least `size` / 2 pixels), centred on
-    the box, resampled to size x size; outside the image is black (height 0).
+    scale 0 (default): `size` x `size` image pixels around the box's centre, copied as they are
+    (a block is 7-11 pixels across at this camera, and resampling would blur a die's pips).
+    scale > 0: a window `scale` times the box's larger side (at least `size` / 2 pixels),
+    resampled to size x size. Outside the image is black (height 0).
     """
     if not detections:
         return np.zeros((0, CHANNELS, size, size), np.float32)

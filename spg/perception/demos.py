@@ -62,7 +62,11 @@ def perceive_frame(
     grounder: Grounder,
     detector: DetectorConfig,
 ) -> SeenFrame:
-    """Detect the blocks of one keyframe and ground their colour and shape."""
+    """Detect the blocks of one keyframe and ground their colour and shape.
+
+    A block known only because another stands on it (no pixel of it is seen) has no appearance:
+    every word gets the same probability, 1 / (number of words), so `filter` never selects it.
+    """
     dets = detect_blocks(depth, camera, edge, detector)
     crops = crops_of(rgb, depth, camera, edge, dets)
     cfg = grounder.config
@@ -71,7 +75,10 @@ def perceive_frame(
             cl, sl = grounder(torch.from_numpy(crops))
         else:
             cl, sl = torch.zeros(0, len(cfg.colors)), torch.zeros(0, len(cfg.shapes))
-    return SeenFrame(dets, crops, torch.sigmoid(cl).numpy(), torch.sigmoid(sl).numpy())
+    pc, ps = torch.sigmoid(cl).numpy(), torch.sigmoid(sl).numpy()
+    unseen = np.array([d.votes == 0 for d in dets], bool)
+    pc[unseen], ps[unseen] = 1.0 / len(cfg.colors), 1.0 / len(cfg.shapes)
+    return SeenFrame(dets, crops, pc, ps)
 
 
 def _similarity(t: Track, c: np.ndarray, s: np.ndarray) -> float:

@@ -14,12 +14,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Sequence
 
 import numpy as np
 from scipy import ndimage
 
 from spg.core.types import Box, Quat, Vec3
-from spg.perception.pointcloud import point_cloud
+from spg.perception.pointcloud import PointCloud, point_cloud
+from spg.perception.residual import residual_blocks
+from spg.perception.support import missing_supports
 from spg.world.config import CameraConfig
 from spg.world.geometry import Camera
 
@@ -34,6 +37,11 @@ class DetectorConfig:
     jump: neighbouring pixels farther apart than this (in edges) belong to different surfaces.
     offset_steps: candidate lattice offsets per axis. stud_band: side pixels this close above a
     layer boundary are ignored (lego studs stand 0.16 edge above a brick's top).
+    residual: make blocks of groups of at least `residual_pixels` foreground pixels that no
+    detected block holds (spg.perception.residual), centred at least `residual_clearance` edges
+    from the others. support: add the blocks a detected block must stand on (spg.perception.support) unless the
+    depth image sees through them by more than `support_tolerance` at more than
+    `support_seen_through` probe points.
     """
 
     top_nz: float = 0.9
@@ -45,6 +53,12 @@ class DetectorConfig:
     offset_steps: int = 40
     stud_band: float = 0.2
     merge_distance: float = 0.5
+    residual: bool = True
+    residual_pixels: int = 2
+    residual_clearance: float = 0.75
+    support: bool = True
+    support_tolerance: float = 0.15
+    support_seen_through: int = 2
 
 
 @dataclass(frozen=True)
@@ -137,7 +151,22 @@ def detect_blocks(
             continue
         extent = pc.points[joined & (lab_all == lab[group[0]]), :2]
         found += _blocks_of_surface(votes[group], horiz[group], is_top[group], flat[group], extent, edge, cfg)
-    return _finish(found, camera, edge, cfg)
+    kept = _merge(found, edge, cfg)
+    kept += _supports(kept, pc, depth, camera, edge, cfg)
+    if cfg.residual:
+        extra = residual_blocks(
+            kept,
+            pc,
+            depth,
+            camera,
+            edge,
+            cfg.residual_pixels,
+            cfg.residual_clearance * edge,
+            cfg.support_tolerance * edge,
+            cfg.support_seen_through,
+        )
+        kept += extra + _supports(extra, pc, depth, camera, edge, cfg, kept)
+    return _finish(kept, camera, edge)
 
 
 def _blocks_of_surface(
@@ -195,11 +224,35 @@ def _refine(values: np.ndarray, cells: np.ndarray, offset: float, exact: np.ndar
     return float(np.median(miss))
 
 
-def _finish(
-    found: list[tuple[Vec3, float, np.ndarray]], camera: CameraConfig, edge: float, cfg: DetectorConfig
-) -> tuple[Detection, ...]:
-    """Merge duplicates (one block seen as two surfaces), strongest first; boxes from the camera."""
-    cam = Camera(camera)
+def _supports(
+    blocks: list[tuple[Vec3, float, np.ndarray]],
+    pc: PointCloud,
+    depth: np.ndarray,
+    camera: CameraConfig,
+    edge: float,
+    cfg: DetectorConfig,
+    others: Sequence[tuple[Vec3, float, np.ndarray]] = (),
+) -> list[tuple[Vec3, float, np.ndarray]]:
+    """The blocks `blocks` stand on that are not detected yet (none when `cfg.support` is off)."""
+    if not cfg.support:
+        return []
+    return missing_supports(
+        blocks,
+        pc,
+        depth,
+        camera,
+        edge,
+        cfg.merge_distance * edge,
+        cfg.support_tolerance * edge,
+        cfg.support_seen_through,
+        [b[0] for b in others],
+    )
+
+
+def _merge(
+    found: list[tuple[Vec3, float, np.ndarray]], edge: float, cfg: DetectorConfig
+) -> list[tuple[Vec3, float, np.ndarray]]:
+    """Merge duplicates (one block seen as two surfaces), strongest first."""
     found.sort(key=lambda f: -len(f[2]))
     kept: list[tuple[Vec3, float, np.ndarray]] = []
     for pos, yaw, pix in found:
@@ -209,6 +262,14 @@ def _finish(
                 break
         else:
             kept.append((pos, yaw, pix))
+    return kept
+
+
+def _finish(
+    kept: list[tuple[Vec3, float, np.ndarray]], camera: CameraConfig, edge: float
+) -> tuple[Detection, ...]:
+    """Detections with boxes from the camera, ordered by position."""
+    cam = Camera(camera)
     out = []
     for pos, yaw, pix in kept:
         q = (0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0))

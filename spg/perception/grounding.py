@@ -33,8 +33,27 @@ class GrounderConfig:
     embed: int = 16
 
 
+COLOUR_STATS = 6
+
+
+def colour_stats(crops: torch.Tensor) -> torch.Tensor:
+    """(N, 6): the mean RGB of each crop's own pixels (mask-weighted) and its chromaticity (RGB / sum).
+
+    The block's own colour, apart from its neighbours' in the window and from how bright it is
+    lit: a direct, hue-aware input beside the CNN's features.
+    """
+    w = crops[:, 3:4]
+    mean = (crops[:, :3] * w).sum(dim=(2, 3)) / w.sum(dim=(2, 3)).clamp_min(1e-6)
+    chroma = mean / mean.sum(dim=1, keepdim=True).clamp_min(1e-6)
+    return torch.cat([mean, chroma], dim=1)
+
+
 class Grounder(nn.Module):
-    """Crops (N, 5, 16, 16) -> colour and shape probabilities per word (independent sigmoids)."""
+    """Crops (N, 5, 16, 16) -> colour and shape probabilities per word (independent sigmoids).
+
+    The CNN's pooled features and the own pixels' colour statistics (`colour_stats`) go through
+    one hidden layer into the feature vector both spaces project from.
+    """
 
     def __init__(self, config: GrounderConfig) -> None:
         super().__init__()
@@ -49,9 +68,8 @@ class Grounder(nn.Module):
             nn.ReLU(),
             nn.AdaptiveAvgPool2d(1),
             nn.Flatten(),
-            nn.Linear(2 * w, config.feature),
-            nn.ReLU(),
         )
+        self.head = nn.Sequential(nn.Linear(2 * w + COLOUR_STATS, config.feature), nn.ReLU())
         self.color_proj = nn.Linear(config.feature, config.embed)
         self.shape_proj = nn.Linear(config.feature, config.embed)
         self.color_emb = nn.Parameter(torch.randn(len(config.colors), config.embed))
@@ -61,7 +79,7 @@ class Grounder(nn.Module):
 
     def features(self, crops: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """Unit vectors of each crop in the colour space and in the shape space."""
-        f = self.encoder(crops)
+        f = self.head(torch.cat([self.encoder(crops), colour_stats(crops)], dim=1))
         return F.normalize(self.color_proj(f), dim=1), F.normalize(self.shape_proj(f), dim=1)
 
     def logits_against(self, space: torch.Tensor, embeddings: torch.Tensor) -> torch.Tensor:

@@ -40,7 +40,10 @@ def render_crops(
     detector: DetectorConfig = DetectorConfig(),
     on_scene: Callable[[int], None] | None = None,
 ) -> CropSet:
-    """Crops of the detected blocks of one random scene per seed, labelled from the simulator."""
+    """Crops of the detected blocks of one random scene per seed, labelled from the simulator.
+
+    Only detections with at least one pixel of their own (not those inferred under another block).
+    """
     crops: list[np.ndarray] = []
     colors: list[str] = []
     shapes: list[str] = []
@@ -53,7 +56,12 @@ def render_crops(
             rgb, depth, mask = observe(env, condition, rng)
             dets = detect_blocks(depth, config.camera, config.edge, detector)
             score = match_detections(truth, dets, config.edge, visible_pixels(mask, truth.ids))
-            pairs = [(m, truth.by_id(m.object_id)) for m in score.matches if m.detection is not None]
+            # a block known only from what stands on it shows no pixel: nothing to learn or score
+            pairs = [
+                (m, truth.by_id(m.object_id))
+                for m in score.matches
+                if m.detection is not None and dets[m.detection].votes > 0
+            ]
             if pairs:
                 crops.append(
                     crops_of(
@@ -80,4 +88,15 @@ def _covered(p: tuple[float, float, float], scene: Scene, edge: float) -> bool:
         abs(o.pose.position[2] - p[2] - edge) < edge / 3
         and math.hypot(o.pose.position[0] - p[0], o.pose.position[1] - p[1]) < edge / 2
         for o in scene.objects
+    )
+
+
+def concat_crops(*sets: CropSet) -> CropSet:
+    """One crop set holding the crops of several, in order."""
+    return CropSet(
+        np.concatenate([s.crops for s in sets]),
+        tuple(c for s in sets for c in s.colors),
+        tuple(c for s in sets for c in s.shapes),
+        np.concatenate([s.visible for s in sets]),
+        np.concatenate([s.covered for s in sets]).astype(bool),
     )

@@ -14,12 +14,12 @@ import torch.nn.functional as F
 from spg.core.errors import SpgError
 from spg.core.files import atomic_target
 from spg.perception.grounding import Grounder, GrounderConfig
-from spg.perception.grounding_data import CropSet, render_crops
-from spg.perception.scenes import SceneRecipe
+from spg.perception.grounding_data import CropSet, concat_crops, render_crops
+from spg.perception.scenes import LOOSE_RECIPE, SceneRecipe
 from spg.world.config import COLORS, SHAPES, WorldConfig
 
 CHECKPOINT_FORMAT = "spg-grounding-checkpoint"
-CHECKPOINT_VERSION = 1
+CHECKPOINT_VERSION = 2
 CHECKPOINT_FILE = "grounding.pt"
 
 
@@ -31,11 +31,14 @@ class GroundingCheckpointError(SpgError):
 class GroundingTrainConfig:
     """Training data (scenes rendered) and optimisation; seeds fix the result.
 
-    scenes: random training scenes (about 15 crops each). epochs, batch, lr: Adam.
-    rgb_jitter: std of brightness scaling applied to training crops (augmentation).
+    scenes: random training scenes (about 15 crops each); `loose_fraction` of them hold only
+    loose blocks (10-40 at random yaws, as the test tasks lay them out: LOOSE_RECIPE).
+    epochs, batch, lr: Adam. rgb_jitter: std of brightness scaling applied to training crops
+    (augmentation).
     """
 
     scenes: int = 200
+    loose_fraction: float = 0.35
     seed: int = 0
     epochs: int = 40
     batch: int = 128
@@ -114,10 +117,17 @@ def train_grounding(
     recipe: SceneRecipe = SceneRecipe(),
     on_scene: Callable[[int], None] | None = None,
 ) -> tuple[Grounder, GroundingReport]:
-    """Render `config.scenes` training scenes (seeds from config.seed), crop, and fit the network."""
+    """Render `config.scenes` training scenes (seeds from config.seed), crop, and fit the network.
+
+    `recipe` makes the mixed scenes (towers, rows, loose blocks); the loose-only ones use LOOSE_RECIPE.
+    """
     base = 1_000_000 * (config.seed + 1)
-    data = render_crops(range(base, base + config.scenes), world, recipe, on_scene=on_scene)
-    return fit_grounder(data, config)
+    n_loose = int(round(config.scenes * config.loose_fraction))
+    mixed = render_crops(range(base, base + config.scenes - n_loose), world, recipe, on_scene=on_scene)
+    loose = render_crops(
+        range(base + 500_000, base + 500_000 + n_loose), world, LOOSE_RECIPE, on_scene=on_scene
+    )
+    return fit_grounder(concat_crops(mixed, loose), config)
 
 
 def save_grounder(

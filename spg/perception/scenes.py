@@ -34,6 +34,9 @@ class SceneRecipe:
     shapes: tuple[str, ...] = SHAPES
 
 
+LOOSE_RECIPE = SceneRecipe(min_blocks=10, max_blocks=40, loose=1.0)
+
+
 def random_scene(
     rng: np.random.Generator, config: WorldConfig = WorldConfig(), recipe: SceneRecipe = SceneRecipe()
 ) -> tuple[BlockSpec, ...]:

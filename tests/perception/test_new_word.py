@@ -32,10 +32,6 @@ def test_chocolate_learned_and_nothing_else_moves(tiny_grounder, tmp_path):
         "tower", None, None, [2, 3], 1, 11, tmp_path / "t", color="chocolate", shape="dice"
     )
     demos = [(load_images_demonstration(p), p.parent) for p in imgs]
-    result = learn_color_word("chocolate", demos, model, NewWordConfig(iterations=60))
-    new = result.grounder
-    assert new.config.colors == model.config.colors + ("chocolate",)
-    assert result.losses[-1] < result.losses[0]
     # judged on the first keyframe of the size-3 demonstration, against the simulator's colours
     frame = perceive_frames(demos[1][0], demos[1][1], model)[0]
     scene = load_demonstration(truth[1]).initial
@@ -43,6 +39,14 @@ def test_chocolate_learned_and_nothing_else_moves(tiny_grounder, tmp_path):
         min(scene.objects, key=lambda o: math.dist(o.pose.position, d.position)).color
         for d in frame.detections
     ]
+    probe = torch.from_numpy(frame.crops[[i for i, c in enumerate(colors) if c == "chocolate"]])
+    result = learn_color_word(
+        "chocolate", demos, model, NewWordConfig(iterations=60), {"chocolate: on chocolate blocks": probe}
+    )
+    new = result.grounder
+    assert new.config.colors == model.config.colors + ("chocolate",)
+    curve = result.curves["chocolate: on chocolate blocks"]
+    assert len(curve) == 60 and curve[-1] > curve[0]  # P(chocolate) on chocolate blocks rose
     with torch.no_grad():
         old_logits, _ = model(torch.from_numpy(frame.crops))
         new_logits, _ = new(torch.from_numpy(frame.crops))
