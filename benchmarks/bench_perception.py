@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from spg.core.types import BlockSpec
 from spg.neural.provide import default_dir
 from spg.perception.crops import crops_of
 from spg.perception.detect import detect_blocks
@@ -64,6 +65,24 @@ def _timing(grounder, n: int = 40) -> dict[str, float]:
     }
 
 
+def _covered_lego_difference() -> int:
+    """Pixels (RGB or depth) that differ between a covered lego brick and a covered cube."""
+    config = WorldConfig()
+    images = []
+    for shape in ("cube", "lego"):
+        with TabletopEnv(config) as env:
+            env.reset(
+                0,
+                (
+                    BlockSpec(0, "red", shape, (0.1, 0.0, config.edge / 2)),
+                    BlockSpec(1, "green", "cube", (0.1, 0.0, 1.5 * config.edge)),
+                ),
+            )
+            images.append(env.render())
+    (rgb_a, depth_a, _), (rgb_b, depth_b, _) = images
+    return int(((rgb_a != rgb_b).any(axis=-1) | (depth_a != depth_b)).sum())
+
+
 def main() -> None:
     """Run every measurement and print the numbers (and write them as JSON with --out)."""
     ap = argparse.ArgumentParser()
@@ -83,8 +102,9 @@ def main() -> None:
         s = measure_detection(range(100_000, 100_000 + n), CONDITIONS[name])
         results[f"detection_{name}"] = asdict(s)
         print(
-            f"  {name:5s} {s.frames} frames, {s.blocks} blocks: precision {s.precision:.4f}, recall {s.recall:.4f} "
-            f"(visible >= 6 px: {s.recall_visible:.4f}), median 3-D error {s.median_error_mm:.2f} mm, "
+            f"  {name:5s} {s.frames} frames, {s.blocks} blocks ({s.blocks - s.visible_blocks} with no visible pixel): "
+            f"precision {s.precision:.4f}, recall over all blocks {s.recall:.4f}, over the {s.visible_blocks} "
+            f"blocks with >= 1 visible pixel {s.recall_visible:.4f}; median 3-D error {s.median_error_mm:.2f} mm, "
             f"p95 {s.p95_error_mm:.2f} mm  [{time.perf_counter() - t:.0f} s]"
         )
         print(
@@ -100,14 +120,19 @@ def main() -> None:
         f"  detection {timing['detect_ms']:.1f} ms, detection + grounding {timing['detect_and_ground_ms']:.1f} ms"
     )
 
-    print("== colour and shape accuracy (grounding CNN on crops of detected blocks) ==")
+    diff = _covered_lego_difference()
+    results["covered_lego_vs_cube_differing_pixels"] = diff
+    print(f"== a lego brick and a cube, each under a cube: {diff} RGB-D pixels differ ==")
+    print("== colour and shape accuracy (grounding CNN on crops of detected blocks with >= 1 own pixel) ==")
     for name in ("clean", "noise", "light"):
         data = render_crops(range(200_000, 200_000 + args.ground_scenes), condition=CONDITIONS[name])
         table = accuracy_table(grounder, data)
         results[f"grounding_{name}"] = table
+        sh = table["shape"]
         print(
-            f"  {name:5s} {table['n']} crops: colour {table['color']['accuracy']:.4f}, "
-            f"shape {table['shape']['accuracy']:.4f}"
+            f"  {name:5s} {table['n']} crops: colour {table['color']['accuracy']:.4f}, shape {sh['accuracy']:.4f}; "
+            f"shape over the {sh['determinable']} blocks whose shape shows (not a covered cube / lego) "
+            f"{sh['accuracy_determinable']:.4f}, over the {sh['uncovered']} uncovered {sh['accuracy_uncovered']:.4f}"
         )
         if name == "clean":
             _print_confusion(table["color"])

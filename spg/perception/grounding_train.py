@@ -192,8 +192,11 @@ def ensure_grounder(directory: Path, log: Callable[[str], None] = print) -> Grou
 def accuracy_table(model: Grounder, data: CropSet) -> dict[str, Any]:
     """Colour and shape accuracy (argmax) and confusion matrices (rows: truth, columns: predicted).
 
-    Also the accuracy over the blocks nothing rests on (`accuracy_uncovered`): a covered lego
-    brick hides its studs and looks exactly like a cube.
+    Also the accuracy over the blocks nothing rests on (`accuracy_uncovered`), and over the blocks
+    whose shape can be seen (`accuracy_determinable`: all but the covered cubes and lego bricks).
+    A lego brick with a block on it hides its studs inside that block: its image is the image of
+    a covered cube, pixel for pixel (benchmarks/bench_perception.py checks this), so one
+    keyframe cannot tell the two apart.
     """
     with torch.no_grad():
         cl, sl = model(torch.from_numpy(data.crops))
@@ -210,10 +213,13 @@ def accuracy_table(model: Grounder, data: CropSet) -> dict[str, Any]:
             conf[truth_vocab.index(t), int(p)] += 1
         correct = sum(vocab[int(p)] == t for t, p in zip(words, pred))
         top = [i for i in range(len(words)) if not data.covered[i]]
+        seen = [i for i in range(len(words)) if not (data.covered[i] and data.shapes[i] in ("cube", "lego"))]
         out[key] = {
             "accuracy": correct / max(len(words), 1),
             "accuracy_uncovered": sum(vocab[int(pred[i])] == words[i] for i in top) / max(len(top), 1),
             "uncovered": len(top),
+            "accuracy_determinable": sum(vocab[int(pred[i])] == words[i] for i in seen) / max(len(seen), 1),
+            "determinable": len(seen),
             "rows": list(truth_vocab),
             "columns": list(vocab),
             "confusion": conf.tolist(),

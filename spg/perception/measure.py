@@ -36,14 +36,17 @@ CONDITIONS: dict[str, Condition] = {
 }
 
 
-VISIBILITY_STEPS = (1, 10, 20, 40)
+VISIBILITY_STEPS = (1, 5, 10, 20)
 
 
 @dataclass(frozen=True)
 class DetectionSummary:
     """Aggregate over keyframes: counts, precision, recall (all blocks / visible ones), errors (mm).
 
-    `recall_by_visibility`: (pixels, recall over the blocks with at least that many visible pixels).
+    `recall` is over every block, hidden ones included; `recall_visible` over the
+    `visible_blocks`, those with at least `min_visible` pixels in the instance mask (one pixel by
+    default: a block no pixel of which is seen can only be inferred, e.g. under a block standing
+    on it). `recall_by_visibility`: (pixels, recall over the blocks with at least that many).
     """
 
     condition: str
@@ -82,7 +85,7 @@ def measure_detection(
     config: WorldConfig = WorldConfig(),
     recipe: SceneRecipe = SceneRecipe(),
     detector: DetectorConfig = DetectorConfig(),
-    min_visible: int = 6,
+    min_visible: int = 1,
     on_frame: Callable[[int], None] | None = None,
 ) -> DetectionSummary:
     """Detect blocks on one random scene per seed; a block counts as visible with >= min_visible pixels."""

@@ -82,11 +82,16 @@ def perception_section(
     text = "\n".join(
         [
             f"Detection (geometry on the depth point cloud), {det.frames} held-out scenes of 3-30 blocks, "
-            f"{det.blocks} blocks: precision {det.precision:.3f}, recall {det.recall:.3f} "
-            f"(blocks with >= 20 visible pixels: {dict(det.recall_by_visibility).get(20, float('nan')):.3f}), "
-            f"median 3-D error {det.median_error_mm:.2f} mm, {det.ms_per_frame:.0f} ms per keyframe.",
+            f"{det.blocks} blocks: precision {det.precision:.3f}; recall over all blocks {det.recall:.3f}, "
+            f"over the {det.visible_blocks} blocks with at least one visible pixel {det.recall_visible:.3f} "
+            f"({det.blocks - det.visible_blocks} blocks show no pixel; those found were inferred under a block "
+            f"standing on them); median 3-D error {det.median_error_mm:.2f} mm, "
+            f"{det.ms_per_frame:.0f} ms per keyframe.",
             f"Grounding network: {which}. On {acc['n']} crops of detected blocks: colour accuracy "
-            f"{acc['color']['accuracy']:.3f}, shape accuracy {acc['shape']['accuracy']:.3f}.",
+            f"{acc['color']['accuracy']:.3f}, shape accuracy {acc['shape']['accuracy']:.3f}; shape accuracy "
+            f"{acc['shape']['accuracy_determinable']:.3f} over the {acc['shape']['determinable']} blocks whose "
+            "shape shows (a lego brick under another block renders exactly like a cube: its studs are hidden "
+            "inside the block above).",
             f"New colour '{word.word}' from {word.demos} images-only tower demonstrations, everything else "
             f"frozen: selection accuracy {word.selection_accuracy:.3f} on {word.test_crops} crops; colour accuracy "
             f"of the known colours {word.color_accuracy_before:.3f} -> {word.color_accuracy_after:.3f} "
