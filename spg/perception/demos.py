@@ -41,6 +41,7 @@ class Track:
     color_log: np.ndarray
     shape_log: np.ndarray
     seen: int = 1
+    votes: int = 0
     history: list[tuple[Vec3, float]] = field(default_factory=list)
 
 
@@ -111,8 +112,11 @@ def track_objects(frames: list[SeenFrame], edge: float) -> tuple[list[Track], li
             taken_t.add(ti)
             taken_d.add(di)
             ids[di] = ti
-            _observe(tracks[ti], dets[di], frame, di)
-        for di, d in enumerate(dets):
+            _observe(tracks[ti], dets[di], frame, di, moved=False)
+        # newly seen blocks claim the vanished ones best-seen first: a sliver beside a block that
+        # was just placed is likelier a stray cell than the block that moved
+        for di in sorted(range(len(dets)), key=lambda k: -dets[k].votes):
+            d = dets[di]
             if di in taken_d:
                 continue
             vanished = [ti for ti in range(len(tracks)) if ti not in taken_t]
@@ -123,7 +127,7 @@ def track_objects(frames: list[SeenFrame], edge: float) -> tuple[list[Track], li
                 )
                 taken_t.add(best)
                 ids[di] = best
-                _observe(tracks[best], d, frame, di)
+                _observe(tracks[best], d, frame, di, moved=True)
             else:
                 tr = Track(
                     len(tracks),
@@ -133,6 +137,7 @@ def track_objects(frames: list[SeenFrame], edge: float) -> tuple[list[Track], li
                     frame.shape_probs[di].copy(),
                     _log(frame.color_probs[di]),
                     _log(frame.shape_probs[di]),
+                    votes=d.votes,
                 )
                 tr.history = [(d.position, d.yaw)] * t  # first seen now: assume it was there before
                 tracks.append(tr)
@@ -144,9 +149,15 @@ def track_objects(frames: list[SeenFrame], edge: float) -> tuple[list[Track], li
     return tracks, assigned
 
 
-def _observe(tr: Track, d: Detection, frame: SeenFrame, di: int) -> None:
-    """Update a track with a detection of it."""
-    tr.position, tr.yaw = d.position, d.yaw
+def _observe(tr: Track, d: Detection, frame: SeenFrame, di: int, moved: bool) -> None:
+    """Update a track with a detection of it.
+
+    A block seen again where it was (`moved` False) keeps the position of its best-seen
+    detection (most pixels): when a placement hides part of it, the sliver left is placed less
+    exactly, and the block has not moved.
+    """
+    if moved or d.votes >= tr.votes:
+        tr.position, tr.yaw, tr.votes = d.position, d.yaw, d.votes
     tr.color_sum += frame.color_probs[di]
     tr.shape_sum += frame.shape_probs[di]
     tr.color_log += _log(frame.color_probs[di])

@@ -7,7 +7,8 @@ lattice of block-sized cells: its yaw comes from the side faces' normals, its of
 whose cell walls no vote comes near. Cells with enough votes are blocks, so a tower of identical
 red cubes splits into its cubes by height, a row into its blocks, and a partly hidden block is
 found from whatever of it is seen. A block's centre along each axis is the median of the votes
-of the faces facing that axis (exact for those faces), else its cell's centre.
+of the faces facing that axis (exact for those faces), else its cell's centre; its height
+comes from the lower quartile of its top-face votes (a lego brick's stud tops stand higher).
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ from scipy import ndimage
 from spg.core.types import Box, Quat, Vec3
 from spg.perception.pointcloud import PointCloud, point_cloud
 from spg.perception.residual import residual_blocks
-from spg.perception.support import missing_supports
+from spg.perception.support import missing_supports, pixels_inside
 from spg.world.config import CameraConfig
 from spg.world.geometry import Camera
 
@@ -41,7 +42,8 @@ class DetectorConfig:
     detected block holds (spg.perception.residual), centred at least `residual_clearance` edges
     from the others. support: add the blocks a detected block must stand on (spg.perception.support) unless the
     depth image sees through them by more than `support_tolerance` at more than
-    `support_seen_through` probe points.
+    `support_seen_through` probe points. own_margin: a detection's pixels are its voters and the
+    foreground points inside its block grown by this much.
     """
 
     top_nz: float = 0.9
@@ -57,6 +59,7 @@ class DetectorConfig:
     residual_pixels: int = 2
     residual_clearance: float = 0.75
     support: bool = True
+    own_margin: float = 0.05
     support_tolerance: float = 0.15
     support_seen_through: int = 2
 
@@ -65,8 +68,9 @@ class DetectorConfig:
 class Detection:
     """One detected block: centre (m, world frame), yaw (rad), its projected box, its pixels.
 
-    `pixels` are the flat indices (row * W + col) of the pixels that voted for it; `votes` is
-    their number.
+    `pixels` are the flat indices (row * W + col) of its pixels (those that voted for it and
+    those whose point lies inside it); `votes` is the number of voters (0: a block inferred under
+    another, not seen).
     """
 
     position: Vec3
@@ -166,7 +170,7 @@ def detect_blocks(
             cfg.support_seen_through,
         )
         kept += extra + _supports(extra, pc, depth, camera, edge, cfg, kept)
-    return _finish(kept, camera, edge)
+    return _finish(kept, pc, camera, edge, cfg.own_margin * edge)
 
 
 def _blocks_of_surface(
@@ -206,7 +210,8 @@ def _blocks_of_surface(
         cx = ox + (cell[0] + 0.5) * edge
         cy = oy + (cell[1] + 0.5) * edge
         tops = votes[members][is_top[members], 2]
-        cz = float(np.median(tops)) if len(tops) else (cell[2] + 0.5) * edge
+        # a lego brick's studs stand above its top face: its lower top pixels are the face
+        cz = float(np.percentile(tops, 25)) if len(tops) else (cell[2] + 0.5) * edge
         wx, wy = rot.T @ np.array([cx, cy])
         out.append(((float(wx), float(wy), cz), yaw, pixels[members]))
     return out
@@ -266,13 +271,22 @@ def _merge(
 
 
 def _finish(
-    kept: list[tuple[Vec3, float, np.ndarray]], camera: CameraConfig, edge: float
+    kept: list[tuple[Vec3, float, np.ndarray]],
+    pc: PointCloud,
+    camera: CameraConfig,
+    edge: float,
+    margin: float,
 ) -> tuple[Detection, ...]:
-    """Detections with boxes from the camera, ordered by position."""
+    """Detections with boxes from the camera, ordered by position.
+
+    A detection's pixels are its voters and every foreground pixel whose point lies inside the
+    block grown by `margin` (m): the whole of what is seen of it, edges and studs included.
+    """
     cam = Camera(camera)
     out = []
     for pos, yaw, pix in kept:
         q = (0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0))
-        out.append(Detection(pos, yaw, cam.box_of_block(pos, edge, q), len(pix), np.sort(pix)))
+        own = np.union1d(pix, pixels_inside(pc, pos, yaw, edge, margin)) if len(pix) else pix
+        out.append(Detection(pos, yaw, cam.box_of_block(pos, edge, q), len(pix), own))
     out.sort(key=lambda d: (d.position[0], d.position[1], d.position[2]))
     return tuple(out)

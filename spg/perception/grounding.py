@@ -33,25 +33,32 @@ class GrounderConfig:
     embed: int = 16
 
 
-COLOUR_STATS = 6
+OWN_STATS = 8
+STUD_BAND = (0.58, 0.8)  # heights above the centre (edges) of a lego stud's top: 0.5 + 0.16
 
 
-def colour_stats(crops: torch.Tensor) -> torch.Tensor:
-    """(N, 6): the mean RGB of each crop's own pixels (mask-weighted) and its chromaticity (RGB / sum).
+def own_stats(crops: torch.Tensor) -> torch.Tensor:
+    """(N, 8) statistics of each crop's own pixels (mask-weighted): colour and geometry.
 
-    The block's own colour, apart from its neighbours' in the window and from how bright it is
-    lit: a direct, hue-aware input beside the CNN's features.
+    Mean RGB and its chromaticity (RGB / sum): the block's own colour, apart from its neighbours'
+    in the window and from how bright it is lit (hue-aware). The fraction of its pixels, and
+    their number / 10 (at most 1), standing in the stud band above its top face: lego studs
+    seen in depth, however few pixels they cover on a far block.
     """
     w = crops[:, 3:4]
-    mean = (crops[:, :3] * w).sum(dim=(2, 3)) / w.sum(dim=(2, 3)).clamp_min(1e-6)
+    total = w.sum(dim=(2, 3)).clamp_min(1e-6)
+    mean = (crops[:, :3] * w).sum(dim=(2, 3)) / total
     chroma = mean / mean.sum(dim=1, keepdim=True).clamp_min(1e-6)
-    return torch.cat([mean, chroma], dim=1)
+    h = crops[:, 4:5]
+    stud = ((h > STUD_BAND[0]) & (h < STUD_BAND[1])).float() * w
+    count = stud.sum(dim=(2, 3))
+    return torch.cat([mean, chroma, count / total, (count / 10.0).clamp(max=1.0)], dim=1)
 
 
 class Grounder(nn.Module):
     """Crops (N, 5, 16, 16) -> colour and shape probabilities per word (independent sigmoids).
 
-    The CNN's pooled features and the own pixels' colour statistics (`colour_stats`) go through
+    The CNN's pooled features and the own pixels' colour and stud statistics (`own_stats`) go through
     one hidden layer into the feature vector both spaces project from.
     """
 
@@ -69,7 +76,7 @@ class Grounder(nn.Module):
             nn.AdaptiveAvgPool2d(1),
             nn.Flatten(),
         )
-        self.head = nn.Sequential(nn.Linear(2 * w + COLOUR_STATS, config.feature), nn.ReLU())
+        self.head = nn.Sequential(nn.Linear(2 * w + OWN_STATS, config.feature), nn.ReLU())
         self.color_proj = nn.Linear(config.feature, config.embed)
         self.shape_proj = nn.Linear(config.feature, config.embed)
         self.color_emb = nn.Parameter(torch.randn(len(config.colors), config.embed))
@@ -79,7 +86,7 @@ class Grounder(nn.Module):
 
     def features(self, crops: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """Unit vectors of each crop in the colour space and in the shape space."""
-        f = self.head(torch.cat([self.encoder(crops), colour_stats(crops)], dim=1))
+        f = self.head(torch.cat([self.encoder(crops), own_stats(crops)], dim=1))
         return F.normalize(self.color_proj(f), dim=1), F.normalize(self.shape_proj(f), dim=1)
 
     def logits_against(self, space: torch.Tensor, embeddings: torch.Tensor) -> torch.Tensor:

@@ -1,0 +1,42 @@
+"""Identity across keyframes: which detection is the block that moved, and where a block stays."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from spg.core.types import Box
+from spg.perception.demos import SeenFrame, track_objects
+from spg.perception.detect import Detection
+
+E = 0.05
+
+
+def _det(x: float, y: float, votes: int) -> Detection:
+    return Detection((x, y, E / 2), 0.0, Box(0.0, 0.0, 0.1, 0.1, 1.0), votes, np.arange(votes))
+
+
+def _frame(*dets: Detection) -> SeenFrame:
+    n = len(dets)
+    return SeenFrame(
+        tuple(dets), np.zeros((n, 5, 16, 16), np.float32), np.full((n, 2), 0.5), np.full((n, 1), 0.5)
+    )
+
+
+def test_the_moved_block_is_the_well_seen_newcomer_not_a_sliver_beside_it():
+    first = _frame(_det(0.0, 0.0, 30), _det(0.3, 0.0, 30))
+    # block 1 left its place; two new detections: a 5-pixel stray cell and the block itself
+    second = _frame(_det(0.0, 0.0, 30), _det(0.5, 0.5, 5), _det(0.55, 0.5, 30))
+    tracks, assigned = track_objects([first, second], E)
+    moved = tracks[assigned[0][1]]
+    assert moved.history[1][0] == (0.55, 0.5, E / 2)  # the 30-pixel detection took its identity
+    stray = tracks[assigned[1][1]]
+    assert stray.id != moved.id and stray.history[0][0] == (0.5, 0.5, E / 2)
+
+
+def test_a_block_partly_hidden_keeps_its_best_seen_position():
+    first = _frame(_det(0.0, 0.0, 40))
+    second = _frame(_det(0.014, 0.0, 4))  # a placement hides most of it: a sliver, placed less exactly
+    third = _frame(_det(0.001, 0.0, 45))
+    tracks, _ = track_objects([first, second, third], E)
+    (block,) = tracks
+    assert [h[0][0] for h in block.history] == [0.0, 0.0, 0.001]
