@@ -18,7 +18,11 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from spg.concepts import CURRICULUM, paper_concepts
 from spg.core.types import BlockSpec
+from spg.eval.evaluate import run_task
+from spg.eval.results import EvalConfig
+from spg.eval.tasks import all_tasks
 from spg.neural.provide import default_dir
 from spg.perception.crops import crops_of
 from spg.perception.detect import detect_blocks
@@ -27,6 +31,8 @@ from spg.perception.grounding_train import accuracy_table, ensure_grounder
 from spg.perception.measure import CONDITIONS, measure_detection
 from spg.perception.new_word_eval import new_word_experiment
 from spg.perception.scenes import SceneRecipe, random_scene
+from spg.perception.selector import GroundedSelector
+from spg.robot.registry import make_robot
 from spg.world.config import WorldConfig
 from spg.world.tabletop import TabletopEnv
 
@@ -83,6 +89,25 @@ def _covered_lego_difference() -> int:
     return int(((rgb_a != rgb_b).any(axis=-1) | (depth_a != depth_b)).sum())
 
 
+def _dataset_iii_through_perception(grounder) -> dict[str, float]:
+    """Dataset III with the paper's own programs, their filter grounded on the rendered scene.
+
+    The learned and the gold program are then the same: every IoU below 1 is perception's
+    (a block misread, or missed). `spg eval --perception` measures the learned library.
+    """
+    config = EvalConfig(physics=True, perception=True)
+    gold = paper_concepts()
+    out: dict[str, list[float]] = {"simple": [], "complex": []}
+    with TabletopEnv(config.world, placer=make_robot(config.robot).placer) as env:
+        for task in all_tasks(("III",), None, 0, CURRICULUM):
+            rec = run_task(task, gold, gold, config, env, None, lambda e: GroundedSelector(e, grounder))
+            if rec.iou is not None:
+                out[task.kind].append(rec.iou)
+    return {f"iou_{k}": float(np.mean(v)) for k, v in out.items()} | {
+        f"tasks_{k}": len(v) for k, v in out.items()
+    }
+
+
 def main() -> None:
     """Run every measurement and print the numbers (and write them as JSON with --out)."""
     ap = argparse.ArgumentParser()
@@ -134,10 +159,23 @@ def main() -> None:
             f"shape over the {sh['determinable']} blocks whose shape shows (not a covered cube / lego) "
             f"{sh['accuracy_determinable']:.4f}, over the {sh['uncovered']} uncovered {sh['accuracy_uncovered']:.4f}"
         )
+        for key in ("color", "shape"):
+            print(
+                f"        {key} by visible pixels: "
+                + ", ".join(f">={t}: {a:.4f} ({n} crops)" for t, a, n in table[key]["accuracy_by_visibility"])
+            )
         if name == "clean":
             _print_confusion(table["color"])
             _print_confusion(table["shape"])
 
+    print("== Dataset III (sizes 6-10), the paper's programs with filter grounded on the rendered scene ==")
+    t = time.perf_counter()
+    d3 = _dataset_iii_through_perception(grounder)
+    results["dataset_iii_gold_programs"] = d3
+    print(
+        f"  IoU simple {d3['iou_simple']:.3f} ({d3['tasks_simple']} tasks), complex {d3['iou_complex']:.3f} "
+        f"({d3['tasks_complex']} tasks)  [{time.perf_counter() - t:.0f} s]"
+    )
     print("== a new colour word: chocolate from 3 demonstrations, everything else frozen ==")
     _model, rep = new_word_experiment(grounder, args.out / "chocolate", test_scenes=60)
     results["new_word"] = asdict(rep)

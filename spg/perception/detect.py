@@ -23,7 +23,7 @@ from scipy import ndimage
 from spg.core.types import Box, Quat, Vec3
 from spg.perception.pointcloud import PointCloud, point_cloud
 from spg.perception.residual import residual_blocks
-from spg.perception.support import missing_supports, pixels_inside
+from spg.perception.support import missing_supports, pixels_inside, seen_through_many
 from spg.world.config import CameraConfig
 from spg.world.geometry import Camera
 
@@ -42,8 +42,11 @@ class DetectorConfig:
     detected block holds (spg.perception.residual), centred at least `residual_clearance` edges
     from the others. support: add the blocks a detected block must stand on (spg.perception.support) unless the
     depth image sees through them by more than `support_tolerance` at more than
-    `support_seen_through` probe points. own_margin: a detection's pixels are its voters and the
-    foreground points inside its block grown by this much.
+    `support_seen_through` probe points; the same test drops detections with fewer than
+    `weak_votes` votes that lie in empty space (0: keep every detection). own_margin > 0: a
+    detection's pixels are its voters and the foreground points inside its block grown by this
+    much (edges); 0: its voters only (the grounding network trained on either reads Dataset III
+    better with voters only: measured).
     """
 
     top_nz: float = 0.9
@@ -59,7 +62,8 @@ class DetectorConfig:
     residual_pixels: int = 2
     residual_clearance: float = 0.75
     support: bool = True
-    own_margin: float = 0.05
+    weak_votes: int = 12
+    own_margin: float = 0.0
     support_tolerance: float = 0.15
     support_seen_through: int = 2
 
@@ -68,9 +72,9 @@ class DetectorConfig:
 class Detection:
     """One detected block: centre (m, world frame), yaw (rad), its projected box, its pixels.
 
-    `pixels` are the flat indices (row * W + col) of its pixels (those that voted for it and
-    those whose point lies inside it); `votes` is the number of voters (0: a block inferred under
-    another, not seen).
+    `pixels` are the flat indices (row * W + col) of its pixels (those that voted for it, or
+    for a block found otherwise those that made it: see DetectorConfig); `votes` is their
+    number (0: a block inferred under another, not seen).
     """
 
     position: Vec3
@@ -156,6 +160,8 @@ def detect_blocks(
         extent = pc.points[joined & (lab_all == lab[group[0]]), :2]
         found += _blocks_of_surface(votes[group], horiz[group], is_top[group], flat[group], extent, edge, cfg)
     kept = _merge(found, edge, cfg)
+    if cfg.weak_votes > 0:
+        kept = _drop_empty(kept, depth, camera, edge, cfg)
     kept += _supports(kept, pc, depth, camera, edge, cfg)
     if cfg.residual:
         extra = residual_blocks(
@@ -229,6 +235,33 @@ def _refine(values: np.ndarray, cells: np.ndarray, offset: float, exact: np.ndar
     return float(np.median(miss))
 
 
+def _drop_empty(
+    blocks: list[tuple[Vec3, float, np.ndarray]],
+    depth: np.ndarray,
+    camera: CameraConfig,
+    edge: float,
+    cfg: DetectorConfig,
+) -> list[tuple[Vec3, float, np.ndarray]]:
+    """The detections, less the weak ones (fewer than `cfg.weak_votes` votes) that the camera sees through.
+
+    A stray cell of a surface's lattice (a few votes near where two blocks touch) lies in empty
+    space, and the camera sees the table or a farther surface where its inside would be.
+    """
+    weak = [i for i, b in enumerate(blocks) if len(b[2]) < cfg.weak_votes]
+    if not weak:
+        return blocks
+    seen = seen_through_many(
+        np.asarray([blocks[i][0] for i in weak]),
+        np.asarray([blocks[i][1] for i in weak]),
+        depth,
+        camera,
+        edge,
+        cfg.support_tolerance * edge,
+    )
+    empty = {i for i, n in zip(weak, seen) if n > cfg.support_seen_through}
+    return [b for i, b in enumerate(blocks) if i not in empty]
+
+
 def _supports(
     blocks: list[tuple[Vec3, float, np.ndarray]],
     pc: PointCloud,
@@ -279,14 +312,18 @@ def _finish(
 ) -> tuple[Detection, ...]:
     """Detections with boxes from the camera, ordered by position.
 
-    A detection's pixels are its voters and every foreground pixel whose point lies inside the
-    block grown by `margin` (m): the whole of what is seen of it, edges and studs included.
+    A detection's pixels are its voters and, with `margin` (m) > 0, every foreground pixel whose
+    point lies inside the block grown by `margin`.
     """
     cam = Camera(camera)
     out = []
     for pos, yaw, pix in kept:
         q = (0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0))
-        own = np.union1d(pix, pixels_inside(pc, pos, yaw, edge, margin)) if len(pix) else pix
+        own = (
+            np.union1d(pix, pixels_inside(pc, pos, yaw, edge, margin))
+            if len(pix) and margin > 0
+            else np.sort(pix)
+        )
         out.append(Detection(pos, yaw, cam.box_of_block(pos, edge, q), len(pix), own))
     out.sort(key=lambda d: (d.position[0], d.position[1], d.position[2]))
     return tuple(out)

@@ -220,6 +220,15 @@ def accuracy_table(model: Grounder, data: CropSet) -> dict[str, Any]:
             "uncovered": len(top),
             "accuracy_determinable": sum(vocab[int(pred[i])] == words[i] for i in seen) / max(len(seen), 1),
             "determinable": len(seen),
+            "accuracy_by_visibility": [
+                [
+                    t,
+                    sum(vocab[int(pred[i])] == words[i] for i in range(len(words)) if data.visible[i] >= t)
+                    / max(int((data.visible >= t).sum()), 1),
+                    int((data.visible >= t).sum()),
+                ]
+                for t in (1, 20)
+            ],
             "rows": list(truth_vocab),
             "columns": list(vocab),
             "confusion": conf.tolist(),

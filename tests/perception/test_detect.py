@@ -129,3 +129,16 @@ def test_slivers_become_blocks(env):
     assert found[True] > found[False]
     assert found[True] / total >= 0.97
     assert fp <= 2
+
+
+def test_a_stray_cell_between_diagonal_neighbours_is_dropped(env):
+    """Blocks touching at a corner share a lattice; a few stray votes in the empty cell beside them
+    make a cell the camera sees through, which is no block."""
+    diagonal = [BlockSpec(i, "gray", "lego", (-0.825 + i * E, -0.425 + i * E, E / 2)) for i in range(3)]
+    truth = env.reset(0, diagonal)
+    depth = env.render()[1]
+    kept = detect_blocks(depth, CONFIG.camera, E)
+    every = detect_blocks(depth, CONFIG.camera, E, DetectorConfig(weak_votes=0))
+    assert len(every) == 4  # the stray cell
+    assert len(kept) == 3
+    assert all(min(math.dist(d.position, o.pose.position) for o in truth.objects) < 0.005 for d in kept)
