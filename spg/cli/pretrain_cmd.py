@@ -29,7 +29,9 @@ def pretrain_command(
         True, "--grounding/--no-grounding", help="Also train the visual grounding network on renders."
     ),
     grounding_scenes: int = typer.Option(
-        200, "--grounding-scenes", help="Rendered scenes the grounding network trains on (~15 crops each)."
+        450,
+        "--grounding-scenes",
+        help="Rendered scenes the grounding network trains on (~19 crops each; 35% hold only loose blocks).",
     ),
     workers: int | None = typer.Option(None, "--workers", help=WORKERS_HELP),
     backend: str = typer.Option("processes", "--backend", help=BACKEND_HELP),
