@@ -18,6 +18,11 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from spg.concepts import CURRICULUM, paper_concepts
+from spg.core.types import BlockSpec
+from spg.eval.evaluate import run_task
+from spg.eval.results import EvalConfig
+from spg.eval.tasks import all_tasks
 from spg.neural.provide import default_dir
 from spg.perception.crops import crops_of
 from spg.perception.detect import detect_blocks
@@ -26,6 +31,8 @@ from spg.perception.grounding_train import accuracy_table, ensure_grounder
 from spg.perception.measure import CONDITIONS, measure_detection
 from spg.perception.new_word_eval import new_word_experiment
 from spg.perception.scenes import SceneRecipe, random_scene
+from spg.perception.selector import GroundedSelector
+from spg.robot.registry import make_robot
 from spg.world.config import WorldConfig
 from spg.world.tabletop import TabletopEnv
 
@@ -64,6 +71,43 @@ def _timing(grounder, n: int = 40) -> dict[str, float]:
     }
 
 
+def _covered_lego_difference() -> int:
+    """Pixels (RGB or depth) that differ between a covered lego brick and a covered cube."""
+    config = WorldConfig()
+    images = []
+    for shape in ("cube", "lego"):
+        with TabletopEnv(config) as env:
+            env.reset(
+                0,
+                (
+                    BlockSpec(0, "red", shape, (0.1, 0.0, config.edge / 2)),
+                    BlockSpec(1, "green", "cube", (0.1, 0.0, 1.5 * config.edge)),
+                ),
+            )
+            images.append(env.render())
+    (rgb_a, depth_a, _), (rgb_b, depth_b, _) = images
+    return int(((rgb_a != rgb_b).any(axis=-1) | (depth_a != depth_b)).sum())
+
+
+def _dataset_iii_through_perception(grounder) -> dict[str, float]:
+    """Dataset III with the paper's own programs, their filter grounded on the rendered scene.
+
+    The learned and the gold program are then the same: every IoU below 1 is perception's
+    (a block misread, or missed). `spg eval --perception` measures the learned library.
+    """
+    config = EvalConfig(physics=True, perception=True)
+    gold = paper_concepts()
+    out: dict[str, list[float]] = {"simple": [], "complex": []}
+    with TabletopEnv(config.world, placer=make_robot(config.robot).placer) as env:
+        for task in all_tasks(("III",), None, 0, CURRICULUM):
+            rec = run_task(task, gold, gold, config, env, None, lambda e: GroundedSelector(e, grounder))
+            if rec.iou is not None:
+                out[task.kind].append(rec.iou)
+    return {f"iou_{k}": float(np.mean(v)) for k, v in out.items()} | {
+        f"tasks_{k}": len(v) for k, v in out.items()
+    }
+
+
 def main() -> None:
     """Run every measurement and print the numbers (and write them as JSON with --out)."""
     ap = argparse.ArgumentParser()
@@ -83,8 +127,9 @@ def main() -> None:
         s = measure_detection(range(100_000, 100_000 + n), CONDITIONS[name])
         results[f"detection_{name}"] = asdict(s)
         print(
-            f"  {name:5s} {s.frames} frames, {s.blocks} blocks: precision {s.precision:.4f}, recall {s.recall:.4f} "
-            f"(visible >= 6 px: {s.recall_visible:.4f}), median 3-D error {s.median_error_mm:.2f} mm, "
+            f"  {name:5s} {s.frames} frames, {s.blocks} blocks ({s.blocks - s.visible_blocks} with no visible pixel): "
+            f"precision {s.precision:.4f}, recall over all blocks {s.recall:.4f}, over the {s.visible_blocks} "
+            f"blocks with >= 1 visible pixel {s.recall_visible:.4f}; median 3-D error {s.median_error_mm:.2f} mm, "
             f"p95 {s.p95_error_mm:.2f} mm  [{time.perf_counter() - t:.0f} s]"
         )
         print(
@@ -100,19 +145,37 @@ def main() -> None:
         f"  detection {timing['detect_ms']:.1f} ms, detection + grounding {timing['detect_and_ground_ms']:.1f} ms"
     )
 
-    print("== colour and shape accuracy (grounding CNN on crops of detected blocks) ==")
+    diff = _covered_lego_difference()
+    results["covered_lego_vs_cube_differing_pixels"] = diff
+    print(f"== a lego brick and a cube, each under a cube: {diff} RGB-D pixels differ ==")
+    print("== colour and shape accuracy (grounding CNN on crops of detected blocks with >= 1 own pixel) ==")
     for name in ("clean", "noise", "light"):
         data = render_crops(range(200_000, 200_000 + args.ground_scenes), condition=CONDITIONS[name])
         table = accuracy_table(grounder, data)
         results[f"grounding_{name}"] = table
+        sh = table["shape"]
         print(
-            f"  {name:5s} {table['n']} crops: colour {table['color']['accuracy']:.4f}, "
-            f"shape {table['shape']['accuracy']:.4f}"
+            f"  {name:5s} {table['n']} crops: colour {table['color']['accuracy']:.4f}, shape {sh['accuracy']:.4f}; "
+            f"shape over the {sh['determinable']} blocks whose shape shows (not a covered cube / lego) "
+            f"{sh['accuracy_determinable']:.4f}, over the {sh['uncovered']} uncovered {sh['accuracy_uncovered']:.4f}"
         )
+        for key in ("color", "shape"):
+            print(
+                f"        {key} by visible pixels: "
+                + ", ".join(f">={t}: {a:.4f} ({n} crops)" for t, a, n in table[key]["accuracy_by_visibility"])
+            )
         if name == "clean":
             _print_confusion(table["color"])
             _print_confusion(table["shape"])
 
+    print("== Dataset III (sizes 6-10), the paper's programs with filter grounded on the rendered scene ==")
+    t = time.perf_counter()
+    d3 = _dataset_iii_through_perception(grounder)
+    results["dataset_iii_gold_programs"] = d3
+    print(
+        f"  IoU simple {d3['iou_simple']:.3f} ({d3['tasks_simple']} tasks), complex {d3['iou_complex']:.3f} "
+        f"({d3['tasks_complex']} tasks)  [{time.perf_counter() - t:.0f} s]"
+    )
     print("== a new colour word: chocolate from 3 demonstrations, everything else frozen ==")
     _model, rep = new_word_experiment(grounder, args.out / "chocolate", test_scenes=60)
     results["new_word"] = asdict(rep)

@@ -7,19 +7,23 @@ lattice of block-sized cells: its yaw comes from the side faces' normals, its of
 whose cell walls no vote comes near. Cells with enough votes are blocks, so a tower of identical
 red cubes splits into its cubes by height, a row into its blocks, and a partly hidden block is
 found from whatever of it is seen. A block's centre along each axis is the median of the votes
-of the faces facing that axis (exact for those faces), else its cell's centre.
+of the faces facing that axis (exact for those faces), else its cell's centre; its height
+comes from the lower quartile of its top-face votes (a lego brick's stud tops stand higher).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Sequence
 
 import numpy as np
 from scipy import ndimage
 
 from spg.core.types import Box, Quat, Vec3
-from spg.perception.pointcloud import point_cloud
+from spg.perception.pointcloud import PointCloud, point_cloud
+from spg.perception.residual import residual_blocks
+from spg.perception.support import missing_supports, pixels_inside, seen_through_many
 from spg.world.config import CameraConfig
 from spg.world.geometry import Camera
 
@@ -34,6 +38,15 @@ class DetectorConfig:
     jump: neighbouring pixels farther apart than this (in edges) belong to different surfaces.
     offset_steps: candidate lattice offsets per axis. stud_band: side pixels this close above a
     layer boundary are ignored (lego studs stand 0.16 edge above a brick's top).
+    residual: make blocks of groups of at least `residual_pixels` foreground pixels that no
+    detected block holds (spg.perception.residual), centred at least `residual_clearance` edges
+    from the others. support: add the blocks a detected block must stand on (spg.perception.support) unless the
+    depth image sees through them by more than `support_tolerance` at more than
+    `support_seen_through` probe points; the same test drops detections with fewer than
+    `weak_votes` votes that lie in empty space (0: keep every detection). own_margin > 0: a
+    detection's pixels are its voters and the foreground points inside its block grown by this
+    much (edges); 0: its voters only (the grounding network trained on either reads Dataset III
+    better with voters only: measured).
     """
 
     top_nz: float = 0.9
@@ -45,14 +58,23 @@ class DetectorConfig:
     offset_steps: int = 40
     stud_band: float = 0.2
     merge_distance: float = 0.5
+    residual: bool = True
+    residual_pixels: int = 2
+    residual_clearance: float = 0.75
+    support: bool = True
+    weak_votes: int = 12
+    own_margin: float = 0.0
+    support_tolerance: float = 0.15
+    support_seen_through: int = 2
 
 
 @dataclass(frozen=True)
 class Detection:
     """One detected block: centre (m, world frame), yaw (rad), its projected box, its pixels.
 
-    `pixels` are the flat indices (row * W + col) of the pixels that voted for it; `votes` is
-    their number.
+    `pixels` are the flat indices (row * W + col) of its pixels (those that voted for it, or
+    for a block found otherwise those that made it: see DetectorConfig); `votes` is their
+    number (0: a block inferred under another, not seen).
     """
 
     position: Vec3
@@ -137,7 +159,24 @@ def detect_blocks(
             continue
         extent = pc.points[joined & (lab_all == lab[group[0]]), :2]
         found += _blocks_of_surface(votes[group], horiz[group], is_top[group], flat[group], extent, edge, cfg)
-    return _finish(found, camera, edge, cfg)
+    kept = _merge(found, edge, cfg)
+    if cfg.weak_votes > 0:
+        kept = _drop_empty(kept, depth, camera, edge, cfg)
+    kept += _supports(kept, pc, depth, camera, edge, cfg)
+    if cfg.residual:
+        extra = residual_blocks(
+            kept,
+            pc,
+            depth,
+            camera,
+            edge,
+            cfg.residual_pixels,
+            cfg.residual_clearance * edge,
+            cfg.support_tolerance * edge,
+            cfg.support_seen_through,
+        )
+        kept += extra + _supports(extra, pc, depth, camera, edge, cfg, kept)
+    return _finish(kept, pc, camera, edge, cfg.own_margin * edge)
 
 
 def _blocks_of_surface(
@@ -177,7 +216,8 @@ def _blocks_of_surface(
         cx = ox + (cell[0] + 0.5) * edge
         cy = oy + (cell[1] + 0.5) * edge
         tops = votes[members][is_top[members], 2]
-        cz = float(np.median(tops)) if len(tops) else (cell[2] + 0.5) * edge
+        # a lego brick's studs stand above its top face: its lower top pixels are the face
+        cz = float(np.percentile(tops, 25)) if len(tops) else (cell[2] + 0.5) * edge
         wx, wy = rot.T @ np.array([cx, cy])
         out.append(((float(wx), float(wy), cz), yaw, pixels[members]))
     return out
@@ -195,11 +235,62 @@ def _refine(values: np.ndarray, cells: np.ndarray, offset: float, exact: np.ndar
     return float(np.median(miss))
 
 
-def _finish(
-    found: list[tuple[Vec3, float, np.ndarray]], camera: CameraConfig, edge: float, cfg: DetectorConfig
-) -> tuple[Detection, ...]:
-    """Merge duplicates (one block seen as two surfaces), strongest first; boxes from the camera."""
-    cam = Camera(camera)
+def _drop_empty(
+    blocks: list[tuple[Vec3, float, np.ndarray]],
+    depth: np.ndarray,
+    camera: CameraConfig,
+    edge: float,
+    cfg: DetectorConfig,
+) -> list[tuple[Vec3, float, np.ndarray]]:
+    """The detections, less the weak ones (fewer than `cfg.weak_votes` votes) that the camera sees through.
+
+    A stray cell of a surface's lattice (a few votes near where two blocks touch) lies in empty
+    space, and the camera sees the table or a farther surface where its inside would be.
+    """
+    weak = [i for i, b in enumerate(blocks) if len(b[2]) < cfg.weak_votes]
+    if not weak:
+        return blocks
+    seen = seen_through_many(
+        np.asarray([blocks[i][0] for i in weak]),
+        np.asarray([blocks[i][1] for i in weak]),
+        depth,
+        camera,
+        edge,
+        cfg.support_tolerance * edge,
+    )
+    empty = {i for i, n in zip(weak, seen) if n > cfg.support_seen_through}
+    return [b for i, b in enumerate(blocks) if i not in empty]
+
+
+def _supports(
+    blocks: list[tuple[Vec3, float, np.ndarray]],
+    pc: PointCloud,
+    depth: np.ndarray,
+    camera: CameraConfig,
+    edge: float,
+    cfg: DetectorConfig,
+    others: Sequence[tuple[Vec3, float, np.ndarray]] = (),
+) -> list[tuple[Vec3, float, np.ndarray]]:
+    """The blocks `blocks` stand on that are not detected yet (none when `cfg.support` is off)."""
+    if not cfg.support:
+        return []
+    return missing_supports(
+        blocks,
+        pc,
+        depth,
+        camera,
+        edge,
+        cfg.merge_distance * edge,
+        cfg.support_tolerance * edge,
+        cfg.support_seen_through,
+        [b[0] for b in others],
+    )
+
+
+def _merge(
+    found: list[tuple[Vec3, float, np.ndarray]], edge: float, cfg: DetectorConfig
+) -> list[tuple[Vec3, float, np.ndarray]]:
+    """Merge duplicates (one block seen as two surfaces), strongest first."""
     found.sort(key=lambda f: -len(f[2]))
     kept: list[tuple[Vec3, float, np.ndarray]] = []
     for pos, yaw, pix in found:
@@ -209,9 +300,30 @@ def _finish(
                 break
         else:
             kept.append((pos, yaw, pix))
+    return kept
+
+
+def _finish(
+    kept: list[tuple[Vec3, float, np.ndarray]],
+    pc: PointCloud,
+    camera: CameraConfig,
+    edge: float,
+    margin: float,
+) -> tuple[Detection, ...]:
+    """Detections with boxes from the camera, ordered by position.
+
+    A detection's pixels are its voters and, with `margin` (m) > 0, every foreground pixel whose
+    point lies inside the block grown by `margin`.
+    """
+    cam = Camera(camera)
     out = []
     for pos, yaw, pix in kept:
         q = (0.0, 0.0, math.sin(yaw / 2.0), math.cos(yaw / 2.0))
-        out.append(Detection(pos, yaw, cam.box_of_block(pos, edge, q), len(pix), np.sort(pix)))
+        own = (
+            np.union1d(pix, pixels_inside(pc, pos, yaw, edge, margin))
+            if len(pix) and margin > 0
+            else np.sort(pix)
+        )
+        out.append(Detection(pos, yaw, cam.box_of_block(pos, edge, q), len(pix), own))
     out.sort(key=lambda d: (d.position[0], d.position[1], d.position[2]))
     return tuple(out)
