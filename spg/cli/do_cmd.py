@@ -8,14 +8,12 @@ from pathlib import Path
 import typer
 
 from spg.cli.app import app
+from spg.cli.build_outputs import BuildOutputs, replay_option, robot_option, video_option
 from spg.cli.console import stderr_console, stdout_console
 from spg.cli.options import LEARN_DEFAULTS
 from spg.core.errors import BadInputError
 from spg.core.files import write_text_atomic
-from spg.replay.recorder import ReplayRecorder
-from spg.robot.registry import DEFAULT_ROBOT, ROBOTS, make_robot
 from spg.robot.results import add_robot_fields
-from spg.robot.video import VideoRecorder, check_video_path
 
 _HELP = """Follow an instruction with constraints: read it, ground it in the scene with Z3, build it with
 physics, re-check every constraint on the final scene.
@@ -85,19 +83,9 @@ def do(
         "--neural-dir",
         help="Where the grounding checkpoint is (default $SPG_NEURAL_DIR or .spg/neural).",
     ),
-    robot: str = typer.Option(
-        DEFAULT_ROBOT,
-        "--robot",
-        help=f"What places the blocks: {', '.join(ROBOTS)} (panda: a Franka arm; random scenes within its reach).",
-    ),
-    video: Path | None = typer.Option(
-        None, "--video", help="Render the build from the camera: FILE.gif or FILE.mp4."
-    ),
-    replay: Path | None = typer.Option(
-        None,
-        "--replay",
-        help="A 3-D replay to rotate in the rerun viewer: FILE.rrd (needs the extra: pip install 'spg[replay]').",
-    ),
+    robot: str = robot_option(),
+    video: Path | None = video_option(),
+    replay: Path | None = replay_option(),
     llm_url: str | None = typer.Option(
         None,
         "--llm-url",
@@ -118,9 +106,8 @@ def do(
 
     err = stderr_console()
     where = _parse_at(at)
-    recorder = VideoRecorder() if video is not None and check_video_path(video) else None
-    replayer = ReplayRecorder(replay) if replay is not None else None
-    bot = make_robot(robot, on_frame=recorder, on_step=replayer)
+    outputs = BuildOutputs.start(robot, video, replay)
+    bot = outputs.robot
     for d in demos:
         if not d.exists():
             raise BadInputError(f"--demos: {d}: no such folder")
@@ -161,10 +148,7 @@ def do(
     ex = outcome.execution
     add_robot_fields(data, bot, ex.placements, ex.final, outcome.error)
     write_text_atomic(out, json.dumps(data, indent=1))
-    if recorder is not None and video is not None and recorder.frames:
-        recorder.write(video)
-    if replayer is not None and replayer.steps_logged:
-        replayer.close()
+    outputs.finish()
     if as_json:
         print(json.dumps(data))
     n = len(outcome.execution.placements)

@@ -10,10 +10,10 @@ import numpy as np
 import typer
 
 from spg.cli.app import app
+from spg.cli.build_outputs import BuildOutputs, replay_option, robot_option, video_option
 from spg.cli.console import stdout_console
 from spg.cli.options import UsageError
 from spg.core.files import write_text_atomic
-from spg.robot.registry import DEFAULT_ROBOT, ROBOTS, make_robot
 from spg.world.scene_file import scene_json
 
 if TYPE_CHECKING:
@@ -87,25 +87,13 @@ def execute(
         "--neural-dir",
         help="Where the grounding checkpoint is (default $SPG_NEURAL_DIR or .spg/neural).",
     ),
-    robot: str = typer.Option(
-        DEFAULT_ROBOT,
-        "--robot",
-        help=f"What places the blocks: {', '.join(ROBOTS)} (teleport: fast; panda: a Franka arm picks and places).",
-    ),
-    video: Path | None = typer.Option(
-        None, "--video", help="Render the build from the camera: FILE.gif or FILE.mp4."
-    ),
-    replay: Path | None = typer.Option(
-        None,
-        "--replay",
-        help="A 3-D replay to rotate in the rerun viewer: FILE.rrd (needs the extra: pip install 'spg[replay]').",
-    ),
+    robot: str = robot_option(),
+    video: Path | None = video_option(),
+    replay: Path | None = replay_option(),
 ) -> None:
     """Execute a call on a random scene with physics; write the initial/final scenes and the actions."""
     from spg.lang import ExecutionError, parse_call
-    from spg.replay.recorder import ReplayRecorder
     from spg.robot.results import add_robot_fields
-    from spg.robot.video import VideoRecorder, check_video_path
     from spg.world.config import WorldConfig
     from spg.world.episode import layout_for, run_episode, task_of_call
     from spg.world.tabletop import TabletopEnv
@@ -115,9 +103,8 @@ def execute(
     if any(s < 1 for s in task_of_call(parsed).sizes):
         raise UsageError(f"--call: sizes must be at least 1 in {call!r}")
     config = WorldConfig()
-    recorder = VideoRecorder() if video is not None and check_video_path(video) else None
-    replayer = ReplayRecorder(replay) if replay is not None else None
-    bot = make_robot(robot, on_frame=recorder, on_step=replayer)
+    outputs = BuildOutputs.start(robot, video, replay)
+    bot = outputs.robot
     layout = layout_for(concepts, parsed, np.random.default_rng(seed), config, distractors, region=bot.region)
     from spg.cli.console import stderr_console
     from spg.perception.provide import grounder_from
@@ -141,10 +128,7 @@ def execute(
     if selectors:
         data["perceived"] = {"filters": selectors[0].to_json()}
     write_json_atomic(data, out)
-    if recorder is not None and video is not None:
-        recorder.write(video)
-    if replayer is not None:
-        replayer.close()
+    outputs.finish()
     n = len(result.trace.placements)
     fell = sum(not p.supported for p in result.trace.placements)
     if result.error:
