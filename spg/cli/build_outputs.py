@@ -36,7 +36,7 @@ def replay_option() -> Any:
     return typer.Option(
         None,
         "--replay",
-        help="A 3-D replay to rotate in the rerun viewer: FILE.rrd (needs the extra: pip install 'spg[replay]').",
+        help="A 3-D replay to rotate in the rerun viewer: FILE.rrd (needs the extra: pip install 'spg\\[replay]').",
     )
 
 
