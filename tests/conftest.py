@@ -6,7 +6,15 @@ from pathlib import Path
 import pytest
 
 from spg.library.curriculum import CurriculumReport, run_curriculum
+from spg.neural.train import PretrainReport, pretrain
+from spg.perception.grounding import Grounder
+from spg.perception.grounding_data import render_crops
+from spg.perception.grounding_train import GroundingReport, GroundingTrainConfig, fit_grounder
 from tests.library.conftest import write_lattice_dataset
+from tests.neural.conftest import SMALL
+from tests.perception.conftest import TINY_COLORS, TINY_RECIPE, TINY_SHAPES
+
+# Defined here, once: a fixture imported into two conftest files is two fixtures, each run once.
 
 
 @pytest.fixture(scope="session")
@@ -33,3 +41,19 @@ def curricula(lattice_datasets, tmp_path_factory) -> Callable[[str], tuple[Curri
         return done[dataset]
 
     return get
+
+
+@pytest.fixture(scope="session")
+def tiny_grounder() -> tuple[Grounder, GroundingReport]:
+    """A tiny grounding network trained from scratch on renders (tests.perception.conftest's recipe)."""
+    data = render_crops(range(50), recipe=TINY_RECIPE)
+    return fit_grounder(
+        data, GroundingTrainConfig(epochs=40, lr=5e-3, colors=TINY_COLORS, shapes=TINY_SHAPES)
+    )
+
+
+@pytest.fixture(scope="session")
+def small_run(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, PretrainReport]:
+    """Checkpoint directory and report of the small pre-training run (tests.neural.conftest.SMALL)."""
+    out = tmp_path_factory.mktemp("neural") / "ckpt"
+    return out, pretrain(out, SMALL, progress=False)

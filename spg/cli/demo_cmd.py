@@ -69,6 +69,10 @@ def demo(
     cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, noise_section))
     cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, robot_section))
     cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, cost_curves_section))
+    # These read only the run folder (or nothing of it): they run while the neural modules pre-train.
+    cfg = dataclasses.replace(
+        cfg, alongside=(perception_section, hand_demos_section, noise_section, robot_section)
+    )
     report = run_main_job(run_dir, cfg, log=lambda m: out.print(f"[bold]{m}[/]"), on_step=on_step)
     out.print(f"report: {report}")
     out.print(f"run folder: {run_dir}")

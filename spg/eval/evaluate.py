@@ -14,9 +14,10 @@ physics runs. Such tasks are recorded with ``execution='fast-path'``.
 
 from __future__ import annotations
 
+import dataclasses
 import importlib.util
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from contextlib import nullcontext
 from dataclasses import dataclass
 from pathlib import Path
@@ -111,6 +112,17 @@ def _record(task: EvalTask, **kw: Any) -> TaskRecord:
     )
 
 
+@dataclass(frozen=True)
+class Setting:
+    """One way to execute the learned programs on a task: the evaluation options, the learned
+    program's head mover (None: analytic) and how its `filter` selects (None: the simulator's
+    attributes; else a selector per environment, e.g. grounded on rendered images)."""
+
+    config: EvalConfig
+    learned_mover: HeadMover | None = None
+    selector_for: Callable[[TabletopEnv], Selector] | None = None
+
+
 def run_task(
     task: EvalTask,
     learned: Concepts,
@@ -125,20 +137,37 @@ def run_task(
     `selector_for(env)`: how the learned program's `filter` selects (e.g. grounded on rendered
     images by spg.perception.selector.GroundedSelector); default the simulator's attributes.
     """
+    return run_task_settings(task, learned, gold, (Setting(config, learned_mover, selector_for),), env)[0]
+
+
+def run_task_settings(
+    task: EvalTask,
+    learned: Concepts,
+    gold: Concepts,
+    settings: Sequence[Setting],
+    env: TabletopEnv | None = None,
+) -> list[TaskRecord]:
+    """One task scored under several settings (e.g. analytic and neural move_head), one record each.
+
+    The settings share the task's layout, its grounded sketch and the gold program's runs
+    (lattice and physics, each done once); only the learned program runs once per setting.
+    They must agree on everything but how the learned program executes (see `shared_options`).
+    """
     t0 = time.perf_counter()
+    first = settings[0].config
     gold_call = task.gold_task().call_text()
-    world = config.world
+    world = first.world
     try:
         layout = layout_for(
             gold,
             parse_call(gold_call, gold),
             task.rng("layout"),
             world,
-            config.n_distractors,
-            region=robot_region(config.robot) if config.physics else None,
+            first.n_distractors,
+            region=robot_region(first.robot) if first.physics else None,
         )
     except (SpgError, ValueError) as err:
-        return _record(
+        unlaid = _record(
             task,
             call="",
             gold_call=gold_call,
@@ -148,6 +177,7 @@ def run_task(
             gold_error=str(err),
             note="no layout for the gold structure; not scored",
         )
+        return [unlaid] * len(settings)
     call, note = "", ""
     try:
         sketch = parse_instruction(task.instruction)
@@ -158,58 +188,76 @@ def run_task(
     except SketchError as err:
         note = f"instruction not understood: {err}"
     gold_lat = run_lattice_episode(gold, gold_call, layout, world)
-    learned_lat, l_err = (None, "") if note else _safe_run(run_lattice_episode, learned, call, layout, world)
-    physics = config.physics and env is not None
-    if (
-        physics
-        and learned_mover is None
-        and selector_for is None
-        and learned_lat is not None
-        and config.fast_path
-        and same_trace(learned_lat, gold_lat)
-    ):
-        n = len(moved_ids(gold_lat.initial, gold_lat.final, world.edge / 4))
-        return _record(
-            task,
-            call=call,
-            gold_call=gold_call,
-            iou=1.0,
-            mse_e3=0.0,
-            n_objects=n,
-            execution="fast-path",
-            seconds=time.perf_counter() - t0,
-        )
-    if physics:
-        gold_run, g_err = _safe_run(run_episode, gold, gold_call, layout, world, task.seed, env)
-        learned_run, l_err = (
-            (None, "")
-            if note
-            else _safe_run(
-                run_episode,
-                learned,
+    learned_lat, lat_err = (
+        (None, "") if note else _safe_run(run_lattice_episode, learned, call, layout, world)
+    )
+    shared = time.perf_counter() - t0
+    gold_physics: tuple[EpisodeResult | None, str] | None = None
+    records = []
+    for setting in settings:
+        t1 = time.perf_counter()
+        config, mover, selector_for = setting.config, setting.learned_mover, setting.selector_for
+        physics = config.physics and env is not None
+        if (
+            physics
+            and mover is None
+            and selector_for is None
+            and learned_lat is not None
+            and config.fast_path
+            and same_trace(learned_lat, gold_lat)
+        ):
+            n = len(moved_ids(gold_lat.initial, gold_lat.final, world.edge / 4))
+            records.append(
+                _record(
+                    task,
+                    call=call,
+                    gold_call=gold_call,
+                    iou=1.0,
+                    mse_e3=0.0,
+                    n_objects=n,
+                    execution="fast-path",
+                    seconds=shared + time.perf_counter() - t1,
+                )
+            )
+            continue
+        if physics:
+            if gold_physics is None:  # the gold program's physics run, shared by the settings
+                gold_physics = _safe_run(run_episode, gold, gold_call, layout, world, task.seed, env)
+                shared += time.perf_counter() - t1
+                t1 = time.perf_counter()
+            gold_run, g_err = gold_physics
+            learned_run, l_err = (
+                (None, "")
+                if note
+                else _safe_run(
+                    run_episode,
+                    learned,
+                    call,
+                    layout,
+                    world,
+                    task.seed,
+                    env,
+                    head_mover=mover,
+                    selector_for=selector_for,
+                )
+            )
+        else:
+            gold_run, g_err, learned_run, l_err = gold_lat, "", learned_lat, lat_err
+        records.append(
+            _score(
+                task,
                 call,
-                layout,
-                world,
-                task.seed,
-                env,
-                head_mover=learned_mover,
-                selector_for=selector_for,
+                gold_call,
+                gold_run,
+                g_err,
+                learned_run,
+                l_err,
+                note,
+                "physics" if physics else "lattice",
+                shared + time.perf_counter() - t1,
             )
         )
-    else:
-        gold_run, g_err, learned_run = gold_lat, "", learned_lat
-    return _score(
-        task,
-        call,
-        gold_call,
-        gold_run,
-        g_err,
-        learned_run,
-        l_err,
-        note,
-        "physics" if physics else "lattice",
-        time.perf_counter() - t0,
-    )
+    return records
 
 
 def _score(
@@ -321,11 +369,11 @@ def _open_env(config: EvalConfig) -> TabletopEnv | None:
 
 @dataclass(frozen=True)
 class TaskJob:
-    """One test task with what it needs, sent to a worker (picklable)."""
+    """One test task with what it needs, sent to a worker (picklable): scored under each config."""
 
     task: EvalTask
     learned: Library
-    config: EvalConfig
+    configs: tuple[EvalConfig, ...]
 
 
 @dataclass(frozen=True)
@@ -352,13 +400,16 @@ def _gold() -> Concepts:
     return _GOLD["paper"]
 
 
-def _worker_env(config: EvalConfig) -> TabletopEnv | None:
-    """This process's simulator (one PyBullet client per process, opened on first use)."""
+def _worker_env(configs: Sequence[EvalConfig]) -> TabletopEnv | None:
+    """This process's simulator (one PyBullet client per process, opened on first use), with the
+    neural move_head and the grounding network when one of the configs executes with them."""
     if "env" not in _WORKER_ENV:
-        env = _WORKER_ENV["env"] = _open_env(config)
-        _WORKER_MOVER["mover"] = _neural_mover() if config.neural_execution and env is not None else None
-        if config.perception and env is not None:
-            _WORKER_GROUNDER["grounder"] = _load_grounder(Path(config.grounding_dir))
+        env = _WORKER_ENV["env"] = _open_env(configs[0])
+        neural = any(c.neural_execution for c in configs)
+        _WORKER_MOVER["mover"] = _neural_mover() if neural and env is not None else None
+        grounded = [c for c in configs if c.perception]
+        if grounded and env is not None:
+            _WORKER_GROUNDER["grounder"] = _load_grounder(Path(grounded[0].grounding_dir))
     return _WORKER_ENV["env"]
 
 
@@ -389,16 +440,20 @@ def _close_worker_env() -> None:
         env.close()
 
 
-def run_task_job(job: TaskJob) -> TaskRecord:
-    """A worker's entry point for one test task (its randomness comes from the task's seed)."""
-    env = _worker_env(job.config)
+def run_task_job(job: TaskJob) -> list[TaskRecord]:
+    """A worker's entry point for one test task, one record per config (randomness: the task's seed)."""
+    env = _worker_env(job.configs)
     mover = _WORKER_MOVER.get("mover")
     grounder = _WORKER_GROUNDER.get("grounder")
     selector_for = None if grounder is None else _grounded_selectors(grounder)
-    return run_task(job.task, job.learned.concepts(), _gold(), job.config, env, mover, selector_for)
+    settings = [
+        Setting(c, mover if c.neural_execution else None, selector_for if c.perception else None)
+        for c in job.configs
+    ]
+    return run_task_settings(job.task, job.learned.concepts(), _gold(), settings, env)
 
 
-def run_eval_job(job: AccuracyJob | TaskJob) -> ConceptAccuracy | TaskRecord:
+def run_eval_job(job: AccuracyJob | TaskJob) -> ConceptAccuracy | list[TaskRecord]:
     """A worker's entry point for either kind of evaluation job."""
     return run_accuracy_job(job) if isinstance(job, AccuracyJob) else run_task_job(job)
 
@@ -424,6 +479,13 @@ def longest_first(jobs: list[AccuracyJob | TaskJob]) -> list[int]:
     return sorted(range(len(jobs)), key=lambda i: job_cost(jobs[i]), reverse=True)
 
 
+def shared_options(config: EvalConfig) -> EvalConfig:
+    """What evaluations scored in one pass must share: everything but how learned programs execute."""
+    return dataclasses.replace(
+        config, fast_path=True, neural_execution=False, perception=False, grounding_dir=""
+    )
+
+
 def evaluate(
     library: LibraryArg,
     datasets: tuple[str, ...] | list[str] = DATASETS,
@@ -436,7 +498,27 @@ def evaluate(
     `parallel` spreads the tasks over processes or Ray; every task draws its randomness from its
     own seed, so the report is the same whatever the workers.
     """
+    return evaluate_settings(library, datasets, (config,), progress, parallel)[0]
+
+
+def evaluate_settings(
+    library: LibraryArg,
+    datasets: tuple[str, ...] | list[str],
+    configs: Sequence[EvalConfig],
+    progress: bool = True,
+    parallel: ParallelConfig = ParallelConfig(),
+) -> tuple[EvalReport, ...]:
+    """One report per config, from one pass over the tasks (e.g. analytic and neural move_head).
+
+    The configs must agree on the tasks and the world (`shared_options`); each task's layout and
+    gold runs are then made once, and the program-accuracy checks (lattice, the same for every
+    config) run once. Each report equals what `evaluate` gives for its config alone.
+    """
     t0 = time.perf_counter()
+    configs = tuple(configs)
+    if not configs or any(shared_options(c) != shared_options(configs[0]) for c in configs):
+        raise EvalError("evaluations run together must differ only in how the learned programs execute")
+    config = configs[0]
     datasets = tuple(d.upper() for d in datasets)
     bad = [d for d in datasets if d not in DATASETS]
     if bad:
@@ -445,20 +527,8 @@ def evaluate(
     names = config.concepts or CURRICULUM
     tasks = all_tasks(datasets, config.per_size, config.seed, names, config.sizes or None)
     acc_jobs = [AccuracyJob(d, c, libs[d], config) for d in datasets if d != "III" for c in names]
-    task_jobs = [TaskJob(t, libs[t.dataset], config) for t in tasks]
-    notes: list[str] = []
+    task_jobs = [TaskJob(t, libs[t.dataset], configs) for t in tasks]
     physics_used = config.physics and physics_available()
-    if config.neural_execution and physics_used:
-        notes.append("learned programs executed with the neural move_head (gold programs: analytic)")
-    if config.perception and physics_used:
-        notes.append(
-            "learned programs' filter grounded by the visual grounding network on rendered RGB-D "
-            "(gold programs: the simulator's attributes)"
-        )
-    if config.physics and not physics_used:
-        notes.append(
-            "physics requested but spg.world.tabletop is not available: the analytic lattice was used"
-        )
     runner = make_runner(parallel)
     try:
         with _progress(progress) as bar:
@@ -478,25 +548,42 @@ def evaluate(
                 [jobs[i] for i in order],
                 tick(f"accuracy and test tasks of {', '.join(datasets)}"),
             )
-            done: list[ConceptAccuracy | TaskRecord] = [ran[0]] * len(jobs)
+            done: list[ConceptAccuracy | list[TaskRecord]] = [ran[0]] * len(jobs)
             for k, i in enumerate(order):
                 done[i] = ran[k]
     finally:
         _close_worker_env()
     accs = [r for r in done if isinstance(r, ConceptAccuracy)]
-    records = [r for r in done if isinstance(r, TaskRecord)]
-    notes.extend(_notes(records))
-    summaries = tuple(summarise(d, k, records, accs) for d in datasets for k in KINDS)
-    return EvalReport(
-        config,
-        datasets,
-        tuple(records),
-        tuple(accs),
-        summaries,
-        physics_used,
-        time.perf_counter() - t0,
-        tuple(notes),
-    )
+    per_task = [r for r in done if isinstance(r, list)]
+    seconds = time.perf_counter() - t0
+    reports = []
+    for k, cfg in enumerate(configs):
+        records = [rs[k] for rs in per_task]
+        notes = [*_config_notes(cfg, physics_used), *_notes(records)]
+        summaries = tuple(summarise(d, kind, records, accs) for d in datasets for kind in KINDS)
+        reports.append(
+            EvalReport(
+                cfg, datasets, tuple(records), tuple(accs), summaries, physics_used, seconds, tuple(notes)
+            )
+        )
+    return tuple(reports)
+
+
+def _config_notes(config: EvalConfig, physics_used: bool) -> list[str]:
+    """Report notes on how the learned programs were executed."""
+    notes = []
+    if config.neural_execution and physics_used:
+        notes.append("learned programs executed with the neural move_head (gold programs: analytic)")
+    if config.perception and physics_used:
+        notes.append(
+            "learned programs' filter grounded by the visual grounding network on rendered RGB-D "
+            "(gold programs: the simulator's attributes)"
+        )
+    if config.physics and not physics_used:
+        notes.append(
+            "physics requested but spg.world.tabletop is not available: the analytic lattice was used"
+        )
+    return notes
 
 
 def _neural_mover() -> HeadMover:

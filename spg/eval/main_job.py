@@ -12,7 +12,7 @@ from typing import Callable
 
 from spg.concepts import CURRICULUM
 from spg.demos.datasets import write_datasets
-from spg.eval.evaluate import evaluate
+from spg.eval.evaluate import evaluate_settings
 from spg.eval.pictures import concept_pictures
 from spg.eval.report import ExtraSection, write_report
 from spg.eval.results import EvalConfig, EvalReport, MeasuredBaseline
@@ -24,6 +24,8 @@ from spg.neural.provide import default_dir, ensure_modules, planner_parts
 from spg.parallel import ParallelConfig, default_workers, in_background, warm_up
 
 Log = Callable[[str], None]
+Section = Callable[[Path, Log], ExtraSection | None]
+Baselines = Callable[[Path, Log], tuple[tuple[MeasuredBaseline, ...], tuple[str, ...]]]
 # The modules of the demo's process pools' tasks (data, evaluation, sweep, corpus), imported once in
 # the fork server its workers are forked from.
 POOL_MODULES = (
@@ -46,10 +48,19 @@ class DemoConfig:
     picture_sizes: tuple[int, int] = (4, 8)
     neural: bool = True
     neural_dir: Path | None = None
-    extra_sections: tuple[Callable[[Path, Log], ExtraSection | None], ...] = ()
+    extra_sections: tuple[Section, ...] = ()
     parallel: ParallelConfig = field(default_factory=lambda: ParallelConfig(workers=default_workers()))
-    # measured baseline rows for Tables 1-4 (and report notes), from the run folder's data
-    baselines: Callable[[Path, Log], tuple[tuple[MeasuredBaseline, ...], tuple[str, ...]]] | None = None
+    # measured baseline rows for Tables 1-4 (and report notes), from the run folder's data only
+    baselines: Baselines | None = None
+    # Those of extra_sections that read neither the neural modules nor the learned libraries (only
+    # the run folder and their own scenes): while the neural modules pre-train on one core, they
+    # and the baselines run on the other, after the learning demonstrations (picklable makers).
+    alongside: tuple[Section, ...] = ()
+
+    def __post_init__(self) -> None:
+        stray = [getattr(m, "__name__", repr(m)) for m in self.alongside if m not in self.extra_sections]
+        if stray:
+            raise ValueError(f"alongside sections must also be in extra_sections: {', '.join(stray)}")
 
 
 @dataclass(frozen=True)
@@ -72,6 +83,58 @@ def write_learning_data(job: LearningData) -> None:
     write_datasets(
         job.out_dir, job.seed, ("I", "II"), render=job.images, parallel=job.parallel, progress=job.progress
     )
+
+
+@dataclass(frozen=True)
+class AlongsideJob:
+    """What a second process runs while the neural modules pre-train (picklable).
+
+    data: the learning demonstrations to write first (None: already there). run_dir: the run
+    folder the baselines and sections read and write. baselines / sections: as in DemoConfig.
+    """
+
+    data: LearningData | None
+    run_dir: Path
+    baselines: Baselines | None
+    sections: tuple[Section, ...]
+
+
+@dataclass(frozen=True)
+class AlongsideResult:
+    """What the second process made: baseline rows and notes, sections (in job order), step times
+    in seconds, and the messages it logged (printed by the main process when it collects them)."""
+
+    baselines: tuple[tuple[MeasuredBaseline, ...], tuple[str, ...]] | None
+    sections: tuple[ExtraSection | None, ...]
+    seconds: tuple[tuple[str, float], ...]
+    log: tuple[str, ...]
+
+
+def run_alongside(job: AlongsideJob) -> AlongsideResult:
+    """The data, then the baselines, then each section, one after another in this process."""
+    lines: list[str] = []
+    seconds: list[tuple[str, float]] = []
+    t = time.perf_counter()
+    if job.data is not None:
+        write_learning_data(job.data)
+        seconds.append(("data generation (Datasets I and II learning demos)", time.perf_counter() - t))
+    rows = None
+    if job.baselines is not None:
+        t = time.perf_counter()
+        rows = job.baselines(job.run_dir, lines.append)
+        seconds.append(("baselines SD, SD+G (train small models, evaluate)", time.perf_counter() - t))
+    sections = []
+    for make in job.sections:
+        t = time.perf_counter()
+        section = make(job.run_dir, lines.append)
+        sections.append(section)
+        seconds.append((f"report section: {_section_name(section, make)}", time.perf_counter() - t))
+    return AlongsideResult(rows, tuple(sections), tuple(seconds), tuple(lines))
+
+
+def _section_name(section: ExtraSection | None, make: Section) -> str:
+    """A section's title, or its maker's name when it made none."""
+    return section.title if section is not None else getattr(make, "__name__", "section")
 
 
 def checkpoints_present(directory: Path) -> bool:
@@ -117,11 +180,21 @@ def run_main_job(
     job = LearningData(data, config.seed, config.images, config.parallel)
     background = None
     if config.neural and processes and not checkpoints_present(config.neural_dir or default_dir()):
-        # Pre-training trains on one thread: the learning demonstrations are generated meanwhile
+        # Pre-training trains on one thread: the learning demonstrations, then the baselines and
+        # the sections that need neither the neural modules nor the libraries, are made meanwhile
         # in one other process (the same files: every demonstration's seed is its own).
-        log("generating the learning demonstrations of Datasets I and II in the background")
+        log(
+            "generating the learning demonstrations of Datasets I and II in the background, then "
+            f"the baselines and {len(config.alongside)} report sections"
+        )
         background = in_background(
-            write_learning_data, dataclasses.replace(job, parallel=ParallelConfig(), progress=False)
+            run_alongside,
+            AlongsideJob(
+                dataclasses.replace(job, parallel=ParallelConfig(), progress=False),
+                run_dir,
+                config.baselines,
+                config.alongside,
+            ),
         )
     t = time.perf_counter()
     if config.neural:
@@ -133,11 +206,18 @@ def run_main_job(
             raise
         extras.append(neural_section)
         took("neural modules (load, or pre-train when missing)", t)
-    t = time.perf_counter()
+    alongside: AlongsideResult | None = None
     if background is not None:
-        background.result()
-        took("data generation: waited for after pre-training (it ran alongside)", t)
+        t = time.perf_counter()
+        alongside = background.result()
+        took("waited for the work alongside pre-training", t)
+        for line in alongside.log:
+            log(f"  (alongside) {line}")
+        for what, seconds in alongside.seconds:
+            timings[f"{what} (alongside pre-training), s"] = seconds
+            log(f"  {what} (alongside pre-training): {seconds:.1f} s")
     else:
+        t = time.perf_counter()
         log("generating the learning demonstrations of Datasets I and II (physics, settled keyframes)")
         write_learning_data(job)
         took("data generation (Datasets I and II learning demos)", t)
@@ -154,30 +234,27 @@ def run_main_job(
     libs["III"] = libs["I"]
 
     t = time.perf_counter()
-    log("evaluating on the test tasks of Datasets I, II, III")
-    report = evaluate(
-        libs,
-        ("I", "II", "III"),
-        EvalConfig(physics=config.physics_eval, fast_path=False),
-        parallel=config.parallel,
+    analytic = EvalConfig(physics=config.physics_eval, fast_path=False)
+    settings = [analytic]
+    if config.neural:
+        settings.append(dataclasses.replace(analytic, neural_execution=True))
+    log(
+        "evaluating on the test tasks of Datasets I, II, III"
+        + (", the learned programs executing analytic and with the neural move_head" if config.neural else "")
     )
-    took("evaluation (I, II, III)", t)
-    if config.baselines is not None:
+    # One pass: each task's layout and gold runs serve both settings.
+    report, *neural_report = evaluate_settings(libs, ("I", "II", "III"), settings, parallel=config.parallel)
+    took("evaluation (I, II, III)" + (", analytic and neural move_head" if config.neural else ""), t)
+    if neural_report:
+        extras.append(_tables_section(neural_report[0]))
+    if alongside is not None and alongside.baselines is not None:
+        rows, notes = alongside.baselines
+        report = dataclasses.replace(report, baselines=rows, notes=(*report.notes, *notes))
+    elif config.baselines is not None:
         t = time.perf_counter()
         rows, notes = config.baselines(run_dir, log)
         report = dataclasses.replace(report, baselines=rows, notes=(*report.notes, *notes))
         took("baselines SD, SD+G (train small models, evaluate)", t)
-    if config.neural:
-        t = time.perf_counter()
-        log("evaluating again, the learned programs executing with the neural move_head")
-        neural_report = evaluate(
-            libs,
-            ("I", "II", "III"),
-            EvalConfig(physics=config.physics_eval, fast_path=False, neural_execution=True),
-            parallel=config.parallel,
-        )
-        took("evaluation with neural move_head execution (I, II, III)", t)
-        extras.append(_tables_section(neural_report))
 
     t = time.perf_counter()
     log("rendering each learned concept at an in-distribution and an out-of-distribution size")
@@ -185,10 +262,14 @@ def run_main_job(
     pictures = concept_pictures(libs["I"].concepts(), names, run_dir / "pictures", sizes=config.picture_sizes)
     took("pictures", t)
 
+    made = dict(zip(config.alongside, alongside.sections)) if alongside is not None else {}
     for make in config.extra_sections:
-        t = time.perf_counter()
-        section = make(run_dir, log)
-        took(f"report section: {section.title if section is not None else make.__name__}", t)
+        if make in made:
+            section = made[make]
+        else:
+            t = time.perf_counter()
+            section = make(run_dir, log)
+            took(f"report section: {_section_name(section, make)}", t)
         if section is not None:
             extras.append(section)
     records = [r for ds in ("I", "II") for r in reports[ds].records]

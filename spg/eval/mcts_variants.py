@@ -27,6 +27,7 @@ from spg.eval.evaluate import concept_accuracy
 from spg.eval.paper_numbers import MCTS_VARIANTS
 from spg.eval.report import ExtraSection
 from spg.eval.results import EvalConfig
+from spg.eval.tasks import dataset_name, lookup_concept
 from spg.lang import ConceptDef
 from spg.lang.program import program_name
 from spg.library.curriculum import dataset_names
@@ -149,7 +150,9 @@ def first_budget_at_best(curve: VariantsCurve, variant: str) -> int | None:
 
 
 _TableKey = tuple[tuple[tuple[str, str], ...], float]  # (concept names and sources, block edge)
-_AccuracyKey = tuple[str, tuple[tuple[str, str], ...]]  # (paper concept, the library's names and sources)
+_AccuracyKey = tuple[
+    str, tuple[tuple[str, str], ...]
+]  # (paper concept, its learned closure's names and sources)
 _Loaded = tuple[list[Path], list[Demonstration], list[Sketch]] | None  # files, demos, their sketches
 
 
@@ -198,10 +201,27 @@ def _learn_step(
     return library.with_entry(entry_of(attempt, [str(f) for f in files], config)), attempt.expansions
 
 
-def _accuracy(dataset: str, paper: str, library: Library, cache: dict[_AccuracyKey, bool]) -> bool:
-    """Whether the learned concept matches the paper's program at every size 1..10 (cached per library)."""
+def _closure(name: str | None, concepts: Mapping[str, ConceptDef]) -> tuple[tuple[str, str], ...]:
+    """(name, source) of a concept and of every concept it calls, directly or not, sorted."""
+    seen: dict[str, str] = {}
+    todo = [name] if name is not None else []
+    while todo:
+        n = todo.pop()
+        if n in concepts and n not in seen:
+            seen[n] = concepts[n].source
+            todo.extend(concepts[n].calls())
+    return tuple(sorted(seen.items()))
 
-    key: _AccuracyKey = (paper, tuple((e.name, e.concept.source) for e in library.entries))
+
+def _accuracy(dataset: str, paper: str, library: Library, cache: dict[_AccuracyKey, bool]) -> bool:
+    """Whether the learned concept matches the paper's program at every size 1..10.
+
+    Cached on what the check executes: the learned concept and the concepts it calls (the same
+    program learned at several budgets or by several variants is checked once).
+    """
+
+    concepts = library.concepts()
+    key: _AccuracyKey = (paper, _closure(lookup_concept(dataset_name(dataset, paper), concepts), concepts))
     if key not in cache:
         cache[key] = concept_accuracy(
             dataset, paper, library, paper_concepts(), EvalConfig(physics=False)

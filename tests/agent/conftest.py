@@ -43,4 +43,4 @@ def stack(kind, n, x, y, first_id, world=WorldConfig(), step=(0, 0, 1)):
     ]
 
 
-from tests.perception.conftest import spg, tiny_grounder  # noqa: E402, F401  (the tiny grounding network, the CLI)
+from tests.cli.conftest import spg  # noqa: E402, F401  (the CLI)

@@ -44,16 +44,27 @@ def test_result_actions_replay_to_the_placements(tmp_path, spg):
     assert {p["object_id"] for p in data["placements"]} <= ids and data["all_supported"]
 
 
+# A block put two levels above the empty table: physics lets it fall (a tall tower would too, slowly).
+LEDGE = """
+def ledge(height, objects):
+    for i in range(height):
+        move_head(dir='top')
+    keep_at_head(obj=objects)
+"""
+
+
 def test_impossible_and_bad_requests_fail_with_one_line(tmp_path, spg):
     prog = _paper_program(tmp_path)
+    ledge = tmp_path / "ledge.spg"
+    ledge.write_text(LEDGE)
     cases = [
-        ("tower(60, filter('red', 'cube'))", "does not stand"),
-        ("tower(-2, filter('red', 'cube'))", "sizes must be at least 1"),
-        ("tower(filter('red', 'cube'))", "missing argument"),
-        ("towr(3, filter('red', 'cube'))", "unknown concept 'towr'"),
+        (ledge, "ledge(2, filter('red', 'cube'))", "does not stand"),
+        (prog, "tower(-2, filter('red', 'cube'))", "sizes must be at least 1"),
+        (prog, "tower(filter('red', 'cube'))", "missing argument"),
+        (prog, "towr(3, filter('red', 'cube'))", "unknown concept 'towr'"),
     ]
-    for call, fragment in cases:
-        proc = spg("execute", "--program", prog, "--call", call, "--out", tmp_path / "x.json", check=False)
+    for program, call, fragment in cases:
+        proc = spg("execute", "--program", program, "--call", call, "--out", tmp_path / "x.json", check=False)
         assert proc.returncode == 1, call
         lines = [ln for ln in proc.stderr.splitlines() if ln.strip()]
         assert len(lines) == 1 and fragment in lines[0] and lines[0].startswith("error:"), (call, proc.stderr)

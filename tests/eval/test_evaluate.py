@@ -2,11 +2,12 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
 
 import pytest
 
-from spg.eval.evaluate import EvalError, evaluate, physics_available
+from spg.eval.evaluate import EvalError, evaluate, evaluate_settings, physics_available
 from spg.eval.reference import paper_library, replaced
 from spg.eval.results import EvalConfig
 from spg.library import load_library
@@ -118,3 +119,24 @@ def test_physics_small():
         progress=False,
     )
     assert all(t.execution == "fast-path" for t in fast.tasks) and any("fast path" in n for n in fast.notes)
+
+
+def test_settings_scored_together_equal_each_scored_alone(small_run, monkeypatch):
+    """Analytic and neural move_head in one pass (layouts and gold runs shared) = two evaluations."""
+    monkeypatch.setenv("SPG_NEURAL_DIR", str(small_run[0]))
+    lib = replaced(paper_library("I"), "tower", WRONG_TOWER)
+    analytic = EvalConfig(
+        physics=True, fast_path=False, per_size=1, concepts=("tower", "staircase"), sizes=(3, 4)
+    )
+    neural = dataclasses.replace(analytic, neural_execution=True)
+    together = evaluate_settings(lib, ("I",), (analytic, neural), progress=False)
+    for both, alone in zip(together, (evaluate(lib, ("I",), c, progress=False) for c in (analytic, neural))):
+        assert [dataclasses.replace(t, seconds=0.0) for t in both.tasks] == [
+            dataclasses.replace(t, seconds=0.0) for t in alone.tasks
+        ]
+        assert (both.config, both.accuracies, both.notes) == (alone.config, alone.accuracies, alone.notes)
+    assert together[1].notes[0].startswith("learned programs executed with the neural move_head")
+    assert all(t.execution == "physics" for r in together for t in r.tasks)
+    assert any(t.iou < 0.5 for t in together[0].tasks if t.paper_concept == "tower")  # the wrong tower
+    with pytest.raises(EvalError, match="differ only in how the learned programs execute"):
+        evaluate_settings(lib, ("I",), (analytic, dataclasses.replace(analytic, per_size=2)), progress=False)

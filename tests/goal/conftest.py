@@ -12,7 +12,6 @@ from spg.core.types import BlockSpec
 from spg.goal import ExecutionReport, Goal, GoalConfig, GoalPlan, execute_plan, goal_from_call, plan_to_goal
 from spg.world.config import WorldConfig
 from spg.world.tabletop import TabletopEnv
-from tests.neural.conftest import small_run  # noqa: F401 (the small pre-training run, shared)
 
 E = WorldConfig().edge
 

@@ -1,14 +1,11 @@
-"""A small pre-training run shared by the neural tests (a few hundred demos, few epochs)."""
+"""The small pre-training run's settings (a few hundred demos, few epochs); the run itself is the
+session fixture `small_run` of tests/conftest.py, shared by the neural and goal tests."""
 
 from __future__ import annotations
 
-from pathlib import Path
-
-import pytest
-
 from spg.neural.corpus import CorpusConfig
 from spg.neural.fitting import FitConfig
-from spg.neural.train import PretrainConfig, PretrainReport, pretrain
+from spg.neural.train import PretrainConfig
 
 SMALL = PretrainConfig(
     corpus=CorpusConfig(n_demos=300, seed=7),
@@ -20,10 +17,3 @@ SMALL = PretrainConfig(
     classifier=FitConfig(epochs=6, batch_size=256, lr=1e-2),
     vae=FitConfig(epochs=2, batch_size=256, lr=1e-3),
 )
-
-
-@pytest.fixture(scope="session")
-def small_run(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, PretrainReport]:
-    """Checkpoint directory and report of the small pre-training run."""
-    out = tmp_path_factory.mktemp("neural") / "ckpt"
-    return out, pretrain(out, SMALL, progress=False)
