@@ -20,7 +20,7 @@ from spg.eval.mcts_variants import (
 from spg.eval.report import ExtraSection
 from tests.library.conftest import write_lattice_dataset
 
-BUDGETS = (10, 300, 3000)
+BUDGETS = (10, 100, 1000)
 
 
 @pytest.fixture(scope="module")
@@ -47,14 +47,14 @@ def test_every_point_is_recorded(curve):
     assert curve.modules == "analytic"
 
 
-def test_library_and_pruning_learn_everything_with_a_few_thousand_expansions(curve):
-    assert _acc(curve, "mcts+l+p")[3000] == 1.0
+def test_library_and_pruning_learn_everything_within_a_thousand_expansions(curve):
+    assert _acc(curve, "mcts+l+p")[1000] == 1.0
 
 
 def test_greedy_primitives_cannot_learn_staircase_or_arch_bridge_whatever_the_budget(curve):
     acc = _acc(curve, "mcts-l+p")
-    assert acc[300] == acc[3000] < 1.0
-    assert acc[10] <= acc[300]  # at 10 expansions even the greedy walk is cut short (one node per step)
+    assert acc[100] == acc[1000] < 1.0
+    assert acc[10] <= acc[100]  # at 10 expansions even the greedy walk is cut short (one node per step)
     for p in curve.series("mcts-l+p"):
         correct = dict(p.correct)
         assert not correct["staircase"] and not correct["arch_bridge"]
