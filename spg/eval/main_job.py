@@ -21,7 +21,7 @@ from spg.library.curriculum import ConceptRecord, CurriculumConfig, CurriculumRe
 from spg.library.store import load_library
 from spg.neural.checkpoints import FILES as CHECKPOINT_FILES
 from spg.neural.provide import default_dir, ensure_modules, planner_parts
-from spg.parallel import ParallelConfig, default_workers, in_background, warm_up
+from spg.parallel import ParallelConfig, default_workers, in_background, run_all, warm_up
 
 Log = Callable[[str], None]
 Section = Callable[[Path, Log], ExtraSection | None]
@@ -91,18 +91,22 @@ class AlongsideJob:
 
     data: the learning demonstrations to write first (None: already there). run_dir: the run
     folder the baselines and sections read and write. baselines / sections: as in DemoConfig.
+    stop_file: once this file exists, nothing new is started (the main process makes it when
+    pre-training ends and does what is left itself, so neither waits long for the other).
     """
 
     data: LearningData | None
     run_dir: Path
     baselines: Baselines | None
     sections: tuple[Section, ...]
+    stop_file: Path | None = None
 
 
 @dataclass(frozen=True)
 class AlongsideResult:
-    """What the second process made: baseline rows and notes, sections (in job order), step times
-    in seconds, and the messages it logged (printed by the main process when it collects them)."""
+    """What the second process made: baseline rows and notes (None: not started), the sections it
+    made (the first ones of the job's, in order), step times in seconds, and the messages it
+    logged (printed by the main process when it collects them)."""
 
     baselines: tuple[tuple[MeasuredBaseline, ...], tuple[str, ...]] | None
     sections: tuple[ExtraSection | None, ...]
@@ -111,20 +115,27 @@ class AlongsideResult:
 
 
 def run_alongside(job: AlongsideJob) -> AlongsideResult:
-    """The data, then the baselines, then each section, one after another in this process."""
+    """The data, then the baselines, then each section, one after another in this process, until
+    the stop file appears (the data are always written)."""
     lines: list[str] = []
     seconds: list[tuple[str, float]] = []
+
+    def stopped() -> bool:
+        return job.stop_file is not None and job.stop_file.exists()
+
     t = time.perf_counter()
     if job.data is not None:
         write_learning_data(job.data)
         seconds.append(("data generation (Datasets I and II learning demos)", time.perf_counter() - t))
     rows = None
-    if job.baselines is not None:
+    if job.baselines is not None and not stopped():
         t = time.perf_counter()
         rows = job.baselines(job.run_dir, lines.append)
         seconds.append(("baselines SD, SD+G (train small models, evaluate)", time.perf_counter() - t))
     sections = []
     for make in job.sections:
+        if stopped():
+            break
         t = time.perf_counter()
         section = make(job.run_dir, lines.append)
         sections.append(section)
@@ -135,6 +146,22 @@ def run_alongside(job: AlongsideJob) -> AlongsideResult:
 def _section_name(section: ExtraSection | None, make: Section) -> str:
     """A section's title, or its maker's name when it made none."""
     return section.title if section is not None else getattr(make, "__name__", "section")
+
+
+@dataclass(frozen=True)
+class CurriculumJob:
+    """One dataset's curriculum, learned in a worker (picklable): where its demonstrations are,
+    which dataset, the library file it writes, and how it learns (the neural modules included)."""
+
+    data_dir: Path
+    dataset: str
+    library_path: Path
+    config: CurriculumConfig
+
+
+def learn_curriculum(job: CurriculumJob) -> CurriculumReport:
+    """A worker's entry point: learn one dataset's curriculum into its library file."""
+    return run_curriculum(job.data_dir, job.dataset, job.library_path, job.config)
 
 
 def checkpoints_present(directory: Path) -> bool:
@@ -179,6 +206,7 @@ def run_main_job(
     data = run_dir / "data"
     job = LearningData(data, config.seed, config.images, config.parallel)
     background = None
+    stop_file = run_dir / ".pre-trained"
     if config.neural and processes and not checkpoints_present(config.neural_dir or default_dir()):
         # Pre-training trains on one thread: the learning demonstrations, then the baselines and
         # the sections that need neither the neural modules nor the libraries, are made meanwhile
@@ -194,6 +222,7 @@ def run_main_job(
                 run_dir,
                 config.baselines,
                 config.alongside,
+                stop_file,
             ),
         )
     t = time.perf_counter()
@@ -209,7 +238,9 @@ def run_main_job(
     alongside: AlongsideResult | None = None
     if background is not None:
         t = time.perf_counter()
+        stop_file.touch()  # the other process starts nothing new; what it has not begun runs here
         alongside = background.result()
+        stop_file.unlink()
         took("waited for the work alongside pre-training", t)
         for line in alongside.log:
             log(f"  (alongside) {line}")
@@ -222,15 +253,18 @@ def run_main_job(
         write_learning_data(job)
         took("data generation (Datasets I and II learning demos)", t)
 
+    t = time.perf_counter()
+    log("learning the curricula of Datasets I and II from primitives only, one process each")
+    jobs = [CurriculumJob(data, ds, run_dir / f"library_{ds}.json", curriculum) for ds in ("I", "II")]
     reports: dict[str, CurriculumReport] = {}
-    libs = {}
-    for ds in ("I", "II"):
-        t = time.perf_counter()
-        log(f"learning the curriculum of Dataset {ds} from primitives only")
-        path = run_dir / f"library_{ds}.json"
-        reports[ds] = run_curriculum(data, ds, path, curriculum, on_step)
-        took(f"curriculum Dataset {ds} (15 concepts)", t)
-        libs[ds] = load_library(path)
+    for ds, rep in zip(("I", "II"), run_all(learn_curriculum, jobs, config.parallel)):
+        reports[ds] = rep
+        log(f"  Dataset {ds}: {sum(r.ok for r in rep.records)}/{len(rep.records)} concepts learned")
+        if on_step is not None:
+            for i, rec in enumerate(rep.records, 1):
+                on_step(rec, i, len(rep.records))
+    took("curricula of Datasets I and II (15 concepts each)", t)
+    libs = {ds: load_library(job.library_path) for ds, job in zip(("I", "II"), jobs)}
     libs["III"] = libs["I"]
 
     t = time.perf_counter()

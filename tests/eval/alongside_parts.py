@@ -29,3 +29,9 @@ def counts_demos(
     """Baselines that read the run folder's data: no rows, a note with what they found."""
     log("scoring no baseline")
     return (), (f"{len(list((run_dir / 'data').glob('*')))} dataset folders",)
+
+
+def ends_pre_training(run_dir: Path, log: Callable[[str], None]) -> ExtraSection:
+    """A section during which pre-training ends: the main process makes the stop file."""
+    (run_dir / "stop").touch()
+    return ExtraSection("B", "the last one made alongside")

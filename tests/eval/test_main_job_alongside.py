@@ -8,7 +8,7 @@ import pytest
 
 from spg.eval.main_job import AlongsideJob, DemoConfig, run_alongside
 from spg.parallel import in_background
-from tests.eval.alongside_parts import counts_demos, makes_nothing, writes_a_file
+from tests.eval.alongside_parts import counts_demos, ends_pre_training, makes_nothing, writes_a_file
 
 
 def test_alongside_work_runs_in_another_process_in_order_and_logs_come_back(tmp_path):
@@ -27,6 +27,16 @@ def test_alongside_work_runs_in_another_process_in_order_and_logs_come_back(tmp_
     ]
     here = run_alongside(job)
     assert (here.baselines, [s.title if s else None for s in here.sections]) == (got.baselines, ["A", None])
+
+
+def test_once_pre_training_ends_nothing_new_starts(tmp_path):
+    (tmp_path / "data").mkdir()
+    sections = (ends_pre_training, writes_a_file, makes_nothing)
+    job = AlongsideJob(None, tmp_path, None, sections, stop_file=tmp_path / "stop")
+    got = in_background(run_alongside, job).result(timeout=120)
+    assert [s.title for s in got.sections if s] == ["B"] and not (tmp_path / "a.txt").exists()
+    late = run_alongside(AlongsideJob(None, tmp_path, counts_demos, sections, stop_file=tmp_path / "stop"))
+    assert late.baselines is None and late.sections == () and late.seconds == ()
 
 
 def test_a_section_run_alongside_must_be_one_of_the_reports():
