@@ -239,8 +239,10 @@ def run_main_job(
     if background is not None:
         t = time.perf_counter()
         stop_file.touch()  # the other process starts nothing new; what it has not begun runs here
-        alongside = background.result()
-        stop_file.unlink()
+        try:
+            alongside = background.result()
+        finally:
+            stop_file.unlink(missing_ok=True)
         took("waited for the work alongside pre-training", t)
         for line in alongside.log:
             log(f"  (alongside) {line}")
