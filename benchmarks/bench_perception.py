@@ -2,6 +2,7 @@
 keyframe, colour/shape accuracy with confusion matrices, and the new colour word (chocolate).
 
     PYTHONPATH=. python benchmarks/bench_perception.py [--scenes 500] [--neural-dir DIR] [--out DIR]
+        [--parts detection,timing,grounding,tracking,dataset3,new_word]
 
 The grounding network is read from DIR/grounding.pt (default $SPG_NEURAL_DIR or .spg/neural;
 trained there when missing).
@@ -32,6 +33,7 @@ from spg.perception.measure import CONDITIONS, measure_detection
 from spg.perception.new_word_eval import new_word_experiment
 from spg.perception.scenes import SceneRecipe, random_scene
 from spg.perception.selector import GroundedSelector
+from spg.perception.tracking_eval import tracking_accuracy, write_episodes
 from spg.robot.registry import make_robot
 from spg.world.config import WorldConfig
 from spg.world.tabletop import TabletopEnv
@@ -108,6 +110,15 @@ def _dataset_iii_through_perception(grounder) -> dict[str, float]:
     }
 
 
+PARTS = ("detection", "timing", "grounding", "tracking", "dataset3", "new_word")
+
+
+def _tracking(grounder, out: Path, sizes: list[int]) -> dict[str, float]:
+    """Shape and colour on the final keyframe of held-out curriculum demonstrations, with and without tracking."""
+    paths = write_episodes(out / "tracking_episodes", CURRICULUM, sizes, seed=910_000)
+    return asdict(tracking_accuracy(paths, grounder))
+
+
 def main() -> None:
     """Run every measurement and print the numbers (and write them as JSON with --out)."""
     ap = argparse.ArgumentParser()
@@ -115,14 +126,22 @@ def main() -> None:
     ap.add_argument("--robust-scenes", type=int, default=100, help="scenes per robustness condition")
     ap.add_argument("--ground-scenes", type=int, default=100, help="held-out scenes for colour/shape")
     ap.add_argument("--neural-dir", type=Path, default=None)
+    ap.add_argument("--parts", default=",".join(PARTS), help=f"comma-separated, of: {', '.join(PARTS)}")
+    ap.add_argument("--tracking-sizes", default="3,5", help="sizes of the held-out tracking episodes")
     ap.add_argument("--out", type=Path, default=Path("benchmarks/out/perception"))
     args = ap.parse_args()
+    parts = set(args.parts.split(","))
+    if parts - set(PARTS):
+        ap.error(f"--parts: unknown {', '.join(sorted(parts - set(PARTS)))} (known: {', '.join(PARTS)})")
     torch.set_num_threads(1)
     args.out.mkdir(parents=True, exist_ok=True)
     results: dict = {}
 
-    print("== detection (geometry on the depth point cloud), held-out renders of 3-30 blocks ==")
+    if "detection" in parts:
+        print("== detection (geometry on the depth point cloud), held-out renders of 3-30 blocks ==")
     for name, n in (("clean", args.scenes), ("noise", args.robust_scenes), ("light", args.robust_scenes)):
+        if "detection" not in parts:
+            break
         t = time.perf_counter()
         s = measure_detection(range(100_000, 100_000 + n), CONDITIONS[name])
         results[f"detection_{name}"] = asdict(s)
@@ -138,24 +157,34 @@ def main() -> None:
         )
 
     grounder = ensure_grounder(args.neural_dir or default_dir())
-    print("== time per keyframe (18-22 blocks, one thread) ==")
-    timing = _timing(grounder)
-    results["timing"] = timing
-    print(
-        f"  detection {timing['detect_ms']:.1f} ms, detection + grounding {timing['detect_and_ground_ms']:.1f} ms"
-    )
+    if "timing" in parts:
+        print("== time per keyframe (18-22 blocks, one thread) ==")
+        timing = _timing(grounder)
+        results["timing"] = timing
+        print(
+            f"  detection {timing['detect_ms']:.1f} ms, detection + grounding {timing['detect_and_ground_ms']:.1f} ms"
+        )
 
-    diff = _covered_lego_difference()
-    results["covered_lego_vs_cube_differing_pixels"] = diff
-    print(f"== a lego brick and a cube, each under a cube: {diff} RGB-D pixels differ ==")
-    print("== colour and shape accuracy (grounding CNN on crops of detected blocks with >= 1 own pixel) ==")
+    if "grounding" in parts:
+        diff = _covered_lego_difference()
+        results["covered_lego_vs_cube_differing_pixels"] = diff
+        print(f"== a lego brick and a cube, each under a cube: {diff} RGB-D pixels differ ==")
+        print("== colour and shape accuracy (grounding CNN on crops of detected blocks) ==")
     for name in ("clean", "noise", "light"):
+        if "grounding" not in parts:
+            break
         data = render_crops(range(200_000, 200_000 + args.ground_scenes), condition=CONDITIONS[name])
         table = accuracy_table(grounder, data)
         results[f"grounding_{name}"] = table
-        sh = table["shape"]
+        sh, co = table["shape"], table["color"]
         print(
-            f"  {name:5s} {table['n']} crops: colour {table['color']['accuracy']:.4f}, shape {sh['accuracy']:.4f}; "
+            f"  {name:5s} {table['n']} crops read (detections showing >= 1 own pixel), {co['unread']} matched "
+            f"detections reading nothing ({co['unread_visible']} of them blocks with >= 1 visible pixel): colour "
+            f"over the crops read {co['accuracy']:.4f}, over the blocks with >= 1 visible pixel (unread = wrong) "
+            f"{co['accuracy_visible']:.4f}, over every matched block {co['accuracy_all']:.4f}"
+        )
+        print(
+            f"        shape {sh['accuracy']:.4f}; "
             f"shape over the {sh['determinable']} blocks whose shape shows (not a covered cube / lego) "
             f"{sh['accuracy_determinable']:.4f}, over the {sh['uncovered']} uncovered {sh['accuracy_uncovered']:.4f}"
         )
@@ -168,22 +197,38 @@ def main() -> None:
             _print_confusion(table["color"])
             _print_confusion(table["shape"])
 
-    print("== Dataset III (sizes 6-10), the paper's programs with filter grounded on the rendered scene ==")
-    t = time.perf_counter()
-    d3 = _dataset_iii_through_perception(grounder)
-    results["dataset_iii_gold_programs"] = d3
-    print(
-        f"  IoU simple {d3['iou_simple']:.3f} ({d3['tasks_simple']} tasks), complex {d3['iou_complex']:.3f} "
-        f"({d3['tasks_complex']} tasks)  [{time.perf_counter() - t:.0f} s]"
-    )
-    print("== a new colour word: chocolate from 3 demonstrations, everything else frozen ==")
-    _model, rep = new_word_experiment(grounder, args.out / "chocolate", test_scenes=60)
-    results["new_word"] = asdict(rep)
-    print(
-        f"  selection accuracy {rep.selection_accuracy:.4f} on {rep.test_crops} crops; colour accuracy of the "
-        f"known colours {rep.color_accuracy_before:.4f} -> {rep.color_accuracy_after:.4f} "
-        f"(forgetting {rep.forgetting_points:.2f} points); figure {rep.figure}"
-    )
+    if "tracking" in parts:
+        print("== tracking through a demonstration's keyframes: the final keyframe read alone vs tracked ==")
+        t = time.perf_counter()
+        tr = _tracking(grounder, args.out, [int(v) for v in args.tracking_sizes.split(",")])
+        results["tracking"] = tr
+        print(
+            f"  {tr['demos']} held-out demonstrations (15 curriculum concepts, distractors), {tr['matched']} of "
+            f"{tr['blocks']} final-keyframe blocks matched ({tr['covered']} covered): colour {tr['color_frame']:.4f} "
+            f"alone -> {tr['color_tracked']:.4f} tracked; shape {tr['shape_frame']:.4f} -> {tr['shape_tracked']:.4f}; "
+            f"shape of the covered blocks {tr['shape_frame_covered']:.4f} -> {tr['shape_tracked_covered']:.4f}  "
+            f"[{time.perf_counter() - t:.0f} s]"
+        )
+    if "dataset3" in parts:
+        print(
+            "== Dataset III (sizes 6-10), the paper's programs with filter grounded on the rendered scene =="
+        )
+        t = time.perf_counter()
+        d3 = _dataset_iii_through_perception(grounder)
+        results["dataset_iii_gold_programs"] = d3
+        print(
+            f"  IoU simple {d3['iou_simple']:.3f} ({d3['tasks_simple']} tasks), complex {d3['iou_complex']:.3f} "
+            f"({d3['tasks_complex']} tasks)  [{time.perf_counter() - t:.0f} s]"
+        )
+    if "new_word" in parts:
+        print("== a new colour word: chocolate from 3 demonstrations, everything else frozen ==")
+        _model, rep = new_word_experiment(grounder, args.out / "chocolate", test_scenes=60)
+        results["new_word"] = asdict(rep)
+        print(
+            f"  selection accuracy {rep.selection_accuracy:.4f} on {rep.test_crops} crops; colour accuracy of the "
+            f"known colours {rep.color_accuracy_before:.4f} -> {rep.color_accuracy_after:.4f} "
+            f"(forgetting {rep.forgetting_points:.2f} points); figure {rep.figure}"
+        )
     (args.out / "results.json").write_text(json.dumps(results, indent=1))
     print(f"results: {args.out / 'results.json'}")
 

@@ -10,6 +10,7 @@ import typer
 from spg.cli.app import app
 from spg.cli.console import stdout_console
 from spg.cli.options import BACKEND_HELP, RAY_ADDRESS_HELP, WORKERS_HELP, UsageError, parallel_config
+from spg.perception.defaults import GROUNDING_SCENES
 
 
 @app.command("pretrain")
@@ -29,7 +30,7 @@ def pretrain_command(
         True, "--grounding/--no-grounding", help="Also train the visual grounding network on renders."
     ),
     grounding_scenes: int = typer.Option(
-        450,
+        GROUNDING_SCENES,
         "--grounding-scenes",
         help="Rendered scenes the grounding network trains on (~19 crops each; 35% hold only loose blocks).",
     ),

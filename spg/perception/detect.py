@@ -21,6 +21,7 @@ import numpy as np
 from scipy import ndimage
 
 from spg.core.types import Box, Quat, Vec3
+from spg.perception.ownership import reassign_pixels
 from spg.perception.pointcloud import PointCloud, point_cloud
 from spg.perception.residual import residual_blocks
 from spg.perception.support import missing_supports, pixels_inside, seen_through_many
@@ -46,7 +47,9 @@ class DetectorConfig:
     `weak_votes` votes that lie in empty space (0: keep every detection). own_margin > 0: a
     detection's pixels are its voters and the foreground points inside its block grown by this
     much (edges); 0: its voters only (the grounding network trained on either reads Dataset III
-    better with voters only: measured).
+    better with voters only: measured). reown_slack >= 0: every pixel then goes to the detection
+    on whose block surface its point lies (spg.perception.ownership), unless its own is within
+    this much (edges) as near; a detection left with no pixel shows nothing (votes 0); < 0: off.
     """
 
     top_nz: float = 0.9
@@ -66,6 +69,7 @@ class DetectorConfig:
     own_margin: float = 0.0
     support_tolerance: float = 0.15
     support_seen_through: int = 2
+    reown_slack: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -176,6 +180,9 @@ def detect_blocks(
             cfg.support_seen_through,
         )
         kept += extra + _supports(extra, pc, depth, camera, edge, cfg, kept)
+    if cfg.reown_slack >= 0:
+        owned = reassign_pixels(kept, pc, edge, cfg.reown_slack * edge)
+        kept = [(pos, yaw, pix) for (pos, yaw, _old), pix in zip(kept, owned)]
     return _finish(kept, pc, camera, edge, cfg.own_margin * edge)
 
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
 import numpy as np
@@ -22,7 +22,8 @@ from spg.world.tabletop import TabletopEnv
 class CropSet:
     """Crops (N, 5, 16, 16) with the true colour and shape word of each, its visible pixels, and
     whether a block lies on top of it (`covered`: a lego brick's studs are then hidden, and it
-    looks like a cube).
+    looks like a cube). `unread`: the visible pixels (in the simulator's instance mask) of each
+    block matched to a detection that shows no pixel of its own (votes 0: no crop, nothing read).
     """
 
     crops: np.ndarray
@@ -30,6 +31,7 @@ class CropSet:
     shapes: tuple[str, ...]
     visible: np.ndarray
     covered: np.ndarray
+    unread: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
 
 
 def render_crops(
@@ -49,6 +51,7 @@ def render_crops(
     shapes: list[str] = []
     visible: list[int] = []
     covered: list[bool] = []
+    unread: list[int] = []
     with TabletopEnv(config) as env:
         for seed in seeds:
             rng = np.random.default_rng([seed, 23])
@@ -61,6 +64,11 @@ def render_crops(
                 (m, truth.by_id(m.object_id))
                 for m in score.matches
                 if m.detection is not None and dets[m.detection].votes > 0
+            ]
+            unread += [
+                m.visible_pixels
+                for m in score.matches
+                if m.detection is not None and dets[m.detection].votes == 0
             ]
             if pairs:
                 crops.append(
@@ -79,7 +87,14 @@ def render_crops(
             if on_scene is not None:
                 on_scene(seed)
     stacked = np.concatenate(crops) if crops else np.zeros((0, CHANNELS, CROP_PX, CROP_PX), np.float32)
-    return CropSet(stacked, tuple(colors), tuple(shapes), np.asarray(visible), np.asarray(covered, bool))
+    return CropSet(
+        stacked,
+        tuple(colors),
+        tuple(shapes),
+        np.asarray(visible),
+        np.asarray(covered, bool),
+        np.asarray(unread, np.int64),
+    )
 
 
 def _covered(p: tuple[float, float, float], scene: Scene, edge: float) -> bool:
@@ -99,4 +114,5 @@ def concat_crops(*sets: CropSet) -> CropSet:
         tuple(c for s in sets for c in s.shapes),
         np.concatenate([s.visible for s in sets]),
         np.concatenate([s.covered for s in sets]).astype(bool),
+        np.concatenate([s.unread for s in sets]).astype(np.int64),
     )

@@ -13,13 +13,14 @@ import torch.nn.functional as F
 
 from spg.core.errors import SpgError
 from spg.core.files import atomic_target
+from spg.perception.defaults import GROUNDING_SCENES
 from spg.perception.grounding import Grounder, GrounderConfig
 from spg.perception.grounding_data import CropSet, concat_crops, render_crops
 from spg.perception.scenes import LOOSE_RECIPE, SceneRecipe
 from spg.world.config import COLORS, SHAPES, WorldConfig
 
 CHECKPOINT_FORMAT = "spg-grounding-checkpoint"
-CHECKPOINT_VERSION = 2
+CHECKPOINT_VERSION = 3
 CHECKPOINT_FILE = "grounding.pt"
 
 
@@ -37,7 +38,7 @@ class GroundingTrainConfig:
     (augmentation).
     """
 
-    scenes: int = 200
+    scenes: int = GROUNDING_SCENES
     loose_fraction: float = 0.35
     seed: int = 0
     epochs: int = 40
@@ -65,11 +66,28 @@ def _targets(words: tuple[str, ...], vocab: tuple[str, ...]) -> torch.Tensor:
     return torch.tensor([index[w] for w in words], dtype=torch.long)
 
 
+def shape_targets(data: CropSet, shapes: tuple[str, ...]) -> torch.Tensor:
+    """(N, shapes) target probabilities: one-hot, but "cube or lego" (half each) for covered ones."""
+    out = F.one_hot(_targets(data.shapes, shapes), len(shapes)).float()
+    if "cube" in shapes and "lego" in shapes:
+        alike = torch.tensor(
+            [c and s in ("cube", "lego") for c, s in zip(data.covered, data.shapes)], dtype=torch.bool
+        )
+        pair = torch.zeros(len(shapes))
+        pair[shapes.index("cube")] = pair[shapes.index("lego")] = 0.5
+        out[alike] = pair
+    return out
+
+
 def fit_grounder(data: CropSet, config: GroundingTrainConfig) -> tuple[Grounder, GroundingReport]:
     """Train a Grounder on labelled crops.
 
     Loss: cross-entropy over the words of each space (ranks the right word first) plus binary
     cross-entropy per word (calibrates each word's own probability, which `filter` uses).
+    A covered cube or lego brick (a block on top hides the studs: the two render alike, pixel
+    for pixel) has the shape target "cube or lego", half each (`shape_targets`): the network
+    learns that it cannot tell, instead of guessing from cues that mislead it on other blocks,
+    and tracking through keyframes (spg.perception.demos) weighs such a keyframe as no evidence.
     """
     torch.set_num_threads(config.threads)
     torch.manual_seed(config.seed)
@@ -77,7 +95,7 @@ def fit_grounder(data: CropSet, config: GroundingTrainConfig) -> tuple[Grounder,
     model = Grounder(GrounderConfig(config.colors, config.shapes))
     x = torch.from_numpy(data.crops)
     yc = _targets(data.colors, config.colors)
-    ys = _targets(data.shapes, config.shapes)
+    ys = shape_targets(data, config.shapes)
     opt = torch.optim.Adam(model.parameters(), lr=config.lr)
     gen = torch.Generator().manual_seed(config.seed)
     n = len(x)
@@ -94,7 +112,7 @@ def fit_grounder(data: CropSet, config: GroundingTrainConfig) -> tuple[Grounder,
                 F.cross_entropy(cl, yc[idx])
                 + F.cross_entropy(sl, ys[idx])
                 + F.binary_cross_entropy_with_logits(cl, F.one_hot(yc[idx], len(config.colors)).float())
-                + F.binary_cross_entropy_with_logits(sl, F.one_hot(ys[idx], len(config.shapes)).float())
+                + F.binary_cross_entropy_with_logits(sl, ys[idx])
             )
             opt.zero_grad()
             loss.backward()
@@ -106,7 +124,7 @@ def fit_grounder(data: CropSet, config: GroundingTrainConfig) -> tuple[Grounder,
         n,
         time.perf_counter() - t0,
         float((cl.argmax(1) == yc).float().mean()),
-        float((sl.argmax(1) == ys).float().mean()),
+        float((sl.argmax(1) == _targets(data.shapes, config.shapes)).float().mean()),
     )
     return model, report
 
@@ -178,7 +196,7 @@ def load_grounder(path: Path) -> Grounder:
 
 
 def ensure_grounder(directory: Path, log: Callable[[str], None] = print) -> Grounder:
-    """The grounding network of `directory`; trained (about a minute) and saved there when missing."""
+    """The grounding network of `directory`; when missing, trained on GROUNDING_SCENES renders (2-3 min) and saved."""
     path = directory / CHECKPOINT_FILE
     if path.is_file():
         return load_grounder(path)
@@ -197,6 +215,11 @@ def accuracy_table(model: Grounder, data: CropSet) -> dict[str, Any]:
     A lego brick with a block on it hides its studs inside that block: its image is the image of
     a covered cube, pixel for pixel (benchmarks/bench_perception.py checks this), so one
     keyframe cannot tell the two apart.
+
+    `accuracy` is over the crops read (detections with a pixel of their own); a block matched to
+    a detection that shows none reads nothing and counts as wrong in `accuracy_visible` (over
+    the blocks with >= 1 pixel in the simulator's instance mask) and `accuracy_all` (over every
+    matched block); `unread` / `unread_visible` count those.
     """
     with torch.no_grad():
         cl, sl = model(torch.from_numpy(data.crops))
@@ -214,8 +237,15 @@ def accuracy_table(model: Grounder, data: CropSet) -> dict[str, Any]:
         correct = sum(vocab[int(p)] == t for t, p in zip(words, pred))
         top = [i for i in range(len(words)) if not data.covered[i]]
         seen = [i for i in range(len(words)) if not (data.covered[i] and data.shapes[i] in ("cube", "lego"))]
+        vis_read = int((data.visible >= 1).sum())
+        vis_correct = sum(vocab[int(pred[i])] == words[i] for i in range(len(words)) if data.visible[i] >= 1)
+        unread_vis = int((data.unread >= 1).sum())
         out[key] = {
             "accuracy": correct / max(len(words), 1),
+            "accuracy_visible": vis_correct / max(vis_read + unread_vis, 1),
+            "accuracy_all": correct / max(len(words) + len(data.unread), 1),
+            "unread": len(data.unread),
+            "unread_visible": unread_vis,
             "accuracy_uncovered": sum(vocab[int(pred[i])] == words[i] for i in top) / max(len(top), 1),
             "uncovered": len(top),
             "accuracy_determinable": sum(vocab[int(pred[i])] == words[i] for i in seen) / max(len(seen), 1),

@@ -1,0 +1,115 @@
+"""Which detected block each pixel shows: the one on whose surface its 3-D point lies.
+
+The voting detector (spg.perception.detect) gives every detection the pixels that voted for it.
+Near a block's edges a pixel's normal can point the wrong way, and its vote lands in the
+neighbouring cell: a block hidden under or behind its neighbours then "owns" a few of their
+pixels, and the grounding network reads the neighbour's colour for it. A pixel's point lies on
+a face of the block it shows that no other block covers (up to a die's pips and a lego brick's
+studs), so each pixel goes to the detection whose open faces are nearest its point; a detection left with no pixel
+shows nothing (it is known only from geometry, e.g. under a block standing on it).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Sequence
+
+import numpy as np
+
+from spg.core.types import Vec3
+from spg.perception.pointcloud import PointCloud
+
+Block = tuple[Vec3, float, np.ndarray]
+
+
+FACES = ((0, 1.0), (0, -1.0), (1, 1.0), (1, -1.0), (2, 1.0), (2, -1.0))
+"""A block's faces as (local axis, side): +x, -x, +y, -y, +z (top), -z (bottom)."""
+
+
+def surface_distance(
+    points: np.ndarray,
+    center: Vec3,
+    yaw: float,
+    edge: float,
+    faces: Sequence[bool] = (True,) * 6,
+    normals: np.ndarray | None = None,
+    facing: float = 0.7,
+) -> np.ndarray:
+    """(N,) distance (m) of points (N, 3, world, m) from the open faces of a block (centre m, yaw rad).
+
+    `faces`: which of FACES can be seen (a face another block rests against cannot); inf when none.
+    `normals` (N, 3, unit, world; a zero row: unknown): a point counts only for the faces whose
+    outward normal is within acos(`facing`) of its own (a top-face point is on no side face).
+    """
+    c, s = math.cos(yaw), math.sin(yaw)
+    rel = points - np.asarray(center, float)
+    local = np.stack([rel[:, 0] * c + rel[:, 1] * s, -rel[:, 0] * s + rel[:, 1] * c, rel[:, 2]], axis=1)
+    axes = np.array([[c, s, 0.0], [-s, c, 0.0]])  # the block's local x and y in the world
+    half = edge / 2.0
+    out = np.full(len(points), np.inf)
+    for (axis, side), open_face in zip(FACES, faces):
+        if not open_face:
+            continue
+        off = np.maximum(np.abs(local) - half, 0.0)
+        off[:, axis] = local[:, axis] - side * half
+        d = np.linalg.norm(off, axis=1)
+        if normals is not None:
+            outward = side * (axes[axis] if axis < 2 else np.array([0.0, 0.0, 1.0]))
+            dot = normals @ outward
+            d[(np.abs(normals).sum(axis=1) > 0) & (dot < facing)] = np.inf
+        out = np.minimum(out, d)
+    return out
+
+
+def open_faces(blocks: Sequence[Block], edge: float, tolerance: float = 0.3) -> list[tuple[bool, ...]]:
+    """Per block, which of FACES no other block rests against (its neighbour's centre within
+    `tolerance` edges of the cell beyond that face)."""
+    centres = np.asarray([b[0] for b in blocks], float).reshape(-1, 3)
+    out = []
+    for i, (center, yaw, _pix) in enumerate(blocks):
+        c, s = math.cos(yaw), math.sin(yaw)
+        axes = np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])
+        others = np.delete(centres, i, axis=0)
+        flags = []
+        for axis, side in FACES:
+            beyond = np.asarray(center, float) + side * edge * axes[axis]
+            flags.append(not bool((np.linalg.norm(others - beyond, axis=1) < tolerance * edge).any()))
+        out.append(tuple(flags))
+    return out
+
+
+def reassign_pixels(blocks: Sequence[Block], pc: PointCloud, edge: float, slack: float) -> list[np.ndarray]:
+    """Each block's pixels after giving every owned pixel to the block whose open surface is nearest.
+
+    A face another block rests against is not open (`open_faces`): a block with one on top shows
+    no top face, so a top-face pixel at the edge it shares with its neighbour is the neighbour's.
+    A pixel with a trustworthy normal counts only for faces facing its way. A pixel near no
+    open face of any block (inf everywhere) stays with its owner.
+
+    `blocks`: (centre m, yaw rad, flat pixel indices) per detection; `pc`: the keyframe's point
+    cloud (a pixel not in it keeps its owner). A pixel moves only when
+    another block's surface is nearer than its owner's by more than `slack` (m), so a pixel
+    near the edge two blocks share stays where it voted.
+    """
+    if not blocks:
+        return []
+    lookup = np.full(pc.shape[0] * pc.shape[1], -1, np.int64)
+    lookup[pc.pixels] = np.arange(len(pc.pixels))
+    owned = [lookup[np.asarray(b[2], np.int64)] for b in blocks]
+    every = np.concatenate(owned) if owned else np.zeros(0, np.int64)
+    owner = np.concatenate([np.full(len(o), i) for i, o in enumerate(owned)]) if owned else every
+    stray = [np.asarray(b[2], np.int64)[o < 0] for b, o in zip(blocks, owned)]
+    keep = every >= 0
+    every, owner = every[keep], owner[keep]
+    pts = pc.points[every]
+    normals = np.where(pc.valid[every, None], pc.normals[every], 0.0)
+    faces = open_faces(blocks, edge)
+    dist = np.stack(
+        [surface_distance(pts, b[0], b[1], edge, f, normals) for b, f in zip(blocks, faces)], axis=1
+    )
+    own_d = dist[np.arange(len(every)), owner]
+    best = dist.argmin(axis=1)
+    moved = dist[np.arange(len(every)), best] < own_d - slack
+    final = np.where(moved, best, owner)
+    flat = pc.pixels[every]
+    return [np.union1d(flat[final == i], stray[i]) for i in range(len(blocks))]
