@@ -21,7 +21,7 @@ import numpy as np
 from scipy import ndimage
 
 from spg.core.types import Box, Quat, Vec3
-from spg.perception.ownership import reassign_pixels
+from spg.perception.ownership import claim_unowned, reassign_pixels
 from spg.perception.pointcloud import PointCloud, point_cloud
 from spg.perception.residual import residual_blocks
 from spg.perception.support import missing_supports, pixels_inside, seen_through_many
@@ -50,6 +50,8 @@ class DetectorConfig:
     better with voters only: measured). reown_slack >= 0: every pixel then goes to the detection
     on whose block surface its point lies (spg.perception.ownership), unless its own is within
     this much (edges) as near; a detection left with no pixel shows nothing (votes 0); < 0: off.
+    claim_reach >= 0 (with reown on): the foreground pixels no detection owns then go to the one
+    whose open face is nearest, within this many edges (its outline, a die's pips); < 0: off.
     """
 
     top_nz: float = 0.9
@@ -70,6 +72,7 @@ class DetectorConfig:
     support_tolerance: float = 0.15
     support_seen_through: int = 2
     reown_slack: float = 0.0
+    claim_reach: float = 0.1
 
 
 @dataclass(frozen=True)
@@ -182,6 +185,8 @@ def detect_blocks(
         kept += extra + _supports(extra, pc, depth, camera, edge, cfg, kept)
     if cfg.reown_slack >= 0:
         owned = reassign_pixels(kept, pc, edge, cfg.reown_slack * edge)
+        if cfg.claim_reach >= 0:
+            owned = claim_unowned(kept, owned, pc, edge, cfg.claim_reach * edge)
         kept = [(pos, yaw, pix) for (pos, yaw, _old), pix in zip(kept, owned)]
     return _finish(kept, pc, camera, edge, cfg.own_margin * edge)
 

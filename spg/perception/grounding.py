@@ -35,15 +35,16 @@ class GrounderConfig:
 
 OWN_STATS = 10
 STUD_BAND = (0.58, 0.8)  # heights above the centre (edges) of a lego stud's top: 0.5 + 0.16
-PIP_DARKNESS = 0.5  # a die's black pip: an own pixel darker than this fraction of the block's median
+PIP_DARKNESS = 0.35  # a die's black pip: an own pixel darker than this fraction of the block's median
 
 
 def _pip_pixels(crops: torch.Tensor, own: torch.Tensor) -> torch.Tensor:
     """(N,) own pixels of each crop darker than PIP_DARKNESS x the median own brightness.
 
-    A die's pips are black on its faces, so a die shows some at any size (in 93 % of the crops
-    of our renders, against 8 % of cubes and 4 % of lego bricks: measured); shadows darken a
-    whole face, not single pixels of it.
+    A die's pips are black on its faces, so a die shows some at any size (in 96 % of the crops
+    of held-out renders, against 0 % of cubes and 1 % of lego bricks: measured; at 0.5 the
+    darker outline pixels of a cube count too, in 24 %); shadows darken a whole face, not
+    single pixels of it.
     """
     lum = crops[:, :3].mean(dim=1).flatten(1)
     mine = own.flatten(1) > 0.5

@@ -113,3 +113,38 @@ def reassign_pixels(blocks: Sequence[Block], pc: PointCloud, edge: float, slack:
     final = np.where(moved, best, owner)
     flat = pc.pixels[every]
     return [np.union1d(flat[final == i], stray[i]) for i in range(len(blocks))]
+
+
+def claim_unowned(
+    blocks: Sequence[Block], owned: Sequence[np.ndarray], pc: PointCloud, edge: float, reach: float
+) -> list[np.ndarray]:
+    """Each block's pixels plus the foreground pixels no block owns whose point lies on its open faces.
+
+    The voters are only the pixels with a trustworthy normal; a block's other pixels (its
+    outline, a die's pips where the normal is mixed) are seen too. A pixel no block owns goes to
+    the block whose open face (facing its way, if its normal is trustworthy) is nearest, when
+    that face is within `reach` (m); `owned`: the blocks' pixels so far (reassign_pixels).
+    """
+    if not blocks:
+        return []
+    taken = np.zeros(pc.shape[0] * pc.shape[1], bool)
+    for pix in owned:
+        taken[np.asarray(pix, np.int64)] = True
+    free = np.flatnonzero(~taken[pc.pixels])
+    if not len(free):
+        return [np.asarray(p) for p in owned]
+    pts = pc.points[free]
+    normals = np.where(pc.valid[free, None], pc.normals[free], 0.0)
+    faces = open_faces(blocks, edge)
+    best = np.full(len(free), np.inf)
+    who = np.full(len(free), -1)
+    for i, (b, f) in enumerate(zip(blocks, faces)):
+        near = np.flatnonzero(np.abs(pts - np.asarray(b[0], float)).max(axis=1) < edge / 2.0 + reach)
+        if not len(near):
+            continue
+        d = surface_distance(pts[near], b[0], b[1], edge, f, normals[near])
+        better = d < best[near]
+        best[near[better]] = d[better]
+        who[near[better]] = i
+    ok = best <= reach
+    return [np.union1d(owned[i], pc.pixels[free[ok & (who == i)]]) for i in range(len(blocks))]

@@ -26,6 +26,7 @@ from spg.perception.grounding_train import (
 from spg.perception.measure import CONDITIONS, measure_detection
 from spg.perception.new_word import NewWordConfig
 from spg.perception.new_word_eval import new_word_experiment
+from spg.perception.tracking_eval import tracking_accuracy, write_episodes
 
 
 @dataclass(frozen=True)
@@ -37,6 +38,8 @@ class PerceptionSectionConfig:
     small_model: GroundingTrainConfig = GroundingTrainConfig(scenes=30, epochs=30, batch=32)
     new_word_test_scenes: int = 8
     new_word: NewWordConfig = NewWordConfig(iterations=80)
+    tracking_concepts: tuple[str, ...] = ("tower", "column", "staircase", "pyramid")
+    tracking_sizes: tuple[int, ...] = (3,)
     neural_dir: Path | None = None
 
 
@@ -75,6 +78,11 @@ def perception_section(
     acc = accuracy_table(grounder, data)
     out = run_dir / "perception"
     out.mkdir(parents=True, exist_ok=True)
+    log("perception: colour and shape through demonstrations' keyframes (tracking)")
+    episodes = write_episodes(
+        out / "tracking_episodes", config.tracking_concepts, config.tracking_sizes, 920_000
+    )
+    track = tracking_accuracy(episodes, grounder)
     log("perception: learning the colour word 'chocolate' from 3 demonstrations")
     _m, word = new_word_experiment(
         grounder, out, test_scenes=config.new_word_test_scenes, config=config.new_word
@@ -87,11 +95,21 @@ def perception_section(
             f"({det.blocks - det.visible_blocks} blocks show no pixel; those found were inferred under a block "
             f"standing on them); median 3-D error {det.median_error_mm:.2f} mm, "
             f"{det.ms_per_frame:.0f} ms per keyframe.",
-            f"Grounding network: {which}. On {acc['n']} crops of detected blocks: colour accuracy "
-            f"{acc['color']['accuracy']:.3f}, shape accuracy {acc['shape']['accuracy']:.3f}; shape accuracy "
+            f"Grounding network: {which}. On {acc['n']} crops of detected blocks showing a pixel of their own: "
+            f"colour accuracy {acc['color']['accuracy']:.3f} ({acc['color']['accuracy_visible']:.3f} over the blocks "
+            f"with a visible pixel, counting the {acc['color']['unread_visible']} a detection read nothing of as "
+            f"wrong; {acc['color']['accuracy_all']:.3f} over every matched block, the {acc['color']['unread']} known "
+            "only from geometry included), shape accuracy {acc['shape']['accuracy']:.3f}; shape accuracy "
             f"{acc['shape']['accuracy_determinable']:.3f} over the {acc['shape']['determinable']} blocks whose "
             "shape shows (a lego brick under another block renders exactly like a cube: its studs are hidden "
             "inside the block above).",
+            f"Tracking through a demonstration's keyframes ({track.demos} held-out demonstrations of "
+            f"{', '.join(config.tracking_concepts)} among distractors; {track.matched} blocks on their final "
+            f"keyframes, {track.covered} of them covered): shape read on the final keyframe alone "
+            f"{track.shape_frame:.3f}, tracked {track.shape_tracked:.3f} (covered blocks "
+            f"{track.shape_frame_covered:.3f} -> {track.shape_tracked_covered:.3f}: a brick seen before a "
+            "block was put on it stays a brick); "
+            f"colour {track.color_frame:.3f} -> {track.color_tracked:.3f}.",
             f"New colour '{word.word}' from {word.demos} images-only tower demonstrations, everything else "
             f"frozen: selection accuracy {word.selection_accuracy:.3f} on {word.test_crops} crops; colour accuracy "
             f"of the known colours {word.color_accuracy_before:.3f} -> {word.color_accuracy_after:.3f} "
@@ -116,5 +134,10 @@ def perception_section(
                 Path(word.figure),
             ),
         ),
-        data={"detection": asdict(det), "grounding": acc, "new_word": asdict(word)},
+        data={
+            "detection": asdict(det),
+            "grounding": acc,
+            "tracking": asdict(track),
+            "new_word": asdict(word),
+        },
     )
