@@ -52,6 +52,9 @@ class DetectorConfig:
     this much (edges) as near; a detection left with no pixel shows nothing (votes 0); < 0: off.
     claim_reach >= 0 (with reown on): the foreground pixels no detection owns then go to the one
     whose open face is nearest, within this many edges (its outline, a die's pips); < 0: off.
+    level_snap > 0: a centre height within this many edges of a level ((k + 0.5) edges: blocks
+    rest on the table or on blocks) is put on it; the top-face estimate of a lego brick whose
+    studs fill most of its top is otherwise up to 0.16 edge high (its studs then look too low).
     """
 
     top_nz: float = 0.9
@@ -73,6 +76,7 @@ class DetectorConfig:
     support_seen_through: int = 2
     reown_slack: float = 0.0
     claim_reach: float = 0.1
+    level_snap: float = 0.2
 
 
 @dataclass(frozen=True)
@@ -183,12 +187,20 @@ def detect_blocks(
             cfg.support_seen_through,
         )
         kept += extra + _supports(extra, pc, depth, camera, edge, cfg, kept)
+    if cfg.level_snap > 0:
+        kept = [((p[0], p[1], _snap(p[2], edge, cfg.level_snap)), yaw, pix) for p, yaw, pix in kept]
     if cfg.reown_slack >= 0:
         owned = reassign_pixels(kept, pc, edge, cfg.reown_slack * edge)
         if cfg.claim_reach >= 0:
             owned = claim_unowned(kept, owned, pc, edge, cfg.claim_reach * edge)
         kept = [(pos, yaw, pix) for (pos, yaw, _old), pix in zip(kept, owned)]
     return _finish(kept, pc, camera, edge, cfg.own_margin * edge)
+
+
+def _snap(z: float, edge: float, within: float) -> float:
+    """z (m) put on the nearest block level ((k + 0.5) * edge) when within `within` edges of it."""
+    level = (math.floor(z / edge) + 0.5) * edge
+    return level if abs(z - level) <= within * edge else z
 
 
 def _blocks_of_surface(

@@ -99,7 +99,7 @@ def perception_section(
             f"colour accuracy {acc['color']['accuracy']:.3f} ({acc['color']['accuracy_visible']:.3f} over the blocks "
             f"with a visible pixel, counting the {acc['color']['unread_visible']} a detection read nothing of as "
             f"wrong; {acc['color']['accuracy_all']:.3f} over every matched block, the {acc['color']['unread']} known "
-            "only from geometry included), shape accuracy {acc['shape']['accuracy']:.3f}; shape accuracy "
+            f"only from geometry included), shape accuracy {acc['shape']['accuracy']:.3f}; shape accuracy "
             f"{acc['shape']['accuracy_determinable']:.3f} over the {acc['shape']['determinable']} blocks whose "
             "shape shows (a lego brick under another block renders exactly like a cube: its studs are hidden "
             "inside the block above).",
