@@ -8,7 +8,9 @@ whose cell walls no vote comes near. Cells with enough votes are blocks, so a to
 red cubes splits into its cubes by height, a row into its blocks, and a partly hidden block is
 found from whatever of it is seen. A block's centre along each axis is the median of the votes
 of the faces facing that axis (exact for those faces), else its cell's centre; its height
-comes from the lower quartile of its top-face votes (a lego brick's stud tops stand higher).
+comes from the lower quartile of its top-face votes (a lego brick's stud tops stand higher),
+put on the nearest block level. Finally every pixel goes to the block on whose open face it
+lies (spg.perception.ownership): a block hidden under its neighbours shows no pixel of theirs.
 """
 
 from __future__ import annotations

@@ -46,13 +46,15 @@ def surface_distance(
     local = np.stack([rel[:, 0] * c + rel[:, 1] * s, -rel[:, 0] * s + rel[:, 1] * c, rel[:, 2]], axis=1)
     axes = np.array([[c, s, 0.0], [-s, c, 0.0]])  # the block's local x and y in the world
     half = edge / 2.0
+    beyond = np.maximum(np.abs(local) - half, 0.0)  # how far outside the block along each axis
+    total = (beyond**2).sum(axis=1)
     out = np.full(len(points), np.inf)
     for (axis, side), open_face in zip(FACES, faces):
         if not open_face:
             continue
-        off = np.maximum(np.abs(local) - half, 0.0)
-        off[:, axis] = local[:, axis] - side * half
-        d = np.linalg.norm(off, axis=1)
+        # on this face's plane, within its square: distance to the plane and to the square's edges
+        sq = total - beyond[:, axis] ** 2 + (local[:, axis] - side * half) ** 2
+        d = np.sqrt(np.maximum(sq, 0.0))
         if normals is not None:
             outward = side * (axes[axis] if axis < 2 else np.array([0.0, 0.0, 1.0]))
             dot = normals @ outward
@@ -104,9 +106,12 @@ def reassign_pixels(blocks: Sequence[Block], pc: PointCloud, edge: float, slack:
     pts = pc.points[every]
     normals = np.where(pc.valid[every, None], pc.normals[every], 0.0)
     faces = open_faces(blocks, edge)
-    dist = np.stack(
-        [surface_distance(pts, b[0], b[1], edge, f, normals) for b, f in zip(blocks, faces)], axis=1
-    )
+    # only points near a block (or its own) can be nearest its faces: others stay at inf
+    dist = np.full((len(every), len(blocks)), np.inf)
+    for i, (b, f) in enumerate(zip(blocks, faces)):
+        near = np.flatnonzero((np.abs(pts - np.asarray(b[0], float)).max(axis=1) < edge) | (owner == i))
+        if len(near):
+            dist[near, i] = surface_distance(pts[near], b[0], b[1], edge, f, normals[near])
     own_d = dist[np.arange(len(every)), owner]
     best = dist.argmin(axis=1)
     moved = dist[np.arange(len(every)), best] < own_d - slack

@@ -46,7 +46,9 @@ def perceive_blocks(
 ) -> PerceivedScene:
     """Render the scene of `blocks` in `world` (its camera), detect and ground it, link detections to blocks.
 
-    A block seen by several detections takes the attributes of the one nearest to it.
+    A block seen by several detections takes the attributes of the one nearest to it. A detection
+    that shows no pixel of its own (a block inferred under another) reads no colour or shape: it
+    is listed among the objects but sees no block (a block it alone finds is unseen).
     """
     with TabletopEnv(world) as env:
         env.reset(seed=0, blocks=blocks)
@@ -65,7 +67,7 @@ def perceive_blocks(
         dist = math.dist(where[near], d.position) if near is not None else math.inf
         oid = near if near is not None and dist < world.edge / 2 else None
         objects.append(PerceivedObject(oid, d.position, d.box.as_tuple(), a, 1.0))
-        if oid is not None and (oid not in nearest or dist < nearest[oid][0]):
+        if oid is not None and d.votes > 0 and (oid not in nearest or dist < nearest[oid][0]):
             nearest[oid] = (dist, a)
     seen = tuple(
         dataclasses.replace(b, color=nearest[b.id][1].color, shape=nearest[b.id][1].shape)

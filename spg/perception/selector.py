@@ -7,7 +7,8 @@ edge). The selected set holds the blocks whose mask reaches `sure` in scene orde
 symbolic filter orders them), then the unsure ones (mask between `min_mask` and `sure`) in
 decreasing order of their mask: the masked gumbel-softmax selection at temperature zero, so a
 block the network is unsure of (a lego brick read as 40 % cube) is used only when the sure ones
-run out; blocks below `min_mask` are masked out.
+run out; blocks below `min_mask` are masked out, and so is a detection that shows no pixel of
+its own (a block inferred under another: its probabilities are flat, it reads nothing).
 """
 
 from __future__ import annotations
@@ -100,7 +101,8 @@ class GroundedSelector:
             )
             for i in range(len(frame.detections))
         ]
-        mask = filter_mask(attrs, color, shape)
+        # a detection that shows no pixel of its own reads nothing: never selected, whatever the words
+        mask = [m if d.votes > 0 else 0.0 for d, m in zip(frame.detections, filter_mask(attrs, color, shape))]
         where = {o.id: self.env.position(o.id) for o in objects}
         perceived = []
         best: dict[int, float] = {}

@@ -4,11 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from spg.core.types import BlockSpec
+from spg.lang.builder import ObjectInfo
 from spg.perception.detect import DetectorConfig, detect_blocks
 from spg.perception.evaluate import match_detections
 from spg.perception.ownership import reassign_pixels, surface_distance
 from spg.perception.pointcloud import PointCloud
 from spg.perception.scenes import random_scene, visible_pixels
+from spg.perception.selector import GroundedSelector
 from spg.world.config import WorldConfig
 from spg.world.tabletop import TabletopEnv
 
@@ -63,3 +66,20 @@ def test_blocks_that_show_no_pixel_get_no_pixel():
     # one edge pixel with no trustworthy normal lies within 0.1 mm as near the hidden block's
     # open side as its own block's top: geometry cannot tell that one
     assert wrong[True] <= 1
+
+
+def test_a_block_that_shows_no_pixel_is_never_selected(tiny_grounder):
+    """filter('any', 'any') over a tower behind a lower one: the blocks under its top are inferred, not seen."""
+    model, _ = tiny_grounder
+    front = [BlockSpec(i, "red", "cube", (0.0, -0.05, E * (i + 0.5))) for i in range(3)]
+    back = [BlockSpec(3 + i, "blue", "cube", (0.0, -0.05 + E, E * (i + 0.5))) for i in range(4)]
+    with TabletopEnv(CONFIG) as env:
+        truth = env.reset(0, front + back)
+        mask = env.render()[2]
+        selector = GroundedSelector(env, model)
+        chosen = selector([ObjectInfo(o.id, o.color, o.shape) for o in truth.objects], "any", "any")
+    hidden = {i for i, n in visible_pixels(mask, truth.ids).items() if n == 0}
+    assert hidden and not hidden & set(chosen)
+    (call,) = selector.calls
+    assert {o.object_id for o in call.objects} >= hidden  # they are detected, just not read
+    assert set(chosen) == set(truth.ids) - hidden
