@@ -23,7 +23,7 @@ import numpy as np
 from scipy import ndimage
 
 from spg.core.types import Box, Quat, Vec3
-from spg.perception.ownership import claim_unowned, reassign_pixels
+from spg.perception.ownership import assign_pixels
 from spg.perception.pointcloud import PointCloud, point_cloud
 from spg.perception.residual import residual_blocks
 from spg.perception.support import missing_supports, pixels_inside, seen_through_many
@@ -192,9 +192,8 @@ def detect_blocks(
     if cfg.level_snap > 0:
         kept = [((p[0], p[1], _snap(p[2], edge, cfg.level_snap)), yaw, pix) for p, yaw, pix in kept]
     if cfg.reown_slack >= 0:
-        owned = reassign_pixels(kept, pc, edge, cfg.reown_slack * edge)
-        if cfg.claim_reach >= 0:
-            owned = claim_unowned(kept, owned, pc, edge, cfg.claim_reach * edge)
+        reach = cfg.claim_reach * edge if cfg.claim_reach >= 0 else -1.0
+        owned = assign_pixels(kept, pc, edge, cfg.reown_slack * edge, reach)
         kept = [(pos, yaw, pix) for (pos, yaw, _old), pix in zip(kept, owned)]
     return _finish(kept, pc, camera, edge, cfg.own_margin * edge)
 

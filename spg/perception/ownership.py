@@ -66,90 +66,74 @@ def surface_distance(
 def open_faces(blocks: Sequence[Block], edge: float, tolerance: float = 0.3) -> list[tuple[bool, ...]]:
     """Per block, which of FACES no other block rests against (its neighbour's centre within
     `tolerance` edges of the cell beyond that face)."""
+    if not blocks:
+        return []
     centres = np.asarray([b[0] for b in blocks], float).reshape(-1, 3)
-    out = []
-    for i, (center, yaw, _pix) in enumerate(blocks):
-        c, s = math.cos(yaw), math.sin(yaw)
-        axes = np.array([[c, s, 0.0], [-s, c, 0.0], [0.0, 0.0, 1.0]])
-        others = np.delete(centres, i, axis=0)
-        flags = []
-        for axis, side in FACES:
-            beyond = np.asarray(center, float) + side * edge * axes[axis]
-            flags.append(not bool((np.linalg.norm(others - beyond, axis=1) < tolerance * edge).any()))
-        out.append(tuple(flags))
-    return out
+    yaws = np.asarray([b[1] for b in blocks], float)
+    c, s = np.cos(yaws), np.sin(yaws)
+    zero, one = np.zeros_like(c), np.ones_like(c)
+    # (B, 6, 3): each face's outward unit normal in the world
+    normals = np.stack(
+        [np.stack([c, s, zero], 1), -np.stack([c, s, zero], 1)]
+        + [np.stack([-s, c, zero], 1), -np.stack([-s, c, zero], 1)]
+        + [np.stack([zero, zero, one], 1), -np.stack([zero, zero, one], 1)],
+        axis=1,
+    )
+    beyond = centres[:, None, :] + edge * normals  # (B, 6, 3): the cell beyond each face
+    gap = np.linalg.norm(beyond[:, :, None, :] - centres[None, None, :, :], axis=3)  # (B, 6, B)
+    gap[np.arange(len(blocks)), :, np.arange(len(blocks))] = np.inf  # a block does not cover itself
+    covered = (gap < tolerance * edge).any(axis=2)
+    return [tuple(bool(v) for v in ~row) for row in covered]
 
 
-def reassign_pixels(blocks: Sequence[Block], pc: PointCloud, edge: float, slack: float) -> list[np.ndarray]:
-    """Each block's pixels after giving every owned pixel to the block whose open surface is nearest.
+def assign_pixels(
+    blocks: Sequence[Block], pc: PointCloud, edge: float, slack: float, reach: float = -1.0
+) -> list[np.ndarray]:
+    """Each block's pixels: its own ones given to the block whose open face is nearest, plus
+    (`reach` >= 0) the foreground pixels no block holds that lie within `reach` (m) of its open faces.
 
     A face another block rests against is not open (`open_faces`): a block with one on top shows
     no top face, so a top-face pixel at the edge it shares with its neighbour is the neighbour's.
-    A pixel with a trustworthy normal counts only for faces facing its way. A pixel near no
-    open face of any block (inf everywhere) stays with its owner.
+    A pixel with a trustworthy normal counts only for faces facing its way. An owned pixel moves
+    only when another block's face is nearer than its owner's by more than `slack` (m), so a
+    pixel on the edge two blocks share stays where it voted; one near no open face of any block
+    stays with its owner. The voters are only the pixels with a trustworthy normal; a block's
+    other pixels (its outline, a die's pips where the normal is mixed) are seen too: `reach`.
 
     `blocks`: (centre m, yaw rad, flat pixel indices) per detection; `pc`: the keyframe's point
-    cloud (a pixel not in it keeps its owner). A pixel moves only when
-    another block's surface is nearer than its owner's by more than `slack` (m), so a pixel
-    near the edge two blocks share stays where it voted.
+    cloud (a pixel not in it keeps its owner).
     """
     if not blocks:
         return []
     lookup = np.full(pc.shape[0] * pc.shape[1], -1, np.int64)
     lookup[pc.pixels] = np.arange(len(pc.pixels))
-    owned = [lookup[np.asarray(b[2], np.int64)] for b in blocks]
-    every = np.concatenate(owned) if owned else np.zeros(0, np.int64)
-    owner = np.concatenate([np.full(len(o), i) for i, o in enumerate(owned)]) if owned else every
-    stray = [np.asarray(b[2], np.int64)[o < 0] for b, o in zip(blocks, owned)]
-    keep = every >= 0
-    every, owner = every[keep], owner[keep]
+    owner = np.full(len(pc.pixels), -1, np.int64)
+    stray = []
+    for i, b in enumerate(blocks):
+        idx = lookup[np.asarray(b[2], np.int64)]
+        owner[idx[idx >= 0]] = i
+        stray.append(np.asarray(b[2], np.int64)[idx < 0])
+    every = np.flatnonzero(owner >= 0) if reach < 0 else np.arange(len(pc.pixels))
+    own = owner[every]
     pts = pc.points[every]
     normals = np.where(pc.valid[every, None], pc.normals[every], 0.0)
     faces = open_faces(blocks, edge)
     # only points near a block (or its own) can be nearest its faces: others stay at inf
     dist = np.full((len(every), len(blocks)), np.inf)
     for i, (b, f) in enumerate(zip(blocks, faces)):
-        near = np.flatnonzero((np.abs(pts - np.asarray(b[0], float)).max(axis=1) < edge) | (owner == i))
+        near = np.flatnonzero((np.abs(pts - np.asarray(b[0], float)).max(axis=1) < edge) | (own == i))
         if len(near):
             dist[near, i] = surface_distance(pts[near], b[0], b[1], edge, f, normals[near])
-    own_d = dist[np.arange(len(every)), owner]
-    best = dist.argmin(axis=1)
-    moved = dist[np.arange(len(every)), best] < own_d - slack
-    final = np.where(moved, best, owner)
+    rows = np.arange(len(every))
+    best = dist.argmin(axis=1) if len(blocks) else np.zeros(0, np.int64)
+    best_d = dist[rows, best]
+    held = own >= 0
+    own_d = np.where(held, dist[rows, np.maximum(own, 0)], np.inf)
+    final = np.where(held, np.where(best_d < own_d - slack, best, own), np.where(best_d <= reach, best, -1))
     flat = pc.pixels[every]
     return [np.union1d(flat[final == i], stray[i]) for i in range(len(blocks))]
 
 
-def claim_unowned(
-    blocks: Sequence[Block], owned: Sequence[np.ndarray], pc: PointCloud, edge: float, reach: float
-) -> list[np.ndarray]:
-    """Each block's pixels plus the foreground pixels no block owns whose point lies on its open faces.
-
-    The voters are only the pixels with a trustworthy normal; a block's other pixels (its
-    outline, a die's pips where the normal is mixed) are seen too. A pixel no block owns goes to
-    the block whose open face (facing its way, if its normal is trustworthy) is nearest, when
-    that face is within `reach` (m); `owned`: the blocks' pixels so far (reassign_pixels).
-    """
-    if not blocks:
-        return []
-    taken = np.zeros(pc.shape[0] * pc.shape[1], bool)
-    for pix in owned:
-        taken[np.asarray(pix, np.int64)] = True
-    free = np.flatnonzero(~taken[pc.pixels])
-    if not len(free):
-        return [np.asarray(p) for p in owned]
-    pts = pc.points[free]
-    normals = np.where(pc.valid[free, None], pc.normals[free], 0.0)
-    faces = open_faces(blocks, edge)
-    best = np.full(len(free), np.inf)
-    who = np.full(len(free), -1)
-    for i, (b, f) in enumerate(zip(blocks, faces)):
-        near = np.flatnonzero(np.abs(pts - np.asarray(b[0], float)).max(axis=1) < edge / 2.0 + reach)
-        if not len(near):
-            continue
-        d = surface_distance(pts[near], b[0], b[1], edge, f, normals[near])
-        better = d < best[near]
-        best[near[better]] = d[better]
-        who[near[better]] = i
-    ok = best <= reach
-    return [np.union1d(owned[i], pc.pixels[free[ok & (who == i)]]) for i in range(len(blocks))]
+def reassign_pixels(blocks: Sequence[Block], pc: PointCloud, edge: float, slack: float) -> list[np.ndarray]:
+    """Each block's own pixels given to the block whose open face is nearest (`assign_pixels`, no claiming)."""
+    return assign_pixels(blocks, pc, edge, slack)
