@@ -8,7 +8,9 @@ whose cell walls no vote comes near. Cells with enough votes are blocks, so a to
 red cubes splits into its cubes by height, a row into its blocks, and a partly hidden block is
 found from whatever of it is seen. A block's centre along each axis is the median of the votes
 of the faces facing that axis (exact for those faces), else its cell's centre; its height
-comes from the lower quartile of its top-face votes (a lego brick's stud tops stand higher).
+comes from the lower quartile of its top-face votes (a lego brick's stud tops stand higher),
+put on the nearest block level. Finally every pixel goes to the block on whose open face it
+lies (spg.perception.ownership): a block hidden under its neighbours shows no pixel of theirs.
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ import numpy as np
 from scipy import ndimage
 
 from spg.core.types import Box, Quat, Vec3
+from spg.perception.ownership import assign_pixels
 from spg.perception.pointcloud import PointCloud, point_cloud
 from spg.perception.residual import residual_blocks
 from spg.perception.support import missing_supports, pixels_inside, seen_through_many
@@ -46,7 +49,14 @@ class DetectorConfig:
     `weak_votes` votes that lie in empty space (0: keep every detection). own_margin > 0: a
     detection's pixels are its voters and the foreground points inside its block grown by this
     much (edges); 0: its voters only (the grounding network trained on either reads Dataset III
-    better with voters only: measured).
+    better with voters only: measured). reown_slack >= 0: every pixel then goes to the detection
+    on whose block surface its point lies (spg.perception.ownership), unless its own is within
+    this much (edges) as near; a detection left with no pixel shows nothing (votes 0); < 0: off.
+    claim_reach >= 0 (with reown on): the foreground pixels no detection owns then go to the one
+    whose open face is nearest, within this many edges (its outline, a die's pips); < 0: off.
+    level_snap > 0: a centre height within this many edges of a level ((k + 0.5) edges: blocks
+    rest on the table or on blocks) is put on it; the top-face estimate of a lego brick whose
+    studs fill most of its top is otherwise up to 0.16 edge high (its studs then look too low).
     """
 
     top_nz: float = 0.9
@@ -66,6 +76,9 @@ class DetectorConfig:
     own_margin: float = 0.0
     support_tolerance: float = 0.15
     support_seen_through: int = 2
+    reown_slack: float = 0.0
+    claim_reach: float = 0.1
+    level_snap: float = 0.2
 
 
 @dataclass(frozen=True)
@@ -176,7 +189,19 @@ def detect_blocks(
             cfg.support_seen_through,
         )
         kept += extra + _supports(extra, pc, depth, camera, edge, cfg, kept)
+    if cfg.level_snap > 0:
+        kept = [((p[0], p[1], _snap(p[2], edge, cfg.level_snap)), yaw, pix) for p, yaw, pix in kept]
+    if cfg.reown_slack >= 0:
+        reach = cfg.claim_reach * edge if cfg.claim_reach >= 0 else -1.0
+        owned = assign_pixels(kept, pc, edge, cfg.reown_slack * edge, reach)
+        kept = [(pos, yaw, pix) for (pos, yaw, _old), pix in zip(kept, owned)]
     return _finish(kept, pc, camera, edge, cfg.own_margin * edge)
+
+
+def _snap(z: float, edge: float, within: float) -> float:
+    """z (m) put on the nearest block level ((k + 0.5) * edge) when within `within` edges of it."""
+    level = (math.floor(z / edge) + 0.5) * edge
+    return level if abs(z - level) <= within * edge else z
 
 
 def _blocks_of_surface(
