@@ -1,5 +1,5 @@
 """The tiny grounding network's recipe (three colours, every block a die); the network itself is the
-session fixture `tiny_grounder` of tests/conftest.py, trained once per test process."""
+session fixture `tiny_grounder` of tests/conftest.py, trained once per test run."""
 
 from __future__ import annotations
 
