@@ -87,3 +87,19 @@ def small_run(tmp_path_factory) -> tuple[Path, PretrainReport]:
         return folder / "ckpt", read_dataclass(PretrainReport, folder / "report.json")
 
     return once_per_run(tmp_path_factory, "small_run", make, load)
+
+
+# Tests that use these session fixtures run first, in this order. pytest-xdist's worksteal
+# scheduler hands each worker a contiguous share of the list and steals from the end of a
+# share, so the first worker makes each fixture once and the other never waits on its lock.
+MADE_ONCE_FIRST = ("tiny_grounder", "small_run", "curricula")
+
+
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """Put the tests of MADE_ONCE_FIRST's fixtures first, by fixture, keeping the order otherwise."""
+
+    def rank(item: pytest.Item) -> int:
+        used = getattr(item, "fixturenames", ())
+        return next((k for k, f in enumerate(MADE_ONCE_FIRST) if f in used), len(MADE_ONCE_FIRST))
+
+    items[:] = sorted(items, key=rank)  # stable: each rank keeps the collected order
