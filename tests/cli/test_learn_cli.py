@@ -120,13 +120,8 @@ def test_plan_flags_a_demonstration_that_does_not_match_its_instruction(tmp_path
 
 def test_sigint_leaves_a_valid_library_with_the_concepts_so_far(tmp_path, lattice_datasets_cli):
     lib = tmp_path / "lib.json"
-    # At the lowest priority: on a loaded machine the poller below still sees the third concept
-    # land before the curriculum is over.
     proc = subprocess.Popen(
         [
-            "nice",
-            "-n",
-            "19",
             sys.executable,
             "-c",
             "from spg.cli.main import run; run()",
@@ -154,8 +149,8 @@ def test_sigint_leaves_a_valid_library_with_the_concepts_so_far(tmp_path, lattic
             break
         time.sleep(0.05)
     proc.send_signal(signal.SIGINT)
-    proc.communicate(timeout=60)
-    assert proc.returncode != 0, "the curriculum finished before it could be interrupted"
+    _out, err = proc.communicate(timeout=60)
+    assert proc.returncode != 0, f"the curriculum finished before it could be interrupted ({n} seen): {err}"
     names = load_library(lib).names
     assert 3 <= len(names) < 15
     assert (
