@@ -139,18 +139,21 @@ def test_sigint_leaves_a_valid_library_with_the_concepts_so_far(tmp_path, lattic
         text=True,
     )
     deadline = time.time() + 120
-    n = 0
+    n, last = 0, ""
     while time.time() < deadline and proc.poll() is None:
-        try:
-            n = len(load_library(lib).names)
-        except Exception:
-            n = 0
+        try:  # the file as written (each save is atomic); the library is validated below
+            n = len(json.loads(lib.read_text())["concepts"])
+        except (OSError, ValueError, KeyError) as err:
+            n, last = 0, f"{type(err).__name__}: {err}"
         if n >= 3:
             break
         time.sleep(0.05)
     proc.send_signal(signal.SIGINT)
     _out, err = proc.communicate(timeout=60)
-    assert proc.returncode != 0, f"the curriculum finished before it could be interrupted ({n} seen): {err}"
+    assert proc.returncode != 0, (
+        f"the curriculum finished before it could be interrupted ({n} concepts seen; last read error: "
+        f"{last or 'none'}; SIGCHLD handler here: {signal.getsignal(signal.SIGCHLD)}): {err}"
+    )
     names = load_library(lib).names
     assert 3 <= len(names) < 15
     assert (
