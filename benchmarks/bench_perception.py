@@ -33,16 +33,17 @@ from spg.perception.measure import CONDITIONS, measure_detection
 from spg.perception.new_word_eval import new_word_experiment
 from spg.perception.scenes import SceneRecipe, random_scene
 from spg.perception.selector import GroundedSelector
+from spg.perception.shape_evidence import shape_evidence
 from spg.perception.tracking_eval import tracking_accuracy, write_episodes
 from spg.robot.registry import make_robot
 from spg.world.config import WorldConfig
 from spg.world.tabletop import TabletopEnv
 
 
-def _print_confusion(table: dict) -> None:
+def _print_confusion(table: dict, key: str = "confusion") -> None:
     cols = table["columns"]
     print("      truth \\ predicted " + " ".join(f"{c[:6]:>6s}" for c in cols))
-    for name, row in zip(table["rows"], table["confusion"]):
+    for name, row in zip(table["rows"], table[key]):
         print(f"      {name:>20s} " + " ".join(f"{v:6d}" for v in row))
 
 
@@ -76,19 +77,15 @@ def _timing(grounder, n: int = 40) -> dict[str, float]:
 def _covered_lego_difference() -> int:
     """Pixels (RGB or depth) that differ between a covered lego brick and a covered cube."""
     config = WorldConfig()
-    images = []
-    for shape in ("cube", "lego"):
-        with TabletopEnv(config) as env:
-            env.reset(
-                0,
-                (
-                    BlockSpec(0, "red", shape, (0.1, 0.0, config.edge / 2)),
-                    BlockSpec(1, "green", "cube", (0.1, 0.0, 1.5 * config.edge)),
-                ),
-            )
-            images.append(env.render())
-    (rgb_a, depth_a, _), (rgb_b, depth_b, _) = images
-    return int(((rgb_a != rgb_b).any(axis=-1) | (depth_a != depth_b)).sum())
+    with TabletopEnv(config) as env:
+        env.reset(
+            0,
+            (
+                BlockSpec(0, "red", "lego", (0.1, 0.0, config.edge / 2)),
+                BlockSpec(1, "green", "cube", (0.1, 0.0, 1.5 * config.edge)),
+            ),
+        )
+        return shape_evidence(env, [0], ("cube",))[0]["cube"]
 
 
 def _dataset_iii_through_perception(grounder) -> dict[str, float]:
@@ -173,7 +170,9 @@ def main() -> None:
     for name in ("clean", "noise", "light"):
         if "grounding" not in parts:
             break
-        data = render_crops(range(200_000, 200_000 + args.ground_scenes), condition=CONDITIONS[name])
+        data = render_crops(
+            range(200_000, 200_000 + args.ground_scenes), condition=CONDITIONS[name], with_evidence=True
+        )
         table = accuracy_table(grounder, data)
         results[f"grounding_{name}"] = table
         sh, co = table["shape"], table["color"]
@@ -184,9 +183,14 @@ def main() -> None:
             f"{co['accuracy_visible']:.4f}, over every matched block {co['accuracy_all']:.4f}"
         )
         print(
-            f"        shape {sh['accuracy']:.4f}; "
-            f"shape over the {sh['determinable']} blocks whose shape shows (not a covered cube / lego) "
-            f"{sh['accuracy_determinable']:.4f}, over the {sh['uncovered']} uncovered {sh['accuracy_uncovered']:.4f}"
+            f"        shape {sh['accuracy']:.4f}; over the {sh['shows']} blocks whose shape shows (drawn as "
+            f"any other shape, >= 1 pixel changes) {sh['accuracy_shows']:.4f}; over the {sh['uncovered']} "
+            f"uncovered {sh['accuracy_uncovered']:.4f}; over the {sh['determinable']} that are not a covered "
+            f"cube / lego {sh['accuracy_determinable']:.4f}"
+        )
+        print(
+            "        shape by pixels that show it: "
+            + ", ".join(f">={k}: {a:.4f} ({n} crops)" for k, a, n in sh["accuracy_by_evidence"])
         )
         for key in ("color", "shape"):
             print(
@@ -196,6 +200,8 @@ def main() -> None:
         if name == "clean":
             _print_confusion(table["color"])
             _print_confusion(table["shape"])
+            print("      shape, over the blocks whose shape shows:")
+            _print_confusion(table["shape"], "confusion_shows")
 
     if "tracking" in parts:
         print("== tracking through a demonstration's keyframes: the final keyframe read alone vs tracked ==")

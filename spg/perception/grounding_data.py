@@ -14,7 +14,8 @@ from spg.perception.detect import DetectorConfig, detect_blocks
 from spg.perception.evaluate import match_detections
 from spg.perception.measure import Condition, observe
 from spg.perception.scenes import SceneRecipe, random_scene, visible_pixels
-from spg.world.config import WorldConfig
+from spg.perception.shape_evidence import shape_evidence
+from spg.world.config import SHAPES, WorldConfig
 from spg.world.tabletop import TabletopEnv
 
 
@@ -24,6 +25,10 @@ class CropSet:
     whether a block lies on top of it (`covered`: a lego brick's studs are then hidden, and it
     looks like a cube). `unread`: the visible pixels (in the simulator's instance mask) of each
     block matched to a detection that shows no pixel of its own (votes 0: no crop, nothing read).
+    `shape_change` (when asked for): (N, len(SHAPES)), per crop and shape, the pixels that change
+    when its block is drawn as that shape (spg.perception.shape_evidence), -1 at its own shape;
+    empty (0 rows) otherwise. `evidence` is its fewest over the other shapes (0: the shape does
+    not show), `alike` the shapes that render the same image as the block's own.
     """
 
     crops: np.ndarray
@@ -32,6 +37,19 @@ class CropSet:
     visible: np.ndarray
     covered: np.ndarray
     unread: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
+    shape_change: np.ndarray = field(default_factory=lambda: np.zeros((0, len(SHAPES)), np.int64))
+
+    @property
+    def evidence(self) -> np.ndarray:
+        """(N,) the fewest pixels that change when a crop's block is drawn as another shape."""
+        changed = np.where(self.shape_change < 0, np.iinfo(np.int64).max, self.shape_change)
+        return changed.min(axis=1) if len(changed) else np.zeros(0, np.int64)
+
+    def alike(self, i: int) -> tuple[str, ...]:
+        """The other shapes whose image is the image of crop i's block, pixel for pixel."""
+        if len(self.shape_change) == 0:
+            return ()
+        return tuple(s for s, n in zip(SHAPES, self.shape_change[i]) if n == 0)
 
 
 def render_crops(
@@ -41,10 +59,12 @@ def render_crops(
     condition: Condition = Condition(),
     detector: DetectorConfig = DetectorConfig(),
     on_scene: Callable[[int], None] | None = None,
+    with_evidence: bool = False,
 ) -> CropSet:
     """Crops of the detected blocks of one random scene per seed, labelled from the simulator.
 
     Only detections with at least one pixel of their own (not those inferred under another block).
+    `with_evidence`: also whether each block's shape shows (two more renders per block).
     """
     crops: list[np.ndarray] = []
     colors: list[str] = []
@@ -52,6 +72,7 @@ def render_crops(
     visible: list[int] = []
     covered: list[bool] = []
     unread: list[int] = []
+    change: list[list[int]] = []
     with TabletopEnv(config) as env:
         for seed in seeds:
             rng = np.random.default_rng([seed, 23])
@@ -84,6 +105,9 @@ def render_crops(
                 shapes += [o.shape for _m, o in pairs]
                 visible += [m.visible_pixels for m, _o in pairs]
                 covered += [_covered(o.pose.position, truth, config.edge) for _m, o in pairs]
+                if with_evidence:
+                    changed = shape_evidence(env, [o.id for _m, o in pairs], light_direction=condition.light)
+                    change += [[changed[o.id].get(sh, -1) for sh in SHAPES] for _m, o in pairs]
             if on_scene is not None:
                 on_scene(seed)
     stacked = np.concatenate(crops) if crops else np.zeros((0, CHANNELS, CROP_PX, CROP_PX), np.float32)
@@ -94,6 +118,7 @@ def render_crops(
         np.asarray(visible),
         np.asarray(covered, bool),
         np.asarray(unread, np.int64),
+        np.asarray(change, np.int64).reshape(-1, len(SHAPES)),
     )
 
 
@@ -115,4 +140,5 @@ def concat_crops(*sets: CropSet) -> CropSet:
         np.concatenate([s.visible for s in sets]),
         np.concatenate([s.covered for s in sets]).astype(bool),
         np.concatenate([s.unread for s in sets]).astype(np.int64),
+        np.concatenate([s.shape_change for s in sets]).astype(np.int64),
     )

@@ -5,7 +5,7 @@ from __future__ import annotations
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any, Callable, Sequence
 
 import numpy as np
 import torch
@@ -46,6 +46,7 @@ class GroundingTrainConfig:
     lr: float = 3e-3
     rgb_jitter: float = 0.08
     threads: int = 1
+    shape_evidence: bool = False
     colors: tuple[str, ...] = COLORS
     shapes: tuple[str, ...] = SHAPES
 
@@ -67,15 +68,29 @@ def _targets(words: tuple[str, ...], vocab: tuple[str, ...]) -> torch.Tensor:
 
 
 def shape_targets(data: CropSet, shapes: tuple[str, ...]) -> torch.Tensor:
-    """(N, shapes) target probabilities: one-hot, but "cube or lego" (half each) for covered ones."""
+    """(N, shapes) target probabilities: one-hot, or spread evenly over the shapes that look alike.
+
+    With `data.shape_change` (counterfactual renders): a crop's own shape and every shape whose
+    render is the same image (`CropSet.alike`: a covered lego brick and a covered cube; a die
+    whose visible sliver carries no pip and a cube). Without it: "cube or lego" (half each) for
+    a covered cube or lego brick.
+    """
     out = F.one_hot(_targets(data.shapes, shapes), len(shapes)).float()
+    if len(data.shape_change) == len(data.shapes):
+        for i in range(len(data.shapes)):
+            alike = [s for s in data.alike(i) if s in shapes]
+            if alike:
+                for s in alike:
+                    out[i, shapes.index(s)] = 1.0
+                out[i] /= out[i].sum()
+        return out
     if "cube" in shapes and "lego" in shapes:
-        alike = torch.tensor(
+        alike_rows = torch.tensor(
             [c and s in ("cube", "lego") for c, s in zip(data.covered, data.shapes)], dtype=torch.bool
         )
         pair = torch.zeros(len(shapes))
         pair[shapes.index("cube")] = pair[shapes.index("lego")] = 0.5
-        out[alike] = pair
+        out[alike_rows] = pair
     return out
 
 
@@ -141,9 +156,19 @@ def train_grounding(
     """
     base = 1_000_000 * (config.seed + 1)
     n_loose = int(round(config.scenes * config.loose_fraction))
-    mixed = render_crops(range(base, base + config.scenes - n_loose), world, recipe, on_scene=on_scene)
+    mixed = render_crops(
+        range(base, base + config.scenes - n_loose),
+        world,
+        recipe,
+        on_scene=on_scene,
+        with_evidence=config.shape_evidence,
+    )
     loose = render_crops(
-        range(base + 500_000, base + 500_000 + n_loose), world, LOOSE_RECIPE, on_scene=on_scene
+        range(base + 500_000, base + 500_000 + n_loose),
+        world,
+        LOOSE_RECIPE,
+        on_scene=on_scene,
+        with_evidence=config.shape_evidence,
     )
     return fit_grounder(concat_crops(mixed, loose), config)
 
@@ -211,10 +236,13 @@ def accuracy_table(model: Grounder, data: CropSet) -> dict[str, Any]:
     """Colour and shape accuracy (argmax) and confusion matrices (rows: truth, columns: predicted).
 
     Also the accuracy over the blocks nothing rests on (`accuracy_uncovered`), and over the blocks
-    whose shape can be seen (`accuracy_determinable`: all but the covered cubes and lego bricks).
-    A lego brick with a block on it hides its studs inside that block: its image is the image of
-    a covered cube, pixel for pixel (benchmarks/bench_perception.py checks this), so one
-    keyframe cannot tell the two apart.
+    whose shape shows: `accuracy_shows` over the `shows` blocks that some pixel tells from every
+    other shape (counterfactual renders, spg.perception.shape_evidence; only with
+    `data.shape_change`), with `accuracy_by_evidence` = [pixels, accuracy, blocks] over the blocks
+    with at least that many; `accuracy_determinable`, the older rule, over all but the covered
+    cubes and lego bricks. A lego brick with a block on it hides its studs inside that block:
+    its image is the image of a covered cube, pixel for pixel, so one keyframe cannot tell the
+    two apart; likewise a die whose visible sliver carries no pip.
 
     `accuracy` is over the crops read (detections with a pixel of their own); a block matched to
     a detection that shows none reads nothing and counts as wrong in `accuracy_visible` (over
@@ -231,9 +259,7 @@ def accuracy_table(model: Grounder, data: CropSet) -> dict[str, Any]:
     ):
         truth_vocab = tuple(sorted(set(words), key=lambda w: vocab.index(w) if w in vocab else len(vocab)))
         pred = logits.argmax(1).numpy()
-        conf = np.zeros((len(truth_vocab), len(vocab)), dtype=int)
-        for t, p in zip(words, pred):
-            conf[truth_vocab.index(t), int(p)] += 1
+        conf = _confusion(truth_vocab, vocab, words, pred)
         correct = sum(vocab[int(p)] == t for t, p in zip(words, pred))
         top = [i for i in range(len(words)) if not data.covered[i]]
         seen = [i for i in range(len(words)) if not (data.covered[i] and data.shapes[i] in ("cube", "lego"))]
@@ -250,6 +276,7 @@ def accuracy_table(model: Grounder, data: CropSet) -> dict[str, Any]:
             "uncovered": len(top),
             "accuracy_determinable": sum(vocab[int(pred[i])] == words[i] for i in seen) / max(len(seen), 1),
             "determinable": len(seen),
+            **_by_evidence(data, words, pred, vocab, truth_vocab),
             "accuracy_by_visibility": [
                 [
                     t,
@@ -264,3 +291,44 @@ def accuracy_table(model: Grounder, data: CropSet) -> dict[str, Any]:
             "confusion": conf.tolist(),
         }
     return out
+
+
+EVIDENCE_STEPS = (1, 3, 10)
+"""Pixel counts at which accuracy is reported by how much of the shape shows."""
+
+
+def _confusion(
+    rows: tuple[str, ...], columns: tuple[str, ...], words: Sequence[str], pred: np.ndarray
+) -> np.ndarray:
+    """Counts of (true word, predicted word index), rows and columns in the order given."""
+    conf = np.zeros((len(rows), len(columns)), dtype=int)
+    for t, p in zip(words, pred):
+        conf[rows.index(t), int(p)] += 1
+    return conf
+
+
+def _by_evidence(
+    data: CropSet,
+    words: tuple[str, ...],
+    pred: np.ndarray,
+    vocab: tuple[str, ...],
+    rows: tuple[str, ...],
+) -> dict[str, Any]:
+    """Accuracy and confusion over the crops whose block's shape shows (>= 1 pixel changes when it
+    is drawn as any other shape), and accuracy by the pixels that show it; {} without evidence."""
+    if len(data.shape_change) != len(words):
+        return {}
+    ok = np.array([vocab[int(p)] == t for t, p in zip(words, pred)], bool)
+    ev = data.evidence
+    by = [
+        [k, float(ok[ev >= k].mean()) if (ev >= k).any() else float("nan"), int((ev >= k).sum())]
+        for k in EVIDENCE_STEPS
+    ]
+    shows = ev >= 1
+    confusion = _confusion(rows, vocab, [w for w, m in zip(words, shows) if m], pred[shows])
+    return {
+        "accuracy_shows": by[0][1],
+        "shows": by[0][2],
+        "accuracy_by_evidence": by,
+        "confusion_shows": confusion.tolist(),
+    }

@@ -43,11 +43,11 @@ class PerceptionSectionConfig:
     neural_dir: Path | None = None
 
 
-def _confusion_text(table: dict[str, Any]) -> str:
+def _confusion_text(table: dict[str, Any], key: str = "confusion") -> str:
     """A confusion matrix as fixed-width text (rows: truth, columns: predicted)."""
     cols = table["columns"]
     lines = ["truth \\ predicted".rjust(18) + " " + " ".join(f"{c[:7]:>7s}" for c in cols)]
-    for name, row in zip(table["rows"], table["confusion"]):
+    for name, row in zip(table["rows"], table[key]):
         lines.append(f"{name:>18s} " + " ".join(f"{v:7d}" for v in row))
     return "\n".join(lines)
 
@@ -74,7 +74,7 @@ def perception_section(
     log("perception: detection and grounding on held-out renders")
     det = measure_detection(range(300_000, 300_000 + config.detection_scenes), CONDITIONS["clean"])
     grounder, which = _grounder(config, log)
-    data = render_crops(range(310_000, 310_000 + config.grounding_scenes))
+    data = render_crops(range(310_000, 310_000 + config.grounding_scenes), with_evidence=True)
     acc = accuracy_table(grounder, data)
     out = run_dir / "perception"
     out.mkdir(parents=True, exist_ok=True)
@@ -100,9 +100,10 @@ def perception_section(
             f"with a visible pixel, counting the {acc['color']['unread_visible']} a detection read nothing of as "
             f"wrong; {acc['color']['accuracy_all']:.3f} over every matched block, the {acc['color']['unread']} known "
             f"only from geometry included), shape accuracy {acc['shape']['accuracy']:.3f}; shape accuracy "
-            f"{acc['shape']['accuracy_determinable']:.3f} over the {acc['shape']['determinable']} blocks whose "
-            "shape shows (a lego brick under another block renders exactly like a cube: its studs are hidden "
-            "inside the block above).",
+            f"{acc['shape']['accuracy_shows']:.3f} over the {acc['shape']['shows']} blocks whose shape shows: "
+            "drawn as any other shape, at least one pixel of the image changes (a lego brick under another "
+            "block renders exactly like a cube, its studs hidden inside the block above; so does a die whose "
+            "visible sliver carries no pip).",
             f"Tracking through a demonstration's keyframes ({track.demos} held-out demonstrations of "
             f"{', '.join(config.tracking_concepts)} among distractors; {track.matched} blocks on their final "
             f"keyframes, {track.covered} of them covered): shape read on the final keyframe alone "
@@ -118,8 +119,11 @@ def perception_section(
             "Colour confusion (rows: truth, columns: predicted):",
             _confusion_text(acc["color"]),
             "",
-            "Shape confusion:",
+            "Shape confusion, every crop read:",
             _confusion_text(acc["shape"]),
+            "",
+            "Shape confusion, the blocks whose shape shows:",
+            _confusion_text(acc["shape"], "confusion_shows"),
             "",
             f"(small samples, {time.perf_counter() - t0:.0f} s; full numbers: benchmarks/bench_perception.py)",
         ]

@@ -227,12 +227,17 @@ class BlockFactory:
         shape: str,
         position: tuple[float, float, float],
         orientation: tuple[float, float, float, float],
+        collide: bool = True,
     ) -> int:
-        """A new dynamic block body at the given pose; returns its body id."""
+        """A new block body at the given pose; returns its body id.
+
+        `collide=False`: a static body that is only drawn (no mass, no collision shape), e.g. to
+        render what the scene would look like with another block in a block's place.
+        """
         pb = self._pb
         body = pb.createMultiBody(
-            self.mass,
-            self._collision,
+            self.mass if collide else 0.0,
+            self._collision if collide else -1,
             self._visual(color, shape),
             list(position),
             list(orientation),

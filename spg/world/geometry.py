@@ -59,9 +59,26 @@ class Camera:
         p[3, 2] = -1.0
         return p
 
-    def pybullet_matrices(self) -> tuple[list[float], list[float]]:
-        """View and projection matrices flattened column-major, as pybullet expects."""
-        return (list(self.view_matrix.T.reshape(-1)), list(self.projection_matrix.T.reshape(-1)))
+    def pybullet_matrices(
+        self, window: tuple[int, int, int, int] | None = None
+    ) -> tuple[list[float], list[float]]:
+        """View and projection matrices flattened column-major, as pybullet expects.
+
+        `window` = (column0, row0, column1, row1), pixels of the full image (ends excluded): the
+        projection of that window alone (off-axis), so that an image of (column1 - column0) x
+        (row1 - row0) pixels holds the full image's pixels there.
+        """
+        proj = self.projection_matrix
+        if window is not None:
+            c0, r0, c1, r1 = window
+            w, h = self.config.width, self.config.height
+            x0, x1 = -1.0 + 2.0 * c0 / w, -1.0 + 2.0 * c1 / w
+            y0, y1 = 1.0 - 2.0 * r1 / h, 1.0 - 2.0 * r0 / h
+            crop = np.eye(4)
+            crop[0, 0], crop[0, 3] = 2.0 / (x1 - x0), -(x1 + x0) / (x1 - x0)
+            crop[1, 1], crop[1, 3] = 2.0 / (y1 - y0), -(y1 + y0) / (y1 - y0)
+            proj = crop @ proj
+        return (list(self.view_matrix.T.reshape(-1)), list(proj.T.reshape(-1)))
 
     def project(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """World points (N,3) -> normalised image coords (N,2) with (0,0) top-left, and depths (N,)."""

@@ -12,8 +12,9 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Callable, Sequence
+from typing import Callable, Iterator, Sequence
 
 import numpy as np
 
@@ -115,6 +116,7 @@ class TabletopEnv:
         self._bodies: dict[int, int] = {}
         self._objects: dict[int, int] = {}
         self._placed: list[int] = []
+        self._factory: BlockFactory | None = None
         self._static: tuple[int, int] = (-1, -1)
         self.steps_simulated = 0
         self.resets = 0
@@ -169,6 +171,7 @@ class TabletopEnv:
         self._placed = []
         self._static = self._build_table()
         factory = BlockFactory(cid, self.config.edge, self._assets, ph.block_mass)
+        self._factory = factory
         self._bodies = {}
         for b in blocks:
             body = factory.create(b.color, b.shape, b.position, _yaw_quat(b.yaw))
@@ -359,6 +362,32 @@ class TabletopEnv:
         return PlaceOutcome(final, True, "")
 
     # ----- rendering -----
+    @contextmanager
+    def shape_swapped(self, obj_id: int, shape: str) -> Iterator[None]:
+        """Inside the block: block `obj_id` is drawn as a `shape` block of its colour, at its pose.
+
+        A counterfactual for rendering only (no physics step may run inside): the block's body is
+        moved out of sight and a drawn-only body of the other shape takes its exact pose; on exit
+        the body is back where it was, at rest, and the drawn one is gone. Rendering the scene
+        both ways tells whether a block's shape shows in the image at all (spg.perception).
+        """
+        pb, cid, body = self._pb, self._cid(), self.body_of(obj_id)
+        spec = next(s for s in self.specs if s.id == obj_id)
+        check_block(spec.color, shape)
+        if self._factory is None:
+            raise RuntimeError("TabletopEnv.shape_swapped needs a scene: call reset first")
+        pose = self.pose(obj_id)
+        pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=cid)
+        stand_in = self._factory.create(spec.color, shape, pose.position, pose.orientation, collide=False)
+        pb.resetBasePositionAndOrientation(body, [0.0, 0.0, -50.0], orn, physicsClientId=cid)
+        try:
+            yield
+        finally:
+            pb.removeBody(stand_in, physicsClientId=cid)
+            pb.resetBasePositionAndOrientation(body, pos, orn, physicsClientId=cid)
+            pb.resetBaseVelocity(body, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0], physicsClientId=cid)
+            pb.changeDynamics(body, -1, activationState=pb.ACTIVATION_STATE_SLEEP, physicsClientId=cid)
+
     def render(
         self,
         width: int | None = None,
@@ -366,19 +395,25 @@ class TabletopEnv:
         camera: CameraConfig | None = None,
         shadow: bool = False,
         light_direction: tuple[float, float, float] = LIGHT_DIRECTION,
+        window: tuple[int, int, int, int] | None = None,
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """RGB (HxWx3 uint8), depth (HxW float32, metres along the view axis), instance mask (object ids, -1).
 
         TinyRenderer, headless. Shadows look nicer but take about twice as long.
         `light_direction`: the direction towards the light (world frame, any length).
+        `window` = (column0, row0, column1, row1) of the full image (ends excluded): render only
+        those pixels (the cost is about proportional to the pixels drawn).
         """
         pb = self._pb
         cfg = camera or self.config.camera
         cfg = dataclasses.replace(cfg, width=width or cfg.width, height=height or cfg.height)
-        view, proj = Camera(cfg).pybullet_matrices()
+        view, proj = Camera(cfg).pybullet_matrices(window)
+        out_w, out_h = (
+            (cfg.width, cfg.height) if window is None else (window[2] - window[0], window[3] - window[1])
+        )
         w, h, rgba, zbuf, seg = pb.getCameraImage(
-            cfg.width,
-            cfg.height,
+            out_w,
+            out_h,
             viewMatrix=view,
             projectionMatrix=proj,
             renderer=pb.ER_TINY_RENDERER,
