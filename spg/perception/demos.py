@@ -82,6 +82,10 @@ def perceive_frame(
     return SeenFrame(dets, crops, pc, ps)
 
 
+REVEALED = 2.0
+"""How many times more pixels a block must show before its position is re-read where it was."""
+
+
 def _similarity(t: Track, c: np.ndarray, s: np.ndarray) -> float:
     """How alike a track and a detection look (dot products of their word probabilities)."""
     return float(np.dot(t.color_sum / t.seen, c) * np.dot(t.shape_sum / t.seen, s))
@@ -152,11 +156,12 @@ def track_objects(frames: list[SeenFrame], edge: float) -> tuple[list[Track], li
 def _observe(tr: Track, d: Detection, frame: SeenFrame, di: int, moved: bool) -> None:
     """Update a track with a detection of it.
 
-    A block seen again where it was (`moved` False) keeps the position of its best-seen
-    detection (most pixels): when a placement hides part of it, the sliver left is placed less
-    exactly, and the block has not moved.
+    A block seen again where it was (`moved` False) keeps the position it had unless this
+    detection has at least REVEALED times its pixels (a block in front of it was taken away):
+    when a placement hides part of it or touches it, the part left is placed less exactly (it
+    now shares a lattice with its new neighbour), and the block has not moved.
     """
-    if moved or d.votes >= tr.votes:
+    if moved or d.votes >= REVEALED * tr.votes:
         tr.position, tr.yaw, tr.votes = d.position, d.yaw, d.votes
     tr.color_sum += frame.color_probs[di]
     tr.shape_sum += frame.shape_probs[di]

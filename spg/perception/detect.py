@@ -187,6 +187,7 @@ def detect_blocks(
             cfg.residual_clearance * edge,
             cfg.support_tolerance * edge,
             cfg.support_seen_through,
+            cfg.stud_band,
         )
         kept += extra + _supports(extra, pc, depth, camera, edge, cfg, kept)
     if cfg.level_snap > 0:
@@ -228,8 +229,10 @@ def _blocks_of_surface(
     ix = np.floor((local[:, 0] - ox) / edge).astype(np.int64)
     iy = np.floor((local[:, 1] - oy) / edge).astype(np.int64)
     iz = np.maximum(np.floor(votes[:, 2] / edge).astype(np.int64), 0)
-    ox += _refine(local[:, 0], ix, ox, ~is_top & (np.abs(nloc[:, 0]) > 0.8), edge)
-    oy += _refine(local[:, 1], iy, oy, ~is_top & (np.abs(nloc[:, 1]) > 0.8), edge)
+    exact_x = ~is_top & (np.abs(nloc[:, 0]) > 0.8)
+    exact_y = ~is_top & (np.abs(nloc[:, 1]) > 0.8)
+    ox += _refine(local[:, 0], ix, ox, exact_x, edge)
+    oy += _refine(local[:, 1], iy, oy, exact_y, edge)
     keys = np.stack([ix, iy, iz], axis=1)
     cells, inverse, counts = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
     inverse = inverse.reshape(-1)
@@ -238,14 +241,23 @@ def _blocks_of_surface(
         if count < cfg.min_votes:
             continue
         members = inverse == ci
-        cx = ox + (cell[0] + 0.5) * edge
-        cy = oy + (cell[1] + 0.5) * edge
+        cx = _own_centre(local[members, 0], exact_x[members], ox + (cell[0] + 0.5) * edge, edge)
+        cy = _own_centre(local[members, 1], exact_y[members], oy + (cell[1] + 0.5) * edge, edge)
         tops = votes[members][is_top[members], 2]
         # a lego brick's studs stand above its top face: its lower top pixels are the face
         cz = float(np.percentile(tops, 25)) if len(tops) else (cell[2] + 0.5) * edge
         wx, wy = rot.T @ np.array([cx, cy])
         out.append(((float(wx), float(wy), cz), yaw, pixels[members]))
     return out
+
+
+def _own_centre(values: np.ndarray, exact: np.ndarray, lattice: float, edge: float) -> float:
+    """A block's centre (m) along one lattice axis: the median of its own votes from faces facing
+    that axis (they lie on its centre plane) when it has two or more within a quarter edge of its
+    cell's centre, else the cell's centre on the surface's lattice."""
+    own = values[exact]
+    own = own[np.abs(own - lattice) < 0.25 * edge]
+    return float(np.median(own)) if len(own) >= 2 else lattice
 
 
 def _refine(values: np.ndarray, cells: np.ndarray, offset: float, exact: np.ndarray, edge: float) -> float:

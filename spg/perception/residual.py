@@ -102,12 +102,15 @@ def residual_blocks(
     clearance: float,
     tolerance: float,
     max_seen_through: int,
+    stud_band: float = 0.2,
 ) -> list[Block]:
     """New blocks explaining the foreground pixels that no block in `blocks` contains.
 
     min_pixels: smallest group of unexplained pixels that makes a block; clearance (m): a new
     block's centre keeps at least this far from every other block; tolerance (m) and
-    max_seen_through: the free-space test of spg.perception.support.seen_through.
+    max_seen_through: the free-space test of spg.perception.support.seen_through. stud_band
+    (edges): points this little above a layer boundary count for the block below (a lego
+    brick's studs stand 0.16 edge above its top; a sliver of a block's top is often all studs).
     """
     h, w = pc.shape
     # only points well clear of the table: a block's lowest rows are hard to tell from the table
@@ -121,41 +124,101 @@ def residual_blocks(
     out: list[Block] = []
     have = [b[0] for b in blocks]
     for k in range(1, n + 1):
-        sel = lab == k
-        if sel.sum() < min_pixels:
-            continue
-        pts = pc.points[sel]
-        level = int(
-            np.bincount(np.maximum(np.floor((pts[:, 2] - 0.04 * edge) / edge), 0).astype(int)).argmax()
-        )
-        pts = pts[np.abs(pts[:, 2] - (level + 0.5) * edge) <= 0.55 * edge]
-        if len(pts) < min_pixels:
-            continue
-        mean = pts[:, :2].mean(axis=0)
-        near = min(blocks, key=lambda b: math.hypot(b[0][0] - mean[0], b[0][1] - mean[1]), default=None)
-        close = near is not None and math.hypot(near[0][0] - mean[0], near[0][1] - mean[1]) < 2.5 * edge
-        tries: list[tuple[float, tuple[float, float] | None]] = []
-        if close and near is not None:  # the cells of the neighbour's lattice around the points
-            tries += [(near[1], xy) for xy in _lattice_cells(mean, near[0], near[1], edge)]
-        # a loose block at its own yaw: the tighter the points fit, the likelier the yaw
-        tries += [
-            (a, _place(pts[:, :2], a, None, edge)) for a in sorted(_YAWS, key=lambda a: _span(pts[:, :2], a))
-        ]
-        z = (level + 0.5) * edge
-        ok = [
-            (yaw, (xy[0], xy[1], z))
-            for yaw, xy in tries
-            if xy is not None and all(math.dist((xy[0], xy[1], z), p) >= clearance for p in have)
-        ]
-        if not ok:
-            continue
-        seen = seen_through_many(
-            np.asarray([c for _y, c in ok]), np.asarray([y for y, _c in ok]), depth, camera, edge, tolerance
-        )
-        good = np.flatnonzero(seen <= max_seen_through)
-        if len(good) == 0:
-            continue
-        yaw, cand = ok[int(good[0])]
-        have.append(cand)
-        out.append((cand, yaw, pc.pixels[sel]))
+        group = np.flatnonzero(lab == k)
+        # a group may span several blocks (a row going away from the camera shows only its tops):
+        # explain it block by block; what a block found leaves over splits into its connected
+        # parts, each explained again
+        made: list[Block] = []
+        todo = [group]
+        while todo:
+            part = todo.pop()
+            if len(part) < min_pixels:
+                continue
+            found = _explain_group(
+                pc.points[part],
+                blocks,
+                have,
+                depth,
+                camera,
+                edge,
+                clearance,
+                tolerance,
+                max_seen_through,
+                min_pixels,
+                stud_band,
+            )
+            if found is None:
+                continue
+            yaw, cand = found
+            have.append(cand)
+            inside = _inside_any(pc.points[part], [(cand, yaw, part)], edge, 0.1 * edge)
+            made.append((cand, yaw, pc.pixels[part[inside]]))
+            todo += _connected_parts(part[~inside], pc, h, w)
+        if len(made) == 1:  # one block: every pixel of the group is its
+            made = [(made[0][0], made[0][1], pc.pixels[group])]
+        out += made
     return out
+
+
+def _connected_parts(idx: np.ndarray, pc: PointCloud, h: int, w: int) -> list[np.ndarray]:
+    """The point indices `idx` split into the groups whose pixels touch (8-neighbours)."""
+    if len(idx) == 0:
+        return []
+    img = np.zeros(h * w, np.int64)
+    img[pc.pixels[idx]] = 1
+    labels, n = ndimage.label(img.reshape(h, w), structure=np.ones((3, 3), bool))
+    lab = labels.reshape(-1)[pc.pixels[idx]]
+    return [idx[lab == k] for k in range(1, n + 1)]
+
+
+def _explain_group(
+    pts: np.ndarray,
+    blocks: list[Block],
+    have: list[Vec3],
+    depth: np.ndarray,
+    camera: CameraConfig,
+    edge: float,
+    clearance: float,
+    tolerance: float,
+    max_seen_through: int,
+    min_pixels: int,
+    stud_band: float,
+) -> tuple[float, Vec3] | None:
+    """(yaw, centre) of a block holding a group of unexplained points, or None when none fits.
+
+    Its level is the one most points' heights give; its cell one of the nearest block's lattice
+    around the points, else a loose block at the yaw the points fit tightest; it keeps
+    `clearance` from the centres in `have`, and the depth image must not see through it.
+    """
+    # a point up to a stud's height above a layer boundary is the top (or a stud) of the block below
+    level = int(
+        np.bincount(np.maximum(np.floor((pts[:, 2] - stud_band * edge) / edge), 0).astype(int)).argmax()
+    )
+    pts = pts[np.abs(pts[:, 2] - (level + 0.5) * edge) <= 0.55 * edge]
+    if len(pts) < min_pixels:
+        return None
+    mean = pts[:, :2].mean(axis=0)
+    near = min(blocks, key=lambda b: math.hypot(b[0][0] - mean[0], b[0][1] - mean[1]), default=None)
+    close = near is not None and math.hypot(near[0][0] - mean[0], near[0][1] - mean[1]) < 2.5 * edge
+    tries: list[tuple[float, tuple[float, float] | None]] = []
+    if close and near is not None:  # the cells of the neighbour's lattice around the points
+        tries += [(near[1], xy) for xy in _lattice_cells(mean, near[0], near[1], edge)]
+    # a loose block at its own yaw: the tighter the points fit, the likelier the yaw
+    tries += [
+        (a, _place(pts[:, :2], a, None, edge)) for a in sorted(_YAWS, key=lambda a: _span(pts[:, :2], a))
+    ]
+    z = (level + 0.5) * edge
+    ok = [
+        (yaw, (xy[0], xy[1], z))
+        for yaw, xy in tries
+        if xy is not None and all(math.dist((xy[0], xy[1], z), p) >= clearance for p in have)
+    ]
+    if not ok:
+        return None
+    seen = seen_through_many(
+        np.asarray([c for _y, c in ok]), np.asarray([y for y, _c in ok]), depth, camera, edge, tolerance
+    )
+    good = np.flatnonzero(seen <= max_seen_through)
+    if len(good) == 0:
+        return None
+    return ok[int(good[0])]

@@ -142,3 +142,14 @@ def test_a_stray_cell_between_diagonal_neighbours_is_dropped(env):
     assert len(every) == 4  # the stray cell
     assert len(kept) == 3
     assert all(min(math.dist(d.position, o.pose.position) for o in truth.objects) < 0.005 for d in kept)
+
+
+def test_a_row_going_away_at_the_back_of_the_table_is_every_block(env):
+    """Far from the camera a lego brick's top is all studs (no trustworthy normal), and the front
+    brick hides the faces of those behind it: they show only their tops, one strip of pixels,
+    which is split into a brick per cell."""
+    row = [BlockSpec(i, "orange", "lego", (15.5 * E, (6.5 + i) * E, E / 2)) for i in range(4)]
+    _truth, dets, score = _detect(env, row)
+    assert all(m.visible_pixels > 0 for m in score.matches)
+    assert len(dets) == 4 and score.false_positives == 0
+    assert all(m.detection is not None and m.error < 0.005 for m in score.matches)

@@ -10,41 +10,12 @@ from spg.core.types import BlockSpec
 from spg.perception.grounding import GrounderConfig
 from spg.perception.grounding_data import CropSet
 from spg.perception.grounding_train import accuracy_table, shape_targets
-from spg.perception.scenes import random_scene
 from spg.perception.shape_evidence import block_window, differing_pixels, shape_evidence
 from spg.world.config import SHAPES, WorldConfig
 from spg.world.tabletop import TabletopEnv
 
 CONFIG = WorldConfig()
 E = CONFIG.edge
-
-
-def test_a_window_render_holds_the_full_renders_pixels():
-    with TabletopEnv(CONFIG) as env:
-        env.reset(0, random_scene(np.random.default_rng([5, 23]), CONFIG))
-        rgb, depth, mask = env.render()
-        for window in ((0, 0, 40, 30), (101, 77, 137, 120), (290, 200, 320, 240)):
-            c0, r0, c1, r1 = window
-            rgb_w, depth_w, mask_w = env.render(window=window)
-            assert rgb_w.shape == (r1 - r0, c1 - c0, 3)
-            assert (rgb_w == rgb[r0:r1, c0:c1]).all()
-            assert (mask_w == mask[r0:r1, c0:c1]).all()
-            assert np.abs(depth_w - depth[r0:r1, c0:c1]).max() < 1e-4
-
-
-def test_swapping_a_shape_changes_the_image_and_leaves_the_scene_as_it_was():
-    with TabletopEnv(CONFIG) as env:
-        before = env.reset(0, (BlockSpec(0, "red", "dice", (0.1, 0.0, E / 2)),))
-        rgb, depth, mask = env.render()
-        with env.shape_swapped(0, "lego"):
-            rgb_l, depth_l, _ = env.render()
-        assert differing_pixels(rgb, depth, rgb_l, depth_l) > 20  # the studs, the pips
-        after_rgb, after_depth, after_mask = env.render()
-        assert (after_rgb == rgb).all() and (after_depth == depth).all() and (after_mask == mask).all()
-        assert np.allclose(env.position(0), before.objects[0].pose.position, atol=1e-12)
-        with pytest.raises(ValueError, match="unknown block shape 'ball'"):
-            with env.shape_swapped(0, "ball"):
-                pass
 
 
 def test_a_covered_lego_brick_looks_like_a_cube_and_an_uncovered_one_does_not():

@@ -33,10 +33,12 @@ def test_the_moved_block_is_the_well_seen_newcomer_not_a_sliver_beside_it():
     assert stray.id != moved.id and stray.history[0][0] == (0.5, 0.5, E / 2)
 
 
-def test_a_block_partly_hidden_keeps_its_best_seen_position():
+def test_a_block_that_stays_keeps_its_position_until_it_is_seen_much_better():
     first = _frame(_det(0.0, 0.0, 40))
     second = _frame(_det(0.014, 0.0, 4))  # a placement hides most of it: a sliver, placed less exactly
-    third = _frame(_det(0.001, 0.0, 45))
-    tracks, _ = track_objects([first, second, third], E)
+    # a block put beside it: one surface, one lattice, a few more pixels, a worse centre
+    third = _frame(_det(0.009, 0.0, 45))
+    fourth = _frame(_det(0.001, 0.0, 90))  # a block in front of it taken away: seen twice as well
+    tracks, _ = track_objects([first, second, third, fourth], E)
     (block,) = tracks
-    assert [h[0][0] for h in block.history] == [0.0, 0.0, 0.001]
+    assert [h[0][0] for h in block.history] == [0.0, 0.0, 0.0, 0.001]
