@@ -3,11 +3,13 @@
 After the voting detector (spg.perception.detect) a block hidden but for a few pixels (the top
 of a tower behind a taller one, a strip of side face between two neighbours) may have too few
 pixels with a trustworthy normal to win a cell. Every foreground point that lies in no detected
-block is unexplained; each connected group of such pixels is a block that holds all of its
-points: its level from the points' heights, its yaw and lattice from the nearest detected block
-(blocks of a patch share a lattice), its centre along each axis the lattice position nearest
-the middle of the interval where a block still contains every point. The block is kept when it
-is clear of the detected ones and the depth image does not see through it.
+block is unexplained; each connected group of such pixels is a block that holds its points: its
+level from the points' heights, its yaw and lattice from the nearest detected block (blocks of
+a patch share a lattice), its centre along each axis the lattice position nearest the middle
+of the interval where a block still contains every point. The block is kept when it is clear
+of the detected ones and the depth image does not see through it. What it leaves over (a
+group spanning several blocks: the tops of a row going away from the camera) is explained
+again, part by connected part.
 """
 
 from __future__ import annotations
