@@ -3,9 +3,11 @@
 Each keyframe is detected and grounded on its own; object identity across keyframes comes from
 matching: a block still where it was keeps its id; a block newly seen where none was is the
 one that left its old place (the vanished block most alike in colour and shape); a block
-hidden by a placement stays where it was last seen. Colour and shape are the most probable
-words over every keyframe that saw the block (summed log-probabilities: a keyframe where the
-block's top is visible outweighs those where a block on it hides a lego brick's studs).
+hidden by a placement stays where it was last seen. Colour is the most probable word over
+every keyframe that saw the block (summed log-probabilities). Shape is read the same way over
+the keyframes where no block rests on it, when there are any: with a block on it, a lego
+brick's studs are hidden and so, often, are a die's pips, and a block is always seen loose
+before it is built on (a covered block's shape reads nothing the keyframes before did not).
 """
 
 from __future__ import annotations
@@ -43,6 +45,17 @@ class Track:
     seen: int = 1
     votes: int = 0
     history: list[tuple[Vec3, float]] = field(default_factory=list)
+    covered_shape_log: np.ndarray | None = None
+    """Summed shape log-probabilities of the keyframes where a block rested on it."""
+    open_frames: int = 1
+    """Keyframes that saw it with nothing on it (their shape log-probabilities are `shape_log`)."""
+
+    @property
+    def shape_scores(self) -> np.ndarray:
+        """Summed shape log-probabilities: of the keyframes where nothing rested on it, if any."""
+        if self.open_frames > 0 or self.covered_shape_log is None:
+            return self.shape_log
+        return self.covered_shape_log
 
 
 @dataclass(frozen=True)
@@ -101,6 +114,7 @@ def track_objects(frames: list[SeenFrame], edge: float) -> tuple[list[Track], li
     for t, frame in enumerate(frames):
         ids = [-1] * len(frame.detections)
         dets = frame.detections
+        covered = _covered(dets, edge)
         taken_t: set[int] = set()
         taken_d: set[int] = set()
         pairs = sorted(
@@ -116,7 +130,7 @@ def track_objects(frames: list[SeenFrame], edge: float) -> tuple[list[Track], li
             taken_t.add(ti)
             taken_d.add(di)
             ids[di] = ti
-            _observe(tracks[ti], dets[di], frame, di, moved=False)
+            _observe(tracks[ti], dets[di], frame, di, moved=False, covered=covered[di])
         # newly seen blocks claim the vanished ones best-seen first: a sliver beside a block that
         # was just placed is likelier a stray cell than the block that moved
         for di in sorted(range(len(dets)), key=lambda k: -dets[k].votes):
@@ -131,8 +145,9 @@ def track_objects(frames: list[SeenFrame], edge: float) -> tuple[list[Track], li
                 )
                 taken_t.add(best)
                 ids[di] = best
-                _observe(tracks[best], d, frame, di, moved=True)
+                _observe(tracks[best], d, frame, di, moved=True, covered=covered[di])
             else:
+                shape_log = _log(frame.shape_probs[di])
                 tr = Track(
                     len(tracks),
                     d.position,
@@ -140,8 +155,10 @@ def track_objects(frames: list[SeenFrame], edge: float) -> tuple[list[Track], li
                     frame.color_probs[di].copy(),
                     frame.shape_probs[di].copy(),
                     _log(frame.color_probs[di]),
-                    _log(frame.shape_probs[di]),
+                    shape_log if not covered[di] else np.zeros_like(shape_log),
                     votes=d.votes,
+                    covered_shape_log=shape_log.copy() if covered[di] else np.zeros_like(shape_log),
+                    open_frames=0 if covered[di] else 1,
                 )
                 tr.history = [(d.position, d.yaw)] * t  # first seen now: assume it was there before
                 tracks.append(tr)
@@ -153,7 +170,19 @@ def track_objects(frames: list[SeenFrame], edge: float) -> tuple[list[Track], li
     return tracks, assigned
 
 
-def _observe(tr: Track, d: Detection, frame: SeenFrame, di: int, moved: bool) -> None:
+def _covered(dets: tuple[Detection, ...], edge: float) -> list[bool]:
+    """Per detection: whether another detection rests on it (one level up, within half an edge)."""
+    return [
+        any(
+            abs(o.position[2] - d.position[2] - edge) < edge / 3.0
+            and math.hypot(o.position[0] - d.position[0], o.position[1] - d.position[1]) < edge / 2.0
+            for o in dets
+        )
+        for d in dets
+    ]
+
+
+def _observe(tr: Track, d: Detection, frame: SeenFrame, di: int, moved: bool, covered: bool) -> None:
     """Update a track with a detection of it.
 
     A block seen again where it was (`moved` False) keeps the position it had unless this
@@ -166,7 +195,13 @@ def _observe(tr: Track, d: Detection, frame: SeenFrame, di: int, moved: bool) ->
     tr.color_sum += frame.color_probs[di]
     tr.shape_sum += frame.shape_probs[di]
     tr.color_log += _log(frame.color_probs[di])
-    tr.shape_log += _log(frame.shape_probs[di])
+    if covered:
+        if tr.covered_shape_log is None:
+            tr.covered_shape_log = np.zeros_like(tr.shape_log)
+        tr.covered_shape_log += _log(frame.shape_probs[di])
+    else:
+        tr.shape_log += _log(frame.shape_probs[di])
+        tr.open_frames += 1
     tr.seen += 1
 
 
@@ -206,7 +241,8 @@ def perceive_demonstration(
     cam = Camera(demo.camera)
     colors, shapes = grounder.config.colors, grounder.config.shapes
     words = {
-        tr.id: (colors[int(np.argmax(tr.color_log))], shapes[int(np.argmax(tr.shape_log))]) for tr in tracks
+        tr.id: (colors[int(np.argmax(tr.color_log))], shapes[int(np.argmax(tr.shape_scores))])
+        for tr in tracks
     }
     scenes = []
     for t in range(len(frames)):

@@ -108,7 +108,7 @@ def tracking_accuracy(
             frame_color = cfg.colors[int(np.argmax(last.color_probs[di]))] if seen else None
             frame_shape = cfg.shapes[int(np.argmax(last.shape_probs[di]))] if seen else None
             track_color = cfg.colors[int(np.argmax(track.color_log))]
-            track_shape = cfg.shapes[int(np.argmax(track.shape_log))]
+            track_shape = cfg.shapes[int(np.argmax(track.shape_scores))]
             under = _covered(o.pose.position, [c for c in centres if c != o.pose.position], demo.edge)
             covered += under
             hits["cf"] += frame_color == o.color

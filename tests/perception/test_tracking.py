@@ -42,3 +42,27 @@ def test_a_block_that_stays_keeps_its_position_until_it_is_seen_much_better():
     tracks, _ = track_objects([first, second, third, fourth], E)
     (block,) = tracks
     assert [h[0][0] for h in block.history] == [0.0, 0.0, 0.0, 0.001]
+
+
+def _seen(dets: list[Detection], shapes: list[list[float]]) -> SeenFrame:
+    n = len(dets)
+    return SeenFrame(
+        tuple(dets), np.zeros((n, 5, 16, 16), np.float32), np.full((n, 2), 0.5), np.asarray(shapes)
+    )
+
+
+def test_a_covered_blocks_shape_is_read_where_nothing_rested_on_it():
+    # shapes (cube, dice, lego): a die seen loose once, then five keyframes with a block on it,
+    # where its pips are hidden and the network reads lego
+    base, top = (
+        _det(0.0, 0.0, 40),
+        Detection((0.0, 0.0, 1.5 * E), 0.0, Box(0, 0, 0.1, 0.1, 1.0), 30, np.arange(30)),
+    )
+    frames = [_seen([base], [[0.05, 0.9, 0.05]])]
+    frames += [_seen([base, top], [[0.05, 0.05, 0.9], [0.9, 0.05, 0.05]]) for _ in range(5)]
+    tracks, assigned = track_objects(frames, E)
+    die = tracks[assigned[0][0]]
+    assert die.open_frames == 1 and int(np.argmax(die.shape_scores)) == 1  # dice
+    assert int(np.argmax(die.covered_shape_log)) == 2  # what the covered keyframes alone say
+    only_covered = track_objects(frames[1:], E)[0][0]  # never seen loose: the covered keyframes count
+    assert only_covered.open_frames == 0 and int(np.argmax(only_covered.shape_scores)) == 2
