@@ -4,4 +4,4 @@ from __future__ import annotations
 
 GROUNDING_SCENES = 450
 """Rendered scenes the grounding network trains on: by `spg pretrain` and by any command that
-finds no grounding checkpoint (about 19 crops each, 35 % of them loose blocks only; 2-3 minutes)."""
+finds no grounding checkpoint (about 19 crops each, 35 % of them loose blocks only; about 3 minutes)."""
