@@ -240,7 +240,7 @@ def load_grounder(path: Path) -> Grounder:
 
 
 def ensure_grounder(directory: Path, log: Callable[[str], None] = print) -> Grounder:
-    """The grounding network of `directory`; when missing, trained on GROUNDING_SCENES renders (about 3 min) and saved."""
+    """The grounding network of `directory`; when missing, trained on GROUNDING_SCENES renders (~3 min), saved."""
     path = directory / CHECKPOINT_FILE
     if path.is_file():
         return load_grounder(path)
