@@ -42,7 +42,7 @@ class GroundingTrainConfig:
     rule. average_last: the weights are the average of those after each of this last fraction
     of the epochs (stochastic weight averaging, torch.optim.swa_utils), which steadies the
     result across seeds. Measured on 100 held-out scenes, shape accuracy over the blocks whose
-    shape shows, seeds 0 / 1 / 2: neither 0.984 / 0.993 / 0.992; averaging alone 0.990 /
+    shape shows, seeds 0 / 1 / 2: neither 0.984 / 0.993 / 0.992; averaging alone 0.989 /
     0.993 / 0.991; shape evidence alone 0.991 / 0.993 / 0.991; both (the defaults) 0.992 /
     0.992 / 0.993.
     """
@@ -147,8 +147,7 @@ def fit_grounder(data: CropSet, config: GroundingTrainConfig) -> tuple[Grounder,
         if _epoch >= start_avg and config.average_last > 0:
             if averaged is None:
                 averaged = AveragedModel(model)
-            else:
-                averaged.update_parameters(model)
+            averaged.update_parameters(model)  # the first call copies, later ones average
     if averaged is not None:
         model.load_state_dict(averaged.module.state_dict())
     model.eval()
