@@ -27,6 +27,7 @@ from spg.demos.types import Demonstration, GeneratorInfo, ImagesDemonstration
 from spg.perception.crops import crops_of
 from spg.perception.detect import Detection, DetectorConfig, detect_blocks
 from spg.perception.grounding import Grounder
+from spg.perception.support import is_covered
 from spg.world.config import CameraConfig
 from spg.world.geometry import Camera
 
@@ -114,7 +115,7 @@ def track_objects(frames: list[SeenFrame], edge: float) -> tuple[list[Track], li
     for t, frame in enumerate(frames):
         ids = [-1] * len(frame.detections)
         dets = frame.detections
-        covered = _covered(dets, edge)
+        covered = [is_covered(d.position, [o.position for o in dets], edge) for d in dets]
         taken_t: set[int] = set()
         taken_d: set[int] = set()
         pairs = sorted(
@@ -168,18 +169,6 @@ def track_objects(frames: list[SeenFrame], edge: float) -> tuple[list[Track], li
             tr.history.append((tr.position, tr.yaw))
         assigned.append(ids)
     return tracks, assigned
-
-
-def _covered(dets: tuple[Detection, ...], edge: float) -> list[bool]:
-    """Per detection: whether another detection rests on it (one level up, within half an edge)."""
-    return [
-        any(
-            abs(o.position[2] - d.position[2] - edge) < edge / 3.0
-            and math.hypot(o.position[0] - d.position[0], o.position[1] - d.position[1]) < edge / 2.0
-            for o in dets
-        )
-        for d in dets
-    ]
 
 
 def _observe(tr: Track, d: Detection, frame: SeenFrame, di: int, moved: bool, covered: bool) -> None:

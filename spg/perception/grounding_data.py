@@ -2,19 +2,18 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from typing import Callable, Sequence
 
 import numpy as np
 
-from spg.core.types import Scene
 from spg.perception.crops import CHANNELS, CROP_PX, crops_of
 from spg.perception.detect import DetectorConfig, detect_blocks
 from spg.perception.evaluate import match_detections
 from spg.perception.measure import Condition, observe
 from spg.perception.scenes import SceneRecipe, random_scene, visible_pixels
 from spg.perception.shape_evidence import shape_evidence
+from spg.perception.support import is_covered
 from spg.world.config import SHAPES, WorldConfig
 from spg.world.tabletop import TabletopEnv
 
@@ -104,7 +103,10 @@ def render_crops(
                 colors += [o.color for _m, o in pairs]
                 shapes += [o.shape for _m, o in pairs]
                 visible += [m.visible_pixels for m, _o in pairs]
-                covered += [_covered(o.pose.position, truth, config.edge) for _m, o in pairs]
+                covered += [
+                    is_covered(o.pose.position, [t.pose.position for t in truth.objects], config.edge)
+                    for _m, o in pairs
+                ]
                 if with_evidence:
                     changed = shape_evidence(env, [o.id for _m, o in pairs], light_direction=condition.light)
                     change += [[changed[o.id].get(sh, -1) for sh in SHAPES] for _m, o in pairs]
@@ -119,15 +121,6 @@ def render_crops(
         np.asarray(covered, bool),
         np.asarray(unread, np.int64),
         np.asarray(change, np.int64).reshape(-1, len(SHAPES)),
-    )
-
-
-def _covered(p: tuple[float, float, float], scene: Scene, edge: float) -> bool:
-    """Whether some block rests on top of the block centred at p."""
-    return any(
-        abs(o.pose.position[2] - p[2] - edge) < edge / 3
-        and math.hypot(o.pose.position[0] - p[0], o.pose.position[1] - p[1]) < edge / 2
-        for o in scene.objects
     )
 
 

@@ -39,6 +39,16 @@ def _matrices(camera: CameraConfig) -> tuple[np.ndarray, np.ndarray]:
     return cam.view_matrix, cam.projection_matrix
 
 
+def is_covered(centre: Vec3, others: Sequence[Vec3], edge: float) -> bool:
+    """Whether a block centred at `centre` has one of `others` (centres, m) resting on it: one
+    level up (within a third of an edge) and within half an edge sideways."""
+    return any(
+        abs(o[2] - centre[2] - edge) < edge / 3.0
+        and math.hypot(o[0] - centre[0], o[1] - centre[1]) < edge / 2.0
+        for o in others
+    )
+
+
 def seen_through_many(
     centers: np.ndarray,
     yaws: np.ndarray,

@@ -24,6 +24,7 @@ from spg.demos.schema import load_demonstration, load_keyframe_images
 from spg.perception.demos import SeenFrame, perceive_frame, track_objects
 from spg.perception.detect import DetectorConfig
 from spg.perception.grounding import Grounder
+from spg.perception.support import is_covered
 from spg.world.config import WorldConfig
 
 
@@ -47,15 +48,6 @@ class TrackingReport:
     shape_tracked: float
     shape_frame_covered: float
     shape_tracked_covered: float
-
-
-def _covered(
-    p: tuple[float, float, float], others: Sequence[tuple[float, float, float]], edge: float
-) -> bool:
-    """Whether a block (centre p, m) has one of `others` resting on it."""
-    return any(
-        abs(o[2] - p[2] - edge) < edge / 3 and math.hypot(o[0] - p[0], o[1] - p[1]) < edge / 2 for o in others
-    )
 
 
 def write_episodes(
@@ -109,7 +101,7 @@ def tracking_accuracy(
             frame_shape = cfg.shapes[int(np.argmax(last.shape_probs[di]))] if seen else None
             track_color = cfg.colors[int(np.argmax(track.color_log))]
             track_shape = cfg.shapes[int(np.argmax(track.shape_scores))]
-            under = _covered(o.pose.position, [c for c in centres if c != o.pose.position], demo.edge)
+            under = is_covered(o.pose.position, [c for c in centres if c != o.pose.position], demo.edge)
             covered += under
             hits["cf"] += frame_color == o.color
             hits["ct"] += track_color == o.color
