@@ -163,8 +163,39 @@ class ProcessRunner:
         return results  # type: ignore[return-value]  # every slot is filled above
 
 
+def _ray_messages_to_stderr() -> None:
+    """Send what Ray's driver prints about tasks (a retry, a lost node) to stderr, never stdout.
+
+    Ray prints those messages on stdout, where a command's own output goes (`spg eval --json`).
+    They are re-routed in Ray's printing function; a Ray without it is left as it is.
+    """
+    try:
+        worker: Any = importlib.import_module("ray._private.worker")
+    except ImportError:
+        return
+    original = getattr(worker, "print_to_stdstream", None)
+    if original is None or getattr(original, "spg_to_stderr", False):
+        return
+
+    def to_stderr(data: dict[str, Any], *args: Any, **kwargs: Any) -> Any:
+        return original({**data, "is_err": True}, *args, **kwargs)
+
+    to_stderr.spg_to_stderr = True  # type: ignore[attr-defined]  # marks the wrapper (set once)
+    worker.print_to_stdstream = to_stderr
+
+
+RAY_RETRIES = 5  # retries of a task whose worker or node died (never of the task's own exception)
+
+
 class RayRunner:
-    """Ray tasks, `workers` in flight at once, on a local Ray or a cluster."""
+    """Ray tasks, `workers` in flight at once, on a local Ray or a cluster.
+
+    A node lost mid-run costs time, not results: a task that was running there is run again
+    elsewhere (Ray's `max_retries`, for system failures only — a task's own exception is
+    raised, never retried), and its result is the same because every task's randomness comes
+    from its item. Small results travel inline to this driver, so no finished result lives only
+    on a node that can be lost (larger ones are rebuilt from their task if their node is lost).
+    """
 
     def __init__(self, workers: int, address: str | None) -> None:
         try:
@@ -176,6 +207,7 @@ class RayRunner:
                 "(or pip install ray)"
             ) from None
         self._ray = ray
+        _ray_messages_to_stderr()
         self.workers = max(1, workers)
         self.address = address or os.environ.get(RAY_ADDRESS_ENV) or None
         if not ray.is_initialized():
@@ -187,7 +219,7 @@ class RayRunner:
     def map(self, fn: Callable[[T], R], items: Sequence[T], on_done: Done | None = None) -> list[R]:
         """fn over items as Ray tasks; at most `workers` in flight."""
         ray = self._ray
-        remote = ray.remote(num_cpus=1)(fn)
+        remote = ray.remote(num_cpus=1, max_retries=RAY_RETRIES, retry_exceptions=False)(fn)
         results: list[R | None] = [None] * len(items)
         pending: dict[object, int] = {}
         todo = list(enumerate(items))
