@@ -61,12 +61,16 @@ class ConceptDef:
         return self.params[:-1] if len(self.params) > 1 else self.params
 
     def calls(self) -> frozenset[str]:
-        """Names of the other concepts this one calls."""
-        return frozenset(
-            n.func.id
-            for n in ast.walk(self.node)
-            if isinstance(n, ast.Call) and isinstance(n.func, ast.Name) and n.func.id not in RESERVED
-        )
+        """Names of the other concepts this one calls (walked once per definition, then remembered)."""
+        hit = self.__dict__.get("_calls")
+        if hit is None:
+            hit = frozenset(
+                n.func.id
+                for n in ast.walk(self.node)
+                if isinstance(n, ast.Call) and isinstance(n.func, ast.Name) and n.func.id not in RESERVED
+            )
+            object.__setattr__(self, "_calls", hit)  # a cache beside the frozen fields (not compared)
+        return hit
 
 
 @dataclass(frozen=True)

@@ -16,6 +16,7 @@ from spg.lang.program import program_name
 from spg.library.store import Library, LibraryEntry, Provenance, now_iso
 from spg.plan.api import PlanConfig, PlanResult, plan_demonstration
 from spg.plan.macros import MacroTable
+from spg.plan.scope import next_family, planning_scope
 from spg.sketch.parser import parse_instruction
 from spg.sketch.types import Sketch
 
@@ -130,19 +131,25 @@ def attempt_concept(
     # The concept itself is kept out of `others`, so the planner's own instruction check could
     # never fire here: skip it rather than parse every instruction a second time.
     plan = dataclasses.replace(config.plan, check_instruction=False)
-    plans = tuple(plan_demonstration(d, others, plan, macros) for d in demos)
-    result = generalize(
-        name,
-        list(demos),
-        [p.plans for p in plans],
-        others,
-        [s.to_task() for s in sketches],
-        proposer=config.proposer or SymbolicProposer(),
-        threshold=config.threshold,
-        allow_outliers=config.allow_outliers,
-        guard=config.guard,
-    )
-    return Attempt(name, plans, result)
+    while True:
+        plans = tuple(plan_demonstration(d, others, plan, macros) for d in demos)
+        result = generalize(
+            name,
+            list(demos),
+            [p.plans for p in plans],
+            planning_scope(others, plans),  # issue 27 hook: the part of the library the plans can use
+            [s.to_task() for s in sketches],
+            proposer=config.proposer or SymbolicProposer(),
+            threshold=config.threshold,
+            allow_outliers=config.allow_outliers,
+            guard=config.guard,
+        )
+        # issue 27 hook: a large library's macros may give plans that do not generalise; search
+        # again with the next macro family (spg.plan.relevance) before giving up.
+        family = next_family(plans, plan.limits.macro_family)
+        if result.passed or family is None:
+            return Attempt(name, plans, result)
+        plan = dataclasses.replace(plan, limits=dataclasses.replace(plan.limits, macro_family=family))
 
 
 def unseen_builds(attempt: Attempt) -> tuple[str, ...]:

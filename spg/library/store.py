@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from dataclasses import dataclass, field, replace
 from datetime import UTC, datetime
 from pathlib import Path
@@ -126,9 +127,18 @@ class Library:
 
     def with_entry(self, entry: LibraryEntry) -> Library:
         """A library with this entry added, replacing a concept of the same name in place."""
-        if entry.name in self.names:
-            return Library(tuple(entry if e.name == entry.name else e for e in self.entries))
-        return Library(self.entries + (entry,))
+        return self.with_entries((entry,))
+
+    def with_entries(self, entries: Iterable[LibraryEntry]) -> Library:
+        """A library with these entries added in order, each replacing a concept of its name in place.
+
+        One pass over the library, whatever the number of entries (adding 10 000 concepts one
+        `with_entry` at a time would copy the library 10 000 times).
+        """
+        merged = {e.name: e for e in self.entries}
+        for entry in entries:
+            merged[entry.name] = entry  # a new name goes last; a known one keeps its place
+        return Library(tuple(merged.values()))
 
     def restricted(self, names: Iterable[str]) -> Library:
         """Only the named concepts (and in library order)."""
@@ -151,9 +161,31 @@ def entries_from_source(
 
 def add_program(library: Library, text: str, source: str, provenance: Provenance = Provenance()) -> Library:
     """Add (or replace) the concepts of a program text, validated against the library."""
-    for entry in entries_from_source(text, source, library.names, provenance):
-        library = library.with_entry(entry)
-    return library
+    return library.with_entries(entries_from_source(text, source, frozenset(library.names), provenance))
+
+
+_WORD = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+
+
+def _parse_concepts(p: Path, concepts: list[ConceptModel]) -> list[ConceptDef]:
+    """Each stored concept's source parsed and validated against the library's names, in order.
+
+    A concept is validated against the library's names that occur in its own text (a call of
+    any other name cannot be in it): the same verdict as against all of them, without building
+    a set of 10 000 names for each of 10 000 concepts.
+    """
+    names = frozenset(c.name for c in concepts)
+    out = []
+    for i, c in enumerate(concepts):
+        known = names.intersection(_WORD.findall(c.source))
+        try:
+            one = parse_program(c.source, source=f"{p}: concepts.{i} ({c.name})", known_concepts=known)
+        except ProgramError as err:
+            raise LibraryError(str(err)) from None
+        if len(one) != 1 or one[0].name != c.name:
+            raise LibraryError(f"{p}: field concepts.{i}.source must define exactly the concept {c.name!r}")
+        out.append(one[0])
+    return out
 
 
 def load_library(path: str | Path, missing_ok: bool = False) -> Library:
@@ -173,15 +205,8 @@ def load_library(path: str | Path, missing_ok: bool = False) -> Library:
         first = err.errors()[0]
         where = ".".join(str(x) for x in first["loc"]) or "(top level)"
         raise LibraryError(f"{p}: field {where}: {first['msg']}") from None
-    library = Library()
-    all_names = [c.name for c in model.concepts]
-    for i, c in enumerate(model.concepts):
-        try:
-            defs = parse_program(c.source, source=f"{p}: concepts.{i} ({c.name})", known_concepts=all_names)
-        except ProgramError as err:
-            raise LibraryError(str(err)) from None
-        if len(defs) != 1 or defs[0].name != c.name:
-            raise LibraryError(f"{p}: field concepts.{i}.source must define exactly the concept {c.name!r}")
+    entries: list[LibraryEntry] = []
+    for i, (c, concept) in enumerate(zip(model.concepts, _parse_concepts(p, model.concepts))):
         raw_prov = c.provenance
         prov = Provenance(
             **{
@@ -192,8 +217,8 @@ def load_library(path: str | Path, missing_ok: bool = False) -> Library:
                 "unseen": tuple(raw_prov.unseen),
             }
         )
-        library = library.with_entry(LibraryEntry(defs[0], prov))
-    return library
+        entries.append(LibraryEntry(concept, prov))
+    return Library().with_entries(entries)
 
 
 def library_model(library: Library) -> LibraryModel:

@@ -28,7 +28,7 @@ from spg.core.types import (
 from spg.plan.cells import CellSpace
 from spg.plan.interfaces import AnalyticHeadMover, HeadMover
 from spg.plan.macros import MacroTable, Offsets, Sizes, make_action
-from spg.plan.relevance import relevant_macros
+from spg.plan.relevance import FAMILIES, MACRO_BUDGET, MacroChoice, choose, fitting_macros
 from spg.plan.targets import DemoTargets
 from spg.world.config import WorldConfig
 from spg.world.lattice import Cell
@@ -69,6 +69,8 @@ class ModelLimits:
     max_stack: int = 3
     match_threshold: float = 0.5
     prune_macros: bool = True  # offer only macros whose footprint fits the demo (spg.plan.relevance)
+    macro_budget: int = MACRO_BUDGET  # at most this many of them (pruned search only)
+    macro_family: str = FAMILIES[0]  # which, when more fit (spg.plan.relevance.FAMILIES)
 
 
 def _nested(table: Sequence[tuple[Sizes, Offsets]]) -> bool:
@@ -92,9 +94,11 @@ class AbstractModel:
         self.edge, self.camera, self.n_expected = targets.edge, self.cells.camera, targets.n_expected
         self.mover = head_mover or AnalyticHeadMover(self.edge)
         self.macro_names: tuple[str, ...] = macros.names if macros is not None else ()
+        self.macros_cut = False  # the budget left out macros that fit (a family chose among them)
         if macros is not None and limits.prune_macros:
-            self.macro_names = relevant_macros(
-                macros, self.macro_names, self.cells.target_cells, self.n_expected
+            found = fitting_macros(macros, self.macro_names, self.cells.target_cells, self.n_expected)
+            self.macro_names, self.macros_cut = choose(
+                found, MacroChoice(limits.macro_family, limits.macro_budget)
             )
         self._sized = {n: macros.sized_grid(n, self.n_expected) for n in self.macro_names} if macros else {}
         self._offsets = {(n, s): o for n, table in self._sized.items() for s, o in table}

@@ -82,6 +82,8 @@ class PlanResult:
     explained: bool
     variant: str
     transitions: int = 0
+    offered: tuple[str, ...] = ()  # the library macros the search was offered
+    macros_cut: bool = False  # more macros fitted than the budget; a family chose (spg.plan.relevance)
 
     @property
     def best(self) -> Plan | None:
@@ -116,6 +118,25 @@ def _instruction_plan(model: AbstractModel, table: MacroTable, name: str, size: 
     return Plan((MakeConcept(name, size),), float(sum(sims)), matched, n)
 
 
+_TABLES: list[MacroTable] = []  # the last tables made here (their footprints, keys and index)
+
+
+def _table(concepts: Mapping[str, ConceptDef], edge: float) -> MacroTable:
+    """A macro table for these concepts: the last one made for them, else a new one.
+
+    Demonstrations of one concept, and concepts learned one after the other beside the same
+    library, plan over the same concepts: their table's content keys, callers and index
+    (spg.plan.library_index) are then computed once. Footprints are shared anyway, by content
+    (spg.plan.footprints).
+    """
+    for t in _TABLES:
+        if t.serves(concepts, edge):
+            return t
+    t = MacroTable(concepts, edge)
+    _TABLES[:] = [t, *_TABLES[:1]]
+    return t
+
+
 def plan_demonstration(
     demo: Demonstration,
     concepts: Mapping[str, ConceptDef],
@@ -130,11 +151,7 @@ def plan_demonstration(
     t0 = time.perf_counter()
     search = config.search()
     targets = DemoTargets.from_demo(demo)
-    table = (
-        macros
-        if macros is not None and macros.serves(concepts, demo.edge)
-        else MacroTable(concepts, demo.edge)
-    )
+    table = macros if macros is not None and macros.serves(concepts, demo.edge) else _table(concepts, demo.edge)
     variant = search.search_variant
     uses_library = variant.macros
     model = AbstractModel(
@@ -156,6 +173,7 @@ def plan_demonstration(
     result = MCTS(model, policy, search).run()
     k = config.k if variant.tree else 1
     plans = top_plans(model, result.leaves, k)
+    offered, cut = model.macro_names, model.macros_cut
     expansions, transitions = result.expansions, result.transitions
     explained = plans and plans[0].placements_matched >= model.n_expected
     if variant.pruned and variant.tree and not search.head_stack and not explained:
@@ -169,4 +187,6 @@ def plan_demonstration(
         ):
             plans = more
     verdict, ok = _verdict(plans[0] if plans else None, model.n_expected)
-    return PlanResult(plans, expansions, time.perf_counter() - t0, verdict, ok, config.variant, transitions)
+    return PlanResult(
+        plans, expansions, time.perf_counter() - t0, verdict, ok, config.variant, transitions, offered, cut
+    )

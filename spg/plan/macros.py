@@ -1,20 +1,23 @@
 """Macro-action footprints: the cell offsets Make_<concept>(size) fills, computed once per size.
 
 A concept's program is executed by the interpreter on `LatticeBuilder.unlimited`; the cells it
-fills, in order and relative to the head, are cached. The planner translates them to the head
-cell, so the interpreter never runs in the search's hot loop.
+fills, in order and relative to the head, are cached — in the table and, by the concept's
+content, in a `FootprintStore` shared across tables, demonstrations and (saved beside the
+library) runs (spg.plan.footprints). The planner translates them to the head cell, so the
+interpreter never runs in the search's hot loop.
 """
 
 from __future__ import annotations
 
+from collections import Counter
 from typing import Mapping
 
 from spg.core.types import MakeConcept
 from spg.lang import ConceptDef, ExecutionError, Interpreter, InterpreterConfig, ObjSet
-from spg.world.lattice import Cell, LatticeBuilder
+from spg.plan.footprints import SHARED_FOOTPRINTS, FootprintStore, Offsets, Sizes, concept_keys
+from spg.world.lattice import LatticeBuilder
 
-Offsets = tuple[Cell, ...]
-Sizes = tuple[int, ...]
+__all__ = ["MacroTable", "Offsets", "Sizes", "make_action"]
 
 
 def make_action(name: str, sizes: Sizes) -> MakeConcept:
@@ -25,16 +28,43 @@ def make_action(name: str, sizes: Sizes) -> MakeConcept:
 class MacroTable:
     """Cached footprints of library concepts; reusable across demonstrations with the same edge."""
 
-    def __init__(self, concepts: Mapping[str, ConceptDef], edge: float, max_steps: int = 50_000) -> None:
+    def __init__(
+        self,
+        concepts: Mapping[str, ConceptDef],
+        edge: float,
+        max_steps: int = 50_000,
+        store: FootprintStore | None = None,
+    ) -> None:
         self._concepts = dict(concepts)
         self._edge = edge
         self._max_steps = max_steps
         self._cache: dict[tuple[str, Sizes], Offsets | int | bool] = {}
+        self._store = SHARED_FOOTPRINTS if store is None else store
+        self._keys: dict[str, str] | None = None
+        self._reuse: dict[str, int] | None = None
+        self._names: tuple[str, ...] | None = None
+        self.memo: dict[object, object] = {}  # derived tables (spg.plan.library_index), per table
+
+    def key(self, name: str) -> str:
+        """The concept's content key (its source and its callees'), see spg.plan.footprints."""
+        if self._keys is None:
+            self._keys = concept_keys(self._concepts)
+        return self._keys[name]
+
+    def reuse(self, name: str) -> int:
+        """How many other concepts of the table call this one (the library's building blocks score high)."""
+        if self._reuse is None:
+            self._reuse = dict(
+                Counter(n for c in self._concepts.values() for n in c.calls() if n != c.name)
+            )
+        return self._reuse.get(name, 0)
 
     @property
     def names(self) -> tuple[str, ...]:
         """Concepts usable as macros (one or more size parameters), in library order."""
-        return tuple(n for n, c in self._concepts.items() if len(c.size_params) >= 1)
+        if self._names is None:
+            self._names = tuple(n for n, c in self._concepts.items() if len(c.size_params) >= 1)
+        return self._names
 
     def arity(self, name: str) -> int:
         """How many size arguments a macro takes."""
@@ -42,9 +72,12 @@ class MacroTable:
 
     def serves(self, concepts: Mapping[str, ConceptDef], edge: float) -> bool:
         """True when this table was built for exactly these concepts (same sources) and edge."""
-        return edge == self._edge and {n: c.source for n, c in concepts.items()} == {
-            n: c.source for n, c in self._concepts.items()
-        }
+        if edge != self._edge or len(concepts) != len(self._concepts):
+            return False
+        mine = self._concepts
+        return all(
+            (m := mine.get(n)) is not None and (m is c or m.source == c.source) for n, c in concepts.items()
+        )
 
     @property
     def edge(self) -> float:
@@ -55,9 +88,12 @@ class MacroTable:
         """Cells filled by name(size...) relative to the head, or None if it fails or needs > max_blocks."""
         key = (name, (size,) if isinstance(size, int) else tuple(size))
         hit = self._cache.get(key)
+        if hit is None:
+            hit = self._store.get(self._edge, self.key(name), key[1])
         if hit is None or (type(hit) is int and hit < max_blocks):
             hit = self._run(name, key[1], max_blocks)
-            self._cache[key] = hit
+            self._store.put(self._edge, self.key(name), key[1], hit)
+        self._cache[key] = hit
         if isinstance(hit, tuple):
             return hit if len(hit) <= max_blocks else None
         return None
@@ -115,9 +151,15 @@ class MacroTable:
             out.extend(self._line(name, pre, max_blocks))
         return tuple(out)
 
+    def needs_more(self, name: str, size: Sizes, max_blocks: int) -> bool:
+        """True when name(size...) is known to need more than max_blocks blocks."""
+        return self._needs_more(name, size, max_blocks)
+
     def _needs_more(self, name: str, size: Sizes, max_blocks: int) -> bool:
         """True when name(size...) is known to need more than max_blocks blocks."""
         hit = self._cache.get((name, size))
+        if hit is None:
+            hit = self._store.get(self._edge, self.key(name), size)
         return (type(hit) is int and hit >= max_blocks) or (isinstance(hit, tuple) and len(hit) > max_blocks)
 
     def _run(self, name: str, sizes: Sizes, max_blocks: int) -> Offsets | int | bool:

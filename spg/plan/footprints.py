@@ -1,0 +1,114 @@
+"""Macro footprints cached by content, across sizes, demonstrations, tables and runs.
+
+A concept's footprint at given sizes (the cells its program fills, relative to the head) depends
+only on its source and on the sources of the concepts it calls. `concept_keys` names each
+concept by a digest of exactly that, so a footprint computed once — for one demonstration, one
+library, one process — serves every later one with the same definitions, whatever the library
+around it. `FootprintStore` holds them: one per process by default (`SHARED_FOOTPRINTS`), saved
+beside a library file and read back with it (spg.library.store), so a large library is not
+re-executed concept by concept on every `spg learn`.
+
+A value is the offsets (a tuple of cells), an int m ("needs more than m blocks"), or False (the
+program fails at those sizes).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from collections.abc import Mapping
+from typing import Any
+
+from spg.lang import ConceptDef
+from spg.world.lattice import Cell
+
+Offsets = tuple[Cell, ...]
+Sizes = tuple[int, ...]
+Footprint = Offsets | int | bool
+STORE_FORMAT = "spg-footprints/1"
+
+
+def concept_keys(concepts: Mapping[str, ConceptDef]) -> dict[str, str]:
+    """A digest per concept of its source and (recursively) of the concepts it calls."""
+    keys: dict[str, str] = {}
+    calls: dict[str, list[str]] = {}
+
+    def key(name: str, stack: frozenset[str]) -> str:
+        hit = keys.get(name)
+        if hit is not None:
+            return hit
+        c = concepts[name]
+        if name not in calls:
+            calls[name] = sorted(n for n in c.calls() if n in concepts)
+        deps = [key(n, stack | {name}) for n in calls[name] if n not in stack and n != name]
+        h = hashlib.sha1(c.source.encode())
+        for d in deps:
+            h.update(d.encode())
+        keys[name] = h.hexdigest()[:20]
+        return keys[name]
+
+    for name in concepts:
+        key(name, frozenset())
+    return keys
+
+
+def _encode(value: Footprint) -> Any:
+    return [list(c) for c in value] if isinstance(value, tuple) else value
+
+
+def _decode(value: Any) -> Footprint:
+    if isinstance(value, list):
+        return tuple((int(c[0]), int(c[1]), int(c[2])) for c in value)
+    if isinstance(value, bool):
+        return value
+    return int(value)
+
+
+class FootprintStore:
+    """Footprints by (edge, concept key, sizes); mergeable, saved and loaded as JSON."""
+
+    def __init__(self) -> None:
+        self._data: dict[tuple[float, str], dict[Sizes, Footprint]] = {}
+        self.changed = False
+
+    def __len__(self) -> int:
+        return sum(len(v) for v in self._data.values())
+
+    def get(self, edge: float, key: str, sizes: Sizes) -> Footprint | None:
+        """The stored footprint, or None when it was never computed."""
+        entry = self._data.get((edge, key))
+        return None if entry is None else entry.get(sizes)
+
+    def put(self, edge: float, key: str, sizes: Sizes, value: Footprint) -> None:
+        """Store one footprint."""
+        self._data.setdefault((edge, key), {})[sizes] = value
+        self.changed = True
+
+    def to_json(self, keys: set[str] | None = None) -> dict[str, Any]:
+        """The store (only the concepts `keys`, when given) as JSON-ready data."""
+        entries = [
+            {"edge": edge, "key": key, "sizes": {",".join(map(str, s)): _encode(v) for s, v in table.items()}}
+            for (edge, key), table in self._data.items()
+            if keys is None or key in keys
+        ]
+        return {"format": STORE_FORMAT, "entries": entries}
+
+    def dumps(self, keys: set[str] | None = None) -> str:
+        """The store as compact JSON text."""
+        return json.dumps(self.to_json(keys), separators=(",", ":"))
+
+    def merge_json(self, data: Any) -> bool:
+        """Add the footprints of `to_json` data; False (and nothing added) when it is not such data."""
+        if not isinstance(data, dict) or data.get("format") != STORE_FORMAT:
+            return False
+        try:
+            for e in data["entries"]:
+                table = self._data.setdefault((float(e["edge"]), str(e["key"])), {})
+                for s, v in e["sizes"].items():
+                    table.setdefault(tuple(int(x) for x in s.split(",")), _decode(v))
+        except (KeyError, TypeError, ValueError, IndexError, AttributeError):
+            return False
+        return True
+
+
+SHARED_FOOTPRINTS = FootprintStore()
