@@ -206,7 +206,7 @@ def load_library(path: str | Path, missing_ok: bool = False) -> Library:
         where = ".".join(str(x) for x in first["loc"]) or "(top level)"
         raise LibraryError(f"{p}: field {where}: {first['msg']}") from None
     entries: list[LibraryEntry] = []
-    for i, (c, concept) in enumerate(zip(model.concepts, _parse_concepts(p, model.concepts))):
+    for c, concept in zip(model.concepts, _parse_concepts(p, model.concepts)):
         raw_prov = c.provenance
         prov = Provenance(
             **{

@@ -151,7 +151,9 @@ def plan_demonstration(
     t0 = time.perf_counter()
     search = config.search()
     targets = DemoTargets.from_demo(demo)
-    table = macros if macros is not None and macros.serves(concepts, demo.edge) else _table(concepts, demo.edge)
+    table = (
+        macros if macros is not None and macros.serves(concepts, demo.edge) else _table(concepts, demo.edge)
+    )
     variant = search.search_variant
     uses_library = variant.macros
     model = AbstractModel(

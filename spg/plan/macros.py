@@ -54,9 +54,7 @@ class MacroTable:
     def reuse(self, name: str) -> int:
         """How many other concepts of the table call this one (the library's building blocks score high)."""
         if self._reuse is None:
-            self._reuse = dict(
-                Counter(n for c in self._concepts.values() for n in c.calls() if n != c.name)
-            )
+            self._reuse = dict(Counter(n for c in self._concepts.values() for n in c.calls() if n != c.name))
         return self._reuse.get(name, 0)
 
     @property

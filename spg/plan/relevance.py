@@ -72,7 +72,9 @@ def fitting_macros(
     probed = np.stack([np.asarray(s) ** arity <= max_blocks for s in probe_sizes], axis=1)
     multi = probed & (count >= 2) & (count <= max_blocks)
     broken = np.any(multi & index.overlap[rows][:, cols], axis=1)
-    maybe = {j: set(index.candidates(target_cells, max_blocks, s).tolist()) for j, s in zip(cols, probe_sizes)}
+    maybe = {
+        j: set(index.candidates(target_cells, max_blocks, s).tolist()) for j, s in zip(cols, probe_sizes)
+    }
     one = set(index.candidates(target_cells, max_blocks, 1).tolist())
     c1 = index.column(1)
     out = []

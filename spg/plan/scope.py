@@ -16,7 +16,9 @@ from spg.plan.api import PlanResult
 from spg.plan.relevance import FAMILIES
 
 
-def planning_scope(concepts: Mapping[str, ConceptDef], results: Sequence[PlanResult]) -> dict[str, ConceptDef]:
+def planning_scope(
+    concepts: Mapping[str, ConceptDef], results: Sequence[PlanResult]
+) -> dict[str, ConceptDef]:
     """The concepts the searches were offered or the plans call, with their callees (library order)."""
     todo = [n for r in results for n in r.offered]
     todo += [a.concept for r in results for p in r.plans for a in p.actions if isinstance(a, MakeConcept)]

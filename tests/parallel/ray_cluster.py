@@ -168,7 +168,13 @@ class LocalCluster:
 
     def _node_env(self) -> dict[str, str]:
         """The environment of the cluster's nodes."""
-        return {**os.environ, **FAST_HEALTH, "RAY_AUTH_MODE": "token", "RAY_AUTH_TOKEN": self.token, **self.env}
+        return {
+            **os.environ,
+            **FAST_HEALTH,
+            "RAY_AUTH_MODE": "token",
+            "RAY_AUTH_TOKEN": self.token,
+            **self.env,
+        }
 
     def _start(self, name: str, args: list[str], head: bool) -> Node:
         ports = free_ports(8)

@@ -103,7 +103,12 @@ def _on_cluster(cluster: Any, library: Path) -> list[str]:
 
 def test_the_cluster_gives_the_results_of_one_worker(cluster: Any, library: Path, serial: Any) -> None:
     out = subprocess.run(
-        _on_cluster(cluster, library), capture_output=True, text=True, env=cluster.environ(), timeout=600, cwd=ROOT
+        _on_cluster(cluster, library),
+        capture_output=True,
+        text=True,
+        env=cluster.environ(),
+        timeout=600,
+        cwd=ROOT,
     )
     assert _report(out) == serial
     assert serial["report"]["tasks"] and all(t["execution"] == "physics" for t in serial["report"]["tasks"])
