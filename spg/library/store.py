@@ -218,6 +218,7 @@ def load_library(path: str | Path, missing_ok: bool = False) -> Library:
             }
         )
         entries.append(LibraryEntry(concept, prov))
+    _read_index(p)
     return Library().with_entries(entries)
 
 
@@ -244,9 +245,44 @@ def library_model(library: Library) -> LibraryModel:
     )
 
 
-def save_library(library: Library, path: str | Path) -> None:
-    """Write the library atomically: a temp file in the same folder, fsync, then rename."""
+def footprints_path(path: str | Path) -> Path:
+    """The library's index beside it: `lib.json` -> `lib.json.footprints` (spg.plan.footprints)."""
+    p = Path(path)
+    return p.with_name(p.name + ".footprints")
+
+
+def save_library(library: Library, path: str | Path, index: bool = True) -> None:
+    """Write the library atomically: a temp file in the same folder, fsync, then rename.
+
+    With `index`, the library's index is written beside it (`footprints_path`): every macro's
+    footprints at the probe sizes (and those computed so far at other sizes), keyed by content,
+    so the next run's relevance test is a lookup. Only concepts new since the last save are
+    executed; the index is a cache (a missing or stale one costs time, never results).
+    """
     write_text_atomic(path, library_model(library).model_dump_json(indent=2))
+    if index:
+        from spg.plan.footprints import SHARED_FOOTPRINTS
+        from spg.plan.library_index import LibraryIndex
+        from spg.plan.macros import MacroTable
+        from spg.world.config import WorldConfig
+
+        table = MacroTable(library.concepts(), WorldConfig().edge, store=SHARED_FOOTPRINTS)
+        LibraryIndex.of(table)
+        keys = {table.key(n) for n in library.names}
+        write_text_atomic(footprints_path(path), SHARED_FOOTPRINTS.dumps(keys))
+
+
+def _read_index(path: Path) -> None:
+    """Add the footprints saved beside a library to this process's store (ignored when unreadable)."""
+    from spg.plan.footprints import SHARED_FOOTPRINTS
+
+    side = footprints_path(path)
+    if not side.exists():
+        return
+    try:
+        SHARED_FOOTPRINTS.merge_json(json.loads(side.read_text()))
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
+        return
 
 
 def with_provenance(entry: LibraryEntry, **changes: object) -> LibraryEntry:

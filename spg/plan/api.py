@@ -137,6 +137,11 @@ def _table(concepts: Mapping[str, ConceptDef], edge: float) -> MacroTable:
     return t
 
 
+def forget_tables() -> None:
+    """Drop the remembered tables (a benchmark measuring a fresh process's first search)."""
+    _TABLES.clear()
+
+
 def plan_demonstration(
     demo: Demonstration,
     concepts: Mapping[str, ConceptDef],
