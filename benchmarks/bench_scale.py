@@ -27,38 +27,12 @@ import tempfile
 import time
 from pathlib import Path
 
-import numpy as np
-
-from spg.concepts import paper_concepts
-from spg.demos.synthetic import lattice_demo
-from spg.demos.types import Demonstration, TaskSpec
+from spg.demos.types import Demonstration
 from spg.eval.reference import paper_library
-from spg.lang import parse_program
 from spg.library.learner import LearnConfig, LearningError, learn_concept
 from spg.library.store import Library, load_library, save_library
-from spg.library.synthetic import with_synthetic
+from spg.library.synthetic import scale_demos, with_synthetic
 from spg.plan.api import forget_tables
-
-CASTLE = """
-def castle(n, objects):
-    tower(n + 1, objects)
-    move_head(dir='right')
-    row(n, objects)
-    for _ in range(n):
-        move_head(dir='right')
-    tower(n + 1, objects)
-"""
-SIZES = {"castle": (1, 2, 3), "staircase": (3, 4, 5), "pyramid": (2, 3, 4), "row": (3, 4, 5)}
-
-
-def demos_of(concept: str) -> list[Demonstration]:
-    """Three lattice demonstrations of a paper concept or of castle (red cubes)."""
-    gold = paper_concepts()
-    gold.update({d.name: d for d in parse_program(CASTLE, known_concepts=list(gold))})
-    return [
-        lattice_demo(gold, TaskSpec(concept, (s,), "red", "cube"), np.random.default_rng([0, s]))
-        for s in SIZES[concept]
-    ]
 
 
 def learn_seconds(demos: list[Demonstration], library: Library, repeats: int) -> tuple[float, bool, str]:
@@ -77,7 +51,7 @@ def learn_seconds(demos: list[Demonstration], library: Library, repeats: int) ->
 
 def library_scale(sizes: list[int], concepts: list[str], repeats: int) -> dict[str, object]:
     """Save/load and learn times per library size (see the module docstring)."""
-    demos = {c: demos_of(c) for c in concepts}
+    demos = {c: scale_demos(c) for c in concepts}
     rows: list[dict[str, object]] = []
     base: dict[str, float] = {}
     with tempfile.TemporaryDirectory() as tmp:
@@ -150,8 +124,12 @@ def curves_main() -> None:
     ap.add_argument("--library-sizes", default="15,100,1000")
     ap.add_argument("--demo-sizes", default="3,10,20")
     ap.add_argument("--unpruned-max", type=int, default=100, help="Largest library also run without pruning.")
-    ap.add_argument("--datasets", default="I", help="Datasets evaluated (I,II,III: 255 tasks with --per-size 0).")
-    ap.add_argument("--per-size", type=int, default=1, help="Evaluation tasks per concept and size (0: defaults).")
+    ap.add_argument(
+        "--datasets", default="I", help="Datasets evaluated (I,II,III: 255 tasks with --per-size 0)."
+    )
+    ap.add_argument(
+        "--per-size", type=int, default=1, help="Evaluation tasks per concept and size (0: defaults)."
+    )
     ap.add_argument("--json", type=Path)
     ap.add_argument("--png", type=Path)
     args = ap.parse_args()

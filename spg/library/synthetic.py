@@ -15,7 +15,25 @@ from __future__ import annotations
 
 import random
 
+import numpy as np
+
+from spg.concepts import paper_concepts
+from spg.demos.synthetic import lattice_demo
+from spg.demos.types import Demonstration, TaskSpec
+from spg.lang import parse_program
 from spg.library.store import Library, Provenance, add_program
+
+# Castle, as a new user would teach it: a tower of n + 1, a row of n, a tower of n + 1.
+CASTLE = """
+def castle(n, objects):
+    tower(n + 1, objects)
+    move_head(dir='right')
+    row(n, objects)
+    for _ in range(n):
+        move_head(dir='right')
+    tower(n + 1, objects)
+"""
+DEMO_SIZES = {"castle": (1, 2, 3), "staircase": (3, 4, 5), "pyramid": (2, 3, 4), "row": (3, 4, 5)}
 
 PARTS = ("tower", "row", "column", "inverted_row", "inverted_column")
 # how far the head must move (direction, cells) to step past a part of size c
@@ -94,11 +112,18 @@ def synthetic_concepts(count: int, seed: int = 0) -> str:
 
 def with_synthetic(library: Library, count: int, seed: int = 0) -> Library:
     """The library with `count` synthetic concepts appended (it must define the paper's simple parts)."""
-    if count <= 0:
-        return library
-    return add_program(
-        library,
-        synthetic_concepts(count, seed),
-        f"<synthetic seed {seed}>",
-        Provenance(origin="hand-written", notes="synthetic concept (spg.library.synthetic)"),
-    )
+    prov = Provenance(origin="hand-written", notes="synthetic concept (spg.library.synthetic)")
+    for start in range(0, max(0, count), 500):  # in chunks: a program's own checks grow with its length
+        text = "\n\n".join(synthetic_program(k, seed) for k in range(start, min(count, start + 500)))
+        library = add_program(library, text, f"<synthetic seed {seed}>", prov)
+    return library
+
+
+def scale_demos(concept: str, sizes: tuple[int, ...] | None = None) -> list[Demonstration]:
+    """Three lattice demonstrations (red cubes) of a paper concept or of castle (`DEMO_SIZES`)."""
+    gold = paper_concepts()
+    gold.update({d.name: d for d in parse_program(CASTLE, known_concepts=list(gold))})
+    return [
+        lattice_demo(gold, TaskSpec(concept, (s,), "red", "cube"), np.random.default_rng([0, s]))
+        for s in (sizes or DEMO_SIZES[concept])
+    ]
