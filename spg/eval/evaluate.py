@@ -23,8 +23,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Mapping
 
-from rich.console import Console
-from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.progress import Progress
 
 import spg.neural.provide  # noqa: F401  (registers the neural head mover)
 from spg.concepts import CURRICULUM, paper_concepts
@@ -45,6 +44,7 @@ from spg.lang.interpreter import Selector
 from spg.lang.program import program_name
 from spg.library import Library
 from spg.parallel import ParallelConfig, make_runner
+from spg.parallel.progress import task_progress
 from spg.plan.interfaces import HeadMover
 from spg.plan.parts import HEAD_MOVERS, PartsContext
 from spg.robot.registry import make_robot, robot_region
@@ -347,17 +347,8 @@ def concept_accuracy(
 
 
 def _progress(enabled: bool) -> Progress | nullcontext[None]:
-    """A rich progress bar on stderr (stdout stays clean for --json), or nothing."""
-    if not enabled:
-        return nullcontext()
-    return Progress(
-        TextColumn("[bold]eval[/] {task.description}"),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TimeElapsedColumn(),
-        console=Console(stderr=True),
-        transient=False,
-    )
+    """A progress bar on stderr (done / total, elapsed, ETA; stdout stays clean for --json), or nothing."""
+    return task_progress("eval") if enabled else nullcontext()
 
 
 def _open_env(config: EvalConfig) -> TabletopEnv | None:
