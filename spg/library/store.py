@@ -155,8 +155,11 @@ def entries_from_source(
     text: str, source: str, known: Iterable[str] = (), provenance: Provenance = Provenance()
 ) -> tuple[LibraryEntry, ...]:
     """Validate a program text and wrap each concept as a library entry."""
-    defs = parse_program(text, source=source, known_concepts=known)
-    return tuple(LibraryEntry(d, provenance) for d in defs)
+    from spg.plan.footprints import collector_paused
+
+    with collector_paused():
+        defs = parse_program(text, source=source, known_concepts=known)
+        return tuple(LibraryEntry(d, provenance) for d in defs)
 
 
 def add_program(library: Library, text: str, source: str, provenance: Provenance = Provenance()) -> Library:
@@ -174,7 +177,14 @@ def _parse_concepts(p: Path, concepts: list[ConceptModel]) -> list[ConceptDef]:
     any other name cannot be in it): the same verdict as against all of them, without building
     a set of 10 000 names for each of 10 000 concepts.
     """
-    names = frozenset(c.name for c in concepts)
+    from spg.plan.footprints import collector_paused
+
+    with collector_paused():
+        return _parse_each(p, concepts, frozenset(c.name for c in concepts))
+
+
+def _parse_each(p: Path, concepts: list[ConceptModel], names: frozenset[str]) -> list[ConceptDef]:
+    """The concepts parsed one by one (see `_parse_concepts`)."""
     out = []
     for i, c in enumerate(concepts):
         known = names.intersection(_WORD.findall(c.source))

@@ -14,9 +14,11 @@ program fails at those sizes).
 
 from __future__ import annotations
 
+import gc
 import hashlib
 import json
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
+from contextlib import contextmanager
 from typing import Any
 
 from spg.lang import ConceptDef
@@ -26,6 +28,24 @@ Offsets = tuple[Cell, ...]
 Sizes = tuple[int, ...]
 Footprint = Offsets | int | bool
 STORE_FORMAT = "spg-footprints/1"
+
+
+@contextmanager
+def collector_paused() -> Iterator[None]:
+    """Pause Python's cyclic garbage collector while many small objects are made.
+
+    Parsing or indexing 10 000 concepts allocates millions of objects that all stay alive; every
+    collection would walk all of them again, which costs more than the work itself (a 10 000
+    concept library: 11 s to load instead of 4, 5 s to index instead of 1). Nothing made there
+    is cyclic garbage, so pausing loses nothing; the collector's state is restored afterwards.
+    """
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was:
+            gc.enable()
 
 
 def concept_keys(concepts: Mapping[str, ConceptDef]) -> dict[str, str]:

@@ -16,12 +16,20 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from spg.plan.footprints import collector_paused
 from spg.plan.macros import MacroTable, Offsets
 from spg.world.lattice import Cell
 
 PROBE_SIZES: tuple[int, ...] = (1, 2, 3)
 PROBE_CAP = 64  # probes are run with this many blocks at most (a larger footprint counts as too big)
 TOO_BIG = PROBE_CAP + 1
+
+
+def _features(offs: Offsets) -> tuple[int, tuple[int, int, int], bool]:
+    """Block count, bounding-box extent (cells along x, y, z) and overlap of one footprint."""
+    xs, ys, zs = zip(*offs)
+    box = (max(xs) - min(xs) + 1, max(ys) - min(ys) + 1, max(zs) - min(zs) + 1)
+    return len(offs), box, len(set(offs)) < len(offs)
 
 
 @dataclass(frozen=True)
@@ -50,25 +58,37 @@ class LibraryIndex:
         extent = np.zeros((n, p, 3), dtype=np.int32)
         overlap = np.zeros((n, p), dtype=bool)
         arity = np.array([table.arity(m) for m in names], dtype=np.int32)
-        reuse = np.array([table.reuse(m) for m in names], dtype=np.int32)
         offsets: list[tuple[Offsets | None, ...]] = []
+        with collector_paused():
+            index = LibraryIndex._rows(table, names, probe_sizes, arity, count, extent, overlap, offsets)
+        table.memo[memo_key] = index
+        return index
+
+    @staticmethod
+    def _rows(
+        table: MacroTable,
+        names: tuple[str, ...],
+        probe_sizes: Sequence[int],
+        arity: np.ndarray,
+        count: np.ndarray,
+        extent: np.ndarray,
+        overlap: np.ndarray,
+        offsets: list[tuple[Offsets | None, ...]],
+    ) -> LibraryIndex:
+        """Fill the columns row by row (the footprints come from the table's cache or its runs)."""
+        reuse = np.array([table.reuse(m) for m in names], dtype=np.int32)
         for i, name in enumerate(names):
             row: list[Offsets | None] = []
             for j, s in enumerate(probe_sizes):
-                offs = table.offsets(name, (s,) * int(arity[i]), PROBE_CAP)
+                sizes = (s,) * int(arity[i])
+                offs = table.offsets(name, sizes, PROBE_CAP)
                 row.append(offs)
                 if offs is None:
-                    count[i, j] = TOO_BIG if table.needs_more(name, (s,) * int(arity[i]), PROBE_CAP) else 0
-                    continue
-                count[i, j] = len(offs)
-                if offs:
-                    a = np.asarray(offs, dtype=np.int32)
-                    extent[i, j] = a.max(axis=0) - a.min(axis=0) + 1
-                    overlap[i, j] = len(set(offs)) < len(offs)
+                    count[i, j] = TOO_BIG if table.needs_more(name, sizes, PROBE_CAP) else 0
+                elif offs:
+                    count[i, j], extent[i, j], overlap[i, j] = _features(offs)
             offsets.append(tuple(row))
-        index = LibraryIndex(names, tuple(probe_sizes), arity, reuse, count, extent, overlap, tuple(offsets))
-        table.memo[memo_key] = index
-        return index
+        return LibraryIndex(names, tuple(probe_sizes), arity, reuse, count, extent, overlap, tuple(offsets))
 
     def column(self, size: int) -> int:
         """The column of a probe size."""
