@@ -61,4 +61,36 @@ def test_failed_write_leaves_the_old_library_intact(tmp_path, monkeypatch):
     with pytest.raises(KeyboardInterrupt):
         save_library(paper_library(), p)
     assert p.read_text() == before
-    assert [f.name for f in tmp_path.iterdir()] == ["lib.json"]
+    # nothing half-written: the library and the index its first save wrote beside it (docs/scale.md)
+    assert sorted(f.name for f in tmp_path.iterdir()) == ["lib.json", "lib.json.footprints"]
+
+
+def test_a_saved_library_brings_its_index_and_a_broken_index_is_only_ignored(tmp_path):
+    from spg.eval.reference import paper_library
+    from spg.library.store import footprints_path, load_library, save_library
+    from spg.plan.footprints import FootprintStore
+
+    lib = paper_library("I")
+    path = tmp_path / "lib.json"
+    save_library(lib, path)
+    side = footprints_path(path)
+    assert side.name == "lib.json.footprints"
+    store = FootprintStore()
+    assert store.merge_json(json.loads(side.read_text())) and len(store) >= 3 * len(lib.names)
+    assert load_library(path) == lib
+    side.write_text("{not json")
+    assert load_library(path) == lib  # a cache: unreadable, it costs time, never the library
+
+
+def test_a_large_library_loads_like_a_small_one(tmp_path):
+    from spg.eval.reference import paper_library
+    from spg.library.store import load_library, save_library
+    from spg.library.synthetic import with_synthetic
+
+    lib = with_synthetic(paper_library("I"), 600)
+    path = tmp_path / "lib.json"
+    save_library(lib, path, index=False)
+    back = load_library(path)
+    assert back == lib and len(back.names) == 615
+    # each concept keeps the line numbers of its own source (errors point into it)
+    assert all(e.concept.node.lineno == 1 for e in back.entries[15:])
