@@ -35,25 +35,27 @@ from spg.library.synthetic import scale_demos, with_synthetic
 from spg.plan.api import forget_tables
 
 
-def learn_seconds(demos: list[Demonstration], library: Library, repeats: int) -> tuple[float, bool, str]:
-    """Median seconds to learn, whether every run learned, and the program of the last run."""
-    times, ok, source = [], True, ""
-    for _ in range(repeats):
-        forget_tables()
-        t = time.perf_counter()
-        try:
-            source = learn_concept(demos, library, LearnConfig()).entry.concept.source
-        except LearningError as err:
-            ok, source = False, str(err)
-        times.append(time.perf_counter() - t)
-    return statistics.median(times), ok, source
+def learn_once(demos: list[Demonstration], library: Library) -> tuple[float, bool, str]:
+    """Seconds to learn as a fresh `spg learn` would (no remembered tables), learned?, the program."""
+    forget_tables()
+    t = time.perf_counter()
+    try:
+        source = learn_concept(demos, library, LearnConfig()).entry.concept.source
+        ok = True
+    except LearningError as err:
+        ok, source = False, str(err)
+    return time.perf_counter() - t, ok, source
 
 
 def library_scale(sizes: list[int], concepts: list[str], repeats: int) -> dict[str, object]:
-    """Save/load and learn times per library size (see the module docstring)."""
+    """Save/load and learn times per library size (see the module docstring).
+
+    The runs are interleaved (every size once, then again ...), so that a change of the
+    machine's load touches every size alike; the medians are compared.
+    """
     demos = {c: scale_demos(c) for c in concepts}
-    rows: list[dict[str, object]] = []
-    base: dict[str, float] = {}
+    libraries: dict[int, Library] = {}
+    io: dict[int, dict[str, float]] = {}
     with tempfile.TemporaryDirectory() as tmp:
         for size in sizes:
             t = time.perf_counter()
@@ -64,31 +66,44 @@ def library_scale(sizes: list[int], concepts: list[str], repeats: int) -> dict[s
             save_library(built, path)
             save_s = time.perf_counter() - t
             t = time.perf_counter()
-            library = load_library(path)
+            libraries[size] = load_library(path)
             load_s = time.perf_counter() - t
+            io[size] = {"build_s": build_s, "save_s": save_s, "load_s": load_s}
             print(
-                f"{len(library.names):6d} concepts: build {build_s:6.2f} s, save+index {save_s:6.2f} s, "
-                f"load {load_s:6.2f} s",
+                f"{len(libraries[size].names):6d} concepts: build {build_s:6.2f} s, "
+                f"save+index {save_s:6.2f} s, load {load_s:6.2f} s",
                 flush=True,
             )
+    runs: dict[tuple[int, str], list[tuple[float, bool, str]]] = {}
+    for r in range(repeats):
+        for size in sizes:
             for c in concepts:
-                s, ok, source = learn_seconds(demos[c], library, repeats)
-                base.setdefault(c, s)
-                ratio = s / base[c]
-                print(f"    learn {c:10s} {s:6.2f} s  learned={ok}  x{ratio:.2f} of 15", flush=True)
-                rows.append(
-                    {
-                        "concepts": len(library.names),
-                        "concept": c,
-                        "seconds": s,
-                        "learned": ok,
-                        "ratio_to_15": ratio,
-                        "program": source,
-                        "build_s": build_s,
-                        "save_s": save_s,
-                        "load_s": load_s,
-                    }
-                )
+                runs.setdefault((size, c), []).append(learn_once(demos[c], libraries[size]))
+        print(f"  round {r + 1} of {repeats} done", flush=True)
+    rows: list[dict[str, object]] = []
+    for c in concepts:
+        base = statistics.median(s for s, _, _ in runs[(sizes[0], c)])
+        for size in sizes:
+            got = runs[(size, c)]
+            med = statistics.median(s for s, _, _ in got)
+            ok = all(o for _, o, _ in got)
+            print(
+                f"  learn {c:10s} beside {len(libraries[size].names):6d}: {med:6.2f} s (median of "
+                f"{repeats})  learned={ok}  x{med / base:.2f} of {sizes[0]}",
+                flush=True,
+            )
+            rows.append(
+                {
+                    "concepts": len(libraries[size].names),
+                    "concept": c,
+                    "seconds": med,
+                    "all_seconds": [s for s, _, _ in got],
+                    "learned": ok,
+                    "ratio_to_15": med / base,
+                    "program": got[-1][2],
+                    **io[size],
+                }
+            )
     return {"repeats": repeats, "rows": rows}
 
 

@@ -89,6 +89,7 @@ class FootprintStore:
 
     def __init__(self) -> None:
         self._data: dict[tuple[float, str], dict[Sizes, Footprint]] = {}
+        self.rows: dict[tuple[float, str, Sizes], tuple[int, ...]] = {}  # spg.plan.library_index rows
         self.changed = False
 
     def __len__(self) -> int:
@@ -111,7 +112,12 @@ class FootprintStore:
             for (edge, key), table in self._data.items()
             if keys is None or key in keys
         ]
-        return {"format": STORE_FORMAT, "entries": entries}
+        rows = [
+            [edge, key, ",".join(map(str, probes)), list(row)]
+            for (edge, key, probes), row in self.rows.items()
+            if keys is None or key in keys
+        ]
+        return {"format": STORE_FORMAT, "entries": entries, "rows": rows}
 
     def dumps(self, keys: set[str] | None = None) -> str:
         """The store as compact JSON text."""
@@ -126,6 +132,9 @@ class FootprintStore:
                 table = self._data.setdefault((float(e["edge"]), str(e["key"])), {})
                 for s, v in e["sizes"].items():
                     table.setdefault(tuple(int(x) for x in s.split(",")), _decode(v))
+            for edge, key, probes, row in data.get("rows", []):
+                sizes = tuple(int(x) for x in probes.split(","))
+                self.rows.setdefault((float(edge), str(key), sizes), tuple(int(v) for v in row))
         except (KeyError, TypeError, ValueError, IndexError, AttributeError):
             return False
         return True

@@ -25,11 +25,23 @@ PROBE_CAP = 64  # probes are run with this many blocks at most (a larger footpri
 TOO_BIG = PROBE_CAP + 1
 
 
-def _features(offs: Offsets) -> tuple[int, tuple[int, int, int], bool]:
-    """Block count, bounding-box extent (cells along x, y, z) and overlap of one footprint."""
-    xs, ys, zs = zip(*offs)
-    box = (max(xs) - min(xs) + 1, max(ys) - min(ys) + 1, max(zs) - min(zs) + 1)
-    return len(offs), box, len(set(offs)) < len(offs)
+def _row(table: MacroTable, name: str, probes: tuple[int, ...]) -> tuple[int, ...]:
+    """One macro's row: arity, then per probe size the count, then the extents, then the overlaps."""
+    arity = table.arity(name)
+    counts, boxes, overlaps = [], [], []
+    for s in probes:
+        sizes = (s,) * arity
+        offs = table.offsets(name, sizes, PROBE_CAP)
+        if not offs:
+            counts.append(TOO_BIG if offs is None and table.needs_more(name, sizes, PROBE_CAP) else 0)
+            boxes.append((0, 0, 0))
+            overlaps.append(0)
+            continue
+        xs, ys, zs = zip(*offs)
+        counts.append(len(offs))
+        boxes.append((max(xs) - min(xs) + 1, max(ys) - min(ys) + 1, max(zs) - min(zs) + 1))
+        overlaps.append(int(len(set(offs)) < len(offs)))
+    return (arity, *counts, *(v for b in boxes for v in b), *overlaps)
 
 
 @dataclass(frozen=True)
@@ -43,65 +55,56 @@ class LibraryIndex:
     count: np.ndarray  # (n, p) blocks laid (0: fails or lays none; TOO_BIG: more than PROBE_CAP)
     extent: np.ndarray  # (n, p, 3) bounding-box size in cells along x, y, z
     overlap: np.ndarray  # (n, p) lays two blocks in one cell
-    offsets: tuple[tuple[Offsets | None, ...], ...]  # the footprints themselves
+    table: MacroTable  # where the footprints themselves are (`footprint`)
 
     @staticmethod
     def of(table: MacroTable, probe_sizes: Sequence[int] = PROBE_SIZES) -> LibraryIndex:
-        """The index of a table's macros (cached on the table)."""
+        """The index of a table's macros (cached on the table; rows kept in its footprint store)."""
         memo_key = ("library-index", tuple(probe_sizes))
         hit = table.memo.get(memo_key)
         if isinstance(hit, LibraryIndex):
             return hit
-        names = table.names
-        n, p = len(names), len(probe_sizes)
-        count = np.zeros((n, p), dtype=np.int32)
-        extent = np.zeros((n, p, 3), dtype=np.int32)
-        overlap = np.zeros((n, p), dtype=bool)
-        arity = np.array([table.arity(m) for m in names], dtype=np.int32)
-        offsets: list[tuple[Offsets | None, ...]] = []
+        names, probes, edge, rows = table.names, tuple(probe_sizes), table.edge, table.store.rows
         with collector_paused():
-            index = LibraryIndex._rows(table, names, probe_sizes, arity, count, extent, overlap, offsets)
+            got = [rows.get((edge, table.key(n), probes)) for n in names]
+            for i, row in enumerate(got):
+                if row is None:
+                    got[i] = rows[(edge, table.key(names[i]), probes)] = _row(table, names[i], probes)
+            p = len(probes)
+            a = np.array(got, dtype=np.int32).reshape(len(names), 1 + 5 * p)
+            reuse = np.array([table.reuse(m) for m in names], dtype=np.int32)
+        index = LibraryIndex(
+            names,
+            probes,
+            a[:, 0],
+            reuse,
+            a[:, 1 : 1 + p],
+            a[:, 1 + p : 1 + 4 * p].reshape(len(names), p, 3),
+            a[:, 1 + 4 * p :].astype(bool),
+            table,
+        )
         table.memo[memo_key] = index
         return index
 
-    @staticmethod
-    def _rows(
-        table: MacroTable,
-        names: tuple[str, ...],
-        probe_sizes: Sequence[int],
-        arity: np.ndarray,
-        count: np.ndarray,
-        extent: np.ndarray,
-        overlap: np.ndarray,
-        offsets: list[tuple[Offsets | None, ...]],
-    ) -> LibraryIndex:
-        """Fill the columns row by row (the footprints come from the table's cache or its runs)."""
-        reuse = np.array([table.reuse(m) for m in names], dtype=np.int32)
-        for i, name in enumerate(names):
-            row: list[Offsets | None] = []
-            for j, s in enumerate(probe_sizes):
-                sizes = (s,) * int(arity[i])
-                offs = table.offsets(name, sizes, PROBE_CAP)
-                row.append(offs)
-                if offs is None:
-                    count[i, j] = TOO_BIG if table.needs_more(name, sizes, PROBE_CAP) else 0
-                elif offs:
-                    count[i, j], extent[i, j], overlap[i, j] = _features(offs)
-            offsets.append(tuple(row))
-        return LibraryIndex(names, tuple(probe_sizes), arity, reuse, count, extent, overlap, tuple(offsets))
+    def footprint(self, row: int, size: int) -> Offsets | None:
+        """The footprint of a row's macro at a probe size (from the table's cache)."""
+        name = self.names[row]
+        return self.table.offsets(name, (size,) * int(self.arity[row]), PROBE_CAP)
 
     def column(self, size: int) -> int:
         """The column of a probe size."""
         return self.probe_sizes.index(size)
 
     def candidates(self, target_cells: Sequence[Cell], max_blocks: int, size: int) -> np.ndarray:
-        """Rows whose footprint at `size` may lie on the targets: few enough blocks, a box that fits.
+        """A mask over the rows whose footprint at `size` may lie on the targets: few enough
+        blocks, a bounding box that fits, no cell used twice.
 
         Necessary, not sufficient (the cells themselves are checked by spg.plan.relevance.fits).
         """
         j = self.column(size)
         a = np.asarray(target_cells, dtype=np.int32).reshape(-1, 3)
         box = a.max(axis=0) - a.min(axis=0) + 1 if len(a) else np.zeros(3, dtype=np.int32)
-        ok = (self.count[:, j] >= 1) & (self.count[:, j] <= min(max_blocks, len(set(map(tuple, a)))))
+        n = len({tuple(c) for c in a.tolist()})
+        ok = (self.count[:, j] >= 1) & (self.count[:, j] <= min(max_blocks, n))
         ok &= np.all(self.extent[:, j] <= box, axis=1) & ~self.overlap[:, j]
-        return np.flatnonzero(ok)
+        return ok

@@ -78,6 +78,11 @@ class MacroTable:
         )
 
     @property
+    def store(self) -> FootprintStore:
+        """The content-addressed footprint store this table reads and fills."""
+        return self._store
+
+    @property
     def edge(self) -> float:
         """Block edge the footprints were computed for."""
         return self._edge

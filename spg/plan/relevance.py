@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from spg.plan.library_index import LibraryIndex
+from spg.plan.library_index import PROBE_CAP, LibraryIndex
 from spg.plan.macros import MacroTable, Offsets
 from spg.world.lattice import Cell
 
@@ -72,28 +72,34 @@ def fitting_macros(
     probed = np.stack([np.asarray(s) ** arity <= max_blocks for s in probe_sizes], axis=1)
     multi = probed & (count >= 2) & (count <= max_blocks)
     broken = np.any(multi & index.overlap[rows][:, cols], axis=1)
-    maybe = {
-        j: set(index.candidates(target_cells, max_blocks, s).tolist()) for j, s in zip(cols, probe_sizes)
-    }
-    one = set(index.candidates(target_cells, max_blocks, 1).tolist())
+    cand = (
+        np.stack([index.candidates(target_cells, max_blocks, s)[rows] for s in probe_sizes], axis=1) & multi
+    )
     c1 = index.column(1)
+    count1 = index.count[rows, c1]
+    one = index.candidates(target_cells, max_blocks, 1)[rows]
+    is_multi = multi.any(axis=1)
+    # rows worth a look: never two blocks in one cell, and a probe that may fit (or none to probe)
+    look = ~broken & np.where(is_multi, cand.any(axis=1), (count1 <= 1) | (count1 > PROBE_CAP) | one)
     out = []
-    for k, i in enumerate(rows.tolist()):
-        if broken[k]:
-            continue
+    for k in np.flatnonzero(look).tolist():
+        i = int(rows[k])
         best = 0
-        if multi[k].any():
-            for jj, j in enumerate(cols):
-                offs = index.offsets[i][j]
-                if multi[k, jj] and i in maybe[j] and offs and len(offs) > best and fits(offs, targets):
-                    best = len(offs)
+        if is_multi[k]:
+            for jj, s in enumerate(probe_sizes):
+                if cand[k, jj]:
+                    offs = index.footprint(i, s)
+                    if offs and len(offs) > best and fits(offs, targets):
+                        best = len(offs)
             if not best:
                 continue
-        else:  # too big (or a single block) at every probe size: its size-1 footprint decides
-            offs = index.offsets[i][c1]
-            if offs and len(offs) > 1 and not (i in one and fits(offs, targets)):
+        elif 1 < count1[k] <= PROBE_CAP:  # too big at every probe size: its size-1 footprint decides
+            offs = index.footprint(i, 1)
+            if not (offs and fits(offs, targets)):
                 continue
-            best = len(offs) if offs else 0
+            best = len(offs)
+        else:
+            best = int(count1[k]) if count1[k] <= PROBE_CAP else 0
         out.append(Fitting(index.names[i], i, int(index.reuse[i]), best))
     return out
 
