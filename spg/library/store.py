@@ -229,7 +229,12 @@ def load_library(path: str | Path, missing_ok: bool = False) -> Library:
         )
         entries.append(LibraryEntry(concept, prov))
     _read_index(p)
-    return Library().with_entries(entries)
+    library = Library().with_entries(entries)
+    from spg.plan.footprints import collector_paused, concept_keys
+
+    with collector_paused():
+        concept_keys(library.concepts())  # the keys its index is looked up by, remembered
+    return library
 
 
 def library_model(library: Library) -> LibraryModel:

@@ -49,22 +49,29 @@ def collector_paused() -> Iterator[None]:
 
 
 def concept_keys(concepts: Mapping[str, ConceptDef]) -> dict[str, str]:
-    """A digest per concept of its source and (recursively) of the concepts it calls."""
+    """A digest per concept of its source and (recursively) of the concepts it calls.
+
+    Each definition remembers its digest with the callee definitions it was computed from; it is
+    reused while the library maps those names to the very same definitions (a loaded library's
+    keys are computed once, when it is loaded).
+    """
     keys: dict[str, str] = {}
-    calls: dict[str, list[str]] = {}
 
     def key(name: str, stack: frozenset[str]) -> str:
         hit = keys.get(name)
         if hit is not None:
             return hit
         c = concepts[name]
-        if name not in calls:
-            calls[name] = sorted(n for n in c.calls() if n in concepts)
-        deps = [key(n, stack | {name}) for n in calls[name] if n not in stack and n != name]
+        memo = c.__dict__.get("_spg_key")
+        if memo is not None and all(concepts.get(n) is d for n, d in memo[1]):
+            keys[name] = memo[0]
+            return memo[0]
+        callees = sorted(n for n in c.calls() if n in concepts and n != name and n not in stack)
         h = hashlib.sha1(c.source.encode())
-        for d in deps:
-            h.update(d.encode())
+        for n in callees:
+            h.update(key(n, stack | {name}).encode())
         keys[name] = h.hexdigest()[:20]
+        object.__setattr__(c, "_spg_key", (keys[name], tuple((n, concepts[n]) for n in callees)))
         return keys[name]
 
     for name in concepts:

@@ -45,11 +45,20 @@ class Fitting:
     coverage: int
 
 
-def fits(offsets: Offsets, targets: frozenset[Cell]) -> bool:
-    """Whether the footprint, translated so that its first cell lies on some target cell, is all on targets."""
+def fits(offsets: Offsets, targets: frozenset[Cell], memo: dict[Offsets, bool] | None = None) -> bool:
+    """Whether the footprint, translated so that its first cell lies on some target cell, is all on targets.
+
+    `memo` remembers the answer per shape (the footprint relative to its first cell) for one set
+    of targets: many concepts of a large library share their small footprints.
+    """
     o0 = offsets[0]
-    rel = [(o[0] - o0[0], o[1] - o0[1], o[2] - o0[2]) for o in offsets]
-    return any(all((a[0] + r[0], a[1] + r[1], a[2] + r[2]) in targets for r in rel) for a in targets)
+    rel = tuple((o[0] - o0[0], o[1] - o0[1], o[2] - o0[2]) for o in offsets)
+    if memo is not None and rel in memo:
+        return memo[rel]
+    ok = any(all((a[0] + r[0], a[1] + r[1], a[2] + r[2]) in targets for r in rel) for a in targets)
+    if memo is not None:
+        memo[rel] = ok
+    return ok
 
 
 def fitting_macros(
@@ -81,7 +90,8 @@ def fitting_macros(
     is_multi = multi.any(axis=1)
     # rows worth a look: never two blocks in one cell, and a probe that may fit (or none to probe)
     look = ~broken & np.where(is_multi, cand.any(axis=1), (count1 <= 1) | (count1 > PROBE_CAP) | one)
-    out = []
+    out: list[Fitting] = []
+    memo: dict[Offsets, bool] = {}
     for k in np.flatnonzero(look).tolist():
         i = int(rows[k])
         best = 0
@@ -89,13 +99,13 @@ def fitting_macros(
             for jj, s in enumerate(probe_sizes):
                 if cand[k, jj]:
                     offs = index.footprint(i, s)
-                    if offs and len(offs) > best and fits(offs, targets):
+                    if offs and len(offs) > best and fits(offs, targets, memo):
                         best = len(offs)
             if not best:
                 continue
         elif 1 < count1[k] <= PROBE_CAP:  # too big at every probe size: its size-1 footprint decides
             offs = index.footprint(i, 1)
-            if not (offs and fits(offs, targets)):
+            if not (offs and fits(offs, targets, memo)):
                 continue
             best = len(offs)
         else:
