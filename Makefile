@@ -12,7 +12,7 @@ COMPILE = $(BIN)/python -m compileall -q -j 0 $(VENV)/lib > /dev/null || true
 
 # What `make demo` needs: spg and its runtime dependencies.
 env: $(STAMP)
-# What `make test` and `make check` need besides: pytest, selenium, ray, ruff, mypy.
+# What `make test` and `make check` need besides: pytest, selenium, ray, ruff, mypy, import-linter.
 test-env: $(TEST_STAMP)
 
 # torch is pinned first: this machine carries a CPU wheel of exactly 2.13.0; any other
@@ -37,6 +37,7 @@ check: test-env
 	$(BIN)/ruff check spg tests benchmarks
 	$(BIN)/ruff format --check spg tests benchmarks
 	$(BIN)/mypy
+	$(BIN)/lint-imports
 
 test: test-env
 	$(BIN)/python -m pytest -n 2 --dist worksteal

@@ -1,4 +1,4 @@
-"""Time the baseline section of `make demo` (spg.baselines.demo.demo_baselines): its CPU and wall time.
+"""Time the baseline section of `make demo` (spg.pipeline.sections.baselines.demo_baselines): its CPU and wall time.
 
 The section trains the small model on a run folder's data/I and data/II (the learning
 demonstrations `make demo` generates) and scores SD and SD+G on Datasets I, II, III (lattice).
@@ -15,7 +15,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from spg.baselines.demo import demo_baselines
+from spg.pipeline.sections.baselines import demo_baselines
 
 
 def main() -> None:

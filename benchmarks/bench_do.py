@@ -20,10 +20,10 @@ from rich.table import Table
 from spg.agent.agent import do_instruction
 from spg.agent.find_size import SceneBlock
 from spg.agent.reading import read_instruction
-from spg.agent.report import PAPER_EXAMPLES
 from spg.agent.slots import concept_slots
 from spg.agent.solver import solve
 from spg.concepts import paper_concepts
+from spg.pipeline.sections.instruction_following import PAPER_EXAMPLES
 
 
 def main() -> None:

@@ -58,7 +58,7 @@ def main() -> None:
     )
     mover = policy = None
     if not args.analytic:
-        from spg.neural.provide import ensure_modules, planner_parts
+        from spg.neural.planner_modules import ensure_modules, planner_parts
 
         mover, policy = planner_parts(ensure_modules(None, log=out.print))
     with tempfile.TemporaryDirectory() as tmp:

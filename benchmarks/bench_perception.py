@@ -24,7 +24,7 @@ from spg.core.types import BlockSpec
 from spg.eval.evaluate import run_task
 from spg.eval.results import EvalConfig
 from spg.eval.tasks import all_tasks
-from spg.neural.provide import default_dir
+from spg.neural.planner_modules import default_dir
 from spg.perception.crops import crops_of
 from spg.perception.detect import detect_blocks
 from spg.perception.grounding_data import render_crops

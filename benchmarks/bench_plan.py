@@ -16,7 +16,7 @@ import numpy as np
 
 from spg.concepts import CURRICULUM, paper_concepts
 from spg.demos.synthetic import lattice_demo
-from spg.demos.types import Demonstration, TaskSpec
+from spg.ground.demonstration import Demonstration, TaskSpec
 from spg.plan import VARIANTS, MacroTable, PlanConfig, plan_demonstration
 
 SIZES = (3, 4, 5)

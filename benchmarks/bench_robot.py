@@ -22,11 +22,11 @@ from rich.console import Console
 from rich.table import Table
 
 from spg.concepts import CURRICULUM, paper_concepts
-from spg.demos.types import TaskSpec
+from spg.demos.episode import layout_for, run_episode
+from spg.ground.demonstration import TaskSpec
 from spg.lang import parse_call
 from spg.robot.pick_place import PandaPlacer
 from spg.robot.registry import make_robot
-from spg.world.episode import layout_for, run_episode
 from spg.world.tabletop import TabletopEnv
 
 

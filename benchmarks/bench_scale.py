@@ -11,7 +11,7 @@
    (spg.plan.relevance): seconds, and whether it was learned.
 3. Learning `row` from demonstrations of sizes around 3, 10 and 20 blocks.
 
-The measuring lives in spg.scale (the `spg demo` report plots a small run of the same).
+The measuring lives in spg.eval.cost_curves (the `spg demo` report plots a small run of the same).
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ import argparse
 import json
 from pathlib import Path
 
-from spg.scale import CurvesConfig, measure, plot_curves
+from spg.eval.cost_curves import CurvesConfig, measure, plot_curves
 
 
 def _ints(text: str) -> tuple[int, ...]:

@@ -8,8 +8,8 @@ import pytest
 
 from spg.library.curriculum import CurriculumReport, run_curriculum
 from spg.neural.train import PretrainReport, pretrain
-from spg.perception.grounding import Grounder
 from spg.perception.grounding_data import render_crops
+from spg.perception.grounding_net import Grounder
 from spg.perception.grounding_train import (
     CHECKPOINT_FILE,
     GroundingReport,

@@ -11,16 +11,16 @@ from typing import TYPE_CHECKING, Any, Callable, Mapping, Sequence
 
 from spg.agent.checker import Check, check_scene
 from spg.agent.executors import EXECUTORS, Execution, teleport_executor
-from spg.agent.grounding import Grounding, ground
+from spg.agent.goal_bridge import goal_executor, scene_matters
 from spg.agent.reading import Reading, read_instruction
 from spg.agent.result import result_json
 from spg.agent.scene_gen import random_scene
+from spg.agent.slot_assignment import Grounding, ground
 from spg.core.errors import BadInputError, CannotBeDoneError, UnknownConceptError
 from spg.core.types import BlockSpec, Vec3
-from spg.goal.agent_bridge import goal_executor, scene_matters
+from spg.demos.episode import Region
 from spg.lang import ConceptDef
 from spg.world.config import WorldConfig
-from spg.world.episode import Region
 from spg.world.scenes import SceneError
 
 if TYPE_CHECKING:

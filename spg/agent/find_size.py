@@ -15,7 +15,7 @@ import numpy as np
 
 from spg.agent.constraints import Kind
 from spg.demos.synthetic import footprint
-from spg.demos.types import TaskSpec
+from spg.ground.demonstration import TaskSpec
 from spg.lang import ConceptDef, ExecutionError
 from spg.lang.program import program_name
 

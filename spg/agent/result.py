@@ -7,8 +7,8 @@ from typing import Any, Sequence
 from spg.agent.checker import Check
 from spg.agent.constraints import constraint_json
 from spg.agent.executors import Execution
-from spg.agent.grounding import Grounding
-from spg.world.scene_file import scene_json
+from spg.agent.slot_assignment import Grounding
+from spg.demos.scene_file import scene_json
 
 
 def understood_text(grounding: Grounding) -> str:

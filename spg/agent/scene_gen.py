@@ -14,15 +14,15 @@ import numpy as np
 
 from spg.agent.constraints import SameSizeAs, Total, kinds_of
 from spg.agent.find_size import SceneBlock
-from spg.agent.grounding import structure_text
 from spg.agent.reading import Reading
+from spg.agent.slot_assignment import structure_text
 from spg.agent.slots import concept_slots, size_for_total
 from spg.agent.solver import solve
 from spg.core.types import BlockSpec, Vec3
+from spg.demos.episode import Region, loose_region
 from spg.lang import ConceptDef
 from spg.lang.program import program_name
 from spg.world.config import COLORS, SHAPES, WorldConfig
-from spg.world.episode import Region, loose_region
 from spg.world.scenes import SceneError, choose_start_within, distractor_kinds, scatter_blocks
 
 

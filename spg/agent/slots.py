@@ -7,7 +7,7 @@ from typing import Mapping
 
 from spg.core.errors import CannotBeDoneError
 from spg.demos.synthetic import footprint
-from spg.demos.types import TaskSpec
+from spg.ground.demonstration import TaskSpec
 from spg.lang import ConceptDef, ExecutionError
 
 Cell = tuple[int, int, int]

@@ -4,6 +4,6 @@
 scores it on the same test tasks (spg.baselines.evaluate). Kept free of torch at import time.
 """
 
-from spg.baselines.registry import KINDS, VARIANTS
+from spg.baselines.registry import BASELINE_KINDS, VARIANTS
 
-__all__ = ["KINDS", "VARIANTS"]
+__all__ = ["BASELINE_KINDS", "VARIANTS"]

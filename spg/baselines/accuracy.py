@@ -20,14 +20,14 @@ from spg.baselines.predict import predict_many
 from spg.baselines.registry import Variant
 from spg.concepts import CURRICULUM
 from spg.core.types import Scene, box_iou
-from spg.demos.types import TaskSpec
+from spg.demos.episode import Layout, layout_for, run_lattice_episode
 from spg.eval.metrics import moved_ids
 from spg.eval.results import ConceptAccuracy
 from spg.eval.tasks import concept_kind, dataset_name
+from spg.ground.demonstration import TaskSpec
 from spg.lang import ConceptDef, parse_call
 from spg.sketch import instruction_for
 from spg.world.config import COLORS, SHAPES, WorldConfig
-from spg.world.episode import Layout, layout_for, run_lattice_episode
 
 
 @dataclass(frozen=True)

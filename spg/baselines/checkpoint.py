@@ -14,7 +14,7 @@ import torch
 
 from spg.baselines.discriminator import DiscriminatorConfig, StructureDiscriminator
 from spg.baselines.model import ModelConfig, StructTransformer
-from spg.baselines.registry import KINDS
+from spg.baselines.registry import BASELINE_KINDS
 from spg.core.errors import BadInputError
 from spg.core.files import atomic_target
 
@@ -104,8 +104,10 @@ def load_baseline(path: str | Path) -> NeuralBaseline:
         raise BaselineError(
             f"{path}: weights do not fit the baseline ({type(exc).__name__}: {first})"
         ) from None
-    if kind not in KINDS:
-        raise BaselineError(f"{path}: field kind: unknown baseline kind {kind!r} (known: {', '.join(KINDS)})")
+    if kind not in BASELINE_KINDS:
+        raise BaselineError(
+            f"{path}: field kind: unknown baseline kind {kind!r} (known: {', '.join(BASELINE_KINDS)})"
+        )
     sel.eval()
     den.eval()
     return NeuralBaseline(kind, vocab, sel, den, steps, training, path, objective, disc)

@@ -24,7 +24,7 @@ import torch.nn.functional as F
 
 from spg.baselines.features import MOVE_TOLERANCE, scene_arrays
 from spg.baselines.model import POSITION_SCALE
-from spg.demos.types import Demonstration
+from spg.ground.demonstration import Demonstration
 
 PERTURBATIONS: tuple[str, ...] = ("offset", "float", "interpenetrate", "sink")
 FREQUENCIES: tuple[float, ...] = (0.5, 1.0, 2.0)  # cycles per edge of the positional encoding

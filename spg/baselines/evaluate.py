@@ -26,12 +26,19 @@ from spg.baselines.registry import REPORT_VARIANTS, VARIANTS, Variant
 from spg.concepts import CURRICULUM, paper_concepts
 from spg.core.errors import SpgError
 from spg.core.types import Scene
+from spg.demos.episode import Layout, layout_for, run_episode, run_lattice_episode
 from spg.eval.metrics import moved_ids, score_state
-from spg.eval.results import KINDS, ConceptAccuracy, EvalConfig, MeasuredBaseline, TaskRecord, summarise
+from spg.eval.results import (
+    CONCEPT_KINDS,
+    ConceptAccuracy,
+    EvalConfig,
+    MeasuredBaseline,
+    TaskRecord,
+    summarise,
+)
 from spg.eval.tasks import DATASETS, EvalTask, all_tasks
 from spg.lang import ConceptDef, parse_call
 from spg.world.config import WorldConfig
-from spg.world.episode import Layout, layout_for, run_episode, run_lattice_episode
 
 if TYPE_CHECKING:
     from spg.world.tabletop import TabletopEnv
@@ -203,7 +210,7 @@ def evaluate_baseline(
     for v in variants:
         mine = [r for r in records if r.name == v.model]
         acc_v = [a for a in accs if a.name == v.model]
-        summaries = tuple(summarise(d, k, mine, acc_v) for d in datasets for k in KINDS)
+        summaries = tuple(summarise(d, k, mine, acc_v) for d in datasets for k in CONCEPT_KINDS)
         training = {d: dict(models[d].training) for d in datasets}
         out.append(
             MeasuredBaseline(

@@ -16,10 +16,10 @@ from spg.baselines.features import scene_example
 from spg.baselines.predict import Prediction, Query
 from spg.baselines.registry import Variant
 from spg.core.types import Scene
+from spg.demos.episode import Layout
 from spg.demos.synthetic import observe
 from spg.eval.metrics import moved_ids
 from spg.world.config import WorldConfig
-from spg.world.episode import Layout
 from spg.world.geometry import Camera
 
 if TYPE_CHECKING:

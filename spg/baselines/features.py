@@ -12,7 +12,7 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from spg.core.types import Scene, Vec3
-from spg.demos.types import Demonstration
+from spg.ground.demonstration import Demonstration
 from spg.sketch.parser import normalise_text
 from spg.sketch.words import NUMBER_WORDS, number_value
 from spg.world.config import COLORS, HELD_OUT_COLORS, SHAPES

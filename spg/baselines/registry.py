@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING, Callable, Sequence
 if TYPE_CHECKING:
     from spg.baselines.checkpoint import NeuralBaseline
     from spg.baselines.train import TrainConfig
-    from spg.demos.types import Demonstration
+    from spg.ground.demonstration import Demonstration
 
 Log = Callable[[str], None]
 
@@ -54,7 +54,7 @@ def _load_neural(path: str | Path) -> NeuralBaseline:
     return load_baseline(path)
 
 
-KINDS: dict[str, BaselineKind] = {
+BASELINE_KINDS: dict[str, BaselineKind] = {
     "neural": BaselineKind(
         "StructDiffusion-style transformer: language + object tokens -> block selection and a DDPM "
         "over target positions (the denoiser predicts the clean targets), a learned discriminator for SD+G",

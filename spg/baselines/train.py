@@ -18,7 +18,7 @@ from spg.baselines.discriminator import DiscriminatorConfig, train_discriminator
 from spg.baselines.features import ATTR_COLORS, ATTR_SHAPES, MAX_WORDS, Example, build_vocab, demo_example
 from spg.baselines.model import POSITION_SCALE, ModelConfig, Schedule, StructTransformer
 from spg.demos.schema import load_demonstration
-from spg.demos.types import Demonstration
+from spg.ground.demonstration import Demonstration
 from spg.library.learner import find_demo_files
 
 Log = Callable[[str], None]

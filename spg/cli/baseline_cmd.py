@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from spg.baselines.registry import KINDS
+from spg.baselines.registry import BASELINE_KINDS
 from spg.cli.console import stderr_console, stdout_console
 
 app = typer.Typer(no_args_is_help=True, help="Baselines measured beside SPG (spg eval --baseline).")
@@ -14,7 +14,7 @@ app = typer.Typer(no_args_is_help=True, help="Baselines measured beside SPG (spg
 
 @app.command("train")
 def train(
-    kind: str = typer.Option("neural", "--kind", help="Baseline kind: " + " | ".join(KINDS)),
+    kind: str = typer.Option("neural", "--kind", help="Baseline kind: " + " | ".join(BASELINE_KINDS)),
     data: list[Path] = typer.Option(..., "--data", help="Learning demonstrations (e.g. data/I); repeatable."),
     out: Path = typer.Option(..., "--out", help="Model file to write (atomically), e.g. model.pt."),
     seed: int = typer.Option(0, "--seed"),
@@ -37,8 +37,8 @@ def train(
     from spg.baselines.checkpoint import BaselineError, save_baseline
     from spg.baselines.train import SMALL, TrainConfig, load_demos
 
-    if kind not in KINDS:
-        raise BaselineError(f"--kind: unknown baseline kind {kind!r} (choose {', '.join(KINDS)})")
+    if kind not in BASELINE_KINDS:
+        raise BaselineError(f"--kind: unknown baseline kind {kind!r} (choose {', '.join(BASELINE_KINDS)})")
     if steps is not None and steps < 1:
         raise BaselineError("--steps must be at least 1")
     if discriminator_steps is not None and discriminator_steps < 0:
@@ -52,7 +52,7 @@ def train(
     )
     demos, files = load_demos(data)
     err = stderr_console()
-    model = KINDS[kind].train(
+    model = BASELINE_KINDS[kind].train(
         demos, config, kind, lambda m: err.print(f"[dim]{m}[/]"), [str(f) for f in files]
     )
     save_baseline(model, out)

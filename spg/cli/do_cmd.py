@@ -98,11 +98,11 @@ def do(
     from spg.agent.learning import learn_missing
     from spg.agent.readers import READERS, ReaderOptions
     from spg.cli.options import plan_config
+    from spg.demos.scene_file import load_scene_file
     from spg.lang import ExecutionError
     from spg.library import LibraryError, load_library
     from spg.library.learner import LearnConfig
     from spg.llm import reading as _llm_reading  # noqa: F401  (registers the reader `llm`)
-    from spg.world.scene_file import load_scene_file
 
     err = stderr_console()
     where = _parse_at(at)
@@ -129,7 +129,7 @@ def do(
         raise unknown_concept_error(missing, str(library), instruction)
     perceive = None
     if perception:
-        from spg.perception.provide import grounder_from
+        from spg.perception.loaders import grounder_from
         from spg.perception.scene_blocks import scene_perceiver
 
         perceive = scene_perceiver(grounder_from(neural_dir, err.print)())

@@ -98,7 +98,7 @@ def eval_command(
         if not physics:
             raise UsageError("--perception renders the scene: it needs --physics")
         from spg.cli.console import stderr_console
-        from spg.neural.provide import default_dir
+        from spg.neural.planner_modules import default_dir
         from spg.perception.grounding_train import ensure_grounder
 
         directory = neural_dir or default_dir()

@@ -14,12 +14,12 @@ from spg.cli.build_outputs import BuildOutputs, replay_option, robot_option, vid
 from spg.cli.console import stdout_console
 from spg.cli.options import UsageError
 from spg.core.files import write_text_atomic
-from spg.world.scene_file import scene_json
+from spg.demos.scene_file import scene_json
 
 if TYPE_CHECKING:
     from spg.core.types import Vec3
+    from spg.demos.episode import EpisodeResult
     from spg.lang import ConceptDef
-    from spg.world.episode import EpisodeResult
 
 
 def write_json_atomic(data: dict[str, object], path: Path) -> None:
@@ -92,10 +92,10 @@ def execute(
     replay: Path | None = replay_option(),
 ) -> None:
     """Execute a call on a random scene with physics; write the initial/final scenes and the actions."""
+    from spg.demos.episode import layout_for, run_episode, task_of_call
     from spg.lang import ExecutionError, parse_call
     from spg.robot.results import add_robot_fields
     from spg.world.config import WorldConfig
-    from spg.world.episode import layout_for, run_episode, task_of_call
     from spg.world.tabletop import TabletopEnv
 
     concepts = load_concepts(library, program)
@@ -107,7 +107,7 @@ def execute(
     bot = outputs.robot
     layout = layout_for(concepts, parsed, np.random.default_rng(seed), config, distractors, region=bot.region)
     from spg.cli.console import stderr_console
-    from spg.perception.provide import grounder_from
+    from spg.perception.loaders import grounder_from
     from spg.perception.selector import GroundedSelector
 
     selectors: list[GroundedSelector] = []

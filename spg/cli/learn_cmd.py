@@ -113,7 +113,7 @@ def learn(
     """Learn the concept named by the demonstrations' instructions and store it in the library."""
     from spg.library import load_library, save_library
     from spg.library.learner import find_demo_files, learn_concept
-    from spg.perception.provide import demo_reader
+    from spg.perception.loaders import demo_reader
 
     config = _learn_config(
         search, expansions, threshold, analytic, neural_dir, allow_outliers, proposer, llm_url, llm_model
@@ -191,7 +191,7 @@ def curriculum(
 ) -> None:
     """Learn the 15 concepts in curriculum order, from primitives only, each reusing the ones before."""
     from spg.library.curriculum import CurriculumConfig, run_curriculum
-    from spg.perception.provide import demo_reader
+    from spg.perception.loaders import demo_reader
 
     ds = dataset.upper()
     if ds not in ("I", "II"):

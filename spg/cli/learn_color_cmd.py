@@ -32,7 +32,7 @@ def learn_color(
     """Learn the embedding of a colour word with everything else frozen; store it in grounding.pt."""
     from spg.demos.images_schema import is_images_only, load_images_demonstration
     from spg.library.learner import find_demo_files
-    from spg.neural.provide import default_dir
+    from spg.neural.planner_modules import default_dir
     from spg.perception.grounding_train import (
         CHECKPOINT_FILE,
         GroundingReport,

@@ -5,13 +5,13 @@ from __future__ import annotations
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-import spg.neural.provide  # noqa: F401  (registers the "neural" head mover and policy)
+import spg.neural.planner_modules  # noqa: F401  (registers the "neural" head mover and policy)
 from spg.cli.console import stderr_console
 from spg.core.errors import SpgError
+from spg.core.movers import HeadMover, PrimitivePolicy
 from spg.library.learner import LearnConfig
 from spg.plan.api import PlanConfig
-from spg.plan.interfaces import HeadMover, PrimitivePolicy
-from spg.plan.parts import HEAD_MOVERS, POLICIES, PartsContext
+from spg.plan.part_registry import HEAD_MOVERS, POLICIES, PartsContext
 from spg.plan.variants import SEARCH_VARIANTS
 
 if TYPE_CHECKING:

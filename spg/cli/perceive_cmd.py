@@ -58,11 +58,11 @@ def perceive(
     from PIL import Image
 
     from spg.demos.images_schema import load_images_demonstration, read_demonstration_file
-    from spg.demos.types import ImagesDemonstration
+    from spg.ground.demonstration import ImagesDemonstration
     from spg.perception.demos import perceive_frame
     from spg.perception.detect import DetectorConfig
     from spg.perception.draw import draw_perceived
-    from spg.perception.provide import grounder_from
+    from spg.perception.loaders import grounder_from
     from spg.world.config import WorldConfig
 
     rgb_path, depth_path, demo_path = _keyframe_files(target, keyframe)

@@ -45,7 +45,7 @@ def pretrain_command(
     """
     import dataclasses
 
-    from spg.neural.provide import default_dir
+    from spg.neural.planner_modules import default_dir
     from spg.neural.train import PretrainConfig, pretrain
 
     if corpus_source not in ("lattice", "sim"):

@@ -52,8 +52,8 @@ def record(
     """Record a demonstration by hand: place blocks at the given cells with physics, keyframe each step."""
     from spg.demos.cells_file import load_cells_file
     from spg.demos.record import write_hand_demo
+    from spg.demos.scene_file import load_scene_file
     from spg.world.config import WorldConfig
-    from spg.world.scene_file import load_scene_file
 
     if observations not in OBSERVATIONS:
         raise BadInputError(

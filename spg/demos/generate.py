@@ -22,7 +22,7 @@ from spg.demos.noise import NoiseConfig, choose_wrong_placement
 from spg.demos.recording import PlaceCallback, assemble_demonstration, record_episode, structure_drift
 from spg.demos.schema import save_demonstration
 from spg.demos.synthetic import footprint
-from spg.demos.types import Demonstration, GeneratorInfo, TaskSpec
+from spg.ground.demonstration import Demonstration, GeneratorInfo, TaskSpec
 from spg.lang import ConceptDef, ExecutionError, Interpreter, parse_call, parse_program
 from spg.lang.builder import PlaceOutcome
 from spg.sketch.phrasing import instruction_for

@@ -31,7 +31,7 @@ from spg.demos.schema import (
     load_demonstration,
     write_atomic,
 )
-from spg.demos.types import Demonstration, GeneratorInfo, ImagesDemonstration, KeyframeImages
+from spg.ground.demonstration import Demonstration, GeneratorInfo, ImagesDemonstration, KeyframeImages
 from spg.world.config import CameraConfig
 
 OBSERVATIONS: tuple[str, ...] = ("scene", "images")

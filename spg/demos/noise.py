@@ -15,8 +15,8 @@ from typing import Sequence
 import numpy as np
 
 from spg.core.types import Box, Scene
-from spg.demos.alignment import moved_objects
-from spg.demos.types import Demonstration
+from spg.ground.alignment import moved_objects
+from spg.ground.demonstration import Demonstration
 
 Cell = tuple[int, int, int]
 _SIDES: tuple[tuple[int, int, int], ...] = ((1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0))

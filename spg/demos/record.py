@@ -32,7 +32,7 @@ from spg.demos.hand_scene import (
 from spg.demos.images_schema import images_only, save_images_demonstration
 from spg.demos.recording import PlaceCallback, assemble_demonstration, record_episode, structure_drift
 from spg.demos.schema import save_demonstration
-from spg.demos.types import Demonstration, GeneratorInfo
+from spg.ground.demonstration import Demonstration, GeneratorInfo
 from spg.lang.program import program_name
 from spg.sketch.parser import parse_instruction
 from spg.sketch.types import ANY, Sketch, SketchError

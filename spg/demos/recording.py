@@ -19,7 +19,7 @@ import numpy as np
 from spg.core.types import BlockSpec, Scene, Vec3
 from spg.demos.noise import NoiseConfig, apply_recorded_noise
 from spg.demos.schema import save_keyframe_images
-from spg.demos.types import Demonstration, GeneratorInfo
+from spg.ground.demonstration import Demonstration, GeneratorInfo
 from spg.lang.builder import PlaceOutcome
 from spg.world.tabletop import TabletopEnv
 

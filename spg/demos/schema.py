@@ -29,7 +29,7 @@ from pydantic_core import ErrorDetails, PydanticCustomError
 from spg.core.errors import SpgError
 from spg.core.files import write_text_atomic
 from spg.core.types import Box, ObjectState, Pose, Scene
-from spg.demos.types import Demonstration, GeneratorInfo, KeyframeImages
+from spg.ground.demonstration import Demonstration, GeneratorInfo, KeyframeImages
 
 FORMAT_NAME: Literal["spg-demonstration"] = "spg-demonstration"
 FORMAT_VERSION: Literal[1] = 1

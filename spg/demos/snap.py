@@ -20,8 +20,8 @@ import dataclasses
 import numpy as np
 
 from spg.core.types import Box, Scene, Vec3
-from spg.demos.alignment import moved_objects
-from spg.demos.types import Demonstration
+from spg.ground.alignment import moved_objects
+from spg.ground.demonstration import Demonstration
 from spg.world.config import WorldConfig
 from spg.world.geometry import Camera
 

@@ -10,7 +10,7 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from spg.core.types import BlockSpec, Direction, ObjectState, Pose, Scene, Vec3
-from spg.demos.types import Demonstration, GeneratorInfo, TaskSpec
+from spg.ground.demonstration import Demonstration, GeneratorInfo, TaskSpec
 from spg.lang import ConceptDef, Interpreter, parse_call
 from spg.lang.builder import ObjectInfo, PlaceOutcome
 from spg.sketch.phrasing import instruction_for

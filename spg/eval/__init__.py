@@ -1,10 +1,9 @@
-"""Evaluation: the paper's test tasks, metrics, Tables 1-4 side by side, pictures, the HTML report."""
+"""Evaluation (measurement only): the paper's test tasks, metrics, Tables 1-4 side by side, results,
+cost curves. The report that shows them is spg.pipeline's."""
 
 from spg.eval.evaluate import EvalError, evaluate, physics_available, run_task
 from spg.eval.metrics import MeanSE, StateScore, mean_se, relative_decrease, score_state
-from spg.eval.pictures import PictureConfig, concept_pictures, structure_picture
 from spg.eval.reference import paper_library
-from spg.eval.report import ExtraSection, write_report
 from spg.eval.results import ConceptAccuracy, EvalConfig, EvalReport, GroupSummary, TaskRecord
 from spg.eval.tables import PaperTable, markdown_table, paper_tables, rich_table, tables_json
 from spg.eval.tasks import EvalTask, all_tasks, dataset_tasks
@@ -15,15 +14,12 @@ __all__ = [
     "EvalError",
     "EvalReport",
     "EvalTask",
-    "ExtraSection",
     "GroupSummary",
     "MeanSE",
     "PaperTable",
-    "PictureConfig",
     "StateScore",
     "TaskRecord",
     "all_tasks",
-    "concept_pictures",
     "dataset_tasks",
     "evaluate",
     "markdown_table",
@@ -35,7 +31,5 @@ __all__ = [
     "rich_table",
     "run_task",
     "score_state",
-    "structure_picture",
     "tables_json",
-    "write_report",
 ]

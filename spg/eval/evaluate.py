@@ -26,11 +26,13 @@ from typing import TYPE_CHECKING, Any, Mapping
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
-import spg.neural.provide  # noqa: F401  (registers the neural head mover)
+import spg.neural.planner_modules  # noqa: F401  (registers the neural head mover)
 from spg.concepts import CURRICULUM, paper_concepts
 from spg.core.errors import SpgError
+from spg.core.movers import HeadMover
+from spg.demos.episode import EpisodeResult, layout_for, run_episode, run_lattice_episode
 from spg.eval.metrics import moved_ids, score_state
-from spg.eval.results import KINDS, ConceptAccuracy, EvalConfig, EvalReport, TaskRecord, summarise
+from spg.eval.results import CONCEPT_KINDS, ConceptAccuracy, EvalConfig, EvalReport, TaskRecord, summarise
 from spg.eval.tasks import (
     DATASETS,
     EvalTask,
@@ -45,15 +47,13 @@ from spg.lang.interpreter import Selector
 from spg.lang.program import program_name
 from spg.library import Library
 from spg.parallel import ParallelConfig, make_runner
-from spg.plan.interfaces import HeadMover
-from spg.plan.parts import HEAD_MOVERS, PartsContext
+from spg.plan.part_registry import HEAD_MOVERS, PartsContext
 from spg.robot.registry import make_robot, robot_region
 from spg.sketch import SketchError, parse_instruction
-from spg.world.episode import EpisodeResult, layout_for, run_episode, run_lattice_episode
 from spg.world.tabletop import TabletopEnv
 
 if TYPE_CHECKING:
-    from spg.perception.grounding import Grounder
+    from spg.perception.grounding_net import Grounder
 
 Concepts = Mapping[str, ConceptDef]
 LibraryArg = Library | Mapping[str, Library]
@@ -560,7 +560,7 @@ def evaluate_settings(
     for k, cfg in enumerate(configs):
         records = [rs[k] for rs in per_task]
         notes = [*_config_notes(cfg, physics_used), *_notes(records)]
-        summaries = tuple(summarise(d, kind, records, accs) for d in datasets for kind in KINDS)
+        summaries = tuple(summarise(d, kind, records, accs) for d in datasets for kind in CONCEPT_KINDS)
         reports.append(
             EvalReport(
                 cfg, datasets, tuple(records), tuple(accs), summaries, physics_used, seconds, tuple(notes)

@@ -8,7 +8,6 @@ concepts whose learned program builds the paper's structure at every size 1..10.
 from __future__ import annotations
 
 import functools
-import json
 import tempfile
 import time
 from dataclasses import asdict, dataclass
@@ -20,14 +19,13 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
 from spg.concepts import CURRICULUM, paper_concepts
-from spg.demos.datasets import write_datasets
+from spg.core.movers import HeadMover, PrimitivePolicy
 from spg.demos.schema import load_demonstration
-from spg.demos.types import Demonstration
 from spg.eval.evaluate import concept_accuracy
 from spg.eval.paper_numbers import MCTS_VARIANTS
-from spg.eval.report import ExtraSection
 from spg.eval.results import EvalConfig
 from spg.eval.tasks import dataset_name, lookup_concept
+from spg.ground.demonstration import Demonstration
 from spg.lang import ConceptDef
 from spg.lang.program import program_name
 from spg.library.curriculum import dataset_names
@@ -40,11 +38,9 @@ from spg.library.learner import (
     sketches_of,
 )
 from spg.library.store import Library, save_library
-from spg.neural.provide import ensure_modules, planner_parts
 from spg.parallel import ParallelConfig, run_all
 from spg.plan.api import PlanConfig
 from spg.plan.instruction import sketch_instruction
-from spg.plan.interfaces import HeadMover, PrimitivePolicy
 from spg.plan.macros import MacroTable
 from spg.plan.mcts import VARIANTS
 from spg.sketch.types import Sketch
@@ -407,39 +403,3 @@ def summary_text(curve: VariantsCurve, caps: tuple[tuple[str, int], ...] = ()) -
     ]
     lines += [f"{LABELS.get(v, v)} capped at {c:,} expansions to keep the main job short." for v, c in caps]
     return "\n".join(lines)
-
-
-def mcts_variants_section(
-    config: VariantsConfig = VariantsConfig(),
-    neural_dir: Path | None = None,
-    analytic: bool = False,
-    parallel: ParallelConfig = ParallelConfig(),
-) -> Callable[[Path, Log], ExtraSection]:
-    """A main-job section maker: curve on run_dir/data, plot and JSON into run_dir."""
-
-    def make_section(run_dir: Path, log: Log) -> ExtraSection:
-        """Run the curve on the main job's Dataset demos and return the report section."""
-
-        data = Path(run_dir) / "data"
-        if not (data / config.dataset).is_dir():
-            log(
-                f"MCTS variants: no Dataset {config.dataset} under {data}; generating it (physics, no images)"
-            )
-            write_datasets(data, config.seed, (config.dataset,), render=False, progress=False)
-        mover = policy = None
-        if not analytic:
-            mover, policy = planner_parts(ensure_modules(neural_dir, log=log))
-        log("MCTS variants: learning the curriculum per variant and expansion budget")
-        curve = variants_curve(data, config, mover, policy, parallel=parallel)
-        png = plot_curve(curve, Path(run_dir) / "mcts_variants.png")
-        blob = curve.to_json()
-        (Path(run_dir) / "mcts_variants.json").write_text(json.dumps(blob, indent=2))
-        return ExtraSection(
-            "MCTS variants",
-            summary_text(curve, config.caps),
-            images=(("Program accuracy vs expansion budget (paper's points hollow)", png),),
-            data=blob,
-            preformatted=True,
-        )
-
-    return make_section

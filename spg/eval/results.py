@@ -9,7 +9,7 @@ from typing import Iterable
 from spg.eval.metrics import MeanSE, mean_se, relative_decrease
 from spg.world.config import WorldConfig
 
-KINDS: tuple[str, ...] = ("simple", "complex")
+CONCEPT_KINDS: tuple[str, ...] = ("simple", "complex")
 
 
 @dataclass(frozen=True)
@@ -204,7 +204,7 @@ class EvalReport:
 
     def to_json(self) -> dict[str, object]:
         """JSON-serialisable form of the whole report."""
-        rd = {k: self.relative_decrease(k) for k in KINDS}
+        rd = {k: self.relative_decrease(k) for k in CONCEPT_KINDS}
         return {
             "config": self.config.to_json(),
             "datasets": list(self.datasets),

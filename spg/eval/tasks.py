@@ -21,7 +21,7 @@ import numpy as np
 
 from spg.concepts import COMPLEX_CONCEPTS, CURRICULUM, SIMPLE_CONCEPTS, reversed_name
 from spg.demos.generate import LEARNING_SEED_LIMIT
-from spg.demos.types import TaskSpec
+from spg.ground.demonstration import TaskSpec
 from spg.lang.program import program_name
 from spg.sketch import instruction_for
 from spg.world.config import COLORS, SHAPES

@@ -15,7 +15,7 @@ from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
-from spg.demos.types import TaskSpec
+from spg.ground.demonstration import TaskSpec
 from spg.lang import ConceptDef, ExecutionError, Interpreter, parse_call
 from spg.lang.builder import ObjectInfo
 from spg.world.config import COLORS, SHAPES, WorldConfig

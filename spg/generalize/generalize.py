@@ -18,11 +18,11 @@ from dataclasses import dataclass, field
 from typing import Mapping, Sequence
 
 from spg.core.types import Box, Plan
-from spg.demos.alignment import placement_steps
-from spg.demos.types import Demonstration, TaskSpec
 from spg.generalize.guard import GuardConfig, GuardReport, check_generalisation
 from spg.generalize.proposer import Candidate, DemoPlans, Proposer, SymbolicProposer
 from spg.generalize.verify import DemoScore, VerifyConfig, run_on_demo
+from spg.ground.alignment import placement_steps
+from spg.ground.demonstration import Demonstration, TaskSpec
 from spg.lang import ConceptDef, ProgramError, parse_program
 
 

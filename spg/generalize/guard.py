@@ -13,7 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Mapping, Sequence
 
-from spg.demos.types import TaskSpec
+from spg.ground.demonstration import TaskSpec
 from spg.lang import ConceptDef, ExecutionError, Interpreter, InterpreterConfig, parse_call
 from spg.world.lattice import LatticeBuilder
 

@@ -12,11 +12,11 @@ from typing import Callable, Iterator, Mapping, Protocol, Sequence
 
 from spg.core.registry import Registry
 from spg.core.types import Plan
-from spg.demos.types import Demonstration, TaskSpec
 from spg.generalize.emit import EmitError, emit
 from spg.generalize.fit import Sizes, generalise
 from spg.generalize.forms import Form, compressions, form_shape, library_calls, size
 from spg.generalize.tokens import canonical_tokens, token_variants, unit_concepts
+from spg.ground.demonstration import Demonstration, TaskSpec
 from spg.lang import ConceptDef
 
 

@@ -12,8 +12,8 @@ from dataclasses import dataclass, field
 from typing import Mapping
 
 from spg.core.types import Box, box_similarity
-from spg.demos.alignment import placement_steps
-from spg.demos.types import Demonstration, TaskSpec
+from spg.ground.alignment import placement_steps
+from spg.ground.demonstration import Demonstration, TaskSpec
 from spg.lang import ConceptDef, ExecutionError, Interpreter, InterpreterConfig, parse_call
 from spg.lang.builder import ObjectInfo
 from spg.world.config import WorldConfig

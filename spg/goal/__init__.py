@@ -8,8 +8,8 @@ clear the cells the structure needs, leave everything else alone.
 """
 
 from spg.goal.execute import ExecutedMove, ExecutionReport, check_goal, execute_plan
+from spg.goal.free_cells import GROUNDINGS, AnalyticGrounding, Grounding, NeuralGrounding, make_grounding
 from spg.goal.from_program import goal_from_call
-from spg.goal.grounding import GROUNDINGS, AnalyticGrounding, Grounding, NeuralGrounding, make_grounding
 from spg.goal.planner import plan_to_goal
 from spg.goal.search import HEURISTICS
 from spg.goal.types import Goal, GoalConfig, GoalPlan, PlannedMove, Relation, Slot

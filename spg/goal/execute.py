@@ -8,10 +8,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from spg.core.types import Scene, Vec3
+from spg.demos.scene_file import yaw_of
 from spg.goal.scene_graph import scene_graph
 from spg.goal.types import GoalConfig, GoalPlan, Relation
 from spg.world.geometry import Camera
-from spg.world.scene_file import yaw_of
 from spg.world.tabletop import TabletopEnv
 
 

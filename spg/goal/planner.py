@@ -22,7 +22,7 @@ import numpy as np
 
 from spg.core.errors import CannotBeDoneError
 from spg.core.types import BlockSpec, Vec3
-from spg.goal.grounding import Grounding, make_grounding
+from spg.goal.free_cells import Grounding, make_grounding
 from spg.goal.matching import Placement, candidate_origins, fits_table, free_origin, place_goal
 from spg.goal.scene_graph import related_closure, scene_graph
 from spg.goal.search import Problem, SearchResult, search

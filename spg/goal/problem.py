@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from spg.core.types import Direction, Vec3
-from spg.goal.grounding import Grounding
+from spg.goal.free_cells import Grounding
 from spg.goal.types import Relation
 from spg.world.geometry import Camera
 

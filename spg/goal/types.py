@@ -87,7 +87,7 @@ class GoalConfig:
     """How the planner runs.
 
     world: block edge (m), table extent, camera (the boxes of the scene graph).
-    grounding: name in `spg.goal.grounding.GROUNDINGS`: "analytic" or "neural" (the pre-trained
+    grounding: name in `spg.goal.free_cells.GROUNDINGS`: "analytic" or "neural" (the pre-trained
         on-table classifier and VAE from `neural_dir`, default $SPG_NEURAL_DIR).
     heuristic: name in `spg.goal.search.HEURISTICS`: "missing-relations" (the paper's) or
         "admissible" (a matching lower bound: with greedy_pruning=False the plan is optimal).

@@ -9,7 +9,7 @@ from typing import Callable, Sequence
 
 from spg.concepts import CURRICULUM, reversed_name
 from spg.demos.schema import load_demonstration
-from spg.demos.types import Demonstration
+from spg.ground.demonstration import Demonstration
 from spg.lang.program import program_name
 from spg.library.learner import LearnConfig, LearningError, LearnOutcome, find_demo_files, learn_concept
 from spg.library.store import Library, load_library, save_library

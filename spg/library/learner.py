@@ -10,8 +10,8 @@ from typing import TYPE_CHECKING, Callable, Sequence
 
 from spg.core.errors import SpgError
 from spg.demos.snap import snap_to_lattice
-from spg.demos.types import Demonstration
 from spg.generalize import GeneralizeResult, GuardConfig, SymbolicProposer, VerifiedProgram, generalize
+from spg.ground.demonstration import Demonstration
 from spg.lang.program import program_name
 from spg.library.store import Library, LibraryEntry, Provenance, now_iso
 from spg.plan.api import PlanConfig, PlanResult, plan_demonstration

@@ -3,8 +3,8 @@
 Each point learns a few concepts from three exact lattice demonstrations (sizes 3, 4, 5) whose
 placed boxes are shifted uniformly by up to a fraction of their size (depth: of the block edge),
 then measures program accuracy (`spg.generalize.program_accuracy`, sizes 1–10) against the
-paper's program. `benchmarks/bench_noise.py` prints the full sweep; `noise_section` puts a small
-one, with a plot (matplotlib), into the `spg demo` report.
+paper's program. `benchmarks/bench_noise.py` prints the full sweep;
+`spg.pipeline.sections.noise` puts a small one, with a plot (matplotlib), into the `spg demo` report.
 """
 
 from __future__ import annotations
@@ -19,11 +19,10 @@ import numpy as np
 
 from spg.concepts import CURRICULUM, paper_concepts
 from spg.core.types import Box, Scene
-from spg.demos.alignment import moved_objects
 from spg.demos.synthetic import lattice_demo
-from spg.demos.types import Demonstration, TaskSpec
-from spg.eval.report import ExtraSection
 from spg.generalize import program_accuracy
+from spg.ground.alignment import moved_objects
+from spg.ground.demonstration import Demonstration, TaskSpec
 from spg.library.learner import LearnConfig, LearningError, learn_concept
 from spg.library.store import Library, LibraryEntry
 
@@ -178,26 +177,3 @@ def plot_sweep(points: Sequence[NoisePoint], path: Path) -> Path:
 REPORT_SWEEP = NoiseSweepConfig(
     levels=(0.0, 0.2, 0.3, 0.4), concepts=("staircase",), seeds=(0,), expansions=1000
 )
-
-
-def noise_section(run_dir: Path, log: Callable[[str], None]) -> ExtraSection | None:
-    """Report section: a small jitter sweep (the full one is `benchmarks/bench_noise.py`)."""
-    log("noise: program accuracy against box jitter (small sweep)")
-    t0 = time.perf_counter()
-    points = run_noise_sweep(REPORT_SWEEP)
-    image = plot_sweep(points, run_dir / "noise_sweep.png")
-    lines = [format_point(p) for p in points]
-    text = (
-        "Demonstrations of a staircase (sizes 3, 4, 5; tower in the library) with every placed box shifted by up to "
-        "the given fraction of a block edge; program accuracy over sizes 1–10 against the paper's "
-        "program (a refusal counts 0). With lattice snapping the learner matches each observed box "
-        "to its nearest cell. Full sweep: `python benchmarks/bench_noise.py`. "
-        f"Measured in {time.perf_counter() - t0:.1f} s.\n\n" + "\n".join(lines)
-    )
-    return ExtraSection(
-        "Learning from noisy demonstrations",
-        text,
-        images=(("program accuracy against box jitter", image),),
-        data=[dataclasses.asdict(p) for p in points],
-        preformatted=True,
-    )

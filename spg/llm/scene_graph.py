@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from spg.demos.types import Demonstration
+from spg.ground.demonstration import Demonstration
 
 _AXES = ((("right", "left"), 0), (("back", "front"), 1), (("top", "bottom"), 2))
 

@@ -10,6 +10,7 @@ import ast
 import re
 from typing import Callable
 
+from spg.demos.episode import task_of_call
 from spg.lang import ProgramError, parse_call
 from spg.lang.program import program_name
 from spg.llm.answers import code_of
@@ -17,7 +18,6 @@ from spg.llm.client import ChatClient
 from spg.llm.prompts import sketch_messages
 from spg.sketch.types import ANY, Sketch, SketchError
 from spg.world.config import COLORS, HELD_OUT_COLORS, SHAPES
-from spg.world.episode import task_of_call
 
 _NAME = re.compile(r"\s*([A-Za-z_][A-Za-z0-9_]*)\s*\(")
 

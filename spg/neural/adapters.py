@@ -12,12 +12,12 @@ from typing import Iterator, Sequence
 import numpy as np
 import torch
 
+from spg.core.movers import POLICY_ACTIONS, AnalyticHeadMover, PolicyAction  # noqa: F401 (re-exported)
 from spg.core.types import Box, Direction, Vec3
 from spg.neural.boxes import analytic_on_table, boxes_of_blocks, overlaps_any, positions_of_boxes
 from spg.neural.checkpoints import NeuralModules
 from spg.neural.corpus import DIRECTIONS
 from spg.neural.models import VAE, ActionSimulator, ReactivePolicy, TableClassifier
-from spg.plan.interfaces import POLICY_ACTIONS, AnalyticHeadMover, PolicyAction  # noqa: F401 (re-exported)
 from spg.world.config import WorldConfig
 from spg.world.geometry import Camera
 

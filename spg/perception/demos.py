@@ -23,10 +23,10 @@ import torch
 from spg.core.types import Box, ObjectState, Pose, Scene, Vec3
 from spg.demos.images_schema import is_images_only, load_images_demonstration
 from spg.demos.schema import load_demonstration, load_keyframe_images
-from spg.demos.types import Demonstration, GeneratorInfo, ImagesDemonstration
+from spg.ground.demonstration import Demonstration, GeneratorInfo, ImagesDemonstration
 from spg.perception.crops import crops_of
 from spg.perception.detect import Detection, DetectorConfig, detect_blocks
-from spg.perception.grounding import Grounder
+from spg.perception.grounding_net import Grounder
 from spg.perception.support import is_covered
 from spg.world.config import CameraConfig
 from spg.world.geometry import Camera

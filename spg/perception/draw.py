@@ -13,7 +13,7 @@ import numpy as np  # noqa: E402
 
 from spg.core.files import atomic_target  # noqa: E402
 from spg.perception.demos import SeenFrame  # noqa: E402
-from spg.perception.grounding import Grounder  # noqa: E402
+from spg.perception.grounding_net import Grounder  # noqa: E402
 from spg.perception.pointcloud import PIXEL_U, PIXEL_V  # noqa: E402
 from spg.world.config import RGBA  # noqa: E402
 

@@ -15,8 +15,8 @@ from torch.optim.swa_utils import AveragedModel
 from spg.core.errors import SpgError
 from spg.core.files import atomic_target
 from spg.perception.defaults import GROUNDING_SCENES
-from spg.perception.grounding import Grounder, GrounderConfig
 from spg.perception.grounding_data import CropSet, concat_crops, render_crops
+from spg.perception.grounding_net import Grounder, GrounderConfig
 from spg.perception.scenes import LOOSE_RECIPE, SceneRecipe
 from spg.world.config import COLORS, SHAPES, WorldConfig
 

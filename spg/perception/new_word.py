@@ -22,9 +22,9 @@ import torch
 import torch.nn.functional as F
 
 from spg.core.errors import SpgError
-from spg.demos.types import ImagesDemonstration
+from spg.ground.demonstration import ImagesDemonstration
 from spg.perception.demos import SeenFrame, perceive_frames, track_objects
-from spg.perception.grounding import Grounder, masked_gumbel_select
+from spg.perception.grounding_net import Grounder, masked_gumbel_select
 from spg.sketch.parser import parse_instruction
 
 

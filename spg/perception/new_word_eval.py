@@ -14,8 +14,8 @@ import torch  # noqa: E402
 
 from spg.demos.generate import write_demo_set  # noqa: E402
 from spg.demos.images_schema import load_images_demonstration  # noqa: E402
-from spg.perception.grounding import Grounder  # noqa: E402
 from spg.perception.grounding_data import CropSet, render_crops  # noqa: E402
+from spg.perception.grounding_net import Grounder  # noqa: E402
 from spg.perception.new_word import NewWordConfig, learn_color_word, selection_accuracy  # noqa: E402
 from spg.perception.scenes import SceneRecipe  # noqa: E402
 from spg.world.config import COLORS  # noqa: E402

@@ -18,7 +18,7 @@ from typing import Any, Callable, Sequence
 from spg.core.types import BlockSpec
 from spg.perception.demos import perceive_frame
 from spg.perception.detect import DetectorConfig
-from spg.perception.grounding import Attributes, Grounder
+from spg.perception.grounding_net import Attributes, Grounder
 from spg.perception.selector import PerceivedObject
 from spg.world.config import WorldConfig
 from spg.world.tabletop import TabletopEnv

@@ -20,7 +20,7 @@ from typing import Any, Sequence
 from spg.lang.builder import ObjectInfo
 from spg.perception.demos import perceive_frame
 from spg.perception.detect import DetectorConfig
-from spg.perception.grounding import Attributes, Grounder, filter_mask
+from spg.perception.grounding_net import Attributes, Grounder, filter_mask
 from spg.world.tabletop import TabletopEnv
 
 

@@ -23,7 +23,7 @@ from spg.demos.generate import write_demo_set
 from spg.demos.schema import load_demonstration, load_keyframe_images
 from spg.perception.demos import SeenFrame, perceive_frame, track_objects
 from spg.perception.detect import DetectorConfig
-from spg.perception.grounding import Grounder
+from spg.perception.grounding_net import Grounder
 from spg.perception.support import is_covered
 from spg.world.config import WorldConfig
 

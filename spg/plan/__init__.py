@@ -1,8 +1,8 @@
 """Plan: MCTS over grounded actions (primitives and library macros) guided by a demonstration."""
 
+from spg.core.movers import AnalyticHeadMover
 from spg.plan.abstract_model import AbstractModel, ModelLimits, Outcome, State
 from spg.plan.api import PlanConfig, PlanResult, plan_demonstration
-from spg.plan.interfaces import AnalyticHeadMover
 from spg.plan.macros import MacroTable
 from spg.plan.mcts import MCTS, VARIANTS, SearchConfig
 from spg.plan.pruning import OraclePolicyStandIn

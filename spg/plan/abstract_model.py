@@ -14,6 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Sequence
 
+from spg.core.movers import AnalyticHeadMover, HeadMover
 from spg.core.types import (
     Action,
     Box,
@@ -26,7 +27,6 @@ from spg.core.types import (
     box_similarity,
 )
 from spg.plan.cells import CellSpace
-from spg.plan.interfaces import AnalyticHeadMover, HeadMover
 from spg.plan.macros import MacroTable, Offsets, Sizes, make_action
 from spg.plan.relevance import relevant_macros
 from spg.plan.targets import DemoTargets

@@ -6,22 +6,22 @@ import time
 from dataclasses import dataclass, replace
 from typing import Callable, Mapping, Sequence
 
+from spg.core.movers import HeadMover, PrimitivePolicy
 from spg.core.types import MakeConcept, Plan
-from spg.demos.types import Demonstration
+from spg.ground.demonstration import Demonstration
 from spg.lang import ConceptDef
 from spg.plan.abstract_model import AbstractModel, ModelLimits
 from spg.plan.instruction import sketch_instruction
-from spg.plan.interfaces import HeadMover, PrimitivePolicy
 from spg.plan.macros import MacroTable
 from spg.plan.mcts import MCTS, SearchConfig
-from spg.plan.parts import POLICIES, PartsContext
+from spg.plan.part_registry import POLICIES, PartsContext
 from spg.plan.plans import top_plans
 from spg.plan.targets import DemoTargets
 from spg.world.config import WorldConfig
 
 Sketcher = Callable[[str, Sequence[str]], "tuple[str, int] | None"]
 _SEARCH = SearchConfig()  # the search defaults, stated once (in SearchConfig)
-DEFAULT_POLICY = "oracle-stand-in"  # pi when none is given: the analytic stand-in (spg.plan.parts)
+DEFAULT_POLICY = "oracle-stand-in"  # pi when none is given: the analytic stand-in (spg.plan.part_registry)
 
 
 @dataclass(frozen=True)

@@ -15,9 +15,9 @@ import math
 import random
 from dataclasses import dataclass
 
+from spg.core.movers import PrimitivePolicy
 from spg.core.types import Action, Box, Direction, KeepAtHead, MakeConcept, MoveHead
 from spg.plan.abstract_model import MOVES, AbstractModel, Outcome, State
-from spg.plan.interfaces import PrimitivePolicy
 from spg.plan.variants import DEFAULT_VARIANT, SEARCH_VARIANTS, SearchVariant
 
 VARIANTS: tuple[str, ...] = SEARCH_VARIANTS.names()  # the built-in ones; the registry is authoritative

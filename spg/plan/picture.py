@@ -10,13 +10,13 @@ import numpy as np
 from PIL import Image, ImageDraw
 
 from spg.core.types import BlockSpec, KeepAtHead, MakeConcept, MoveHead, Plan, ResetHead, Scene, StoreHead
-from spg.demos.alignment import moved_objects
-from spg.demos.types import Demonstration
+from spg.demos.episode import Layout, run_episode
+from spg.ground.alignment import moved_objects
+from spg.ground.demonstration import Demonstration
 from spg.lang import ConceptDef, parse_program
 from spg.plan.api import PlanResult
 from spg.sketch import SketchError, parse_instruction
 from spg.world.config import WorldConfig
-from spg.world.episode import Layout, run_episode
 from spg.world.tabletop import TabletopEnv, closeup_camera
 
 PLAN_CONCEPT = "best_plan"

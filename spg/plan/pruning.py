@@ -3,15 +3,15 @@
 `OraclePolicyStandIn` is a STAND-IN for the learned reactive policy pi_neural (paper §4.2,
 trained on the twin-tower corpus by the neural helper). It reads the same inputs — the current
 head box and the next expected box — and answers analytically. Anything implementing
-`spg.plan.interfaces.PrimitivePolicy` (e.g. the neural policy) plugs in instead.
+`spg.core.movers.PrimitivePolicy` (e.g. the neural policy) plugs in instead.
 """
 
 from __future__ import annotations
 
 import math
 
+from spg.core.movers import PolicyAction
 from spg.core.types import Box, Direction, KeepAtHead, MoveHead, Vec3, box_similarity
-from spg.plan.interfaces import PolicyAction
 from spg.world.geometry import Camera
 
 _KEEP = KeepAtHead()

@@ -6,8 +6,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from spg.core.types import Box, Vec3
-from spg.demos.alignment import moved_objects, placement_steps
-from spg.demos.types import Demonstration
+from spg.ground.alignment import moved_objects, placement_steps
+from spg.ground.demonstration import Demonstration
 
 
 @dataclass(frozen=True)

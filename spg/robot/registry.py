@@ -11,10 +11,10 @@ from typing import Callable, Mapping
 
 from spg.core.errors import BadInputError
 from spg.core.types import Vec3
+from spg.demos.episode import Region
 from spg.robot.config import RobotConfig
 from spg.robot.pick_place import FrameHook, PandaPlacer
 from spg.robot.workspace import reach_ring
-from spg.world.episode import Region
 from spg.world.placer import Placer, TeleportPlacer
 from spg.world.tabletop import TabletopEnv
 

@@ -3,7 +3,7 @@
 The Panda reaches about 0.75 m from its base; the table is 1.8 m x 1.3 m. It stands on the
 table's centre and everything it handles (loose blocks and the structure) is laid out in the
 ring `reach_inner`..`reach_outer` around it (but for the wedge behind the base that its first
-joint cannot turn to), a `margin` inside (spg.world.episode.layout_for
+joint cannot turn to), a `margin` inside (spg.demos.episode.layout_for
 takes the region).
 """
 
@@ -48,7 +48,7 @@ class ReachRing:
 
     def around(self, structure: Sequence[Vec3]) -> ClearOf:
         """Where a loose block may lie once `structure` (block centres, m) stands: in the ring and
-        out of the structure's shadow (spg.world.episode.ArmWorkspace)."""
+        out of the structure's shadow (spg.demos.episode.ArmWorkspace)."""
         return ClearOf(self, tuple((p[0], p[1]) for p in structure if p[2] > self.shadow_height))
 
     def shadowed(self, x: float, y: float, tall: Sequence[tuple[float, float]]) -> bool:

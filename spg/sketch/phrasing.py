@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from spg.concepts import CURRICULUM
-from spg.demos.types import TaskSpec
+from spg.ground.demonstration import TaskSpec
 from spg.sketch.parser import is_reserved
 from spg.sketch.types import ANY
 from spg.sketch.words import COLOUR_ALIASES, CONCEPT_ALIASES, number_text

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from spg.core.errors import SpgError
-from spg.demos.types import TaskSpec
+from spg.ground.demonstration import TaskSpec
 
 ANY = "any"
 

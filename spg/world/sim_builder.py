@@ -9,7 +9,7 @@ from spg.lang.builder import ObjectInfo, PlaceOutcome
 from spg.world.tabletop import TabletopEnv
 
 if TYPE_CHECKING:
-    from spg.plan.interfaces import HeadMover
+    from spg.core.movers import HeadMover
 
 PlaceCallback = Callable[[int, PlaceOutcome], None]
 

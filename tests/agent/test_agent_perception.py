@@ -9,12 +9,12 @@ from typing import Sequence
 from spg.agent.agent import Surroundings, do_instruction
 from spg.concepts import paper_concepts_source
 from spg.core.types import BlockSpec
+from spg.demos.scene_file import scene_to_json
 from spg.library import Library, save_library
 from spg.library.store import add_program
 from spg.perception.grounding_train import save_grounder
 from spg.perception.scene_blocks import PerceivedScene, scene_perceiver
 from spg.world.config import WorldConfig
-from spg.world.scene_file import scene_to_json
 
 
 def row_of(kinds: Sequence[tuple[str, str]], world: WorldConfig = WorldConfig()) -> tuple[BlockSpec, ...]:

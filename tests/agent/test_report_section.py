@@ -1,8 +1,8 @@
 """The "Instruction following" report section: the paper's three examples, pictures, all checks met."""
 
-from spg.agent.report import instruction_following_section
-from spg.eval.report import write_report
 from spg.library import Library
+from spg.pipeline.report import write_report
+from spg.pipeline.sections.instruction_following import instruction_following_section
 
 
 def test_section_shows_the_three_examples_with_pictures_and_checks(tmp_path):

@@ -13,7 +13,7 @@ from spg.baselines.predict import DISCRIMINATORS, predict
 from spg.concepts import paper_concepts
 from spg.core.registry import UnknownNameError
 from spg.demos.synthetic import lattice_demo
-from spg.demos.types import TaskSpec
+from spg.ground.demonstration import TaskSpec
 
 
 @pytest.fixture(scope="module")

@@ -257,7 +257,7 @@ def _mislabelled_staircases(root):
 
     from spg.demos.schema import save_demonstration
     from spg.demos.synthetic import lattice_demo
-    from spg.demos.types import TaskSpec
+    from spg.ground.demonstration import TaskSpec
 
     gt = paper_concepts()
     rng = np.random.default_rng(4)

@@ -9,7 +9,7 @@ import pytest
 
 from spg.concepts import paper_concepts
 from spg.demos.generate import generate_demonstration
-from spg.demos.types import Demonstration, TaskSpec
+from spg.ground.demonstration import Demonstration, TaskSpec
 from spg.lang import ConceptDef
 from spg.world.tabletop import TabletopEnv
 

@@ -7,7 +7,6 @@ from pathlib import Path
 
 import pytest
 
-from spg.demos.alignment import placement_steps
 from spg.demos.generate import (
     LEARNING_SEED_LIMIT,
     GenerationError,
@@ -17,7 +16,8 @@ from spg.demos.generate import (
     write_demo_set,
 )
 from spg.demos.schema import load_demonstration
-from spg.demos.types import TaskSpec
+from spg.ground.alignment import placement_steps
+from spg.ground.demonstration import TaskSpec
 
 E = 0.05
 

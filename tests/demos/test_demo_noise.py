@@ -7,10 +7,10 @@ import math
 import numpy as np
 import pytest
 
-from spg.demos.alignment import placement_steps
 from spg.demos.generate import generate_demonstration
 from spg.demos.noise import NoiseConfig, choose_wrong_placement, drop_keyframe, jitter_boxes
-from spg.demos.types import TaskSpec
+from spg.ground.alignment import placement_steps
+from spg.ground.demonstration import TaskSpec
 
 E = 0.05
 

@@ -13,7 +13,7 @@ from spg.demos.cells_file import CellsFileError, Placements, load_cells_file, pa
 from spg.demos.hand_scene import HandScene
 from spg.demos.record import HandPlan, RecordError, read_instruction, record_plan, write_hand_demo
 from spg.demos.schema import load_demonstration
-from spg.demos.types import Demonstration
+from spg.ground.demonstration import Demonstration
 from spg.world.config import WorldConfig
 
 E = WorldConfig().edge

@@ -13,13 +13,13 @@ import pytest
 from spg.cli.record_cmd import parse_at
 from spg.core.errors import BadInputError
 from spg.demos.cells_file import parse_cells
+from spg.demos.episode import layout_for, run_episode
 from spg.demos.record import write_hand_demo
 from spg.demos.schema import load_demonstration
 from spg.lang import parse_call
 from spg.library import Library
 from spg.library.learner import LearnConfig, find_demo_files, learn_concept
 from spg.world.config import WorldConfig
-from spg.world.episode import layout_for, run_episode
 from tests.cli.conftest import run_in_process
 
 

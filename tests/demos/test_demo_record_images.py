@@ -10,7 +10,7 @@ from spg.demos.cells_file import parse_cells
 from spg.demos.images_schema import load_images_demonstration, read_demonstration_file
 from spg.demos.record import write_hand_demo
 from spg.demos.schema import load_demonstration
-from spg.demos.types import ImagesDemonstration
+from spg.ground.demonstration import ImagesDemonstration
 from spg.perception.demos import head_start
 from spg.world.config import WorldConfig
 from tests.demos.test_demo_record_cli import spg

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from spg.demos.hand_report import TEST_SIZES, hand_demos_section
+from spg.pipeline.sections.hand_demos import TEST_SIZES, hand_demos_section
 
 
 def test_section_learns_both_concepts_and_builds_larger_castles_exactly(tmp_path: Path) -> None:

@@ -6,8 +6,8 @@ import os
 from pathlib import Path
 from typing import Callable
 
-from spg.eval.report import ExtraSection
 from spg.eval.results import MeasuredBaseline
+from spg.pipeline.report import ExtraSection
 
 
 def writes_a_file(run_dir: Path, log: Callable[[str], None]) -> ExtraSection:

@@ -6,9 +6,9 @@ import os
 
 import pytest
 
-from spg.eval.alongside import AlongsideJob, run_alongside
-from spg.eval.main_job import DemoConfig
 from spg.parallel import in_background
+from spg.pipeline.demo_job import DemoConfig
+from spg.pipeline.jobs import AlongsideJob, run_alongside
 from tests.eval.alongside_parts import counts_demos, ends_pre_training, makes_nothing, writes_a_file
 
 

@@ -13,11 +13,11 @@ from spg.eval.mcts_variants import (
     VariantsConfig,
     VariantsCurve,
     first_budget_at_best,
-    mcts_variants_section,
     plot_curve,
     summary_rows,
 )
-from spg.eval.report import ExtraSection
+from spg.pipeline.report import ExtraSection
+from spg.pipeline.sections.mcts_variants import mcts_variants_section
 from tests.library.conftest import write_lattice_dataset
 
 BUDGETS = (10, 100, 1000)

@@ -8,9 +8,9 @@ import re
 from rich.console import Console
 
 from spg.concepts import CURRICULUM, paper_concepts
-from spg.eval.pictures import PictureConfig, concept_pictures, structure_picture
-from spg.eval.report import ExtraSection, write_report
 from spg.eval.tables import MEASURED, markdown_table, paper_tables, rich_table, tables_json
+from spg.pipeline.pictures import PictureConfig, concept_pictures, structure_picture
+from spg.pipeline.report import ExtraSection, write_report
 
 
 def test_tables_hold_the_papers_numbers(small_report):

@@ -10,8 +10,8 @@ import numpy as np
 from spg.concepts import CURRICULUM, paper_concepts
 from spg.core.types import Box, MoveHead, Plan, Scene
 from spg.demos.synthetic import lattice_demo
-from spg.demos.types import Demonstration, TaskSpec
 from spg.generalize import GeneralizeResult, cells_plan, generalize, macro_plan, placed_cells
+from spg.ground.demonstration import Demonstration, TaskSpec
 from spg.lang import ConceptDef, parse_program
 
 

@@ -8,8 +8,8 @@ import numpy as np
 
 from spg.core.types import MakeConcept, Plan
 from spg.demos.synthetic import lattice_demo
-from spg.demos.types import TaskSpec
 from spg.generalize import generalize, macro_plan, program_accuracy
+from spg.ground.demonstration import TaskSpec
 
 from .helpers import (
     drop_trailing_moves,

@@ -5,11 +5,11 @@ import math
 
 from spg.agent.agent import Surroundings, do_instruction
 from spg.concepts import paper_concepts_source
+from spg.demos.scene_file import scene_to_json
 from spg.goal.scenarios import faulty_tower, row_to_staircase
 from spg.library import Library, save_library
 from spg.library.store import add_program
 from spg.world.config import WorldConfig
-from spg.world.scene_file import scene_to_json
 from tests.cli.conftest import run_in_process
 from tests.goal.conftest import E
 

@@ -1,8 +1,8 @@
 """The "Goal-conditioned planning" report section: the paper's two scenarios, before | after, plans listed."""
 
-from spg.eval.report import write_report
-from spg.goal.report_section import goal_planning_section
 from spg.library import Library
+from spg.pipeline.report import write_report
+from spg.pipeline.sections.goal_planning import goal_planning_section
 
 
 def test_section_shows_both_scenarios_executed(tmp_path):

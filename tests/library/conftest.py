@@ -5,7 +5,7 @@ import numpy as np
 from spg.concepts import CURRICULUM, paper_concepts, reversed_name
 from spg.demos.schema import save_demonstration
 from spg.demos.synthetic import lattice_demo
-from spg.demos.types import TaskSpec
+from spg.ground.demonstration import TaskSpec
 from spg.world.config import COLORS, SHAPES
 
 

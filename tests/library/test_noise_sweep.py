@@ -8,7 +8,7 @@ from PIL import Image
 from spg.concepts import paper_concepts
 from spg.demos.snap import snap_to_lattice
 from spg.demos.synthetic import lattice_demo
-from spg.demos.types import TaskSpec
+from spg.ground.demonstration import TaskSpec
 from spg.library.noise_sweep import NoisePoint, NoiseSweepConfig, jitter_within, plot_sweep, run_noise_sweep
 
 

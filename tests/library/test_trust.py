@@ -11,8 +11,8 @@ from spg.concepts import paper_concepts
 from spg.demos.noise import drop_keyframe, hide_block
 from spg.demos.schema import save_demonstration
 from spg.demos.synthetic import lattice_demo
-from spg.demos.types import TaskSpec
 from spg.generalize import check_generalisation, program_accuracy
+from spg.ground.demonstration import TaskSpec
 from spg.lang import parse_program
 from spg.library.learner import LearnConfig, LearningError, learn_concept
 from spg.library.noise_sweep import jitter_within

@@ -6,7 +6,7 @@ import pytest
 from spg.concepts import paper_concepts
 from spg.demos.schema import save_demonstration
 from spg.demos.synthetic import lattice_demo
-from spg.demos.types import TaskSpec
+from spg.ground.demonstration import TaskSpec
 from tests.llm.stub_server import StubLLM
 
 

@@ -11,6 +11,7 @@ import pytest
 
 from spg.concepts import paper_concepts_source
 from spg.core.registry import UnknownNameError
+from spg.demos.episode import layout_for, run_lattice_episode
 from spg.demos.schema import load_demonstration
 from spg.generalize.proposer import ProposerOptions
 from spg.lang import parse_call
@@ -19,7 +20,6 @@ from spg.library.learner import LearnConfig, LearningError, find_demo_files, lea
 from spg.library.store import add_program
 from spg.llm.registry import ProposerError, make_proposer
 from spg.plan.api import PlanConfig
-from spg.world.episode import layout_for, run_lattice_episode
 
 TOWER = """```python
 def tower(n, objects):

@@ -6,6 +6,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from spg.concepts import CURRICULUM, paper_concepts
+from spg.core.movers import HeadMover, PolicyAction, PrimitivePolicy
 from spg.core.types import Box, Direction, Vec3
 from spg.generalize import program_accuracy
 from spg.library import load_library
@@ -13,9 +14,8 @@ from spg.library.curriculum import CurriculumConfig, run_curriculum
 from spg.library.learner import LearnConfig
 from spg.neural.adapters import NeuralHeadMover, NeuralPolicy
 from spg.neural.checkpoints import load_modules
-from spg.neural.provide import ensure_modules, planner_parts
+from spg.neural.planner_modules import ensure_modules, planner_parts
 from spg.plan.api import PlanConfig
-from spg.plan.interfaces import HeadMover, PolicyAction, PrimitivePolicy
 from tests.neural.conftest import SMALL
 
 # Retraining is what is checked, not what it learns: the smallest run that trains every module.

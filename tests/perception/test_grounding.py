@@ -12,8 +12,8 @@ from spg.core.types import BlockSpec
 from spg.lang.builder import ObjectInfo
 from spg.perception.crops import CHANNELS, crops_of
 from spg.perception.detect import detect_blocks
-from spg.perception.grounding import attributes, filter_mask, masked_gumbel_select
 from spg.perception.grounding_data import render_crops
+from spg.perception.grounding_net import attributes, filter_mask, masked_gumbel_select
 from spg.perception.grounding_train import (
     GroundingCheckpointError,
     accuracy_table,

@@ -10,7 +10,7 @@ import pytest
 from spg.demos.generate import GenerationError, write_demo_set
 from spg.demos.images_schema import load_images_demonstration, read_demonstration_file
 from spg.demos.schema import DemoFileError, load_demonstration
-from spg.demos.types import ImagesDemonstration
+from spg.ground.demonstration import ImagesDemonstration
 from spg.perception.demos import head_start
 from spg.world.config import WorldConfig
 

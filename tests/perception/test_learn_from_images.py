@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from spg.concepts import paper_concepts
+from spg.demos.episode import layout_for, run_lattice_episode
 from spg.demos.generate import write_demo_set
 from spg.lang import parse_call
 from spg.library import Library
@@ -12,7 +13,6 @@ from spg.library.learner import LearnConfig, learn_concept
 from spg.perception.demos import demo_loader
 from spg.plan.api import PlanConfig
 from spg.world.config import WorldConfig
-from spg.world.episode import layout_for, run_lattice_episode
 
 
 def test_tower_learned_from_images_only_demonstrations(tiny_grounder, tmp_path):

@@ -7,8 +7,8 @@ import pytest
 import torch
 
 from spg.core.types import BlockSpec
-from spg.perception.grounding import GrounderConfig
 from spg.perception.grounding_data import CropSet
+from spg.perception.grounding_net import GrounderConfig
 from spg.perception.grounding_train import accuracy_table, shape_targets
 from spg.perception.shape_evidence import block_window, differing_pixels, shape_evidence
 from spg.world.config import SHAPES, WorldConfig

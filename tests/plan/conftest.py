@@ -10,7 +10,7 @@ import pytest
 from spg.concepts import CURRICULUM, paper_concepts
 from spg.core.types import MakeConcept, Plan
 from spg.demos.synthetic import lattice_demo
-from spg.demos.types import Demonstration, TaskSpec
+from spg.ground.demonstration import Demonstration, TaskSpec
 from spg.lang import ConceptDef
 from spg.plan import AbstractModel, DemoTargets, MacroTable
 

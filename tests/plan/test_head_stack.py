@@ -7,8 +7,8 @@ import numpy as np
 from spg.concepts import paper_concepts
 from spg.core.types import ResetHead, StoreHead
 from spg.demos.synthetic import lattice_demo
-from spg.demos.types import TaskSpec
 from spg.generalize import program_accuracy
+from spg.ground.demonstration import TaskSpec
 from spg.library.learner import LearnConfig, learn_concept
 from spg.library.store import Library
 from spg.plan.api import PlanConfig, plan_demonstration

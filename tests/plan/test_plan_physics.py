@@ -5,7 +5,7 @@ import pytest
 from spg.concepts import CURRICULUM
 from spg.core.types import MakeConcept
 from spg.demos.generate import generate_demonstration
-from spg.demos.types import TaskSpec
+from spg.ground.demonstration import TaskSpec
 from spg.plan.api import PlanConfig, plan_demonstration
 
 EXPECTED_MACROS = {

@@ -12,7 +12,7 @@ from spg.core.registry import UnknownNameError
 from spg.core.types import Direction
 from spg.generalize.proposer import PROPOSERS, ProposerOptions, SymbolicProposer
 from spg.plan import PlanConfig, SearchConfig, plan_demonstration
-from spg.plan.parts import HEAD_MOVERS, POLICIES, PartsContext
+from spg.plan.part_registry import HEAD_MOVERS, POLICIES, PartsContext
 from spg.plan.pruning import OraclePolicyStandIn
 from spg.plan.variants import SEARCH_VARIANTS, SearchVariant
 
@@ -61,7 +61,7 @@ def test_the_default_policy_is_built_from_the_registry_for_the_demo_edge(monkeyp
 
 
 def test_the_parts_and_proposer_registries_build_their_plug_ins():
-    import spg.neural.provide  # noqa: F401  (registers the neural parts)
+    import spg.neural.planner_modules  # noqa: F401  (registers the neural parts)
 
     assert {"analytic", "neural"} <= set(HEAD_MOVERS.names()) and {"oracle-stand-in", "neural"} <= set(
         POLICIES.names()

@@ -161,7 +161,7 @@ def test_floating_blocks_are_never_planned(concepts):
     import numpy as np
 
     from spg.demos.synthetic import lattice_demo
-    from spg.demos.types import TaskSpec
+    from spg.ground.demonstration import TaskSpec
     from spg.lang import parse_program
 
     hover = parse_program(

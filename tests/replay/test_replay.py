@@ -11,13 +11,13 @@ import pytest
 
 from spg.concepts import paper_concepts, paper_concepts_source
 from spg.core.errors import BadInputError
+from spg.demos.episode import layout_for, run_episode
 from spg.lang import parse_call
 from spg.library import Library, save_library
 from spg.library.store import add_program
 from spg.replay.recorder import ReplayRecorder, check_replay_path
 from spg.robot.registry import make_robot
 from spg.world.bullet import import_pybullet
-from spg.world.episode import layout_for, run_episode
 from spg.world.tabletop import TabletopEnv
 from tests.replay.conftest import need
 

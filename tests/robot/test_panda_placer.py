@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 
 from spg.concepts import paper_concepts
+from spg.demos.episode import layout_for, run_episode
 from spg.lang import parse_call
 from spg.robot.pick_place import PandaPlacer, RobotError
 from spg.robot.registry import make_robot
 from spg.robot.routes import yaw_of
 from spg.world.bullet import import_pybullet
-from spg.world.episode import layout_for, run_episode
 from spg.world.tabletop import TabletopEnv
 
 CONCEPTS = paper_concepts()

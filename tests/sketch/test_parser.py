@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from spg.concepts import COMPLEX_CONCEPTS, CURRICULUM, SIMPLE_CONCEPTS, reversed_name
-from spg.demos.types import TaskSpec
+from spg.ground.demonstration import TaskSpec
 from spg.sketch import Sketch, SketchError, instruction_for, parse_instruction
 from spg.sketch.parser import is_reserved, normalise_text, parse_tree
 from spg.sketch.words import NUMBER_WORDS

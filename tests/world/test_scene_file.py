@@ -4,7 +4,7 @@ import json
 
 import pytest
 
-from spg.world.scene_file import SceneFileError, load_scene_file, parse_scene, scene_to_json
+from spg.demos.scene_file import SceneFileError, load_scene_file, parse_scene, scene_to_json
 
 
 def _tower(n: int, x: float = 0.0) -> list[dict]:

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from spg.concepts import paper_concepts
-from spg.demos.types import TaskSpec
+from spg.ground.demonstration import TaskSpec
 from spg.lang import Interpreter, parse_call
 from spg.world.scenes import choose_start, distractor_kinds, scatter_blocks
 from spg.world.sim_builder import SimBuilder

@@ -11,7 +11,7 @@ import pytest
 
 from spg.concepts import CURRICULUM, paper_concepts
 from spg.demos.synthetic import footprint
-from spg.demos.types import TaskSpec
+from spg.ground.demonstration import TaskSpec
 from spg.lang import Interpreter, parse_call
 from spg.world.config import WorldConfig
 from spg.world.scenes import choose_start, distractor_kinds, scatter_blocks

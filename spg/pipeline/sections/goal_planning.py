@@ -15,7 +15,6 @@ from PIL import Image
 
 from spg.concepts import paper_concepts
 from spg.core.types import Vec3
-from spg.eval.report import ExtraSection
 from spg.goal.execute import execute_plan
 from spg.goal.from_program import goal_from_call
 from spg.goal.planner import plan_to_goal
@@ -24,7 +23,8 @@ from spg.goal.types import GoalConfig
 from spg.lang import ConceptDef
 from spg.library import load_library
 from spg.neural.checkpoints import CheckpointError, load_modules
-from spg.neural.provide import default_dir
+from spg.neural.planner_modules import default_dir
+from spg.pipeline.report import ExtraSection
 from spg.world.config import WorldConfig
 from spg.world.tabletop import TabletopEnv, closeup_camera
 

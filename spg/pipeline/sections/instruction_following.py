@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Callable
 
-from spg.eval.report import ExtraSection
+from spg.pipeline.report import ExtraSection
 
 PAPER_EXAMPLES: tuple[str, ...] = (
     "Construct a staircase of size 5 such that all blocks have the same color as the block to their left. "

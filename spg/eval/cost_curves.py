@@ -16,15 +16,18 @@ import itertools
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
+from pathlib import Path
 
 import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
 
 from spg.concepts import CURRICULUM, SIMPLE_CONCEPTS, paper_concepts
 from spg.demos.synthetic import lattice_demo
-from spg.demos.types import Demonstration, TaskSpec
 from spg.eval.evaluate import evaluate
 from spg.eval.reference import paper_library
 from spg.eval.results import EvalConfig
+from spg.ground.demonstration import Demonstration, TaskSpec
 from spg.library.learner import LearnConfig, learn_concept
 from spg.library.store import Library, Provenance, add_program
 from spg.parallel import ParallelConfig
@@ -198,3 +201,33 @@ def measure(config: CurvesConfig = CurvesConfig(), log: Log = print) -> CostCurv
     lib = library_curve(config, log)
     log("== learning row against demonstration size (3 demos) ==")
     return CostCurves(ev, lib, demo_size_curve(config, log))
+
+
+def plot_curves(curves: CostCurves, path: Path) -> Path:
+    """Write the curves to `path` (PNG; folders created); returns the path."""
+    fig = Figure(figsize=(12, 3.6), dpi=100)
+    FigureCanvasAgg(fig)
+    a, b, c = fig.subplots(1, 3)
+    a.plot([p.workers for p in curves.eval], [p.seconds for p in curves.eval], "o-")
+    tasks = curves.eval[0].tasks if curves.eval else 0
+    a.set(xlabel="workers", ylabel="seconds", title=f"evaluation ({tasks} tasks, physics)")
+    a.set_xticks([p.workers for p in curves.eval])
+    a.set_ylim(bottom=0)
+    for prune, style in ((True, "o-"), (False, "s--")):
+        rows = [p for p in curves.library if p.pruned is prune]
+        if rows:
+            b.plot(
+                [p.concepts for p in rows],
+                [p.seconds for p in rows],
+                style,
+                label="macros pruned" if prune else "every macro offered",
+            )
+    b.set(xscale="log", xlabel="library concepts", ylabel="seconds", title="learning staircase")
+    b.legend()
+    c.plot([p.blocks for p in curves.demo_size], [p.seconds for p in curves.demo_size], "o-")
+    c.set(xlabel="blocks per demonstration", ylabel="seconds", title="learning row")
+    c.set_ylim(bottom=0)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path)
+    return path

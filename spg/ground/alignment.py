@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 from spg.core.types import Box, Scene
-from spg.demos.types import Demonstration
+from spg.ground.demonstration import Demonstration
 
 
 def moved_objects(before: Scene, after: Scene, edge: float) -> list[int]:

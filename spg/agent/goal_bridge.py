@@ -18,7 +18,7 @@ from spg.agent.constraints import Kind
 from spg.agent.executors import Execution, Move, save_picture
 from spg.agent.goal import Goal as AgentGoal
 from spg.agent.goal import GoalSlot
-from spg.agent.grounding import as_scene_blocks, grounded_trace, movable
+from spg.agent.slot_assignment import as_scene_blocks, grounded_trace, movable
 from spg.core.types import BlockSpec, PlacementRecord, Vec3
 from spg.goal.execute import execute_plan
 from spg.goal.planner import plan_to_goal

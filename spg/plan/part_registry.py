@@ -1,7 +1,7 @@
 """The planner's pluggable parts by name: head movers (move_head) and primitive policies (pi).
 
 Each registry holds factories `PartsContext -> part`. The analytic parts are registered here; the
-neural ones by `spg.neural.provide` (importing it does not import torch; the factories load the
+neural ones by `spg.neural.planner_modules` (importing it does not import torch; the factories load the
 checkpoints when called). The CLI picks its parts from these registries by name.
 """
 
@@ -11,8 +11,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
+from spg.core.movers import AnalyticHeadMover, HeadMover, PrimitivePolicy
 from spg.core.registry import Registry
-from spg.plan.interfaces import AnalyticHeadMover, HeadMover, PrimitivePolicy
 from spg.plan.pruning import OraclePolicyStandIn
 from spg.world.config import WorldConfig
 from spg.world.geometry import Camera

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from spg.scale import CurvesConfig, cost_curves_section, library_of, measure, plot_curves, synthetic_program
-from spg.scale.report import lines
+from spg.eval.cost_curves import CurvesConfig, library_of, measure, plot_curves, synthetic_program
+from spg.pipeline.sections.cost_curves import cost_curves_section, lines
 
 TINY = CurvesConfig(
     workers=(1, 2),

@@ -3,7 +3,7 @@
 While the neural modules pre-train on one thread, `run_alongside` writes the learning
 demonstrations, trains and scores the baselines and makes the report sections that need neither
 the neural modules nor the learned libraries (docs/design.md, "Scale"); `learn_curriculum` learns
-one dataset's curriculum. `spg.eval.main_job` schedules them.
+one dataset's curriculum. `spg.pipeline.demo_job` schedules them.
 """
 
 from __future__ import annotations
@@ -14,10 +14,10 @@ from pathlib import Path
 from typing import Callable
 
 from spg.demos.datasets import write_datasets
-from spg.eval.report import ExtraSection
 from spg.eval.results import MeasuredBaseline
 from spg.library.curriculum import CurriculumConfig, CurriculumReport, run_curriculum
 from spg.parallel import ParallelConfig
+from spg.pipeline.report import ExtraSection
 
 Log = Callable[[str], None]
 Section = Callable[[Path, Log], ExtraSection | None]

@@ -6,10 +6,9 @@ import textwrap
 from collections.abc import Callable
 from pathlib import Path
 
-from spg.eval.report import ExtraSection
+from spg.eval.cost_curves import CostCurves, CurvesConfig, measure, plot_curves
 from spg.parallel import default_workers
-from spg.scale.curves import CostCurves, CurvesConfig, measure
-from spg.scale.plot import plot_curves
+from spg.pipeline.report import ExtraSection
 
 # Small enough for the demo (about 15 s on 2 cores): 5 concepts' test tasks, libraries up to 150.
 DEMO_CURVES = CurvesConfig(

@@ -5,10 +5,10 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Callable
 
-from spg.demos.types import Demonstration
-from spg.neural.provide import default_dir
+from spg.ground.demonstration import Demonstration
+from spg.neural.planner_modules import default_dir
 from spg.perception.demos import demo_loader
-from spg.perception.grounding import Grounder
+from spg.perception.grounding_net import Grounder
 from spg.perception.grounding_train import ensure_grounder
 
 

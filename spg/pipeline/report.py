@@ -9,11 +9,11 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import Mapping, Sequence
 
-from spg.eval.html_parts import Raw, esc, gallery, highlight, json_block, page, table
-from spg.eval.results import KINDS, EvalReport
+from spg.eval.results import CONCEPT_KINDS, EvalReport
 from spg.eval.tables import PaperTable, html_table, paper_tables, tables_json
 from spg.library import Library
 from spg.library.curriculum import ConceptRecord
+from spg.pipeline.html_parts import Raw, esc, gallery, highlight, json_block, page, table
 
 
 @dataclass(frozen=True)
@@ -77,7 +77,7 @@ def _summaries(r: EvalReport) -> str:
         ]
         for s in r.summaries
     ]
-    rd = [[k, _fmt(r.relative_decrease(k))] for k in KINDS]
+    rd = [[k, _fmt(r.relative_decrease(k))] for k in CONCEPT_KINDS]
     return table(
         [
             "dataset",

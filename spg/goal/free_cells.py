@@ -20,7 +20,7 @@ from spg.neural.adapters import NeuralOnTable
 from spg.neural.boxes import analytic_on_table, boxes_of_blocks, positions_of_boxes
 from spg.neural.checkpoints import NeuralModules
 from spg.neural.models import VAE
-from spg.neural.provide import ensure_modules
+from spg.neural.planner_modules import ensure_modules
 from spg.world.config import WorldConfig
 from spg.world.geometry import Camera
 

@@ -11,7 +11,7 @@ import numpy as np
 
 from spg.core.types import BlockSpec, ExecutionTrace, Scene, Vec3
 from spg.demos.synthetic import footprint
-from spg.demos.types import TaskSpec
+from spg.ground.demonstration import TaskSpec
 from spg.lang import ConceptDef, ExecutionError, Interpreter, parse_call
 from spg.lang.interpreter import Selector, symbolic_filter
 from spg.lang.program import CallExpr
@@ -21,7 +21,7 @@ from spg.world.sim_builder import SimBuilder
 from spg.world.tabletop import TabletopEnv
 
 if TYPE_CHECKING:
-    from spg.plan.interfaces import HeadMover
+    from spg.core.movers import HeadMover
 
 Region = Callable[[float, float], bool]
 """Which block centres (x, y in m) a layout may use, e.g. where a robot arm reaches."""

@@ -14,7 +14,7 @@ from spg.agent.slots import Slot, concept_slots, size_for_total
 from spg.agent.solver import Solution, solve
 from spg.core.errors import CannotBeDoneError
 from spg.core.types import BlockSpec, Vec3
-from spg.demos.types import TaskSpec
+from spg.ground.demonstration import TaskSpec
 from spg.lang import ConceptDef, Interpreter, parse_call
 from spg.lang.builder import ObjectInfo
 from spg.world.config import WorldConfig

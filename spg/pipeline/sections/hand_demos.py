@@ -15,14 +15,14 @@ from typing import Callable
 import numpy as np
 
 from spg.demos.cells_file import Cell, Placements
+from spg.demos.episode import layout_for, run_episode
 from spg.demos.record import write_hand_demo
 from spg.demos.schema import load_demonstration
-from spg.eval.report import ExtraSection
 from spg.lang import parse_call
 from spg.library import Library, save_library
 from spg.library.learner import LearnConfig, find_demo_files, learn_concept
+from spg.pipeline.report import ExtraSection
 from spg.world.config import WorldConfig
-from spg.world.episode import layout_for, run_episode
 
 SHOWN = {
     "tower": ("blue dice", lambda n: [(0, 0, z) for z in range(n)]),

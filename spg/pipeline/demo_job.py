@@ -11,7 +11,15 @@ from pathlib import Path
 from typing import Callable
 
 from spg.concepts import CURRICULUM
-from spg.eval.alongside import (
+from spg.eval.evaluate import evaluate_settings
+from spg.eval.results import EvalConfig, EvalReport
+from spg.eval.tables import paper_tables, tables_json
+from spg.library.curriculum import ConceptRecord, CurriculumConfig, CurriculumReport
+from spg.library.store import load_library
+from spg.neural.checkpoints import FILES as CHECKPOINT_FILES
+from spg.neural.planner_modules import default_dir, ensure_modules, planner_parts
+from spg.parallel import ParallelConfig, default_workers, in_background, run_all, warm_up
+from spg.pipeline.jobs import (
     AlongsideJob,
     AlongsideResult,
     Baselines,
@@ -24,22 +32,14 @@ from spg.eval.alongside import (
     section_name,
     write_learning_data,
 )
-from spg.eval.evaluate import evaluate_settings
-from spg.eval.pictures import concept_pictures
-from spg.eval.report import ExtraSection, write_report
-from spg.eval.results import EvalConfig, EvalReport
-from spg.eval.tables import paper_tables, tables_json
-from spg.library.curriculum import ConceptRecord, CurriculumConfig, CurriculumReport
-from spg.library.store import load_library
-from spg.neural.checkpoints import FILES as CHECKPOINT_FILES
-from spg.neural.provide import default_dir, ensure_modules, planner_parts
-from spg.parallel import ParallelConfig, default_workers, in_background, run_all, warm_up
+from spg.pipeline.pictures import concept_pictures
+from spg.pipeline.report import ExtraSection, write_report
 
 # The modules of the demo's process pools' tasks (data, evaluation, sweep, corpus), imported once in
 # the fork server its workers are forked from.
 POOL_MODULES = (
-    "spg.eval.main_job",
-    "spg.eval.alongside",
+    "spg.pipeline.demo_job",
+    "spg.pipeline.jobs",
     "spg.demos.datasets",
     "spg.eval.evaluate",
     "spg.eval.mcts_variants",

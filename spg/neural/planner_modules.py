@@ -1,7 +1,7 @@
 """Neural modules for the planner: load the checkpoints, or retrain when they are missing or corrupt.
 
 Registers the neural move_head and pi_neural as "neural" in the planner's part registries
-(spg.plan.parts); importing this module does not import torch.
+(spg.plan.part_registry); importing this module does not import torch.
 """
 
 from __future__ import annotations
@@ -10,8 +10,8 @@ import os
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable
 
-from spg.plan.interfaces import HeadMover, PrimitivePolicy
-from spg.plan.parts import HEAD_MOVERS, POLICIES, PartsContext
+from spg.core.movers import HeadMover, PrimitivePolicy
+from spg.plan.part_registry import HEAD_MOVERS, POLICIES, PartsContext
 
 if TYPE_CHECKING:
     from spg.neural.checkpoints import NeuralModules

@@ -9,14 +9,14 @@ from typing import Callable
 import numpy as np
 
 from spg.concepts import paper_concepts
-from spg.eval.report import ExtraSection
+from spg.demos.episode import layout_for, run_episode
 from spg.lang import parse_call
+from spg.pipeline.report import ExtraSection
 from spg.robot.pick_place import PandaPlacer
 from spg.robot.registry import make_robot
 from spg.robot.results import placement_fields
 from spg.robot.video import VideoRecorder
 from spg.world.config import WorldConfig
-from spg.world.episode import layout_for, run_episode
 from spg.world.tabletop import TabletopEnv, closeup_camera
 
 CALL = "tower(3, filter('red', 'dice'))"

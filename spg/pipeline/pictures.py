@@ -11,10 +11,10 @@ import numpy as np
 from PIL import Image
 
 from spg.core.types import Vec3
-from spg.demos.types import TaskSpec
+from spg.demos.episode import EpisodeResult, Layout, layout_for, run_episode, run_lattice_episode
+from spg.ground.demonstration import TaskSpec
 from spg.lang import ConceptDef, parse_call
 from spg.world.config import RGBA, CameraConfig, WorldConfig
-from spg.world.episode import EpisodeResult, Layout, layout_for, run_episode, run_lattice_episode
 from spg.world.tabletop import TabletopEnv, closeup_camera
 
 SHAPE_EDGE = {"cube": "#222222", "dice": "#000000", "lego": "#444444"}

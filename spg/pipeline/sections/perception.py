@@ -12,10 +12,9 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any, Callable
 
-from spg.eval.report import ExtraSection
-from spg.neural.provide import default_dir
-from spg.perception.grounding import Grounder
+from spg.neural.planner_modules import default_dir
 from spg.perception.grounding_data import render_crops
+from spg.perception.grounding_net import Grounder
 from spg.perception.grounding_train import (
     CHECKPOINT_FILE,
     GroundingTrainConfig,
@@ -27,6 +26,7 @@ from spg.perception.measure import CONDITIONS, measure_detection
 from spg.perception.new_word import NewWordConfig
 from spg.perception.new_word_eval import new_word_experiment
 from spg.perception.tracking_eval import tracking_accuracy, write_episodes
+from spg.pipeline.report import ExtraSection
 
 
 @dataclass(frozen=True)
