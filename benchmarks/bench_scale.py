@@ -1,8 +1,8 @@
-"""Learning beside a large library, library load/save; and the cost curves of spg.scale.
+"""Learning beside a large library, library load/save; and the cost curves of spg.eval.cost_curves.
 
     python benchmarks/bench_scale.py [--sizes 15,100,1000,10000] [--concepts castle,staircase]
                                      [--repeats 3] [--json OUT.json]
-    python benchmarks/bench_scale.py --curves [spg.scale's options: see --help]
+    python benchmarks/bench_scale.py --curves [spg.eval.cost_curves' options: see --help]
 
 Library size (the default): for each size, the paper's 15 concepts plus synthetic ones
 (spg.library.synthetic: loops of small towers and rows, walls, castle-like sequences, loops of
@@ -14,7 +14,8 @@ seconds over the repeats, whether it was learned, and the ratio to the 15-concep
 in the same run (targets: <= 1.3 at 1 000, <= 2 at 10 000).
 
 `--curves` runs the older curves instead: evaluation time against workers, learning staircase
-against library size with and without pruning, and against demonstration size (spg.scale).
+against library size with and without pruning, and against demonstration size
+(spg.eval.cost_curves; the `spg demo` report plots a small run of the same).
 """
 
 from __future__ import annotations
@@ -27,8 +28,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from spg.demos.types import Demonstration
 from spg.eval.reference import paper_library
+from spg.ground.demonstration import Demonstration
 from spg.library.learner import LearnConfig, LearningError, learn_concept
 from spg.library.store import Library, load_library, save_library
 from spg.library.synthetic import scale_demos, with_synthetic
@@ -108,7 +109,7 @@ def library_scale(sizes: list[int], concepts: list[str], repeats: int) -> dict[s
 
 
 def main() -> None:
-    """Run the library-size measurement (or, with --curves, spg.scale's curves)."""
+    """Run the library-size measurement (or, with --curves, spg.eval.cost_curves' curves)."""
     if "--curves" in sys.argv:
         sys.argv.remove("--curves")
         curves_main()
@@ -128,13 +129,13 @@ def main() -> None:
 
 
 def curves_main() -> None:
-    """spg.scale's three cost curves (evaluation workers, library and demonstration size)."""
-    from spg.scale import CurvesConfig, measure, plot_curves
+    """spg.eval.cost_curves' three cost curves (evaluation workers, library and demonstration size)."""
+    from spg.eval.cost_curves import CurvesConfig, measure, plot_curves
 
     def ints(text: str) -> tuple[int, ...]:
         return tuple(int(v) for v in text.split(","))
 
-    ap = argparse.ArgumentParser(description="spg.scale's cost curves")
+    ap = argparse.ArgumentParser(description="spg.eval.cost_curves' cost curves")
     ap.add_argument("--workers", default="1,2")
     ap.add_argument("--library-sizes", default="15,100,1000")
     ap.add_argument("--demo-sizes", default="3,10,20")

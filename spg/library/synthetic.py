@@ -19,7 +19,7 @@ import numpy as np
 
 from spg.concepts import paper_concepts
 from spg.demos.synthetic import lattice_demo
-from spg.demos.types import Demonstration, TaskSpec
+from spg.ground.demonstration import Demonstration, TaskSpec
 from spg.lang import parse_program
 from spg.library.store import Library, Provenance, add_program
 
