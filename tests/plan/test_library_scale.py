@@ -50,3 +50,21 @@ def test_the_budget_keeps_building_blocks_then_coverage_or_age():
     assert cut and names == ("tower", "pyramid", "syn_0", "syn_1")
     assert choose(found[:3], MacroChoice("library", 4)) == (("tower", "pyramid", "syn_0"), False)
     assert FAMILIES == ("library", "vocabulary") and MACRO_BUDGET >= 15
+
+
+def test_the_next_family_only_when_the_budget_chose_and_the_scope_closes_over_calls():
+    from spg.core.types import MakeConcept, Plan
+    from spg.plan.api import PlanResult
+    from spg.plan.scope import next_family, planning_scope
+
+    def result(cut: bool, offered: tuple[str, ...], plan: Plan | None = None) -> PlanResult:
+        plans = (plan,) if plan else ()
+        return PlanResult(plans, 0, 0.0, "", True, "pruned", 0, offered, cut)
+
+    assert next_family([result(False, ("tower",))], "library") is None  # every family is the same
+    assert next_family([result(True, ("tower",))], "library") == "vocabulary"
+    assert next_family([result(True, ("tower",))], "vocabulary") is None  # the last one
+    lib = paper_library("I").concepts()
+    plan = Plan((MakeConcept("arch_bridge", 2),), 4.0, 4, 4)
+    scope = planning_scope(lib, [result(True, ("row",), plan)])
+    assert list(scope) == ["row", "tower", "staircase", "inverted_staircase", "arch_bridge"]
