@@ -155,7 +155,7 @@ def do_instruction(
             workspace=robot.region if robot is not None else None,
         )
     else:
-        run = EXECUTORS[executor]
+        run = EXECUTORS.get(executor)
         if placer is not None and executor == "teleport":
             run = functools.partial(teleport_executor, placer=placer)
         execution = run(grounding.goal, surroundings.blocks, world, seed, png)

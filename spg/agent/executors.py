@@ -9,9 +9,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Callable, Mapping, Sequence
+from typing import TYPE_CHECKING, Callable, Sequence
 
 from spg.agent.goal import Goal
+from spg.core.registry import Registry
 from spg.core.types import BlockSpec, PlacementRecord, Scene, Vec3
 from spg.lang.builder import ObjectInfo
 from spg.world.config import WorldConfig
@@ -156,4 +157,6 @@ def lattice_executor(
     return Execution(initial, observe(blocks, now, yaws, camera, e), tuple(placements), tuple(moves), error)
 
 
-EXECUTORS: Mapping[str, Executor] = {"teleport": teleport_executor, "lattice": lattice_executor}
+EXECUTORS: Registry[Executor] = Registry("executor")
+EXECUTORS.register("teleport", teleport_executor)
+EXECUTORS.register("lattice", lattice_executor)

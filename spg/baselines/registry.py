@@ -10,6 +10,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable, Sequence
 
+from spg.core.registry import Registry
+
 if TYPE_CHECKING:
     from spg.baselines.checkpoint import NeuralBaseline
     from spg.baselines.train import TrainConfig
@@ -54,7 +56,8 @@ def _load_neural(path: str | Path) -> NeuralBaseline:
     return load_baseline(path)
 
 
-BASELINE_KINDS: dict[str, BaselineKind] = {
+BASELINE_KINDS: Registry[BaselineKind] = Registry("baseline kind")
+for _name, _kind in {
     "neural": BaselineKind(
         "StructDiffusion-style transformer: language + object tokens -> block selection and a DDPM "
         "over target positions (the denoiser predicts the clean targets), a learned discriminator for SD+G",
@@ -67,7 +70,8 @@ BASELINE_KINDS: dict[str, BaselineKind] = {
         _train_regression,
         _load_neural,
     ),
-}
+}.items():
+    BASELINE_KINDS.register(_name, _kind)
 
 
 @dataclass(frozen=True)

@@ -52,7 +52,7 @@ def train(
     )
     demos, files = load_demos(data)
     err = stderr_console()
-    model = BASELINE_KINDS[kind].train(
+    model = BASELINE_KINDS.get(kind).train(
         demos, config, kind, lambda m: err.print(f"[dim]{m}[/]"), [str(f) for f in files]
     )
     save_baseline(model, out)

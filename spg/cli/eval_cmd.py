@@ -99,10 +99,12 @@ def eval_command(
             raise UsageError("--perception renders the scene: it needs --physics")
         from spg.cli.console import stderr_console
         from spg.neural.planner_modules import default_dir
-        from spg.perception.grounding_train import ensure_grounder
+        from spg.perception.models import DEFAULT_GROUNDER, GROUNDERS
 
         directory = neural_dir or default_dir()
-        ensure_grounder(directory, stderr_console().print)  # trained once here, read by every worker
+        GROUNDERS.get(DEFAULT_GROUNDER).ensure(
+            directory, stderr_console().print
+        )  # trained once here, read by every worker
         grounding_dir = str(directory)
     models = _baseline_models(wanted, baseline, baseline_ii) if baseline is not None else None
     report = evaluate(

@@ -36,9 +36,9 @@ def learn_color(
     from spg.perception.grounding_train import (
         CHECKPOINT_FILE,
         GroundingReport,
-        ensure_grounder,
         save_grounder,
     )
+    from spg.perception.models import DEFAULT_GROUNDER, GROUNDERS
     from spg.perception.new_word import NewWordConfig, learn_color_word
     from spg.sketch.parser import parse_instruction
 
@@ -55,7 +55,7 @@ def learn_color(
             raise UsageError(f"{f}: the instruction names colour {said!r}, not {word!r}")
         demos.append((demo, f.parent))
     directory = neural_dir or default_dir()
-    grounder = ensure_grounder(directory, stderr_console().print)
+    grounder = GROUNDERS.get(DEFAULT_GROUNDER).ensure(directory, stderr_console().print)
     result = learn_color_word(word, demos, grounder, NewWordConfig(iterations=iterations, seed=seed))
     path = save_grounder(
         result.grounder, directory, GroundingReport(0, 0.0, float("nan"), float("nan")), CHECKPOINT_FILE

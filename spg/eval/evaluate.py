@@ -419,9 +419,9 @@ def _load_grounder(directory: Path) -> Grounder:
     spg.perception (and torch, 2 s of every worker's start-up) is imported only here, when an
     evaluation grounds its programs on images.
     """
-    from spg.perception.grounding_train import CHECKPOINT_FILE, load_grounder
+    from spg.perception.models import DEFAULT_GROUNDER, GROUNDERS
 
-    return load_grounder(directory / CHECKPOINT_FILE)
+    return GROUNDERS.get(DEFAULT_GROUNDER).load(directory)
 
 
 def _grounded_selectors(grounder: Grounder) -> Callable[[TabletopEnv], Selector]:

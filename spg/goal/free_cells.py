@@ -16,6 +16,7 @@ from typing import Callable, Protocol
 import numpy as np
 import torch
 
+from spg.core.registry import Registry
 from spg.neural.adapters import NeuralOnTable
 from spg.neural.boxes import analytic_on_table, boxes_of_blocks, positions_of_boxes
 from spg.neural.checkpoints import NeuralModules
@@ -103,16 +104,14 @@ def _neural(world: WorldConfig, directory: Path | None) -> Grounding:
     return NeuralGrounding(_modules(str(directory) if directory else None), world)
 
 
-GROUNDINGS: dict[str, Callable[[WorldConfig, Path | None], Grounding]] = {
-    "analytic": _analytic,
-    "neural": _neural,
-}
+GroundingFactory = Callable[[WorldConfig, Path | None], Grounding]
+GROUNDINGS: Registry[GroundingFactory] = Registry("grounding")
+GROUNDINGS.register("analytic", _analytic)
+GROUNDINGS.register("neural", _neural)
 
 
 def make_grounding(name: str, world: WorldConfig, directory: Path | None = None) -> Grounding:
     """The grounding registered under `name` (checkpoints from `directory` for "neural")."""
-    try:
-        factory = GROUNDINGS[name]
-    except KeyError:
-        raise ValueError(f"unknown grounding {name!r} (expected one of: {', '.join(GROUNDINGS)})") from None
-    return factory(world, directory)
+    if name not in GROUNDINGS:
+        raise ValueError(f"unknown grounding {name!r} (expected one of: {', '.join(GROUNDINGS)})")
+    return GROUNDINGS.get(name)(world, directory)

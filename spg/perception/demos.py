@@ -25,8 +25,9 @@ from spg.demos.images_schema import is_images_only, load_images_demonstration
 from spg.demos.schema import load_demonstration, load_keyframe_images
 from spg.ground.demonstration import Demonstration, GeneratorInfo, ImagesDemonstration
 from spg.perception.crops import crops_of
-from spg.perception.detect import Detection, DetectorConfig, detect_blocks
+from spg.perception.detect import Detection, DetectorConfig
 from spg.perception.grounding_net import Grounder
+from spg.perception.models import DEFAULT_DETECTOR, DETECTORS
 from spg.perception.support import is_covered
 from spg.world.config import CameraConfig
 from spg.world.geometry import Camera
@@ -76,13 +77,15 @@ def perceive_frame(
     edge: float,
     grounder: Grounder,
     detector: DetectorConfig,
+    detector_name: str = DEFAULT_DETECTOR,
 ) -> SeenFrame:
-    """Detect the blocks of one keyframe and ground their colour and shape.
+    """Detect the blocks of one keyframe (the detector registered as `detector_name` in
+    spg.perception.models.DETECTORS) and ground their colour and shape.
 
     A block known only because another stands on it (no pixel of it is seen) has no appearance:
     every word gets the same probability, 1 / (number of words), so `filter` never selects it.
     """
-    dets = detect_blocks(depth, camera, edge, detector)
+    dets = DETECTORS.get(detector_name)(depth, camera, edge, detector)
     crops = crops_of(rgb, depth, camera, edge, dets)
     cfg = grounder.config
     with torch.no_grad():

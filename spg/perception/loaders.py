@@ -9,12 +9,12 @@ from spg.ground.demonstration import Demonstration
 from spg.neural.planner_modules import default_dir
 from spg.perception.demos import demo_loader
 from spg.perception.grounding_net import Grounder
-from spg.perception.grounding_train import ensure_grounder
+from spg.perception.models import DEFAULT_GROUNDER, GROUNDERS
 
 
 def grounder_from(directory: Path | None, log: Callable[[str], None]) -> Callable[[], Grounder]:
     """A provider of the grounding network of `directory` (default $SPG_NEURAL_DIR or .spg/neural)."""
-    return lambda: ensure_grounder(directory or default_dir(), log)
+    return lambda: GROUNDERS.get(DEFAULT_GROUNDER).ensure(directory or default_dir(), log)
 
 
 def demo_reader(directory: Path | None, log: Callable[[str], None]) -> Callable[[Path], Demonstration]:

@@ -1,15 +1,16 @@
 """Robots by name: what places the blocks (teleporting, or an arm) and where scenes must lie.
 
-The CLI reads its `--robot` choices from ROBOTS; adding a robot is one entry here.
+The CLI reads its `--robot` choices from ROBOTS (a core.registry.Registry); adding a robot is one
+`ROBOTS.register(name, factory)` (docs/extending.md), and tests/robot/test_registry_robots.py runs it.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from types import MappingProxyType
-from typing import Callable, Mapping
+from typing import Callable
 
 from spg.core.errors import BadInputError
+from spg.core.registry import Registry
 from spg.core.types import Vec3
 from spg.demos.episode import Region
 from spg.robot.config import RobotConfig
@@ -54,9 +55,10 @@ def _panda(on_frame: FrameHook | None, on_step: FrameHook | None) -> Robot:
     return Robot("panda", PandaPlacer(config, on_frame=on_frame, on_step=on_step), reach_ring(config))
 
 
-ROBOTS: Mapping[str, Callable[[FrameHook | None, FrameHook | None], Robot]] = MappingProxyType(
-    {"teleport": _teleport, "panda": _panda}
-)
+RobotFactory = Callable[[FrameHook | None, FrameHook | None], Robot]
+ROBOTS: Registry[RobotFactory] = Registry("robot")
+ROBOTS.register("teleport", _teleport)
+ROBOTS.register("panda", _panda)
 DEFAULT_ROBOT = "teleport"
 
 
@@ -70,7 +72,7 @@ def check_robot(name: str) -> str:
 def make_robot(name: str, on_frame: FrameHook | None = None, on_step: FrameHook | None = None) -> Robot:
     """The robot registered as `name`; `on_frame(env)` is called every few simulated steps of an
     arm (once per placement when teleporting), `on_step(env)` after every simulated step."""
-    return ROBOTS[check_robot(name)](on_frame, on_step)
+    return ROBOTS.get(check_robot(name))(on_frame, on_step)
 
 
 def robot_region(name: str) -> Region | None:

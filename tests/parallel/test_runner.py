@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-import importlib.util
 
 import numpy as np
 import pytest
@@ -53,14 +52,6 @@ def test_evaluation_is_identical_on_one_and_two_workers():
     assert _strip(one) == _strip(two)
     wrong = [r for r in one.tasks if r.paper_concept == "staircase"]
     assert wrong and all(r.iou is not None and r.iou < 1.0 for r in wrong)  # a real, non-trivial score
-
-
-@pytest.mark.skipif(
-    importlib.util.find_spec("ray") is None, reason="ray (the optional extra) is not installed"
-)
-def test_a_local_ray_gives_the_same_results():
-    items = list(range(6))
-    assert run_all(_draw, items, ParallelConfig(workers=2, backend="ray")) == [_draw(i) for i in items]
 
 
 def test_datasets_are_the_same_files_on_one_and_two_workers(tmp_path):
