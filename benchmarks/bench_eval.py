@@ -16,9 +16,10 @@ import time
 from rich.console import Console
 from rich.table import Table
 
-from spg.eval.evaluate import evaluate, physics_available
+from spg.eval.evaluate import evaluate
 from spg.eval.reference import paper_library
 from spg.eval.results import EvalConfig
+from spg.eval.scoring import physics_available
 from spg.eval.tables import paper_tables, rich_table
 
 MODES = {

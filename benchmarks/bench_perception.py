@@ -21,8 +21,8 @@ import torch
 
 from spg.concepts import CURRICULUM, paper_concepts
 from spg.core.types import BlockSpec
-from spg.eval.evaluate import run_task
 from spg.eval.results import EvalConfig
+from spg.eval.scoring import run_task
 from spg.eval.tasks import all_tasks
 from spg.neural.planner_modules import default_dir
 from spg.perception.crops import crops_of

@@ -230,7 +230,7 @@ def evaluate_baseline(
 
 def _open_env(config: EvalConfig) -> TabletopEnv | None:
     """A TabletopEnv when physics is on (and installed), else None (the lattice)."""
-    from spg.eval.evaluate import physics_available
+    from spg.eval.scoring import physics_available
 
     if not config.physics or not physics_available():
         return None

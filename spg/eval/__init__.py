@@ -1,10 +1,11 @@
 """Evaluation (measurement only): the paper's test tasks, metrics, Tables 1-4 side by side, results,
 cost curves. The report that shows them is spg.pipeline's."""
 
-from spg.eval.evaluate import EvalError, evaluate, physics_available, run_task
+from spg.eval.evaluate import evaluate
 from spg.eval.metrics import MeanSE, StateScore, mean_se, relative_decrease, score_state
 from spg.eval.reference import paper_library
 from spg.eval.results import ConceptAccuracy, EvalConfig, EvalReport, GroupSummary, TaskRecord
+from spg.eval.scoring import EvalError, physics_available, run_task
 from spg.eval.tables import PaperTable, markdown_table, paper_tables, rich_table, tables_json
 from spg.eval.tasks import EvalTask, all_tasks, dataset_tasks
 

@@ -21,9 +21,9 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from spg.concepts import CURRICULUM, paper_concepts
 from spg.core.movers import HeadMover, PrimitivePolicy
 from spg.demos.schema import load_demonstration
-from spg.eval.evaluate import concept_accuracy
 from spg.eval.paper_numbers import MCTS_VARIANTS
 from spg.eval.results import EvalConfig
+from spg.eval.scoring import concept_accuracy
 from spg.eval.tasks import dataset_name, lookup_concept
 from spg.ground.demonstration import Demonstration
 from spg.lang import ConceptDef

@@ -7,9 +7,10 @@ import json
 
 import pytest
 
-from spg.eval.evaluate import EvalError, evaluate, evaluate_settings, physics_available
+from spg.eval.evaluate import evaluate, evaluate_settings
 from spg.eval.reference import paper_library, replaced
 from spg.eval.results import EvalConfig
+from spg.eval.scoring import EvalError, physics_available
 from spg.library import load_library
 from spg.library.curriculum import CurriculumConfig, run_curriculum
 from tests.library.conftest import write_lattice_dataset

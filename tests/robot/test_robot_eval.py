@@ -7,8 +7,8 @@ import json
 import pytest
 
 from spg.concepts import paper_concepts
-from spg.eval.evaluate import run_task
 from spg.eval.results import EvalConfig
+from spg.eval.scoring import run_task
 from spg.eval.tasks import all_tasks
 from spg.library import load_library
 from spg.world.tabletop import TabletopEnv
