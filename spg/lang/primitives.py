@@ -1,9 +1,17 @@
-"""The primitives of the SPG language in one table: name, parameters, keyword aliases, implementation.
+"""The primitives of the SPG language in one table: name, parameters, keyword aliases, implementation,
+and what the planner and the synthesiser need of each.
 
 The validator (spg.lang.program) reads the names from here, the interpreter (spg.lang.interpreter)
 the parameters, aliases and implementations, as DreamCoder keeps its `Primitive(...)` list. Each
 implementation takes the running interpreter first, then the call's arguments under their canonical
 parameter names; it changes the interpreter's head, head stack, trace and placements.
+
+A primitive the planner plans with names its grounded action (`action`, a class of
+spg.core.types.Action); that action then needs a transition in spg.plan.abstract_model
+(`AbstractModel.apply`), a token in spg.generalize.tokens (`canonical_tokens`) and its statement in
+spg.generalize.emit; `policy` says whether pi (spg.core.movers.POLICY_ACTIONS) may propose it.
+tests/lang/test_primitive_checklist.py enforces all of it for every row; docs/extending.md is the
+checklist for adding one.
 """
 
 from __future__ import annotations
@@ -12,7 +20,7 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import TYPE_CHECKING, Any, Callable, Mapping, Sequence
 
-from spg.core.types import Direction, PlacementRecord
+from spg.core.types import Direction, KeepAtHead, MoveHead, PlacementRecord, ResetHead, StoreHead
 from spg.lang.errors import ExecutionError
 
 if TYPE_CHECKING:
@@ -39,6 +47,9 @@ class Primitive:
     aliases: further keyword names accepted for a parameter (alias -> canonical name).
     impl: the implementation, called as impl(interpreter, *args, **kwargs_by_canonical_name).
     doc: one line on what it does.
+    action: the grounded action class (spg.core.types) the planner plans this primitive as; None
+    when the planner never plans it (it is only written in programs). policy: whether pi may
+    propose it (its actions are in spg.core.movers.POLICY_ACTIONS).
     """
 
     name: str
@@ -46,6 +57,8 @@ class Primitive:
     impl: Callable[..., Any]
     aliases: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
     doc: str = ""
+    action: type | None = None
+    policy: bool = False
 
     def keywords(self, kwargs: Mapping[str, Any]) -> dict[str, Any]:
         """The call's keyword arguments under canonical names; ExecutionError on an unknown one."""
@@ -121,13 +134,25 @@ PRIMITIVE_TABLE: tuple[Primitive, ...] = (
         _move_head,
         MappingProxyType({"dir": "direction"}),
         "move the head one block edge (or what the plugged-in head mover says) in a direction",
+        action=MoveHead,
+        policy=True,
     ),
     Primitive("assign_head", ("obj",), _assign_head, _OBJECT_ALIASES, "put the head on an object"),
     Primitive(
-        "keep_at_head", ("obj",), _keep_at_head, _OBJECT_ALIASES, "place the set's next object at the head"
+        "keep_at_head",
+        ("obj",),
+        _keep_at_head,
+        _OBJECT_ALIASES,
+        "place the set's next object at the head",
+        action=KeepAtHead,
+        policy=True,
     ),
-    Primitive("store_head", (), _store_head, doc="push the head position on the head stack"),
-    Primitive("reset_head", (), _reset_head, doc="pop the head position from the head stack"),
+    Primitive(
+        "store_head", (), _store_head, doc="push the head position on the head stack", action=StoreHead
+    ),
+    Primitive(
+        "reset_head", (), _reset_head, doc="pop the head position from the head stack", action=ResetHead
+    ),
 )
 PRIMITIVES_BY_NAME: Mapping[str, Primitive] = MappingProxyType({p.name: p for p in PRIMITIVE_TABLE})
 
