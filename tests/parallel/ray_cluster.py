@@ -278,7 +278,7 @@ class LocalCluster:
         trees = [_tree(node.pid) for node in reversed(self.nodes)]
         for tree in trees:
             _kill(tree, signal.SIGTERM)
-        deadline = time.monotonic() + 15
+        deadline = time.monotonic() + 5  # Ray's own drain would wait up to 30 s
         for node in reversed(self.nodes):
             try:
                 node.proc.wait(timeout=max(0.1, deadline - time.monotonic()))
