@@ -16,7 +16,7 @@ import numpy as np
 
 from spg.baselines.checkpoint import NeuralBaseline
 from spg.baselines.evaluate_scenes import lattice_final, query_of, relabel, world_targets
-from spg.baselines.predict import predict_many
+from spg.baselines.predict import predict_variant
 from spg.baselines.registry import Variant
 from spg.concepts import CURRICULUM
 from spg.core.types import Scene, box_iou
@@ -116,7 +116,7 @@ def structure_accuracy(
                 )
                 for k in flat
             ]
-            preds = predict_many(model, queries, v.discriminator)
+            preds = predict_variant(model, queries, v)
             ok: dict[str, bool] = {c: True for c in mine}
             for k, p in zip(flat, preds):
                 ok[k.concept] = ok[k.concept] and _matches(

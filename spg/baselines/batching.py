@@ -8,7 +8,7 @@ from typing import Sequence
 import numpy as np
 import torch
 
-from spg.baselines.features import Example, encode_words
+from spg.baselines.features import Example, encode_numbers, encode_words
 from spg.baselines.model import MAX_RANK, POSITION_SCALE, TARGET_SCALE
 
 
@@ -24,6 +24,7 @@ class Batch:
     targets: torch.Tensor  # scaled by TARGET_SCALE, relative to the head's start
     mask: torch.Tensor
     rank: torch.Tensor  # (B, N) each moved block's slot (Example.slots), else 0
+    values: torch.Tensor  # (B, W) each word's number (0: not a number)
 
     def rows(self, idx: torch.Tensor) -> Batch:
         """The batch of rows `idx` (repeats allowed), trimmed to their longest words and objects."""
@@ -33,6 +34,7 @@ class Batch:
         return Batch(
             words[:, :w], self.colors[idx, :n], self.shapes[idx, :n], self.positions[idx, :n],
             self.moved[idx, :n], self.targets[idx, :n], mask[:, :n], self.rank[idx, :n],
+            self.values[idx, :w],
         )  # fmt: skip
 
     def repeat(self, k: int) -> Batch:
@@ -47,6 +49,7 @@ def collate(examples: Sequence[Example], vocab: Sequence[str]) -> Batch:
     w = max(len(t) for t in toks)
     n = max(max(len(e.ids) for e in examples), 1)
     words = torch.zeros(b, w, dtype=torch.long)
+    values = torch.zeros(b, w)
     colors = torch.zeros(b, n, dtype=torch.long)
     shapes = torch.zeros(b, n, dtype=torch.long)
     positions = torch.zeros(b, n, 3)
@@ -57,6 +60,7 @@ def collate(examples: Sequence[Example], vocab: Sequence[str]) -> Batch:
     for i, (e, t) in enumerate(zip(examples, toks)):
         k = len(e.ids)
         words[i, : len(t)] = torch.tensor(t)
+        values[i, : len(t)] = torch.tensor(encode_numbers(e.instruction)[: len(t)])
         colors[i, :k] = torch.tensor(e.colors)
         shapes[i, :k] = torch.tensor(e.shapes)
         positions[i, :k] = torch.from_numpy(np.asarray(e.positions, dtype=np.float32) / POSITION_SCALE)
@@ -66,4 +70,4 @@ def collate(examples: Sequence[Example], vocab: Sequence[str]) -> Batch:
         # each moved block's slot: the demonstration's placement order in training, scene order at
         # prediction (Example.slots); the k-th slot is the k-th cell the structure fills
         rank[i, :k] = torch.from_numpy(np.asarray(e.slots(), dtype=np.int64).clip(0, MAX_RANK - 1))
-    return Batch(words, colors, shapes, positions, moved, targets, mask, rank)
+    return Batch(words, colors, shapes, positions, moved, targets, mask, rank, values)

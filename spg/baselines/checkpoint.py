@@ -19,8 +19,9 @@ from spg.core.errors import BadInputError
 from spg.core.files import atomic_target
 
 CHECKPOINT_FORMAT = "spg-baseline-checkpoint"
-CHECKPOINT_VERSION = 2  # 2: + the SD+G discriminator; version 1 files load without one
-READABLE_VERSIONS = (1, 2)
+CHECKPOINT_VERSION = 3  # 2: + the SD+G discriminator (version 1 files load without one); 3: numbers
+# as values, the denoiser without attributes, the training record with fit and memory
+READABLE_VERSIONS = (1, 2, 3)
 
 
 class BaselineError(BadInputError):

@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING, Any, Mapping, Sequence
 from spg.baselines.accuracy import structure_accuracy
 from spg.baselines.checkpoint import NeuralBaseline
 from spg.baselines.evaluate_scenes import lattice_final, physics_final, query_of, relabel, world_targets
-from spg.baselines.predict import Prediction, predict_many
+from spg.baselines.predict import Prediction, predict_variant
 from spg.baselines.registry import REPORT_VARIANTS, VARIANTS, Variant
 from spg.concepts import CURRICULUM, paper_concepts
 from spg.core.errors import SpgError
@@ -148,7 +148,7 @@ def task_records(
                 queries.append(
                     query_of(v, g.task.instruction, g.initial, g.layout, g.moved(world), world, g.task.seed)
                 )
-            for i, p in zip(idx, predict_many(models[ds], queries, v.discriminator)):
+            for i, p in zip(idx, predict_variant(models[ds], queries, v)):
                 preds[(i, v.model)] = p
     return [
         _unscored(g, v) if g.error else _scored(g, v, preds[(i, v.model)], world, env)
@@ -257,11 +257,41 @@ def baseline_notes(rows: Sequence[MeasuredBaseline], models: Mapping[str, Neural
         )
         out.append(
             f"baseline model for Dataset {used}: {m.path or 'in memory'}, trained on "
-            f"{t.get('demonstrations')} learning demonstrations ({t.get('examples_seen')} examples seen) "
-            f"in {t.get('seconds')} s" + learned
+            f"{t.get('demonstrations')} learning demonstrations ({t.get('examples_seen')} examples seen"
+            f"{_steps_text(t)}) in {t.get('seconds')} s{_fit_text(t)}" + learned
         )
+    out.append(
+        "GPT-4 and GPT-4V rows are the paper's (reported): no model endpoint is reachable here; with one, "
+        "`spg learn DIR --proposer llm-scene-graph --llm-url URL --llm-model NAME` (key in SPG_LLM_API_KEY) "
+        "is the paper's GPT-4 scene-graph prompt (textual spatial relations, no distractors), and "
+        "`spg eval --library LIB` then measures its rows"
+    )
     out.append(
         "baseline accuracy columns hold structure accuracy: the baseline has no program; the predicted "
         "structure must equal the gold one block for block (IoU >= 0.9) at every size 1..10"
     )
     return out
+
+
+def _steps_text(t: Mapping[str, Any]) -> str:
+    """'; N steps, selector/denoiser stopped by ...' from a training record (empty for old records)."""
+    nets = t.get("networks")
+    if not isinstance(nets, dict):
+        return ""
+    stops = ", ".join(
+        f"{n} best at step {r.get('best_step')} ({r.get('stopped_by')})" for n, r in nets.items()
+    )
+    split = f"{t.get('training_split')} training / {t.get('validation_split')} validation demonstrations"
+    return f"; {t.get('steps')} steps in all; {split}; {stops}"
+
+
+def _fit_text(t: Mapping[str, Any]) -> str:
+    """'; fit: training scenes E edges/block, IoU I; validation ...' (empty for old records)."""
+    f = t.get("fit")
+    if not isinstance(f, dict):
+        return ""
+    tr, va = f.get("training", {}), f.get("validation", {})
+    return (
+        f"; fit (grounded, lattice): training scenes {tr.get('error_edges')} edges/block, IoU {tr.get('iou')}; "
+        f"validation scenes {va.get('error_edges')} edges/block, IoU {va.get('iou')} ({va.get('n')} scenes)"
+    )

@@ -17,7 +17,7 @@ from spg.sketch.parser import normalise_text
 from spg.sketch.words import NUMBER_WORDS, number_value
 from spg.world.config import COLORS, HELD_OUT_COLORS, SHAPES
 
-PAD, UNK = "<pad>", "<unk>"
+PAD, UNK, NUM = "<pad>", "<unk>", "<num>"
 ATTR_COLORS: tuple[str, ...] = (UNK, *COLORS, *HELD_OUT_COLORS)
 ATTR_SHAPES: tuple[str, ...] = (UNK, *SHAPES)
 MAX_WORDS = 24
@@ -39,16 +39,26 @@ def words(instruction: str) -> list[str]:
     return out[:MAX_WORDS]
 
 
-def build_vocab(instructions: Iterable[str]) -> tuple[str, ...]:
-    """PAD, UNK and every word of the training instructions, sorted (deterministic)."""
-    seen = sorted({w for text in instructions for w in words(text)})
-    return (PAD, UNK, *seen)
+def build_vocab(instructions: Iterable[str], numbers: bool = True) -> tuple[str, ...]:
+    """PAD, UNK (, NUM) and every word of the training instructions, sorted (deterministic).
+
+    numbers: digits are read as values (one NUM token carrying the number, see encode_numbers), so
+    a size never seen in training (6..10 of Dataset III) is a number, not an unknown word.
+    """
+    seen = sorted({w for text in instructions for w in words(text) if not (numbers and w.isdigit())})
+    return (PAD, UNK, NUM, *seen) if numbers else (PAD, UNK, *seen)
 
 
 def encode_words(instruction: str, vocab: Sequence[str]) -> list[int]:
-    """Word indices (UNK for words never seen in training)."""
+    """Word indices (UNK for words never seen in training; NUM for numbers when the vocabulary has it)."""
     index = {w: i for i, w in enumerate(vocab)}
-    return [index.get(w, 1) for w in words(instruction)] or [1]
+    num = index.get(NUM)
+    return [num if num is not None and w.isdigit() else index.get(w, 1) for w in words(instruction)] or [1]
+
+
+def encode_numbers(instruction: str) -> list[float]:
+    """Each word's value as a number (0 for words that are not numbers), aligned with encode_words."""
+    return [float(w) if w.isdigit() else 0.0 for w in words(instruction)] or [0.0]
 
 
 @dataclass(frozen=True)

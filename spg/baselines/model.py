@@ -42,10 +42,22 @@ class ModelConfig:
     layers: int = 2
     n_heads: int = 4
     max_words: int = 24
+    numbers: bool = False  # numbers in the instruction are values (a NUM token + its value), not words
+    count: bool = False  # the number of selected blocks is an input (a value on the time token)
+    attributes: bool = True  # colour and shape of each object are inputs (False: the denoiser of a
+    # grounded model, which knows the blocks to move and must not key on what they look like)
 
     def to_dict(self) -> dict[str, object]:
         """JSON-able form (stored in the checkpoint)."""
         return asdict(self)
+
+
+NUMBER_SCALE = 10.0
+
+
+def number_features(v: torch.Tensor) -> torch.Tensor:
+    """Numbers (...) -> (..., 2): value / NUMBER_SCALE and log(1 + value) (sizes 6..10 stay in range)."""
+    return torch.stack([v / NUMBER_SCALE, torch.log1p(v.clamp(min=0))], dim=-1)
 
 
 def time_features(t: torch.Tensor, dim: int) -> torch.Tensor:
@@ -81,6 +93,10 @@ class StructTransformer(nn.Module):
         )
         self.encoder = nn.TransformerEncoder(layer, config.layers, enable_nested_tensor=False)
         self.out = nn.Linear(d, 1 if config.head == "select" else 3)
+        if config.numbers:
+            self.number = nn.Linear(2, d)  # (value / NUMBER_SCALE, log value)
+        if config.count:
+            self.n_selected = nn.Linear(2, d)
 
     def forward(
         self,
@@ -93,23 +109,30 @@ class StructTransformer(nn.Module):
         t: torch.Tensor,
         object_mask: torch.Tensor,
         rank: torch.Tensor | None = None,
+        values: torch.Tensor | None = None,
     ) -> torch.Tensor:
         """Per-object outputs.
 
         words (B, W) word ids (0 = padding); colors, shapes (B, N) attribute ids; positions (B, N, 3)
         scaled positions; selected (B, N) 0/1; noisy (B, N, 3) scaled noisy targets (ignored where
         not selected); t (B,) diffusion steps; object_mask (B, N) True for real objects; rank (B, N)
-        each selected block's slot (None: all 0).
+        each selected block's slot (None: all 0); values (B, W) each word's number (0: not a number).
         Returns (B, N) logits (select) or (B, N, 3) predicted noise (denoise).
         """
         b, w = words.shape
         wpos = torch.arange(w).clamp(max=self.config.max_words - 1)
         word_tok = self.word(words) + self.word_pos(wpos)[None] + self.kind.weight[0]
-        time_tok = (self.time(time_features(t, self.config.d_model)) + self.kind.weight[1])[:, None]
+        if self.config.numbers and values is not None:
+            word_tok = word_tok + self.number(number_features(values)) * (values > 0)[..., None].float()
+        time_tok = self.time(time_features(t, self.config.d_model)) + self.kind.weight[1]
         sel = selected.long()
+        if self.config.count:
+            n = (selected & object_mask).sum(1).float()
+            time_tok = time_tok + self.n_selected(number_features(n))
+        time_tok = time_tok[:, None]
+        attrs = self.color(colors) + self.shape(shapes) if self.config.attributes else 0.0
         obj_tok = (
-            self.color(colors)
-            + self.shape(shapes)
+            attrs
             + self.position(positions)
             + self.selected(sel)
             + self.noisy(noisy) * sel[..., None].float()

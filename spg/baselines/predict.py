@@ -20,6 +20,7 @@ from spg.baselines.checkpoint import BaselineError, NeuralBaseline
 from spg.baselines.discriminator import score_arrangements
 from spg.baselines.features import Example
 from spg.baselines.model import TARGET_SCALE, Schedule
+from spg.baselines.registry import Variant
 from spg.core.registry import Registry
 
 
@@ -62,7 +63,7 @@ def _with_moved(example: Example, moved: np.ndarray) -> Example:
 
 
 def select_many(model: NeuralBaseline, examples: list[Example]) -> list[np.ndarray]:
-    """The selector's choice of blocks (probability > 0.5) per example, as boolean masks (one pass)."""
+    """The selector's choice of blocks per example (expected_count_choice), as boolean masks (one pass)."""
     if not examples:
         return []
     b = collate(examples, model.vocab)
@@ -76,8 +77,23 @@ def select_many(model: NeuralBaseline, examples: list[Example]) -> list[np.ndarr
             b.targets * 0,
             torch.zeros(len(examples), dtype=torch.long),
             b.mask,
+            values=b.values,
         )
-    return [(logits[i, : len(e.ids)] > 0).numpy() for i, e in enumerate(examples)]
+    return [expected_count_choice(logits[i, : len(e.ids)].numpy()) for i, e in enumerate(examples)]
+
+
+def expected_count_choice(logits: np.ndarray) -> np.ndarray:
+    """The round(sum of probabilities) blocks of highest probability (at least one).
+
+    Blocks of one kind are interchangeable: with spare blocks of the structure's kind in the scene
+    each gets a probability near needed / available, so thresholding at 0.5 picks all or none of
+    them; the expected count picks as many as the selector believes the structure needs.
+    """
+    p = 1.0 / (1.0 + np.exp(-logits.astype(np.float64)))
+    k = min(max(int(round(float(p.sum()))), 1), len(p))
+    out = np.zeros(len(p), dtype=bool)
+    out[np.argsort(-p, kind="stable")[:k]] = True
+    return out
 
 
 def select(model: NeuralBaseline, example: Example) -> np.ndarray:
@@ -134,7 +150,7 @@ def _sample_batch(
         with torch.no_grad():
             x = model.denoiser(
                 b.words, b.colors, b.shapes, b.positions, b.moved, torch.zeros_like(b.targets),
-                torch.zeros(total, dtype=torch.long), b.mask, b.rank,
+                torch.zeros(total, dtype=torch.long), b.mask, b.rank, b.values,
             )  # fmt: skip
     else:
         sched = Schedule(model.diffusion_steps)
@@ -146,7 +162,9 @@ def _sample_batch(
         with torch.no_grad():
             for t in reversed(range(model.diffusion_steps)):
                 tt = torch.full((total,), t, dtype=torch.long)
-                eps = model.denoiser(b.words, b.colors, b.shapes, b.positions, b.moved, x, tt, b.mask, b.rank)
+                eps = model.denoiser(
+                    b.words, b.colors, b.shapes, b.positions, b.moved, x, tt, b.mask, b.rank, b.values
+                )
                 a, beta = ab[t], betas[t]
                 a_prev = ab[t - 1] if t > 0 else torch.tensor(1.0)
                 if model.objective == "diffusion-x0":  # the denoiser predicts the clean targets
@@ -272,6 +290,20 @@ def predict_many(
             Prediction(ids, targets, float(scores[best]), len(d), sum(sc < scores[best] for sc in scores))
         )
     return out
+
+
+def predict_variant(model: NeuralBaseline, queries: list[Query], variant: Variant) -> list[Prediction]:
+    """The variant's predictions: the networks (ranked by its discriminator), or the nearest
+    training demonstration (the memorising calibration row)."""
+    if variant.predictor == "nearest":
+        from spg.baselines.memorise import predict_nearest
+
+        memory = model.training.get("memory")
+        if not isinstance(memory, list):
+            where = f"{model.path}: " if model.path else ""
+            raise BaselineError(f"{where}field training.memory: missing (re-train with `spg baseline train`)")
+        return predict_nearest(memory, queries)
+    return predict_many(model, queries, variant.discriminator)
 
 
 def predict(

@@ -78,7 +78,8 @@ class Variant:
     object grounder) instead of chosen by the selector; samples: diffusion samples drawn, the
     one the discriminator ranks first kept (1 = no rejection); discriminator: the name of the
     ranking in spg.baselines.predict.DISCRIMINATORS ("learned": the trained classifier, as
-    StructDiffusion's; "analytic": support/overlap rules).
+    StructDiffusion's; "analytic": support/overlap rules); predictor: "diffusion" (the trained
+    networks) or "nearest" (spg.baselines.memorise: the nearest training demonstration copied).
     """
 
     model: str
@@ -86,6 +87,7 @@ class Variant:
     samples: int
     description: str
     discriminator: str = "learned"
+    predictor: str = "diffusion"
 
 
 VARIANTS: dict[str, Variant] = {
@@ -108,4 +110,13 @@ VARIANTS: dict[str, Variant] = {
         "analytic",
     ),
 }
+VARIANTS["NN"] = Variant(
+    "NN",
+    True,
+    1,
+    "memorising calibration: the training demonstration of the same concept and nearest size (sketch "
+    "parser) copied onto the grounded blocks; a yardstick, not a learner",
+    "analytic",
+    "nearest",
+)
 REPORT_VARIANTS: tuple[str, ...] = ("SD", "SD+G")  # the rows of the report (the paper's two)

@@ -19,10 +19,15 @@ def train(
     out: Path = typer.Option(..., "--out", help="Model file to write (atomically), e.g. model.pt."),
     seed: int = typer.Option(0, "--seed"),
     steps: int | None = typer.Option(
-        None, "--steps", help="Optimiser steps per network (default 3000; --small 200)."
+        None,
+        "--steps",
+        help="The most optimiser steps per network (default 8000); training stops earlier by its "
+        "stopping rule on a validation split of the demonstrations.",
     ),
     small: bool = typer.Option(
-        False, "--small", help="A small, fast model (200 steps, width 32, 10 diffusion steps)."
+        False,
+        "--small",
+        help="A smaller model (width 32, 20 diffusion steps, 8 phrasings), same stopping rule.",
     ),
     discriminator_steps: int | None = typer.Option(
         None,
@@ -30,31 +35,46 @@ def train(
         help="Steps of the SD+G learned discriminator (default 1000; --small 300; 0: none, SD+G then "
         "needs the analytic ranking).",
     ),
+    train_demos: int = typer.Option(
+        0,
+        "--train-demos",
+        help="Add N learning demonstrations generated from the gold programs (sizes of Dataset I; "
+        "for the data-scaling curve).",
+    ),
+    train_names: str = typer.Option(
+        "I", "--train-names", help="Concept names of the generated demonstrations: I (tower) or II (rewot)."
+    ),
+    max_seconds: float | None = typer.Option(
+        None, "--max-seconds", help="Wall-clock budget of the training (the best weights so far are kept)."
+    ),
 ) -> None:
-    """Train on the same learning demonstrations SPG learns from; print data size and time."""
+    """Train on the same learning demonstrations SPG learns from; print data size, steps, time, fit."""
     import dataclasses
 
     from spg.baselines.checkpoint import BaselineError, save_baseline
+    from spg.baselines.generated import generated_demos
     from spg.baselines.train import SMALL, TrainConfig, load_demos
 
     if kind not in KINDS:
         raise BaselineError(f"--kind: unknown baseline kind {kind!r} (choose {', '.join(KINDS)})")
-    if steps is not None and steps < 1:
-        raise BaselineError("--steps must be at least 1")
-    if discriminator_steps is not None and discriminator_steps < 0:
-        raise BaselineError("--discriminator-steps must be 0 or more")
+    if train_demos < 0:
+        raise BaselineError("--train-demos must be 0 or more")
+    if train_names.upper() not in ("I", "II"):
+        raise BaselineError(f"--train-names: {train_names!r}, expected I or II")
     base = SMALL if small else TrainConfig()
-    config = dataclasses.replace(
-        base,
-        seed=seed,
-        steps=steps or base.steps,
-        discriminator_steps=base.discriminator_steps if discriminator_steps is None else discriminator_steps,
-    )
+    overrides: dict[str, object] = {"seed": seed, "max_seconds": max_seconds}
+    if steps is not None:
+        overrides["steps"] = steps
+    if discriminator_steps is not None:
+        overrides["discriminator_steps"] = discriminator_steps
+    config = dataclasses.replace(base, **overrides)  # type: ignore[arg-type]
     demos, files = load_demos(data)
+    sources = [str(f) for f in files]
+    if train_demos:
+        demos = demos + generated_demos(train_demos, seed, train_names)
+        sources.append(f"+{train_demos} generated from the gold programs (sizes 3-5, lattice)")
     err = stderr_console()
-    model = KINDS[kind].train(
-        demos, config, kind, lambda m: err.print(f"[dim]{m}[/]"), [str(f) for f in files]
-    )
+    model = KINDS[kind].train(demos, config, kind, lambda m: err.print(f"[dim]{m}[/]"), sources)
     save_baseline(model, out)
     t = model.training
     disc = t.get("discriminator")
@@ -64,7 +84,12 @@ def train(
         if disc
         else ""
     )
+    tr, va = t["fit"]["training"], t["fit"]["validation"]
+    stops = "; ".join(f"{n}: {r['stopped_by']} at step {r['best_step']}" for n, r in t["networks"].items())
     stdout_console().print(
         f"trained baseline [bold]{kind}[/] on {t['demonstrations']} demonstrations "
-        f"({t['examples_seen']} examples seen in {2 * config.steps} steps{extra}) in {t['seconds']:.1f} s -> {out}"
+        f"({t['training_split']} training, {t['validation_split']} validation; {t['examples_seen']} examples "
+        f"seen in {t['steps']} steps; {stops}{extra}) in {t['seconds']:.1f} s -> {out}\n"
+        f"fit: training scenes {tr['error_edges']:.3f} edges/block, IoU {tr['iou']:.3f}; "
+        f"validation scenes {va['error_edges']:.3f} edges/block, IoU {va['iou']:.3f}"
     )

@@ -6,7 +6,18 @@ from spg.baselines.train import TrainConfig, load_demos, train_baseline
 from tests.library.conftest import write_lattice_dataset
 
 CONCEPTS = ("row", "tower", "staircase")
-TINY = TrainConfig(steps=150, batch=8, d_model=16, layers=1, diffusion_steps=8, discriminator_steps=300)
+TINY = TrainConfig(
+    steps=150,
+    batch=8,
+    d_model=16,
+    layers=1,
+    diffusion_steps=8,
+    discriminator_steps=300,
+    eval_every=50,
+    paraphrases=2,
+    lr_drops=0,
+    patience=10,
+)
 
 
 @pytest.fixture(scope="session")

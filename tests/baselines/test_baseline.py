@@ -49,9 +49,14 @@ def test_training_batches_carry_the_placement_order_as_slots(tiny_data):
 
 def test_training_lowers_the_losses_and_records_its_data(tiny_model):
     t = tiny_model.training
-    assert t["demonstrations"] == 3 * len(CONCEPTS) and t["examples_seen"] == 2 * 150 * 8
+    assert t["demonstrations"] == 3 * len(CONCEPTS) and t["examples"] == 9
+    assert t["validation_split"] == 0 and t["training_split"] == 9  # under 10: no split
+    assert t["steps"] == 2 * 150 and t["examples_seen"] == 2 * 150 * 8
     assert t["final_loss"]["select"] < 0.4  # BCE at chance is 0.69
     assert t["final_loss"]["denoise"] < 1.0  # epsilon MSE at chance is 1
+    assert t["fit"]["training"]["n"] == 9 and 0.0 <= t["fit"]["training"]["iou"] <= 1.0
+    assert [r["stopped_by"] for r in t["networks"].values()] == ["steps", "steps"]
+    assert {m["concept"] for m in t["memory"]} == set(CONCEPTS)
 
 
 def test_checkpoint_round_trip_and_bad_files(tiny_model, tmp_path):
@@ -137,14 +142,14 @@ def test_the_tiny_model_reproduces_its_training_structures_roughly(tiny_model, t
 
 
 def test_scene_augmentation_moves_and_drops_only_what_the_targets_do_not_depend_on(tiny_data):
+    from spg.baselines.augment import relay_scene
     from spg.baselines.batching import collate
     from spg.baselines.features import build_vocab
-    from spg.baselines.train import _augment_scene
 
     demos, _ = load_demos([tiny_data / "I"])
     examples = [demo_example(d) for d in demos]
     b = collate(examples, build_vocab(e.instruction for e in examples))
-    a = _augment_scene(b, 4.0, 0.5, torch.Generator().manual_seed(0))
+    a = relay_scene(b, 4.0, 0.5, torch.Generator().manual_seed(0), permute=False)
     shift = (a.positions - b.positions) * 10.0  # POSITION_SCALE: back to edges
     assert torch.all(shift[..., 2] == 0) and shift[..., :2].abs().max() <= 4.0 + 1e-5
     assert shift[..., :2].abs().max() > 1.0  # something moved
@@ -152,3 +157,10 @@ def test_scene_augmentation_moves_and_drops_only_what_the_targets_do_not_depend_
     dropped = b.mask & ~a.mask
     assert dropped.any() and not (dropped & b.moved).any()
     assert torch.equal(a.targets, b.targets) and torch.equal(a.rank, b.rank)
+    # permuted: each scene's initial positions are the same set, in another order
+    p = relay_scene(b, 0.0, 0.0, torch.Generator().manual_seed(0))
+    for i, e in enumerate(examples):
+        n = len(e.ids)
+        before = sorted(map(tuple, b.positions[i, :n].tolist()))
+        assert sorted(map(tuple, p.positions[i, :n].tolist())) == before
+    assert not torch.equal(p.positions, b.positions)
