@@ -126,12 +126,12 @@ def fit(
 
 
 def recoloured(examples: Sequence[Example], seed: int = 0) -> list[Example]:
-    """The examples with the structure's blocks given another colour and shape, and the instruction
-    saying so (the audit's shortcut check: a model keyed on attributes fails it)."""
+    """The examples built with blocks of another colour and shape: the instruction says so and the
+    scene's blocks of the demonstrated and the new kind are exchanged (augment.swap_kinds) -- the
+    audit's shortcut check: a model keyed on attributes fails it."""
     import dataclasses
 
-    from spg.baselines.augment import task_of
-    from spg.baselines.features import ATTR_COLORS, ATTR_SHAPES
+    from spg.baselines.augment import swap_kinds, task_of
     from spg.demos.types import TaskSpec
     from spg.sketch.phrasing import instruction_for
     from spg.world.config import COLORS, SHAPES
@@ -145,10 +145,9 @@ def recoloured(examples: Sequence[Example], seed: int = 0) -> list[Example]:
             continue
         colour = str(rng.choice([c for c in COLORS if c != task.color]))
         shape = str(rng.choice([s for s in SHAPES if s != task.shape]))
-        colours = tuple(ATTR_COLORS.index(colour) if m else c for c, m in zip(e.colors, e.moved))
-        shapes = tuple(ATTR_SHAPES.index(shape) if m else s for s, m in zip(e.shapes, e.moved))
         text = instruction_for(TaskSpec(task.concept, task.sizes, colour, shape), rng)
-        out.append(dataclasses.replace(e, instruction=text, colors=colours, shapes=shapes))
+        swapped = swap_kinds(e, (task.color, task.shape), (colour, shape))
+        out.append(dataclasses.replace(swapped, instruction=text))
     return out
 
 

@@ -120,6 +120,7 @@ class TrainConfig:
 
 
 SMALL = TrainConfig(d_model=32, diffusion_steps=20, paraphrases=8, discriminator_steps=300, eval_every=200)
+DEMO = dataclasses.replace(SMALL, lr=2e-3, eval_every=100, patience=2, max_seconds=40.0)  # `make demo`
 
 
 def load_demos(paths: Sequence[Path]) -> tuple[list[Demonstration], list[Path]]:
@@ -328,8 +329,14 @@ def train_baseline(
     if not pairs:
         raise BaselineError("no demonstration moves any block: nothing to learn")
     train_idx, val_idx = _split([e for _, e in pairs], config.val_fraction, rng)
-    k = config.paraphrases
-    sel_text = {i: expand([pairs[i][1]], k, rng, False) for i in range(len(pairs))}
+    # phrasings per demonstration: `paraphrases` for Dataset I's 45, fewer for more demonstrations
+    # (each brings its own phrasing and colours; the rows stay about 45 x paraphrases)
+    k = (
+        max(2, min(config.paraphrases, round(config.paraphrases * 45 / len(pairs))))
+        if config.paraphrases > 1
+        else 1
+    )
+    sel_text = {i: expand([pairs[i][1]], k, rng, True) for i in range(len(pairs))}
     den_text = {i: expand([pairs[i][1]], k, rng, True) for i in range(len(pairs))}
     vocab = build_vocab(
         (e.instruction for rows in (sel_text, den_text) for v in rows.values() for e in v), config.numbers

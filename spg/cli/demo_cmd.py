@@ -34,6 +34,7 @@ def demo(
 
     from spg.agent.report import instruction_following_section
     from spg.baselines.demo import demo_baselines
+    from spg.baselines.scaling import scaling_section
     from spg.demos.hand_report import hand_demos_section
     from spg.eval.main_job import DemoConfig, new_run_dir, run_main_job
     from spg.eval.mcts_variants import VariantsConfig, mcts_variants_section
@@ -69,6 +70,7 @@ def demo(
     cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, noise_section))
     cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, robot_section))
     cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, cost_curves_section))
+    cfg = dataclasses.replace(cfg, extra_sections=(*cfg.extra_sections, scaling_section))
     # These read only the run folder (or nothing of it): they run while the neural modules pre-train.
     cfg = dataclasses.replace(
         cfg, alongside=(perception_section, hand_demos_section, noise_section, robot_section)
