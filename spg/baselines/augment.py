@@ -28,7 +28,7 @@ import torch
 from spg.baselines.batching import Batch
 from spg.baselines.features import ATTR_COLORS, ATTR_SHAPES, Example
 from spg.baselines.model import POSITION_SCALE
-from spg.demos.types import TaskSpec
+from spg.ground.demonstration import TaskSpec
 from spg.sketch.parser import parse_instruction
 from spg.sketch.phrasing import instruction_for
 from spg.sketch.types import SketchError

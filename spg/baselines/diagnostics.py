@@ -29,7 +29,7 @@ from spg.baselines.features import Example
 from spg.baselines.predict import Query, predict_many
 from spg.core.types import BlockSpec
 from spg.demos.synthetic import observe
-from spg.demos.types import Demonstration
+from spg.ground.demonstration import Demonstration
 from spg.eval.metrics import score_state
 from spg.world.geometry import Camera
 
@@ -132,7 +132,7 @@ def recoloured(examples: Sequence[Example], seed: int = 0) -> list[Example]:
     import dataclasses
 
     from spg.baselines.augment import swap_kinds, task_of
-    from spg.demos.types import TaskSpec
+    from spg.ground.demonstration import TaskSpec
     from spg.sketch.phrasing import instruction_for
     from spg.world.config import COLORS, SHAPES
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from spg.concepts import CURRICULUM, paper_concepts, reversed_name
 from spg.demos.synthetic import lattice_demo
-from spg.demos.types import Demonstration, TaskSpec
+from spg.ground.demonstration import Demonstration, TaskSpec
 from spg.sketch.phrasing import instruction_for
 from spg.world.config import COLORS, SHAPES, WorldConfig
 

@@ -2,9 +2,10 @@
 of learning demonstrations, for SD and SD+G, beside SPG's 3 demonstrations per concept.
 
 `benchmarks/bench_baseline.py` measures it (one point per run, merged into one JSON file);
-`scaling_section` puts the stored measurement in the report (a figure and a table, marked as
-measured by the benchmark, with its date), since training thousands of demonstrations does not
-fit in `make demo`'s minutes. The stored file: spg/baselines/results/scaling.json.
+spg.pipeline.sections.baseline_scaling puts the stored measurement in the report (a figure and a
+table, marked as measured by the benchmark, with its date), since training thousands of
+demonstrations does not fit in `make demo`'s minutes. The stored file:
+spg/baselines/results/scaling.json.
 """
 
 from __future__ import annotations
@@ -12,10 +13,9 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 from spg.core.files import atomic_target
-from spg.eval.report import ExtraSection
 
 RESULTS = Path(__file__).parent / "results" / "scaling.json"
 CELLS: tuple[tuple[str, str], ...] = (
@@ -116,26 +116,3 @@ def plot_scaling(data: dict[str, Any], png: Path) -> Path:
     fig.savefig(png, dpi=90)
     plt.close(fig)
     return png
-
-
-def scaling_section(run_dir: Path, log: Callable[[str], None]) -> ExtraSection | None:
-    """The stored data-scaling measurement as a report section (None when nothing is stored)."""
-    data = load_results()
-    if not data["points"]:
-        return None
-    log("baseline data-scaling curve (stored measurement of benchmarks/bench_baseline.py)")
-    png = plot_scaling(data, run_dir / "baselines" / "scaling.png")
-    text = (
-        "The neural baseline (SD, SD+G) trained to its stopping rule on N learning demonstrations of "
-        "Dataset I's sizes (the 45 of Dataset I, then more generated from the gold programs with "
-        "`spg baseline train --train-demos`), scored with physics on the same test tasks as SPG; "
-        "'NN' copies the nearest training demonstration (a calibration, not a learner). Measured by "
-        f"`benchmarks/bench_baseline.py` ({data.get('measured', 'date not recorded')}), not in this run."
-    )
-    return ExtraSection(
-        "Baseline data scaling",
-        "\n".join([text, "", *table_lines(data)]),
-        images=(("IoU against learning demonstrations (Datasets I and III)", png),),
-        data=data,
-        preformatted=True,
-    )

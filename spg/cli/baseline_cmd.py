@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from spg.baselines.registry import KINDS
+from spg.baselines.registry import BASELINE_KINDS
 from spg.cli.console import stderr_console, stdout_console
 
 app = typer.Typer(no_args_is_help=True, help="Baselines measured beside SPG (spg eval --baseline).")
@@ -14,7 +14,7 @@ app = typer.Typer(no_args_is_help=True, help="Baselines measured beside SPG (spg
 
 @app.command("train")
 def train(
-    kind: str = typer.Option("neural", "--kind", help="Baseline kind: " + " | ".join(KINDS)),
+    kind: str = typer.Option("neural", "--kind", help="Baseline kind: " + " | ".join(BASELINE_KINDS)),
     data: list[Path] = typer.Option(..., "--data", help="Learning demonstrations (e.g. data/I); repeatable."),
     out: Path = typer.Option(..., "--out", help="Model file to write (atomically), e.g. model.pt."),
     seed: int = typer.Option(0, "--seed"),
@@ -55,8 +55,8 @@ def train(
     from spg.baselines.generated import generated_demos
     from spg.baselines.train import SMALL, TrainConfig, load_demos
 
-    if kind not in KINDS:
-        raise BaselineError(f"--kind: unknown baseline kind {kind!r} (choose {', '.join(KINDS)})")
+    if kind not in BASELINE_KINDS:
+        raise BaselineError(f"--kind: unknown baseline kind {kind!r} (choose {', '.join(BASELINE_KINDS)})")
     if train_demos < 0:
         raise BaselineError("--train-demos must be 0 or more")
     if train_names.upper() not in ("I", "II"):
@@ -74,7 +74,7 @@ def train(
         demos = demos + generated_demos(train_demos, seed, train_names)
         sources.append(f"+{train_demos} generated from the gold programs (sizes 3-5, lattice)")
     err = stderr_console()
-    model = KINDS[kind].train(demos, config, kind, lambda m: err.print(f"[dim]{m}[/]"), sources)
+    model = BASELINE_KINDS[kind].train(demos, config, kind, lambda m: err.print(f"[dim]{m}[/]"), sources)
     save_baseline(model, out)
     t = model.training
     disc = t.get("discriminator")

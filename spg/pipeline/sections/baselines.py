@@ -1,7 +1,7 @@
 """The baselines in `spg demo`: models trained on the run's learning demonstrations.
 
 A model per dataset (spg.baselines.train.DEMO: the small architecture, its stopping rule, a
-wall-clock budget of DEMO_SECONDS each), trained while the neural modules pre-train, scored with
+wall-clock budget each), trained while the neural modules pre-train, scored with
 physics on the same test tasks as SPG's rows. `benchmarks/bench_baseline.py` trains the full
 model and measures the data-scaling curve.
 """
