@@ -6,13 +6,15 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Callable
 
-from spg.baselines.scaling import load_results, plot_scaling, table_lines
+from spg.baselines.scaling import RESULTS, load_results, plot_scaling, table_lines
 from spg.pipeline.report import ExtraSection
 
 
-def scaling_section(run_dir: Path, log: Callable[[str], None]) -> ExtraSection | None:
+def scaling_section(
+    run_dir: Path, log: Callable[[str], None], results: Path = RESULTS
+) -> ExtraSection | None:
     """The stored data-scaling measurement as a report section (None when nothing is stored)."""
-    data = load_results()
+    data = load_results(results)
     if not data["points"]:
         return None
     log("baseline data-scaling curve (stored measurement of benchmarks/bench_baseline.py)")
