@@ -29,8 +29,8 @@ from spg.baselines.features import Example
 from spg.baselines.predict import Query, predict_many
 from spg.core.types import BlockSpec
 from spg.demos.synthetic import observe
-from spg.ground.demonstration import Demonstration
 from spg.eval.metrics import score_state
+from spg.ground.demonstration import Demonstration
 from spg.world.geometry import Camera
 
 SEED = 12345  # the diffusion noise of the fit check (fixed: the same scenes give the same numbers)
@@ -70,8 +70,9 @@ def _yaw(q: tuple[float, float, float, float]) -> float:
 
 
 def scene_iou(demo: Demonstration, example: Example, targets: np.ndarray) -> float:
-    """IoU of the demonstration's scene with the blocks put at `targets` (edges from the head's
-    start, one row per object of `example`) against its last keyframe (spg.eval.metrics)."""
+    """IoU of the demonstration's scene with the structure's blocks (example.moved) put at `targets`
+    (edges from the head's start, one row per object of `example`) against its last keyframe
+    (spg.eval.metrics)."""
     first, last = demo.keyframes[0], demo.keyframes[-1]
     blocks = [
         BlockSpec(o.id, o.color, o.shape, o.pose.position, _yaw(o.pose.orientation)) for o in first.objects
@@ -79,6 +80,8 @@ def scene_iou(demo: Demonstration, example: Example, targets: np.ndarray) -> flo
     start = np.asarray(demo.start_head, dtype=np.float64)
     at: dict[int, tuple[float, float, float]] = {}
     for k, i in enumerate(example.ids):
+        if not example.moved[k]:
+            continue  # only the structure's blocks are placed; the others stay where the scene has them
         x, y, z = (float(v) for v in start + targets[k] * demo.edge)
         at[i] = (x, y, z)
     positions = {b.id: at.get(b.id, b.position) for b in blocks}

@@ -140,3 +140,18 @@ def demo_example(demo: Demonstration) -> Example:
     return Example(
         base.instruction, base.ids, base.colors, base.shapes, base.positions, moved, targets, order
     )
+
+
+def only_moved(e: Example) -> Example:
+    """The example cut to the blocks that move (what a denoiser without scene context sees)."""
+    keep = np.flatnonzero(e.moved)
+    return Example(
+        e.instruction,
+        tuple(e.ids[k] for k in keep),
+        tuple(e.colors[k] for k in keep),
+        tuple(e.shapes[k] for k in keep),
+        e.positions[keep],
+        e.moved[keep],
+        e.targets[keep],
+        None if e.order is None else e.order[keep],
+    )

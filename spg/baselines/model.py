@@ -46,6 +46,8 @@ class ModelConfig:
     count: bool = False  # the number of selected blocks is an input (a value on the time token)
     attributes: bool = True  # colour and shape of each object are inputs (False: the denoiser of a
     # grounded model, which knows the blocks to move and must not key on what they look like)
+    context: bool = True  # the blocks that do not move are inputs too (False: the denoiser sees only
+    # the blocks to place, as StructDiffusion's pose diffusion sees only the objects to rearrange)
 
     def to_dict(self) -> dict[str, object]:
         """JSON-able form (stored in the checkpoint)."""

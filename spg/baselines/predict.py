@@ -18,7 +18,7 @@ import torch
 from spg.baselines.batching import Batch, collate
 from spg.baselines.checkpoint import BaselineError, NeuralBaseline
 from spg.baselines.discriminator import score_arrangements
-from spg.baselines.features import Example
+from spg.baselines.features import Example, only_moved
 from spg.baselines.model import TARGET_SCALE, Schedule
 from spg.baselines.registry import Variant
 from spg.core.registry import Registry
@@ -122,6 +122,22 @@ def sample_many(
     """k DDPM samples of each example's moved blocks' targets: a list of (k, n, 3) arrays in edges
     relative to the head's start. Examples are batched by size (CHUNK rows at a time); each
     example's noise comes from its own seed, so its samples do not depend on the batch."""
+    if model.denoiser.config.context:
+        return _sample_chunks(model, examples, ks, seeds)
+    # the denoiser sees the blocks to move only: sample on the cut examples, put back into the scene
+    got = _sample_chunks(model, [only_moved(e) for e in examples], ks, seeds)
+    out = []
+    for e, g in zip(examples, got):
+        full = np.repeat(e.positions[None].astype(np.float64), g.shape[0], axis=0)
+        full[:, e.moved] = g
+        out.append(full)
+    return out
+
+
+def _sample_chunks(
+    model: NeuralBaseline, examples: list[Example], ks: list[int], seeds: list[int]
+) -> list[np.ndarray]:
+    """`sample_many` on examples as the denoiser sees them, CHUNK rows at a time."""
     order = sorted(range(len(examples)), key=lambda i: (len(examples[i].ids), i))
     out: dict[int, np.ndarray] = {}
     start = 0

@@ -27,7 +27,15 @@ from spg.baselines.augment import expand, relay_scene, task_of
 from spg.baselines.batching import Batch, collate
 from spg.baselines.checkpoint import BaselineError, NeuralBaseline
 from spg.baselines.discriminator import DiscriminatorConfig, train_discriminator
-from spg.baselines.features import ATTR_COLORS, ATTR_SHAPES, MAX_WORDS, Example, build_vocab, demo_example
+from spg.baselines.features import (
+    ATTR_COLORS,
+    ATTR_SHAPES,
+    MAX_WORDS,
+    Example,
+    build_vocab,
+    demo_example,
+    only_moved,
+)
 from spg.baselines.model import ModelConfig, Schedule, StructTransformer
 from spg.demos.schema import load_demonstration
 from spg.ground.demonstration import Demonstration
@@ -65,6 +73,8 @@ class TrainConfig:
             not what they look like).
         numbers: numbers in the instruction are values (False: words, as before; for ablations).
         relay: initial positions permuted among the scene's blocks (False: only jittered).
+        denoiser_context: the denoiser sees the blocks that do not move too (False: only the blocks
+            to place, as StructDiffusion's pose diffusion; shorter sequences, faster steps).
         discriminator_steps: Adam steps of the SD+G discriminator (0: none is trained).
         discriminator_batch: arrangements per discriminator step (half real, half perturbed).
         max_seconds: wall-clock budget of the whole training (None: no budget).
@@ -78,9 +88,9 @@ class TrainConfig:
     diffusion_steps: int = 50
     seed: int = 0
     objective: str = "diffusion-x0"
-    eval_every: int = 250
-    patience: int = 3
-    lr_drops: int = 2
+    eval_every: int = 200
+    patience: int = 2
+    lr_drops: int = 3
     val_fraction: float = 0.1
     refit: bool = True
     paraphrases: int = 16
@@ -90,6 +100,7 @@ class TrainConfig:
     denoiser_attributes: bool = False
     numbers: bool = True
     relay: bool = True
+    denoiser_context: bool = False
     discriminator_steps: int = 1000
     discriminator_batch: int = 32
     max_seconds: float | None = None
@@ -354,7 +365,11 @@ def train_baseline(
         torch.manual_seed(config.seed)
         selector, denoiser = nets or (
             StructTransformer(dataclasses.replace(base, head="select")),
-            StructTransformer(dataclasses.replace(base, count=True, attributes=config.denoiser_attributes)),
+            StructTransformer(
+                dataclasses.replace(
+                    base, count=True, attributes=config.denoiser_attributes, context=config.denoiser_context
+                )
+            ),
         )
 
         def model() -> NeuralBaseline:
@@ -374,13 +389,14 @@ def train_baseline(
 
         sel = _Run("select", selector, collate([e for i in idx for e in sel_text[i]], vocab), k,
                    select_loss, sel_metric)  # fmt: skip
-        den = _Run("denoise", denoiser, collate([e for i in idx for e in den_text[i]], vocab), k,
+        den_rows = [e if config.denoiser_context else only_moved(e) for i in idx for e in den_text[i]]
+        den = _Run("denoise", denoiser, collate(den_rows, vocab), k,
                    lambda m, b: denoise_loss(m, b, ab, gen, config.objective), den_metric)  # fmt: skip
         return sel, den, model
 
     sel, den, model = build(train_idx)
-    # the budget: the selector may use a third of it, the denoiser (the harder task) what is left
-    share = {"select": 1 / 3, "denoise": 0.9}
+    # the budget: the selector may use a fifth of it, the denoiser (the harder task) what is left
+    share = {"select": 0.2, "denoise": 0.9}
     records = {
         r.name: _train_network(
             r, config, gen, log, None if deadline is None else t0 + share[r.name] * (deadline - t0)
