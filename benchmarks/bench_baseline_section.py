@@ -1,9 +1,10 @@
 """Time the baseline section of `make demo` (spg.pipeline.sections.baselines.demo_baselines): its CPU and wall time.
 
-The section trains the small model on a run folder's data/I and data/II (the learning
-demonstrations `make demo` generates) and scores SD and SD+G on Datasets I, II, III (lattice).
-Without --run, the learning demonstrations of I and II are generated first (PyBullet, no images),
-as `make demo` does; the budget of a report section is about 20 s.
+The section trains a model per dataset on a run folder's data/I and data/II (the learning
+demonstrations `make demo` generates; spg.baselines.train.DEMO: its stopping rule or its time
+budget) and scores SD and SD+G on Datasets I, II, III (physics). It runs beside pre-training in
+`make demo`; its budget is about 1-1.5 min of one core for training plus the scoring. Without
+--run, the learning demonstrations of I and II are generated first (PyBullet, no images).
 
     .venv/bin/python benchmarks/bench_baseline_section.py [--run RUN_DIR] [--seed S]
 """
@@ -37,7 +38,13 @@ def main() -> None:
     wall, cpu = time.perf_counter(), time.process_time()
     rows, _ = demo_baselines(run, lambda m: None, seed=args.seed)
     wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
-    print(f"baseline section: {cpu:.1f} s CPU, {wall:.1f} s wall (budget about 20 s)")
+    print(f"baseline section: {cpu:.1f} s CPU, {wall:.1f} s wall")
+    for ds, t in rows[0].training.items():
+        fit = t.get("fit", {}).get("training", {})
+        print(
+            f"  Dataset {ds} model: {t.get('demonstrations')} demonstrations, {t.get('steps')} steps, "
+            f"{t.get('seconds')} s, training scenes {fit.get('error_edges')} edges/block, IoU {fit.get('iou')}"
+        )
     for r in rows:
         cells = ", ".join(f"{s.dataset} {s.kind} IoU {s.iou.mean:.2f}" for s in r.summaries)
         print(f"  {r.model}: {cells}")

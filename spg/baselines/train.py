@@ -43,6 +43,7 @@ from spg.library.learner import find_demo_files
 
 Log = Callable[[str], None]
 OBJECTIVES: tuple[str, ...] = ("diffusion", "diffusion-x0", "regression")
+FIT_SCENES = 300  # training scenes the reported fit is measured on (all of them up to this many)
 
 
 @dataclass(frozen=True)
@@ -131,7 +132,7 @@ class TrainConfig:
 
 
 SMALL = TrainConfig(d_model=32, diffusion_steps=20, paraphrases=8, discriminator_steps=300, eval_every=200)
-DEMO = dataclasses.replace(SMALL, lr=2e-3, eval_every=100, patience=2, max_seconds=40.0)  # `make demo`
+DEMO = dataclasses.replace(SMALL, lr=2e-3, eval_every=100, patience=2, max_seconds=30.0)  # `make demo`
 
 
 def load_demos(paths: Sequence[Path]) -> tuple[list[Demonstration], list[Path]]:
@@ -417,7 +418,13 @@ def train_baseline(
             )
             rec["refit"] = {k2: again[k2] for k2 in ("steps_run", "final_loss", "lr_schedule")}
     final = model()
-    train_fit = fit(final, [d for d, _ in pairs], [e for _, e in pairs])
+    # the fit on the training scenes: all of them, or 300 drawn at random for more demonstrations
+    some = (
+        sorted(rng.permutation(len(pairs))[:FIT_SCENES].tolist())
+        if len(pairs) > FIT_SCENES
+        else range(len(pairs))
+    )
+    train_fit = fit(final, [pairs[i][0] for i in some], [pairs[i][1] for i in some])
     discriminator, disc_record = None, None
     if config.discriminator_steps > 0:
         discriminator, disc_record = train_discriminator(
