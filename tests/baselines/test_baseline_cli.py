@@ -89,3 +89,15 @@ def test_bad_inputs_are_one_line_errors(tmp_path):
     )
     assert r.returncode == 2 and "junk.pt: corrupt or unreadable baseline model" in r.stderr
     assert "Traceback" not in r.stderr
+
+
+def test_train_demos_adds_generated_demonstrations_and_prints_the_fit(tiny_data, tmp_path):
+    model = tmp_path / "m.pt"
+    r = _spg(
+        "baseline", "train", "--data", tiny_data / "I", "--out", model, "--small", "--steps", "20",
+        "--discriminator-steps", "0", "--train-demos", "6",
+    )  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    assert "on 15 demonstrations" in r.stdout and "edges/block" in r.stdout and model.is_file()
+    r = _spg("baseline", "train", "--data", tiny_data / "I", "--out", model, "--train-demos", "-1")
+    assert r.returncode == 2 and "--train-demos must be 0 or more" in r.stderr
