@@ -15,6 +15,7 @@ import argparse
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 from spg.pipeline.sections.baselines import demo_baselines
 
@@ -39,11 +40,13 @@ def main() -> None:
     rows, _ = demo_baselines(run, lambda m: None, seed=args.seed)
     wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
     print(f"baseline section: {cpu:.1f} s CPU, {wall:.1f} s wall")
-    for ds, t in rows[0].training.items():
-        fit = t.get("fit", {}).get("training", {})
+    for ds, rec in rows[0].training.items():
+        record: dict[str, Any] = dict(rec)
+        fit = record.get("fit", {}).get("training", {})
         print(
-            f"  Dataset {ds} model: {t.get('demonstrations')} demonstrations, {t.get('steps')} steps, "
-            f"{t.get('seconds')} s, training scenes {fit.get('error_edges')} edges/block, IoU {fit.get('iou')}"
+            f"  Dataset {ds} model: {record.get('demonstrations')} demonstrations, {record.get('steps')} "
+            f"steps, {record.get('seconds')} s, training scenes {fit.get('error_edges')} edges/block, "
+            f"IoU {fit.get('iou')}"
         )
     for r in rows:
         cells = ", ".join(f"{s.dataset} {s.kind} IoU {s.iou.mean:.2f}" for s in r.summaries)
