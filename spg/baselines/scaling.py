@@ -88,7 +88,7 @@ def plot_scaling(data: dict[str, Any], png: Path) -> Path:
     import matplotlib.pyplot as plt
 
     ns = sorted(data["points"], key=int)
-    fig, axes = plt.subplots(1, 4, figsize=(14, 3.4), sharey=True)
+    fig, axes = plt.subplots(1, 4, figsize=(14, 3.7), sharey=True)
     for ax, (ds, kind) in zip(axes, CELLS):
         for model, style in (("SD", "o-"), ("SD+G", "s-"), ("NN", "x--")):
             xs = [int(n) for n in ns if model in data["points"][n].get("rows", {})]
@@ -105,13 +105,18 @@ def plot_scaling(data: dict[str, Any], png: Path) -> Path:
                 label="SPG (3 per concept)",
             )
         ax.set_xscale("log")
+        ticks = sorted({int(n) for n in ns} | ({int(spg.get("demonstrations", 45))} if spg else set()))
+        ax.set_xticks(ticks, [str(t) for t in ticks])
+        ax.minorticks_off()
+        ax.set_xlim(min(ticks) / 1.5, max(ticks) * 1.5)
         ax.set_title(f"Dataset {ds}, {kind}")
         ax.set_xlabel("learning demonstrations")
         ax.set_ylim(0, 1.02)
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("IoU (physics)")
-    axes[-1].legend(fontsize=8, loc="upper right")
-    fig.tight_layout()
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=8)
+    fig.tight_layout(rect=(0, 0.08, 1, 1))
     png.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(png, dpi=90)
     plt.close(fig)

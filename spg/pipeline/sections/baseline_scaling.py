@@ -23,7 +23,8 @@ def scaling_section(
         "The neural baseline (SD, SD+G) trained to its stopping rule on N learning demonstrations of "
         "Dataset I's sizes (the 45 of Dataset I, then more generated from the gold programs with "
         "`spg baseline train --train-demos`), scored with physics on the same test tasks as SPG; "
-        "'NN' copies the nearest training demonstration (a calibration, not a learner). Measured by "
+        "'NN' copies the nearest training demonstration (a calibration, not a learner); SPG: the "
+        "curriculum learned from the same 45 (3 per concept), its programs executed analytically. Measured by "
         f"`benchmarks/bench_baseline.py` ({data.get('measured', 'date not recorded')}), not in this run."
     )
     return ExtraSection(
