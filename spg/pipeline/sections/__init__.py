@@ -14,6 +14,7 @@ from typing import Callable
 
 from spg.parallel import ParallelConfig
 from spg.pipeline.jobs import Section
+from spg.pipeline.sections.baseline_scaling import scaling_section
 from spg.pipeline.sections.cost_curves import cost_curves_section
 from spg.pipeline.sections.goal_planning import goal_planning_section
 from spg.pipeline.sections.hand_demos import hand_demos_section
@@ -63,6 +64,7 @@ SECTIONS: tuple[SectionEntry, ...] = (
     SectionEntry("noise", lambda run: noise_section, alongside=True),
     SectionEntry("robot", lambda run: robot_section, alongside=True),
     SectionEntry("cost_curves", lambda run: cost_curves_section),
+    SectionEntry("baseline_scaling", lambda run: scaling_section, alongside=True),
 )
 
 
