@@ -7,7 +7,7 @@ import functools
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Callable, Mapping, Sequence
+from typing import TYPE_CHECKING, Any, Mapping, Sequence
 
 from spg.agent.checker import Check, check_scene
 from spg.agent.executors import EXECUTORS, Execution, teleport_executor
@@ -16,7 +16,7 @@ from spg.agent.reading import Reading, read_instruction
 from spg.agent.result import result_json
 from spg.agent.scene_gen import random_scene
 from spg.core.errors import BadInputError, CannotBeDoneError, UnknownConceptError
-from spg.core.types import BlockSpec, Vec3
+from spg.core.types import BlockSpec, Scene, Vec3
 from spg.goal.agent_bridge import goal_executor, scene_matters
 from spg.lang import ConceptDef
 from spg.world.config import WorldConfig
@@ -24,10 +24,8 @@ from spg.world.episode import Region
 from spg.world.scenes import SceneError
 
 if TYPE_CHECKING:
-    from spg.perception.scene_blocks import PerceivedScene
+    from spg.agent.perceived_run import Sight, SightFactory
     from spg.robot.registry import Robot
-
-Perceive = Callable[[Sequence[BlockSpec], WorldConfig], "PerceivedScene"]
 
 
 @dataclass(frozen=True)
@@ -49,7 +47,8 @@ class DoOutcome:
     checks: tuple[Check, ...]
     timings: Mapping[str, float]
     error: str
-    perceived: PerceivedScene | None = None
+    sight: Sight | None = None
+    checks_perceived: tuple[Check, ...] = ()
 
     @property
     def ok(self) -> bool:
@@ -59,8 +58,14 @@ class DoOutcome:
     def result(self, seed: int) -> dict[str, Any]:
         """The RESULT.json dict."""
         data = result_json(self.grounding, self.execution, self.checks, seed, self.error)
-        if self.perceived is not None:
-            data["perceived"] = self.perceived.to_json()
+        if self.sight is not None:  # SPEC §11: what was seen, and every move by what was seen
+            data["perceived"] = [b.to_json() for b in self.sight.initial]
+            data["moves"] = self.sight.moves_json()
+            data["checks_perceived"] = [
+                {"constraint": c.constraint, "satisfied": c.satisfied, "detail": c.detail}
+                for c in self.checks_perceived
+            ]
+            data.update(self.sight.extra_json())
         return data
 
 
@@ -103,8 +108,9 @@ def do_instruction(
     executor: str = "teleport",
     png: Path | None = None,
     library_name: str = "the library",
-    perceive: Perceive | None = None,
+    perceive: SightFactory | None = None,
     robot: Robot | None = None,
+    planner_grounding: str = "analytic",
 ) -> DoOutcome:
     """Follow one instruction in a scene (a seeded random one if None).
 
@@ -112,10 +118,12 @@ def do_instruction(
     anything moves. at: the head start's table cell centre (m); executor: a name in EXECUTORS;
     png: a close-up picture of the final scene; robot: what places the blocks in physics
     (spg.robot.registry; its region bounds a random scene), for the teleport executor.
-    perceive: when given (`--perception`), the blocks the agent reasons over (slot assignment,
-    planning) are what it returns for the scene's blocks (e.g. `perceive_blocks` of
-    spg.perception.scene_blocks: detection and grounding of the rendered initial scene);
-    execution and the checks stay on the simulator's ground truth.
+    perceive: when given (`--perception`), `perceive(env)` is the agent's sight of the scene
+    (spg.agent.perceived_run.Sight, e.g. spg.perception.acting.PerceivedWorld): the blocks it
+    reasons, plans and acts over are what it detects (spg.agent.perceived_run); the `checks`
+    stay on the simulator's ground truth, `checks_perceived` are judged on the last image.
+    planner_grounding: the goal planner's on-table check and place-random sampler under
+    `perceive` ("neural": the pre-trained classifier and VAE; "analytic").
     """
     if executor not in EXECUTORS:
         raise BadInputError(f"unknown executor {executor!r} (choose {', '.join(EXECUTORS)})")
@@ -128,16 +136,21 @@ def do_instruction(
     if surroundings is None:
         surroundings = surroundings_for(reading, concepts, seed, region=robot.region if robot else None)
     world = surroundings.world
-    perceived = perceive(surroundings.blocks, world) if perceive is not None else None
-    seen = perceived.blocks if perceived is not None else surroundings.blocks
-    planning = executor == "teleport" and scene_matters(reading.filter_kind, seen, world)
-    try:
-        grounding = ground(reading, concepts, seen, world, at, surroundings.start, planning)
-    except CannotBeDoneError as err:
-        if planning or executor != "teleport" or at is None or "taken by block" not in str(err):
-            raise
-        planning = True  # the --at cells are taken: goal-conditioned planning clears them
-        grounding = ground(reading, concepts, seen, world, at, surroundings.start, True)
+    if perceive is not None:
+        return _do_by_sight(
+            reading,
+            concepts,
+            surroundings,
+            seed,
+            at,
+            executor,
+            png,
+            (perceive, planner_grounding),
+            robot,
+            (t0, t1),
+        )
+    planning = executor == "teleport" and scene_matters(reading.filter_kind, surroundings.blocks, world)
+    grounding, planning = _ground(reading, concepts, surroundings, at, planning, executor)
     t2 = time.perf_counter()
     placer = robot.placer if robot is not None else None
     if planning:  # blocks that matter to the goal: reuse, repair, clear (spg.goal)
@@ -159,21 +172,57 @@ def do_instruction(
         if placer is not None and executor == "teleport":
             run = functools.partial(teleport_executor, placer=placer)
         execution = run(grounding.goal, surroundings.blocks, world, seed, png)
+    return _checked(reading, concepts, grounding, execution, (t0, t1, t2))
+
+
+def _ground(
+    reading: Reading,
+    concepts: Mapping[str, ConceptDef],
+    surroundings: Surroundings,
+    at: tuple[float, float] | None,
+    planning: bool,
+    executor: str,
+) -> tuple[Grounding, bool]:
+    """The reading grounded in the blocks (Z3), and whether goal-conditioned planning executes it."""
+    seen, world, start = surroundings.blocks, surroundings.world, surroundings.start
+    try:
+        return ground(reading, concepts, seen, world, at, start, planning), planning
+    except CannotBeDoneError as err:
+        if planning or executor != "teleport" or at is None or "taken by block" not in str(err):
+            raise
+        # the --at cells are taken: goal-conditioned planning clears them
+        return ground(reading, concepts, seen, world, at, start, True), True
+
+
+def _checked(
+    reading: Reading,
+    concepts: Mapping[str, ConceptDef],
+    grounding: Grounding,
+    execution: Execution,
+    times: tuple[float, float, float],
+    sight: Sight | None = None,
+) -> DoOutcome:
+    """The outcome: the final scene checked on ground truth (and, by sight, on the last image)."""
+    t0, t1, t2 = times
     if execution.goal is not None:
         grounding = dataclasses.replace(grounding, goal=execution.goal)
     t3 = time.perf_counter()
     goal = grounding.goal
-    checks = check_scene(
-        execution.final,
-        concepts,
-        reading.concept,
-        grounding.sizes,
-        goal.start,
-        goal.edge,
-        reading.filter_kind,
-        reading.constraints,
-        grounding.structure_text,
-    )
+
+    def checks_of(scene: Scene) -> tuple[Check, ...]:
+        return check_scene(
+            scene,
+            concepts,
+            reading.concept,
+            grounding.sizes,
+            goal.start,
+            goal.edge,
+            reading.filter_kind,
+            reading.constraints,
+            grounding.structure_text,
+        )
+
+    checks = checks_of(execution.final)
     t4 = time.perf_counter()
     failed = [c for c in checks if not c.satisfied]
     error = execution.error
@@ -188,4 +237,55 @@ def do_instruction(
         "execute": t3 - t2,
         "check": t4 - t3,
     }
-    return DoOutcome(reading, grounding, execution, checks, timings, error, perceived)
+    seen_checks = checks_of(sight.scene()) if sight is not None else ()
+    return DoOutcome(reading, grounding, execution, checks, timings, error, sight, seen_checks)
+
+
+def _do_by_sight(
+    reading: Reading,
+    concepts: Mapping[str, ConceptDef],
+    surroundings: Surroundings,
+    seed: int,
+    at: tuple[float, float] | None,
+    executor: str,
+    png: Path | None,
+    sight_of: tuple[SightFactory, str],
+    robot: Robot | None,
+    times: tuple[float, float],
+) -> DoOutcome:
+    """`do` with the perceived scene as the agent's state (spg.agent.perceived_run)."""
+    from spg.agent.perceived_run import record, seen_specs, sighted_goal, sighted_teleport
+    from spg.goal.types import GoalConfig
+    from spg.world.tabletop import TabletopEnv
+    from spg.world.truth import ground_truth
+
+    if executor != "teleport":
+        raise BadInputError(f"--perception acts in physics: the {executor!r} executor has no camera")
+    world = surroundings.world
+    perceive, planner_grounding = sight_of
+    with TabletopEnv(world, placer=robot.placer if robot is not None else None) as env:
+        with ground_truth("the world is laid out"):
+            initial = env.reset(seed=seed, blocks=surroundings.blocks)
+        sight = perceive(env)
+        seen = dataclasses.replace(surroundings, blocks=seen_specs(sight.look()))
+        planning = scene_matters(reading.filter_kind, seen.blocks, world)
+        try:
+            grounding, planning = _ground(reading, concepts, seen, at, planning, executor)
+        except CannotBeDoneError:
+            record(env, None, (), world)
+            raise
+        t2 = time.perf_counter()
+        if planning:
+            refs = tuple(i for f in grounding.references for i in f.block_ids)
+            config = GoalConfig(
+                world=world,
+                seed=seed,
+                workspace=robot.region if robot is not None else None,
+                grounding=planner_grounding,
+            )
+            execution = sighted_goal(
+                sight, env, initial, grounding.goal, concepts, config, at is not None, refs, png
+            )
+        else:
+            execution = sighted_teleport(sight, env, initial, grounding.goal, world, png)
+    return _checked(reading, concepts, grounding, execution, (*times, t2), sight)

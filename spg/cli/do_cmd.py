@@ -75,8 +75,22 @@ def do(
     perception: bool = typer.Option(
         False,
         "--perception",
-        help="Reason over the colours and shapes the grounding module sees in the rendered scene "
-        "(RESULT.json adds `perceived`; its scenes stay the simulator's ground truth).",
+        help="Act on what the camera sees: the blocks reasoned, planned and acted over are the "
+        "detections (position from depth, words from pixels); each move picks what lies at the "
+        "perceived position; RESULT.json adds `perceived` and `checks_perceived` (the scenes and "
+        "`checks` stay the simulator's ground truth).",
+    ),
+    goal_grounding: str = typer.Option(
+        "neural",
+        "--goal-grounding",
+        help="With --perception, the goal planner's on-table check and free-table sampler: neural "
+        "(the pre-trained classifier and VAE) or analytic.",
+    ),
+    nudge_after: int = typer.Option(
+        0,
+        "--nudge-after",
+        hidden=True,
+        help="Test hook: knock the K-th placed block off (with --perception).",
     ),
     neural_dir: Path | None = typer.Option(
         None,
@@ -128,11 +142,16 @@ def do(
     if missing:
         raise unknown_concept_error(missing, str(library), instruction)
     perceive = None
+    if goal_grounding not in ("neural", "analytic"):
+        raise BadInputError(f"--goal-grounding: expected neural or analytic, got {goal_grounding!r}")
+    if nudge_after and not perception:
+        raise BadInputError("--nudge-after is a test hook of --perception")
     if perception:
+        from spg.perception.acting import nudge_last, sight_of
         from spg.perception.provide import grounder_from
-        from spg.perception.scene_blocks import scene_perceiver
 
-        perceive = scene_perceiver(grounder_from(neural_dir, err.print)())
+        disturb = nudge_last(nudge_after) if nudge_after else None
+        perceive = sight_of(grounder_from(neural_dir, err.print)(), disturb=disturb)
     outcome = do_instruction(
         reading,
         lib.concepts(),
@@ -143,6 +162,7 @@ def do(
         library_name=str(library),
         perceive=perceive,
         robot=bot,
+        planner_grounding=goal_grounding,
     )
     data = outcome.result(seed)
     ex = outcome.execution

@@ -80,7 +80,16 @@ def execute(
     png: Path | None = typer.Option(None, "--png", help="Picture of the final scene."),
     distractors: int = typer.Option(6, "--distractors"),
     perception: bool = typer.Option(
-        False, "--perception", help="Evaluate filter with the grounding module on rendered images."
+        False,
+        "--perception",
+        help="Act on what the camera sees: blocks detected from depth, filter grounded on pixels, "
+        "each move picks what lies at the perceived position (RESULT.json adds `perceived`).",
+    ),
+    nudge_after: int = typer.Option(
+        0,
+        "--nudge-after",
+        hidden=True,
+        help="Test hook: knock the K-th placed block off (with --perception).",
     ),
     neural_dir: Path | None = typer.Option(
         None,
@@ -93,6 +102,9 @@ def execute(
 ) -> None:
     """Execute a call on a random scene with physics; write the initial/final scenes and the actions."""
     from spg.lang import ExecutionError, parse_call
+    from spg.perception.acting import nudge_last
+    from spg.perception.provide import grounder_from
+    from spg.perception.sight_builder import SightAgent
     from spg.robot.results import add_robot_fields
     from spg.world.config import WorldConfig
     from spg.world.episode import layout_for, run_episode, task_of_call
@@ -107,16 +119,16 @@ def execute(
     bot = outputs.robot
     layout = layout_for(concepts, parsed, np.random.default_rng(seed), config, distractors, region=bot.region)
     from spg.cli.console import stderr_console
-    from spg.perception.provide import grounder_from
-    from spg.perception.selector import GroundedSelector
 
-    selectors: list[GroundedSelector] = []
+    if nudge_after and not perception:
+        raise UsageError("--nudge-after is a test hook of --perception")
+    agents: list[SightAgent] = []
     grounder = grounder_from(neural_dir, stderr_console().print)() if perception else None
 
-    def grounded(env: TabletopEnv) -> GroundedSelector:
+    def grounded(env: TabletopEnv) -> SightAgent:
         assert grounder is not None
-        selectors.append(GroundedSelector(env, grounder))
-        return selectors[-1]
+        agents.append(SightAgent(env, grounder, disturb=nudge_last(nudge_after) if nudge_after else None))
+        return agents[-1]
 
     selector_for = grounded if perception else None
     with TabletopEnv(config, placer=bot.placer) as env:
@@ -125,8 +137,8 @@ def execute(
         )
     data = result_json(call, seed, layout.start, result)
     add_robot_fields(data, bot, result.trace.placements, result.final, result.error)
-    if selectors:
-        data["perceived"] = {"filters": selectors[0].to_json()}
+    if agents:
+        data.update(agents[0].result_fields())
     write_json_atomic(data, out)
     outputs.finish()
     n = len(result.trace.placements)

@@ -51,6 +51,7 @@ from spg.robot.registry import make_robot, robot_region
 from spg.sketch import SketchError, parse_instruction
 from spg.world.episode import EpisodeResult, layout_for, run_episode, run_lattice_episode
 from spg.world.tabletop import TabletopEnv
+from spg.world.truth import ground_truth
 
 if TYPE_CHECKING:
     from spg.perception.grounding import Grounder
@@ -222,7 +223,8 @@ def run_task_settings(
             continue
         if physics:
             if gold_physics is None:  # the gold program's physics run, shared by the settings
-                gold_physics = _safe_run(run_episode, gold, gold_call, layout, world, task.seed, env)
+                with ground_truth("the reference: the gold program on the simulator's attributes"):
+                    gold_physics = _safe_run(run_episode, gold, gold_call, layout, world, task.seed, env)
                 shared += time.perf_counter() - t1
                 t1 = time.perf_counter()
             gold_run, g_err = gold_physics
@@ -425,10 +427,12 @@ def _load_grounder(directory: Path) -> Grounder:
 
 
 def _grounded_selectors(grounder: Grounder) -> Callable[[TabletopEnv], Selector]:
-    """The learned programs' `filter`, grounded by `grounder` on each environment's images."""
-    from spg.perception.selector import GroundedSelector
+    """The learned programs run on what the camera sees of each environment (spg.perception.sight_builder):
+    the blocks are the detections, `filter` is grounded on their pixels, each move carries what
+    lies at a perceived position."""
+    from spg.perception.sight_builder import SightAgent
 
-    return lambda env: GroundedSelector(env, grounder)
+    return lambda env: SightAgent(env, grounder)
 
 
 def _close_worker_env() -> None:

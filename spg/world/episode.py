@@ -19,8 +19,10 @@ from spg.world.config import WorldConfig
 from spg.world.scenes import SceneError, choose_start_within, distractor_kinds, scatter_blocks
 from spg.world.sim_builder import SimBuilder
 from spg.world.tabletop import TabletopEnv
+from spg.world.truth import ground_truth
 
 if TYPE_CHECKING:
+    from spg.lang.builder import Builder
     from spg.plan.interfaces import HeadMover
 
 Region = Callable[[float, float], bool]
@@ -41,6 +43,19 @@ class ArmWorkspace(Protocol):
 
     def around(self, structure: Sequence[Vec3]) -> Region:
         """The region for loose blocks once `structure` (block centres, m) is built."""
+        ...
+
+
+@runtime_checkable
+class SightSelector(Protocol):
+    """A selector that also builds: the program runs over what it perceives (spg.perception.sight_builder)."""
+
+    def __call__(self, objects: Sequence[Any], color: Any, shape: Any) -> list[int]:
+        """The ids `filter(color, shape)` selects."""
+        ...
+
+    def builder(self, start: Vec3, mover: HeadMover | None = None) -> Builder:
+        """The Builder the interpreter places through."""
         ...
 
 
@@ -165,24 +180,33 @@ def run_episode(
 
     With `png`, a close-up picture of the final scene framing what was placed is saved too.
     `selector_for(env)`: how `filter` selects in this environment (default: the simulator's
-    attributes; spg.perception.selector.GroundedSelector grounds it on rendered images).
+    attributes); a SightSelector (spg.perception.sight_builder.SightAgent) also builds: the
+    program then runs over what it perceives, and the simulator is read only to lay the scene
+    out and to record it at the end (`ground_truth`).
     """
     call = parse_call(call_text, concepts)
     own = env is None
     sim = TabletopEnv(config) if env is None else env
     try:
-        initial = sim.reset(seed=seed, blocks=layout.blocks)
+        with ground_truth("the world is laid out"):
+            initial = sim.reset(seed=seed, blocks=layout.blocks)
         selector = symbolic_filter if selector_for is None else selector_for(sim)
-        interp = Interpreter(concepts, SimBuilder(sim, layout.start, mover=head_mover), selector=selector)
+        builder: Builder = (
+            selector.builder(layout.start, head_mover)
+            if isinstance(selector, SightSelector)
+            else SimBuilder(sim, layout.start, mover=head_mover)
+        )
+        interp = Interpreter(concepts, builder, selector=selector)
         error = ""
         try:
             trace = interp.run(call)
         except ExecutionError as err:
             error = str(err)
             trace = ExecutionTrace(tuple(interp.trace), tuple(interp.placements))
-        result = EpisodeResult(call_text, config.edge, initial, sim.observe(), trace, error)
-        if png is not None:
-            save_closeup(sim, result, Path(png), config)
+        with ground_truth("the final scene is recorded (checks on ground truth)"):
+            result = EpisodeResult(call_text, config.edge, initial, sim.observe(), trace, error)
+            if png is not None:
+                save_closeup(sim, result, Path(png), config)
         return result
     finally:
         if own:

@@ -171,8 +171,9 @@ def load_scene_file(
 def blocks_that_move(scene: SceneFile, tolerance: float = 0.2) -> list[tuple[int, float]]:
     """Lay the scene in PyBullet, let it settle; (id, displacement m) of blocks that moved > tolerance·edge."""
     from spg.world.tabletop import TabletopEnv
+    from spg.world.truth import ground_truth
 
-    with TabletopEnv(scene.world) as env:
+    with TabletopEnv(scene.world) as env, ground_truth("the scene file is checked: does it stand"):
         env.reset(seed=0, blocks=scene.blocks)
         out = []
         for b in scene.blocks:

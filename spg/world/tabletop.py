@@ -322,6 +322,28 @@ class TabletopEnv:
                 return oid
         return None
 
+    def block_body_at(self, point: Vec3, half: float | None = None) -> int | None:
+        """The PyBullet body of the block at `point` (m): what a gripper closing there would hold.
+
+        A physics query, not a lookup: the blocks whose collision bounds overlap a cube of
+        half-side `half` (default a fifth of an edge) around the point; of those, the one whose
+        bounds' centre is nearest. None: no block is there.
+        """
+        pb, cid = self._pb, self._cid()
+        h = 0.2 * self.config.edge if half is None else half
+        lo = [point[0] - h, point[1] - h, point[2] - h]
+        hi = [point[0] + h, point[1] + h, point[2] + h]
+        best: tuple[float, int] | None = None
+        for body, _link in pb.getOverlappingObjects(lo, hi, physicsClientId=cid) or ():
+            if body not in self._objects:
+                continue  # the table, the floor, a robot's links
+            a, b = pb.getAABB(body, physicsClientId=cid)
+            centre = [(a[i] + b[i]) / 2.0 for i in range(3)]
+            d = math.dist(centre, point)
+            if best is None or d < best[0]:
+                best = (d, body)
+        return None if best is None else best[1]
+
     def teleport(self, obj_id: int, position: Vec3) -> None:
         """Reset a block's pose to `position` (yaw 0), at rest, and wake it (no physics in between)."""
         pb, cid, body = self._pb, self._cid(), self.body_of(obj_id)

@@ -1,18 +1,20 @@
-"""`spg do --perception`: the agent reasons over what the grounding module sees, checks on ground truth."""
+"""`spg do --perception`: the agent's state is what its camera sees; checks stay on ground truth."""
 
 from __future__ import annotations
 
-import dataclasses
 import json
 from typing import Sequence
+
+import torch
 
 from spg.agent.agent import Surroundings, do_instruction
 from spg.concepts import paper_concepts_source
 from spg.core.types import BlockSpec
 from spg.library import Library, save_library
 from spg.library.store import add_program
+from spg.perception.acting import nudge_last, sight_of
+from spg.perception.grounding import Grounder
 from spg.perception.grounding_train import save_grounder
-from spg.perception.scene_blocks import PerceivedScene, scene_perceiver
 from spg.world.config import WorldConfig
 from spg.world.scene_file import scene_to_json
 
@@ -26,28 +28,49 @@ def row_of(kinds: Sequence[tuple[str, str]], world: WorldConfig = WorldConfig())
     )
 
 
-def test_the_agent_assigns_blocks_by_what_it_perceives(concepts) -> None:
+class SwappedColours(torch.nn.Module):
+    """A grounding network that reads red as blue and blue as red (its colour logits swapped)."""
+
+    def __init__(self, inner: Grounder) -> None:
+        super().__init__()
+        self.inner = inner
+        self.config = inner.config
+        cs = list(inner.config.colors)
+        order = list(range(len(cs)))
+        r, b = cs.index("red"), cs.index("blue")
+        order[r], order[b] = b, r
+        self.order = order
+
+    def forward(self, crops: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        cl, sl = self.inner(crops)
+        return cl[:, self.order], sl
+
+
+def test_the_agent_chooses_the_blocks_it_sees_not_the_ones_the_simulator_has(concepts, tiny_grounder) -> None:
+    model, _ = tiny_grounder
     blocks = row_of([("red", "dice")] * 3 + [("blue", "dice")] * 3)
-    swap = {"red": "blue", "blue": "red"}
-
-    def colour_blind(seen: Sequence[BlockSpec], world: WorldConfig) -> PerceivedScene:
-        """A perception that reads red as blue and blue as red."""
-        return PerceivedScene(tuple(dataclasses.replace(b, color=swap[b.color]) for b in seen), (), ())
-
     out = do_instruction(
         "build a tower of size 3 using red dice",
         concepts,
         Surroundings(blocks, WorldConfig()),
-        perceive=colour_blind,
+        perceive=sight_of(SwappedColours(model)),  # type: ignore[arg-type]
     )
-    # it took the blocks it saw as red: the truly blue ones; the ground-truth check catches it
-    assert sorted(s.object_id for s in out.grounding.goal.slots) == [3, 4, 5]
     data = out.result(0)
-    assert {o["color"] for o in data["final_scene"] if o["id"] in (3, 4, 5)} == {"blue"}
-    assert "perceived" in data
+    # it built from the blocks it saw as red: the truly blue ones; the ground-truth check catches it
+    seen = {p["id"]: p["color"] for p in data["perceived"]}
+    assert [seen[a["object_id"]] for a in data["assignment"]] == ["red"] * 3
+    built = [
+        o["color"]
+        for o in data["final_scene"]
+        for a in data["assignment"]
+        if sum((u - v) ** 2 for u, v in zip(o["position"], a["target"])) ** 0.5 < 0.01
+    ]
+    assert built == ["blue"] * 3
+    assert not out.ok and "check failed" in out.error
+    assert all(c["satisfied"] for c in data["checks_perceived"])  # on its image it did what it meant
 
 
-def test_colour_constraint_grounded_by_the_tiny_network_holds_on_the_true_scene(
+def test_a_colour_constraint_grounded_by_the_tiny_network_holds_on_the_true_scene(
     concepts, tiny_grounder
 ) -> None:
     model, _ = tiny_grounder
@@ -56,20 +79,66 @@ def test_colour_constraint_grounded_by_the_tiny_network_holds_on_the_true_scene(
         "build a tower of size 4 using dice. no block should have the same color as the block on top of it",
         concepts,
         Surroundings(blocks, WorldConfig()),
-        perceive=scene_perceiver(model),
+        perceive=sight_of(model),
     )
     data = out.result(0)
     assert out.ok, out.error
     assert data["checks"] and all(c["satisfied"] for c in data["checks"])
+    assert data["checks_perceived"] and all(c["satisfied"] for c in data["checks_perceived"])
     # the scenes are the simulator's ground truth; `perceived` beside them holds what was seen
     assert {o["id"]: o["color"] for o in data["initial_scene"]} == {b.id: b.color for b in blocks}
-    seen = data["perceived"]["initial_scene"]
-    assert data["perceived"]["unseen"] == [] and {o["object_id"] for o in seen} == {b.id for b in blocks}
-    truth = {b.id: b.color for b in blocks}
-    assert all(o["color"] == truth[o["object_id"]] for o in seen)
+    seen = data["perceived"]
+    assert len(seen) == 6
+    assert set(seen[0]) == {"id", "position", "yaw", "color", "shape", "p_color", "p_shape"}
+    # every move starts exactly at a perceived position and names the body found there
+    where = {p["id"]: p["position"] for p in seen}
+    assert len(data["moves"]) == 4
+    for m in data["moves"]:
+        assert m["from"] == where[m["object_id"]]
+        assert isinstance(m["body"], int)
+    # the perceived position is the depth's, not the simulator's (close to it, not equal)
+    truth = [o["position"] for o in data["initial_scene"]]
+    assert all(
+        min(sum((a - b) ** 2 for a, b in zip(p, t)) ** 0.5 for t in truth) < 0.005 for p in where.values()
+    )
+    assert not all(p in truth for p in where.values())
 
 
-def test_spg_do_perception_writes_perceived_beside_the_ground_truth(tmp_path, tiny_grounder, spg) -> None:
+def test_a_block_knocked_off_the_tower_is_noticed_and_put_back(concepts, tiny_grounder) -> None:
+    model, _ = tiny_grounder
+    blocks = row_of([("red", "dice")] * 3 + [("green", "dice")] * 3)
+    out = do_instruction(
+        "build a tower of size 3 using red dice",
+        concepts,
+        Surroundings(blocks, WorldConfig()),
+        perceive=sight_of(model, disturb=nudge_last(2)),
+    )
+    data = out.result(0)
+    assert out.ok, out.error
+    assert data["repairs"] and data["repairs"][0]["fixed"] and data["repairs"][0]["after_placement"] == 2
+    repair = [m for m in data["moves"] if m["repair"]]
+    assert len(repair) == 1 and len(data["moves"]) == 4
+
+
+def test_without_repairs_the_knocked_block_fails_the_checks(concepts, tiny_grounder) -> None:
+    model, _ = tiny_grounder
+    blocks = row_of([("red", "dice")] * 3 + [("green", "dice")] * 3)
+
+    def no_repairs(env):  # type: ignore[no-untyped-def]
+        world = sight_of(model, disturb=nudge_last(2))(env)
+        world.repairs = 0
+        return world
+
+    out = do_instruction(
+        "build a tower of size 3 using red dice",
+        concepts,
+        Surroundings(blocks, WorldConfig()),
+        perceive=no_repairs,
+    )
+    assert not out.ok and "not seen at its target" in out.error
+
+
+def test_spg_do_perception_writes_the_contract_fields(tmp_path, tiny_grounder, spg) -> None:
     model, report = tiny_grounder
     save_grounder(model, tmp_path / "neural", report)
     lib = tmp_path / "lib.json"
@@ -83,6 +152,7 @@ def test_spg_do_perception_writes_perceived_beside_the_ground_truth(tmp_path, ti
     spg("do", text, *args, "--perception", check=True)
     data = json.loads(out.read_text())
     assert data["error"] == "" and all(c["satisfied"] for c in data["checks"])
-    assert len(data["perceived"]["initial_scene"]) == 6
-    final = {o["id"]: o["color"] for o in data["final_scene"]}
-    assert sorted(final[a["object_id"]] for a in data["assignment"]) == ["green", "green", "red"]
+    assert all(c["satisfied"] for c in data["checks_perceived"])
+    assert len(data["perceived"]) == 6
+    colour = {p["id"]: p["color"] for p in data["perceived"]}
+    assert sorted(colour[a["object_id"]] for a in data["assignment"]) == ["green", "green", "red"]
