@@ -32,7 +32,7 @@ from spg.perception.grounding_train import accuracy_table, ensure_grounder
 from spg.perception.measure import CONDITIONS, measure_detection
 from spg.perception.new_word_eval import new_word_experiment
 from spg.perception.scenes import SceneRecipe, random_scene
-from spg.perception.selector import GroundedSelector
+from spg.perception.sight_builder import SightAgent
 from spg.perception.shape_evidence import shape_evidence
 from spg.perception.tracking_eval import tracking_accuracy, write_episodes
 from spg.robot.registry import make_robot
@@ -99,7 +99,7 @@ def _dataset_iii_through_perception(grounder) -> dict[str, float]:
     out: dict[str, list[float]] = {"simple": [], "complex": []}
     with TabletopEnv(config.world, placer=make_robot(config.robot).placer) as env:
         for task in all_tasks(("III",), None, 0, CURRICULUM):
-            rec = run_task(task, gold, gold, config, env, None, lambda e: GroundedSelector(e, grounder))
+            rec = run_task(task, gold, gold, config, env, None, lambda e: SightAgent(e, grounder))
             if rec.iou is not None:
                 out[task.kind].append(rec.iou)
     return {f"iou_{k}": float(np.mean(v)) for k, v in out.items()} | {

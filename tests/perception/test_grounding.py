@@ -20,7 +20,7 @@ from spg.perception.grounding_train import (
     load_grounder,
     save_grounder,
 )
-from spg.perception.selector import GroundedSelector
+from spg.perception.sight_builder import SightAgent
 from spg.world.config import WorldConfig
 from spg.world.tabletop import TabletopEnv
 
@@ -67,19 +67,26 @@ def test_filter_is_a_probability_mask_over_the_scene(tiny_grounder):
     assert all(b <= r + 1e-9 for b, r in zip(both, red))  # product of the two probabilities
 
 
-def test_grounded_selector_picks_the_perceived_blocks(tiny_grounder):
+def test_the_sight_selector_picks_the_perceived_blocks(tiny_grounder):
     model, _ = tiny_grounder
     with TabletopEnv(CONFIG) as env:
         env.reset(0, SCENE)
-        sel = GroundedSelector(env, model)
-        objs = [ObjectInfo(b.id, b.color, b.shape) for b in SCENE]
-        blue = sel(objs, "blue", "any")
-        assert blue == [1, 4]
-        masks = {o.object_id: o.mask for o in sel.calls[0].objects}
-        assert all(masks[b] >= 0.5 for b in blue)  # sure ones, in scene order
-        assert sel(objs[:4], "blue", "any") == [1]  # only the available ones
-    assert sel.to_json()[0]["filter"] == ["blue", "any"]
-    assert len(sel.to_json()[0]["objects"]) == len(SCENE)
+        agent = SightAgent(env, model)
+    seen = agent.world.state
+    assert len(seen) == len(SCENE)
+    # the perceived blocks have their own ids; which true block each one is, by position
+    truth = {b.id: b for b in SCENE}
+    true_of = {p.id: min(SCENE, key=lambda b: math.dist(b.position, p.position)).id for p in seen}
+    objs = [ObjectInfo(p.id, p.color, p.shape) for p in seen]
+    blue = agent(objs, "blue", "any")
+    assert sorted(true_of[i] for i in blue) == [i for i, b in truth.items() if b.color == "blue"]
+    masks = dict(agent.calls[0].masks)
+    assert all(masks[b] >= 0.5 for b in blue)  # sure ones, in state order
+    assert blue == [p.id for p in seen if p.id in blue]
+    assert agent(objs[:1], "blue", "any") == [i for i in blue if i == objs[0].id]  # only the available ones
+    data = agent.result_fields()
+    assert data["perceived_filters"][0]["filter"] == ["blue", "any"]
+    assert len(data["perceived"]) == len(SCENE) and data["moves"] == []
 
 
 def test_masked_gumbel_select_respects_the_mask_and_passes_gradients():

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from spg.core.types import BlockSpec
@@ -11,7 +13,7 @@ from spg.perception.evaluate import match_detections
 from spg.perception.ownership import reassign_pixels, surface_distance
 from spg.perception.pointcloud import PointCloud
 from spg.perception.scenes import random_scene, visible_pixels
-from spg.perception.selector import GroundedSelector
+from spg.perception.sight_builder import SightAgent
 from spg.world.config import WorldConfig
 from spg.world.tabletop import TabletopEnv
 
@@ -76,10 +78,14 @@ def test_a_block_that_shows_no_pixel_is_never_selected(tiny_grounder):
     with TabletopEnv(CONFIG) as env:
         truth = env.reset(0, front + back)
         mask = env.render()[2]
-        selector = GroundedSelector(env, model)
-        chosen = selector([ObjectInfo(o.id, o.color, o.shape) for o in truth.objects], "any", "any")
+        agent = SightAgent(env, model)
+    seen = agent.world.state
+    chosen = agent([ObjectInfo(p.id, p.color, p.shape) for p in seen], "any", "any")
     hidden = {i for i, n in visible_pixels(mask, truth.ids).items() if n == 0}
-    assert hidden and not hidden & set(chosen)
-    (call,) = selector.calls
-    assert {o.object_id for o in call.objects} >= hidden  # they are detected, just not read
-    assert set(chosen) == set(truth.ids) - hidden
+    # which true block each perceived one is, by position (the test's knowledge, not the agent's)
+    true_of = {
+        p.id: min(truth.objects, key=lambda o: math.dist(o.pose.position, p.position)).id for p in seen
+    }
+    assert hidden and not hidden & {true_of[i] for i in chosen}
+    assert set(true_of.values()) >= hidden  # they are detected, just not read
+    assert {true_of[i] for i in chosen} == set(truth.ids) - hidden
