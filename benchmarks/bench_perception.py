@@ -32,8 +32,8 @@ from spg.perception.grounding_train import accuracy_table, ensure_grounder
 from spg.perception.measure import CONDITIONS, measure_detection
 from spg.perception.new_word_eval import new_word_experiment
 from spg.perception.scenes import SceneRecipe, random_scene
-from spg.perception.sight_builder import SightAgent
 from spg.perception.shape_evidence import shape_evidence
+from spg.perception.sight_builder import SightAgent
 from spg.perception.tracking_eval import tracking_accuracy, write_episodes
 from spg.robot.registry import make_robot
 from spg.world.config import WorldConfig
