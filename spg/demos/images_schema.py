@@ -5,7 +5,8 @@ intrinsics (``fov_deg``, ``width``, ``height``, ``near``, ``far``) and extrinsic
 ``target``, ``up``), the head's start as an image box ``(x1, y1, x2, y2, d)`` and per keyframe
 the RGB and depth PNG names. Objects, ids, attributes, poses and boxes are not allowed (a key
 holding them is an error naming the field), so a learner reading this file must go through
-perception.
+perception. Nor does it say how it was made: no generator program, no call (the ground truth
+a learner must find); only a noise note (``generator.noise``), when noise was applied.
 """
 
 from __future__ import annotations
@@ -20,7 +21,6 @@ from spg.core.types import Box
 from spg.demos.schema import (
     BoxField,
     DemoFileError,
-    GeneratorModel,
     ImagesModel,
     Vec3Field,
     _format,
@@ -63,6 +63,12 @@ class ImagesKeyframeModel(_Closed):
     images: ImagesModel
 
 
+class ImagesGeneratorModel(_Closed):
+    """How an images-only demonstration was made: only the noise applied (no program, no call)."""
+
+    noise: str = ""
+
+
 class ImagesDemonstrationModel(_Closed):
     """The whole images-only demonstration file."""
 
@@ -75,7 +81,7 @@ class ImagesDemonstrationModel(_Closed):
     camera: CameraModel
     start_head_box: BoxField
     keyframes: list[ImagesKeyframeModel] = Field(min_length=1)
-    generator: GeneratorModel | None = None
+    generator: ImagesGeneratorModel | None = None
 
 
 def _r(values: tuple[float, ...]) -> list[float]:
@@ -97,7 +103,7 @@ def images_only(demo: Demonstration, camera: CameraConfig) -> ImagesDemonstratio
         edge=demo.edge,
         camera=camera,
         images=demo.images,
-        generator=None if gen is None else GeneratorInfo(gen.program_source, gen.call, (), gen.noise),
+        generator=None if gen is None or not gen.noise else GeneratorInfo("", "", (), gen.noise),
         seed=demo.seed,
     )
 
@@ -124,11 +130,12 @@ def dump_images_json(demo: ImagesDemonstration) -> str:
         ),
         start_head_box=_r(demo.start_head_box.as_tuple()),
         keyframes=[ImagesKeyframeModel(images=ImagesModel(rgb=i.rgb, depth=i.depth)) for i in demo.images],
-        generator=None
-        if gen is None
-        else GeneratorModel(program_source=gen.program_source, call=gen.call, placements=[], noise=gen.noise),
+        generator=None if gen is None or not gen.noise else ImagesGeneratorModel(noise=gen.noise),
     )
-    return _format(model.model_dump(mode="json")) + "\n"
+    data = model.model_dump(mode="json")
+    if data["generator"] is None:
+        del data["generator"]
+    return _format(data) + "\n"
 
 
 def save_images_demonstration(demo: ImagesDemonstration, path: Path) -> Path:
@@ -180,7 +187,7 @@ def load_images_demonstration(path: Path, check_images: bool = True) -> ImagesDe
             c.far,
         ),
         images=tuple(KeyframeImages(k.images.rgb, k.images.depth) for k in m.keyframes),
-        generator=None if gen is None else GeneratorInfo(gen.program_source, gen.call, (), gen.noise),
+        generator=None if gen is None else GeneratorInfo("", "", (), gen.noise),
         seed=m.seed,
     )
 

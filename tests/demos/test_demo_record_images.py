@@ -38,7 +38,7 @@ def test_recorded_images_only_demo_holds_no_ground_truth_and_loads_as_images(tmp
     assert data["observations"] == "images"
     assert not _keys(data) & (GROUND_TRUTH_KEYS - {"placements"})
     assert all(set(k) == {"images"} for k in data["keyframes"])
-    assert data["generator"]["placements"] == []
+    assert "generator" not in data  # no program source, no call: nothing of how it was made
     demo = read_demonstration_file(out / "demo.json")
     assert isinstance(demo, ImagesDemonstration)
     assert len(demo.images) == 3 and demo.camera == WorldConfig().camera

@@ -33,7 +33,7 @@ def test_images_only_file_holds_no_ground_truth(pair):
     assert set(data) >= {"instruction", "camera", "start_head_box", "keyframes", "edge"}
     assert "start_head" not in data
     assert all(set(k) == {"images"} for k in data["keyframes"])
-    assert data["generator"]["placements"] == []
+    assert "generator" not in data  # no program source, no call: nothing of how it was made
     assert "chocolate" in data["instruction"]
     demo = read_demonstration_file(path)
     assert isinstance(demo, ImagesDemonstration)
@@ -64,6 +64,18 @@ def test_ground_truth_in_an_images_only_file_is_an_error(pair, tmp_path):
     bad = _rewrite(path, tmp_path, lambda d: d["keyframes"][1].update(objects=[]))
     with pytest.raises(DemoFileError, match=r"keyframes\.1\.objects: not allowed in an images-only"):
         load_images_demonstration(bad)
+
+
+def test_a_generator_program_in_an_images_only_file_is_refused(pair, tmp_path):
+    path, _ = pair
+    truth = {"program_source": "def tower(n, objects): ...", "call": "tower(3)", "placements": []}
+    bad = _rewrite(path, tmp_path, lambda d: d.update(generator=truth))
+    with pytest.raises(DemoFileError, match=r"generator\.program_source: not allowed in an images-only"):
+        load_images_demonstration(bad)
+    noisy = _rewrite(path, tmp_path, lambda d: d.update(generator={"noise": "one block dropped"}))
+    demo = load_images_demonstration(noisy)
+    assert demo.generator is not None and demo.generator.noise == "one block dropped"
+    assert demo.generator.program_source == "" and demo.generator.call == ""
 
 
 def test_camera_field_errors_name_the_field(pair, tmp_path):
