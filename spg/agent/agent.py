@@ -254,7 +254,7 @@ def _do_by_sight(
     times: tuple[float, float],
 ) -> DoOutcome:
     """`do` with the perceived scene as the agent's state (spg.agent.perceived_run)."""
-    from spg.agent.perceived_run import record, seen_specs, sighted_goal, sighted_teleport
+    from spg.agent.perceived_run import named_colors, record, seen_specs, sighted_goal, sighted_teleport
     from spg.goal.types import GoalConfig
     from spg.world.tabletop import TabletopEnv
     from spg.world.truth import ground_truth
@@ -267,7 +267,7 @@ def _do_by_sight(
         with ground_truth("the world is laid out"):
             initial = env.reset(seed=seed, blocks=surroundings.blocks)
         sight = perceive(env)
-        seen = dataclasses.replace(surroundings, blocks=seen_specs(sight.look()))
+        seen = dataclasses.replace(surroundings, blocks=seen_specs(sight.look(named_colors(reading))))
         planning = scene_matters(reading.filter_kind, seen.blocks, world)
         try:
             grounding, planning = _ground(reading, concepts, seen, at, planning, executor)

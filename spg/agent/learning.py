@@ -6,6 +6,7 @@ from pathlib import Path
 from typing import Callable, Sequence
 
 from spg.demos.schema import load_demonstration
+from spg.demos.types import Demonstration
 from spg.lang.program import program_name
 from spg.library import Library, save_library
 from spg.library.learner import LearnConfig, find_demo_files, learn_concept, sketches_of
@@ -18,16 +19,18 @@ def learn_missing(
     library_path: Path,
     config: LearnConfig,
     log: Callable[[str], None] = lambda _m: None,
+    read: Callable[[Path], Demonstration] = load_demonstration,
 ) -> tuple[Library, list[str]]:
     """Learn every missing concept that one of the demonstration folders teaches.
 
     Each folder holds demonstrations of one concept; each concept learned is stored in the library
     file atomically before the next. Returns the library and the concepts still missing.
+    read: how a demonstration file is read (images-only ones through perception: spg.perception.provide).
     """
     still = list(missing)
     for folder in demo_dirs:
         files = find_demo_files([folder])
-        demos = [load_demonstration(f) for f in files]
+        demos = [read(f) for f in files]
         sources = [str(f) for f in files]
         name = program_name(sketches_of(demos, sources)[0].concept)
         if name not in still:

@@ -86,8 +86,8 @@ class Sight(Protocol):
         """The perceived blocks of the first look."""
         ...
 
-    def look(self) -> Sequence[SeenBlock]:
-        """The first observation."""
+    def look(self, named: frozenset[str] = frozenset()) -> Sequence[SeenBlock]:
+        """The first observation (`named`: the instruction's colour words)."""
         ...
 
     def place(self, block_id: int, target: Vec3) -> PlaceOutcome:
@@ -108,6 +108,28 @@ class Sight(Protocol):
 
 
 SightFactory = Callable[[TabletopEnv], Sight]
+
+
+def named_colors(reading: Any) -> frozenset[str]:
+    """Every colour word of a reading: its structure's kind and the kinds its constraints name."""
+    from spg.agent.constraints import Kind
+
+    found: set[str] = set()
+
+    def walk(value: object) -> None:
+        if isinstance(value, Kind):
+            if value.color:
+                found.add(value.color)
+        elif isinstance(value, (tuple, list)):
+            for v in value:
+                walk(v)
+        elif dataclasses.is_dataclass(value) and not isinstance(value, type):
+            for f in dataclasses.fields(value):
+                walk(getattr(value, f.name))
+
+    walk(reading.filter_kind)
+    walk(tuple(reading.constraints))
+    return frozenset(found)
 
 
 def seen_specs(blocks: Sequence[SeenBlock]) -> tuple[BlockSpec, ...]:

@@ -135,10 +135,26 @@ def do(
     if scene is not None:
         sf = load_scene_file(scene)
         surroundings = Surroundings(sf.blocks, sf.world)
+    if demos:  # colour words perception does not know are learned from the demonstrations first
+        from spg.library.learner import find_demo_files
+        from spg.neural.provide import default_dir
+        from spg.perception.word_learning import learn_new_words
+
+        learn_new_words(find_demo_files(demos), neural_dir or default_dir(), err.print)
     missing = missing_concepts(reading, lib.concepts())
     if missing and demos:
         config = LearnConfig(plan=plan_config("mcts+l+p", expansions, analytic))
-        lib, missing = learn_missing(missing, demos, lib, library, config, log=lambda m: err.print(m))
+        from spg.perception.provide import demo_reader
+
+        lib, missing = learn_missing(
+            missing,
+            demos,
+            lib,
+            library,
+            config,
+            log=lambda m: err.print(m),
+            read=demo_reader(neural_dir, err.print),
+        )
     if missing:
         raise unknown_concept_error(missing, str(library), instruction)
     perceive = None

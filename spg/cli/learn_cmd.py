@@ -110,15 +110,23 @@ def learn(
     llm_url: str | None = LLM_URL,
     llm_model: str | None = LLM_MODEL,
 ) -> None:
-    """Learn the concept named by the demonstrations' instructions and store it in the library."""
+    """Learn the concept named by the demonstrations' instructions and store it in the library.
+
+    Images-only demonstrations whose instructions name a colour word the grounding network does not
+    know teach that word first (everything else frozen, as `spg learn-color`), then the concept.
+    """
     from spg.library import load_library, save_library
     from spg.library.learner import find_demo_files, learn_concept
+    from spg.neural.provide import default_dir
     from spg.perception.provide import demo_reader
+    from spg.perception.word_learning import learn_new_words
 
     config = _learn_config(
         search, expansions, threshold, analytic, neural_dir, allow_outliers, proposer, llm_url, llm_model
     )
     files = find_demo_files(dirs)
+    say = (stderr_console() if as_json else stdout_console()).print
+    words = learn_new_words(files, neural_dir or default_dir(), say)
     read = demo_reader(neural_dir, stderr_console().print)
     demos = [read(f) for f in files]
     lib = load_library(library, missing_ok=True)
@@ -137,6 +145,7 @@ def learn(
                     "scores": dict(zip([str(f) for f in files], outcome.scores)),
                     "outliers": list(outcome.outliers),
                     "unseen": list(outcome.unseen),
+                    "new_words": [{"word": w.word, "kind": w.kind, "loss": w.loss} for w in words],
                     "plans": [
                         {
                             "verdict": p.verdict,

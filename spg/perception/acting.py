@@ -95,10 +95,14 @@ class PerceivedWorld:
     acts: list[Act] = field(default_factory=list)
     repaired: list[Repair] = field(default_factory=list)
     placements: int = 0
+    named: frozenset[str] = frozenset()
 
-    def look(self) -> tuple[PerceivedBlock, ...]:
-        """The first observation of the scene: the state, and `initial`."""
-        self.state = self.initial = observe(self.env, self.grounder, self.detector)
+    def look(self, named: frozenset[str] = frozenset()) -> tuple[PerceivedBlock, ...]:
+        """The first observation of the scene: the state, and `initial`.
+
+        named: the instruction's colour words (a block is of one when sure: PerceivedBlock.color)."""
+        self.named = named
+        self.state = self.initial = observe(self.env, self.grounder, self.detector, named=named)
         self.targets = {}
         return self.state
 
@@ -162,7 +166,7 @@ class PerceivedWorld:
 
     def _relook(self, expected: dict[int, Vec3]) -> None:
         """Observe again and follow the state into it (placed blocks expected at their targets)."""
-        seen = observe(self.env, self.grounder, self.detector)
+        seen = observe(self.env, self.grounder, self.detector, named=self.named)
         self.state = track(self.state, seen, self.env.config.edge, {**self.targets, **expected})
 
     def _repair(self) -> None:
@@ -181,7 +185,9 @@ class PerceivedWorld:
                 # the block seen elsewhere is the one that left: it takes the lost block's id
                 self.state = tuple(b for b in self.state if b.id != found.id)
                 self.state = tuple(
-                    PerceivedBlock(b.id, found.position, found.yaw, b.p_color, b.p_shape, b.votes, True)
+                    PerceivedBlock(
+                        b.id, found.position, found.yaw, b.p_color, b.p_shape, b.votes, True, b.named
+                    )
                     if b.id == block_id
                     else b
                     for b in self.state

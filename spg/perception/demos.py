@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Sequence
 
 import numpy as np
 import torch
@@ -221,6 +221,31 @@ def perceive_frames(
     return out
 
 
+SURE = 0.5
+"""A block is of the instruction's colour word when the word's probability reaches this (filter's `sure`)."""
+
+
+def named_color(instruction: str, colors: Sequence[str]) -> str | None:
+    """The colour word the instruction names, if the network knows it (None: none, or unreadable)."""
+    from spg.sketch import SketchError, parse_instruction
+
+    try:
+        word = parse_instruction(instruction).color
+    except SketchError:
+        return None
+    return word if word in colors else None
+
+
+def track_color(tr: Track, colors: Sequence[str], named: str | None) -> str:
+    """A track's colour word: the instruction's word when its probability over the keyframes (geometric
+    mean) reaches SURE, as `filter` would select it; else the most probable word. Probabilities are
+    independent per word, so a word learned after the others (a new colour) can be sure on a block
+    whose older neighbour word, never shown it as a negative, is surer still."""
+    if named is not None and math.exp(tr.color_log[colors.index(named)] / max(tr.seen, 1)) >= SURE:
+        return named
+    return colors[int(np.argmax(tr.color_log))]
+
+
 def perceive_demonstration(
     demo: ImagesDemonstration, folder: Path, grounder: Grounder, detector: DetectorConfig = DetectorConfig()
 ) -> Demonstration:
@@ -229,9 +254,9 @@ def perceive_demonstration(
     tracks, _ = track_objects(frames, demo.edge)
     cam = Camera(demo.camera)
     colors, shapes = grounder.config.colors, grounder.config.shapes
+    named = named_color(demo.instruction, colors)
     words = {
-        tr.id: (colors[int(np.argmax(tr.color_log))], shapes[int(np.argmax(tr.shape_scores))])
-        for tr in tracks
+        tr.id: (track_color(tr, colors, named), shapes[int(np.argmax(tr.shape_scores))]) for tr in tracks
     }
     scenes = []
     for t in range(len(frames)):

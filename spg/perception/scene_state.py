@@ -31,6 +31,9 @@ from spg.world.config import CameraConfig
 from spg.world.geometry import Camera
 from spg.world.tabletop import TabletopEnv
 
+SURE = 0.5
+"""A colour word the instruction names is a block's colour when its probability reaches this."""
+
 STAY = 0.15
 """A block matched within this many edges of where it was is taken not to have moved."""
 
@@ -47,6 +50,8 @@ class PerceivedBlock:
     votes: int
     seen: bool = True
     """Whether the last observation detected it (`votes`: the most pixels any observation showed)."""
+    named: frozenset[str] = frozenset()
+    """Colour words the instruction names: one of them is the block's colour when sure (SURE)."""
 
     @property
     def attributes(self) -> Attributes:
@@ -55,8 +60,11 @@ class PerceivedBlock:
 
     @property
     def color(self) -> str:
-        """The most probable colour word."""
-        return self.attributes.color
+        """Its colour word: the surest of the instruction's words that reach SURE (as `filter` selects),
+        else the most probable word (probabilities are independent per word: a word learned after
+        the others can be sure on a block whose older neighbour word is surer still)."""
+        sure = [(p, w) for w, p in self.p_color if w in self.named and p >= SURE]
+        return max(sure)[1] if sure else self.attributes.color
 
     @property
     def shape(self) -> str:
@@ -85,14 +93,18 @@ def _rounded(p: Sequence[float]) -> Vec3:
     return (x, y, z)
 
 
-def blocks_of_frame(frame: SeenFrame, grounder: Grounder, first_id: int = 0) -> tuple[PerceivedBlock, ...]:
+def blocks_of_frame(
+    frame: SeenFrame, grounder: Grounder, first_id: int = 0, named: frozenset[str] = frozenset()
+) -> tuple[PerceivedBlock, ...]:
     """The detections of one grounded frame as PerceivedBlocks, ids from `first_id` in detection order."""
     words = grounder.config
     out = []
     for i, d in enumerate(frame.detections):
         pc = tuple((c, float(frame.color_probs[i, j])) for j, c in enumerate(words.colors))
         ps = tuple((s, float(frame.shape_probs[i, j])) for j, s in enumerate(words.shapes))
-        out.append(PerceivedBlock(first_id + i, _rounded(d.position), round(d.yaw, 5), pc, ps, d.votes))
+        out.append(
+            PerceivedBlock(first_id + i, _rounded(d.position), round(d.yaw, 5), pc, ps, d.votes, True, named)
+        )
     return tuple(out)
 
 
@@ -101,13 +113,16 @@ def observe(
     grounder: Grounder,
     detector: DetectorConfig = DetectorConfig(),
     camera: CameraConfig | None = None,
+    named: frozenset[str] = frozenset(),
 ) -> tuple[PerceivedBlock, ...]:
-    """Render `env` (its camera, or `camera`), detect and ground: the detections, ids 0, 1, ..."""
+    """Render `env` (its camera, or `camera`), detect and ground: the detections, ids 0, 1, ...
+
+    named: the colour words of the instruction (PerceivedBlock.color)."""
     cam = camera or env.config.camera
     rgb, depth, _truth = env.render(camera=cam)
     del _truth  # the instance mask is the simulator's: never read
     frame = perceive_frame(rgb, depth, cam, env.config.edge, grounder, detector)
-    return blocks_of_frame(frame, grounder)
+    return blocks_of_frame(frame, grounder, named=named)
 
 
 def track(
@@ -143,7 +158,7 @@ def track(
         stayed = math.dist(b.position, d.position) < STAY * edge
         pos, yaw = (b.position, b.yaw) if stayed else (d.position, d.yaw)
         words = (b.p_color, b.p_shape) if b.votes >= d.votes else (d.p_color, d.p_shape)
-        out.append(PerceivedBlock(b.id, pos, yaw, words[0], words[1], max(b.votes, d.votes), True))
+        out.append(PerceivedBlock(b.id, pos, yaw, words[0], words[1], max(b.votes, d.votes), True, b.named))
     next_id = max((b.id for b in state), default=-1) + 1
     for j, d in enumerate(seen):
         if j not in taken_d:
