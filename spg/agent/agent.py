@@ -111,6 +111,7 @@ def do_instruction(
     perceive: SightFactory | None = None,
     robot: Robot | None = None,
     planner_grounding: str = "analytic",
+    neural_dir: Path | None = None,
 ) -> DoOutcome:
     """Follow one instruction in a scene (a seeded random one if None).
 
@@ -123,7 +124,7 @@ def do_instruction(
     reasons, plans and acts over are what it detects (spg.agent.perceived_run); the `checks`
     stay on the simulator's ground truth, `checks_perceived` are judged on the last image.
     planner_grounding: the goal planner's on-table check and place-random sampler under
-    `perceive` ("neural": the pre-trained classifier and VAE; "analytic").
+    `perceive` ("neural": the pre-trained classifier and VAE of `neural_dir`; "analytic").
     """
     if executor not in EXECUTORS:
         raise BadInputError(f"unknown executor {executor!r} (choose {', '.join(EXECUTORS)})")
@@ -145,7 +146,7 @@ def do_instruction(
             at,
             executor,
             png,
-            (perceive, planner_grounding),
+            (perceive, planner_grounding, neural_dir),
             robot,
             (t0, t1),
         )
@@ -249,7 +250,7 @@ def _do_by_sight(
     at: tuple[float, float] | None,
     executor: str,
     png: Path | None,
-    sight_of: tuple[SightFactory, str],
+    sight_of: tuple[SightFactory, str, Path | None],
     robot: Robot | None,
     times: tuple[float, float],
 ) -> DoOutcome:
@@ -262,7 +263,7 @@ def _do_by_sight(
     if executor != "teleport":
         raise BadInputError(f"--perception acts in physics: the {executor!r} executor has no camera")
     world = surroundings.world
-    perceive, planner_grounding = sight_of
+    perceive, planner_grounding, neural_dir = sight_of
     with TabletopEnv(world, placer=robot.placer if robot is not None else None) as env:
         with ground_truth("the world is laid out"):
             initial = env.reset(seed=seed, blocks=surroundings.blocks)
@@ -282,6 +283,7 @@ def _do_by_sight(
                 seed=seed,
                 workspace=robot.region if robot is not None else None,
                 grounding=planner_grounding,
+                neural_dir=neural_dir,
             )
             execution = sighted_goal(
                 sight, env, initial, grounding.goal, concepts, config, at is not None, refs, png

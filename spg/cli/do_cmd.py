@@ -179,6 +179,7 @@ def do(
         perceive=perceive,
         robot=bot,
         planner_grounding=goal_grounding,
+        neural_dir=neural_dir,
     )
     data = outcome.result(seed)
     ex = outcome.execution

@@ -156,3 +156,40 @@ def test_spg_do_perception_writes_the_contract_fields(tmp_path, tiny_grounder, s
     assert len(data["perceived"]) == 6
     colour = {p["id"]: p["color"] for p in data["perceived"]}
     assert sorted(colour[a["object_id"]] for a in data["assignment"]) == ["green", "green", "red"]
+
+
+def tower_and_loose(world: WorldConfig = WorldConfig()) -> tuple[BlockSpec, ...]:
+    """A tower of two red dice beside loose red, blue (three) and green dice."""
+    e = world.edge
+    built = tuple(BlockSpec(i, "red", "dice", (0.05, 0.0, e / 2 + i * e)) for i in range(2))
+    loose = row_of([("red", "dice"), ("blue", "dice")] * 2 + [("blue", "dice"), ("green", "dice")])
+    return built + tuple(BlockSpec(b.id + 2, b.color, b.shape, b.position) for b in loose)
+
+
+def test_goal_planning_reuses_the_tower_it_sees(concepts, tiny_grounder) -> None:
+    model, _ = tiny_grounder
+    out = do_instruction(
+        "build a tower of size 3 using red dice",
+        concepts,
+        Surroundings(tower_and_loose(), WorldConfig()),
+        perceive=sight_of(model),
+    )
+    data = out.result(0)
+    assert out.ok, out.error
+    assert len(data["moves"]) == 1  # the two it saw standing are kept: one red die on top
+    assert all(c["satisfied"] for c in data["checks_perceived"])
+
+
+def test_goal_planning_plans_over_what_it_sees_even_when_misread(concepts, tiny_grounder) -> None:
+    model, _ = tiny_grounder
+    out = do_instruction(
+        "build a tower of size 3 using red dice",
+        concepts,
+        Surroundings(tower_and_loose(), WorldConfig()),
+        perceive=sight_of(SwappedColours(model)),  # type: ignore[arg-type]
+    )
+    data = out.result(0)
+    # the tower it sees is blue and the loose blue dice look red to it: no simulator colour swaps
+    # the right blocks in behind its back; the ground-truth checks fail, its own image agrees
+    assert not out.ok and "check failed" in out.error
+    assert all(c["satisfied"] for c in data["checks_perceived"])
