@@ -29,7 +29,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 import spg.neural.provide  # noqa: F401  (registers the neural head mover)
 from spg.concepts import CURRICULUM, paper_concepts
 from spg.core.errors import SpgError
-from spg.eval.metrics import moved_ids, score_state
+from spg.eval.metrics import moved_ids, score_state, score_state_interchangeable
 from spg.eval.results import KINDS, ConceptAccuracy, EvalConfig, EvalReport, TaskRecord, summarise
 from spg.eval.tasks import (
     DATASETS,
@@ -257,6 +257,7 @@ def run_task_settings(
                 note,
                 "physics" if physics else "lattice",
                 shared + time.perf_counter() - t1,
+                interchangeable=physics and selector_for is not None,
             )
         )
     return records
@@ -273,8 +274,12 @@ def _score(
     note: str,
     execution: str,
     seconds: float,
+    interchangeable: bool = False,
 ) -> TaskRecord:
-    """Score the learned run against the gold run (missing concept: IoU 0, MSE of doing nothing)."""
+    """Score the learned run against the gold run (missing concept: IoU 0, MSE of doing nothing).
+
+    interchangeable: blocks of one kind are paired by position (`score_state_interchangeable`),
+    for a learned run that chose its blocks by what it perceived."""
     if gold_run is None or gold_run.error:
         return _record(
             task,
@@ -302,7 +307,8 @@ def _score(
             seconds=seconds,
         )
     final = learned_run.final if learned_run is not None else gold_run.initial
-    s = score_state(gold_run.initial, final, gold_run.final, gold_run.edge)
+    scorer = score_state_interchangeable if interchangeable else score_state
+    s = scorer(gold_run.initial, final, gold_run.final, gold_run.edge)
     err = l_err or (learned_run.error if learned_run is not None else "")
     return _record(
         task,

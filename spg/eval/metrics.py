@@ -37,6 +37,45 @@ def score_state(initial: Scene, final: Scene, gold: Scene, edge: float) -> State
     return StateScore(sum(ious) / len(ids), 1e3 * sum(sq) / len(ids), len(ids))
 
 
+def score_state_interchangeable(initial: Scene, final: Scene, gold: Scene, edge: float) -> StateScore:
+    """`score_state` when blocks of one kind are interchangeable (an agent acting on what it perceives
+    chooses its own red cube among several): the moved blocks of each true (colour, shape) are
+    paired with the gold run's moved blocks of that kind by the assignment of highest total IoU
+    (scipy's linear_sum_assignment); a moved block left unpaired is scored against its own place
+    in the gold scene, as `score_state` does. With the same blocks chosen it equals `score_state`."""
+    import numpy as np
+    from scipy.optimize import linear_sum_assignment
+
+    moved_f, moved_g = moved_ids(initial, final, edge / 4), moved_ids(initial, gold, edge / 4)
+    if not moved_f | moved_g:
+        return StateScore(1.0, 0.0, 0)
+
+    def kind(i: int) -> tuple[str, str]:
+        o = final.by_id(i)
+        return (o.color, o.shape)
+
+    ious, sq = [], []
+
+    def add(a: tuple[float, ...], b: tuple[float, ...]) -> None:
+        ious.append(box_iou(a, b))
+        sq.append(sum((x - y) ** 2 for x, y in zip(a, b)) / len(a))
+
+    for k in sorted({kind(i) for i in moved_f | moved_g}):
+        fs = sorted(i for i in moved_f if kind(i) == k)
+        gs = sorted(i for i in moved_g if kind(i) == k)
+        iou = np.array(
+            [[box_iou(final.by_id(f).box.as_tuple(), gold.by_id(g).box.as_tuple()) for g in gs] for f in fs]
+        )
+        rows, cols = linear_sum_assignment(-iou) if len(fs) and len(gs) else ([], [])
+        paired_f = {fs[r] for r in rows}
+        paired_g = {gs[c] for c in cols}
+        for r, c in zip(rows, cols):
+            add(final.by_id(fs[r]).box.as_tuple(), gold.by_id(gs[c]).box.as_tuple())
+        for i in sorted((set(fs) - paired_f) | (set(gs) - paired_g)):
+            add(final.by_id(i).box.as_tuple(), gold.by_id(i).box.as_tuple())
+    return StateScore(sum(ious) / len(ious), 1e3 * sum(sq) / len(sq), len(ious))
+
+
 @dataclass(frozen=True)
 class MeanSE:
     """Mean and standard error of a sample."""

@@ -51,3 +51,27 @@ def test_mean_se_and_relative_decrease():
     m = mean_se([1.0, 0.0, 1.0, 0.0])
     assert m.mean == 0.5 and m.se == pytest.approx(0.2886751, rel=1e-6) and m.n == 4
     assert relative_decrease(0.96, 0.89) == pytest.approx(7.2917, rel=1e-3)
+
+
+def test_interchangeable_blocks_are_paired_by_place_within_their_kind():
+    from spg.eval.metrics import score_state_interchangeable
+
+    blocks = (
+        *BLOCKS[:3],
+        BlockSpec(3, "blue", "cube", (0.6, 0.4, E / 2)),
+        BlockSpec(4, "red", "cube", (0.7, 0.4, E / 2)),
+    )
+
+    def at(positions):  # type: ignore[no-untyped-def]
+        return observe(blocks, {b.id: b.position for b in blocks} | positions, {}, CAM, E)
+
+    initial = at({})
+    gold = at({0: TOWER[0], 1: TOWER[1], 2: TOWER[2]})
+    other_reds = at({4: TOWER[0], 1: TOWER[1], 2: TOWER[2]})  # another red cube at the bottom
+    assert score_state(initial, other_reds, gold, E).iou < 0.7  # object by object: two blocks wrong
+    assert score_state_interchangeable(initial, other_reds, gold, E).iou == pytest.approx(1.0)
+    blue_bottom = at({3: TOWER[0], 1: TOWER[1], 2: TOWER[2]})  # a blue cube is not a red one
+    s = score_state_interchangeable(initial, blue_bottom, gold, E)
+    assert s.iou == pytest.approx(2 / 4, abs=0.02) and s.n_objects == 4
+    same = score_state_interchangeable(initial, gold, gold, E)
+    assert same == score_state(initial, gold, gold, E)
