@@ -6,7 +6,7 @@ from pathlib import Path
 from typing import Callable, Sequence
 
 from spg.demos.schema import load_demonstration
-from spg.demos.types import Demonstration
+from spg.ground.demonstration import Demonstration
 from spg.lang.program import program_name
 from spg.library import Library, save_library
 from spg.library.learner import LearnConfig, find_demo_files, learn_concept, sketches_of
@@ -25,7 +25,7 @@ def learn_missing(
 
     Each folder holds demonstrations of one concept; each concept learned is stored in the library
     file atomically before the next. Returns the library and the concepts still missing.
-    read: how a demonstration file is read (images-only ones through perception: spg.perception.provide).
+    read: how a demonstration file is read (images-only ones through perception: spg.perception.loaders).
     """
     still = list(missing)
     for folder in demo_dirs:

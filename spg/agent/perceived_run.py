@@ -23,7 +23,7 @@ from typing import Any, Callable, Mapping, Protocol, Sequence
 from spg.agent.executors import Execution, save_picture
 from spg.agent.goal import Goal as AgentGoal
 from spg.agent.goal import GoalSlot
-from spg.agent.grounding import grounded_trace
+from spg.agent.slot_assignment import grounded_trace
 from spg.core.types import BlockSpec, PlacementRecord, Scene, Vec3
 from spg.lang import ConceptDef
 from spg.lang.builder import PlaceOutcome
@@ -184,7 +184,7 @@ def sighted_goal(
 ) -> Execution:
     """Goal-conditioned planning over the perceived blocks (spg.goal), executed move by move by sight;
     a goal still missing on the last image is planned again from it, once."""
-    from spg.goal.agent_bridge import plan_goal
+    from spg.agent.goal_bridge import plan_goal
     from spg.goal.execute import check_goal
     from spg.goal.planner import plan_to_goal
 

@@ -112,11 +112,11 @@ def do(
     from spg.agent.learning import learn_missing
     from spg.agent.readers import READERS, ReaderOptions
     from spg.cli.options import plan_config
+    from spg.demos.scene_file import load_scene_file
     from spg.lang import ExecutionError
     from spg.library import LibraryError, load_library
     from spg.library.learner import LearnConfig
     from spg.llm import reading as _llm_reading  # noqa: F401  (registers the reader `llm`)
-    from spg.world.scene_file import load_scene_file
 
     err = stderr_console()
     where = _parse_at(at)
@@ -137,14 +137,14 @@ def do(
         surroundings = Surroundings(sf.blocks, sf.world)
     if demos:  # colour words perception does not know are learned from the demonstrations first
         from spg.library.learner import find_demo_files
-        from spg.neural.provide import default_dir
+        from spg.neural.planner_modules import default_dir
         from spg.perception.word_learning import learn_new_words
 
         learn_new_words(find_demo_files(demos), neural_dir or default_dir(), err.print)
     missing = missing_concepts(reading, lib.concepts())
     if missing and demos:
         config = LearnConfig(plan=plan_config("mcts+l+p", expansions, analytic))
-        from spg.perception.provide import demo_reader
+        from spg.perception.loaders import demo_reader
 
         lib, missing = learn_missing(
             missing,
@@ -164,7 +164,7 @@ def do(
         raise BadInputError("--nudge-after is a test hook of --perception")
     if perception:
         from spg.perception.acting import nudge_last, sight_of
-        from spg.perception.provide import grounder_from
+        from spg.perception.loaders import grounder_from
 
         disturb = nudge_last(nudge_after) if nudge_after else None
         perceive = sight_of(grounder_from(neural_dir, err.print)(), disturb=disturb)

@@ -117,8 +117,8 @@ def learn(
     """
     from spg.library import load_library, save_library
     from spg.library.learner import find_demo_files, learn_concept
-    from spg.neural.provide import default_dir
-    from spg.perception.provide import demo_reader
+    from spg.neural.planner_modules import default_dir
+    from spg.perception.loaders import demo_reader
     from spg.perception.word_learning import learn_new_words
 
     config = _learn_config(
@@ -200,7 +200,7 @@ def curriculum(
 ) -> None:
     """Learn the 15 concepts in curriculum order, from primitives only, each reusing the ones before."""
     from spg.library.curriculum import CurriculumConfig, run_curriculum
-    from spg.perception.provide import demo_reader
+    from spg.perception.loaders import demo_reader
 
     ds = dataset.upper()
     if ds not in ("I", "II"):

@@ -23,7 +23,7 @@ from typing import Any, Callable
 from spg.core.types import Scene, Vec3
 from spg.lang.builder import PlaceOutcome
 from spg.perception.detect import DetectorConfig
-from spg.perception.grounding import Grounder
+from spg.perception.grounding_net import Grounder
 from spg.perception.scene_state import PerceivedBlock, as_scene, likeness, observe, track
 from spg.world.tabletop import TabletopEnv
 from spg.world.truth import ground_truth

@@ -26,7 +26,7 @@ import numpy as np
 from spg.core.types import BlockSpec, ObjectState, Pose, Scene, Vec3
 from spg.perception.demos import SeenFrame, perceive_frame
 from spg.perception.detect import DetectorConfig
-from spg.perception.grounding import Attributes, Grounder
+from spg.perception.grounding_net import Attributes, Grounder
 from spg.world.config import CameraConfig
 from spg.world.geometry import Camera
 from spg.world.tabletop import TabletopEnv

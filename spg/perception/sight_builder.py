@@ -21,11 +21,11 @@ from spg.core.types import Direction, Vec3, step_head
 from spg.lang.builder import ObjectInfo, PlaceOutcome
 from spg.perception.acting import Disturb, PerceivedWorld
 from spg.perception.detect import DetectorConfig
-from spg.perception.grounding import Grounder, filter_mask
+from spg.perception.grounding_net import Grounder, filter_mask
 from spg.world.tabletop import TabletopEnv
 
 if TYPE_CHECKING:
-    from spg.plan.interfaces import HeadMover
+    from spg.core.movers import HeadMover
 
 
 @dataclass(frozen=True)

@@ -17,8 +17,8 @@ from typing import Callable, Sequence
 
 from spg.core.errors import BadInputError
 from spg.demos.images_schema import is_images_only, load_images_demonstration
-from spg.demos.types import ImagesDemonstration
-from spg.perception.grounding import Grounder
+from spg.ground.demonstration import ImagesDemonstration
+from spg.perception.grounding_net import Grounder
 from spg.perception.grounding_train import CHECKPOINT_FILE, GroundingReport, ensure_grounder, save_grounder
 from spg.perception.new_word import NewWordConfig, NewWordError, learn_color_word
 from spg.sketch import SketchError, parse_instruction

@@ -10,13 +10,13 @@ import torch
 from spg.agent.agent import Surroundings, do_instruction
 from spg.concepts import paper_concepts_source
 from spg.core.types import BlockSpec
+from spg.demos.scene_file import scene_to_json
 from spg.library import Library, save_library
 from spg.library.store import add_program
 from spg.perception.acting import nudge_last, sight_of
-from spg.perception.grounding import Grounder
+from spg.perception.grounding_net import Grounder
 from spg.perception.grounding_train import save_grounder
 from spg.world.config import WorldConfig
-from spg.world.scene_file import scene_to_json
 
 
 def row_of(kinds: Sequence[tuple[str, str]], world: WorldConfig = WorldConfig()) -> tuple[BlockSpec, ...]:

@@ -18,13 +18,13 @@ import pybullet
 import pytest
 
 from spg.concepts import paper_concepts, paper_concepts_source
+from spg.demos.episode import layout_for, run_episode
+from spg.demos.scene_file import scene_to_json
 from spg.lang import parse_call
 from spg.library import Library, save_library
 from spg.library.store import add_program
 from spg.perception.grounding_train import save_grounder
 from spg.world.config import WorldConfig
-from spg.world.episode import layout_for, run_episode
-from spg.world.scene_file import scene_to_json
 from spg.world.tabletop import TabletopEnv
 from spg.world.truth import truth_reasons
 from tests.agent.test_agent_perception import row_of

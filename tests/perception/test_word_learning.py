@@ -9,9 +9,9 @@ import pytest
 
 from spg.core.types import BlockSpec
 from spg.demos.generate import write_demo_set
+from spg.demos.scene_file import scene_to_json
 from spg.perception.grounding_train import CHECKPOINT_FILE, load_grounder, save_grounder
 from spg.world.config import WorldConfig
-from spg.world.scene_file import scene_to_json
 
 
 @pytest.fixture
