@@ -35,6 +35,7 @@ from spg.perception.scenes import SceneRecipe, random_scene
 from spg.perception.shape_evidence import shape_evidence
 from spg.perception.sight_builder import SightAgent
 from spg.perception.tracking_eval import tracking_accuracy, write_episodes
+from spg.perception.views import recall_by_views
 from spg.robot.registry import make_robot
 from spg.world.config import WorldConfig
 from spg.world.tabletop import TabletopEnv
@@ -107,7 +108,7 @@ def _dataset_iii_through_perception(grounder) -> dict[str, float]:
     }
 
 
-PARTS = ("detection", "timing", "grounding", "tracking", "dataset3", "new_word")
+PARTS = ("detection", "views", "timing", "grounding", "tracking", "dataset3", "new_word")
 
 
 def _tracking(grounder, out: Path, sizes: list[int]) -> dict[str, float]:
@@ -151,6 +152,17 @@ def main() -> None:
         print(
             "        recall by visible pixels: "
             + ", ".join(f">={k}: {v:.4f}" for k, v in s.recall_by_visibility)
+        )
+
+    if "views" in parts:
+        print("== one camera vs two (the default one and its mirror across the table), clean renders ==")
+        t = time.perf_counter()
+        v = recall_by_views(range(100_000, 100_000 + args.scenes))
+        results["views"] = asdict(v)
+        print(
+            f"  {v.frames} frames, {v.blocks} blocks ({v.unseen_by_either} show no pixel in either view): recall "
+            f"over every block {v.recall_one:.4f} with one view, {v.recall_two:.4f} with two; precision "
+            f"{v.precision_one:.4f} / {v.precision_two:.4f}  [{time.perf_counter() - t:.0f} s]"
         )
 
     grounder = ensure_grounder(args.neural_dir or default_dir())

@@ -86,6 +86,11 @@ def do(
         help="With --perception, the goal planner's on-table check and free-table sampler: neural "
         "(the pre-trained classifier and VAE) or analytic.",
     ),
+    views: int = typer.Option(
+        1,
+        "--views",
+        help="With --perception: cameras it looks with, 1 or 2 (the second looks from across the table).",
+    ),
     nudge_after: int = typer.Option(
         0,
         "--nudge-after",
@@ -165,9 +170,13 @@ def do(
     if perception:
         from spg.perception.acting import nudge_last, sight_of
         from spg.perception.loaders import grounder_from
+        from spg.perception.views import views as cameras_of
 
+        if views not in (1, 2):
+            raise BadInputError(f"--views: 1 or 2, got {views}")
         disturb = nudge_last(nudge_after) if nudge_after else None
-        perceive = sight_of(grounder_from(neural_dir, err.print)(), disturb=disturb)
+        cams = cameras_of(views) if views > 1 else ()
+        perceive = sight_of(grounder_from(neural_dir, err.print)(), disturb=disturb, cameras=cams)
     outcome = do_instruction(
         reading,
         lib.concepts(),

@@ -85,6 +85,11 @@ def execute(
         help="Act on what the camera sees: blocks detected from depth, filter grounded on pixels, "
         "each move picks what lies at the perceived position (RESULT.json adds `perceived`).",
     ),
+    views: int = typer.Option(
+        1,
+        "--views",
+        help="With --perception: cameras it looks with, 1 or 2 (the second looks from across the table).",
+    ),
     nudge_after: int = typer.Option(
         0,
         "--nudge-after",
@@ -122,12 +127,18 @@ def execute(
 
     if nudge_after and not perception:
         raise UsageError("--nudge-after is a test hook of --perception")
+    if views not in (1, 2):
+        raise UsageError(f"--views: 1 or 2, got {views}")
+    from spg.perception.views import views as cameras_of
+
+    cams = cameras_of(views) if views > 1 else ()
     agents: list[SightAgent] = []
     grounder = grounder_from(neural_dir, stderr_console().print)() if perception else None
 
     def grounded(env: TabletopEnv) -> SightAgent:
         assert grounder is not None
-        agents.append(SightAgent(env, grounder, disturb=nudge_last(nudge_after) if nudge_after else None))
+        disturb = nudge_last(nudge_after) if nudge_after else None
+        agents.append(SightAgent(env, grounder, disturb=disturb, cameras=cams))
         return agents[-1]
 
     selector_for = grounded if perception else None

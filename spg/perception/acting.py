@@ -25,6 +25,7 @@ from spg.lang.builder import PlaceOutcome
 from spg.perception.detect import DetectorConfig
 from spg.perception.grounding_net import Grounder
 from spg.perception.scene_state import PerceivedBlock, as_scene, likeness, observe, track
+from spg.world.config import CameraConfig
 from spg.world.tabletop import TabletopEnv
 from spg.world.truth import ground_truth
 
@@ -96,13 +97,15 @@ class PerceivedWorld:
     repaired: list[Repair] = field(default_factory=list)
     placements: int = 0
     named: frozenset[str] = frozenset()
+    cameras: tuple[CameraConfig, ...] = ()
+    """The views it looks with (spg.perception.views; empty: the world's camera)."""
 
     def look(self, named: frozenset[str] = frozenset()) -> tuple[PerceivedBlock, ...]:
         """The first observation of the scene: the state, and `initial`.
 
         named: the instruction's colour words (a block is of one when sure: PerceivedBlock.color)."""
         self.named = named
-        self.state = self.initial = observe(self.env, self.grounder, self.detector, named=named)
+        self.state = self.initial = observe(self.env, self.grounder, self.detector, self.cameras, named)
         self.targets = {}
         return self.state
 
@@ -166,7 +169,7 @@ class PerceivedWorld:
 
     def _relook(self, expected: dict[int, Vec3]) -> None:
         """Observe again and follow the state into it (placed blocks expected at their targets)."""
-        seen = observe(self.env, self.grounder, self.detector, named=self.named)
+        seen = observe(self.env, self.grounder, self.detector, self.cameras, self.named)
         self.state = track(self.state, seen, self.env.config.edge, {**self.targets, **expected})
 
     def _repair(self) -> None:
@@ -255,7 +258,10 @@ def nudge_last(after: int, distance: float = 2.5) -> Disturb:
 
 
 def sight_of(
-    grounder: Grounder, detector: DetectorConfig = DetectorConfig(), disturb: Disturb | None = None
+    grounder: Grounder,
+    detector: DetectorConfig = DetectorConfig(),
+    disturb: Disturb | None = None,
+    cameras: tuple[CameraConfig, ...] = (),
 ) -> Callable[[TabletopEnv], PerceivedWorld]:
     """The `perceive` hook of `spg do --perception`: a PerceivedWorld over the agent's environment."""
-    return lambda env: PerceivedWorld(env, grounder, detector, disturb)
+    return lambda env: PerceivedWorld(env, grounder, detector, disturb, cameras=cameras)

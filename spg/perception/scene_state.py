@@ -112,17 +112,23 @@ def observe(
     env: TabletopEnv,
     grounder: Grounder,
     detector: DetectorConfig = DetectorConfig(),
-    camera: CameraConfig | None = None,
+    cameras: Sequence[CameraConfig] = (),
     named: frozenset[str] = frozenset(),
 ) -> tuple[PerceivedBlock, ...]:
-    """Render `env` (its camera, or `camera`), detect and ground: the detections, ids 0, 1, ...
+    """Render `env` (its camera, or each of `cameras`, fused: spg.perception.views), detect and ground:
+    the detections, ids 0, 1, ...
 
     named: the colour words of the instruction (PerceivedBlock.color)."""
-    cam = camera or env.config.camera
-    rgb, depth, _truth = env.render(camera=cam)
-    del _truth  # the instance mask is the simulator's: never read
-    frame = perceive_frame(rgb, depth, cam, env.config.edge, grounder, detector)
-    return blocks_of_frame(frame, grounder, named=named)
+    from spg.perception.views import fuse
+
+    per_view = []
+    for cam in cameras or (env.config.camera,):
+        rgb, depth, _truth = env.render(camera=cam)
+        del _truth  # the instance mask is the simulator's: never read
+        frame = perceive_frame(rgb, depth, cam, env.config.edge, grounder, detector)
+        per_view.append(blocks_of_frame(frame, grounder, named=named))
+    blocks = fuse(per_view, env.config.edge) if len(per_view) > 1 else list(per_view[0])
+    return tuple(replace(b, id=i) for i, b in enumerate(blocks))
 
 
 def track(

@@ -22,6 +22,7 @@ from spg.lang.builder import ObjectInfo, PlaceOutcome
 from spg.perception.acting import Disturb, PerceivedWorld
 from spg.perception.detect import DetectorConfig
 from spg.perception.grounding_net import Grounder, filter_mask
+from spg.world.config import CameraConfig
 from spg.world.tabletop import TabletopEnv
 
 if TYPE_CHECKING:
@@ -93,8 +94,9 @@ class SightAgent:
         sure: float = 0.5,
         min_mask: float = 0.05,
         disturb: Disturb | None = None,
+        cameras: tuple[CameraConfig, ...] = (),
     ) -> None:
-        self.world = PerceivedWorld(env, grounder, detector, disturb)
+        self.world = PerceivedWorld(env, grounder, detector, disturb, cameras=cameras)
         self.world.look()
         self.sure = sure
         self.min_mask = min_mask

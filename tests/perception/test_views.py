@@ -1,0 +1,42 @@
+"""A second camera view: a block hidden behind a tower from the front is seen from behind, and fused."""
+
+from __future__ import annotations
+
+import math
+
+from spg.core.types import BlockSpec
+from spg.perception.scene_state import observe
+from spg.perception.views import fuse, views
+from spg.world.config import WorldConfig
+from spg.world.tabletop import TabletopEnv
+
+E = WorldConfig().edge
+
+
+def test_fuse_merges_what_both_views_see_and_adds_what_one_sees() -> None:
+    from dataclasses import dataclass
+
+    @dataclass(frozen=True)
+    class Seen:
+        position: tuple[float, float, float]
+        votes: int
+
+    front = [Seen((0.0, 0.0, E / 2), 30), Seen((0.2, 0.0, E / 2), 5)]
+    back = [Seen((0.2 + 0.004, 0.0, E / 2), 40), Seen((0.0, 0.3, E / 2), 12)]
+    fused = fuse([front, back], E)
+    assert [b.votes for b in fused] == [30, 40, 12]  # the better view describes a block seen by both
+    assert fuse([front, []], E) == front
+
+
+def test_a_block_behind_a_tower_is_found_with_the_second_view(tiny_grounder) -> None:
+    model, _ = tiny_grounder
+    tower = [BlockSpec(i, "red", "dice", (0.0, -0.1, E / 2 + i * E)) for i in range(5)]
+    hidden = BlockSpec(9, "blue", "dice", (0.0, -0.1 + 1.5 * E, E / 2))
+    with TabletopEnv(WorldConfig()) as env:
+        env.reset(0, [*tower, hidden])
+        one = observe(env, model)
+        two = observe(env, model, cameras=views(2))
+    near = [b for b in two if math.dist(b.position, hidden.position) < E / 2]
+    assert not [b for b in one if math.dist(b.position, hidden.position) < E / 2]
+    assert len(near) == 1 and near[0].color == "blue"
+    assert len(two) == len(one) + 1
