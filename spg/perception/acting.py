@@ -127,6 +127,9 @@ class PerceivedWorld:
             body = env.block_body_at(block.position)
             if body is None:
                 return Act(block.id, block.position, None, target, block.position, False, "nothing there")
+            aim = getattr(env.placer, "aim", None)  # an arm grasps at the perceived pose (spg.robot)
+            if aim is not None:
+                aim(block.position, block.yaw)
             out = env.place(env.object_of(body), target)
         return Act(block.id, block.position, body, target, out.final, out.supported, out.reason, repair)
 

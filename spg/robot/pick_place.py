@@ -74,6 +74,13 @@ class PandaPlacer:
         self._check: SceneCheck | None = None
         self._steps = 0
         self._release_above = 0.0
+        self._aim: tuple[Vec3, float] | None = None
+
+    def aim(self, position: Vec3, yaw: float) -> None:
+        """Grasp the next block carried at this pose (its perceived centre, m, and yaw, rad), not at the
+        simulator's: the first grasp of the next `carry` is planned there (a retry, after the fingers
+        felt a miss, from where the block then lies)."""
+        self._aim = (position, yaw)
 
     # ----- Placer protocol -----
     def attach(self, env: TabletopEnv) -> None:
@@ -243,11 +250,15 @@ class PandaPlacer:
         """
         arm, c, e = self._arm_of(env), self.config, env.config.edge
         check = self._check_of()
-        pose = env.pose(obj_id)
-        block_yaw, upright = yaw_of(pose.orientation)
-        if not upright:
-            raise _Attempt(f"block {obj_id} lies tilted: no top-down grasp")
-        p = pose.position
+        if self._aim is not None:  # where the camera saw it (spg.perception.acting)
+            p, block_yaw = self._aim
+            self._aim = None
+        else:
+            pose = env.pose(obj_id)
+            block_yaw, upright = yaw_of(pose.orientation)
+            if not upright:
+                raise _Attempt(f"block {obj_id} lies tilted: no top-down grasp")
+            p = pose.position
         top = p[2] + e / 2
         grasp_z = top - c.grasp_depth
         hand, hquat = arm.hand_pose()
