@@ -239,14 +239,14 @@ class PerceivedWorld:
 
 def nudge_last(after: int, distance: float = 2.5) -> Disturb:
     """A Disturb that, after the `after`-th placement, pushes the block just placed `distance` edges
-    sideways onto the table (to the first free spot on the +y, -y, +x, -x side): a knocked block."""
+    sideways onto the table (to the first free spot on the +x, -x, -y, +y side): a knocked block."""
 
     def disturb(env: TabletopEnv, k: int) -> None:
         if k != after or not env.placed:
             return
         oid, e = env.placed[-1], env.config.edge
         x, y, _z = env.position(oid)
-        for dx, dy in ((0, 1), (0, -1), (1, 0), (-1, 0)):
+        for dx, dy in ((1, 0), (-1, 0), (0, -1), (0, 1)):
             spot = (x + dx * distance * e, y + dy * distance * e, e / 2)
             if (
                 env.block_body_at(spot, 0.6 * e) is None

@@ -149,7 +149,11 @@ class NudgeReport:
 def _snapshot(env: TabletopEnv, path: Path) -> None:
     from PIL import Image
 
-    cam = closeup_camera((0.0, 0.0, 0.1), 0.9, env.config.camera, width=480, height=360)
+    pts = np.array([env.position(i) for i in env.placed])  # the world's test hook: where it all is
+    lo, hi = pts.min(axis=0) - env.config.edge, pts.max(axis=0) + env.config.edge
+    c = (lo + hi) / 2
+    centre = (float(c[0]), float(c[1]), float(max(c[2], env.config.edge)))
+    cam = closeup_camera(centre, float(np.max(hi - lo)) * 1.2, env.config.camera, width=480, height=360)
     path.parent.mkdir(parents=True, exist_ok=True)
     Image.fromarray(env.render(camera=cam)[0]).save(path)
 
