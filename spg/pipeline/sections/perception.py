@@ -1,4 +1,5 @@
-"""The perception section of the `spg demo` report: detection, colour/shape accuracy, a new colour.
+"""The perception section of the `spg demo` report: the closed loop first (the agent acting on what it
+sees), then detection, colour/shape accuracy, a new colour.
 
 Small samples so the section costs seconds; the full measurements are in
 benchmarks/bench_perception.py. The grounding network is the pre-trained one
@@ -41,6 +42,8 @@ class PerceptionSectionConfig:
     tracking_concepts: tuple[str, ...] = ("tower", "column", "staircase", "pyramid")
     tracking_sizes: tuple[int, ...] = (3,)
     neural_dir: Path | None = None
+    closed_loop: bool = True
+    nudge_seeds: tuple[int, ...] = (0,)
 
 
 def _confusion_text(table: dict[str, Any], key: str = "confusion") -> str:
@@ -66,6 +69,40 @@ def _grounder(config: PerceptionSectionConfig, log: Callable[[str], None]) -> tu
     )
 
 
+def _closed_loop(
+    grounder: Grounder, out: Path, config: PerceptionSectionConfig, log: Callable[[str], None]
+) -> tuple[list[str], tuple[tuple[str, Path], ...], dict[str, Any]]:
+    """The closed loop first: the paper's instructions and goal scenes by sight, a knocked block put back."""
+    if not config.closed_loop:
+        return [], (), {}
+    from spg.concepts import paper_concepts
+    from spg.pipeline.closed_loop import nudge_experiment, paper_runs
+
+    log("perception: the closed loop (the paper's instructions and goal scenes, acting by sight)")
+    concepts = paper_concepts()
+    runs = paper_runs(concepts, grounder, neural_dir=config.neural_dir)
+    nudge = nudge_experiment(concepts, grounder, out, config.nudge_seeds, log=log)
+    lines = [
+        "Closed loop (`--perception`): the agent's blocks are its detections (own ids, centres from depth, "
+        "words from pixels); every move carries what a physics query finds at a perceived centre; after "
+        "every placement it looks again. Checks on the simulator's final scene / on the last image:",
+        *(
+            f"  {r.name}: {'ok' if r.ok else 'FAILED'}, checks {r.checks_true}/{r.checks} / {r.checks_seen}/"
+            f"{r.checks}, {r.moves} moves" + (f" ({r.error[:100]})" if r.error else "")
+            for r in runs
+        ),
+        f"A block knocked off mid-build ({nudge.runs} tower(s) of 4): noticed {nudge.noticed}, put back "
+        f"{nudge.repaired}, every check held {nudge.ok}.",
+        "",
+    ]
+    images = (
+        (("knocked off, seen on the next image, put back", Path(nudge.figure)),)
+        if Path(nudge.figure).is_file()
+        else ()
+    )
+    return lines, images, {"runs": [r.to_json() for r in runs], "nudge": nudge.to_json()}
+
+
 def perception_section(
     run_dir: Path, log: Callable[[str], None], config: PerceptionSectionConfig = PerceptionSectionConfig()
 ) -> ExtraSection | None:
@@ -87,8 +124,10 @@ def perception_section(
     _m, word = new_word_experiment(
         grounder, out, test_scenes=config.new_word_test_scenes, config=config.new_word
     )
+    loop_lines, loop_images, loop_data = _closed_loop(grounder, out, config, log)
     text = "\n".join(
         [
+            *loop_lines,
             f"Detection (geometry on the depth point cloud), {det.frames} held-out scenes of 3-30 blocks, "
             f"{det.blocks} blocks: precision {det.precision:.3f}; recall over all blocks {det.recall:.3f}, "
             f"over the {det.visible_blocks} blocks with at least one visible pixel {det.recall_visible:.3f} "
@@ -129,16 +168,18 @@ def perception_section(
         ]
     )
     return ExtraSection(
-        title="Perception: detection, visual grounding, a new colour",
+        title="Perception: the closed loop, detection, visual grounding, a new colour",
         text=text,
         preformatted=True,
         images=(
+            *loop_images,
             (
                 f"probability of selecting '{word.word}' blocks rising while magenta stays put",
                 Path(word.figure),
             ),
         ),
         data={
+            "closed_loop": loop_data,
             "detection": asdict(det),
             "grounding": acc,
             "tracking": asdict(track),
