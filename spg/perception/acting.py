@@ -234,6 +234,12 @@ class PerceivedWorld:
         return {
             "perceived_final": [b.to_json() for b in self.state],
             "repairs": [r.to_json() for r in self.repaired],
+            # what the camera cannot see: blocks known only because one stands on them (no pixel of
+            # their own: they read no word), and blocks of the state the last image did not show
+            "perceived_hidden": {
+                "inferred_under_others": [b.id for b in self.initial if b.votes == 0],
+                "not_seen_last": [b.id for b in self.state if not b.seen],
+            },
         }
 
 

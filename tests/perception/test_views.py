@@ -40,3 +40,19 @@ def test_a_block_behind_a_tower_is_found_with_the_second_view(tiny_grounder) -> 
     assert not [b for b in one if math.dist(b.position, hidden.position) < E / 2]
     assert len(near) == 1 and near[0].color == "blue"
     assert len(two) == len(one) + 1
+
+
+def test_result_lists_the_blocks_it_cannot_read(tiny_grounder) -> None:
+    from spg.perception.acting import PerceivedWorld
+
+    model, _ = tiny_grounder
+    tower = [BlockSpec(i, "red", "dice", (0.0, -0.1, E / 2 + i * E)) for i in range(2)]
+    behind = [BlockSpec(5 + i, "green", "dice", (0.0, -0.1 + E, E / 2 + i * E)) for i in range(3)]
+    with TabletopEnv(WorldConfig()) as env:
+        env.reset(0, [*tower, *behind])
+        world = PerceivedWorld(env, model)
+        world.look()
+    hidden = world.extra_json()["perceived_hidden"]
+    inferred = [b for b in world.initial if b.id in hidden["inferred_under_others"]]
+    assert inferred and all(b.votes == 0 for b in inferred)
+    assert hidden["not_seen_last"] == []
