@@ -60,7 +60,10 @@ def eval_command(
     ),
     as_json: bool = typer.Option(False, "--json"),
     perception: bool = typer.Option(
-        False, "--perception", help="Learned programs' filter grounded on rendered images (physics only)."
+        False,
+        "--perception",
+        help="Learned programs act on what the camera sees: detected blocks, filter grounded on pixels, "
+        "moves by perceived positions (physics only).",
     ),
     neural_dir: Path | None = typer.Option(
         None, "--neural-dir", help="Where grounding.pt is (default $SPG_NEURAL_DIR or .spg/neural)."

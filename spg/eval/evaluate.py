@@ -586,8 +586,10 @@ def _config_notes(config: EvalConfig, physics_used: bool) -> list[str]:
         notes.append("learned programs executed with the neural move_head (gold programs: analytic)")
     if config.perception and physics_used:
         notes.append(
-            "learned programs' filter grounded by the visual grounding network on rendered RGB-D "
-            "(gold programs: the simulator's attributes)"
+            "learned programs run on what the camera sees: blocks detected from depth, filter grounded "
+            "by the visual grounding network, each move carrying what lies at a perceived position, the "
+            "scene looked at again after every placement (gold programs: the simulator's attributes; "
+            "blocks of one true kind scored as interchangeable)"
         )
     if config.physics and not physics_used:
         notes.append(
