@@ -7,6 +7,7 @@ simulator's final scene, `checks_perceived` on the last image.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
@@ -22,6 +23,9 @@ from spg.perception.grounding_net import Grounder
 from spg.pipeline.sections.instruction_following import PAPER_EXAMPLES
 from spg.world.config import WorldConfig
 from spg.world.tabletop import TabletopEnv, closeup_camera
+
+ARM_SHIFT = -0.47
+"""How far (m, along y) the goal scenes move for an arm whose base stands at the table's centre."""
 
 
 @dataclass(frozen=True)
@@ -101,6 +105,15 @@ def paper_runs(
     tower, row = faulty_tower(world), row_to_staircase(world)
     runs = []
     for robot in robots:
+        # an arm stands at the table's centre: its scenes are laid out in front of it, within reach
+        dy = 0.0 if robot == "teleport" else ARM_SHIFT
+        moved = [
+            tuple(
+                dataclasses.replace(b, position=(b.position[0], b.position[1] + dy, b.position[2]))
+                for b in sc.blocks
+            )
+            for sc in (tower, row)
+        ]
         for i, text in enumerate(PAPER_EXAMPLES, start=1):
             runs.append(_run(f"λ{i}", text, concepts, grounder, i, robot, neural_dir=neural_dir))
         runs.append(
@@ -111,8 +124,8 @@ def paper_runs(
                 grounder,
                 0,
                 robot,
-                Surroundings(tower.blocks, world),
-                at=(0.0, 0.0),
+                Surroundings(moved[0], world),
+                at=(0.0, dy),
                 neural_dir=neural_dir,
             )
         )
@@ -124,7 +137,7 @@ def paper_runs(
                 grounder,
                 0,
                 robot,
-                Surroundings(row.blocks, world),
+                Surroundings(moved[1], world),
                 neural_dir=neural_dir,
             )
         )
