@@ -111,15 +111,14 @@ SightFactory = Callable[[TabletopEnv], Sight]
 
 
 def named_colors(reading: Any) -> frozenset[str]:
-    """Every colour word of a reading: its structure's kind and the kinds its constraints name."""
+    """Every colour and shape word of a reading: its structure's kind and the kinds its constraints name."""
     from spg.agent.constraints import Kind
 
     found: set[str] = set()
 
     def walk(value: object) -> None:
         if isinstance(value, Kind):
-            if value.color:
-                found.add(value.color)
+            found.update(w for w in (value.color, value.shape) if w)
         elif isinstance(value, (tuple, list)):
             for v in value:
                 walk(v)

@@ -51,7 +51,7 @@ class PerceivedBlock:
     seen: bool = True
     """Whether the last observation detected it (`votes`: the most pixels any observation showed)."""
     named: frozenset[str] = frozenset()
-    """Colour words the instruction names: one of them is the block's colour when sure (SURE)."""
+    """Colour and shape words the instruction names: one of them is the block's when sure (SURE)."""
 
     @property
     def attributes(self) -> Attributes:
@@ -68,8 +68,10 @@ class PerceivedBlock:
 
     @property
     def shape(self) -> str:
-        """The most probable shape word."""
-        return self.attributes.shape
+        """Its shape word, by the same rule as `color` (a cube under a block may show no top: a lego
+        brick's studs would be hidden there too, and the network is unsure between the two)."""
+        sure = [(p, w) for w, p in self.p_shape if w in self.named and p >= SURE]
+        return max(sure)[1] if sure else self.attributes.shape
 
     def spec(self) -> BlockSpec:
         """As a BlockSpec (the form the slot assignment and the goal planner reason over)."""
@@ -123,7 +125,8 @@ def observe(
 
     per_view = []
     for cam in cameras or (env.config.camera,):
-        rgb, depth, _truth = env.render(camera=cam)
+        own = getattr(env.placer, "own_bodies", None)  # a robot filters itself out of the image
+        rgb, depth, _truth = env.render(camera=cam, hide=own() if own is not None else ())
         del _truth  # the instance mask is the simulator's: never read
         frame = perceive_frame(rgb, depth, cam, env.config.edge, grounder, detector)
         per_view.append(blocks_of_frame(frame, grounder, named=named))

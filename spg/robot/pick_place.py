@@ -76,6 +76,10 @@ class PandaPlacer:
         self._release_above = 0.0
         self._aim: tuple[Vec3, float] | None = None
 
+    def own_bodies(self) -> tuple[int, ...]:
+        """The arm's PyBullet bodies: what a camera image filters out as the robot itself."""
+        return () if self._arm is None else (self._arm.body,)
+
     def aim(self, position: Vec3, yaw: float) -> None:
         """Grasp the next block carried at this pose (its perceived centre, m, and yaw, rad), not at the
         simulator's: the first grasp of the next `carry` is planned there (a retry, after the fingers

@@ -418,6 +418,7 @@ class TabletopEnv:
         shadow: bool = False,
         light_direction: tuple[float, float, float] = LIGHT_DIRECTION,
         window: tuple[int, int, int, int] | None = None,
+        hide: Sequence[int] = (),
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """RGB (HxWx3 uint8), depth (HxW float32, metres along the view axis), instance mask (object ids, -1).
 
@@ -425,6 +426,8 @@ class TabletopEnv:
         `light_direction`: the direction towards the light (world frame, any length).
         `window` = (column0, row0, column1, row1) of the full image (ends excluded): render only
         those pixels (the cost is about proportional to the pixels drawn).
+        `hide`: PyBullet bodies whose pixels read as background (depth at the far plane, RGB black):
+        a robot filtering its own body out of its camera image (what it occludes stays unseen).
         """
         pb = self._pb
         cfg = camera or self.config.camera
@@ -447,6 +450,10 @@ class TabletopEnv:
         z = np.asarray(zbuf, dtype=np.float64).reshape(h, w)
         depth = (cfg.far * cfg.near / (cfg.far - (cfg.far - cfg.near) * z)).astype(np.float32)
         seg_arr = np.asarray(seg, dtype=np.int64).reshape(h, w)
+        if hide:
+            own = np.isin(seg_arr & ((1 << 24) - 1), np.asarray(list(hide), dtype=np.int64))
+            depth[own] = cfg.far
+            rgb[own] = 0
         lut_keys = np.array(list(self._objects), dtype=np.int64)
         mask = np.full((h, w), -1, dtype=np.int64)
         if lut_keys.size:

@@ -56,3 +56,18 @@ def test_result_lists_the_blocks_it_cannot_read(tiny_grounder) -> None:
     inferred = [b for b in world.initial if b.id in hidden["inferred_under_others"]]
     assert inferred and all(b.votes == 0 for b in inferred)
     assert hidden["not_seen_last"] == []
+
+
+def test_a_robot_filters_its_own_body_out_of_the_image(tiny_grounder, monkeypatch) -> None:
+    from spg.robot.registry import make_robot
+
+    model, _ = tiny_grounder
+    bot = make_robot("panda")
+    block = BlockSpec(0, "red", "dice", (0.1, -0.4, E / 2))
+    with TabletopEnv(WorldConfig(), placer=bot.placer) as env:
+        env.reset(0, [block])
+        seen = observe(env, model)
+        monkeypatch.setattr(type(bot.placer), "own_bodies", lambda self: ())
+        unfiltered = observe(env, model)
+    assert len(seen) == 1 and math.dist(seen[0].position, block.position) < E / 4
+    assert len(unfiltered) > 1  # the arm's links and base read as blocks when not filtered out
