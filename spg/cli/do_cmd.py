@@ -75,8 +75,27 @@ def do(
     perception: bool = typer.Option(
         False,
         "--perception",
-        help="Reason over the colours and shapes the grounding module sees in the rendered scene "
-        "(RESULT.json adds `perceived`; its scenes stay the simulator's ground truth).",
+        help="Act on what the camera sees: the blocks reasoned, planned and acted over are the "
+        "detections (position from depth, words from pixels); each move picks what lies at the "
+        "perceived position; RESULT.json adds `perceived` and `checks_perceived` (the scenes and "
+        "`checks` stay the simulator's ground truth).",
+    ),
+    goal_grounding: str = typer.Option(
+        "neural",
+        "--goal-grounding",
+        help="With --perception, the goal planner's on-table check and free-table sampler: neural "
+        "(the pre-trained classifier and VAE) or analytic.",
+    ),
+    views: int = typer.Option(
+        1,
+        "--views",
+        help="With --perception: cameras it looks with, 1 or 2 (the second looks from across the table).",
+    ),
+    nudge_after: int = typer.Option(
+        0,
+        "--nudge-after",
+        hidden=True,
+        help="Test hook: knock the K-th placed block off (with --perception).",
     ),
     neural_dir: Path | None = typer.Option(
         None,
@@ -121,18 +140,43 @@ def do(
     if scene is not None:
         sf = load_scene_file(scene)
         surroundings = Surroundings(sf.blocks, sf.world)
+    if demos:  # colour words perception does not know are learned from the demonstrations first
+        from spg.library.learner import find_demo_files
+        from spg.neural.planner_modules import default_dir
+        from spg.perception.word_learning import learn_new_words
+
+        learn_new_words(find_demo_files(demos), neural_dir or default_dir(), err.print)
     missing = missing_concepts(reading, lib.concepts())
     if missing and demos:
         config = LearnConfig(plan=plan_config("mcts+l+p", expansions, analytic))
-        lib, missing = learn_missing(missing, demos, lib, library, config, log=lambda m: err.print(m))
+        from spg.perception.loaders import demo_reader
+
+        lib, missing = learn_missing(
+            missing,
+            demos,
+            lib,
+            library,
+            config,
+            log=lambda m: err.print(m),
+            read=demo_reader(neural_dir, err.print),
+        )
     if missing:
         raise unknown_concept_error(missing, str(library), instruction)
     perceive = None
+    if goal_grounding not in ("neural", "analytic"):
+        raise BadInputError(f"--goal-grounding: expected neural or analytic, got {goal_grounding!r}")
+    if nudge_after and not perception:
+        raise BadInputError("--nudge-after is a test hook of --perception")
     if perception:
+        from spg.perception.acting import nudge_last, sight_of
         from spg.perception.loaders import grounder_from
-        from spg.perception.scene_blocks import scene_perceiver
+        from spg.perception.views import views as cameras_of
 
-        perceive = scene_perceiver(grounder_from(neural_dir, err.print)())
+        if views not in (1, 2):
+            raise BadInputError(f"--views: 1 or 2, got {views}")
+        disturb = nudge_last(nudge_after) if nudge_after else None
+        cams = cameras_of(views) if views > 1 else ()
+        perceive = sight_of(grounder_from(neural_dir, err.print)(), disturb=disturb, cameras=cams)
     outcome = do_instruction(
         reading,
         lib.concepts(),
@@ -143,6 +187,8 @@ def do(
         library_name=str(library),
         perceive=perceive,
         robot=bot,
+        planner_grounding=goal_grounding,
+        neural_dir=neural_dir,
     )
     data = outcome.result(seed)
     ex = outcome.execution

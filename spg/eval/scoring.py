@@ -23,7 +23,7 @@ from typing import TYPE_CHECKING, Any, Mapping
 from spg.core.errors import SpgError
 from spg.core.movers import HeadMover
 from spg.demos.episode import EpisodeResult, layout_for, run_episode, run_lattice_episode
-from spg.eval.metrics import moved_ids, score_state
+from spg.eval.metrics import moved_ids, score_state, score_state_interchangeable
 from spg.eval.results import ConceptAccuracy, EvalConfig, TaskRecord
 from spg.eval.tasks import (
     EvalTask,
@@ -39,6 +39,7 @@ from spg.library import Library
 from spg.robot.registry import robot_region
 from spg.sketch import SketchError, parse_instruction
 from spg.world.tabletop import TabletopEnv
+from spg.world.truth import ground_truth
 
 if TYPE_CHECKING:
     pass
@@ -123,7 +124,7 @@ def run_task(
     """Evaluate one task: grounded sketch -> learned call vs gold call on one layout -> score.
 
     `selector_for(env)`: how the learned program's `filter` selects (e.g. grounded on rendered
-    images by spg.perception.selector.GroundedSelector); default the simulator's attributes.
+    images by spg.perception.sight_builder.SightAgent); default the simulator's attributes.
     """
     return run_task_settings(task, learned, gold, (Setting(config, learned_mover, selector_for),), env)[0]
 
@@ -210,7 +211,8 @@ def run_task_settings(
             continue
         if physics:
             if gold_physics is None:  # the gold program's physics run, shared by the settings
-                gold_physics = _safe_run(run_episode, gold, gold_call, layout, world, task.seed, env)
+                with ground_truth("the reference: the gold program on the simulator's attributes"):
+                    gold_physics = _safe_run(run_episode, gold, gold_call, layout, world, task.seed, env)
                 shared += time.perf_counter() - t1
                 t1 = time.perf_counter()
             gold_run, g_err = gold_physics
@@ -243,6 +245,7 @@ def run_task_settings(
                 note,
                 "physics" if physics else "lattice",
                 shared + time.perf_counter() - t1,
+                interchangeable=physics and selector_for is not None,
             )
         )
     return records
@@ -259,8 +262,12 @@ def _score(
     note: str,
     execution: str,
     seconds: float,
+    interchangeable: bool = False,
 ) -> TaskRecord:
-    """Score the learned run against the gold run (missing concept: IoU 0, MSE of doing nothing)."""
+    """Score the learned run against the gold run (missing concept: IoU 0, MSE of doing nothing).
+
+    interchangeable: blocks of one kind are paired by position (`score_state_interchangeable`),
+    for a learned run that chose its blocks by what it perceived."""
     if gold_run is None or gold_run.error:
         return _record(
             task,
@@ -288,7 +295,8 @@ def _score(
             seconds=seconds,
         )
     final = learned_run.final if learned_run is not None else gold_run.initial
-    s = score_state(gold_run.initial, final, gold_run.final, gold_run.edge)
+    scorer = score_state_interchangeable if interchangeable else score_state
+    s = scorer(gold_run.initial, final, gold_run.final, gold_run.edge)
     err = l_err or (learned_run.error if learned_run is not None else "")
     return _record(
         task,

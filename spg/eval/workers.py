@@ -95,10 +95,12 @@ def _load_grounder(directory: Path) -> Grounder:
 
 
 def _grounded_selectors(grounder: Grounder) -> Callable[[TabletopEnv], Selector]:
-    """The learned programs' `filter`, grounded by `grounder` on each environment's images."""
-    from spg.perception.selector import GroundedSelector
+    """The learned programs run on what the camera sees of each environment (spg.perception.sight_builder):
+    the blocks are the detections, `filter` is grounded on their pixels, each move carries what
+    lies at a perceived position."""
+    from spg.perception.sight_builder import SightAgent
 
-    return lambda env: GroundedSelector(env, grounder)
+    return lambda env: SightAgent(env, grounder)
 
 
 def close_worker_env() -> None:

@@ -322,6 +322,28 @@ class TabletopEnv:
                 return oid
         return None
 
+    def block_body_at(self, point: Vec3, half: float | None = None) -> int | None:
+        """The PyBullet body of the block at `point` (m): what a gripper closing there would hold.
+
+        A physics query, not a lookup: the blocks whose collision bounds overlap a cube of
+        half-side `half` (default a fifth of an edge) around the point; of those, the one whose
+        bounds' centre is nearest. None: no block is there.
+        """
+        pb, cid = self._pb, self._cid()
+        h = 0.2 * self.config.edge if half is None else half
+        lo = [point[0] - h, point[1] - h, point[2] - h]
+        hi = [point[0] + h, point[1] + h, point[2] + h]
+        best: tuple[float, int] | None = None
+        for body, _link in pb.getOverlappingObjects(lo, hi, physicsClientId=cid) or ():
+            if body not in self._objects:
+                continue  # the table, the floor, a robot's links
+            a, b = pb.getAABB(body, physicsClientId=cid)
+            centre = [(a[i] + b[i]) / 2.0 for i in range(3)]
+            d = math.dist(centre, point)
+            if best is None or d < best[0]:
+                best = (d, body)
+        return None if best is None else best[1]
+
     def teleport(self, obj_id: int, position: Vec3) -> None:
         """Reset a block's pose to `position` (yaw 0), at rest, and wake it (no physics in between)."""
         pb, cid, body = self._pb, self._cid(), self.body_of(obj_id)
@@ -396,6 +418,7 @@ class TabletopEnv:
         shadow: bool = False,
         light_direction: tuple[float, float, float] = LIGHT_DIRECTION,
         window: tuple[int, int, int, int] | None = None,
+        hide: Sequence[int] = (),
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """RGB (HxWx3 uint8), depth (HxW float32, metres along the view axis), instance mask (object ids, -1).
 
@@ -403,6 +426,8 @@ class TabletopEnv:
         `light_direction`: the direction towards the light (world frame, any length).
         `window` = (column0, row0, column1, row1) of the full image (ends excluded): render only
         those pixels (the cost is about proportional to the pixels drawn).
+        `hide`: PyBullet bodies whose pixels read as background (depth at the far plane, RGB black):
+        a robot filtering its own body out of its camera image (what it occludes stays unseen).
         """
         pb = self._pb
         cfg = camera or self.config.camera
@@ -425,6 +450,10 @@ class TabletopEnv:
         z = np.asarray(zbuf, dtype=np.float64).reshape(h, w)
         depth = (cfg.far * cfg.near / (cfg.far - (cfg.far - cfg.near) * z)).astype(np.float32)
         seg_arr = np.asarray(seg, dtype=np.int64).reshape(h, w)
+        if hide:
+            own = np.isin(seg_arr & ((1 << 24) - 1), np.asarray(list(hide), dtype=np.int64))
+            depth[own] = cfg.far
+            rgb[own] = 0
         lut_keys = np.array(list(self._objects), dtype=np.int64)
         mask = np.full((h, w), -1, dtype=np.int64)
         if lut_keys.size:
