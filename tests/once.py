@@ -32,6 +32,12 @@ def once_per_run(
     base = tmp_path_factory.getbasetemp()
     # an xdist worker's base is <the run's folder>/popen-gwN: that run folder is shared by its workers
     root = base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
+    # mutation testing runs the tests once per mutant: SPG_TESTS_ONCE_DIR keeps these results across
+    # those runs (made by the first, unmutated run; tools/mutate.py sets it)
+    kept = os.environ.get("SPG_TESTS_ONCE_DIR")
+    if kept:
+        root = Path(kept)
+        root.mkdir(parents=True, exist_ok=True)
     folder = root / f"once-{name}"
     with FileLock(str(root / f"once-{name}.lock")):
         if not (folder / ".done").exists():
