@@ -226,7 +226,9 @@ def main() -> int:
         floor = float(settings.get("sample_min_kill_rate", 0.9))  # type: ignore[arg-type]
         low = [t for t in tallies if t.rate < floor or t.total == 0]
         for t in low:
-            print(f"{t.module}: sample kill rate {t.rate:.1%} < {floor:.0%}; survivors: {', '.join(t.survivors)}")
+            print(
+                f"{t.module}: sample kill rate {t.rate:.1%} < {floor:.0%}; survivors: {', '.join(t.survivors)}"
+            )
         return 1 if low else 0
     return 0
 

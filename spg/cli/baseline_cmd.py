@@ -7,7 +7,7 @@ from pathlib import Path
 import typer
 
 from spg.baselines.registry import KINDS
-from spg.cli.console import stderr_console, stdout_console
+from spg.cli.console import stderr_console, stdout_console, styled
 
 app = typer.Typer(no_args_is_help=True, help="Baselines measured beside SPG (spg eval --baseline).")
 
@@ -53,7 +53,7 @@ def train(
     demos, files = load_demos(data)
     err = stderr_console()
     model = KINDS[kind].train(
-        demos, config, kind, lambda m: err.print(f"[dim]{m}[/]"), [str(f) for f in files]
+        demos, config, kind, lambda m: err.print(styled((m, "dim"))), [str(f) for f in files]
     )
     save_baseline(model, out)
     t = model.training
@@ -65,6 +65,10 @@ def train(
         else ""
     )
     stdout_console().print(
-        f"trained baseline [bold]{kind}[/] on {t['demonstrations']} demonstrations "
-        f"({t['examples_seen']} examples seen in {2 * config.steps} steps{extra}) in {t['seconds']:.1f} s -> {out}"
+        styled(
+            "trained baseline ",
+            (kind, "bold"),
+            f" on {t['demonstrations']} demonstrations ({t['examples_seen']} examples seen in "
+            f"{2 * config.steps} steps{extra}) in {t['seconds']:.1f} s -> {out}",
+        )
     )

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING
 import typer
 
 from spg.cli.app import app
-from spg.cli.console import stdout_console
+from spg.cli.console import stdout_console, styled
 from spg.cli.options import WORKERS_HELP, parallel_config
 
 if TYPE_CHECKING:
@@ -48,8 +48,9 @@ def demo(
     out.print(f"run folder: {run_dir}")
 
     def on_step(rec: ConceptRecord, i: int, n: int) -> None:
-        status = f"[green]ok[/] {rec.score:.3f}" if rec.ok else f"[red]failed[/] {rec.message}"
-        out.print(f"  {i:2d}/{n} {rec.learned_as:22s} {status} {rec.seconds:5.2f} s")
+        ok = styled(("ok", "green"), f" {rec.score:.3f}")
+        status = ok if rec.ok else styled(("failed", "red"), f" {rec.message}")
+        out.print(styled(f"  {i:2d}/{n} {rec.learned_as:22s} ", status, f" {rec.seconds:5.2f} s"))
 
     cfg = DemoConfig(
         seed=seed,
@@ -73,6 +74,6 @@ def demo(
     cfg = dataclasses.replace(
         cfg, alongside=(perception_section, hand_demos_section, noise_section, robot_section)
     )
-    report = run_main_job(run_dir, cfg, log=lambda m: out.print(f"[bold]{m}[/]"), on_step=on_step)
+    report = run_main_job(run_dir, cfg, log=lambda m: out.print(styled((m, "bold"))), on_step=on_step)
     out.print(f"report: {report}")
     out.print(f"run folder: {run_dir}")

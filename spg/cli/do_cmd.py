@@ -9,7 +9,7 @@ import typer
 
 from spg.cli.app import app
 from spg.cli.build_outputs import BuildOutputs, replay_option, robot_option, video_option
-from spg.cli.console import stderr_console, stdout_console
+from spg.cli.console import stderr_console, stdout_console, styled
 from spg.cli.options import LEARN_DEFAULTS
 from spg.core.errors import BadInputError
 from spg.core.files import write_text_atomic
@@ -159,7 +159,7 @@ def do(
         con.print(f"understood: {data['understood']}")
         con.print(f"call: {data['call']}")
         for c in outcome.checks:
-            con.print(f"  [green]ok[/] {c.constraint}" if c.satisfied else f"  [red]failed[/] {c.constraint}")
+            con.print(styled("  ", ("ok", "green") if c.satisfied else ("failed", "red"), f" {c.constraint}"))
         if outcome.execution.words:
             con.print("plan: " + ", ".join(outcome.execution.words))
         con.print(f"{n} blocks placed, all checks satisfied -> {out}" + (f", {png}" if png else ""))

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 import typer
 
 from spg.cli.app import app
-from spg.cli.console import stdout_console
+from spg.cli.console import stdout_console, styled
 from spg.cli.options import (
     BACKEND_HELP,
     RAY_ADDRESS_HELP,
@@ -132,9 +132,9 @@ def eval_command(
     for t in paper_tables(report):
         out.print(rich_table(t))
     for note in report.notes:
-        out.print(f"[dim]note: {note}[/]")
+        out.print(styled((f"note: {note}", "dim")))
     for b in report.baselines:
-        out.print(f"[dim]note: {b.model} (measured): {b.description}[/]")
+        out.print(styled((f"note: {b.model} (measured): {b.description}", "dim")))
     out.print(
         f"{len(report.tasks)} tasks in {report.seconds:.1f} s ({'physics' if report.physics_used else 'lattice'})"
     )

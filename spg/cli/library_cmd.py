@@ -7,7 +7,7 @@ from pathlib import Path
 import typer
 from rich.syntax import Syntax
 
-from spg.cli.console import stdout_console
+from spg.cli.console import stdout_console, styled
 from spg.library import Provenance, add_program, load_library, save_library
 from spg.library.store import now_iso
 
@@ -29,17 +29,23 @@ def show(
         p = e.provenance
         score = f", score {p.score:.3f}" if p.score is not None else ""
         demos = f", from {len(p.demos)} demonstration(s)" if p.demos else ""
-        out.print(f"[bold]{e.name}[/]({', '.join(e.concept.params)})  [dim]{p.origin}{score}{demos}[/]")
+        out.print(
+            styled(
+                (e.name, "bold"), f"({', '.join(e.concept.params)})  ", (f"{p.origin}{score}{demos}", "dim")
+            )
+        )
         if p.proposer or p.sketcher:
             model = f" (model {p.llm_model})" if p.llm_model else ""
-            out.print(f"  [dim]sketch: {p.sketcher or '?'}; proposer: {p.proposer or '?'}{model}[/]")
+            out.print(
+                styled("  ", (f"sketch: {p.sketcher or '?'}; proposer: {p.proposer or '?'}{model}", "dim"))
+            )
         if p.demo_scores:
             per = ", ".join(f"{s:.3f}" for s in p.demo_scores)
-            out.print(f"  [dim]per demonstration: {per}[/]")
+            out.print(styled("  ", (f"per demonstration: {per}", "dim")))
         for o in p.outliers:
-            out.print(f"  [yellow]allowed to disagree: {o}[/]")
+            out.print(styled("  ", (f"allowed to disagree: {o}", "yellow")))
         if p.unseen:
-            out.print("  [dim]at sizes no demonstration showed: " + "; ".join(p.unseen) + "[/]")
+            out.print(styled("  ", ("at sizes no demonstration showed: " + "; ".join(p.unseen), "dim")))
         out.print(Syntax(e.concept.source, "python", theme="ansi_light", background_color="default"))
 
 

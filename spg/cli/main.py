@@ -8,7 +8,7 @@ import sys
 import typer
 
 from spg.cli.app import app
-from spg.cli.console import stderr_console
+from spg.cli.console import stderr_console, styled
 
 
 def _register() -> None:
@@ -23,7 +23,7 @@ def run() -> None:
     try:
         rc = app(standalone_mode=False)
     except typer.Abort:
-        err.print("[red]aborted[/]")
+        err.print(styled(("aborted", "red")))
         sys.exit(130)
     except typer.Exit as exc:
         sys.exit(exc.exit_code)
@@ -32,10 +32,10 @@ def run() -> None:
         if callable(show):
             show()
         else:
-            err.print(f"[red]error:[/] {exc.format_message()}")
+            err.print(styled(("error:", "red"), f" {exc.format_message()}"))
         sys.exit(exc.exit_code)
     except KeyboardInterrupt:
-        err.print("[red]interrupted[/]")
+        err.print(styled(("interrupted", "red")))
         sys.exit(130)
     except Exception as exc:  # the CLI contract: a message, not a traceback
         if os.environ.get("SPG_DEBUG"):
@@ -43,8 +43,8 @@ def run() -> None:
         from spg.core.errors import SpgError
 
         if isinstance(exc, (SpgError, ValueError, OSError)):
-            err.print(f"[red]error:[/] {exc}", highlight=False, markup=True)
+            err.print(styled(("error:", "red"), f" {exc}"), highlight=False)
             sys.exit(exc.exit_code if isinstance(exc, SpgError) else 1)
-        err.print(f"[red]internal error ({type(exc).__name__}):[/] {exc}", highlight=False, markup=True)
+        err.print(styled((f"internal error ({type(exc).__name__}):", "red"), f" {exc}"), highlight=False)
         sys.exit(70)  # EX_SOFTWARE: a bug of ours, not the user's input
     sys.exit(rc if isinstance(rc, int) else 0)

@@ -6,7 +6,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import spg.neural.provide  # noqa: F401  (registers the "neural" head mover and policy)
-from spg.cli.console import stderr_console
+from spg.cli.console import stderr_console, styled
 from spg.core.errors import SpgError
 from spg.library.learner import LearnConfig
 from spg.plan.api import PlanConfig
@@ -65,7 +65,7 @@ def planner_parts_for(
     if analytic:
         return None, None
     err = stderr_console()
-    ctx = PartsContext(neural_dir=neural_dir, log=lambda m: err.print(f"[yellow]{m}[/]"))
+    ctx = PartsContext(neural_dir=neural_dir, log=lambda m: err.print(styled((m, "yellow"))))
     return HEAD_MOVERS.get("neural")(ctx), POLICIES.get("neural")(ctx)
 
 
@@ -100,7 +100,5 @@ def parallel_config(workers: int | None, backend: str, ray_address: str | None) 
 
 
 WORKERS_HELP = "Processes (or Ray tasks) at once; default: the machine's cores. Results do not depend on it."
-BACKEND_HELP = (
-    "processes (this machine) or ray (a local Ray, or the cluster of --ray-address; pip install 'spg[ray]')."
-)
+BACKEND_HELP = "processes (this machine) or ray (a local Ray, or the cluster of --ray-address; pip install 'spg\\[ray]')."
 RAY_ADDRESS_HELP = "Ray cluster address (default: $SPG_RAY_ADDRESS, else a local Ray)."

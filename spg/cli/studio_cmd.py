@@ -8,7 +8,7 @@ from pathlib import Path
 import typer
 
 from spg.cli.app import app
-from spg.cli.console import stderr_console, stdout_console
+from spg.cli.console import stderr_console, stdout_console, styled
 
 
 @app.command("studio")
@@ -43,7 +43,7 @@ def studio(
         learn=lambda: LearnConfig(plan=plan_config("mcts+l+p", 5000, analytic, neural_dir)),
     )
     server = StudioServer(
-        Studio(config), port, log=(lambda m: err.print(f"[dim]{m}[/]")) if verbose else print_nothing
+        Studio(config), port, log=(lambda m: err.print(styled((m, "dim")))) if verbose else print_nothing
     )
     stdout_console().print(
         f"SPG studio on {server.url} (demonstrations in {workspace}, library {config.library}); Ctrl-C stops it"

@@ -119,8 +119,16 @@ class Grounder(nn.Module):
         return F.normalize(self.color_proj(f), dim=1), F.normalize(self.shape_proj(f), dim=1)
 
     def logits_against(self, space: torch.Tensor, embeddings: torch.Tensor) -> torch.Tensor:
-        """(N, K) logits of N objects (unit vectors in one space) against K word embeddings."""
-        return self.scale * space @ F.normalize(embeddings, dim=1).T + self.bias
+        """(N, K) logits of N objects (unit vectors in one space) against K word embeddings.
+
+        Word by word: each column is the same computation (an (N, E) @ (E, 1) product) whatever
+        the number of words, so a word's logits do not depend on which other words the network
+        knows; one (N, E) @ (E, K) product would run a kernel chosen by K (and the CPU), and a
+        network that learned one more word (`with_color`) would move the known words' logits in
+        their last bits.
+        """
+        columns = [space @ F.normalize(e.reshape(1, -1), dim=1).T for e in embeddings]
+        return self.scale * torch.cat(columns, dim=1) + self.bias
 
     def forward(self, crops: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """(colour logits (N, colours), shape logits (N, shapes))."""

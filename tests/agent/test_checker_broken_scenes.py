@@ -105,7 +105,9 @@ def test_adjacent_differ_broken(concepts):
     rule = AdjacentDiffer("color")
     bad = check(concepts, "row", 4, built(concepts, "row", 4, [R, B, R, R]), [rule])
     assert only_broken(bad).detail in ("blocks 2 and 3", "blocks 3 and 2")
-    assert all(c.satisfied for c in check(concepts, "row", 4, built(concepts, "row", 4, [R, B, R, B]), [rule]))
+    assert all(
+        c.satisfied for c in check(concepts, "row", 4, built(concepts, "row", 4, [R, B, R, B]), [rule])
+    )
     # the neighbour can be in any of the six directions: a tower's two lowest blocks
     tower = check(concepts, "tower", 3, built(concepts, "tower", 3, [G, G, R]), [rule])
     assert only_broken(tower).detail in ("blocks 0 and 1", "blocks 1 and 0")
@@ -117,7 +119,9 @@ def test_neighbour_implies_broken(concepts):
     assert only_broken(bad).detail == "block 2 is yellow cube, next to block 1"
     # the condition does not hold (nothing rests on a red block but a blue one): satisfied
     for kinds in ([G, R, B], [G, G, Y], [R, B, R]):
-        assert all(c.satisfied for c in check(concepts, "tower", 3, built(concepts, "tower", 3, kinds), [rule]))
+        assert all(
+            c.satisfied for c in check(concepts, "tower", 3, built(concepts, "tower", 3, kinds), [rule])
+        )
     # below: the block is under the red one
     below = NeighbourImplies("below", Kind("red"), Kind("blue"))
     assert only_broken(check(concepts, "tower", 2, built(concepts, "tower", 2, [G, R]), [below])).detail == (
@@ -148,7 +152,9 @@ def test_alternation_of_values_broken(concepts):
 
 def test_alternation_of_three_values(concepts):
     rule = Alternating("color", (Kind("red"), Kind("green"), Kind("blue")))
-    assert all(c.satisfied for c in check(concepts, "row", 4, built(concepts, "row", 4, [G, B, R, G]), [rule]))
+    assert all(
+        c.satisfied for c in check(concepts, "row", 4, built(concepts, "row", 4, [G, B, R, G]), [rule])
+    )
     assert not check(concepts, "row", 4, built(concepts, "row", 4, [G, R, B, G]), [rule])[1].satisfied
 
 
@@ -190,26 +196,32 @@ def test_count_of_a_kind_with_colour_and_shape(concepts):
     kinds = [("white", "dice"), ("white", "cube"), ("red", "cube")]
     assert all(c.satisfied for c in check(concepts, "row", 3, built(concepts, "row", 3, kinds), [rule]))
     kinds = [("white", "cube"), ("white", "cube"), ("red", "cube")]
-    assert only_broken(check(concepts, "row", 3, built(concepts, "row", 3, kinds), [rule])).detail == "2 found"
+    assert (
+        only_broken(check(concepts, "row", 3, built(concepts, "row", 3, kinds), [rule])).detail == "2 found"
+    )
 
 
 def test_only_none_and_rest_name_the_offending_block(concepts):
     lego, dice = ("red", "lego"), ("red", "dice")
     only = Only(Kind(shape="lego"))
-    assert only_broken(check(concepts, "tower", 3, built(concepts, "tower", 3, [lego, dice, lego]), [only])).detail == (
-        "block 1"
+    assert only_broken(
+        check(concepts, "tower", 3, built(concepts, "tower", 3, [lego, dice, lego]), [only])
+    ).detail == ("block 1")
+    assert all(
+        c.satisfied for c in check(concepts, "tower", 3, built(concepts, "tower", 3, [lego] * 3), [only])
     )
-    assert all(c.satisfied for c in check(concepts, "tower", 3, built(concepts, "tower", 3, [lego] * 3), [only]))
     none = NoneOf(Kind(shape="dice"))
-    assert only_broken(check(concepts, "row", 3, built(concepts, "row", 3, [lego, lego, dice]), [none])).detail == (
-        "block 2"
-    )
+    assert only_broken(
+        check(concepts, "row", 3, built(concepts, "row", 3, [lego, lego, dice]), [none])
+    ).detail == ("block 2")
     assert all(c.satisfied for c in check(concepts, "row", 3, built(concepts, "row", 3, [lego] * 3), [none]))
     rest = Rest(Kind("red"), (Kind("blue"),))  # every block that is not blue is red
     assert only_broken(check(concepts, "row", 4, built(concepts, "row", 4, [B, R, G, B]), [rest])).detail == (
         "block 2"
     )
-    assert all(c.satisfied for c in check(concepts, "row", 4, built(concepts, "row", 4, [B, R, R, B]), [rest]))
+    assert all(
+        c.satisfied for c in check(concepts, "row", 4, built(concepts, "row", 4, [B, R, R, B]), [rest])
+    )
 
 
 def test_total_counts_the_blocks_in_the_structure(concepts):

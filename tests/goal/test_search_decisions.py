@@ -78,7 +78,11 @@ def test_heuristics_count_what_is_missing(concepts):
     assert 1 <= s.h_matching(root.rels, root.pos) <= s.h_missing(root.rels, root.pos)
     assert s.h_fn == s.h_missing
     admissible = Expander(problem, "admissible", True)
-    assert admissible.h_fn(root.rels, root.pos) == s.h_matching(root.rels, root.pos) < s.h_fn(root.rels, root.pos)
+    assert (
+        admissible.h_fn(root.rels, root.pos)
+        == s.h_matching(root.rels, root.pos)
+        < s.h_fn(root.rels, root.pos)
+    )
     done = path_of(problem)[-1]
     assert s.h_missing(done.rels, done.pos) == 0 == s.h_matching(done.rels, done.pos)
 
@@ -159,7 +163,9 @@ def test_the_expansion_budget_is_exact(concepts):
 
 
 def test_an_unknown_heuristic_is_refused(concepts):
-    with pytest.raises(ValueError, match=r"unknown heuristic 'greedy' \(expected one of: missing-relations, admissible\)"):
+    with pytest.raises(
+        ValueError, match=r"unknown heuristic 'greedy' \(expected one of: missing-relations, admissible\)"
+    ):
         search(faulty(concepts), "greedy")
 
 

@@ -8,8 +8,8 @@ import re
 import pytest
 
 from spg.agent.constraint_json import KIND_NAMES
-from spg.agent.reading import read_instruction
 from spg.agent.readers import READERS, ReaderOptions
+from spg.agent.reading import read_instruction
 from spg.llm.reading import EXAMPLES, LLMReadingError, parse_reading, reading_json, reading_messages
 
 TEXTS = (
@@ -75,7 +75,10 @@ def test_an_answer_outside_the_schema_is_refused_naming_the_field(data, field):
 
 
 def test_a_bad_constraint_is_refused_with_the_reading_head():
-    bad = {"structure": {"concept": "tower", "sizes": [3]}, "constraints": [{"kind": "levitating", "args": {}}]}
+    bad = {
+        "structure": {"concept": "tower", "sizes": [3]},
+        "constraints": [{"kind": "levitating", "args": {}}],
+    }
     with pytest.raises(LLMReadingError, match=r'^the LLM\'s reading of "t" was refused: .*levitating'):
         parse_reading(json.dumps(bad), "t")
 
@@ -98,7 +101,11 @@ def test_the_prompt_examples_are_answers_the_parser_accepts():
     assert "JSON" in system["content"]
     lines = user["content"].splitlines()
     assert lines[-1] == "Instruction: build a tower of size 2"
-    examples = [(k, line.removeprefix("Instruction: ")) for k, line in enumerate(lines) if line.startswith("Instruction: ")]
+    examples = [
+        (k, line.removeprefix("Instruction: "))
+        for k, line in enumerate(lines)
+        if line.startswith("Instruction: ")
+    ]
     assert [t for _, t in examples[:-1]] == list(EXAMPLES)
     for k, text in examples[:-1]:
         expected = read_instruction(text)

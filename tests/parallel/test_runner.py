@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import dataclasses
-import importlib.util
 
 import numpy as np
 import pytest
@@ -13,6 +12,7 @@ from spg.eval.evaluate import evaluate
 from spg.eval.reference import paper_library, replaced
 from spg.eval.results import EvalConfig
 from spg.parallel import BACKENDS, ParallelConfig, make_runner, run_all
+from tests.parallel.conftest import need_ray
 from tests.parallel.draws import draw as _draw
 
 
@@ -55,10 +55,8 @@ def test_evaluation_is_identical_on_one_and_two_workers():
     assert wrong and all(r.iou is not None and r.iou < 1.0 for r in wrong)  # a real, non-trivial score
 
 
-@pytest.mark.skipif(
-    importlib.util.find_spec("ray") is None, reason="ray (the optional extra) is not installed"
-)
 def test_a_local_ray_gives_the_same_results():
+    need_ray()
     items = list(range(6))
     assert run_all(_draw, items, ParallelConfig(workers=2, backend="ray")) == [_draw(i) for i in items]
 

@@ -50,7 +50,9 @@ def test_chocolate_learned_and_nothing_else_moves(tiny_grounder, tmp_path):
     with torch.no_grad():
         old_logits, _ = model(torch.from_numpy(frame.crops))
         new_logits, _ = new(torch.from_numpy(frame.crops))
-    assert torch.equal(old_logits, new_logits[:, :-1])  # every known word exactly as before
+    # every known word exactly as before: bitwise, because it is the same computation (the frozen
+    # features, and each word's logit computed on its own: Grounder.logits_against), not a tolerance
+    assert torch.equal(old_logits, new_logits[:, :-1])
     p = torch.sigmoid(new_logits[:, -1]).tolist()
     choc = [v for v, c in zip(p, colors) if c == "chocolate"]
     other = [v for v, c in zip(p, colors) if c != "chocolate"]
