@@ -9,7 +9,8 @@ Each module gets a scratch tree (a copy of spg/, tests/ and the files the tests 
 (mutmut narrows them further to the tests that call the mutated function), so a module's mutants
 never wait on the whole suite. The worktree itself is never rewritten. Prints the kill rate per
 module; killed counts the mutants a test failed on or that ran out of time; survivors are listed
-in --out/<module>/survivors.txt (with `mutmut show` diffs).
+in --out/<module>/survivors.txt (with --diffs, each with its `mutmut show` diff; or run
+`python -m mutmut show NAME` in --out/<module>).
 
 mutmut rather than cosmic-ray: mutmut 3 imports the tests once and forks a worker per mutant, so
 a mutant costs its covering tests, not a fresh interpreter importing torch and PyBullet (several
@@ -156,7 +157,9 @@ def tally(module: Module, work: Path) -> Tally:
     return Tally(module.path, by_status, tuple(survivors))
 
 
-def run_module(module: Module, out: Path, also_copy: list[str], sample: bool, children: int) -> Tally:
+def run_module(
+    module: Module, out: Path, also_copy: list[str], sample: bool, children: int, diffs: bool
+) -> Tally:
     work = out / module.slug
     scratch_tree(module, work, also_copy)
     tests = module.sample_tests if sample else module.tests
@@ -171,7 +174,7 @@ def run_module(module: Module, out: Path, also_copy: list[str], sample: bool, ch
         subprocess.run(cmd, cwd=work, env=env, stdout=log, stderr=subprocess.STDOUT, check=False)
     result = tally(module, work)
     with open(work / "survivors.txt", "w") as f:
-        for name in result.survivors:
+        for name in result.survivors if diffs else ():
             shown = subprocess.run(
                 [sys.executable, "-m", "mutmut", "show", name],
                 cwd=work,
@@ -181,6 +184,8 @@ def run_module(module: Module, out: Path, also_copy: list[str], sample: bool, ch
                 check=False,
             )
             f.write(f"## {name}\n{shown.stdout}\n")
+        if not diffs:
+            f.write("".join(f"{name}\n" for name in result.survivors))
     return result
 
 
@@ -204,6 +209,7 @@ def main() -> int:
     parser.add_argument("--out", type=Path, default=ROOT / "runs" / "mutate")
     parser.add_argument("--max-children", type=int, default=os.cpu_count() or 2)
     parser.add_argument("--config", type=Path, default=CONFIG)
+    parser.add_argument("--diffs", action="store_true", help="write each survivor's diff (`mutmut show`)")
     args = parser.parse_args()
     settings, modules = load_config(args.config)
     if args.module:
@@ -216,7 +222,7 @@ def main() -> int:
     also_copy = [str(p) for p in settings.get("also_copy", [])]  # type: ignore[attr-defined]
     tallies = []
     for module in modules:
-        result = run_module(module, args.out, also_copy, args.sample, args.max_children)
+        result = run_module(module, args.out, also_copy, args.sample, args.max_children, args.diffs)
         print(f"{module.path}: {result.killed}/{result.total} killed ({result.rate:.1%})", flush=True)
         tallies.append(result)
     table = report(tallies)
