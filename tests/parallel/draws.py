@@ -17,3 +17,13 @@ def draw(seed: int) -> float:
 def env_value(name: str) -> str | None:
     """The worker's value of an environment variable."""
     return os.environ.get(name)
+
+
+def pid_then_sleep(path: str) -> None:
+    """Write this worker's pid to `path`, then sleep far longer than any test waits."""
+    import time
+
+    with open(path + ".tmp", "w") as f:
+        f.write(str(os.getpid()))
+    os.replace(path + ".tmp", path)
+    time.sleep(600)

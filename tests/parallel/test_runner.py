@@ -106,13 +106,21 @@ def test_one_call_in_the_background():
         in_background(_draw, -1).result(timeout=120)
 
 
-def test_a_background_call_can_be_stopped_before_it_ends():
+def test_a_background_call_can_be_stopped_before_it_ends(tmp_path):
+    import os
     import time
 
     from spg.parallel import in_background
+    from tests.parallel.draws import pid_then_sleep
 
-    call = in_background(time.sleep, 60)
-    t = time.perf_counter()
+    marker = tmp_path / "pid"
+    call = in_background(pid_then_sleep, str(marker))
+    deadline = time.monotonic() + 120
+    while not marker.exists() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    pid = int(marker.read_text())
+    os.kill(pid, 0)  # the worker is running (sleeping for 10 minutes)
     call.stop()
+    with pytest.raises(ProcessLookupError):  # ended and reaped, not left running
+        os.kill(pid, 0)
     call.stop()  # twice is harmless
-    assert time.perf_counter() - t < 20  # ended, not waited for
