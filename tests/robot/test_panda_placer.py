@@ -74,3 +74,39 @@ def test_out_of_reach_is_refused_by_name() -> None:
         with pytest.raises(RobotError, match=r"block 0 has its target at \(0\.850, 0\.000, 0\.025\), out of"):
             env.place(0, (0.85, 0.0, 0.025))
         assert env.observe() == before
+
+
+def test_a_grasp_that_closes_on_air_is_named_and_retried(monkeypatch) -> None:
+    """The block is taken from between the open fingers just before they close: the fingers meet
+    nothing, and the arm must say so (not lift air and call it a slip), then grasp it anew."""
+    from spg.robot.panda import PandaArm
+
+    bot = make_robot("panda")
+    call = "tower(1, filter('red', 'cube'))"
+    layout = layout_for(CONCEPTS, parse_call(call, CONCEPTS), np.random.default_rng(1), region=bot.region)
+    with TabletopEnv(placer=bot.placer) as env:
+        env.reset(1, layout.blocks)
+        block = next(b.id for b in layout.blocks if (b.color, b.shape) == ("red", "cube"))
+        pb = import_pybullet()
+        closings = []
+        close = PandaArm.move_fingers
+
+        def snatch_then_close(arm: PandaArm, each: float, steps: int) -> int:
+            if each == 0.0 and not closings:  # the first grasp: the block leaves the hand's reach
+                x, y, z = env.position(block)
+                orn = env.pose(block).orientation
+                pb.resetBasePositionAndOrientation(
+                    env.body_of(block), (x, y - 0.08, z), orn, physicsClientId=env.client
+                )
+            closings.append(each)
+            return close(arm, each, steps)
+
+        monkeypatch.setattr(PandaArm, "move_fingers", snatch_then_close)
+        env.place(block, layout.start)
+        assert math.dist(env.position(block), layout.start) < 0.005
+    assert isinstance(bot.placer, PandaPlacer)
+    (record,) = bot.placer.records
+    assert record.grasp["ok"] is True and record.grasp["attempts"] == 2
+    why = str(record.grasp["retried_after"])
+    assert why.startswith(f"grasp of block {block} missed (fingers closed to "), why
+    assert why.endswith("contacts [0, 0])"), why
