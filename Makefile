@@ -8,7 +8,7 @@ TEST_STAMP := $(VENV)/.installed-test
 # like pip, it leaves a file that does not compile uncompiled (exit status ignored).
 COMPILE = $(BIN)/python -m compileall -q -j 0 $(VENV)/lib > /dev/null || true
 
-.PHONY: env test-env demo test check bench clean
+.PHONY: env test-env demo test check bench mutate mutate-sample clean
 
 # What `make demo` needs: spg and its runtime dependencies.
 env: $(STAMP)
@@ -34,8 +34,8 @@ demo: env
 	$(BIN)/spg demo
 
 check: test-env
-	$(BIN)/ruff check spg tests benchmarks
-	$(BIN)/ruff format --check spg tests benchmarks
+	$(BIN)/ruff check spg tests benchmarks tools
+	$(BIN)/ruff format --check spg tests benchmarks tools
 	$(BIN)/mypy
 
 test: test-env
@@ -43,6 +43,15 @@ test: test-env
 
 bench: test-env
 	$(BIN)/python benchmarks/run_all.py
+
+# Mutation testing (mutmut) of the decision modules listed in tools/mutation.toml, each module's
+# mutants against its own tests; prints the kill rate per module (long: run it niced).
+mutate: test-env
+	nice -n 10 $(BIN)/python tools/mutate.py
+
+# CI's fixed sample (the sample functions of tools/mutation.toml): fails below the kill-rate floor.
+mutate-sample: test-env
+	$(BIN)/python tools/mutate.py --sample
 
 clean:
 	rm -rf $(VENV) runs .pytest_cache
