@@ -312,3 +312,16 @@ def test_several_constraints_only_the_broken_one_fails(concepts):
     checks = check(concepts, "row", 4, objects, rules)
     assert [c.constraint for c in checks] == ["the structure: it", *(r.text() for r in rules)]
     assert all(c.detail == "" for c in checks if c.satisfied)
+
+
+def test_neighbour_rule_along_the_depth_axis(concepts):
+    # a column goes to the front (-y): block k+1 is "the block in front of" block k
+    in_front = SameAsNeighbour("color", "front")
+    cells = [s.cell for s in concept_slots(concepts, "column", (3,), EDGE)]
+    assert cells == [(0, 0, 0), (0, -1, 0), (0, -2, 0)]
+    good = built(concepts, "column", 3, [G, G, G])
+    assert all(c.satisfied for c in check(concepts, "column", 3, good, [in_front]))
+    bad = built(concepts, "column", 3, [G, G, R])
+    assert only_broken(check(concepts, "column", 3, bad, [in_front])).detail == "blocks 1 and 2"
+    behind = SameAsNeighbour("color", "back")
+    assert only_broken(check(concepts, "column", 3, bad, [behind])).detail == "blocks 2 and 1"
