@@ -3,7 +3,8 @@
 - the admissible heuristic never exceeds the cost to go along a shortest (breadth-first) plan,
   and equals it one move from the goal: an inflated heuristic (h + 1, 2 h) breaks that;
 - greedy pruning drops exactly the moves that do not lower the missing count, and only moves;
-- will-not-be-floating: a goal whose only moves would float a block has no plan;
+- will-not-be-floating: a move that would float a block is never planned, even when it is the
+  shortest way to the goal's relations;
 - the expansion budget is exact, and the search's refusals say why.
 """
 
@@ -110,23 +111,44 @@ def test_greedy_pruning_drops_exactly_the_moves_that_do_not_help(concepts):
     assert dropped > 0 and kept_equal > 0
 
 
-def lifted(problem: Problem, levels: int) -> Problem:
-    """The problem with every target cell and pin `levels` edges higher (nothing below them)."""
-    up = np.array([0.0, 0.0, levels * problem.edge])
-    targets = {oid: tuple(np.asarray(t) + up) for oid, t in problem.targets.items()}
-    pins = tuple((oid, tuple(np.asarray(at) + up)) for oid, at in problem.pins)
-    return dataclasses.replace(problem, targets=targets, pins=pins)  # type: ignore[arg-type]
+def floats(problem: Problem, steps) -> list[int]:
+    """Ids of the blocks the steps put in the air (above the table with no block right below)."""
+    pos = {oid: np.asarray(p, float) for oid, p in zip(problem.ids, problem.positions)}
+    out = []
+    for st in steps:
+        t = np.asarray(st.target, float)
+        below = t - np.array([0.0, 0.0, problem.edge])
+        held = abs(t[2] - problem.edge / 2) < 0.25 * problem.edge or any(
+            oid != st.object_id and np.max(np.abs(p - below)) < 0.25 * problem.edge for oid, p in pos.items()
+        )
+        if not held:
+            out.append(st.object_id)
+        pos[st.object_id] = t
+    return out
 
 
-def test_a_goal_whose_only_moves_float_a_block_has_no_plan(concepts):
-    problem = faulty(concepts)
-    assert search(problem).steps  # on the table it is repaired
-    floating = lifted(problem, 2)
-    with pytest.raises(CannotBeDoneError, match="no plan: no reachable state meets the goal"):
-        search(floating, "admissible", greedy_pruning=False)
-    with pytest.raises(CannotBeDoneError, match="no plan"):
-        search(floating)
-    assert breadth_first(floating, max_depth=4) is None
+def test_a_move_that_would_float_a_block_is_never_planned(concepts):
+    # row(2) of red cubes: one red cube lies on a blue die, the other on the table. Relationally
+    # the one-move plan "put the table cube to the right of the raised one" would float it at
+    # the second level; the plan must bring the raised cube down instead.
+    blocks = [
+        BlockSpec(0, "blue", "dice", (0.0, 0.0, E / 2)),
+        BlockSpec(1, "red", "cube", (0.0, 0.0, 1.5 * E)),
+        BlockSpec(2, "red", "cube", (0.2, 0.1, E / 2)),
+    ]
+    tried = 0
+    for known in problems(concepts, blocks, goal_of(concepts, "row(2, filter('red', 'cube'))")):
+        for problem in (known, dataclasses.replace(known, targets={})):
+            for heuristic, prune in (("admissible", False), ("missing-relations", True)):
+                steps = search(problem, heuristic, greedy_pruning=prune).steps
+                assert steps and floats(problem, steps) == [], steps
+                tried += 1
+            found = breadth_first(problem, max_depth=3)
+            assert found is not None and floats(problem, found.steps) == []
+            # every successor of the start stands on something
+            s = Expander(problem, "admissible", greedy_pruning=False)
+            assert all(floats(problem, [k.step]) == [] for k in s.successors(s.root()))
+    assert tried >= 6
 
 
 def test_supported_asks_the_table_or_the_block_below(concepts):
