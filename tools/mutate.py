@@ -216,7 +216,8 @@ def main() -> int:
         unknown = set(args.module) - {m.path for m in modules}
         if unknown:
             raise SystemExit(f"{args.config}: no module {sorted(unknown)}")
-        modules = [m for m in modules if m.path in args.module]
+        by_path = {m.path: m for m in modules}
+        modules = [by_path[p] for p in dict.fromkeys(args.module)]  # in the order given
     if args.sample:
         modules = [m for m in modules if m.sample_functions]
     also_copy = [str(p) for p in settings.get("also_copy", [])]  # type: ignore[attr-defined]
