@@ -123,3 +123,10 @@ def test_the_llm_reader_needs_a_url_and_a_model():
         with pytest.raises(LLMReadingError, match="needs --llm-url URL and --llm-model NAME"):
             make(ReaderOptions(llm_url=url, llm_model=model))
     assert callable(make(ReaderOptions(llm_url="http://127.0.0.1:1", llm_model="m")))
+
+
+def test_a_long_answer_that_is_not_json_is_quoted_to_120_characters():
+    long = "x" * 119 + "yz" + "w" * 50
+    with pytest.raises(LLMReadingError) as err:
+        parse_reading(long, "t")
+    assert str(err.value).endswith(f"the answer is not JSON: {('x' * 119 + 'y')!r}")
