@@ -5,13 +5,13 @@ from __future__ import annotations
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-import spg.neural.provide  # noqa: F401  (registers the "neural" head mover and policy)
+import spg.neural.planner_modules  # noqa: F401  (registers the "neural" head mover and policy)
 from spg.cli.console import stderr_console, styled
 from spg.core.errors import SpgError
+from spg.core.movers import HeadMover, PrimitivePolicy
 from spg.library.learner import LearnConfig
 from spg.plan.api import PlanConfig
-from spg.plan.interfaces import HeadMover, PrimitivePolicy
-from spg.plan.parts import HEAD_MOVERS, POLICIES, PartsContext
+from spg.plan.part_registry import HEAD_MOVERS, POLICIES, PartsContext
 from spg.plan.variants import SEARCH_VARIANTS
 
 if TYPE_CHECKING:
@@ -100,5 +100,8 @@ def parallel_config(workers: int | None, backend: str, ray_address: str | None) 
 
 
 WORKERS_HELP = "Processes (or Ray tasks) at once; default: the machine's cores. Results do not depend on it."
-BACKEND_HELP = "processes (this machine) or ray (a local Ray, or the cluster of --ray-address; pip install 'spg\\[ray]')."
+BACKEND_HELP = (
+    "processes (this machine) or ray (a local Ray, or the cluster of --ray-address; "
+    "pip install 'spg\\[ray]')."
+)
 RAY_ADDRESS_HELP = "Ray cluster address (default: $SPG_RAY_ADDRESS, else a local Ray)."

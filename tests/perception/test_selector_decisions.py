@@ -17,7 +17,7 @@ import pytest
 from spg.core.types import Box
 from spg.lang.builder import ObjectInfo
 from spg.perception import selector as selector_module
-from spg.perception.grounding import Attributes, filter_mask
+from spg.perception.grounding_net import Attributes, filter_mask
 from spg.perception.selector import GroundedSelector
 
 EDGE = 0.05
