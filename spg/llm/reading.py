@@ -70,24 +70,25 @@ def reading_json(reading: Reading) -> dict[str, object]:
     }
 
 
+# The prompt's fixed text (data: the words a model reads; the tests check what the parser relies on).
+SYSTEM_PROMPT = "You read instructions into JSON. Answer with JSON only."
+PROMPT_HEAD = (
+    "Read a block-building instruction into JSON. Answer with the JSON object only:",
+    '{"structure": {"concept": <snake_case name>, "sizes": [<int>...], "color": <colour or null>, '
+    '"shape": "cube" | "dice" | "lego" | null}, "constraints": [{"kind": <kind>, "args": {...}}, ...]}',
+    "Constraint kinds: " + ", ".join(KIND_NAMES) + ".",
+    'A block kind is {"color": <colour or null>, "shape": <shape or null>}; directions are left, '
+    "right, front, back, top, below.",
+)
+
+
 def reading_messages(instruction: str) -> list[dict[str, str]]:
     """The prompt: the JSON shape, the constraint kinds, examples read by our grammar, the task."""
-    lines = [
-        "Read a block-building instruction into JSON. Answer with the JSON object only:",
-        '{"structure": {"concept": <snake_case name>, "sizes": [<int>...], "color": <colour or null>, '
-        '"shape": "cube" | "dice" | "lego" | null}, "constraints": [{"kind": <kind>, "args": {...}}, ...]}',
-        "Constraint kinds: " + ", ".join(KIND_NAMES) + ".",
-        'A block kind is {"color": <colour or null>, "shape": <shape or null>}; directions are left, '
-        "right, front, back, top, below.",
-        "",
-    ]
+    lines = [*PROMPT_HEAD, ""]
     for text in EXAMPLES:
         lines += [f"Instruction: {text}", json.dumps(reading_json(read_instruction(text)))]
     lines += ["", f"Instruction: {instruction}"]
-    return [
-        {"role": "system", "content": "You read instructions into JSON. Answer with JSON only."},
-        {"role": "user", "content": "\n".join(lines)},
-    ]
+    return [{"role": "system", "content": SYSTEM_PROMPT}, {"role": "user", "content": "\n".join(lines)}]
 
 
 def parse_reading(answer: str, instruction: str, model: str = "") -> Reading:

@@ -10,7 +10,15 @@ import pytest
 from spg.agent.constraint_json import KIND_NAMES
 from spg.agent.readers import READERS, ReaderOptions
 from spg.agent.reading import read_instruction
-from spg.llm.reading import EXAMPLES, LLMReadingError, parse_reading, reading_json, reading_messages
+from spg.llm.reading import (
+    EXAMPLES,
+    PROMPT_HEAD,
+    SYSTEM_PROMPT,
+    LLMReadingError,
+    parse_reading,
+    reading_json,
+    reading_messages,
+)
 
 TEXTS = (
     *EXAMPLES,
@@ -97,10 +105,13 @@ def test_reading_json_reads_back_to_the_same_reading(text):
 
 def test_the_prompt_examples_are_answers_the_parser_accepts():
     system, user = reading_messages("build a tower of size 2")
-    assert (system["role"], user["role"]) == ("system", "user")
-    assert "JSON" in system["content"]
+    assert system == {"role": "system", "content": SYSTEM_PROMPT}
+    assert user["role"] == "user"
     lines = user["content"].splitlines()
-    assert lines[-1] == "Instruction: build a tower of size 2"
+    # the fixed text, a blank line, each example and its answer, a blank line, the task
+    assert lines[: len(PROMPT_HEAD) + 1] == [*PROMPT_HEAD, ""]
+    assert lines[-2:] == ["", "Instruction: build a tower of size 2"]
+    assert len(lines) == len(PROMPT_HEAD) + 1 + 2 * len(EXAMPLES) + 2
     examples = [
         (k, line.removeprefix("Instruction: "))
         for k, line in enumerate(lines)
