@@ -47,6 +47,7 @@ def test_sizes_of_one_or_more_are_read(sizes):
     reading = parse_reading(answer(sizes), "build a tower", model="m")
     assert reading.sketch.sizes == tuple(sizes)
     assert (reading.reader, reading.reader_model) == ("llm", "m")
+    assert parse_reading(answer(sizes), "build a tower").reader_model == ""  # no model named: none
 
 
 def test_filter_of_the_answer_is_the_reading_filter():
