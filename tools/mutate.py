@@ -150,7 +150,9 @@ def tally(module: Module, work: Path) -> Tally:
     by_status: dict[str, int] = {}
     survivors = []
     for name, code in sorted(codes.items()):
-        status = STATUS.get(code, "not checked") if code is not None else "not checked"
+        if code is None:  # not run: outside the sample (or the run was interrupted)
+            continue
+        status = STATUS.get(code, "suspicious")
         by_status[status] = by_status.get(status, 0) + 1
         if status not in KILLED and status != "skipped":
             survivors.append(name)
