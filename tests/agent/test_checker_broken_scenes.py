@@ -325,3 +325,9 @@ def test_neighbour_rule_along_the_depth_axis(concepts):
     assert only_broken(check(concepts, "column", 3, bad, [in_front])).detail == "blocks 1 and 2"
     behind = SameAsNeighbour("color", "back")
     assert only_broken(check(concepts, "column", 3, bad, [behind])).detail == "blocks 2 and 1"
+
+
+def test_a_constraint_without_a_check_is_an_error_naming_it(concepts):
+    objects = built(concepts, "row", 2, [R, R])
+    with pytest.raises(TypeError, match=r"no check for 'levitating'"):
+        check(concepts, "row", 2, objects, ["levitating"])  # type: ignore[list-item]
