@@ -62,11 +62,12 @@ def at(k: int) -> tuple[float, float, float]:
 
 def test_sure_blocks_first_in_scene_order_then_unsure_by_mask(monkeypatch):
     where = {i: at(i) for i in range(6)}
-    p = [0.3, 0.9, 0.1, 0.6, 0.02, 0.45]  # P(red) of blocks 0..5
+    p = [0.6, 0.3, 0.9, 0.1, 0.02, 0.45]  # P(red) of blocks 0..5
     dets = [(at(i), 10, (p[i], 0.5), (1.0, 0.0)) for i in range(6)]
     chosen, sel = select(monkeypatch, where, dets)
-    # sure (>= 0.5): 1, 3 in scene order; unsure (0.05 .. 0.5) by decreasing mask: 5, 0, 2; 4 masked out
-    assert chosen == [1, 3, 5, 0, 2]
+    # sure (>= 0.5): 0, 2 in scene order (not by mask); unsure (0.05 .. 0.5) by decreasing mask:
+    # 5, 1, 3; 4 masked out
+    assert chosen == [0, 2, 5, 1, 3]
     (call,) = sel.calls
     assert call.selected == tuple(chosen) and [o.object_id for o in call.objects] == list(range(6))
     assert [o.mask for o in call.objects] == pytest.approx(p)
@@ -103,9 +104,9 @@ def test_the_mask_is_the_product_of_colour_and_shape(monkeypatch):
 
 def test_a_detection_without_pixels_of_its_own_is_never_selected(monkeypatch):
     where = {0: at(0), 1: at(1)}
-    dets = [(at(0), 0, (0.99, 0.0), (1.0, 0.0)), (at(1), 3, (0.99, 0.0), (1.0, 0.0))]
+    dets = [(at(0), 0, (0.99, 0.0), (1.0, 0.0)), (at(1), 1, (0.99, 0.0), (1.0, 0.0))]
     chosen, sel = select(monkeypatch, where, dets)
-    assert chosen == [1]
+    assert chosen == [1]  # one pixel of its own is enough
     assert [o.mask for o in sel.calls[0].objects] == [0.0, pytest.approx(0.99)]
 
 
@@ -142,3 +143,20 @@ def test_to_json_lists_each_call(monkeypatch):
     assert obj["mask"] == round(0.81234567 * 0.9, 4)
     assert obj["position"] == [0.0, 0.0, 0.025] and obj["box"] == [0, 0, 0, 0, 0]
     assert list(sel.calls[0].objects[0].to_json(top=1)["colors"]) == ["red"]
+
+
+def test_perceived_object_json_keeps_the_best_words_rounded():
+    from spg.perception.selector import PerceivedObject
+
+    colors = {"red": 0.1, "green": 0.7, "blue": 0.2, "white": 0.05, "black": 0.9}
+    obj = PerceivedObject(
+        4,
+        (0.1234567, -0.2, 0.025),
+        (0.1, 0.2, 0.3, 0.4, 1.2345678),
+        Attributes(colors, {"cube": 0.5}),
+        0.123456,
+    )
+    data = obj.to_json()
+    assert data["colors"] == {"black": 0.9, "green": 0.7, "blue": 0.2}  # the three most probable
+    assert data["position"] == [0.12346, -0.2, 0.025] and data["box"] == [0.1, 0.2, 0.3, 0.4, 1.23457]
+    assert data["mask"] == 0.1235 and data["color"] == "black" and data["shape"] == "cube"
