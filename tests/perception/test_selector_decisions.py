@@ -128,7 +128,9 @@ def test_two_detections_of_one_block_count_its_best(monkeypatch):
         (at(1), 10, (0.6, 0.0), (1.0, 0.0)),
     ]
     assert select(monkeypatch, where, dets)[0] == [0, 1]  # block 0 is sure by its better detection
-    dets[1] = (at(0), 10, (0.1, 0.0), (1.0, 0.0))
+    dets[0], dets[1] = dets[1], dets[0]
+    assert select(monkeypatch, where, dets)[0] == [0, 1]  # whichever detection comes first
+    dets[0] = (at(0), 10, (0.1, 0.0), (1.0, 0.0))  # both of block 0's detections unsure now
     assert select(monkeypatch, where, dets)[0] == [1, 0]
 
 
@@ -160,3 +162,8 @@ def test_perceived_object_json_keeps_the_best_words_rounded():
     assert data["colors"] == {"black": 0.9, "green": 0.7, "blue": 0.2}  # the three most probable
     assert data["position"] == [0.12346, -0.2, 0.025] and data["box"] == [0.1, 0.2, 0.3, 0.4, 1.23457]
     assert data["mask"] == 0.1235 and data["color"] == "black" and data["shape"] == "cube"
+
+
+def test_no_block_to_link_a_detection_to(monkeypatch):
+    chosen, sel = select(monkeypatch, {}, [(at(0), 10, (0.9, 0.0), (1.0, 0.0))])
+    assert chosen == [] and [o.object_id for o in sel.calls[0].objects] == [None]
