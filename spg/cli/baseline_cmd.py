@@ -7,7 +7,7 @@ from pathlib import Path
 import typer
 
 from spg.baselines.registry import BASELINE_KINDS
-from spg.cli.console import stderr_console, stdout_console
+from spg.cli.console import stderr_console, stdout_console, styled
 
 app = typer.Typer(no_args_is_help=True, help="Baselines measured beside SPG (spg eval --baseline).")
 
@@ -74,7 +74,9 @@ def train(
         demos = demos + generated_demos(train_demos, seed, train_names)
         sources.append(f"+{train_demos} generated from the gold programs (sizes 3-5, lattice)")
     err = stderr_console()
-    model = BASELINE_KINDS.get(kind).train(demos, config, kind, lambda m: err.print(f"[dim]{m}[/]"), sources)
+    model = BASELINE_KINDS.get(kind).train(
+        demos, config, kind, lambda m: err.print(styled((m, "dim"))), sources
+    )
     save_baseline(model, out)
     t = model.training
     disc = t.get("discriminator")
@@ -87,9 +89,13 @@ def train(
     tr, va = t["fit"]["training"], t["fit"]["validation"]
     stops = "; ".join(f"{n}: {r['stopped_by']} at step {r['best_step']}" for n, r in t["networks"].items())
     stdout_console().print(
-        f"trained baseline [bold]{kind}[/] on {t['demonstrations']} demonstrations "
-        f"({t['training_split']} training, {t['validation_split']} validation; {t['examples_seen']} examples "
-        f"seen in {t['steps']} steps; {stops}{extra}) in {t['seconds']:.1f} s -> {out}\n"
-        f"fit: training scenes {tr['error_edges']:.3f} edges/block, IoU {tr['iou']:.3f}; "
-        f"validation scenes {va['error_edges']:.3f} edges/block, IoU {va['iou']:.3f}"
+        styled(
+            "trained baseline ",
+            (kind, "bold"),
+            f" on {t['demonstrations']} demonstrations "
+            f"({t['training_split']} training, {t['validation_split']} validation; {t['examples_seen']} examples "
+            f"seen in {t['steps']} steps; {stops}{extra}) in {t['seconds']:.1f} s -> {out}\n"
+            f"fit: training scenes {tr['error_edges']:.3f} edges/block, IoU {tr['iou']:.3f}; "
+            f"validation scenes {va['error_edges']:.3f} edges/block, IoU {va['iou']:.3f}",
+        )
     )
