@@ -16,6 +16,7 @@ from spg.generalize.proposer import Candidate, DemoPlans
 from spg.lang import ConceptDef
 from spg.llm.answers import check_program, code_of
 from spg.llm.client import ChatClient
+from spg.llm.grammars import PROGRAM_DECODING
 from spg.llm.prompts import generalize_messages, scene_graph_messages
 from spg.llm.scene_graph import demo_relations
 
@@ -44,7 +45,7 @@ def _ask(
 ) -> Iterator[Candidate]:
     """Ask `attempts` times; refuse what our validator refuses (logged), yield every answer's code."""
     for k in range(attempts):
-        source = code_of(client.complete(messages))
+        source = code_of(client.complete(messages, PROGRAM_DECODING))
         _, why = check_program(source, name, library)
         if why:
             log(f"{what} answer {k + 1} refused (never run): {why}")

@@ -14,15 +14,23 @@ Importing this module registers the reader `llm` in spg.agent.readers.READERS.
 from __future__ import annotations
 
 import json
+from typing import Any
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from spg.agent.constraint_json import KIND_NAMES, ShapeName, constraints_from_json, validation_message
+from spg.agent.constraint_json import (
+    KIND_NAMES,
+    ConstraintData,
+    ShapeName,
+    constraints_from_json,
+    validation_message,
+)
 from spg.agent.readers import READERS, Reader, ReaderOptions
 from spg.agent.reading import Reading, checked_reading, read_instruction
 from spg.core.errors import BadInputError
 from spg.llm.answers import code_of
-from spg.llm.client import ChatClient, LLMConfig
+from spg.llm.client import ChatClient, Decoding, LLMConfig
+from spg.llm.grammars import READING_TOKENS
 from spg.sketch.types import ANY, Sketch
 
 EXAMPLES = (
@@ -54,6 +62,22 @@ class ReadingData(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
     structure: StructureData
     constraints: list[object] = Field(default_factory=list)
+
+
+class _ReadingSchema(BaseModel):
+    """The whole answer with every constraint typed: only for the JSON schema of constrained decoding."""
+
+    model_config = ConfigDict(extra="forbid")
+    structure: StructureData
+    constraints: list[ConstraintData] = Field(max_length=6)
+
+
+def reading_schema() -> dict[str, Any]:
+    """JSON schema of the reader's answer (what `parse_reading` validates; sent when decoding is constrained)."""
+    return _ReadingSchema.model_json_schema()
+
+
+READING_DECODING = Decoding(READING_TOKENS, json_schema=reading_schema())
 
 
 def reading_json(reading: Reading) -> dict[str, object]:
@@ -115,7 +139,8 @@ def parse_reading(answer: str, instruction: str, model: str = "") -> Reading:
 
 def llm_read(client: ChatClient, instruction: str) -> Reading:
     """Ask the model to read `instruction`; the answer is validated by `parse_reading`."""
-    return parse_reading(client.complete(reading_messages(instruction)), instruction, client.config.model)
+    answer = client.complete(reading_messages(instruction), READING_DECODING)
+    return parse_reading(answer, instruction, client.config.model)
 
 
 @READERS.register("llm")

@@ -1,7 +1,8 @@
 """Sketch with an LLM: instruction -> task sketch (the constraint reading of `spg do`: spg.llm.reading).
 
 The answer is one call such as ``staircase(steps=4, objects=filter('cyan', 'lego'))``; it is
-validated by spg.lang's call parser (never evaluated), then read into a Sketch.
+validated by spg.lang's call parser (never evaluated), then read into a Sketch. Where the server
+takes a grammar (llama.cpp), decoding is constrained to that call's shape (spg.llm.grammars).
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ from spg.lang import ProgramError, parse_call
 from spg.lang.program import program_name
 from spg.llm.answers import code_of
 from spg.llm.client import ChatClient
+from spg.llm.grammars import SKETCH_DECODING
 from spg.llm.prompts import sketch_messages
 from spg.sketch.types import ANY, Sketch, SketchError
 from spg.world.config import COLORS, HELD_OUT_COLORS, SHAPES
@@ -24,7 +26,7 @@ _NAME = re.compile(r"\s*([A-Za-z_][A-Za-z0-9_]*)\s*\(")
 
 def llm_sketch(client: ChatClient, instruction: str) -> Sketch:
     """The task sketch the LLM reads from `instruction`; SketchError when the answer is not one call."""
-    answer = code_of(client.complete(sketch_messages(instruction))).splitlines()
+    answer = code_of(client.complete(sketch_messages(instruction), SKETCH_DECODING)).splitlines()
     text = next((line.strip() for line in answer if line.strip() and not line.strip().startswith("#")), "")
     m = _NAME.match(text)
     if m is None:

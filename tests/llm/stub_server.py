@@ -21,6 +21,7 @@ class StubLLM:
         self.status = 200
         self.raw: bytes | None = None
         self.delay = 0.0
+        self.refuse_fields: set[str] = set()  # answer HTTP 400 to a request carrying one of these
         stub = self
 
         class Handler(BaseHTTPRequestHandler):
@@ -30,7 +31,8 @@ class StubLLM:
                 stub.requests.append({"path": self.path, "headers": dict(self.headers), "body": body})
                 if stub.delay:
                     time.sleep(stub.delay)
-                if stub.status != 200:
+                status = 400 if stub.refuse_fields & set(body) else stub.status
+                if status != 200:
                     payload = b'{"error": "stub failure"}'
                 elif stub.raw is not None:
                     payload = stub.raw
@@ -50,7 +52,7 @@ class StubLLM:
                             ],
                         }
                     ).encode()
-                self.send_response(stub.status)
+                self.send_response(status)
                 self.send_header("Content-Type", "application/json")
                 self.send_header("Content-Length", str(len(payload)))
                 self.end_headers()

@@ -2,7 +2,7 @@
 
 import pytest
 
-from spg.llm.client import ChatClient, LLMConfig, LLMError
+from spg.llm.client import ChatClient, Decoding, LLMConfig, LLMError
 
 
 def test_answer_text_and_request_shape(stub_llm, monkeypatch):
@@ -52,3 +52,57 @@ def test_unreachable_server_and_bad_url():
         )
     with pytest.raises(LLMError, match="expected an http"):
         ChatClient(LLMConfig("file:///etc/passwd", "m")).complete([])
+
+
+GRAMMAR = Decoding(max_tokens=20, grammar='root ::= "x"')
+SCHEMA = Decoding(max_tokens=30, json_schema={"type": "object"})
+
+
+def test_decoding_fields_and_token_limit(stub_llm):
+    stub_llm.answers += ["x", "{}", "free"]
+    client = ChatClient(LLMConfig(stub_llm.url, "m"))
+    client.complete([{"role": "user", "content": "q"}], GRAMMAR)
+    client.complete([{"role": "user", "content": "q"}], SCHEMA)
+    client.complete([{"role": "user", "content": "q"}])
+    g, j, f = (r["body"] for r in stub_llm.requests)
+    assert g["grammar"] == 'root ::= "x"' and g["max_tokens"] == 20 and "response_format" not in g
+    assert (
+        j["response_format"] == {"type": "json_object", "schema": {"type": "object"}}
+        and j["max_tokens"] == 30
+    )
+    assert "grammar" not in f and "response_format" not in f and f["max_tokens"] == 1024
+    assert g["temperature"] == 0.0
+
+
+def test_constrain_off_sends_no_grammar_and_config_limit_wins(stub_llm):
+    stub_llm.answers.append("x")
+    ChatClient(LLMConfig(stub_llm.url, "m", constrain="off", max_tokens=7)).complete([], GRAMMAR)
+    body = stub_llm.requests[0]["body"]
+    assert "grammar" not in body and body["max_tokens"] == 7
+
+
+def test_auto_asks_again_without_the_grammar_when_the_server_refuses_it(stub_llm):
+    stub_llm.refuse_fields = {"grammar"}
+    stub_llm.answers.append("plain answer")
+    text = ChatClient(LLMConfig(stub_llm.url, "m")).complete([], GRAMMAR)
+    assert text == "plain answer"
+    assert ["grammar" in r["body"] for r in stub_llm.requests] == [True, False]
+
+
+def test_constrain_on_does_not_retry(stub_llm):
+    stub_llm.refuse_fields = {"grammar"}
+    with pytest.raises(LLMError, match="HTTP 400"):
+        ChatClient(LLMConfig(stub_llm.url, "m", constrain="on")).complete([], GRAMMAR)
+    assert len(stub_llm.requests) == 1
+
+
+def test_server_errors_are_not_retried_without_the_grammar(stub_llm):
+    stub_llm.status = 500
+    with pytest.raises(LLMError, match="HTTP 500"):
+        ChatClient(LLMConfig(stub_llm.url, "m")).complete([], GRAMMAR)
+    assert len(stub_llm.requests) == 1
+
+
+def test_unknown_constrain_mode():
+    with pytest.raises(LLMError, match="--llm-constrain: expected one of auto, on, off"):
+        ChatClient(LLMConfig("http://127.0.0.1:9/v1", "m", constrain="maybe")).complete([])
