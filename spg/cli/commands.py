@@ -10,6 +10,7 @@ from spg.cli import (
     learn_cmd,  # noqa: F401
     learn_color_cmd,  # noqa: F401
     library_cmd,  # noqa: F401
+    llm_cmd,  # noqa: F401
     perceive_cmd,  # noqa: F401
     plan_cmd,  # noqa: F401
     pretrain_cmd,  # noqa: F401
@@ -21,3 +22,4 @@ from spg.cli.app import app
 app.add_typer(library_cmd.app, name="library")
 app.add_typer(demos_cmd.app, name="demos")
 app.add_typer(baseline_cmd.app, name="baseline")
+app.add_typer(llm_cmd.app, name="llm")
