@@ -1,0 +1,347 @@
+"""Benchmark a real language model on every LLM path: Sketch, the reader of `spg do`, the paper's
+scene-graph baseline and the LLM proposer inside SPG, with and without constrained decoding.
+
+It starts its own server (`spg llm serve --port 0`, extra spg[llm-local]) unless --llm-url is
+given (then --llm-model too: any OpenAI-compatible endpoint, same protocol), and stops it at the end.
+
+* Sketch: every instruction of Dataset I's demonstrations -> one call, read by spg.llm.sketch;
+  valid = accepted by our validation, correct = the same sketch as our grammar parser reads.
+* Reader: instructions (--instructions FILE, one a line; default: the instructions of the
+  `spg do` tests) -> JSON, validated by spg.llm.reading;
+  correct = the same reading as our grammar reader where it reads the instruction.
+* Learning (skip with --no-learning): the 15-concept curriculum of Dataset I with
+  `--proposer llm-scene-graph` (the paper's GPT-4 baseline protocol) and `--proposer llm` (SPG's
+  Generalize prompt); Sketch by our grammar so the rows measure program writing alone; planning
+  with the analytic move_head (--analytic); then `spg eval` on Datasets I and III (lattice).
+
+Writes the results (--out, default benchmarks/results/llm_local.json) that `spg eval --llm-rows`
+and the report read, and prints the rows.
+
+    .venv/bin/python benchmarks/bench_llm.py [--data DIR] [--quick] [--no-learning]
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import datetime
+import json
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from collections import Counter
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from spg.core.errors import SpgError
+from spg.core.files import write_text_atomic
+from spg.llm.client import FREE, ChatClient, Decoding, LLMConfig, Message
+
+HERE = Path(__file__).parent
+DEFAULT_OUT = HERE / "results" / "llm_local.json"
+MODEL_NAME = "Gemma 3 270M (local)"
+# Instructions of the `spg do` tests (tests/agent, tests/cli, tests/llm), used when no corpus is given;
+# the reader's few-shot examples are left out (the prompt shows their answers).
+DEFAULT_INSTRUCTIONS = (
+    "put up four blocks, one on the other, red and blue taking turns",
+    "build a boundary of size 3 such that at least 3 blocks are yellow and at most 2 blocks are cubes",
+    "build a column of size 3 using alternating green and white dice",
+    "build a column that is as long as the existing column of blue lego",
+    "build a pyramid of size 2 such that no red block is adjacent to a red block",
+    "build a pyramid with a total of 9 blocks, no block has the same color as the block to its left",
+    "build a row as long as the existing row of red cubes using green blocks",
+    "build a row of size 3 such that adjacent blocks have different shapes",
+    "build a row of size 3 where no red cube is adjacent to any green cubes",
+    "build a row of size 4 so that each block has a different colour from the block to its right",
+    "build a row of size 4 such that all blocks have the same color as the block to their left",
+    "build a row of size 4 such that no block has the same shape as the block to its left",
+    "build a row of size 5 such that no blue block touches a red block and exactly 2 blocks are red",
+    "build a row of size 5 where at most one block is a cube",
+    "build a row of size 5. no green block is next to a blue or yellow block. at least 2 blocks are green",
+    "build a row of size 6 with blocks alternating between red, green and blue",
+    "build a staircase of size 3 of total 10 blocks",
+    "build a staircase of size 3 using alternating cubes and dice",
+    "build a staircase of total 6 blocks",
+    "build a tower of blue lego as tall as the existing tower of yellow lego",
+    "build a tower of size 3 and the rest red",
+    "build a tower of size 3 such that every block below a green block is yellow",
+    "build a tower of size 3 such that exactly 2 blocks are teal",
+    "build a tower of size 3 using red dice",
+)
+
+
+@dataclass(frozen=True)
+class TimedClient(ChatClient):
+    """A ChatClient that records the seconds of every call."""
+
+    seconds: list[float] = field(default_factory=list, compare=False)
+
+    def complete(self, messages: Sequence[Message], decoding: Decoding = FREE) -> str:
+        t = time.perf_counter()
+        try:
+            return super().complete(messages, decoding)
+        finally:
+            self.seconds.append(time.perf_counter() - t)
+
+
+def _timing(seconds: Sequence[float]) -> dict[str, object]:
+    if not seconds:
+        return {"calls": 0}
+    return {
+        "calls": len(seconds),
+        "mean_s": round(statistics.fmean(seconds), 3),
+        "median_s": round(statistics.median(seconds), 3),
+        "max_s": round(max(seconds), 3),
+        "total_s": round(sum(seconds), 2),
+    }
+
+
+def _reason(err: Exception) -> str:
+    """A refusal's reason with the instruction left out (so equal reasons count together)."""
+    text = str(err)
+    return text.split(": ", 1)[1][:90] if ": " in text else text[:90]
+
+
+def measure(
+    name: str, items: Sequence[str], ask: Callable[[str], object], reference: Callable[[str], object | None]
+) -> dict[str, object]:
+    """valid / correct / refusal reasons of `ask` over `items` (reference None: correctness unknown)."""
+    valid = correct = judged = 0
+    reasons: Counter[str] = Counter()
+    examples: list[dict[str, object]] = []
+    for text in items:
+        ref = reference(text)
+        try:
+            got = ask(text)
+        except SpgError as err:
+            reasons[_reason(err)] += 1
+            examples.append({"instruction": text, "refused": str(err)[:300]})
+            continue
+        valid += 1
+        if ref is not None:
+            judged += 1
+            correct += got == ref
+        examples.append(
+            {"instruction": text, "answer": str(got), "correct": None if ref is None else got == ref}
+        )
+    return {
+        "what": name,
+        "n": len(items),
+        "valid": valid,
+        "valid_rate": round(valid / max(len(items), 1), 3),
+        "judged": judged,
+        "correct": correct,
+        "accuracy": round(correct / judged, 3) if judged else None,
+        "refusals": dict(reasons.most_common()),
+        "answers": examples,
+    }
+
+
+def sketch_rows(url: str, model: str, instructions: Sequence[str]) -> dict[str, object]:
+    from spg.llm.sketch import llm_sketch
+    from spg.sketch import parse_instruction
+
+    out: dict[str, object] = {}
+    for mode in ("on", "off"):
+        client = TimedClient(LLMConfig(url, model, constrain=mode))
+        row = measure(
+            f"sketch, constrain={mode}", instructions, lambda t, c=client: llm_sketch(c, t), parse_instruction
+        )
+        row["time"] = _timing(client.seconds)
+        out["constrained" if mode == "on" else "free"] = row
+        print(_line(row), flush=True)
+    return out
+
+
+def _grammar_reading(text: str) -> object | None:
+    from spg.agent.reading import read_instruction
+    from spg.llm.reading import reading_json
+
+    try:
+        return json.dumps(reading_json(read_instruction(text)), sort_keys=True)
+    except SpgError:
+        return None
+
+
+def reader_rows(url: str, model: str, instructions: Sequence[str]) -> dict[str, object]:
+    from spg.llm.reading import llm_read, reading_json
+
+    out: dict[str, object] = {}
+    for mode in ("on", "off"):
+        client = TimedClient(LLMConfig(url, model, constrain=mode))
+
+        def ask(text: str, client: TimedClient = client) -> object:
+            return json.dumps(reading_json(llm_read(client, text)), sort_keys=True)
+
+        row = measure(f"reader, constrain={mode}", instructions, ask, _grammar_reading)
+        row["time"] = _timing(client.seconds)
+        out["constrained" if mode == "on" else "free"] = row
+        print(_line(row), flush=True)
+    return out
+
+
+def _line(row: dict[str, object]) -> str:
+    t = row["time"]
+    assert isinstance(t, dict)
+    return (
+        f"{row['what']:28s} valid {row['valid']}/{row['n']}  correct {row['correct']}/{row['judged']}  "
+        f"{t.get('mean_s', 0):.2f} s/call  refusals {row['refusals']}"
+    )
+
+
+def learning_rows(url: str, model: str, data: Path, proposer: str, work: Path) -> dict[str, object]:
+    """Curriculum with the LLM proposer (grammar Sketch, analytic planning), then eval on I and III."""
+    from spg.cli.options import LEARN_DEFAULTS, plan_config
+    from spg.eval.evaluate import evaluate
+    from spg.eval.results import EvalConfig
+    from spg.library import load_library
+    from spg.library.curriculum import CurriculumConfig, run_curriculum
+    from spg.library.learner import LearnConfig
+    from spg.llm.proposer import LLMProposer, SceneGraphProposer
+    from spg.plan.variants import DEFAULT_VARIANT
+
+    client = TimedClient(LLMConfig(url, model))
+    refusals: list[str] = []
+
+    def log(message: str) -> None:
+        refusals.append(message)
+
+    kind = SceneGraphProposer if proposer == "llm-scene-graph" else LLMProposer
+    cfg = LearnConfig(
+        plan=plan_config(DEFAULT_VARIANT, LEARN_DEFAULTS.plan.expansions, analytic=True),
+        proposer=kind(client, 1, log),
+        proposer_name=proposer,
+        llm_model=model,
+    )
+    lib_path = work / f"lib_{proposer}.json"
+    t0 = time.perf_counter()
+    report = run_curriculum(data, "I", lib_path, CurriculumConfig(learn=cfg))
+    learn_s = time.perf_counter() - t0
+    for r in report.records:
+        print(
+            f"  {proposer:16s} {r.concept:20s} {'ok' if r.ok else 'failed'} {r.seconds:6.1f} s {r.message[:90]}"
+        )
+    t1 = time.perf_counter()
+    ev = evaluate(load_library(lib_path), ["I", "III"], EvalConfig(physics=False), progress=False)
+    eval_s = time.perf_counter() - t1
+    reasons = Counter(m.split("(never run): ", 1)[-1][:90] for m in refusals)
+    answers = len(client.seconds)
+    return {
+        "proposer": proposer,
+        "sketch": "grammar",
+        "planning": "analytic move_head",
+        "execution": "lattice",
+        "learned": sum(r.ok for r in report.records),
+        "concepts": len(report.records),
+        "records": [dataclasses.asdict(r) for r in report.records],
+        "answers": answers,
+        "refused": len(refusals),
+        "valid_rate": round((answers - len(refusals)) / answers, 3) if answers else None,
+        "refusals": dict(reasons.most_common()),
+        "time": _timing(client.seconds),
+        "seconds_per_concept": round(learn_s / max(len(report.records), 1), 2),
+        "learn_seconds": round(learn_s, 1),
+        "eval_seconds": round(eval_s, 1),
+        "summaries": [s.to_json() for s in ev.summaries],
+    }
+
+
+def dataset_instructions(data: Path, quick: bool) -> list[str]:
+    files = sorted((data / "I").glob("*/*/demo.json"))
+    if quick:
+        files = files[::3]  # one demonstration per concept
+    return [json.loads(f.read_text())["instruction"] for f in files]
+
+
+@contextmanager
+def server(args: argparse.Namespace) -> Iterator[tuple[str, str, float]]:
+    if args.llm_url:
+        yield args.llm_url, args.llm_model, 0.0
+        return
+    from spg.llm.local_server import LocalServer
+
+    with LocalServer(args.model, startup_timeout=300) as srv:
+        yield srv.url, srv.model, srv.startup_seconds
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument(
+        "--data", type=Path, help="datasets folder (default: generate Dataset I in a temp folder)"
+    )
+    ap.add_argument("--instructions", type=Path, help="reader instructions, one a line")
+    ap.add_argument("--out", type=Path, default=DEFAULT_OUT)
+    ap.add_argument("--model", default="gemma3-270m")
+    ap.add_argument("--llm-url", help="an OpenAI-compatible endpoint instead of the local server")
+    ap.add_argument("--llm-model", default="", help="its model name")
+    ap.add_argument("--model-name", default=MODEL_NAME, help="how the rows name the model")
+    ap.add_argument("--quick", action="store_true", help="one sketch instruction per concept")
+    ap.add_argument("--no-learning", action="store_true", help="skip the two curricula")
+    args = ap.parse_args()
+    try:
+        import llama_cpp  # noqa: F401
+    except ImportError:
+        if not args.llm_url:
+            print("bench_llm: skipped (pip install 'spg[llm-local]', or give --llm-url)")
+            return
+    with tempfile.TemporaryDirectory() as tmp:
+        work = Path(tmp)
+        data = args.data
+        if data is None:
+            data = work / "data"
+            subprocess.run(
+                [sys.executable, "-c", "from spg.cli.main import run; run()", "demos", "datasets"]
+                + ["--out", str(data), "--which", "I", "--no-images"],
+                check=True,
+            )
+        sketch_texts = dataset_instructions(data, args.quick)
+        reader_texts = (
+            [ln.strip() for ln in args.instructions.read_text().splitlines() if ln.strip()]
+            if args.instructions
+            else _default_reader_instructions()
+        )
+        results: dict[str, object] = {
+            "model": args.model_name,
+            "date": datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M UTC"),
+            "command": " ".join(["benchmarks/bench_llm.py", *sys.argv[1:]]),
+            "instructions_source": str(args.instructions) if args.instructions else "built-in",
+        }
+        with server(args) as (url, model, startup):
+            results["model_id"] = model
+            results["server_startup_seconds"] = round(startup, 1)
+            print(f"server {url} model {model} (up in {startup:.1f} s)", flush=True)
+            results["sketch"] = sketch_rows(url, model, sketch_texts)
+            results["reader"] = reader_rows(url, model, reader_texts)
+            if not args.no_learning:
+                results["learning"] = {
+                    p: learning_rows(url, model, data, p, work) for p in ("llm-scene-graph", "llm")
+                }
+    write_text_atomic(args.out, json.dumps(results, indent=1) + "\n")
+    print(f"wrote {args.out}")
+    _print_learning(results)
+
+
+def _default_reader_instructions() -> list[str]:
+    return list(DEFAULT_INSTRUCTIONS)
+
+
+def _print_learning(results: dict[str, object]) -> None:
+    learning = results.get("learning")
+    if not isinstance(learning, dict):
+        return
+    for proposer, row in learning.items():
+        print(
+            f"{proposer:16s} learned {row['learned']}/{row['concepts']}; answers {row['answers']}, "
+            f"refused {row['refused']} {row['refusals']}; {row['time'].get('mean_s', 0)} s/call; "
+            f"{row['seconds_per_concept']} s/concept"
+        )
+        for s in row["summaries"]:
+            print(f"    {s['dataset']:4s} {s['kind']:8s} acc {s['accuracy']} iou {s['iou']['mean']}")
+
+
+if __name__ == "__main__":
+    main()
