@@ -58,6 +58,9 @@ def eval_command(
     baseline_ii: Path | None = typer.Option(
         None, "--baseline-ii", help="Baseline trained on Dataset II (default: --baseline for every dataset)."
     ),
+    llm_rows: Path | None = typer.Option(
+        None, "--llm-rows", help="Results of benchmarks/bench_llm.py: measured LLM rows beside GPT-4's."
+    ),
     as_json: bool = typer.Option(False, "--json"),
     perception: bool = typer.Option(
         False, "--perception", help="Learned programs' filter grounded on rendered images (physics only)."
@@ -125,6 +128,10 @@ def eval_command(
     )
     if models is not None:
         report = _with_baselines(report, wanted, models, physics, per_size, seed)
+    if llm_rows is not None:
+        from spg.eval.llm_rows import with_llm_rows
+
+        report = with_llm_rows(report, llm_rows, notes=False)  # printed below with the baselines
     if as_json:
         print(json.dumps({"report": report.to_json(), "tables": tables_json(report)}))
         return

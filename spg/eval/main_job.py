@@ -25,6 +25,7 @@ from spg.eval.alongside import (
     write_learning_data,
 )
 from spg.eval.evaluate import evaluate_settings
+from spg.eval.llm_rows import with_llm_rows
 from spg.eval.pictures import concept_pictures
 from spg.eval.report import ExtraSection, write_report
 from spg.eval.results import EvalConfig, EvalReport
@@ -200,6 +201,7 @@ def run_main_job(
         rows, notes = config.baselines(run_dir, log)
         report = dataclasses.replace(report, baselines=rows, notes=(*report.notes, *notes))
         took("baselines SD, SD+G (train small models, evaluate)", t)
+    report = with_llm_rows(report)  # the LLM rows measured by benchmarks/bench_llm.py, when committed
 
     t = time.perf_counter()
     log("rendering each learned concept at an in-distribution and an out-of-distribution size")

@@ -1,0 +1,101 @@
+"""Measured LLM rows for the paper's tables, read from the results file of benchmarks/bench_llm.py.
+
+The benchmark runs the paper's scene-graph baseline protocol and SPG with the LLM proposer on a
+real model (Gemma 3 270M on this machine, or any endpoint) and evaluates the libraries on
+Datasets I and III; each of its `learning` entries becomes one `MeasuredBaseline` row, named
+after the model and the protocol, beside the paper's reported GPT-4 rows. A missing or
+malformed file is a BadInputError naming the file and the field.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+from pathlib import Path
+
+from spg.core.errors import BadInputError
+from spg.eval.metrics import MeanSE
+from spg.eval.results import EvalReport, GroupSummary, MeasuredBaseline
+
+# The committed results of the last benchmark run (shown in the report beside the paper's rows).
+DEFAULT_RESULTS = Path(__file__).resolve().parents[2] / "benchmarks" / "results" / "llm_local.json"
+PROTOCOLS = {"llm-scene-graph": "scene-graph baseline", "llm": "SPG + LLM proposer"}
+
+
+def _mean_se(d: object, where: str) -> MeanSE:
+    if not isinstance(d, dict):
+        raise BadInputError(f"{where}: expected {{mean, se, n}}")
+    mean, se = d.get("mean"), d.get("se")
+    return MeanSE(
+        math.nan if mean is None else float(mean), math.nan if se is None else float(se), int(d.get("n", 0))
+    )
+
+
+def _summary(d: dict[str, object], where: str) -> GroupSummary:
+    acc, size_acc = d.get("accuracy"), d.get("size_accuracy")
+    return GroupSummary(
+        str(d["dataset"]),
+        str(d["kind"]),
+        None if acc is None else float(str(acc)),
+        None if size_acc is None else float(str(size_acc)),
+        _mean_se(d.get("iou"), f"{where}.iou"),
+        _mean_se(d.get("mse_e3"), f"{where}.mse_e3"),
+        int(str(d.get("n_tasks", 0))),
+        int(str(d.get("n_missing", 0))),
+    )
+
+
+def llm_rows(path: Path) -> tuple[MeasuredBaseline, ...]:
+    """One measured row per protocol of the results file."""
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except OSError as err:
+        raise BadInputError(f"{path}: cannot read the LLM results ({err.strerror})") from None
+    except ValueError:
+        raise BadInputError(f"{path}: not JSON") from None
+    learning = data.get("learning") if isinstance(data, dict) else None
+    if not isinstance(learning, dict):
+        raise BadInputError(
+            f"{path}: field learning missing (run benchmarks/bench_llm.py without --no-learning)"
+        )
+    model = str(data.get("model", "LLM"))
+    rows = []
+    for proposer, entry in learning.items():
+        where = f"{path}: field learning.{proposer}"
+        try:
+            summaries = tuple(_summary(s, f"{where}.summaries.{i}") for i, s in enumerate(entry["summaries"]))
+            desc = (
+                f"{PROTOCOLS.get(proposer, proposer)} with {model}: {entry['learned']}/{entry['concepts']} "
+                f"concepts learned, {entry['refused']} of {entry['answers']} answers refused by validation; "
+                f"Sketch by {entry['sketch']}, planning {entry['planning']}, {entry['execution']} execution "
+                f"(benchmarks/bench_llm.py, {data.get('date', '?')})"
+            )
+            rows.append(
+                MeasuredBaseline(
+                    model=f"{model}, {PROTOCOLS.get(proposer, proposer)}",
+                    description=desc,
+                    summaries=summaries,
+                    tasks=(),
+                    accuracies=(),
+                    accuracy_label="program accuracy",
+                    training={},
+                    seconds=float(entry.get("learn_seconds", 0.0)) + float(entry.get("eval_seconds", 0.0)),
+                    execution=str(entry["execution"]),
+                )
+            )
+        except (KeyError, TypeError, ValueError) as err:
+            raise BadInputError(f"{where}: malformed ({err})") from None
+    return tuple(rows)
+
+
+def with_llm_rows(report: EvalReport, path: Path | None = None, notes: bool = True) -> EvalReport:
+    """The report with the LLM rows of `path` (default: the committed results, when present) added;
+    `notes`: each row's description among the report's notes too."""
+    if path is None:
+        path = DEFAULT_RESULTS
+        if not path.is_file():
+            return report
+    rows = llm_rows(path)
+    extra = tuple(f"{b.model} (measured): {b.description}" for b in rows) if notes else ()
+    return dataclasses.replace(report, baselines=(*report.baselines, *rows), notes=(*report.notes, *extra))
