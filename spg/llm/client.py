@@ -9,9 +9,9 @@ names the URL and what went wrong.
 Constrained decoding: a call may carry a `Decoding` (a GBNF grammar, or a JSON schema) that
 llama.cpp's server turns into a grammar the sampler must follow. They travel as request fields
 OpenAI's own API does not know (``grammar``; ``response_format`` with a ``schema``), so
-``LLMConfig.constrain`` says what to do: ``auto`` (default) sends them and, when the server
-refuses the request (HTTP 400 or 422), asks once more without them; ``on`` sends them and never
-retries; ``off`` never sends them. Whatever the decoding, the answer is validated as before.
+``LLMConfig.constrain`` (default: the environment variable ``SPG_LLM_CONSTRAIN``, else auto) says
+what to do: ``auto`` sends them and, when the server refuses the request (HTTP 400 or 422), asks
+once more without them; ``on`` sends them and never retries; ``off`` never sends them. Whatever the decoding, the answer is validated as before.
 """
 
 from __future__ import annotations
@@ -20,12 +20,13 @@ import json
 import os
 import urllib.error
 import urllib.request
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, Mapping, Sequence
 
 from spg.core.errors import SpgError
 
 API_KEY_ENV = "SPG_LLM_API_KEY"
+CONSTRAIN_ENV = "SPG_LLM_CONSTRAIN"
 CONSTRAIN_MODES = ("auto", "on", "off")
 
 
@@ -44,7 +45,8 @@ class LLMConfig:
     timeout: seconds to wait for one answer; temperature: sampling temperature; max_tokens:
     longest answer (None: each call's own limit, a few dozen tokens for a sketch, a few hundred
     for a program); api_key: the key (default: the SPG_LLM_API_KEY environment variable, or
-    none); constrain: auto | on | off, whether calls send their grammar (see the module doc).
+    none); constrain: auto | on | off, whether calls send their grammar (see the module doc;
+    default $SPG_LLM_CONSTRAIN, else auto).
     """
 
     url: str
@@ -53,7 +55,7 @@ class LLMConfig:
     temperature: float = 0.0
     max_tokens: int | None = None
     api_key: str | None = None
-    constrain: str = "auto"
+    constrain: str = field(default_factory=lambda: os.environ.get(CONSTRAIN_ENV) or "auto")
 
     @property
     def endpoint(self) -> str:
@@ -104,7 +106,7 @@ class ChatClient:
             raise LLMError("--llm-model: give the model name the server expects")
         if cfg.constrain not in CONSTRAIN_MODES:
             raise LLMError(
-                f"--llm-constrain: expected one of {', '.join(CONSTRAIN_MODES)}, got {cfg.constrain!r}"
+                f"{CONSTRAIN_ENV}: expected one of {', '.join(CONSTRAIN_MODES)}, got {cfg.constrain!r}"
             )
         body: dict[str, object] = {
             "model": cfg.model,

@@ -104,5 +104,12 @@ def test_server_errors_are_not_retried_without_the_grammar(stub_llm):
 
 
 def test_unknown_constrain_mode():
-    with pytest.raises(LLMError, match="--llm-constrain: expected one of auto, on, off"):
+    with pytest.raises(LLMError, match="SPG_LLM_CONSTRAIN: expected one of auto, on, off"):
         ChatClient(LLMConfig("http://127.0.0.1:9/v1", "m", constrain="maybe")).complete([])
+
+
+def test_constrain_from_the_environment(stub_llm, monkeypatch):
+    monkeypatch.setenv("SPG_LLM_CONSTRAIN", "off")
+    stub_llm.answers.append("x")
+    ChatClient(LLMConfig(stub_llm.url, "m")).complete([], GRAMMAR)
+    assert "grammar" not in stub_llm.requests[0]["body"]
