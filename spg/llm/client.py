@@ -11,7 +11,8 @@ llama.cpp's server turns into a grammar the sampler must follow. They travel as 
 OpenAI's own API does not know (``grammar``; ``response_format`` with a ``schema``), so
 ``LLMConfig.constrain`` (default: the environment variable ``SPG_LLM_CONSTRAIN``, else auto) says
 what to do: ``auto`` sends them and, when the server refuses the request (HTTP 400 or 422), asks
-once more without them; ``on`` sends them and never retries; ``off`` never sends them. Whatever the decoding, the answer is validated as before.
+once more without them; ``on`` sends them and never retries; ``off`` never sends them. Whatever
+the decoding, the answer is validated as before.
 """
 
 from __future__ import annotations
