@@ -6,9 +6,9 @@ given (then --llm-model too: any OpenAI-compatible endpoint, same protocol), and
 
 * Sketch: every instruction of Dataset I's demonstrations -> one call, read by spg.llm.sketch;
   valid = accepted by our validation, correct = the same sketch as our grammar parser reads.
-* Reader: instructions (--instructions FILE, one a line; default: the instructions of the
-  `spg do` tests) -> JSON, validated by spg.llm.reading;
-  correct = the same reading as our grammar reader where it reads the instruction.
+* Reader: instructions (--instructions FILE: a corpus .jsonl with gold readings, or one a line;
+  default: the instructions of the `spg do` tests; --limit N evenly spread) -> JSON, validated
+  by spg.llm.reading; correct = the gold call and constraints (else our grammar reader's reading).
 * Learning (skip with --no-learning): the 15-concept curriculum of Dataset I with
   `--proposer llm-scene-graph` (the paper's GPT-4 baseline protocol) and `--proposer llm` (SPG's
   Generalize prompt); Sketch by our grammar so the rows measure program writing alone; planning
@@ -36,6 +36,7 @@ from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from spg.core.errors import SpgError
 from spg.core.files import write_text_atomic
@@ -44,6 +45,7 @@ from spg.llm.client import FREE, ChatClient, Decoding, LLMConfig, Message
 HERE = Path(__file__).parent
 DEFAULT_OUT = HERE / "results" / "llm_local.json"
 MODEL_NAME = "Gemma 3 270M (local)"
+TIMEOUT = 300.0  # seconds per call: 2 shared cores can be slow on a long scene-graph prompt
 # Instructions of the `spg do` tests (tests/agent, tests/cli, tests/llm), used when no corpus is given;
 # the reader's few-shot examples are left out (the prompt shows their answers).
 DEFAULT_INSTRUCTIONS = (
@@ -147,7 +149,7 @@ def sketch_rows(url: str, model: str, instructions: Sequence[str]) -> dict[str, 
 
     out: dict[str, object] = {}
     for mode in ("on", "off"):
-        client = TimedClient(LLMConfig(url, model, constrain=mode))
+        client = TimedClient(LLMConfig(url, model, timeout=TIMEOUT, constrain=mode))
         row = measure(
             f"sketch, constrain={mode}", instructions, lambda t, c=client: llm_sketch(c, t), parse_instruction
         )
@@ -157,31 +159,62 @@ def sketch_rows(url: str, model: str, instructions: Sequence[str]) -> dict[str, 
     return out
 
 
-def _grammar_reading(text: str) -> object | None:
+def _normal(call: str, constraints: object) -> str:
+    """A reading as comparable text: its call and its constraints in RESULT.json's shape."""
+    return json.dumps({"call": call, "constraints": constraints}, sort_keys=True)
+
+
+def _reading_text(reading: Any) -> str:
+    return _normal(
+        reading.sketch.call_text(), [{"kind": c.kind, "args": c.args()} for c in reading.constraints]
+    )
+
+
+def _grammar_reading(text: str) -> str | None:
     from spg.agent.reading import read_instruction
-    from spg.llm.reading import reading_json
 
     try:
-        return json.dumps(reading_json(read_instruction(text)), sort_keys=True)
+        return _reading_text(read_instruction(text))
     except SpgError:
         return None
 
 
-def reader_rows(url: str, model: str, instructions: Sequence[str]) -> dict[str, object]:
-    from spg.llm.reading import llm_read, reading_json
+def reader_rows(url: str, model: str, items: Sequence[tuple[str, str | None]]) -> dict[str, object]:
+    """The LLM reader over (instruction, gold reading or None: our grammar reader's)."""
+    from spg.llm.reading import llm_read
 
+    gold = dict(items)
     out: dict[str, object] = {}
     for mode in ("on", "off"):
-        client = TimedClient(LLMConfig(url, model, constrain=mode))
+        client = TimedClient(LLMConfig(url, model, timeout=TIMEOUT, constrain=mode))
 
         def ask(text: str, client: TimedClient = client) -> object:
-            return json.dumps(reading_json(llm_read(client, text)), sort_keys=True)
+            return _reading_text(llm_read(client, text))
 
-        row = measure(f"reader, constrain={mode}", instructions, ask, _grammar_reading)
+        def reference(text: str) -> object | None:
+            return gold[text] if gold[text] is not None else _grammar_reading(text)
+
+        row = measure(f"reader, constrain={mode}", [t for t, _ in items], ask, reference)
         row["time"] = _timing(client.seconds)
         out["constrained" if mode == "on" else "free"] = row
         print(_line(row), flush=True)
     return out
+
+
+def reader_items(path: Path | None, limit: int) -> list[tuple[str, str | None]]:
+    """(instruction, gold) pairs: a corpus .jsonl (text, call, constraints; refusal entries left out),
+    a text file (one instruction a line, gold by our grammar reader), or the built-in list."""
+    if path is None:
+        items: list[tuple[str, str | None]] = [(t, None) for t in DEFAULT_INSTRUCTIONS]
+    elif path.suffix == ".jsonl":
+        rows = [json.loads(ln) for ln in path.read_text().splitlines() if ln.strip()]
+        items = [(r["text"], _normal(r["call"], r["constraints"])) for r in rows if "call" in r]
+    else:
+        items = [(ln.strip(), None) for ln in path.read_text().splitlines() if ln.strip()]
+    if limit and len(items) > limit:
+        step = len(items) / limit
+        items = [items[int(i * step)] for i in range(limit)]
+    return items
 
 
 def _line(row: dict[str, object]) -> str:
@@ -204,7 +237,7 @@ def learning_rows(url: str, model: str, data: Path, proposer: str, work: Path) -
     from spg.llm.proposer import LLMProposer, SceneGraphProposer
     from spg.plan.variants import DEFAULT_VARIANT
 
-    client = TimedClient(LLMConfig(url, model))
+    client = TimedClient(LLMConfig(url, model, timeout=TIMEOUT))
     refusals: list[str] = []
 
     def log(message: str) -> None:
@@ -273,7 +306,10 @@ def main() -> None:
     ap.add_argument(
         "--data", type=Path, help="datasets folder (default: generate Dataset I in a temp folder)"
     )
-    ap.add_argument("--instructions", type=Path, help="reader instructions, one a line")
+    ap.add_argument("--instructions", type=Path, help="reader instructions: a corpus .jsonl or one a line")
+    ap.add_argument(
+        "--limit", type=int, default=30, help="at most this many reader instructions (evenly spread)"
+    )
     ap.add_argument("--out", type=Path, default=DEFAULT_OUT)
     ap.add_argument("--model", default="gemma3-270m")
     ap.add_argument("--llm-url", help="an OpenAI-compatible endpoint instead of the local server")
@@ -299,11 +335,7 @@ def main() -> None:
                 check=True,
             )
         sketch_texts = dataset_instructions(data, args.quick)
-        reader_texts = (
-            [ln.strip() for ln in args.instructions.read_text().splitlines() if ln.strip()]
-            if args.instructions
-            else _default_reader_instructions()
-        )
+        reader_texts = reader_items(args.instructions, args.limit)
         results: dict[str, object] = {
             "model": args.model_name,
             "date": datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M UTC"),
@@ -323,10 +355,6 @@ def main() -> None:
     write_text_atomic(args.out, json.dumps(results, indent=1) + "\n")
     print(f"wrote {args.out}")
     _print_learning(results)
-
-
-def _default_reader_instructions() -> list[str]:
-    return list(DEFAULT_INSTRUCTIONS)
 
 
 def _print_learning(results: dict[str, object]) -> None:
