@@ -124,7 +124,10 @@ def serve(cfg: ServeConfig, say: Callable[[str], None], loading: Callable[[str],
         say(f"{READY} --llm-url {url} --llm-model {cfg.model.id}")
         say(f"serving {cfg.model.description} on {url} (OpenAI-compatible; Ctrl-C stops it)")
         config = uvicorn.Config(app, log_level="warning", timeout_graceful_shutdown=5)
-        uvicorn.Server(config).run(sockets=[sock])
+        try:
+            uvicorn.Server(config).run(sockets=[sock])
+        except KeyboardInterrupt:
+            pass  # uvicorn re-raises the Ctrl-C it handled, after its graceful shutdown
     finally:
         sock.close()
     say("stopped")
