@@ -9,7 +9,9 @@ import typer
 
 from spg.cli.console import stderr_console, stdout_console
 
-app = typer.Typer(no_args_is_help=True, help="A local language model for --llm-url (the llm-local extra of spg).")
+app = typer.Typer(
+    no_args_is_help=True, help="A local language model for --llm-url (the llm-local extra of spg)."
+)
 
 
 @app.command("serve")
