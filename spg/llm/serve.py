@@ -61,7 +61,7 @@ def _register_chat_format() -> None:
 
     try:
         fmt.get_chat_completion_handler(GEMMA_CHAT_FORMAT)
-    except ValueError:
+    except fmt.LlamaChatCompletionHandlerNotFoundException:
         fmt.register_chat_format(GEMMA_CHAT_FORMAT)(_gemma_format)
 
 
