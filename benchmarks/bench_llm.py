@@ -9,7 +9,7 @@ given (then --llm-model too: any OpenAI-compatible endpoint, same protocol), and
 * Reader: instructions (--instructions FILE: a corpus .jsonl with gold readings, or one a line;
   default: the instructions of the `spg do` tests; --limit N evenly spread) -> JSON, validated
   by spg.llm.reading; correct = the gold call and constraints (else our grammar reader's reading).
-* Learning (skip with --no-learning): the 15-concept curriculum of Dataset I with
+* Learning (--sections picks and orders the parts): the 15-concept curriculum of Dataset I with
   `--proposer llm-scene-graph` (the paper's GPT-4 baseline protocol) and `--proposer llm` (SPG's
   Generalize prompt); Sketch by our grammar so the rows measure program writing alone; planning
   with the analytic move_head (--analytic); then `spg eval` on Datasets I and III (lattice).
@@ -38,6 +38,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from spg.concepts import CURRICULUM
 from spg.core.errors import SpgError
 from spg.core.files import write_text_atomic
 from spg.llm.client import FREE, ChatClient, Decoding, LLMConfig, Message
@@ -226,7 +227,9 @@ def _line(row: dict[str, object]) -> str:
     )
 
 
-def learning_rows(url: str, model: str, data: Path, proposer: str, work: Path) -> dict[str, object]:
+def learning_rows(
+    url: str, model: str, data: Path, proposer: str, work: Path, concepts: tuple[str, ...]
+) -> dict[str, object]:
     """Curriculum with the LLM proposer (grammar Sketch, analytic planning), then eval on I and III."""
     from spg.cli.options import LEARN_DEFAULTS, plan_config
     from spg.eval.evaluate import evaluate
@@ -252,19 +255,22 @@ def learning_rows(url: str, model: str, data: Path, proposer: str, work: Path) -
     )
     lib_path = work / f"lib_{proposer}.json"
     t0 = time.perf_counter()
-    report = run_curriculum(data, "I", lib_path, CurriculumConfig(learn=cfg))
+    report = run_curriculum(data, "I", lib_path, CurriculumConfig(learn=cfg, concepts=concepts))
     learn_s = time.perf_counter() - t0
     for r in report.records:
         print(
             f"  {proposer:16s} {r.concept:20s} {'ok' if r.ok else 'failed'} {r.seconds:6.1f} s {r.message[:90]}"
         )
     t1 = time.perf_counter()
-    ev = evaluate(load_library(lib_path), ["I", "III"], EvalConfig(physics=False), progress=False)
+    ev = evaluate(
+        load_library(lib_path), ["I", "III"], EvalConfig(physics=False, concepts=concepts), progress=False
+    )
     eval_s = time.perf_counter() - t1
     reasons = Counter(m.split("(never run): ", 1)[-1][:90] for m in refusals)
     answers = len(client.seconds)
     return {
         "proposer": proposer,
+        "concept_names": list(concepts),
         "sketch": "grammar",
         "planning": "analytic move_head",
         "execution": "lattice",
@@ -316,7 +322,13 @@ def main() -> None:
     ap.add_argument("--llm-model", default="", help="its model name")
     ap.add_argument("--model-name", default=MODEL_NAME, help="how the rows name the model")
     ap.add_argument("--quick", action="store_true", help="one sketch instruction per concept")
-    ap.add_argument("--no-learning", action="store_true", help="skip the two curricula")
+    ap.add_argument("--sketch-limit", type=int, default=0, help="at most this many sketch instructions")
+    ap.add_argument(
+        "--concepts", default="", help="learn only these concepts, e.g. tower,row (default: all 15)"
+    )
+    ap.add_argument(
+        "--sections", default="learning,sketch,reader", help="what to measure, in this order (default: all)"
+    )
     args = ap.parse_args()
     try:
         import llama_cpp  # noqa: F401
@@ -335,6 +347,10 @@ def main() -> None:
                 check=True,
             )
         sketch_texts = dataset_instructions(data, args.quick)
+        if args.sketch_limit and len(sketch_texts) > args.sketch_limit:
+            step = len(sketch_texts) / args.sketch_limit
+            sketch_texts = [sketch_texts[int(i * step)] for i in range(args.sketch_limit)]
+        concepts = tuple(c for c in args.concepts.split(",") if c) or CURRICULUM
         reader_texts = reader_items(args.instructions, args.limit)
         results: dict[str, object] = {
             "model": args.model_name,
@@ -342,16 +358,22 @@ def main() -> None:
             "command": " ".join(["benchmarks/bench_llm.py", *sys.argv[1:]]),
             "instructions_source": str(args.instructions) if args.instructions else "built-in",
         }
+        sections = [x for x in args.sections.split(",") if x]
         with server(args) as (url, model, startup):
             results["model_id"] = model
             results["server_startup_seconds"] = round(startup, 1)
             print(f"server {url} model {model} (up in {startup:.1f} s)", flush=True)
-            results["sketch"] = sketch_rows(url, model, sketch_texts)
-            results["reader"] = reader_rows(url, model, reader_texts)
-            if not args.no_learning:
-                results["learning"] = {
-                    p: learning_rows(url, model, data, p, work) for p in ("llm-scene-graph", "llm")
-                }
+            for section in sections:  # the results file is rewritten after each section
+                if section == "learning":
+                    results["learning"] = {
+                        p: learning_rows(url, model, data, p, work, concepts)
+                        for p in ("llm-scene-graph", "llm")
+                    }
+                elif section == "sketch":
+                    results["sketch"] = sketch_rows(url, model, sketch_texts)
+                elif section == "reader":
+                    results["reader"] = reader_rows(url, model, reader_texts)
+                write_text_atomic(args.out, json.dumps(results, indent=1) + "\n")
     write_text_atomic(args.out, json.dumps(results, indent=1) + "\n")
     print(f"wrote {args.out}")
     _print_learning(results)

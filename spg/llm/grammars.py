@@ -11,10 +11,10 @@ from __future__ import annotations
 from spg.llm.client import Decoding
 from spg.world.config import COLORS, HELD_OUT_COLORS, SHAPES
 
-# A sketch call is about 20 tokens; a reading about 40-120; a program a few hundred.
+# A sketch call is about 20 tokens; a reading about 40-120; a program 30-120 (the paper's longest).
 SKETCH_TOKENS = 48
 READING_TOKENS = 256
-PROGRAM_TOKENS = 384
+PROGRAM_TOKENS = 160
 
 
 def _alternatives(words: tuple[str, ...]) -> str:
