@@ -46,6 +46,14 @@ def _summary(d: dict[str, object], where: str) -> GroupSummary:
     )
 
 
+def _subset(entry: dict[str, object]) -> str:
+    """', row only' when the run learned a few of the 15 concepts (nothing when it learned them all)."""
+    names = entry.get("concept_names")
+    if isinstance(names, list) and 0 < len(names) < 15:
+        return f", {', '.join(map(str, names))} only"
+    return ""
+
+
 def llm_rows(path: Path) -> tuple[MeasuredBaseline, ...]:
     """One measured row per protocol of the results file."""
     try:
@@ -73,7 +81,7 @@ def llm_rows(path: Path) -> tuple[MeasuredBaseline, ...]:
             )
             rows.append(
                 MeasuredBaseline(
-                    model=f"{model}, {PROTOCOLS.get(proposer, proposer)}",
+                    model=f"{model}, {PROTOCOLS.get(proposer, proposer)}" + _subset(entry),
                     description=desc,
                     summaries=summaries,
                     tasks=(),

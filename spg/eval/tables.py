@@ -133,7 +133,7 @@ def table1(report: EvalReport | None) -> PaperTable:
     rows += [_reported(m, v, ("n", "n")) for m, v in paper.PROGRAM_ACCURACY.items()]
     rows += [Row(m, (NA, NA), (None, None), "reported") for m in paper.PROGRAM_ACCURACY_NOT_APPLICABLE]
     note = "Measured: a concept counts as correct when it builds the gold structure at every size 1..10."
-    if _baselines(report):
+    if any(b.accuracy_label != "program accuracy" for b in _baselines(report)):
         note += (
             " Measured baselines have no program: their cells hold structure accuracy (the predicted "
             "structure equals the gold one block for block at every size 1..10)."
