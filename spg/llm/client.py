@@ -52,7 +52,7 @@ class LLMConfig:
 
     url: str
     model: str
-    timeout: float = 60.0
+    timeout: float = 300.0  # a small local model on 2 busy CPU cores can take minutes on a long prompt
     temperature: float = 0.0
     max_tokens: int | None = None
     api_key: str | None = None
