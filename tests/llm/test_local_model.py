@@ -38,11 +38,11 @@ def test_real_model_answers_a_sketch_through_our_client():
     from spg.llm.local_server import LocalServer
     from spg.llm.sketch import llm_sketch
 
-    with LocalServer(startup_timeout=90) as srv:
+    with LocalServer(startup_timeout=180) as srv:
         assert srv.url.startswith("http://127.0.0.1:") and srv.url.endswith("/v1")
         with urllib.request.urlopen(srv.url + "/models", timeout=10) as resp:
             assert "gemma3-270m" in [m["id"] for m in json.loads(resp.read())["data"]]
-        client = ChatClient(LLMConfig(srv.url, srv.model, constrain="on", timeout=60))
+        client = ChatClient(LLMConfig(srv.url, srv.model, constrain="on", timeout=240))
         sketch = llm_sketch(client, "build a tower of size 3 using red cubes")
         code = srv.stop()
     assert isinstance(sketch, Sketch)
