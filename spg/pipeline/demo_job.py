@@ -12,6 +12,7 @@ from typing import Callable
 
 from spg.concepts import CURRICULUM
 from spg.eval.evaluate import evaluate_settings
+from spg.eval.llm_rows import with_llm_rows
 from spg.eval.results import EvalConfig, EvalReport
 from spg.eval.tables import paper_tables, tables_json
 from spg.library.curriculum import ConceptRecord, CurriculumConfig, CurriculumReport
@@ -200,6 +201,7 @@ def run_main_job(
         rows, notes = config.baselines(run_dir, log)
         report = dataclasses.replace(report, baselines=rows, notes=(*report.notes, *notes))
         took("baselines SD, SD+G (train small models, evaluate)", t)
+    report = with_llm_rows(report)  # the LLM rows measured by benchmarks/bench_llm.py, when committed
 
     t = time.perf_counter()
     log("rendering each learned concept at an in-distribution and an out-of-distribution size")
