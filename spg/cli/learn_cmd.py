@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import typer
+from rich.markup import escape
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.syntax import Syntax
 
@@ -137,6 +138,8 @@ def learn(
                     "scores": dict(zip([str(f) for f in files], outcome.scores)),
                     "outliers": list(outcome.outliers),
                     "unseen": list(outcome.unseen),
+                    "verified": list(outcome.verified),
+                    "other_order": list(outcome.other_order),
                     "plans": [
                         {
                             "verdict": p.verdict,
@@ -154,10 +157,17 @@ def learn(
         f"learned [bold]{outcome.entry.name}[/] from {len(demos)} demonstration(s): "
         f"score {outcome.score:.3f}, {outcome.seconds:.2f} s, {outcome.candidates_tried} candidates"
     )
-    for f, p, sc in zip(files, outcome.plans, outcome.scores):
-        out.print(f"  [dim]{f}: score {sc:.3f}; plan {p.verdict}[/]")
+    out.print("  verified: the stored program, run on each demonstration's first scene, against its blocks:")
+    for line, p in zip(outcome.verified, outcome.plans):
+        out.print(f"  {escape(line)}")
+        out.print(f"    [dim]its plan (from the search): {escape(p.verdict)}[/]")
     for o in outcome.outliers:
-        out.print(f"  [yellow]outlier (allowed to disagree): {o}[/]")
+        out.print(f"  [yellow]outlier (allowed to disagree): {escape(o)}[/]")
+    if outcome.other_order:
+        out.print(
+            "  built in another order than the program's (the final structure is the same): "
+            + escape(", ".join(outcome.other_order))
+        )
     if outcome.unseen:
         out.print("  at sizes no demonstration showed: " + "; ".join(outcome.unseen))
     out.print(Syntax(outcome.entry.concept.source, "python", theme="ansi_light", background_color="default"))

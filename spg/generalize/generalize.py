@@ -1,14 +1,18 @@
 """Generalize: the top-k plans of each demonstration -> one verified program.
 
-Candidates come from a `Proposer` (symbolic by default); each is parsed and validated, run on
-every demonstration's initial scene and scored against it. Verification is strict: a program
-explains the demonstrations only if it reproduces every one of them — the same number of blocks
-and a score at or above the threshold — except at most `allow_outliers` of them, which are
-then named. Its score is the mean over the demonstrations it reproduces. Among the programs
-that explain the demonstrations the winner has the best score, then uses all its size
-parameters, then has the shortest description (fewest AST nodes), more library calls, and
-comes first in proposal order; it must also pass the generalisation guard
-(`spg.generalize.guard`: it executes, stands and grows at sizes 1 … largest + 3).
+Candidates come from a `Proposer` (symbolic by default); each is parsed and validated, then run
+on every demonstration's initial scene and compared with it block for block
+(`spg.generalize.verify`): a demonstration is reproduced when the program's blocks fill exactly
+the cells of its final structure (after snapping), all standing. A program explains the
+demonstrations when it reproduces every one of them except at most `allow_outliers`, which are
+then named. Among the programs that explain the demonstrations and pass the generalisation
+guard (`spg.generalize.guard`) the winner reproduces the most demonstrations, uses all its size
+parameters, has the shortest description (`spg.generalize.length`), then more library calls,
+then comes first in proposal order. A rival that explains the same demonstrations with a
+description at most `ambiguity_margin` longer and builds something else at a size nobody
+demonstrated makes the result ambiguous: it is refused, naming the sizes that would tell the
+two apart. The box similarity (`DemoScore.score`) is a diagnostic; `threshold` is only a floor
+on it (it can refuse a demonstration whose cells agree, never accept one whose cells differ).
 """
 
 from __future__ import annotations
@@ -17,22 +21,26 @@ import ast
 from dataclasses import dataclass, field
 from typing import Mapping, Sequence
 
-from spg.core.types import Box, Plan
-from spg.demos.alignment import placement_steps
+from spg.core.types import Plan
 from spg.demos.types import Demonstration, TaskSpec
 from spg.generalize.guard import GuardConfig, GuardReport, check_generalisation
+from spg.generalize.length import description_length
 from spg.generalize.proposer import Candidate, DemoPlans, Proposer, SymbolicProposer
-from spg.generalize.verify import DemoScore, VerifyConfig, run_on_demo
+from spg.generalize.verify import DemoCells, DemoScore, VerifyConfig, demo_cells, run_on_demo
 from spg.lang import ConceptDef, ProgramError, parse_program
+
+MAX_GUARDED = 60  # programs the guard runs on at most while looking for one to accept or name
 
 
 @dataclass(frozen=True)
 class VerifiedProgram:
-    """A candidate program with its verification scores.
+    """A candidate program with what it reproduced.
 
-    `scores`: per demonstration; `failing`: the demonstrations it does not reproduce (fewer or
-    more blocks than shown, or a score below the threshold); `score`: the mean over the others;
-    `explains`: at most the allowed number of demonstrations fail.
+    `details`: per demonstration, what the program did there (block for block); `failing`: the
+    demonstrations it does not reproduce; `scores`: the box-similarity diagnostic per
+    demonstration, `score` its mean over the reproduced ones and `mean_score` over all;
+    `explains`: at most the allowed number of demonstrations fail; `length`: the description
+    length (`spg.generalize.length`).
     """
 
     name: str
@@ -50,19 +58,24 @@ class VerifiedProgram:
     concept: ConceptDef | None = field(default=None, compare=False, repr=False)
     failing: tuple[int, ...] = ()
     explains: bool = False
+    length: float = 0.0
 
-    def sort_key(self) -> tuple[bool, int, float, bool, float, int, int, int]:
+    def sort_key(self) -> tuple[bool, int, bool, float, int, int, int]:
         """Smaller is better: the fixed tie-breaking order."""
         return (
             not self.explains,
             len(self.failing),
-            -round(self.score, 6),
             not self.uses_sizes,
-            -round(self.mean_score, 6),
+            self.length,
             self.ast_nodes,
             -self.library_calls,
             self.proposal_index,
         )
+
+    @property
+    def in_other_order(self) -> tuple[int, ...]:
+        """Reproduced demonstrations whose blocks were placed in another order than the program's."""
+        return tuple(i for i, d in enumerate(self.details) if i not in self.failing and not d.in_order)
 
 
 @dataclass(frozen=True)
@@ -70,10 +83,10 @@ class GeneralizeResult:
     """The best verified program (if any), how many candidates were tried, and why it may fall short.
 
     `outliers`: demonstrations the best program does not reproduce (when `passed`, at most the
-    allowed number; on a refusal, the demonstrations that contradict the best program).
-    `guard`: the generalisation guard's report on the best program (what it builds at sizes
-    nobody demonstrated); `rejected_by_guard`: programs that explained the demonstrations but
-    failed the guard.
+    allowed number; on a refusal, those that the program reproducing the most demonstrations —
+    the one `allow_outliers` would keep — fails to reproduce). `guard`: the generalisation
+    guard's report on the best program; `rejected_by_guard`: programs that explained the
+    demonstrations but failed the guard; `rival`: on an ambiguous result, the other program.
     """
 
     best: VerifiedProgram | None
@@ -85,11 +98,12 @@ class GeneralizeResult:
     ranked: tuple[VerifiedProgram, ...] = ()
     guard: GuardReport | None = None
     rejected_by_guard: int = 0
+    rival: VerifiedProgram | None = None
 
 
 def reproduced(detail: DemoScore, threshold: float) -> bool:
-    """Does one execution reproduce one demonstration: as many blocks, score at or above threshold?"""
-    return not detail.error and detail.placed == detail.expected and detail.score >= threshold
+    """Does one execution reproduce one demonstration: every block in its cell (and the similarity floor)?"""
+    return detail.reproduced and detail.score >= threshold
 
 
 def _library_calls(concept: ConceptDef, library: Mapping[str, ConceptDef]) -> int:
@@ -128,19 +142,19 @@ def verify(
     index: int = 0,
     plans: tuple[Plan | None, ...] = (),
     config: VerifyConfig = VerifyConfig(),
-    steps: Sequence[list[list[Box]]] | None = None,
+    shown: Sequence[DemoCells] | None = None,
     threshold: float = 0.9,
     allow_outliers: int = 0,
 ) -> VerifiedProgram:
-    """Run a validated concept on every demonstration and score it.
+    """Run a validated concept on every demonstration and compare it block for block.
 
-    `threshold`: the score (0-1) a demonstration needs to count as reproduced;
-    `allow_outliers`: how many demonstrations may fail and the program still explain them.
+    `threshold`: the floor on the similarity diagnostic; `allow_outliers`: how many
+    demonstrations may fail and the program still explain them.
     """
     concepts = {**library, concept.name: concept}
-    steps = [placement_steps(d) for d in demos] if steps is None else steps
+    shown = [demo_cells(d, config.world) for d in demos] if shown is None else shown
     details = tuple(
-        run_on_demo(concepts, concept.name, t, d, config, s) for d, t, s in zip(demos, tasks, steps)
+        run_on_demo(concepts, concept.name, t, d, config, s) for d, t, s in zip(demos, tasks, shown)
     )
     scores = tuple(s.score for s in details)
     failing = tuple(i for i, d in enumerate(details) if not reproduced(d, threshold))
@@ -161,7 +175,74 @@ def verify(
         concept=concept,
         failing=failing,
         explains=len(failing) <= allow_outliers and len(failing) < len(details),
+        length=description_length(concept),
     )
+
+
+@dataclass
+class _Guarded:
+    """Guard reports computed so far (each program is guarded at most once)."""
+
+    library: Mapping[str, ConceptDef]
+    seen: list[tuple[int, ...]]
+    config: GuardConfig | None
+    reports: dict[int, GuardReport] = field(default_factory=dict)
+
+    def report(self, p: VerifiedProgram) -> GuardReport:
+        """The guard's report on a program (always ok without a guard)."""
+        if self.config is None or p.concept is None:
+            return GuardReport(True, "", ())
+        if p.proposal_index not in self.reports:
+            self.reports[p.proposal_index] = check_generalisation(
+                p.concept, self.library, self.seen, self.config
+            )
+        return self.reports[p.proposal_index]
+
+
+def _disagreement(a: GuardReport, b: GuardReport, params: Sequence[str]) -> list[tuple[str, str]]:
+    """Sizes nobody demonstrated where two programs build different cells, smallest first:
+    (`w=1, h=5`, `5 blocks against 4`)."""
+    theirs = {x.sizes: x for x in b.builds}
+    out = []
+    for x in sorted(a.unseen, key=lambda s: (sum(s.sizes), s.sizes)):
+        y = theirs.get(x.sizes)
+        if y is not None and y.cells != x.cells:
+            where = ", ".join(f"{p}={s}" for p, s in zip(params, x.sizes))
+            out.append((where, f"{x.blocks} blocks against {y.blocks}"))
+    return out
+
+
+def _verify_all(
+    cands: Sequence[tuple[int, Candidate]],
+    name: str,
+    library: Mapping[str, ConceptDef],
+    demos: Sequence[Demonstration],
+    tasks: Sequence[TaskSpec],
+    config: VerifyConfig,
+    shown: Sequence[DemoCells],
+    threshold: float,
+    allow_outliers: int,
+) -> tuple[list[VerifiedProgram], int]:
+    """Validate and verify candidates (numbered by proposal): the verified programs and how many were valid."""
+    out = []
+    for index, cand in cands:
+        concept = validate(cand.source, name, library, index)
+        if concept is not None:
+            out.append(
+                verify(
+                    concept,
+                    library,
+                    demos,
+                    tasks,
+                    index,
+                    cand.plans,
+                    config,
+                    shown,
+                    threshold,
+                    allow_outliers,
+                )
+            )
+    return out, len(out)
 
 
 def generalize(
@@ -178,13 +259,17 @@ def generalize(
     keep_ranked: int = 5,
     allow_outliers: int = 0,
     guard: GuardConfig | None = GuardConfig(),
+    ambiguity_margin: float = 1.0,
 ) -> GeneralizeResult:
     """Propose candidate programs for `name` from the plans, verify each on the demos, keep the best.
 
-    `threshold`: the score (0-1) each demonstration must reach; `allow_outliers`: how many
-    demonstrations may disagree with the accepted program; `guard`: the generalisation guard
-    (None skips it); `max_candidates`: proposals verified at most; `keep_ranked`: how many of
-    the best programs the result lists.
+    `threshold`: the floor on each reproduced demonstration's similarity diagnostic;
+    `allow_outliers`: how many demonstrations may disagree with the accepted program; `guard`:
+    the generalisation guard (None skips it, and the ambiguity check with it);
+    `max_candidates`: proposals verified at most; `keep_ranked`: how many of the best programs
+    the result lists; `ambiguity_margin`: how much longer a disagreeing rival may be and still
+    make the result ambiguous. Candidates fitted to a single demonstration of several are
+    verified only when no other candidate explains the demonstrations.
     """
     if not (len(demos) == len(plans_per_demo) == len(tasks)):
         raise ValueError("generalize needs one task and one list of plans per demonstration")
@@ -195,79 +280,87 @@ def generalize(
         else (("n",) if arity == 1 else tuple(f"n{i + 1}" for i in range(arity)))
     )
     bundle = [DemoPlans(d, t, tuple(p)) for d, t, p in zip(demos, tasks, plans_per_demo)]
-    steps = [placement_steps(d) for d in demos]
-    tried = valid = 0
-    results: list[VerifiedProgram] = []
+    shown = [demo_cells(d, config.world) for d in demos]
+    proposals: list[tuple[int, Candidate]] = []
     for item in proposer.propose(name, names, bundle, library_concepts):
-        if tried >= max_candidates:
+        if len(proposals) >= max_candidates:
             break
-        cand = item if isinstance(item, Candidate) else Candidate(str(item))
-        tried += 1
-        concept = validate(cand.source, name, library_concepts, tried)
-        if concept is None:
-            continue
-        valid += 1
-        results.append(
-            verify(
-                concept,
-                library_concepts,
-                demos,
-                tasks,
-                tried,
-                cand.plans,
-                config,
-                steps,
-                threshold,
-                allow_outliers,
-            )
-        )
+        proposals.append((len(proposals) + 1, item if isinstance(item, Candidate) else Candidate(str(item))))
+    tried = len(proposals)
+    single = [p for p in proposals if len(demos) > 1 and len(p[1].fitted_demos) == 1]
+    first = [p for p in proposals if p not in single]
+    args = (name, library_concepts, demos, tasks, config, shown, threshold, allow_outliers)
+    results, valid = _verify_all(first, *args)
+    if single and not any(r.explains for r in results):
+        more, more_valid = _verify_all(single, *args)
+        results, valid = results + more, valid + more_valid
     results.sort(key=VerifiedProgram.sort_key)
     if not results:
         return GeneralizeResult(None, tried, valid, False, "no valid candidate program was proposed", ())
-    seen = [tuple(t.sizes) for t in tasks]
+    ranked = tuple(results[:keep_ranked])
+    guarded = _Guarded(library_concepts, [tuple(t.sizes) for t in tasks], guard)
     rejected = 0
     first_report: GuardReport | None = None
-    for cand_program in results:
-        if not cand_program.explains:
+    for k, program in enumerate(results[:MAX_GUARDED]):
+        if not program.explains:
             break
-        if guard is None or cand_program.concept is None:
-            return GeneralizeResult(
-                cand_program, tried, valid, True, "", cand_program.failing, tuple(results[:keep_ranked])
+        report = guarded.report(program)
+        if not report.ok:
+            rejected += 1
+            first_report = first_report or report
+            continue
+        rival = _rival(program, results[k + 1 : MAX_GUARDED], guarded, ambiguity_margin, guard is not None)
+        if rival is not None:
+            other, sizes = rival
+            reason = (
+                "two programs reproduce the same demonstrations with descriptions of similar length "
+                f"({program.length:g} and {other.length:g}) but build different structures at sizes "
+                f"nobody demonstrated: {'; '.join(f'{w} ({t})' for w, t in sizes[:3])}; "
+                f"demonstrate {name} at {sizes[0][0]} to tell them apart"
             )
-        report = check_generalisation(cand_program.concept, library_concepts, seen, guard)
-        if report.ok:
             return GeneralizeResult(
-                cand_program,
-                tried,
-                valid,
-                True,
-                "",
-                cand_program.failing,
-                tuple(results[:keep_ranked]),
-                report,
-                rejected,
+                program, tried, valid, False, reason, program.failing, ranked, report, rejected, other
             )
-        rejected += 1
-        first_report = first_report or report
-    best = results[0]
-    if best.explains and first_report is not None:
+        return GeneralizeResult(program, tried, valid, True, "", program.failing, ranked, report, rejected)
+    if results[0].explains and first_report is not None:
         which = (
             "1 program reproduces the demonstrations but does not"
             if rejected == 1
             else f"{rejected} programs reproduce the demonstrations but do not"
         )
         reason = f"{which} generalise to sizes nobody demonstrated (the best one at {first_report.reason})"
-        return GeneralizeResult(
-            best, tried, valid, False, reason, (), tuple(results[:keep_ranked]), first_report, rejected
-        )
-    per_demo = ", ".join(
-        f"{d.score:.3f} ({d.placed} of {d.expected} blocks{', ' + d.error if d.error else ''})"
-        for d in best.details
+        return GeneralizeResult(results[0], tried, valid, False, reason, (), ranked, first_report, rejected)
+    keeper = next(
+        (p for p in results[:MAX_GUARDED] if len(p.failing) < len(p.details) and guarded.report(p).ok),
+        results[0],
     )
     reason = (
-        f"the best program reproduces {len(best.scores) - len(best.failing)} of {len(best.scores)} "
-        f"demonstrations (per demonstration: {per_demo})"
+        f"the program that reproduces the most demonstrations reproduces "
+        f"{len(keeper.details) - len(keeper.failing)} of {len(keeper.details)}"
     )
-    return GeneralizeResult(
-        best, tried, valid, False, reason, best.failing, tuple(results[:keep_ranked]), None, rejected
-    )
+    return GeneralizeResult(keeper, tried, valid, False, reason, keeper.failing, ranked, None, rejected)
+
+
+def _rival(
+    best: VerifiedProgram,
+    others: Sequence[VerifiedProgram],
+    guarded: _Guarded,
+    margin: float,
+    enabled: bool,
+) -> tuple[VerifiedProgram, list[tuple[str, str]]] | None:
+    """A program explaining as much as `best`, about as short, passing the guard, that builds differently."""
+    if not enabled or best.concept is None:
+        return None
+    mine = guarded.report(best)
+    for other in others:
+        if len(other.failing) != len(best.failing) or other.length > best.length + margin:
+            continue
+        if not other.explains or other.uses_sizes != best.uses_sizes:
+            continue
+        theirs = guarded.report(other)
+        if not theirs.ok:
+            continue
+        sizes = _disagreement(mine, theirs, best.concept.size_params)
+        if sizes:
+            return other, sizes
+    return None

@@ -62,6 +62,7 @@ class SymbolicProposer:
     max_forms: int = 48
     max_per_shape: int = 3
     leave_one_out: bool = True
+    singles: bool = True
     edge: float = 0.05
 
     def forms(self, plans: Sequence[Plan], units: frozenset[str]) -> FormTable:
@@ -76,10 +77,14 @@ class SymbolicProposer:
         return table
 
     def subsets(self, m: int) -> list[tuple[int, ...]]:
-        """Demonstration subsets to fit: all of them, then (m >= 3) every one left out in turn."""
+        """Demonstration subsets to fit: all of them, then (m >= 3) every one left out in turn, then
+        (m >= 2) each one alone (demonstrations built in different orders give plans of different
+        shapes; a program fitted to some of them may still reproduce every final structure)."""
         out = [tuple(range(m))]
         if self.leave_one_out and m >= 3:
             out += [tuple(d for d in range(m) if d != drop) for drop in reversed(range(m))]
+        if self.singles and m >= 2:
+            out += [(d,) for d in range(m)]
         return out
 
     def propose(

@@ -1,18 +1,30 @@
-"""Verification by execution: run a candidate on a demonstration's initial scene, compare placements.
+"""Verification by execution: run a candidate on a demonstration's initial scene, compare cells.
 
 The candidate runs on the analytic lattice world built from the demonstration's first keyframe
-(objects, positions, head start); its placements, in order, are compared step by step with the
-boxes the demonstration placed (`placement_steps`), by depth-aware box IoU.
+(objects, positions, head start). What the demonstration shows is read as lattice cells: every
+box it placed is back-projected through the camera and taken to the nearest cell of the head
+start's lattice (the learner snaps the demonstration first, `spg.demos.snap`, so box jitter
+below half an edge is gone before this). The decision is block for block:
+
+- a demonstration is **reproduced** when the blocks the program places fill exactly the cells of
+  the demonstration's final structure — every block in a cell the demonstration filled, none
+  left over, none missing (so the counts agree) — every block stands and nothing fails;
+- the build order does not decide: the final structure is compared as a multiset of cells.
+  Whether the program also placed the blocks in the demonstration's order (step by step, the
+  two blocks of a dropped keyframe in either order) is reported as `in_order`.
+
+`score` (depth-aware box similarity of each program block with the demonstration's box in the
+same cell, over the larger of the two block counts) is a diagnostic only.
 """
 
 from __future__ import annotations
 
-import itertools
+from collections import Counter
 from dataclasses import dataclass, field
-from typing import Mapping
+from typing import Mapping, Sequence
 
 from spg.core.types import Box, box_similarity
-from spg.demos.alignment import placement_steps
+from spg.demos.alignment import filled_keyframes, moved_objects, placement_steps
 from spg.demos.types import Demonstration, TaskSpec
 from spg.lang import ConceptDef, ExecutionError, Interpreter, InterpreterConfig, parse_call
 from spg.lang.builder import ObjectInfo
@@ -20,14 +32,17 @@ from spg.world.config import WorldConfig
 from spg.world.geometry import Camera
 from spg.world.lattice import LatticeBuilder
 
+Cell = tuple[int, int, int]
+
 
 @dataclass(frozen=True)
 class VerifyConfig:
     """How placements are compared.
 
-    `full_credit`: a placement whose similarity to the demonstrated box reaches this earns full
-    credit (box jitter of ~10% of an edge gives ~0.65-0.9, a neighbouring cell <= ~0.25);
-    below it the credit is similarity / full_credit. Unsupported placements earn nothing.
+    `full_credit`: for the diagnostic score, a block whose box similarity to the demonstrated box
+    of its cell reaches this earns full credit (below it, similarity / full_credit).
+    `world`: the camera the demonstration's boxes were observed with; `max_steps`: the
+    interpreter's step limit per run.
     """
 
     full_credit: float = 0.5
@@ -36,13 +51,64 @@ class VerifyConfig:
 
 
 @dataclass(frozen=True)
+class DemoCells:
+    """A demonstration read as lattice cells relative to its head start.
+
+    `steps`: the cells placed at each keyframe transition, in order; `final`: the cells the
+    moved blocks occupy in the last keyframe (sorted), with the demonstrated box of each.
+    """
+
+    steps: tuple[tuple[Cell, ...], ...]
+    final: tuple[Cell, ...]
+    boxes: tuple[Box, ...] = ()
+
+
+@dataclass(frozen=True)
 class DemoScore:
-    """How well one execution explains one demonstration."""
+    """What one execution did on one demonstration, block for block.
+
+    `placed` / `expected`: blocks the program placed / blocks in the demonstration's final
+    structure; `missing`: demonstrated cells no program block fills; `extra`: cells the program
+    filled that the demonstration did not; `unsupported`: program blocks that do not stand;
+    `in_order`: the program placed the blocks in the demonstration's order; `score`: the box
+    similarity diagnostic (1.0 when every block sits exactly on its demonstrated box).
+    """
 
     score: float
     placed: int
     expected: int
     error: str = ""
+    missing: tuple[Cell, ...] = ()
+    extra: tuple[Cell, ...] = ()
+    unsupported: int = 0
+    in_order: bool = True
+
+    @property
+    def reproduced(self) -> bool:
+        """Every block in its demonstrated cell, none missing or extra, all standing, no error."""
+        return not (self.error or self.missing or self.extra or self.unsupported)
+
+    def describe(self) -> str:
+        """What the program did, e.g. `9 of 10 blocks in the demonstration's cells; missing (10, 0, 0)`."""
+        right = self.placed - len(self.extra)
+        what = f"{right} of {self.expected} blocks in the demonstration's cells"
+        if self.placed != self.expected:
+            what += f", {self.placed} placed"
+        if self.missing:
+            what += f"; missing {_cells_text(self.missing)}"
+        if self.extra:
+            what += f"; extra {_cells_text(self.extra)}"
+        if self.unsupported:
+            what += f"; {self.unsupported} not standing"
+        if self.error:
+            what += f"; then: {self.error}"
+        return what
+
+
+def _cells_text(cells: Sequence[Cell], limit: int = 4) -> str:
+    """Cells as `(x, y, z)` text, at most `limit` of them."""
+    shown = ", ".join(str(c) for c in cells[:limit])
+    return shown + (f" and {len(cells) - limit} more" if len(cells) > limit else "")
 
 
 def scene_builder(demo: Demonstration, world: WorldConfig) -> LatticeBuilder:
@@ -54,41 +120,59 @@ def scene_builder(demo: Demonstration, world: WorldConfig) -> LatticeBuilder:
     )
 
 
-def _credit(sim: float, full: float) -> float:
-    """Credit for one placement: similarity scaled so that `full` earns 1."""
-    return min(1.0, sim / full) if full > 0 else sim
+def box_cell(box: Box, camera: Camera, start: tuple[float, float, float], edge: float) -> Cell:
+    """The lattice cell (origin `start`, spacing `edge`) nearest the back-projected box."""
+    p = camera.backproject(box)
+    return (
+        round((p[0] - start[0]) / edge),
+        round((p[1] - start[1]) / edge),
+        round((p[2] - start[2]) / edge),
+    )
 
 
-def _best_matching(got: list[tuple[Box, bool]], want: list[Box], edge: float, full: float) -> float:
-    """Summed credit of the best one-to-one matching inside one demonstration step."""
-    if not got or not want:
-        return 0.0
-    best = 0.0
-    for perm in itertools.permutations(range(len(got)), min(len(got), len(want))):
-        total = sum(
-            _credit(box_similarity(got[g][0], want[w], edge), full) if got[g][1] else 0.0
-            for w, g in enumerate(perm)
-        )
-        best = max(best, total)
-    return best
+def demo_cells(demo: Demonstration, world: WorldConfig) -> DemoCells:
+    """The demonstration's placements and final structure as cells of its head-start lattice."""
+    camera = Camera(world.camera)
+    start, edge = demo.start_head, demo.edge
+    steps = tuple(tuple(box_cell(b, camera, start, edge) for b in step) for step in placement_steps(demo))
+    frames = filled_keyframes(demo)
+    last = frames[-1]
+    boxes = [last.by_id(i).box for i in moved_objects(frames[0], last, edge)]
+    pairs = sorted(((box_cell(b, camera, start, edge), b) for b in boxes), key=lambda cb: cb[0])
+    return DemoCells(steps, tuple(c for c, _ in pairs), tuple(b for _, b in pairs))
 
 
-def score_placements(
-    placed: list[tuple[Box, bool]],
-    demo: Demonstration,
+def compare_cells(
+    placed: Sequence[tuple[Cell, Box, bool]],
+    shown: DemoCells,
+    edge: float,
     full_credit: float,
-    steps: list[list[Box]] | None = None,
+    error: str = "",
 ) -> DemoScore:
-    """Compare executed (box, supported) placements in order with the demonstration's steps."""
-    steps = placement_steps(demo) if steps is None else steps
-    expected = sum(len(s) for s in steps)
-    total, k = 0.0, 0
-    for step in steps:
-        group = placed[k : k + len(step)]
+    """Compare executed (cell, box, supported) placements, in order, with what the demonstration shows."""
+    got = Counter(c for c, _, _ in placed)
+    want = Counter(shown.final)
+    missing = tuple(sorted((want - got).elements()))
+    extra = tuple(sorted((got - want).elements()))
+    unsupported = sum(1 for _, _, ok in placed if not ok)
+    in_order = len(placed) == sum(len(s) for s in shown.steps)
+    k = 0
+    for step in shown.steps:
+        if not in_order:
+            break
+        in_order = Counter(c for c, _, _ in placed[k : k + len(step)]) == Counter(step)
         k += len(step)
-        total += _best_matching(group, step, demo.edge, full_credit)
-    denom = max(expected, len(placed))
-    return DemoScore(total / denom if denom else 1.0, len(placed), expected)
+    demo_box = dict(zip(shown.final, shown.boxes))
+    credit = sum(
+        min(1.0, box_similarity(box, demo_box[c], edge) / full_credit) if full_credit > 0 else 1.0
+        for c, box, ok in placed
+        if ok and c in demo_box
+    )
+    denom = max(len(shown.final), len(placed) + (1 if error else 0))
+    score = min(credit, float(len(shown.final))) / denom if denom else 1.0
+    return DemoScore(
+        score, len(placed), len(shown.final), error, missing, extra, unsupported, in_order and not error
+    )
 
 
 def run_on_demo(
@@ -97,14 +181,13 @@ def run_on_demo(
     task: TaskSpec,
     demo: Demonstration,
     config: VerifyConfig,
-    steps: list[list[Box]] | None = None,
+    shown: DemoCells | None = None,
 ) -> DemoScore:
-    """Execute `name(task sizes, filter(colour, shape))` on the demonstration's scene and score it."""
-    steps = placement_steps(demo) if steps is None else steps
+    """Execute `name(task sizes, filter(colour, shape))` on the demonstration's scene and compare cells."""
+    shown = demo_cells(demo, config.world) if shown is None else shown
     builder = scene_builder(demo, config.world)
     camera = Camera(config.world.camera)
     interp = Interpreter(concepts, builder, InterpreterConfig(max_steps=config.max_steps))
-    expected = sum(len(s) for s in steps)
     try:
         trace = interp.run(parse_call(task.call_text(name), concepts))
         records = trace.placements
@@ -112,9 +195,7 @@ def run_on_demo(
     except ExecutionError as err:
         records = tuple(interp.placements)
         error = str(err)
-    placed = [(camera.box_of_block(r.final, demo.edge), r.supported) for r in records]
-    result = score_placements(placed, demo, config.full_credit, steps)
-    if error:  # the failed step counts as one more wrong placement
-        credit = result.score * max(expected, len(placed))
-        return DemoScore(credit / max(expected, len(placed) + 1), len(placed), expected, error)
-    return result
+    placed = [
+        (builder.cell_of(r.final), camera.box_of_block(r.final, demo.edge), r.supported) for r in records
+    ]
+    return compare_cells(placed, shown, demo.edge, config.full_credit, error)

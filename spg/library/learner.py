@@ -34,11 +34,12 @@ class LearningError(SpgError):
 class LearnConfig:
     """How to learn one concept.
 
-    `threshold`: the verification score (0-1) every demonstration must reach;
-    `allow_outliers`: how many demonstrations may disagree with the stored program (they are
-    named); `snap`: match observed boxes to the nearest lattice cell before planning and
-    verification (robust to box jitter below half an edge); `guard`: the generalisation guard
-    (sizes 1 … largest demonstrated + `guard.beyond`), None to skip it.
+    `threshold`: a floor on the box-similarity diagnostic of every reproduced demonstration
+    (the decision is block for block, `spg.generalize.verify`); `allow_outliers`: how many
+    demonstrations may disagree with the stored program (they are named); `snap`: match observed
+    boxes to the nearest lattice cell before planning and verification (robust to box jitter
+    below half an edge); `guard`: the generalisation guard (`spg.generalize.guard`), None to
+    skip it.
     """
 
     plan: PlanConfig = field(default_factory=PlanConfig)
@@ -67,6 +68,8 @@ class LearnOutcome:
     outliers: tuple[str, ...] = ()
     scores: tuple[float, ...] = ()
     unseen: tuple[str, ...] = ()
+    verified: tuple[str, ...] = ()
+    other_order: tuple[str, ...] = ()
 
 
 def sketches_of(
@@ -177,40 +180,57 @@ def entry_of(attempt: Attempt, sources: Sequence[str], config: LearnConfig) -> L
 
 
 def _contradiction(source: str, best: VerifiedProgram, i: int) -> str:
-    """One demonstration the best program does not reproduce, with how it differs."""
+    """One demonstration the program does not reproduce, with how it differs, block for block."""
     if i >= len(best.details):
-        return f"{source} (score {best.scores[i]:.3f})"
-    d = best.details[i]
-    what = f"score {d.score:.3f}, {d.placed} blocks placed for {d.expected} shown"
-    if d.error:
-        what += f", then: {d.error}"
-    return f"{source} ({what})"
+        return source
+    return f"{source} ({best.details[i].describe()})"
 
 
 def refusal(attempt: Attempt, sources: Sequence[str], config: LearnConfig) -> str:
-    """Why an attempt was refused, naming the demonstrations that contradict the best program."""
+    """Why an attempt was refused, naming the demonstrations that the program reproducing the most
+    of them (the one `--allow-outliers` would keep) does not reproduce."""
     result, best = attempt.result, attempt.result.best
-    head = f"could not learn {attempt.name!r}: no program reaches the threshold {config.threshold}"
-    if config.allow_outliers:
-        head += f" on all but {config.allow_outliers} demonstration(s)"
-    else:
-        head += " on every demonstration"
+    name = attempt.name
+    unchanged = "the library was not changed"
     if best is None:
-        return f"{head} ({result.reason}); the library was not changed"
+        return f"could not learn {name!r}: {result.reason}; {unchanged}"
+    if result.rival is not None:
+        return f"could not learn {name!r}: {result.reason}; {unchanged}"
     if not result.outliers and result.rejected_by_guard:
-        return f"could not learn {attempt.name!r}: {result.reason}; the library was not changed"
-    if result.outliers:
-        named = "; ".join(_contradiction(sources[i], best, i) for i in result.outliers)
-        why = f"the best program contradicts {named}"
-        k = len(result.outliers)
-        if k < len(sources) and config.allow_outliers < k:
-            why += (
-                f" (if {'that demonstration is' if k == 1 else 'those demonstrations are'} wrong, "
-                f"--allow-outliers {k} lets {'it' if k == 1 else 'them'} disagree, named)"
-            )
-    else:
-        why = result.reason
-    return f"{head}: {why}; the library was not changed"
+        return f"could not learn {name!r}: {result.reason}; {unchanged}"
+    head = f"could not learn {name!r}: no program reproduces every demonstration block for block"
+    if config.allow_outliers:
+        head = (
+            f"could not learn {name!r}: no program reproduces all but {config.allow_outliers} "
+            "demonstration(s) block for block"
+        )
+    head += " (after snapping)"
+    if not result.outliers:
+        return f"{head}: {result.reason}; {unchanged}"
+    k, m = len(result.outliers), len(sources)
+    named = "; ".join(_contradiction(sources[i], best, i) for i in result.outliers)
+    why = f"the program that reproduces the most ({m - k} of {m}) does not reproduce {named}"
+    if k < m and config.allow_outliers < k:
+        why += (
+            f" (if {'that demonstration is' if k == 1 else 'those demonstrations are'} wrong, "
+            f"--allow-outliers {k} lets {'it' if k == 1 else 'them'} disagree, named)"
+        )
+    return f"{head}: {why}; {unchanged}"
+
+
+def verified_lines(best: VerifiedProgram, sources: Sequence[str]) -> tuple[str, ...]:
+    """What the stored program reproduced, one line per demonstration (block for block)."""
+    out = []
+    for src, d, i in zip(sources, best.details, range(len(sources))):
+        if i in best.failing:
+            out.append(f"{src}: NOT reproduced (allowed to disagree): {d.describe()}")
+            continue
+        order = "in the same order" if d.in_order else "in another order (same final structure)"
+        out.append(
+            f"{src}: the program places all {d.expected} blocks in the demonstration's cells, "
+            f"{order}; box similarity {d.score:.3f}"
+        )
+    return tuple(out)
 
 
 def learn_concept(
@@ -240,6 +260,8 @@ def learn_concept(
         entry.provenance.outliers,
         best.scores,
         entry.provenance.unseen,
+        verified_lines(best, sources),
+        tuple(sources[i] for i in best.in_other_order),
     )
 
 

@@ -280,7 +280,7 @@ def test_learn_refuses_a_mislabelled_demo_then_names_it_with_allow_outliers(tmp_
     refused = spg("learn", tmp_path / "demos", "--library", lib, "--analytic")
     assert refused.returncode != 0 and "Traceback" not in refused.stderr
     assert "error:" in refused.stderr and str(files[1]) in refused.stderr, refused.stderr
-    assert "no program reaches the threshold" in refused.stderr
+    assert "no program reproduces every demonstration block for block" in refused.stderr
     assert lib.read_text() == before
     ok = spg("learn", tmp_path / "demos", "--library", lib, "--analytic", "--allow-outliers", "1", "--json")
     assert ok.returncode == 0, ok.stderr

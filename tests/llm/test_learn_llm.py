@@ -71,7 +71,7 @@ def test_malicious_answer_is_refused_and_never_run(stub_llm, tower_demos, tmp_pa
 
 def test_wrong_answer_is_rejected_by_verification(stub_llm, tower_demos):
     log = []
-    with pytest.raises(LearningError, match=r"no program reaches the threshold 0.9 on every demonstration"):
+    with pytest.raises(LearningError, match=r"no program reproduces every demonstration block for block"):
         _learn(stub_llm, tower_demos, ROW, log)
     assert log == []  # valid language: refused by verification, not by the validator
 
@@ -110,7 +110,11 @@ def test_cli_learn_with_llm_sketch_and_proposer(stub_llm, tower_demos, tmp_path,
     # 3. a sketch with the wrong size for one demonstration: the program is rejected by verification
     stub_llm.answers += [*_sketch_answers((3, 3, 5)), TOWER]
     code, _, err = spg_inproc(*args)
-    assert code != 0 and "no program reaches the threshold" in err and lib.read_bytes() == before
+    assert (
+        code != 0
+        and "no program reproduces every demonstration block for block" in err
+        and lib.read_bytes() == before
+    )
     # 4. all good: learned, and the provenance says the LLM sketched and proposed it
     stub_llm.answers += [*_sketch_answers(), TOWER]
     code, out, err = spg_inproc(*args, "--json")
