@@ -204,10 +204,13 @@ def refusal(attempt: Attempt, sources: Sequence[str], config: LearnConfig) -> st
             f"could not learn {name!r}: no program reproduces all but {config.allow_outliers} "
             "demonstration(s) block for block"
         )
-    head += " (after snapping)"
+    head += " (after snapping)" if config.snap else " (without snapping)"
     if not result.outliers:
         return f"{head}: {result.reason}; {unchanged}"
     k, m = len(result.outliers), len(sources)
+    if k == m:
+        named = "; ".join(_contradiction(sources[i], best, i) for i in result.outliers)
+        return f"{head}: no program reproduces any of them (the shortest does this: {named}); {unchanged}"
     named = "; ".join(_contradiction(sources[i], best, i) for i in result.outliers)
     why = f"the program that reproduces the most ({m - k} of {m}) does not reproduce {named}"
     if k < m and config.allow_outliers < k:

@@ -67,28 +67,38 @@ def _demos(name: str, sizes=(3, 4, 5), seed: int = 0, concepts=None):
     return [lattice_demo(truth, TaskSpec(name, (n,), "red", "cube"), rng) for n in sizes]
 
 
-def _learned_right_or_refused(name: str, library: Library, demos) -> str:
-    """Learn; a stored program must be right at every size 1-10. Returns 'learned' or the refusal."""
+def _learn(name: str, library: Library, demos):
+    """Learn with a search budget large enough for these structures."""
+    return learn_concept(demos, library, LearnConfig(plan=PlanConfig(expansions=3000)))
+
+
+def test_triangle_over_rows_is_learned_right_at_every_size() -> None:
     truth = _truth()
-    try:
-        out = learn_concept(demos, library, LearnConfig(plan=PlanConfig(expansions=3000)))
-    except LearningError as err:
-        return str(err)
-    acc = program_accuracy(out.entry.concept, library.concepts(), truth[name], truth, seeds=(0,))
+    library = Library((LibraryEntry(truth["row"]),))
+    out = _learn("triangle", library, _demos("triangle"))
+    acc = program_accuracy(out.entry.concept, library.concepts(), truth["triangle"], truth, seeds=(0,))
     assert acc.accuracy == 1.0, (out.entry.concept.source, acc.failed_sizes)
-    return "learned"
+    assert out.entry.concept.calls() == {"row"}
 
 
-def test_squarerow_is_learned_right_or_refused_naming_the_contradicting_demo() -> None:
-    verdict = _learned_right_or_refused("squarerow", Library(), _demos("squarerow"))
-    if verdict != "learned":  # the wrong `range(2 * n - 4)` program misses the 4 x 4 demonstration
-        assert "no program reaches the threshold" in verdict and "demo 2" in verdict, verdict
+def test_triangle_from_primitives_is_refused_by_the_guard_naming_the_small_sizes() -> None:
+    # From primitives the only programs that reproduce 3, 4 and 5 end in a fixed tail, which
+    # builds as many blocks at n=2 as at n=1: the guard must refuse them, not store one.
+    with pytest.raises(LearningError) as err:
+        _learn("triangle", Library(), _demos("triangle"))
+    msg = str(err.value)
+    assert "does not generalise" in msg and "n=1" in msg and "n=2" in msg, msg
 
 
-def test_triangle_from_primitives_is_right_at_n_1_or_refused() -> None:
-    verdict = _learned_right_or_refused("triangle", Library(), _demos("triangle"))
-    if verdict != "learned":
-        assert "does not generalise" in verdict and "n=1" in verdict, verdict
+def test_squarerow_from_primitives_is_refused_naming_the_demonstrations_it_misses() -> None:
+    # n rows of n side by side is one row of n * n blocks: not affine in n, so no program of
+    # the proposer's language reproduces more than one of 9, 16 and 25 blocks.
+    with pytest.raises(LearningError) as err:
+        _learn("squarerow", Library(), _demos("squarerow"))
+    msg = str(err.value)
+    assert "no program reproduces every demonstration block for block (after snapping)" in msg, msg
+    assert "reproduces the most (1 of 3)" in msg and msg.count("demo ") == 2, msg
+    assert "blocks in the demonstration's cells" in msg
 
 
 def test_the_guard_rejects_a_fixed_tail_and_reports_unseen_sizes() -> None:
@@ -132,8 +142,9 @@ def test_a_mislabelled_demonstration_is_refused_by_default_naming_it(tmp_path) -
     with pytest.raises(LearningError) as err:
         learn_concept(demos, library, LearnConfig(), sources=paths)
     msg = str(err.value)
-    assert "no program reaches the threshold" in msg and paths[1] in msg, msg
+    assert "no program reproduces every demonstration block for block" in msg and paths[1] in msg, msg
     assert paths[0] not in msg and paths[2] not in msg
+    assert "reproduces the most (2 of 3)" in msg and "--allow-outliers 1" in msg
 
 
 def test_a_mislabelled_demonstration_is_named_when_allowed_to_disagree(tmp_path) -> None:
@@ -190,19 +201,24 @@ def test_an_occluded_block_and_a_dropped_keyframe_are_learned_exactly() -> None:
     assert acc.accuracy == 1.0 and out.scores == (1.0, 1.0, 1.0), out.entry.concept.source
 
 
-def test_without_snapping_a_large_jitter_is_refused_not_stored_wrong() -> None:
+def test_without_snapping_a_large_jitter_is_refused_naming_every_demonstration() -> None:
+    rng = np.random.default_rng(8)
+    demos = [jitter_within(d, 0.4, rng) for d in _demos("tower", seed=8)]
+    config = LearnConfig(plan=PlanConfig(expansions=300), snap=False)
+    with pytest.raises(LearningError) as err:
+        learn_concept(demos, Library(), config)
+    msg = str(err.value)
+    assert "could not learn 'tower'" in msg and "(without snapping)" in msg, msg
+    assert all(f"demo {i}" in msg for i in (1, 2, 3)), msg
+
+
+def test_with_snapping_the_same_large_jitter_is_learned_exactly() -> None:
     truth = _truth()
     rng = np.random.default_rng(8)
     demos = [jitter_within(d, 0.4, rng) for d in _demos("tower", seed=8)]
-    library = Library()
-    config = LearnConfig(plan=PlanConfig(expansions=300), snap=False)
-    try:
-        out = learn_concept(demos, library, config)
-    except LearningError as err:
-        assert "could not learn 'tower'" in str(err)
-        return
-    acc = program_accuracy(out.entry.concept, library.concepts(), truth["tower"], truth, seeds=(0,))
-    assert acc.accuracy == 1.0
+    out = learn_concept(demos, Library(), LearnConfig(plan=PlanConfig(expansions=300)))
+    acc = program_accuracy(out.entry.concept, {}, truth["tower"], truth, seeds=(0,))
+    assert acc.accuracy == 1.0 and out.scores == (1.0, 1.0, 1.0), out.entry.concept.source
 
 
 def test_the_curriculum_names_an_allowed_outlier_and_refuses_it_by_default(tmp_path) -> None:
