@@ -155,7 +155,8 @@ def learn(
     out = stdout_console()
     out.print(
         f"learned [bold]{outcome.entry.name}[/] from {len(demos)} demonstration(s): "
-        f"score {outcome.score:.3f}, {outcome.seconds:.2f} s, {outcome.candidates_tried} candidates"
+        f"{len(demos) - len(outcome.outliers)} reproduced block for block, box similarity "
+        f"{outcome.score:.3f}, {outcome.seconds:.2f} s, {outcome.candidates_tried} candidates"
     )
     out.print("  verified: the stored program, run on each demonstration's first scene, against its blocks:")
     for line, p in zip(outcome.verified, outcome.plans):
@@ -230,13 +231,25 @@ def curriculum(
         task = bar.add_task("", total=len(cfg.concepts), ds=ds, now="")
 
         def on_step(rec: ConceptRecord, i: int, n: int) -> None:
-            status = f"[green]ok[/] score {rec.score:.3f}" if rec.ok else f"[red]failed[/] {rec.message}"
+            status = (
+                f"[green]ok[/] ({len(rec.scores) - len(rec.outliers)}/{len(rec.scores)} demonstrations "
+                f"reproduced block for block, similarity {rec.score:.3f})"
+                if rec.ok and rec.scores
+                else f"[green]ok[/] ({escape(rec.message)})"
+                if rec.ok
+                else f"[red]failed[/] {escape(rec.message)}"
+            )
             first = rec.source.splitlines()[0] if rec.source else ""
             bar.console.print(
                 f"{i:2d}/{n} {rec.learned_as:22s} {status}  {rec.seconds:5.2f} s  [dim]{first}[/]"
             )
             for o in rec.outliers:
-                bar.console.print(f"      [yellow]outlier (allowed to disagree): {o}[/]")
+                bar.console.print(f"      [yellow]outlier (allowed to disagree): {escape(o)}[/]")
+            if rec.other_order:
+                bar.console.print(
+                    "      built in another order (same final structure): "
+                    + escape(", ".join(rec.other_order))
+                )
             bar.update(task, advance=1, now=rec.learned_as)
 
         report = run_curriculum(data, ds, library, cfg, on_step, demo_reader(neural_dir, out.print))

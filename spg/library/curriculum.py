@@ -28,6 +28,7 @@ class ConceptRecord:
     message: str = ""
     outliers: tuple[str, ...] = ()
     scores: tuple[float, ...] = ()
+    other_order: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -129,4 +130,5 @@ def _learn_one(
         outcome.seconds,
         outliers=outcome.outliers,
         scores=outcome.scores,
+        other_order=outcome.other_order,
     ), library
