@@ -297,7 +297,7 @@ def test_learn_refuses_a_mislabelled_demo_then_names_it_with_allow_outliers(tmp_
     assert f"outlier (allowed to disagree): {files[1]}" in text.stdout.replace("\n", ""), text.stdout
     assert "no demonstration showed" in text.stdout
     flat = text.stdout.replace("\n", "")
-    assert f"{files[0]}: the program places all 3 blocks in the demonstration's cells" in flat, text.stdout
+    assert f"{files[0]}: the program places all 6 blocks in the demonstration's cells" in flat, text.stdout
     assert f"{files[1]}: NOT reproduced (allowed to disagree)" in flat
     assert "explains all" not in flat.split("its plan")[0]  # the plan's verdict is labelled as the plan's
     shown = spg("library", "show", lib, "staircase", check=True).stdout.replace("\n", "")
