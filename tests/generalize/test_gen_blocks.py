@@ -5,12 +5,21 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
+import pytest
 
-from spg.core.types import Box
+from spg.core.types import Box, box_similarity
 from spg.demos.synthetic import lattice_demo
 from spg.demos.types import TaskSpec
 from spg.generalize import verify
-from spg.generalize.verify import DemoCells, DemoScore, VerifyConfig, compare_cells, demo_cells, run_on_demo
+from spg.generalize.verify import (
+    DemoCells,
+    DemoScore,
+    VerifyConfig,
+    box_cell,
+    compare_cells,
+    demo_cells,
+    run_on_demo,
+)
 from spg.world.config import WorldConfig
 from spg.world.geometry import Camera
 
@@ -128,3 +137,71 @@ def test_verify_counts_a_demonstration_as_failing_only_by_its_cells() -> None:
     assert wrong.failing == (0, 1) and not wrong.explains
     # every shown cell is filled, then the extra block finds no matching object: still a failure
     assert all(d.placed == d.expected and not d.missing and d.error for d in wrong.details)
+
+
+def test_describe_lists_at_most_four_cells_then_counts_the_rest() -> None:
+    five = DemoScore(0.0, 0, 5, missing=((0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0), (4, 0, 0)))
+    assert five.describe() == (
+        "0 of 5 blocks in the demonstration's cells, 0 placed; "
+        "missing (0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0) and 1 more"
+    )
+    four = DemoScore(0.0, 0, 4, missing=((0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0)))
+    assert four.describe().endswith("missing (0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0)")
+    both = DemoScore(0.0, 4, 3, "boom", extra=((5, 0, 0),), unsupported=1)
+    assert both.describe() == (
+        "3 of 3 blocks in the demonstration's cells, 4 placed; extra (5, 0, 0); 1 not standing; then: boom"
+    )
+
+
+def test_box_cell_reads_every_axis() -> None:
+    world = WorldConfig()
+    camera = Camera(world.camera)
+    start, e = (0.1, -0.05, world.edge / 2), world.edge
+    for cell in ((2, -3, 1), (-1, 4, 0), (0, 0, 3)):
+        centre = tuple(s + c * e for s, c in zip(start, cell))
+        assert box_cell(camera.box_of_block(centre, e), camera, start, e) == cell
+
+
+def test_the_similarity_diagnostic_gives_partial_credit_below_full_credit() -> None:
+    world = WorldConfig()
+    camera = Camera(world.camera)
+    e = world.edge
+    shown_box = camera.box_of_block((0.0, 0.0, e / 2), e)
+    off = camera.box_of_block((0.4 * e, 0.0, e / 2), e)  # same cell, box 0.4 of an edge away
+    shown = DemoCells((((0, 0, 0),),), ((0, 0, 0),), (shown_box,))
+    sim = box_similarity(off, shown_box, e)
+    assert 0.0 < sim < 0.5
+    assert compare_cells([((0, 0, 0), off, True)], shown, e, 0.5).score == pytest.approx(sim / 0.5)
+    assert compare_cells([((0, 0, 0), off, True)], shown, e, 0.0).score == 1.0  # no floor: full credit
+    assert compare_cells([((0, 0, 0), shown_box, True)], shown, e, 0.5).score == 1.0
+
+
+def test_without_a_credit_floor_a_missing_block_still_lowers_the_similarity() -> None:
+    d = compare_cells(_placed((0, 0, 0), (1, 0, 0)), ROW3, 0.05, 0.0)
+    assert d.score == 2 / 3 and not d.reproduced
+
+
+def test_nothing_shown_and_nothing_placed_is_reproduced() -> None:
+    d = compare_cells([], DemoCells((), ()), 0.05, 0.5)
+    assert d.reproduced and d.score == 1.0 and d.in_order
+
+
+def test_the_run_uses_the_name_given_and_reports_errors_and_the_table() -> None:
+    truth = gt()
+    demos, tasks = make_demos(truth, "tower", [(3,)], seed=10)
+    tall = with_program(
+        truth,
+        "def tall(n, objects):\n    for _ in range(n + 1):\n        keep_at_head(obj=objects)\n        move_head('top')\n",
+    )
+    ok = run_on_demo(truth, "tower", tasks[0], demos[0], VerifyConfig())
+    assert ok.reproduced and ok.error == "" and ok.placed == 3
+    wrong = run_on_demo(tall, "tall", tasks[0], demos[0], VerifyConfig())  # the task says tower, run tall
+    assert wrong.placed == 3 and "object set is empty" in wrong.error and not wrong.reproduced
+    limited = run_on_demo(truth, "tower", tasks[0], demos[0], VerifyConfig(max_steps=5))
+    assert "step limit of 5" in limited.error and not limited.reproduced
+    away = with_program(
+        truth,
+        "def away(n, objects):\n    for _ in range(60):\n        move_head('left')\n    tower(n, objects)\n",
+    )
+    off = run_on_demo(away, "away", tasks[0], demos[0], VerifyConfig())
+    assert off.unsupported == 3 and not off.reproduced  # off the table: nothing holds them up
