@@ -269,3 +269,5 @@ def test_description_length_charges_constant_loops_statements_and_large_coeffici
     assert dl(loop_3) == 3.0 + 2.0 + 0.5  # the constant loop places blocks: charged, plus its literal
     assert dl(moves_3) == 3.0 + 0.5  # a constant loop of head moves only: just its literal
     assert dl(big) > dl(loop_n) + 1.0
+    shifts_3 = "def f(n, objects):\n    for _ in range(3):\n        for _ in range(n):\n            move_head('right')\n"
+    assert dl(shifts_3) == 3.0 + 0.5  # range() and head moves inside place nothing: not charged
