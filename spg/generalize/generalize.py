@@ -22,11 +22,11 @@ from dataclasses import dataclass, field
 from typing import Mapping, Sequence
 
 from spg.core.types import Plan
-from spg.demos.types import Demonstration, TaskSpec
 from spg.generalize.guard import GuardConfig, GuardReport, check_generalisation
 from spg.generalize.length import description_length
 from spg.generalize.proposer import Candidate, DemoPlans, Proposer, SymbolicProposer
 from spg.generalize.verify import DemoCells, DemoScore, VerifyConfig, demo_cells, run_on_demo
+from spg.ground.demonstration import Demonstration, TaskSpec
 from spg.lang import ConceptDef, ProgramError, parse_program
 
 MAX_GUARDED = 60  # programs the guard runs on at most while looking for one to accept or name

@@ -24,8 +24,8 @@ from dataclasses import dataclass, field
 from typing import Mapping, Sequence
 
 from spg.core.types import Box, box_similarity
-from spg.demos.alignment import filled_keyframes, moved_objects, placement_steps
-from spg.demos.types import Demonstration, TaskSpec
+from spg.ground.alignment import filled_keyframes, moved_objects, placement_steps
+from spg.ground.demonstration import Demonstration, TaskSpec
 from spg.lang import ConceptDef, ExecutionError, Interpreter, InterpreterConfig, parse_call
 from spg.lang.builder import ObjectInfo
 from spg.world.config import WorldConfig

@@ -9,7 +9,6 @@ import pytest
 
 from spg.core.types import Box, box_similarity
 from spg.demos.synthetic import lattice_demo
-from spg.demos.types import TaskSpec
 from spg.generalize import verify
 from spg.generalize.verify import (
     DemoCells,
@@ -20,6 +19,7 @@ from spg.generalize.verify import (
     demo_cells,
     run_on_demo,
 )
+from spg.ground.demonstration import TaskSpec
 from spg.world.config import WorldConfig
 from spg.world.geometry import Camera
 

@@ -10,9 +10,9 @@ import pytest
 from spg.concepts import paper_concepts
 from spg.demos.schema import save_demonstration
 from spg.demos.synthetic import lattice_demo
-from spg.demos.types import TaskSpec
 from spg.generalize import check_generalisation, generalize, program_accuracy
 from spg.generalize.length import description_length
+from spg.ground.demonstration import TaskSpec
 from spg.lang import parse_program
 from spg.library.learner import LearnConfig, LearningError, learn_concept
 from spg.library.store import Library, LibraryEntry
