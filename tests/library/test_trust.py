@@ -241,3 +241,51 @@ def test_the_curriculum_names_an_allowed_outlier_and_refuses_it_by_default(tmp_p
     )
     assert loose.records[1].ok and loose.records[1].outliers == (bad,)
     assert load_library(tmp_path / "b.json").get("staircase").provenance.outliers == (bad,)
+
+
+def test_the_guard_counts_every_block_that_does_not_stand() -> None:
+    (floating,) = parse_program(
+        "def f(n, objects):\n    for _ in range(n - 2):\n        move_head('top')\n"
+        "    keep_at_head(obj=objects)\n    for _ in range(n):\n        move_head('right')\n"
+        "        keep_at_head(obj=objects)\n"
+    )
+    report = check_generalisation(floating, {}, [(3,), (4,)])
+    assert report.ok is False
+    assert report.reason.startswith("n=3: 4 blocks, 4 not standing; n=4: 5 blocks, 5 not standing"), (
+        report.reason
+    )
+    builds = {b.sizes: b for b in report.builds}
+    assert builds[(1,)].unsupported == 0 and builds[(3,)].unsupported == 4 and builds[(3,)].seen
+
+
+def test_the_guard_reports_a_run_that_fails_with_its_error() -> None:
+    from spg.generalize import GuardConfig
+
+    truth = _truth()
+    report = check_generalisation(truth["tower"], truth, [(3,)], GuardConfig(max_steps=5))
+    assert report.ok is False and "height=1: 0 blocks, fails: line" in report.reason, report.reason
+    assert "step limit of 5 exceeded" in report.reason
+    assert all("step limit of 5" in b.error for b in report.builds)
+
+
+def test_the_guard_without_demonstrated_sizes_has_nothing_to_check() -> None:
+    from spg.generalize import GuardReport
+
+    truth = _truth()
+    assert check_generalisation(truth["tower"], truth, []) == GuardReport(True, "", ())
+    ok = check_generalisation(truth["tower"], truth, [(3,)])
+    assert ok.ok is True and ok.reason == "" and len(ok.builds) == 6
+
+
+def test_size_build_lines_and_at_most_three_problems() -> None:
+    from spg.generalize import SizeBuild
+
+    assert SizeBuild((1,), 1).describe(("n",)) == "n=1: 1 block"
+    assert SizeBuild((2, 3), 5, parts=2).describe(("w", "h")) == "w=2, h=3: 5 blocks in 2 separate pieces"
+    (floating,) = parse_program(
+        "def f(n, objects):\n    for _ in range(n - 2):\n        move_head('top')\n"
+        "    keep_at_head(obj=objects)\n    for _ in range(n):\n        move_head('right')\n"
+        "        keep_at_head(obj=objects)\n"
+    )
+    report = check_generalisation(floating, {}, [(3,), (4,)])
+    assert report.reason.count("not standing") == 3 and len([b for b in report.builds if b.unsupported]) == 4
