@@ -288,4 +288,6 @@ def test_size_build_lines_and_at_most_three_problems() -> None:
         "        keep_at_head(obj=objects)\n"
     )
     report = check_generalisation(floating, {}, [(3,), (4,)])
-    assert report.reason.count("not standing") == 3 and len([b for b in report.builds if b.unsupported]) == 5  # n = 3 … 7
+    assert (
+        report.reason.count("not standing") == 3 and len([b for b in report.builds if b.unsupported]) == 5
+    )  # n = 3 … 7
