@@ -271,3 +271,56 @@ def test_description_length_charges_constant_loops_statements_and_large_coeffici
     assert dl(big) > dl(loop_n) + 1.0
     shifts_3 = "def f(n, objects):\n    for _ in range(3):\n        for _ in range(n):\n            move_head('right')\n"
     assert dl(shifts_3) == 3.0 + 0.5  # range() and head moves inside place nothing: not charged
+
+
+def test_programs_rank_by_explaining_then_failures_sizes_length_calls_and_order() -> None:
+    import dataclasses
+
+    from spg.generalize import VerifiedProgram
+
+    base = VerifiedProgram("t", "", (), (), 1.0, 1.0, (), 10, 0, True, 1, explains=True, length=3.0)
+    worse = [
+        dataclasses.replace(base, proposal_index=2),  # later proposal
+        dataclasses.replace(base, library_calls=-1, proposal_index=0),  # fewer library calls
+        dataclasses.replace(base, ast_nodes=11, proposal_index=0),
+        dataclasses.replace(base, length=3.5, ast_nodes=1, proposal_index=0),  # longer description
+        dataclasses.replace(base, uses_sizes=False, length=1.0, proposal_index=0),
+        dataclasses.replace(base, failing=(0,), length=1.0, proposal_index=0),
+        dataclasses.replace(base, explains=False, length=1.0, proposal_index=0),
+    ]
+    assert sorted(reversed(worse + [base]), key=VerifiedProgram.sort_key) == [base, *worse]
+
+
+def test_without_a_guard_a_program_that_fails_unseen_sizes_is_accepted_and_with_it_refused() -> None:
+    truth = _truth()
+    rng = np.random.default_rng(6)
+    tasks = [TaskSpec("tower", (n,), "red", "cube") for n in (3, 4)]
+    demos = [lattice_demo(truth, t, rng) for t in tasks]
+    capped = (
+        "def tower(n, objects):\n    for _ in range(min(n, 4)):\n"
+        "        keep_at_head(obj=objects)\n        move_head('top')\n"
+    )
+    loose = generalize("tower", demos, [[], []], {}, tasks, proposer=ListProposer([capped]), guard=None)
+    assert loose.passed and loose.guard is not None and loose.guard.builds == ()  # nothing was run
+    strict = generalize("tower", demos, [[], []], {}, tasks, proposer=ListProposer([capped]))
+    assert (
+        not strict.passed and strict.rejected_by_guard == 1 and "n=5: 4 blocks, no more than" in strict.reason
+    )
+
+
+def test_an_ambiguity_between_two_size_programs_names_both_sizes() -> None:
+    truth = _truth()
+    rng = np.random.default_rng(7)
+    tasks = [TaskSpec("wall", s, "red", "cube") for s in ((3, 2), (2, 3))]
+    demos = [lattice_demo(truth, t, rng) for t in tasks]
+    wall = "def wall(w, h, objects):\n    for _ in range(h):\n        row(w, objects)\n        move_head('top')\n"
+    taller = (
+        "def wall(w, h, objects):\n    for _ in range(h + max(0, w + h - 5)):\n"
+        "        row(w, objects)\n        move_head('top')\n"
+    )
+    lib = {"row": truth["row"]}
+    result = generalize(
+        "wall", demos, [[], []], lib, tasks, proposer=ListProposer([wall, taller]), size_params=("w", "h")
+    )
+    assert not result.passed and result.rival is not None, result.reason
+    assert "w=3, h=3 (9 blocks against 12)" in result.reason, result.reason
