@@ -324,3 +324,99 @@ def test_an_ambiguity_between_two_size_programs_names_both_sizes() -> None:
     )
     assert not result.passed and result.rival is not None, result.reason
     assert "w=3, h=3 (9 blocks against 12)" in result.reason, result.reason
+
+
+class RecordingProposer:
+    """Fixed candidates; remembers what it was asked with."""
+
+    def __init__(self, cands: list) -> None:
+        self.cands = cands
+        self.asked: list = []
+
+    def propose(self, sketch_name, names, demos, library):  # type: ignore[no-untyped-def]
+        self.asked.append((sketch_name, tuple(names), list(demos)))
+        yield from self.cands
+
+
+def _tower_demos(sizes=(3, 4), seed=4):
+    truth = _truth()
+    rng = np.random.default_rng(seed)
+    tasks = [TaskSpec("tower", (n,), "red", "cube") for n in sizes]
+    return [lattice_demo(truth, t, rng) for t in tasks], tasks
+
+
+def test_single_demonstration_fits_are_verified_only_when_nothing_else_explains() -> None:
+    from spg.generalize import Candidate
+
+    demos, tasks = _tower_demos()
+    row = "def tower(n, objects):\n    for _ in range(n):\n        keep_at_head(obj=objects)\n        move_head('right')\n"
+    good_first = generalize(
+        "tower", demos, [[], []], {}, tasks,
+        proposer=ListProposer([Candidate(TOWER, (), (0, 1)), Candidate(TOWER_SPELT_OUT, (), (0,))]),
+    )  # fmt: skip
+    assert good_first.passed and good_first.candidates_tried == 2 and good_first.candidates_valid == 1
+    single_needed = generalize(
+        "tower", demos, [[], []], {}, tasks,
+        proposer=ListProposer([Candidate(row, (), (0, 1)), Candidate(TOWER_SPELT_OUT, (), (0,))]),
+    )  # fmt: skip
+    assert single_needed.passed and single_needed.candidates_valid == 2
+    assert single_needed.best.source.strip() == TOWER_SPELT_OUT.strip()
+    one_demo = generalize(
+        "tower", demos[:1], [[]], {}, tasks[:1],
+        proposer=ListProposer([Candidate(row, (), (0,)), Candidate(TOWER, (), (0,))]),
+    )  # fmt: skip
+    assert one_demo.passed and one_demo.candidates_valid == 2  # with one demonstration nothing is deferred
+
+
+def test_generalize_tells_the_proposer_the_size_names_and_demonstrations_and_caps_the_candidates() -> None:
+    demos, tasks = _tower_demos()
+    rec = RecordingProposer([TOWER, TOWER_SPELT_OUT, TOWER_BUT_TALLER])
+    result = generalize("tower", demos, [[], []], {}, tasks, proposer=rec, max_candidates=2)
+    assert result.candidates_tried == 2 and rec.asked[0][:2] == ("tower", ("n",))
+    assert [dp.demo for dp in rec.asked[0][2]] == demos and [dp.task for dp in rec.asked[0][2]] == tasks
+    named = RecordingProposer([TOWER])
+    generalize("tower", demos, [[], []], {}, tasks, proposer=named, size_params=("height",))
+    assert named.asked[0][1] == ("height",)
+    two = RecordingProposer([])
+    wall_tasks = [TaskSpec("wall", s, "red", "cube") for s in ((3, 2), (2, 3))]
+    generalize("wall", demos, [[], []], {}, wall_tasks, proposer=two)
+    assert two.asked[0][1] == ("n1", "n2")
+    with pytest.raises(ValueError, match="one task and one list of plans per demonstration"):
+        generalize("tower", demos, [[]], {}, tasks)
+
+
+def test_nothing_valid_is_a_result_with_every_field_said() -> None:
+    demos, tasks = _tower_demos()
+    result = generalize(
+        "tower", demos, [[], []], {}, tasks, proposer=ListProposer(["def tower(:", "import os"])
+    )
+    assert (result.best, result.candidates_tried, result.candidates_valid, result.passed) == (
+        None,
+        2,
+        0,
+        False,
+    )
+    assert result.reason == "no valid candidate program was proposed" and result.outliers == ()
+
+
+def test_validation_wants_exactly_the_one_concept() -> None:
+    from spg.generalize.generalize import validate
+
+    assert validate(TOWER, "tower", {}, 1) is not None
+    assert validate(TOWER + "\n\n" + TOWER.replace("tower", "helper"), "tower", {}, 1) is None
+    assert validate(TOWER.replace("tower", "helper"), "tower", {}, 1) is None
+
+
+def test_the_result_keeps_the_five_best_and_the_guard_settings_given() -> None:
+    from spg.generalize import GuardConfig
+
+    demos, tasks = _tower_demos()
+    texts = [TOWER.replace("range(n)", f"range(n + {k} - {k})") for k in range(7)]
+    result = generalize("tower", demos, [[], []], {}, tasks, proposer=ListProposer(texts))
+    assert result.passed and len(result.ranked) == 5 and result.guard.reason == ""
+    short = generalize(
+        "tower", demos, [[], []], {}, tasks, proposer=ListProposer([TOWER]), guard=GuardConfig(beyond=1)
+    )
+    assert [b.sizes for b in short.guard.builds] == [(1,), (2,), (3,), (4,), (5,)]
+    loose = generalize("tower", demos, [[], []], {}, tasks, proposer=ListProposer([TOWER]), guard=None)
+    assert loose.guard.ok is True and loose.guard.reason == ""
