@@ -12,7 +12,7 @@ from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.syntax import Syntax
 
 from spg.cli.app import app
-from spg.cli.console import stderr_console, stdout_console
+from spg.cli.console import stderr_console, stdout_console, styled
 from spg.cli.options import LEARN_DEFAULTS, UsageError, plan_config, search_help
 from spg.core.errors import BadInputError
 from spg.library.learner import LearnConfig
@@ -44,7 +44,7 @@ def _learn_config(
         raise BadInputError(f"--allow-outliers must be 0 or more, got {allow_outliers}")
     err = stderr_console()
     options = ProposerOptions(
-        llm_url=llm_url, llm_model=llm_model, log=lambda m: err.print(f"[yellow]{m}[/]")
+        llm_url=llm_url, llm_model=llm_model, log=lambda m: err.print(styled((m, "yellow")))
     )
     if llm_url and not llm_model:
         raise BadInputError("--llm-url: give --llm-model NAME too")
@@ -146,6 +146,8 @@ def learn(
                     "outliers": list(outcome.outliers),
                     "unseen": list(outcome.unseen),
                     "new_words": [{"word": w.word, "kind": w.kind, "loss": w.loss} for w in words],
+                    "verified": list(outcome.verified),
+                    "other_order": list(outcome.other_order),
                     "plans": [
                         {
                             "verdict": p.verdict,
@@ -160,13 +162,25 @@ def learn(
         return
     out = stdout_console()
     out.print(
-        f"learned [bold]{outcome.entry.name}[/] from {len(demos)} demonstration(s): "
-        f"score {outcome.score:.3f}, {outcome.seconds:.2f} s, {outcome.candidates_tried} candidates"
+        styled(
+            "learned ",
+            (outcome.entry.name, "bold"),
+            f" from {len(demos)} demonstration(s): "
+            f"{len(demos) - len(outcome.outliers)} reproduced block for block, box similarity "
+            f"{outcome.score:.3f}, {outcome.seconds:.2f} s, {outcome.candidates_tried} candidates",
+        )
     )
-    for f, p, sc in zip(files, outcome.plans, outcome.scores):
-        out.print(f"  [dim]{f}: score {sc:.3f}; plan {p.verdict}[/]")
+    out.print("  verified: the stored program, run on each demonstration's first scene, against its blocks:")
+    for line, p in zip(outcome.verified, outcome.plans):
+        out.print(f"  {line}")
+        out.print(styled(("    its plan (from the search): " + p.verdict, "dim")))
     for o in outcome.outliers:
-        out.print(f"  [yellow]outlier (allowed to disagree): {o}[/]")
+        out.print(styled((f"  outlier (allowed to disagree): {o}", "yellow")))
+    if outcome.other_order:
+        out.print(
+            "  built in another order than the program's (the final structure is the same): "
+            + ", ".join(outcome.other_order)
+        )
     if outcome.unseen:
         out.print("  at sizes no demonstration showed: " + "; ".join(outcome.unseen))
     out.print(Syntax(outcome.entry.concept.source, "python", theme="ansi_light", background_color="default"))
@@ -229,13 +243,29 @@ def curriculum(
         task = bar.add_task("", total=len(cfg.concepts), ds=ds, now="")
 
         def on_step(rec: ConceptRecord, i: int, n: int) -> None:
-            status = f"[green]ok[/] score {rec.score:.3f}" if rec.ok else f"[red]failed[/] {rec.message}"
+            status = (
+                (
+                    ("ok", "green"),
+                    f" ({len(rec.scores) - len(rec.outliers)}/{len(rec.scores)} demonstrations "
+                    f"reproduced block for block, similarity {rec.score:.3f})",
+                )
+                if rec.ok and rec.scores
+                else (("ok", "green"), f" ({rec.message})")
+                if rec.ok
+                else (("failed", "red"), f" {rec.message}")
+            )
             first = rec.source.splitlines()[0] if rec.source else ""
             bar.console.print(
-                f"{i:2d}/{n} {rec.learned_as:22s} {status}  {rec.seconds:5.2f} s  [dim]{first}[/]"
+                styled(
+                    f"{i:2d}/{n} {rec.learned_as:22s} ", *status, f"  {rec.seconds:5.2f} s  ", (first, "dim")
+                )
             )
             for o in rec.outliers:
-                bar.console.print(f"      [yellow]outlier (allowed to disagree): {o}[/]")
+                bar.console.print(styled((f"      outlier (allowed to disagree): {o}", "yellow")))
+            if rec.other_order:
+                bar.console.print(
+                    "      built in another order (same final structure): " + ", ".join(rec.other_order)
+                )
             bar.update(task, advance=1, now=rec.learned_as)
 
         report = run_curriculum(data, ds, library, cfg, on_step, demo_reader(neural_dir, out.print))

@@ -280,7 +280,7 @@ def test_learn_refuses_a_mislabelled_demo_then_names_it_with_allow_outliers(tmp_
     refused = spg("learn", tmp_path / "demos", "--library", lib, "--analytic")
     assert refused.returncode != 0 and "Traceback" not in refused.stderr
     assert "error:" in refused.stderr and str(files[1]) in refused.stderr, refused.stderr
-    assert "no program reaches the threshold" in refused.stderr
+    assert "no program reproduces every demonstration block for block" in refused.stderr
     assert lib.read_text() == before
     ok = spg("learn", tmp_path / "demos", "--library", lib, "--analytic", "--allow-outliers", "1", "--json")
     assert ok.returncode == 0, ok.stderr
@@ -296,6 +296,10 @@ def test_learn_refuses_a_mislabelled_demo_then_names_it_with_allow_outliers(tmp_
     text = spg("learn", tmp_path / "demos", "--library", lib, "--analytic", "--allow-outliers", "1")
     assert f"outlier (allowed to disagree): {files[1]}" in text.stdout.replace("\n", ""), text.stdout
     assert "no demonstration showed" in text.stdout
+    flat = text.stdout.replace("\n", "")
+    assert f"{files[0]}: the program places all 6 blocks in the demonstration's cells" in flat, text.stdout
+    assert f"{files[1]}: NOT reproduced (allowed to disagree)" in flat
+    assert "explains all" not in flat.split("its plan")[0]  # the plan's verdict is labelled as the plan's
     shown = spg("library", "show", lib, "staircase", check=True).stdout.replace("\n", "")
     assert f"allowed to disagree: {files[1]}" in shown and "per demonstration: 1.000" in shown
 
