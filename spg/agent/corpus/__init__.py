@@ -1,0 +1,16 @@
+"""The paraphrase corpus of `spg do`'s reader: instructions and their expected readings (README.md)."""
+
+from __future__ import annotations
+
+import json
+from importlib import resources
+
+from spg.agent.corpus.entries import Json
+
+PARTS: tuple[str, ...] = ("dev", "heldout", "refuse")
+
+
+def load_part(part: str) -> list[Json]:
+    """The entries of one part (dev, heldout, refuse), as stored in spg/agent/corpus/PART.jsonl."""
+    text = resources.files("spg.agent.corpus").joinpath(f"{part}.jsonl").read_text()
+    return [json.loads(line) for line in text.splitlines() if line.strip()]
