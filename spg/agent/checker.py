@@ -16,18 +16,25 @@ from spg.agent.constraints import (
     FACE_OFFSETS,
     OFFSETS,
     AdjacentDiffer,
+    AllDifferent,
+    AllSame,
     Alternating,
+    BaseWidth,
     Constraint,
     CountOf,
     Kind,
+    Near,
     NeighbourImplies,
     NoneOf,
     NotNear,
     Only,
+    Position,
     Rest,
     SameAsNeighbour,
     SameSizeAs,
     Total,
+    base_width_of,
+    place_indices,
 )
 from spg.agent.find_size import SceneBlock, find_size
 from spg.agent.slots import Cell, concept_slots
@@ -147,6 +154,36 @@ def _evaluate(
         return (not bad_ids), (f"block {bad_ids[0]}" if bad_ids else "")
     if isinstance(c, Total):
         return len(order) == c.n, f"{len(order)} blocks"
+    if isinstance(c, BaseWidth):
+        width = base_width_of(cells)
+        return width == c.n, f"the bottom layer is {width} blocks wide"
+    if isinstance(c, Position):
+        for i in place_indices(c.place, cells):
+            o = seen.get(cells[i])
+            if o is None:
+                return False, f"block {i + 1} (build order) is missing"
+            if not _is(o, c.subject):
+                return False, f"block {o.id} there is {o.color} {o.shape}"
+        return True, ""
+    if isinstance(c, (AllSame, AllDifferent)):
+        first: dict[str, Observed] = {}
+        for o in order:
+            v = _value(o, c.attribute)
+            if isinstance(c, AllSame) and first and v not in first:
+                other = next(iter(first.values()))
+                return False, f"block {o.id} is {v}, block {other.id} is {_value(other, c.attribute)}"
+            if isinstance(c, AllDifferent) and v in first:
+                return False, f"blocks {first[v].id} and {o.id} are both {v}"
+            first.setdefault(v, o)
+        return True, ""
+    if isinstance(c, Near):
+        for cell, o in seen.items():
+            if not _is(o, c.subject):
+                continue
+            around = [seen.get(_plus(cell, off)) for off in FACE_OFFSETS]
+            if not any(a is not None and any(_is(a, k) for k in c.others) for a in around):
+                return False, f"block {o.id} ({o.color} {o.shape}) touches no {c.others[0].text()}"
+        return True, ""
     if isinstance(c, SameSizeAs):
         found = find_size(
             context.concepts,

@@ -15,14 +15,19 @@ from pydantic import BaseModel, ConfigDict, Field, TypeAdapter, ValidationError
 
 from spg.agent.constraints import (
     AdjacentDiffer,
+    AllDifferent,
+    AllSame,
     Alternating,
+    BaseWidth,
     Constraint,
     CountOf,
     Kind,
+    Near,
     NeighbourImplies,
     NoneOf,
     NotNear,
     Only,
+    Position,
     Rest,
     SameAsNeighbour,
     SameSizeAs,
@@ -97,6 +102,11 @@ class RestArgs(_Strict):
 
 class TotalArgs(_Strict):
     n: int = Field(ge=1, le=100)
+
+
+class PositionArgs(_Strict):
+    place: Literal["first", "last", "middle", "bottom", "top"]
+    subject: KindData
 
 
 class SameSizeArgs(_Strict):
@@ -195,6 +205,46 @@ class SameSizeData(_Strict):
         return SameSizeAs(self.args.concept, self.args.subject.typed())
 
 
+class PositionData(_Strict):
+    kind: Literal["position"]
+    args: PositionArgs
+
+    def typed(self) -> Constraint:
+        return Position(self.args.place, self.args.subject.typed())
+
+
+class AllSameData(_Strict):
+    kind: Literal["all_same"]
+    args: AttributeArgs
+
+    def typed(self) -> Constraint:
+        return AllSame(self.args.attribute)
+
+
+class AllDifferentData(_Strict):
+    kind: Literal["all_different"]
+    args: AttributeArgs
+
+    def typed(self) -> Constraint:
+        return AllDifferent(self.args.attribute)
+
+
+class NearData(_Strict):
+    kind: Literal["near"]
+    args: NotNearArgs
+
+    def typed(self) -> Constraint:
+        return Near(self.args.subject.typed(), tuple(k.typed() for k in self.args.others))
+
+
+class BaseWidthData(_Strict):
+    kind: Literal["base_width"]
+    args: TotalArgs
+
+    def typed(self) -> Constraint:
+        return BaseWidth(self.args.n)
+
+
 ConstraintData = Annotated[
     (
         NeighbourData
@@ -208,6 +258,11 @@ ConstraintData = Annotated[
         | RestData
         | TotalData
         | SameSizeData
+        | PositionData
+        | AllSameData
+        | AllDifferentData
+        | NearData
+        | BaseWidthData
     ),
     Field(discriminator="kind"),
 ]
@@ -223,6 +278,11 @@ KIND_NAMES: tuple[str, ...] = (
     "rest",
     "total",
     "same_size",
+    "position",
+    "all_same",
+    "all_different",
+    "near",
+    "base_width",
 )
 _ITEMS: TypeAdapter[list[ConstraintData]] = TypeAdapter(list[ConstraintData])
 

@@ -9,7 +9,7 @@ and their lattice neighbours. Directions are the world's (paper §1 conventions)
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, Sequence
 
 from spg.sketch.words import number_text
 
@@ -297,6 +297,129 @@ class SameSizeAs:
         return {"concept": self.concept, "subject": self.subject.to_json()}
 
 
+Place = Literal["first", "last", "middle", "bottom", "top"]
+BUILD_ORDER_PLACES: tuple[str, ...] = ("first", "last", "middle")
+_PLACE_TEXT = {
+    "first": "the first block (in build order)",
+    "last": "the last block (in build order)",
+    "middle": "the middle block (in build order)",
+    "bottom": "every block of the bottom layer",
+    "top": "every block of the top layer",
+}
+
+
+def place_indices(place: str, cells: Sequence[tuple[int, int, int]]) -> tuple[int, ...]:
+    """Which of the structure's blocks (build order; cells relative to the start) a place names.
+
+    first/last/middle are in build order (middle: the one or two central blocks); bottom/top are
+    in space: the blocks of the lowest / highest layer.
+    """
+    n = len(cells)
+    if n == 0:
+        return ()
+    if place == "first":
+        return (0,)
+    if place == "last":
+        return (n - 1,)
+    if place == "middle":
+        return tuple(sorted({(n - 1) // 2, n // 2}))
+    zs = [c[2] for c in cells]
+    level = min(zs) if place == "bottom" else max(zs)
+    return tuple(i for i, z in enumerate(zs) if z == level)
+
+
+@dataclass(frozen=True)
+class Position:
+    """The block(s) at a place of the structure are of `subject` ("the bottom block is white")."""
+
+    place: Place
+    subject: Kind
+    kind: str = "position"
+
+    def text(self) -> str:
+        """Canonical English."""
+        return f"{_PLACE_TEXT[self.place]} is a {self.subject.text()}"
+
+    def args(self) -> dict[str, object]:
+        """Arguments for RESULT.json."""
+        return {"place": self.place, "subject": self.subject.to_json()}
+
+
+@dataclass(frozen=True)
+class AllSame:
+    """Every block has the same attribute ("all the same colour")."""
+
+    attribute: Attribute
+    kind: str = "all_same"
+
+    def text(self) -> str:
+        """Canonical English."""
+        return f"all blocks have the same {self.attribute}"
+
+    def args(self) -> dict[str, object]:
+        """Arguments for RESULT.json."""
+        return {"attribute": self.attribute}
+
+
+@dataclass(frozen=True)
+class AllDifferent:
+    """No two blocks have the same attribute ("every block a different colour")."""
+
+    attribute: Attribute
+    kind: str = "all_different"
+
+    def text(self) -> str:
+        """Canonical English."""
+        return f"every block has a different {self.attribute}"
+
+    def args(self) -> dict[str, object]:
+        """Arguments for RESULT.json."""
+        return {"attribute": self.attribute}
+
+
+@dataclass(frozen=True)
+class Near:
+    """Every block of `subject` shares a face with a block of one of `others`."""
+
+    subject: Kind
+    others: tuple[Kind, ...]
+    kind: str = "near"
+
+    def text(self) -> str:
+        """Canonical English."""
+        return f"every {self.subject.text()} is next to a {_kinds_text(self.others)}"
+
+    def args(self) -> dict[str, object]:
+        """Arguments for RESULT.json."""
+        return {"subject": self.subject.to_json(), "others": [k.to_json() for k in self.others]}
+
+
+@dataclass(frozen=True)
+class BaseWidth:
+    """The structure's bottom layer is `n` blocks wide (its size is chosen so)."""
+
+    n: int
+    kind: str = "base_width"
+
+    def text(self) -> str:
+        """Canonical English."""
+        return f"the bottom layer is {number_text(self.n)} blocks wide"
+
+    def args(self) -> dict[str, object]:
+        """Arguments for RESULT.json."""
+        return {"n": self.n}
+
+
+def base_width_of(cells: Sequence[tuple[int, int, int]]) -> int:
+    """How many cells wide the lowest layer is (its longer horizontal extent)."""
+    if not cells:
+        return 0
+    low = min(c[2] for c in cells)
+    xs = [c[0] for c in cells if c[2] == low]
+    ys = [c[1] for c in cells if c[2] == low]
+    return max(max(xs) - min(xs), max(ys) - min(ys)) + 1
+
+
 Constraint = (
     SameAsNeighbour
     | AdjacentDiffer
@@ -309,8 +432,14 @@ Constraint = (
     | Rest
     | Total
     | SameSizeAs
+    | Position
+    | AllSame
+    | AllDifferent
+    | Near
+    | BaseWidth
 )
-SIZE_CONSTRAINTS = (Total, SameSizeAs)
+SIZE_CONSTRAINTS = (Total, SameSizeAs, BaseWidth)
+DERIVED_SIZES = (Total, BaseWidth)
 
 
 def constraint_json(c: Constraint) -> dict[str, object]:
@@ -322,10 +451,10 @@ def kinds_of(c: Constraint) -> tuple[Kind, ...]:
     """Every block kind a constraint mentions (to validate colour words)."""
     if isinstance(c, NeighbourImplies):
         return (c.condition, c.consequence)
-    if isinstance(c, (NotNear, Rest)):
+    if isinstance(c, (NotNear, Rest, Near)):
         return (c.subject, *c.others)
     if isinstance(c, Alternating):
         return c.values
-    if isinstance(c, (CountOf, Only, NoneOf, SameSizeAs)):
+    if isinstance(c, (CountOf, Only, NoneOf, SameSizeAs, Position)):
         return (c.subject,)
     return ()

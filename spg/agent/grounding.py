@@ -6,11 +6,11 @@ from dataclasses import dataclass
 from typing import Mapping, Sequence
 
 from spg.agent.anchor import check_anchor, free_anchor
-from spg.agent.constraints import Kind, SameSizeAs, Total
+from spg.agent.constraints import BaseWidth, Kind, SameSizeAs, Total
 from spg.agent.find_size import FoundStructure, SceneBlock, find_size
 from spg.agent.goal import Goal, GoalSlot
 from spg.agent.reading import Reading
-from spg.agent.slots import Slot, concept_slots, size_for_total
+from spg.agent.slots import Slot, concept_slots, size_for_base_width, size_for_total
 from spg.agent.solver import Solution, solve
 from spg.core.errors import CannotBeDoneError
 from spg.core.types import BlockSpec, Vec3
@@ -74,6 +74,8 @@ def resolve_sizes(
     for c in reading.constraints:
         if isinstance(c, Total):
             options.append((size_for_total(concepts, reading.concept, c.n, edge), f'"{c.text()}"'))
+        if isinstance(c, BaseWidth):
+            options.append((size_for_base_width(concepts, reading.concept, c.n, edge), f'"{c.text()}"'))
     sizes = {s for s, _ in options}
     if len(sizes) > 1:
         shown = " and ".join(f"size {s} from {why}" for s, why in options)

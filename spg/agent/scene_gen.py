@@ -12,11 +12,11 @@ from typing import Mapping
 
 import numpy as np
 
-from spg.agent.constraints import SameSizeAs, Total, kinds_of
+from spg.agent.constraints import BaseWidth, SameSizeAs, Total, kinds_of
 from spg.agent.find_size import SceneBlock
 from spg.agent.grounding import structure_text
 from spg.agent.reading import Reading
-from spg.agent.slots import concept_slots, size_for_total
+from spg.agent.slots import concept_slots, size_for_base_width, size_for_total
 from spg.agent.solver import solve
 from spg.core.types import BlockSpec, Vec3
 from spg.lang import ConceptDef
@@ -71,6 +71,8 @@ def random_scene(
     for c in reading.constraints:
         if isinstance(c, Total) and not sizes:
             sizes = (size_for_total(concepts, reading.concept, c.n, e),)
+        if isinstance(c, BaseWidth) and not sizes:
+            sizes = (size_for_base_width(concepts, reading.concept, c.n, e),)
     slots = concept_slots(concepts, reading.concept, sizes, e)
     colours, shapes = _palette(reading, rng)
     pool = [

@@ -53,4 +53,39 @@ def size_for_total(
         if n > total:
             break
     shown = ", ".join(f"{n} (size {i + 1})" for i, n in enumerate(counts))
-    raise CannotBeDoneError(f"no {concept.replace('_', ' ')} has exactly {total} blocks: sizes give {shown}")
+    raise CannotBeDoneError(
+        f"no {concept.replace('_', ' ')} has exactly {total} blocks: sizes give {shown}"
+        + _nearest(counts, total, "blocks")
+    )
+
+
+def size_for_base_width(
+    concepts: Mapping[str, ConceptDef], concept: str, width: int, edge: float, max_size: int = 60
+) -> int:
+    """The size at which the concept's bottom layer is `width` blocks wide (CannotBeDoneError if none)."""
+    from spg.agent.constraints import base_width_of
+
+    widths: list[int] = []
+    for size in range(1, max_size + 1):
+        try:
+            w = base_width_of(footprint(concepts, TaskSpec(concept, (size,), "any", "any"), edge))
+        except ExecutionError as err:
+            raise CannotBeDoneError(f"a base width needs a one-size concept: {err}") from None
+        if w == width:
+            return size
+        widths.append(w)
+        if w > width:
+            break
+    raise CannotBeDoneError(
+        f"no {concept.replace('_', ' ')} is exactly {width} blocks wide at the bottom: "
+        + ", ".join(f"{w} (size {i + 1})" for i, w in enumerate(widths))
+        + _nearest(widths, width, "blocks wide")
+    )
+
+
+def _nearest(values: list[int], want: int, unit: str) -> str:
+    """'; did you mean 6 or 10 blocks?' from the values the sizes give."""
+    below = [v for v in values if v < want]
+    above = [v for v in values if v > want]
+    near = ([str(max(below))] if below else []) + ([str(min(above))] if above else [])
+    return f'; did you mean {" or ".join(near)} {unit}?' if near else ""

@@ -18,19 +18,26 @@ from spg.agent.constraints import (
     FACE_OFFSETS,
     OFFSETS,
     AdjacentDiffer,
+    AllDifferent,
+    AllSame,
     Alternating,
+    BaseWidth,
     Constraint,
     CountOf,
     Kind,
+    Near,
     NeighbourImplies,
     NoneOf,
     NotNear,
     Only,
+    Position,
     Rest,
     SameAsNeighbour,
     SameSizeAs,
     Total,
+    base_width_of,
     kinds_of,
+    place_indices,
 )
 from spg.agent.find_size import SceneBlock
 from spg.agent.slots import Cell, Slot
@@ -121,6 +128,16 @@ class _Encoding:
         a, b = self.flags[attribute][i], self.flags[attribute][j]
         return z3.And([z3.Not(z3.And(fa, fb)) for fa, fb in zip(a, b)])
 
+    def value(self, attribute: str, i: int) -> z3.ArithRef:
+        """Slot i's colour (shape) as an integer: the index of its value."""
+        if attribute in self.single:
+            return self.k[i]
+        flags = self.flags[attribute][i]
+        out: z3.ArithRef = z3.IntVal(0)
+        for j, f in enumerate(flags[1:], start=1):
+            out = z3.If(f, z3.IntVal(j), out)
+        return out
+
     def count(self, kind: Kind, op: str, n: int) -> z3.BoolRef:
         """How many slots hold a block of `kind`, compared with n ('exactly', 'at least', 'at most')."""
         terms = [(self.is_(kind, i), 1) for i in range(len(self.x))]
@@ -167,6 +184,28 @@ def _encode(c: Constraint, e: _Encoding, slots: Sequence[Slot]) -> list[z3.BoolR
         return [z3.Or([e.is_(k, i) for k in (*c.others, c.subject)]) for i in range(n)]
     if isinstance(c, Total):
         return [z3.BoolVal(n == c.n)]
+    if isinstance(c, BaseWidth):
+        return [z3.BoolVal(base_width_of([s.cell for s in slots]) == c.n)]
+    if isinstance(c, Position):
+        return [e.is_(c.subject, i) for i in place_indices(c.place, [s.cell for s in slots])]
+    if isinstance(c, AllSame):
+        return [e.same(c.attribute, 0, i) for i in range(1, n)] if c.attribute in e.flags else []
+    if isinstance(c, AllDifferent):
+        if n < 2:
+            return []
+        if c.attribute not in e.flags:  # one value only: any two blocks share it
+            return [z3.BoolVal(False)]
+        return [z3.Distinct([e.value(c.attribute, i) for i in range(n)])]
+    if isinstance(c, Near):
+        out = []
+        around: dict[int, list[int]] = {i: [] for i in range(n)}
+        for off in FACE_OFFSETS:
+            for i, j in neighbour_pairs(slots, off):
+                around[i].append(j)
+        for i in range(n):
+            touching = [e.is_(o, j) for j in around[i] for o in c.others]
+            out.append(z3.Implies(e.is_(c.subject, i), z3.Or(touching) if touching else z3.BoolVal(False)))
+        return out
     if isinstance(c, SameSizeAs):
         return []  # resolved into the size before solving (find_size); re-checked on the scene
     raise TypeError(f"no encoding for {c!r}")
@@ -179,7 +218,9 @@ def _attributes_used(constraints: Sequence[Constraint]) -> frozenset[str]:
     """Which attributes (color, shape) the constraints can tell apart."""
     used: set[str] = set()
     for c in constraints:
-        if isinstance(c, (SameAsNeighbour, AdjacentDiffer)) or (isinstance(c, Alternating) and not c.values):
+        if isinstance(c, (SameAsNeighbour, AdjacentDiffer, AllSame, AllDifferent)) or (
+            isinstance(c, Alternating) and not c.values
+        ):
             used.add(c.attribute)
         for k in kinds_of(c):
             used |= {a for a, v in (("color", k.color), ("shape", k.shape)) if v is not None}

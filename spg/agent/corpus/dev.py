@@ -1,0 +1,204 @@
+"""The development part of the paraphrase corpus: the template set the reader is tuned on, plus
+hand-written instructions (the issue's examples among them)."""
+
+from __future__ import annotations
+
+import random
+
+from spg.agent.corpus.entries import (
+    Json,
+    adjacent_differ,
+    all_different,
+    all_same,
+    alternating,
+    base_width,
+    count,
+    entry,
+    implies,
+    near,
+    neighbour,
+    none_of,
+    not_near,
+    only,
+    position,
+    rest,
+    same_size,
+    total,
+)
+
+NUMBERS = ["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"]
+COLOURS = ["red", "green", "blue", "yellow", "cyan", "magenta", "white", "orange", "purple", "gray"]
+SHAPES = [("cubes", "cube"), ("dice", "dice"), ("lego", "lego"), ("blocks", None), ("lego blocks", "lego")]
+NAMES = {
+    "tower": ["tower", "tower", "pile"],
+    "row": ["row", "row", "line"],
+    "column": ["column"],
+    "inverted_row": ["inverted row"],
+    "inverted_column": ["inverted column"],
+    "staircase": ["staircase", "stairs"],
+    "inverted_staircase": ["inverted staircase"],
+    "pyramid": ["pyramid"],
+    "arch_bridge": ["arch bridge", "bridge"],
+    "boundary": ["boundary"],
+    "x": ["x", "x shape"],
+    "diagonal_45": ["diagonal 45", "45 degree diagonal"],
+    "diagonal_135": ["diagonal 135"],
+    "diagonal_225": ["diagonal 225", "225 degree diagonal"],
+    "diagonal_315": ["diagonal 315"],
+}
+POLITE = ["", "please ", "could you ", "can you please ", "I'd like you to ", "kindly "]
+
+
+def _num(rng: random.Random, n: int) -> str:
+    return NUMBERS[n] if n < len(NUMBERS) and rng.random() < 0.5 else str(n)
+
+
+def _templates(rng: random.Random) -> list[Json]:
+    out: list[Json] = []
+    concepts = list(NAMES)
+    for i in range(240):
+        t = i % 16
+        concept = concepts[(i * 7) % len(concepts)]
+        name = rng.choice(NAMES[concept])
+        art = "an" if name[0] in "aeiox" else "a"
+        colour = rng.choice(COLOURS)
+        other = rng.choice([c for c in COLOURS if c != colour])
+        noun, shape = rng.choice(SHAPES)
+        n = rng.randint(2, 5)
+        k = rng.randint(1, n)
+        pre = rng.choice(POLITE)
+        q = "?" if pre.startswith(("could", "can")) else ""
+        src = f"dev-template-{t}"
+        if t == 0:
+            text = f"{pre}build {art} {name} of size {_num(rng, n)} using {colour} {noun}{q}"
+            out.append(entry(text, concept, n, colour, shape, source=src))
+        elif t == 1:
+            text = f"{pre}make {art} {name} {n} high made of {colour} {noun}{q}"
+            out.append(entry(text, concept, n, colour, shape, source=src))
+        elif t == 2:
+            text = f"{pre}build {art} {n}-step {name} out of {colour} {noun}{q}"
+            out.append(entry(text, concept, n, colour, shape, source=src))
+        elif t == 3:
+            text = f"{pre}construct {art} {name} with {_num(rng, n)} steps in {colour}{q}"
+            out.append(entry(text, concept, n, colour, None, source=src))
+        elif t == 4:
+            text = f"build {art} {name} of size {n}. Use only {colour} {noun}."
+            out.append(entry(text, concept, n, None, None, [only(colour, shape)], src))
+        elif t == 5:
+            text = f"{pre}build {art} {name} of size {n} where the bottom block is {colour}{q}"
+            out.append(entry(text, concept, n, None, None, [position("bottom", colour)], src))
+        elif t == 6:
+            text = f"make {art} {name} of size {n} that starts with {art_of(colour)} {colour} block"
+            out.append(entry(text, concept, n, None, None, [position("first", colour)], src))
+        elif t == 7:
+            text = f"build {art} {name} of size {n} that ends with {art_of(colour)} {colour} block"
+            out.append(entry(text, concept, n, None, None, [position("last", colour)], src))
+        elif t == 8:
+            text = f"{pre}build {art} {name} of size {n} with all blocks the same colour{q}"
+            out.append(entry(text, concept, n, None, None, [all_same()], src))
+        elif t == 9:
+            text = f"build {art} {name} of size {n}, every block a different colour"
+            out.append(entry(text, concept, n, None, None, [all_different()], src))
+        elif t == 10:
+            text = f"build {art} {name} of size {n} with {colour} and {other} in turns"
+            out.append(entry(text, concept, n, None, None, [alternating(colour, other)], src))
+        elif t == 11:
+            text = f"build {art} {name} of size {n}. {colour.capitalize()} blocks never touch."
+            out.append(entry(text, concept, n, None, None, [not_near(colour, colour)], src))
+        elif t == 12:
+            text = f"build {art} {name} of size {n} such that every {colour} block is next to {art_of(other)} {other} one"
+            out.append(entry(text, concept, n, None, None, [near(colour, other)], src))
+        elif t == 13:
+            text = f"{pre}build {art} {name} of size {n} with exactly {_num(rng, k)} {colour} blocks{q}"
+            out.append(entry(text, concept, n, None, None, [count("exactly", k, colour)], src))
+        elif t == 14:
+            text = f"build {art} {name} of size {n}, the top one {colour}"
+            out.append(entry(text, concept, n, None, None, [position("top", colour)], src))
+        else:
+            text = f"build {art} {name} of size {n} in {colour}, {noun} only"
+            out.append(entry(text, concept, n, colour, None, [only(None, shape)] if shape else [], src))
+    return out
+
+
+def art_of(word: str) -> str:
+    """'a' or 'an' before a word."""
+    return "an" if word[0] in "aeiou" else "a"
+
+
+def _hand() -> list[Json]:
+    e = entry
+    return [
+        e("pile up five yellow dice", "tower", None, "yellow", "dice", [total(5)]),
+        e("line up 4 purple cubes", "row", None, "purple", "cube", [total(4)]),
+        e("put three blocks on top of one another", "tower", None, None, None, [total(3)]),
+        e("stack 4 red cubes", "tower", None, "red", "cube", [total(4)]),
+        e("put five green blocks in a line", "row", None, "green", None, [total(5)]),
+        e("build a tower 3 high", "tower", 3),
+        e("make a 4-step staircase", "staircase", 4),
+        e("build a staircase with 5 steps", "staircase", 5),
+        e("build a row of 5 blocks in a line", "row", None, None, None, [total(5)]),
+        e("build a pyramid whose base is 7 blocks wide", "pyramid", None, None, None, [base_width(7)]),
+        e("build a staircase of 10 blocks", "staircase", None, None, None, [total(10)]),
+        e("build a tower of size 3 made of red cubes", "tower", 3, "red", "cube"),
+        e("build a tower of size 3 out of blue dice", "tower", 3, "blue", "dice"),
+        e("build a tower of size 3 in green", "tower", 3, "green"),
+        e("build a row of size 4, only orange ones", "row", 4, None, None, [only("orange")]),
+        e("build a tower of size 4, lego only", "tower", 4, None, None, [only(None, "lego")]),
+        e("Build a tower of size 4. Use only white blocks.", "tower", 4, None, None, [only("white")]),
+        e("could you build a tower of size 3 using red cubes?", "tower", 3, "red", "cube"),
+        e("build a tower of size 3 using red cubes please", "tower", 3, "red", "cube"),
+        e("I'd like a tower of size 3 using red cubes", "tower", 3, "red", "cube"),
+        e("build a nice tower of size 3 using red cubes", "tower", 3, "red", "cube"),
+        e("build a big pyramid of size 3", "pyramid", 3),
+        e("build a tower of size 4 all the same colour", "tower", 4, None, None, [all_same()]),
+        e("build a row of size 4 with every block a different colour", "row", 4, None, None, [all_different()]),
+        e("build a row of two green and three red blocks", "row", None, None, None,
+          [count("exactly", 2, "green"), count("exactly", 3, "red"), total(5)]),
+        e("build a tower of size 6 with red and blue in turns", "tower", 6, None, None, [alternating("red", "blue")]),
+        e("build a row of size 5 where blue blocks never touch", "row", 5, None, None, [not_near("blue", "blue")]),
+        e("build a tower of size 4 where the bottom block is white", "tower", 4, None, None,
+          [position("bottom", "white")]),
+        e("build a tower of size 4 and the top one is red", "tower", 4, None, None, [position("top", "red")]),
+        e("build a row of size 4 that starts with a green block", "row", 4, None, None, [position("first", "green")]),
+        e("build a tower of size 3 where the middle block is yellow", "tower", 3, None, None,
+          [position("middle", "yellow")]),
+        e("build a row of size 3 where every green block is next to a blue one", "row", 3, None, None,
+          [near("green", "blue")]),
+        e("build a row of size 4 where the first block is red and the last block is green", "row", 4, None, None,
+          [position("first", "red"), position("last", "green")]),
+        e("Construct a staircase of size 5 such that all blocks have the same color as the block to their left. "
+          "No block should have the same color as the block on top of it.", "staircase", 5, None, None,
+          [neighbour("color", "left", True), neighbour("color", "top", False)]),
+        e("Construct a tower of green die having the same height as the existing tower of white die.", "tower",
+          None, "green", "dice", [same_size("tower", "white", "dice")]),
+        e("Construct a tower of total 6 blocks using alternating blue and red blocks.", "tower", None, None, None,
+          [total(6), alternating("blue", "red")]),
+        e("make a tower of height 5 where no two neighbouring blocks have the same color", "tower", 5, None, None,
+          [adjacent_differ()]),
+        e("build a row of size 4 such that every block on top of a red block is blue", "row", 4, None, None,
+          [implies("top", "red", "blue")]),
+        e("build a row of size 3 where no red cube is next to a green cube", "row", 3, None, None,
+          [{"kind": "not_near", "args": {"subject": {"color": "red", "shape": "cube"},
+                                          "others": [{"color": "green", "shape": "cube"}]}}]),
+        e("build a tower of size 4. Use no dice.", "tower", 4, None, None, [none_of(None, "dice")]),
+        e("Build a row of size 5 with exactly 2 blue blocks and the rest red.", "row", 5, None, None,
+          [count("exactly", 2, "blue"), rest("red", "blue")]),
+        e("build a row of size 5 where at least 2 blocks are red", "row", 5, None, None, [count("at least", 2, "red")]),
+        e("build a tower with a total of 5 blocks", "tower", None, None, None, [total(5)]),
+        e("build a row as long as the row of red cubes using green blocks", "row", None, "green", None,
+          [same_size("row", "red", "cube")]),
+        e("can you stack six cubes on top of each other?", "tower", None, None, "cube", [total(6)]),
+        e("I'd like an x of size 3 with white dice, please", "x", 3, "white", "dice"),
+        e("build a boundary of size 4. The blocks should all be the same colour.", "boundary", 4, None, None,
+          [all_same()]),
+        e("build an arch bridge of size 2 made of lego", "arch_bridge", 2, None, "lego"),
+        e("build a pyramid of size 2 with three red and one blue block", "pyramid", 2, None, None,
+          [count("exactly", 3, "red"), count("exactly", 1, "blue")]),
+        e("build a tower of size 5 that ends with a yellow block", "tower", 5, None, None,
+          [position("last", "yellow")]),
+    ]
+
+
+def dev_entries() -> list[Json]:
+    """Every development entry, templates first."""
+    return _templates(random.Random(7)) + _hand()

@@ -1,0 +1,137 @@
+"""Read the corpus with `spg do`'s reader and score it: exact readings (call and constraints) and refusals.
+
+    python -m spg.agent.corpus.evaluate [--part dev] [--failures]
+
+A reading is exact when its grounded call (sizes from a total or base width solved by executing
+the paper's programs, spg.agent.grounding.resolve_sizes) equals the entry's and its constraints
+are the entry's (same kinds and arguments, in any order). A refusal passes when the reader (or
+the size resolution) refuses with one line that holds every expected word, the expected kind,
+and the expected suggestion after "did you mean".
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import time
+from dataclasses import dataclass
+
+from spg.agent.corpus import load_part
+from spg.agent.corpus.entries import Json
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """One entry's result: whether it passed, what was read (or the refusal), and the reading time (s)."""
+
+    text: str
+    passed: bool
+    got: str
+    expected: str
+    seconds: float
+
+
+def _reading_json(text: str) -> tuple[str, list[Json]]:
+    """(call, constraints) of an instruction as the corpus writes them; raises the refusal."""
+    from spg.agent.constraints import SameSizeAs, constraint_json
+    from spg.agent.grounding import resolve_sizes
+    from spg.agent.reading import read_instruction
+    from spg.concepts import paper_concepts
+    from spg.demos.types import TaskSpec
+
+    reading = read_instruction(text, allow_new=False)
+    concepts = paper_concepts()
+    if any(isinstance(c, SameSizeAs) for c in reading.constraints) or reading.concept not in concepts:
+        size = "None" if not reading.sketch.sizes else ", ".join(map(str, reading.sketch.sizes))
+        s = reading.sketch
+        call = f"{reading.concept}({size}, filter('{s.color}', '{s.shape}'))"
+    else:
+        sizes, _ = resolve_sizes(reading, concepts, [], 0.05)
+        call = TaskSpec(reading.concept, sizes, reading.sketch.color, reading.sketch.shape).call_text()
+    cons = []
+    for c in reading.constraints:
+        d = constraint_json(c)
+        cons.append({"kind": d["kind"], "args": d["args"]})
+    return call, cons
+
+
+def _key(cons: list[Json]) -> list[str]:
+    return sorted(json.dumps(c, sort_keys=True) for c in cons)
+
+
+def score_readings(entries: list[Json]) -> list[Outcome]:
+    """Read every entry and compare with its expected reading."""
+    from spg.core.errors import SpgError
+
+    out = []
+    for e in entries:
+        want = f"{e['call']} {json.dumps(e['constraints'])}"
+        t0 = time.perf_counter()
+        try:
+            call, cons = _reading_json(str(e["text"]))
+        except SpgError as err:
+            out.append(Outcome(str(e["text"]), False, f"refused: {err}", want, time.perf_counter() - t0))
+            continue
+        dt = time.perf_counter() - t0
+        expected_cons = e["constraints"]
+        assert isinstance(expected_cons, list)
+        ok = call == e["call"] and _key(cons) == _key(expected_cons)
+        out.append(Outcome(str(e["text"]), ok, f"{call} {json.dumps(cons)}", want, dt))
+    return out
+
+
+def score_refusals(entries: list[Json]) -> list[Outcome]:
+    """Check every must-refuse entry is refused in one line naming the words, with the suggestion."""
+    from spg.agent.reading import InstructionError
+    from spg.core.errors import CannotBeDoneError
+
+    out = []
+    for e in entries:
+        words = e["words"]
+        assert isinstance(words, list)
+        want = f"{e['refusal']}: {words} / {e['suggestion']}"
+        t0 = time.perf_counter()
+        try:
+            got = _reading_json(str(e["text"]))
+        except InstructionError as err:
+            msg, kind = str(err), err.kind
+        except CannotBeDoneError as err:
+            msg, kind = str(err), "bad_size"
+        else:
+            out.append(Outcome(str(e["text"]), False, f"read as {got[0]}", want, time.perf_counter() - t0))
+            continue
+        dt = time.perf_counter() - t0
+        low = msg.lower()
+        ok = "\n" not in msg and kind == e["refusal"] and all(str(w).lower() in low for w in words)
+        if e["suggestion"]:
+            ok = ok and "did you mean" in low and str(e["suggestion"]).lower() in low.split("did you mean", 1)[1]
+        out.append(Outcome(str(e["text"]), ok, f"{kind}: {msg}", want, dt))
+    return out
+
+
+def score(part: str) -> list[Outcome]:
+    """Score one part of the corpus."""
+    entries = load_part(part)
+    return score_refusals(entries) if part == "refuse" else score_readings(entries)
+
+
+def main() -> None:
+    """Print the scores (and the failures with --failures)."""
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--part", action="append", default=[])
+    ap.add_argument("--failures", action="store_true")
+    args = ap.parse_args()
+    for part in args.part or ["dev", "heldout", "refuse"]:
+        outcomes = score(part)
+        ok = sum(o.passed for o in outcomes)
+        ms = statistics.median(o.seconds for o in outcomes) * 1000
+        print(f"{part}: {ok}/{len(outcomes)} = {100 * ok / len(outcomes):.1f} % (median {ms:.1f} ms per entry)")
+        if args.failures:
+            for o in outcomes:
+                if not o.passed:
+                    print(f"  FAIL {o.text!r}\n    got:  {o.got}\n    want: {o.expected}")
+
+
+if __name__ == "__main__":
+    main()

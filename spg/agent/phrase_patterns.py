@@ -1,0 +1,302 @@
+"""The phrase patterns of everyday instructions, and what each one reads as.
+
+Each pattern (spg.agent.word_patterns) builds a list of parts: ("size", values), ("total", n),
+("base", n), ("filter", Kind), ("nkind", n, Kind) (a counted kind: a total and the filter, or a
+count when a size is said), ("counts", ((n, Kind), ...)), ("c", constraint), ("concept", name),
+("verb", concept or ""), ("filler",).
+"""
+
+from __future__ import annotations
+
+from typing import Callable, cast
+
+from spg.agent.constraints import (
+    AdjacentDiffer,
+    AllDifferent,
+    AllSame,
+    Alternating,
+    Attribute,
+    CountOf,
+    CountOp,
+    Kind,
+    Near,
+    NeighbourImplies,
+    NoneOf,
+    NotNear,
+    Only,
+    Place,
+    Position,
+    Rest,
+    SameAsNeighbour,
+    SameSizeAs,
+)
+from spg.agent.word_patterns import Captures, Pattern, compile_pattern
+
+Part = tuple[object, ...]
+Build = Callable[[Captures], list[object]]
+
+_MODAL = "?should|must|will|shall|can|has_to|have_to|needs_to|need_to|ought_to"
+_BE = "?is|are|be|being"
+_FPREP = (
+    "using|with|of|from|in|out_of|made_of|made_from|made_with|made_out_of|made_up_of|built_from|built_with|"
+    "built_out_of|consisting_of|composed_of|by_using|use"
+)
+_UNITS = "steps|step|levels|level|layers|layer|tiers|tier|floors|floor|storeys|storey|stories|story"
+_ADJ = "high|tall|long|wide|big|large|deep|across"
+_ALL = "all|every|each|all_the|all_of_the|each_of_the|every_one_of_the"
+_OP = {
+    "exactly": "exactly",
+    "at_least": "at least",
+    "no_fewer_than": "at least",
+    "not_fewer_than": "at least",
+    "no_less_than": "at least",
+    "not_less_than": "at least",
+    "at_most": "at most",
+    "no_more_than": "at most",
+    "not_more_than": "at most",
+    "up_to": "at most",
+}
+
+
+def _k(c: Captures, name: str = "kind") -> Kind:
+    return cast(Kind, c[name])
+
+
+def _ks(c: Captures, name: str) -> tuple[Kind, ...]:
+    return cast(tuple[Kind, ...], c[name])
+
+
+def _attr(c: Captures) -> Attribute:
+    return cast(Attribute, c.get("attr", "color"))
+
+
+def _size(c: Captures) -> list[object]:
+    return [("size", (c["num"],))]
+
+
+def _count_op(words: str) -> Build:
+    op = cast(CountOp, _OP[words])
+
+    def build(c: Captures) -> list[object]:
+        return [("c", CountOf(op, cast(int, c["num"]), _k(c)))]
+
+    return build
+
+
+def _counts(c: Captures) -> list[object]:
+    kinds = _share([_k(c, "a"), _k(c, "b")] + ([_k(c, "d")] if "d" in c else []))
+    nums = [cast(int, c["n1"]), cast(int, c["n2"])] + ([cast(int, c["n3"])] if "n3" in c else [])
+    return [("counts", tuple(zip(nums, kinds)))]
+
+
+def _share(kinds: list[Kind]) -> tuple[Kind, ...]:
+    last = kinds[-1].shape
+    return tuple(Kind(k.color, last) if k.shape is None else k for k in kinds)
+
+
+def _alt(c: Captures) -> list[object]:
+    values = _ks(c, "kinds")
+    attr: Attribute = "color" if all(v.color for v in values) else "shape"
+    return [("c", Alternating(attr, values))]
+
+
+def _pos(place: str | None = None) -> Build:
+    def build(c: Captures) -> list[object]:
+        return [("c", Position(cast(Place, place or c["place"]), _k(c, "ckind")))]
+
+    return build
+
+
+def _neighbour(same: bool) -> Build:
+    return lambda c: [("c", SameAsNeighbour(_attr(c), cast(str, c["dir"]), same))]
+
+
+def _filler(_: Captures) -> list[object]:
+    return [("filler",)]
+
+
+RULES: list[tuple[str, Build]] = [
+    # ---- sizes ----
+    ("?of|with|having|at ?a|an|the size|height|length|width|side_length|side ?of|is|=|equal_to <num>", _size),
+    ("?of|at ?size <num:a> by|x|times <num:b>", lambda c: [("size", (c["a"], c["b"]))]),
+    ("?that|which ?is|are <num> ?<noun> " + _ADJ, _size),
+    ("?of|with|having|in <num> " + _UNITS + " ?high|tall", _size),
+    ("?whose|with|having|and ?a|an|its|the base ?layer ?is|of ?<num> ?<noun> wide|across", lambda c: [("base", c["num"])]),
+    ("?with|and|having|whose|that_is ?a|an|its|the base ?layer ?is|of <num> ?<noun>", lambda c: [("base", c["num"])]),
+    ("<num> ?<noun> wide|across at|on the base|bottom", lambda c: [("base", c["num"])]),
+    # ---- totals and counted kinds ----
+    ("?of|with|using|in ?a|an|the total ?of|number_of <num> ?<noun>", lambda c: [("total", c["num"])]),
+    ("in total <num> ?<noun>", lambda c: [("total", c["num"])]),
+    ("<num> <noun> in_total|total|altogether|overall", lambda c: [("total", c["num"])]),
+    ("?" + _FPREP + " ?the|some <num> <kind>", lambda c: [("nkind", c["num"], _k(c))]),
+    ("?" + _FPREP + " ?the <num> <kind> in_total|altogether", lambda c: [("total", c["num"]), ("filter", _k(c))]),
+    ("?" + _FPREP + " ?exactly <num:n1> <ckind:a> and|, <num:n2> <ckind:b>", _counts),
+    ("?" + _FPREP + " ?exactly <num:n1> <ckind:a> , <num:n2> <ckind:b> and <num:n3> <ckind:d>", _counts),
+    # ---- the object filter ----
+    (_FPREP + " ?the|some <kind>", lambda c: [("filter", _k(c))]),
+    ("<kind> ?coloured|colored", lambda c: [("filter", _k(c))]),
+    # ---- only / none ----
+    ("?use|using|with|from|of|made_of|out_of only|just <kind> ?only", lambda c: [("c", Only(_k(c)))]),
+    ("<kind> only", lambda c: [("c", Only(_k(c)))]),
+    ("?and|with|where|so_that|such_that " + _ALL + " ?of ?the|them ?<noun> " + _MODAL + " ?be|are|is|being <ckind>",
+     lambda c: [("c", Only(_k(c, "ckind")))]),
+    ("all <ckind>", lambda c: [("c", Only(_k(c, "ckind")))]),
+    ("?and|with|but|use|using no|without <kind> ?at_all|allowed", lambda c: [("c", NoneOf(_k(c)))]),
+    ("dont|do_not|don't use ?any <kind>", lambda c: [("c", NoneOf(_k(c)))]),
+    ("no <noun> " + _MODAL + " " + _BE + " ?a|an <ckind>", lambda c: [("c", NoneOf(_k(c, "ckind")))]),
+    ("none of the <noun> " + _MODAL + " " + _BE + " ?a|an <ckind>", lambda c: [("c", NoneOf(_k(c, "ckind")))]),
+    # ---- counts ----
+    *[
+        ("?with|where|and|having|so_that|such_that " + op + " <num> ?of ?the|them ?<noun> " + _MODAL + " " + _BE
+         + " ?a|an <kind>", _count_op(op))
+        for op in _OP
+    ],
+    *[("?with|where|and|having|containing " + op + " <num> <kind>", _count_op(op)) for op in _OP],
+    ("?with|where|and <num> of_them|of_the_blocks " + _MODAL + " " + _BE + " <kind>", _count_op("exactly")),
+    ("?and ?the rest|others|remaining ?<noun> " + _MODAL + " " + _BE + " ?a|an <kind>",
+     lambda c: [("c", Rest(_k(c), ()))]),
+    ("?and all|every other <noun> " + _MODAL + " " + _BE + " ?a|an <kind>", lambda c: [("c", Rest(_k(c), ()))]),
+    # ---- positions ----
+    ("?where|with|and|so_that|such_that|in_which|whose|that|but ?the|its <place> ?<noun> ?of_it|of_them " + _MODAL
+     + " ?is|be|being|=|=_to ?a|an <ckind>", _pos()),
+    ("?that|which|and|so_that ?it " + _MODAL + " starts|start|begins|begin|starting|beginning with ?a|an <ckind>",
+     _pos("first")),
+    ("?that|which|and|so_that ?it " + _MODAL + " ends|end|ending|finishes|finish|finishing with ?a|an <ckind>",
+     _pos("last")),
+    ("?with|and|put ?a|an|the <ckind> first", _pos("first")),
+    ("?with|and|put ?a|an|the <ckind> last", _pos("last")),
+    ("?with|and|put ?a|an|the <ckind> at_the_bottom|on_the_bottom", _pos("bottom")),
+    ("?with|and|put ?a|an|the <ckind> on_top|at_the_top", _pos("top")),
+    # ---- all the same / all different ----
+    ("?with|where|and|so_that|such_that ?all|every|each ?of ?the|them ?<noun> " + _MODAL
+     + " ?are|is|be|in|of|have|has|sharing|share ?the same|one <attr>", lambda c: [("c", AllSame(_attr(c)))]),
+    ("?with|where|and|so_that|such_that ?all|every|each ?of ?the|them ?<noun> " + _MODAL
+     + " ?are|is|be|in|of|have|has ?a|an ?single|one <attr>", lambda c: [("c", AllSame(_attr(c)))]),
+    ("?with|where|and|so_that|such_that ?make ?all|every|each ?of ?the|them ?<noun> " + _MODAL
+     + " ?is|are|be|in|of|have|has ?a|an|all different|distinct|unique <attr>",
+     lambda c: [("c", AllDifferent(_attr(c)))]),
+    ("?with|where|and|so_that|such_that no two ?<noun> " + _MODAL + " ?are|be|have|share|of|in|with ?the same <attr>",
+     lambda c: [("c", AllDifferent(_attr(c)))]),
+    ("?with|in|of <num> different|distinct <attr>", lambda c: [("c", AllDifferent(_attr(c)))]),
+    # ---- alternation ----
+    ("?using|with|in alternating|alternate|alternately ?between <kinds> ?<noun>", _alt),
+    ("?with|using ?alternating|alternately|alternate <kinds> ?<noun> in_turns|taking_turns|in_turn|alternately|"
+     "alternating|in_alternation|one_after_the_other", _alt),
+    ("?with|using|in ?alternating|alternate <attr>", lambda c: [("c", Alternating(_attr(c)))]),
+    ("?the|their ?<noun> <attr> " + _MODAL + " alternate|alternates", lambda c: [("c", Alternating(_attr(c)))]),
+    ("?where|so_that|such_that ?the <noun> " + _MODAL + " alternate|alternates ?in|between <attr>",
+     lambda c: [("c", Alternating(_attr(c)))]),
+    ("?where|so_that|such_that ?the <noun> " + _MODAL + " alternate|alternates ?between|in <kinds>", _alt),
+    # ---- near / not near ----
+    ("?where|so_that|such_that|and no <kind:s> " + _MODAL + " " + _BE + " <adj> ?a|an|any <kindsor:o>",
+     lambda c: [("c", NotNear(_k(c, "s"), _ks(c, "o")))]),
+    ("?where|so_that|such_that|and ?the <kind:s> " + _MODAL + " never|not " + _BE + " <adj> ?a|an|any <kindsor:o>",
+     lambda c: [("c", NotNear(_k(c, "s"), _ks(c, "o")))]),
+    ("?where|so_that|such_that|and ?the <ckind:s> " + _MODAL
+     + " ?never|not touch|be_next_to|be_adjacent|be_adjacent_to|be_beside ?each_other|one_another",
+     lambda c: [("c", NotNear(_k(c, "s"), (_k(c, "s"),)))]),
+    ("?where|so_that|such_that|and ?the <ckind:s> " + _MODAL + " never|dont|do_not|dont_ever touch ?each_other|one_another",
+     lambda c: [("c", NotNear(_k(c, "s"), (_k(c, "s"),)))]),
+    ("?where|so_that|such_that|and no two <ckind:s> " + _MODAL + " " + _BE + " ?ever <adj> ?each_other|one_another",
+     lambda c: [("c", NotNear(_k(c, "s"), (_k(c, "s"),)))]),
+    ("?where|so_that|such_that|and no two <ckind:s> " + _MODAL + " touch|touches ?each_other|one_another",
+     lambda c: [("c", NotNear(_k(c, "s"), (_k(c, "s"),)))]),
+    ("?where|so_that|such_that|and ?" + _ALL.replace("all|", "") + " <ckind:s> " + _MODAL + " " + _BE
+     + " <adj> ?a|an|some|at_least_one <kindsor:o> ?one|block", lambda c: [("c", Near(_k(c, "s"), _ks(c, "o")))]),
+    # ---- neighbour relations (the paper's phrasings) ----
+    ("?such_that|so_that|where|with ?" + _ALL + " ?the <noun> " + _MODAL + " have|has|be|is ?the same <attr> as "
+     "the|a <noun> <dir>", _neighbour(True)),
+    ("?such_that|so_that|where|with no <noun> " + _MODAL + " have|has|be|is the same <attr> as the|a <noun> <dir>",
+     _neighbour(False)),
+    ("?such_that|so_that|where|with " + _ALL + " ?the <noun> " + _MODAL + " have|has|be|is ?a different <attr> "
+     "from|than|to the|a <noun> <dir>", _neighbour(False)),
+    ("?such_that|so_that|where|with no two ?neighbouring|neighboring|adjacent|touching|neighbour|neighbor <noun> "
+     "?that_are|which_are <adj> each_other|one_another " + _MODAL + " have|share|be|are ?the same|of_the_same <attr>",
+     lambda c: [("c", AdjacentDiffer(_attr(c)))]),
+    ("?such_that|so_that|where|with no two neighbouring|neighboring|adjacent|touching|neighbour|neighbor <noun> "
+     + _MODAL + " have|share|be|are ?the same|of_the_same <attr>", lambda c: [("c", AdjacentDiffer(_attr(c)))]),
+    ("?such_that|so_that|where|with ?the neighbouring|neighboring|adjacent|touching|neighbour|neighbor <noun> "
+     + _MODAL + " have|has|be|are different <attr>", lambda c: [("c", AdjacentDiffer(_attr(c)))]),
+    ("?such_that|so_that|where|with " + _ALL + " ?the <noun> ?that_is|which_is|lying|placed|sitting|that_sits <rel> "
+     "a|an|the|any <kind:c> " + _MODAL + " " + _BE + " ?a|an <kind:q>",
+     lambda c: [("c", NeighbourImplies(cast(str, c["rel"]), _k(c, "c"), _k(c, "q")))]),
+    # ---- sizes read off the scene ----
+    ("?that|which ?is|are|has ?having ?the same <dim> as the ?existing <ref>", lambda c: [("ref", c["ref"])]),
+    ("?that|which ?is|are ?just as " + _ADJ + " as the ?existing <ref>", lambda c: [("ref", c["ref"])]),
+    ("?that|which ?is|are equal in <dim> to the ?existing <ref>", lambda c: [("ref", c["ref"])]),
+    # ---- structure markers ----
+    ("on_top_of|one_on_top_of ?each_other|one_another|the_other|another", lambda c: [("marker", "tower")]),
+    ("stacked ?up ?on_top_of_each_other|on_top_of_one_another", lambda c: [("marker", "tower")]),
+    ("in a line|row|straight_line", lambda c: [("marker", "row")]),
+    ("side by side", lambda c: [("marker", "row")]),
+]
+
+
+def _same_size(c: Captures) -> list[object]:
+    name, kind = cast(tuple[str, Kind], c["ref"])
+    return [("c", SameSizeAs(name, kind))]
+
+
+PATTERNS: list[Pattern] = [
+    compile_pattern(src, _same_size if src.endswith("<ref>") else build) for src, build in RULES
+]
+
+# Words that may stand anywhere without a meaning of their own.
+FILLERS = frozenset(
+    "a an the and with where such that so which whose in also but then while me us it this one some "
+    ", . ; : ! ? please kindly thanks thank you now just make sure ensure should structure shape".split()
+)
+# Polite openings and asks: read as "build" (they say that something is wanted).
+ASKS: tuple[tuple[str, ...], ...] = tuple(
+    tuple(a.split())
+    for a in (
+        "would you mind",
+        "could you please",
+        "could you",
+        "can you please",
+        "can you",
+        "would you",
+        "will you",
+        "i want you to",
+        "i would like you to",
+        "id like you to",
+        "i need you to",
+        "i would like",
+        "id like",
+        "i want",
+        "i need",
+        "id love",
+        "i would love",
+        "lets",
+        "let us",
+        "go ahead and",
+        "try to",
+        "please",
+    )
+)
+VERBS: dict[tuple[str, ...], str] = {
+    tuple(v.split()): concept
+    for v, concept in (
+        ("build", ""),
+        ("construct", ""),
+        ("make", ""),
+        ("create", ""),
+        ("assemble", ""),
+        ("form", ""),
+        ("arrange", ""),
+        ("erect", ""),
+        ("produce", ""),
+        ("put together", ""),
+        ("set up", ""),
+        ("put", ""),
+        ("place", ""),
+        ("lay out", ""),
+        ("lay", ""),
+        ("give me", ""),
+        ("stack up", "tower"),
+        ("stack", "tower"),
+        ("pile up", "tower"),
+        ("pile", "tower"),
+        ("line up", "row"),
+    )
+}

@@ -1,0 +1,310 @@
+"""The vocabulary of everyday instructions and the slot readers of the word patterns.
+
+Colours, shapes, numbers, concept names and their synonyms; each slot reader yields every way
+it can read the words at a position (spg.agent.word_patterns).
+"""
+
+from __future__ import annotations
+
+from typing import Iterator
+
+from spg.agent.constraints import Kind
+from spg.agent.word_patterns import SlotReader
+from spg.sketch.words import NUMBER_WORDS
+from spg.world.config import COLORS, HELD_OUT_COLORS
+
+COLOUR_WORDS: dict[str, str] = {c: c for c in COLORS + HELD_OUT_COLORS} | {"grey": "gray"}
+# shape word -> canonical shape (None: any shape); two-word shapes first
+SHAPE_WORDS: dict[tuple[str, ...], str | None] = {
+    ("lego", "blocks"): "lego",
+    ("lego", "block"): "lego",
+    ("lego", "bricks"): "lego",
+    ("lego", "brick"): "lego",
+    ("lego", "pieces"): "lego",
+    ("lego", "piece"): "lego",
+    ("cubes",): "cube",
+    ("cube",): "cube",
+    ("dice",): "dice",
+    ("die",): "dice",
+    ("dices",): "dice",
+    ("lego",): "lego",
+    ("legos",): "lego",
+}
+ANY_SHAPE_WORDS = frozenset(
+    "block blocks brick bricks piece pieces object objects item items one ones thing things".split()
+)
+NUMBERS: dict[str, int] = {w: i for i, w in enumerate(NUMBER_WORDS)} | {"a_dozen": 12, "dozen": 12}
+
+# Known concepts by the words that name them (the paper's 15 and their everyday names).
+CONCEPT_NAMES: dict[tuple[str, ...], str] = {
+    ("tower",): "tower",
+    ("stack",): "tower",
+    ("pile",): "tower",
+    ("row",): "row",
+    ("line",): "row",
+    ("column",): "column",
+    ("inverted", "row"): "inverted_row",
+    ("inverted", "column"): "inverted_column",
+    ("staircase",): "staircase",
+    ("stairs",): "staircase",
+    ("stair", "case"): "staircase",
+    ("stairway",): "staircase",
+    ("inverted", "staircase"): "inverted_staircase",
+    ("inverted", "stairs"): "inverted_staircase",
+    ("pyramid",): "pyramid",
+    ("arch", "bridge"): "arch_bridge",
+    ("bridge",): "arch_bridge",
+    ("arch",): "arch_bridge",
+    ("boundary",): "boundary",
+    ("x",): "x",
+    ("cross",): "x",
+    ("x", "shape"): "x",
+    ("x", "shaped", "structure"): "x",
+}
+for _angle in ("45", "135", "225", "315"):
+    CONCEPT_NAMES[("diagonal", _angle)] = f"diagonal_{_angle}"
+    CONCEPT_NAMES[(f"diagonal_{_angle}",)] = f"diagonal_{_angle}"
+    CONCEPT_NAMES[(_angle, "degree", "diagonal")] = f"diagonal_{_angle}"
+    CONCEPT_NAMES[(_angle, "degrees", "diagonal")] = f"diagonal_{_angle}"
+    CONCEPT_NAMES[("diagonal", "at", _angle, "degrees")] = f"diagonal_{_angle}"
+    CONCEPT_NAMES[("diagonal", "at", _angle, "degree")] = f"diagonal_{_angle}"
+    CONCEPT_NAMES[("diagonal", "of", _angle, "degrees")] = f"diagonal_{_angle}"
+    CONCEPT_NAMES[("diagonal", _angle, "degrees")] = f"diagonal_{_angle}"
+
+PLACES: dict[tuple[str, ...], str] = {
+    ("first",): "first",
+    ("last",): "last",
+    ("final",): "last",
+    ("middle",): "middle",
+    ("center",): "middle",
+    ("centre",): "middle",
+    ("bottom",): "bottom",
+    ("lowest",): "bottom",
+    ("bottommost",): "bottom",
+    ("bottom", "most"): "bottom",
+    ("top",): "top",
+    ("highest",): "top",
+    ("topmost",): "top",
+    ("top", "most"): "top",
+    ("uppermost",): "top",
+}
+
+# Words the reader reserves: they are never a colour word or part of a new concept's name.
+RESERVED = frozenset(
+    "a an the of with using use in on to and or but by from out made built that which is are be "
+    "being has have should must will all every each no not only never any some size height length "
+    "width tall high long wide steps step levels level layers layer total exactly least most more than "
+    "first last middle bottom top same different alternating alternate next near touching touch "
+    "touches adjacent beside it its them their they where such so as please".split()
+)
+
+
+def _number(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
+    if pos < len(toks):
+        t = toks[pos]
+        if t.isdigit():
+            yield int(t), pos + 1
+        elif t in NUMBERS:
+            yield NUMBERS[t], pos + 1
+        elif t == "a" and toks[pos + 1 : pos + 2] == ["dozen"]:
+            yield 12, pos + 2
+
+
+def _colour(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
+    if pos < len(toks) and toks[pos] in COLOUR_WORDS:
+        yield COLOUR_WORDS[toks[pos]], pos + 1
+
+
+def _shape_at(toks: list[str], pos: int) -> Iterator[tuple[str | None, int]]:
+    for words, shape in SHAPE_WORDS.items():
+        if tuple(toks[pos : pos + len(words)]) == words:
+            yield shape, pos + len(words)
+    if pos < len(toks) and toks[pos] in ANY_SHAPE_WORDS:
+        yield None, pos + 1
+
+
+def _shape(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
+    yield from _shape_at(toks, pos)
+
+
+def _noun(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
+    """A block noun of any shape word ('block', 'cube', 'one')."""
+    yield from _shape_at(toks, pos)
+
+
+def _colourish(toks: list[str], pos: int) -> Iterator[tuple[str, int]]:
+    """A colour word: a known colour, or any unreserved word right before a shape word (named later)."""
+    if pos >= len(toks):
+        return
+    t = toks[pos]
+    if t in COLOUR_WORDS:
+        yield COLOUR_WORDS[t], pos + 1
+    elif t.isalpha() and t not in RESERVED and t not in NUMBERS and any(_shape_at(toks, pos + 1)):
+        if not any(_shape_at(toks, pos)):
+            yield t, pos + 1
+
+
+def _kind(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
+    """[colour] shape-word, or a colour alone (optionally followed by 'coloured')."""
+    for colour, p in _colourish(toks, pos):
+        for shape, q in _shape_at(toks, p):
+            yield Kind(colour, shape), q
+        if toks[p : p + 1] in (["coloured"], ["colored"]):
+            yield Kind(colour, None), p + 1
+        yield Kind(colour, None), p
+    for shape, q in _shape_at(toks, pos):
+        if toks[pos] not in ("one",):
+            yield Kind(None, shape), q
+
+
+def _coloured_kind(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
+    """A kind that names a colour ('red', 'red cubes')."""
+    for k, p in _kind(toks, pos):
+        assert isinstance(k, Kind)
+        if k.color:
+            yield k, p
+
+
+def _kinds(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
+    """'red and blue', 'blue or yellow cubes', 'red, green and blue blocks' (colours share the noun)."""
+
+    def more(p: int, got: list[Kind]) -> Iterator[tuple[object, int]]:
+        if len(got) > 1:
+            yield _share_shape(got), p
+        for sep in (("and",), ("or",), (",",), (",", "and"), (",", "or")):
+            if tuple(toks[p : p + len(sep)]) == sep:
+                for k, q in _coloured_kind(toks, p + len(sep)):
+                    assert isinstance(k, Kind)
+                    yield from more(q, [*got, k])
+
+    for k, p in _coloured_kind(toks, pos):
+        assert isinstance(k, Kind)
+        yield from more(p, [k])
+
+
+def _share_shape(kinds: list[Kind]) -> tuple[Kind, ...]:
+    """Colour-only items take the shape of the last item ('blue or yellow cubes')."""
+    last = kinds[-1].shape
+    return tuple(Kind(k.color, last) if k.shape is None else k for k in kinds)
+
+
+def _one_kind(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
+    """One or more kinds read as a tuple (for 'next to a blue or yellow block')."""
+    for k, p in _kind(toks, pos):
+        yield (k,), p
+    yield from _kinds(toks, pos)
+
+
+def _attr(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
+    if pos < len(toks):
+        t = toks[pos]
+        if t in ("color", "colour", "colors", "colours"):
+            yield "color", pos + 1
+        elif t in ("shape", "shapes", "type", "kind"):
+            yield "shape", pos + 1
+
+
+def _place(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
+    for words, place in PLACES.items():
+        if tuple(toks[pos : pos + len(words)]) == words:
+            yield place, pos + len(words)
+
+
+_DIRS: dict[tuple[str, ...], str] = {
+    ("to", "the", "left"): "left",
+    ("to", "the", "right"): "right",
+    ("to", "their", "left"): "left",
+    ("to", "their", "right"): "right",
+    ("to", "its", "left"): "left",
+    ("to", "its", "right"): "right",
+    ("on", "the", "left"): "left",
+    ("on", "the", "right"): "right",
+    ("on", "top"): "top",
+    ("above",): "top",
+    ("below",): "below",
+    ("under",): "below",
+    ("underneath",): "below",
+    ("beneath",): "below",
+    ("in", "front"): "front",
+    ("behind",): "back",
+}
+
+
+def _direction(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
+    """'to their left', 'on top of it', 'below them', 'in front of it', 'behind it'."""
+    for words, d in _DIRS.items():
+        if tuple(toks[pos : pos + len(words)]) == words:
+            p = pos + len(words)
+            for tail in (("of", "it"), ("of", "them"), ("of", "itself"), ("it",), ("them",), ()):
+                if tuple(toks[p : p + len(tail)]) == tail:
+                    yield d, p + len(tail)
+
+
+def _relation(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
+    """'on top of', 'above', 'below', 'to the left of', 'in front of', 'behind'."""
+    for words, d in _DIRS.items():
+        if tuple(toks[pos : pos + len(words)]) == words:
+            p = pos + len(words)
+            if toks[p : p + 1] == ["of"]:
+                yield d, p + 1
+            elif d in ("top", "below", "back") and words[0] != "on":
+                yield d, p
+
+
+def concept_at(toks: list[str], pos: int, extra: dict[tuple[str, ...], str]) -> Iterator[tuple[str, int]]:
+    """Known concept names at pos (plural forms too)."""
+    for table in (CONCEPT_NAMES, extra):
+        for words, name in table.items():
+            n = len(words)
+            got = tuple(toks[pos : pos + n])
+            if len(got) == n and got[:-1] == words[:-1] and got[-1] in (words[-1], words[-1] + "s", words[-1] + "es"):
+                yield name, pos + n
+
+
+def _reference(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
+    """'tower of white dice', 'row of red cubes': a structure the scene holds (concept, kind)."""
+    for end in range(pos + 1, min(pos + 4, len(toks))):
+        words = toks[pos:end]
+        if any(w in RESERVED for w in words):
+            break
+        names = [n for n, q in concept_at(toks, pos, {}) if q == end]
+        name = names[0] if names else "_".join(words)
+        for link in (("of",), ("made", "of"), ("built", "from"), ("made", "from"), ("with",), ("of", "a")):
+            if tuple(toks[end : end + len(link)]) == link:
+                for k, q in _kind(toks, end + len(link)):
+                    yield (name, k), q
+
+
+def _dimension(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
+    for words in (("height",), ("size",), ("length",), ("width",), ("number", "of", "steps"),
+                  ("number", "of", "levels"), ("number", "of", "blocks")):
+        if tuple(toks[pos : pos + len(words)]) == words:
+            yield words[0], pos + len(words)
+
+
+def _adjacent(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
+    """Words for sharing a face."""
+    for words in (("next", "to"), ("near", "to"), ("near",), ("adjacent", "to"), ("adjacent",), ("beside",),
+                  ("touching",), ("touches",), ("touch",), ("bordering",), ("neighbouring",), ("neighboring",),
+                  ("right", "next", "to")):
+        if tuple(toks[pos : pos + len(words)]) == words:
+            yield True, pos + len(words)
+
+
+SLOTS: dict[str, SlotReader] = {
+    "num": _number,
+    "col": _colour,
+    "shape": _shape,
+    "noun": _noun,
+    "kind": _kind,
+    "ckind": _coloured_kind,
+    "kinds": _kinds,
+    "kindsor": _one_kind,
+    "attr": _attr,
+    "place": _place,
+    "dir": _direction,
+    "rel": _relation,
+    "ref": _reference,
+    "dim": _dimension,
+    "adj": _adjacent,
+}

@@ -1,0 +1,269 @@
+"""The fast reader of everyday instructions: words -> concept, sizes, object filter, constraints.
+
+One left-to-right pass over the words: at each word the longest phrase pattern that matches
+(spg.agent.phrase_patterns), a build verb, a polite ask or a known concept's name is read and its
+words consumed; fillers are skipped. Words left over are either the name of a new concept (a run
+right after the build verb when no known concept is named), adjectives before a known concept's
+name (ignored, and said so), or words not understood (ReadFailure names them).
+"""
+
+from __future__ import annotations
+
+import difflib
+from dataclasses import dataclass, field
+from functools import cache
+from typing import Mapping
+
+from spg.agent.constraints import BaseWidth, Constraint, CountOf, Kind, Only, Total
+from spg.agent.phrase_patterns import ASKS, FILLERS, PATTERNS, VERBS
+from spg.agent.phrase_slots import CONCEPT_NAMES, COLOUR_WORDS, RESERVED, SHAPE_WORDS, SLOTS, concept_at
+from spg.agent.word_patterns import SlotCache, longest_match, tokens_of
+
+MAX_SIZE = 30
+MAX_TOTAL = 100
+
+
+class ReadFailure(ValueError):
+    """An instruction the reader cannot read: `kind` (unknown_word, nonsense, bad_size, conflict),
+    the words concerned, and a close word when there is one (`close`: (wrong, right))."""
+
+    def __init__(self, kind: str, message: str, words: tuple[str, ...] = (), close: tuple[str, str] | None = None):
+        super().__init__(message)
+        self.kind = kind
+        self.words = words
+        self.close = close
+
+
+@dataclass(frozen=True)
+class PlainReading:
+    """What the reader found (sizes may be empty when a total, base width or reference gives them)."""
+
+    concept: str
+    sizes: tuple[int, ...]
+    kind: Kind
+    constraints: tuple[Constraint, ...]
+    ignored: tuple[str, ...] = ()
+    name_words: tuple[str, ...] = ()
+    new_concept: bool = False
+    parts: tuple[tuple[object, ...], ...] = field(default=(), compare=False)
+
+
+def _prefix(table: Mapping[tuple[str, ...], object], toks: list[str], pos: int) -> tuple[int, object] | None:
+    """The longest entry of a word-sequence table at pos."""
+    best = None
+    for words, value in table.items():
+        if tuple(toks[pos : pos + len(words)]) == words and (best is None or len(words) > best[0]):
+            best = (len(words), value)
+    return best
+
+
+def vocabulary(known: Mapping[tuple[str, ...], str]) -> list[str]:
+    """Words a misspelling is compared with: colours, shapes, concept names."""
+    return _vocabulary(tuple(known))
+
+
+@cache
+def _vocabulary(known: tuple[tuple[str, ...], ...]) -> list[str]:
+    words = set(COLOUR_WORDS) | {w for ws in SHAPE_WORDS for w in ws} | {"blocks", "block"}
+    words |= {" ".join(ws) for ws in (*CONCEPT_NAMES, *known) if not any(w.isdigit() for w in ws)}
+    words |= {w for ws in (*CONCEPT_NAMES, *known) for w in ws if w.isalpha() and len(w) > 3}
+    return sorted(words)
+
+
+def close_word(word: str, known: Mapping[tuple[str, ...], str]) -> str | None:
+    """The known word a misspelt one is closest to (difflib, ratio at least 0.6), if any."""
+    vocab = vocabulary(known)
+    if len(word) < 3 or not word.replace(" ", "").isalpha() or word in vocab or word in RESERVED:
+        return None
+    got = difflib.get_close_matches(word, vocab, n=1, cutoff=0.6)
+    return got[0] if got else None
+
+
+def _scan(toks: list[str], known: Mapping[tuple[str, ...], str]) -> tuple[list[tuple[int, tuple[object, ...]]], list[bool], bool]:
+    """Parts found (with the position of their first word), which words were read, and whether a verb was."""
+    n = len(toks)
+    read = [False] * n
+    parts: list[tuple[int, tuple[object, ...]]] = []
+    verb = False
+    pos = 0
+    slot_cache = SlotCache(toks, SLOTS)
+    extra = dict(known)
+    while pos < n:
+        options: list[tuple[int, int, list[tuple[object, ...]]]] = []  # (end, priority, parts)
+        ask = _prefix(dict.fromkeys(ASKS, ""), toks, pos)
+        if ask:
+            options.append((pos + ask[0], 3, [("verb", "")]))
+        v = _prefix(VERBS, toks, pos)
+        if v:
+            options.append((pos + v[0], 2, [("verb", v[1])]))
+        m = longest_match(PATTERNS, pos, slot_cache)
+        if m:
+            options.append((m[0], 1, [tuple(p) if isinstance(p, tuple) else (p,) for p in m[1].build(m[2])]))
+        for name, end in concept_at(toks, pos, extra):
+            options.append((end, 0, [("concept", name)]))
+        if options:
+            end, _, got = max(options, key=lambda o: (o[0], o[1]))
+            for p in got:
+                if p[0] == "verb":
+                    verb = True
+                parts.append((pos, p))
+            for i in range(pos, end):
+                read[i] = True
+            pos = end
+            continue
+        if toks[pos] in FILLERS:
+            read[pos] = True
+        pos += 1
+    return parts, read, verb
+
+
+def _runs(read: list[bool]) -> list[tuple[int, int]]:
+    """The runs of unread words, as (start, end)."""
+    out, i = [], 0
+    while i < len(read):
+        if read[i]:
+            i += 1
+            continue
+        j = i
+        while j < len(read) and not read[j]:
+            j += 1
+        out.append((i, j))
+        i = j
+    return out
+
+
+def _quote(words: list[str]) -> str:
+    return '"' + " ".join(words) + '"'
+
+
+def read_plain(text: str, known: Mapping[tuple[str, ...], str] | None = None, allow_new: bool = True) -> PlainReading:
+    """Read an instruction (ReadFailure says why not).
+
+    known: the library's concepts by their words (besides the paper's); allow_new: whether a
+    word close to a known concept's name may still name a new concept (--demos given).
+    """
+    known = known or {}
+    toks = tokens_of(text)
+    words = [t for t in toks if t.isalnum() or "_" in t]
+    if not words:
+        raise ReadFailure("nonsense", f'cannot read "{text.strip()}": nothing to build in it', ())
+    parts_at, read, verb = _scan(toks, known)
+    parts = [p for _, p in parts_at]
+    concepts = [str(p[1]) for p in parts if p[0] == "concept"]
+    concepts += [str(p[1]) for p in parts if p[0] in ("verb", "marker") and p[1]]
+    runs = _runs(read)
+    ignored: list[str] = []
+    name_words: tuple[str, ...] = ()
+    new = False
+    first_concept = next((i for i, p in parts_at if p[0] == "concept"), None)
+    if not concepts:
+        if not verb or not runs or not all(read[: runs[0][0]]):
+            shown = runs[0] if runs else (0, len(toks))
+            raise ReadFailure(
+                "nonsense",
+                f'cannot read "{text.strip()}": nothing to build in it (did not understand '
+                f"{_quote(toks[shown[0] : shown[1]])}; say e.g. \"build a tower of size 3 using red cubes\")",
+                tuple(toks[shown[0] : shown[1]]),
+            )
+        i, j = runs.pop(0)
+        name_words = tuple(toks[i:j])
+        near = close_word(" ".join(name_words), known) or close_word(name_words[-1], known)
+        if near and not allow_new and _prefix(CONCEPT_NAMES, near.split(), 0):
+            raise ReadFailure(
+                "unknown_word", f'unknown word {_quote(list(name_words))} in "{text.strip()}"', name_words,
+                (" ".join(name_words), near),
+            )
+        concepts = ["_".join(name_words)]
+        new = True
+    elif first_concept is not None and runs and runs[0][1] == first_concept and all(read[: runs[0][0]]):
+        i, j = runs.pop(0)
+        ignored = toks[i:j]
+    if runs:
+        i, j = runs[0]
+        before = " ".join(toks[max(0, i - 4) : i])
+        where = f' after "{before}"' if before else ""
+        shown = " and ".join(_quote(toks[a:b]) for a, b in runs)
+        bad = tuple(t for a, b in runs for t in toks[a:b])
+        close = next(((w, c) for w in bad if (c := close_word(w, known))), None)
+        raise ReadFailure("unknown_word", f'cannot read "{text.strip()}": did not understand {shown}{where}', bad, close)
+    if len(set(concepts)) > 1:
+        raise ReadFailure(
+            "conflict", f'cannot read "{text.strip()}": two structures named ({" and ".join(dict.fromkeys(concepts))})',
+            tuple(concepts),
+        )
+    return _assemble(text, concepts[0], parts, tuple(ignored), name_words, new)
+
+
+def _merge(a: Kind, b: Kind, text: str) -> Kind:
+    for x, y in ((a.color, b.color), (a.shape, b.shape)):
+        if x and y and x != y:
+            raise ReadFailure(
+                "conflict",
+                f'cannot read "{text.strip()}": two different object filters ("{a.text(True)}" and "{b.text(True)}")',
+                (a.text(True), b.text(True)),
+            )
+    return Kind(a.color or b.color, a.shape or b.shape)
+
+
+def _bad_size(text: str, what: str, n: int, limit: int) -> ReadFailure:
+    why = "at least 1" if n < 1 else f"at most {limit}"
+    return ReadFailure("bad_size", f'cannot build "{text.strip()}": {what} "{n}" is impossible (it must be {why})', (str(n),))
+
+
+def _assemble(
+    text: str, concept: str, parts: list[tuple[object, ...]], ignored: tuple[str, ...], name_words: tuple[str, ...],
+    new: bool,
+) -> PlainReading:
+    sizes: tuple[int, ...] = ()
+    kind = Kind()
+    out: list[Constraint] = []
+    said_size = any(p[0] in ("size", "total", "base", "ref") for p in parts)
+    for p in parts:
+        tag = p[0]
+        if tag == "size":
+            got = tuple(int(v) for v in p[1])  # type: ignore[attr-defined]
+            for v in got:
+                if not 1 <= v <= MAX_SIZE:
+                    raise _bad_size(text, "size", v, MAX_SIZE)
+            if sizes and got != sizes:
+                raise ReadFailure("conflict", f'cannot read "{text.strip()}": two sizes ({sizes[0]} and {got[0]})', ())
+            sizes = got
+        elif tag == "total":
+            out.append(_total(text, int(p[1])))  # type: ignore[call-overload]
+        elif tag == "base":
+            n = int(p[1])  # type: ignore[call-overload]
+            if not 1 <= n <= 2 * MAX_SIZE:
+                raise _bad_size(text, "a base width of", n, 2 * MAX_SIZE)
+            out.append(BaseWidth(n))
+        elif tag == "filter":
+            kind = _merge(kind, p[1], text)  # type: ignore[arg-type]
+        elif tag == "nkind":
+            n, k = int(p[1]), p[2]  # type: ignore[call-overload]
+            assert isinstance(k, Kind)
+            if said_size:
+                out.append(CountOf("exactly", n, k))
+            else:
+                out.append(_total(text, n))
+                kind = _merge(kind, k, text)
+        elif tag == "counts":
+            pairs = list(p[1])  # type: ignore[call-overload]
+            out += [CountOf("exactly", int(n), k) for n, k in pairs]
+            if not said_size:
+                out.append(_total(text, sum(int(n) for n, _ in pairs)))
+        elif tag == "c":
+            c = p[1]
+            if isinstance(c, Only) and c.subject == Kind():
+                continue
+            out.append(c)  # type: ignore[arg-type]
+        elif tag == "ref":
+            from spg.agent.constraints import SameSizeAs
+
+            name, k = p[1]  # type: ignore[misc]
+            out.append(SameSizeAs(str(name), k))
+    return PlainReading(concept, sizes, kind, tuple(dict.fromkeys(out)), ignored, name_words, new, tuple(parts))
+
+
+def _total(text: str, n: int) -> Total:
+    if not 1 <= n <= MAX_TOTAL:
+        raise _bad_size(text, "a total of", n, MAX_TOTAL)
+    return Total(n)
