@@ -69,11 +69,15 @@ def missing_concepts(reading: Reading, concepts: Mapping[str, ConceptDef]) -> li
     return [c for c in reading.concepts_needed if c not in concepts]
 
 
-def unknown_concept_error(names: Sequence[str], library: str, instruction: str) -> UnknownConceptError:
-    """The exit-3 error: names the concept and says how to provide demonstrations."""
+def unknown_concept_error(
+    names: Sequence[str], library: str, instruction: str, words: Sequence[str] = ()
+) -> UnknownConceptError:
+    """The exit-3 error: names the concept (and the words its name was taken from), says how to provide
+    demonstrations."""
     name = names[0]
+    taken = f' (its name taken from the words "{" ".join(words)}")' if words else ""
     return UnknownConceptError(
-        f"unknown concept {name!r}: the library {library} does not have it. Give demonstrations: "
+        f"unknown concept {name!r}{taken}: the library {library} does not have it. Give demonstrations: "
         f"`spg demos generate --concept {name} [--program FILE.py] --sizes 3,4 --count 1 --out demos/{name}` "
         f"(or record your own), then `spg do {instruction!r} --library {library} --demos demos/{name}`"
     )

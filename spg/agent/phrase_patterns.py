@@ -136,26 +136,26 @@ RULES: list[tuple[str, Build]] = [
     (_FPREP + " ?the|some <kind>", lambda c: [("filter", _k(c))]),
     ("<kind> ?coloured|colored", lambda c: [("filter", _k(c))]),
     # ---- only / none ----
-    ("?use|using|with|from|of|made_of|out_of only|just <kind> ?only", lambda c: [("c", Only(_k(c)))]),
-    ("<kind> only", lambda c: [("c", Only(_k(c)))]),
+    ("?use|using|with|from|of|made_of|out_of only|just <skind:kind> ?only", lambda c: [("c", Only(_k(c)))]),
+    ("<skind:kind> only", lambda c: [("c", Only(_k(c)))]),
     ("?and|with|where|so_that|such_that " + _ALL + " ?of ?the|them ?<noun> " + _MODAL + " ?be|are|is|being <ckind>",
      lambda c: [("c", Only(_k(c, "ckind")))]),
     ("all <ckind>", lambda c: [("c", Only(_k(c, "ckind")))]),
-    ("?and|with|but|use|using no|without <kind> ?at_all|allowed", lambda c: [("c", NoneOf(_k(c)))]),
-    ("dont|do_not|don't use ?any <kind>", lambda c: [("c", NoneOf(_k(c)))]),
+    ("?and|with|but|use|using no|without <skind:kind> ?at_all|allowed", lambda c: [("c", NoneOf(_k(c)))]),
+    ("dont|do_not|don't use ?any <skind:kind>", lambda c: [("c", NoneOf(_k(c)))]),
     ("no <noun> " + _MODAL + " " + _BE + " ?a|an <ckind>", lambda c: [("c", NoneOf(_k(c, "ckind")))]),
     ("none of the <noun> " + _MODAL + " " + _BE + " ?a|an <ckind>", lambda c: [("c", NoneOf(_k(c, "ckind")))]),
     # ---- counts ----
     *[
         ("?with|where|and|having|so_that|such_that " + op + " <num> ?of ?the|them ?<noun> " + _MODAL + " " + _BE
-         + " ?a|an <kind>", _count_op(op))
+         + " ?a|an <skind:kind>", _count_op(op))
         for op in _OP
     ],
-    *[("?with|where|and|having|containing " + op + " <num> <kind>", _count_op(op)) for op in _OP],
-    ("?with|where|and <num> of_them|of_the_blocks " + _MODAL + " " + _BE + " <kind>", _count_op("exactly")),
-    ("?and ?the rest|others|remaining ?<noun> " + _MODAL + " " + _BE + " ?a|an <kind>",
+    *[("?with|where|and|having|containing " + op + " <num> <skind:kind>", _count_op(op)) for op in _OP],
+    ("?with|where|and <num> of_them|of_the_blocks " + _MODAL + " " + _BE + " <skind:kind>", _count_op("exactly")),
+    ("?and ?the rest|others|remaining ?<noun> " + _MODAL + " " + _BE + " ?a|an <skind:kind>",
      lambda c: [("c", Rest(_k(c), ()))]),
-    ("?and all|every other <noun> " + _MODAL + " " + _BE + " ?a|an <kind>", lambda c: [("c", Rest(_k(c), ()))]),
+    ("?and all|every other <noun> " + _MODAL + " " + _BE + " ?a|an <skind:kind>", lambda c: [("c", Rest(_k(c), ()))]),
     # ---- positions ----
     ("?where|with|and|so_that|such_that|in_which|whose|that|but ?the|its <place> ?<noun> ?of_it|of_them " + _MODAL
      + " ?is|be|being|=|=_to ?a|an <ckind>", _pos()),

@@ -157,6 +157,13 @@ def _kind(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
             yield Kind(None, shape), q
 
 
+def _some_kind(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
+    """A kind that names a colour or a shape ('red', 'cubes'; not 'blocks')."""
+    for k, p in _kind(toks, pos):
+        if k != Kind():
+            yield k, p
+
+
 def _coloured_kind(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
     """A kind that names a colour ('red', 'red cubes')."""
     for k, p in _kind(toks, pos):
@@ -298,6 +305,7 @@ SLOTS: dict[str, SlotReader] = {
     "noun": _noun,
     "kind": _kind,
     "ckind": _coloured_kind,
+    "skind": _some_kind,
     "kinds": _kinds,
     "kindsor": _one_kind,
     "attr": _attr,

@@ -16,10 +16,13 @@ from spg.core.registry import Registry
 
 @dataclass(frozen=True)
 class ReaderOptions:
-    """What a reader's factory may be told: the LLM endpoint and model (None for `grammar`)."""
+    """What a reader's factory may be told: the LLM endpoint and model (None for `grammar`), the
+    library's concept names, and whether a word close to a known concept may name a new one."""
 
     llm_url: str | None = None
     llm_model: str | None = None
+    known_concepts: tuple[str, ...] = ()
+    allow_new: bool = True
 
 
 Reader = Callable[[str], Reading]
@@ -29,5 +32,5 @@ READERS: Registry[ReaderFactory] = Registry("instruction reader")
 
 @READERS.register("grammar")
 def grammar_reader(options: ReaderOptions) -> Reader:
-    """The offline reader: the sketch grammar and the constraint grammar."""
-    return read_instruction
+    """The offline reader: everyday phrasings by word patterns, then the lark grammars."""
+    return lambda text: read_instruction(text, options.known_concepts, options.allow_new)

@@ -247,7 +247,7 @@ def _read_with_grammars(text: str) -> Reading:
 
 def _known(concepts: Sequence[str]) -> dict[tuple[str, ...], str]:
     """Concept names by their words ('arch_bridge' -> ('arch', 'bridge'))."""
-    return {tuple(c.split("_")): c for c in concepts}
+    return {w: c for c in concepts for w in ((c,), tuple(c.split("_")))}
 
 
 def _suggestion(text: str, wrong: str, right: str | None, known: Sequence[str] = ()) -> str:
@@ -295,7 +295,10 @@ def read_instruction(
         if failure.kind == "unknown_word" and failure.close is None:
             try:
                 return _read_with_grammars(text)
-            except (InstructionError, SketchError):
+            except InstructionError as err:
+                if str(err).startswith("unknown colour word"):
+                    raise
+            except SketchError:
                 pass
         message = str(failure)
         if suggest and failure.close is not None:

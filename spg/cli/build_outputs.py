@@ -7,13 +7,15 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import typer
 
-from spg.replay.recorder import ReplayRecorder
 from spg.robot.registry import DEFAULT_ROBOT, ROBOTS, Robot, make_robot
-from spg.robot.video import VideoRecorder, check_video_path
+
+if TYPE_CHECKING:  # the recorders are imported when a run asks for them
+    from spg.replay.recorder import ReplayRecorder
+    from spg.robot.video import VideoRecorder
 
 
 def robot_option() -> Any:
@@ -52,6 +54,9 @@ class BuildOutputs:
     @classmethod
     def start(cls, robot: str, video: Path | None, replay: Path | None) -> BuildOutputs:
         """Check the file names (bad ones are exit 2 before anything moves), then build the robot."""
+        from spg.replay.recorder import ReplayRecorder
+        from spg.robot.video import VideoRecorder, check_video_path
+
         recorder = VideoRecorder() if video is not None and check_video_path(video) else None
         replayer = ReplayRecorder(replay) if replay is not None else None
         return cls(make_robot(robot, on_frame=recorder, on_step=replayer), video, recorder, replayer)

@@ -10,10 +10,8 @@ import typer
 from spg.cli.app import app
 from spg.cli.build_outputs import BuildOutputs, replay_option, robot_option, video_option
 from spg.cli.console import stderr_console, stdout_console
-from spg.cli.options import LEARN_DEFAULTS
 from spg.core.errors import BadInputError
 from spg.core.files import write_text_atomic
-from spg.robot.results import add_robot_fields
 
 _HELP = """Follow an instruction with constraints: read it, ground it in the scene with Z3, build it with
 physics, re-check every constraint on the final scene.
@@ -69,8 +67,8 @@ def do(
     analytic: bool = typer.Option(
         False, "--analytic", help="Learning with --demos: analytic move_head instead of the neural modules."
     ),
-    expansions: int = typer.Option(
-        LEARN_DEFAULTS.plan.expansions, "--expansions", help="Learning with --demos: MCTS budget."
+    expansions: int | None = typer.Option(
+        None, "--expansions", help="Learning with --demos: MCTS budget (default: the learner's)."
     ),
     perception: bool = typer.Option(
         False,
@@ -95,13 +93,10 @@ def do(
     llm_model: str | None = typer.Option(None, "--llm-model", help="Model name for --llm-url."),
 ) -> None:
     from spg.agent.agent import Surroundings, do_instruction, missing_concepts, unknown_concept_error
-    from spg.agent.learning import learn_missing
     from spg.agent.readers import READERS, ReaderOptions
-    from spg.cli.options import plan_config
     from spg.lang import ExecutionError
     from spg.library import LibraryError, load_library
-    from spg.library.learner import LearnConfig
-    from spg.llm import reading as _llm_reading  # noqa: F401  (registers the reader `llm`)
+    from spg.robot.results import add_robot_fields
     from spg.world.scene_file import load_scene_file
 
     err = stderr_console()
@@ -111,22 +106,26 @@ def do(
     for d in demos:
         if not d.exists():
             raise BadInputError(f"--demos: {d}: no such folder")
-    reader_name = "llm" if llm_url or llm_model else "grammar"
-    reading = READERS.get(reader_name)(ReaderOptions(llm_url, llm_model))(instruction)
     try:
         lib = load_library(library, missing_ok=bool(demos))
     except LibraryError as exc:
         raise BadInputError(str(exc)) from None
+    reader_name = "llm" if llm_url or llm_model else "grammar"
+    if reader_name == "llm":
+        from spg.llm import reading as _llm_reading  # noqa: F401  (registers the reader `llm`)
+    options = ReaderOptions(llm_url, llm_model, tuple(lib.concepts()), allow_new=bool(demos))
+    reading = READERS.get(reader_name)(options)(instruction)
     surroundings = None
     if scene is not None:
         sf = load_scene_file(scene)
         surroundings = Surroundings(sf.blocks, sf.world)
     missing = missing_concepts(reading, lib.concepts())
     if missing and demos:
-        config = LearnConfig(plan=plan_config("mcts+l+p", expansions, analytic))
+        budget = expansions if expansions is not None else LEARN_DEFAULTS.plan.expansions
+        config = LearnConfig(plan=plan_config("mcts+l+p", budget, analytic))
         lib, missing = learn_missing(missing, demos, lib, library, config, log=lambda m: err.print(m))
     if missing:
-        raise unknown_concept_error(missing, str(library), instruction)
+        raise unknown_concept_error(missing, str(library), instruction, reading.name_words)
     perceive = None
     if perception:
         from spg.perception.provide import grounder_from

@@ -12,8 +12,10 @@ from spg.cli.console import stderr_console
 
 
 def _register() -> None:
-    """Attach the command modules (each is one small file)."""
-    from spg.cli import commands  # noqa: F401  (registers commands on `app`)
+    """Attach the command modules (each is one small file; only the one asked for when known)."""
+    from spg.cli.lazy_commands import register_for
+
+    register_for(sys.argv[1:2])
 
 
 def run() -> None:

@@ -11,18 +11,17 @@ from __future__ import annotations
 
 from functools import lru_cache
 from pathlib import Path
-from typing import Callable, Protocol
+from typing import TYPE_CHECKING, Callable, Protocol
 
 import numpy as np
-import torch
 
-from spg.neural.adapters import NeuralOnTable
 from spg.neural.boxes import analytic_on_table, boxes_of_blocks, positions_of_boxes
-from spg.neural.checkpoints import NeuralModules
-from spg.neural.models import VAE
-from spg.neural.provide import ensure_modules
 from spg.world.config import WorldConfig
 from spg.world.geometry import Camera
+
+if TYPE_CHECKING:  # torch and the neural modules are imported when the neural grounding is made
+    from spg.neural.checkpoints import NeuralModules
+    from spg.neural.models import VAE
 
 
 class Grounding(Protocol):
@@ -65,6 +64,8 @@ class NeuralGrounding:
     name = "neural"
 
     def __init__(self, modules: NeuralModules, world: WorldConfig) -> None:
+        from spg.neural.adapters import NeuralOnTable
+
         self.world = world
         self.camera = Camera(world.camera)
         self.classifier = NeuralOnTable(modules.table_classifier, world)
@@ -77,6 +78,8 @@ class NeuralGrounding:
 
     def sample_table(self, n: int, rng: np.random.Generator) -> np.ndarray:
         """Boxes drawn from the VAE's prior, back-projected, snapped to the table top."""
+        import torch
+
         gen = torch.Generator().manual_seed(int(rng.integers(0, 2**62)))
         threads = torch.get_num_threads()
         torch.set_num_threads(1)
@@ -92,6 +95,8 @@ class NeuralGrounding:
 @lru_cache(maxsize=4)
 def _modules(directory: str | None) -> NeuralModules:
     """Load (once per folder) the pre-trained modules."""
+    from spg.neural.provide import ensure_modules
+
     return ensure_modules(Path(directory) if directory else None, log=lambda _m: None, progress=False)
 
 

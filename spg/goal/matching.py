@@ -18,7 +18,6 @@ from dataclasses import dataclass
 from typing import Callable, Sequence
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 from spg.core.errors import CannotBeDoneError
 from spg.core.types import BlockSpec, Direction, Vec3
@@ -227,6 +226,8 @@ def place_goal(
             for i, s in enumerate(todo):
                 if s.accepts(b.color, b.shape):
                     cost[i, j] = price
+        from scipy.optimize import linear_sum_assignment  # imported when matching is needed
+
         rows, cols = linear_sum_assignment(cost) if len(pool) else (np.zeros(0, int), np.zeros(0, int))
         done = {int(r): int(c) for r, c in zip(rows, cols) if cost[r, c] < _FORBIDDEN}
         if len(done) < len(todo):

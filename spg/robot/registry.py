@@ -11,12 +11,11 @@ from typing import Callable, Mapping
 
 from spg.core.errors import BadInputError
 from spg.core.types import Vec3
-from spg.robot.config import RobotConfig
-from spg.robot.pick_place import FrameHook, PandaPlacer
-from spg.robot.workspace import reach_ring
 from spg.world.episode import Region
 from spg.world.placer import Placer, TeleportPlacer
 from spg.world.tabletop import TabletopEnv
+
+FrameHook = Callable[[TabletopEnv], None]  # as spg.robot.pick_place's (imported when the arm is made)
 
 
 @dataclass(frozen=True)
@@ -50,6 +49,10 @@ def _teleport(on_frame: FrameHook | None, on_step: FrameHook | None) -> Robot:
 
 def _panda(on_frame: FrameHook | None, on_step: FrameHook | None) -> Robot:
     """The Franka Panda of pybullet_data on the table's centre (spg.robot.config.RobotConfig)."""
+    from spg.robot.config import RobotConfig
+    from spg.robot.pick_place import PandaPlacer
+    from spg.robot.workspace import reach_ring
+
     config = RobotConfig()
     return Robot("panda", PandaPlacer(config, on_frame=on_frame, on_step=on_step), reach_ring(config))
 

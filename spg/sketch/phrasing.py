@@ -9,7 +9,6 @@ import numpy as np
 
 from spg.concepts import CURRICULUM
 from spg.demos.types import TaskSpec
-from spg.sketch.parser import is_reserved
 from spg.sketch.types import ANY
 from spg.sketch.words import COLOUR_ALIASES, CONCEPT_ALIASES, number_text
 
@@ -77,6 +76,8 @@ def concept_phrases(concept: str) -> tuple[str, ...]:
 
 def _check_words(task: TaskSpec) -> None:
     """Refuse names the grammar cannot give back (keywords, capitals, punctuation)."""
+    from spg.sketch.parser import is_reserved  # the lark grammar, compiled when phrasing is checked
+
     for what, word in (("concept", task.concept), ("colour", task.color), ("shape", task.shape)):
         if not _NAME.fullmatch(word) or (what != "shape" and is_reserved(word)):
             raise ValueError(

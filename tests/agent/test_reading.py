@@ -121,9 +121,9 @@ def test_unknown_colour_word_is_named():
 
 
 def test_words_not_understood_are_named():
-    with pytest.raises(InstructionError, match='did not understand "be frobnicated"'):
+    with pytest.raises(InstructionError, match='did not understand "must be frobnicated"'):
         read_instruction("build a tower of size 3. Blocks must be frobnicated.")
-    with pytest.raises(InstructionError, match='did not understand "wobbly please now"'):
+    with pytest.raises(InstructionError, match='did not understand "wobbly"'):
         read_instruction("build a tower of size 3 wobbly please now")
     with pytest.raises(InstructionError, match="the rest"):
         read_instruction("build a tower of size 3 and the rest red")
