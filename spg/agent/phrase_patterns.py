@@ -138,6 +138,7 @@ RULES: list[tuple[str, Build]] = [
     # ---- only / none ----
     ("?use|using|with|from|of|made_of|out_of only|just <skind:kind> ?only", lambda c: [("c", Only(_k(c)))]),
     ("<skind:kind> only", lambda c: [("c", Only(_k(c)))]),
+    ("blocks|block|objects|pieces|bricks|any_blocks only", _filler),
     ("?and|with|where|so_that|such_that " + _ALL + " ?of ?the|them ?<noun> " + _MODAL + " ?be|are|is|being <ckind>",
      lambda c: [("c", Only(_k(c, "ckind")))]),
     ("all <ckind>", lambda c: [("c", Only(_k(c, "ckind")))]),

@@ -1,0 +1,56 @@
+"""The paraphrase corpus (spg/agent/corpus): exact readings on the development and held-out parts,
+and every must-refuse instruction refused in one line naming the words, with the suggestion.
+
+The thresholds are the issue's (dev >= 98 %, held-out >= 95 %); the numbers are measured, not
+tuned here (README.md of the corpus says how the held-out part was kept apart)."""
+
+import json
+
+import pytest
+
+from spg.agent.corpus import PARTS, load_part
+from spg.agent.corpus.evaluate import score, score_readings, score_refusals
+
+THRESHOLD = {"dev": 0.98, "heldout": 0.95}
+
+
+def test_corpus_size_and_coverage():
+    entries = {p: load_part(p) for p in PARTS}
+    assert sum(len(v) for v in entries.values()) >= 400
+    texts = [e["text"] for v in entries.values() for e in v]
+    assert len(texts) == len(set(texts)), "an instruction in two parts"
+    readings = entries["dev"] + entries["heldout"]
+    concepts = {e["call"].split("(")[0] for e in readings}
+    assert len(concepts) == 15
+    kinds = {c["kind"] for e in readings for c in e["constraints"]}
+    assert kinds >= {
+        "neighbour", "adjacent_differ", "neighbour_implies", "not_near", "near", "alternating", "count", "only",
+        "none", "rest", "total", "same_size", "position", "all_same", "all_different", "base_width",
+    }
+    assert {e["refusal"] for e in entries["refuse"]} >= {"unknown_word", "nonsense", "bad_size", "no_size"}
+
+
+@pytest.mark.parametrize("part", ["dev", "heldout"])
+def test_exact_readings(part):
+    outcomes = score(part)
+    rate = sum(o.passed for o in outcomes) / len(outcomes)
+    failures = [f"{o.text!r}: got {o.got}" for o in outcomes if not o.passed]
+    assert rate >= THRESHOLD[part], f"{part}: {rate:.1%} exact; failures:\n" + "\n".join(failures)
+
+
+def test_every_refusal_is_one_line_naming_the_words():
+    outcomes = score("refuse")
+    bad = [f"{o.text!r}: {o.got} (wanted {o.expected})" for o in outcomes if not o.passed]
+    assert not bad, "\n".join(bad)
+
+
+def test_the_scorer_fails_a_wrong_reading_and_a_wrong_refusal():
+    wrong = [{"text": "build a tower of size 3 using red cubes", "call": "tower(4, filter('red', 'cube'))",
+              "constraints": []},
+             {"text": "build a tower of size 3", "call": "tower(3, filter('any', 'any'))",
+              "constraints": [json.loads('{"kind": "total", "args": {"n": 3}}')]}]
+    assert [o.passed for o in score_readings(wrong)] == [False, False]
+    refusals = [{"text": "build a tower of size 3", "refusal": "nonsense", "words": [], "suggestion": None},
+                {"text": "build a towr of size 3", "refusal": "unknown_word", "words": ["towr"],
+                 "suggestion": "pyramid"}]
+    assert [o.passed for o in score_refusals(refusals)] == [False, False]
