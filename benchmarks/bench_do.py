@@ -57,7 +57,15 @@ def cold_table(runs: int, folder: Path) -> Table:
     spg = [py, "-c", "from spg.cli.main import run; run()"]
     lib = _library(folder)
     cases = {
-        "spg do (teleport)": [*spg, "do", INSTRUCTION, "--library", str(lib), "--out", str(folder / "R.json")],
+        "spg do (teleport)": [
+            *spg,
+            "do",
+            INSTRUCTION,
+            "--library",
+            str(lib),
+            "--out",
+            str(folder / "R.json"),
+        ],
         "spg --help": [*spg, "--help"],
         "baseline: python, import pybullet, connect": [
             py,
@@ -89,7 +97,9 @@ def warm_table(repeats: int, folder: Path) -> Table:
 
     concepts = paper_concepts()
     do_instruction(INSTRUCTION, concepts, seed=0)  # warm: imports, grammars, PyBullet's first connect
-    stages: dict[str, list[float]] = {k: [] for k in ("parse", "ground", "solve", "execute", "check", "total")}
+    stages: dict[str, list[float]] = {
+        k: [] for k in ("parse", "ground", "solve", "execute", "check", "total")
+    }
     for i in range(repeats):
         t0 = time.perf_counter()
         out = do_instruction(INSTRUCTION, concepts, seed=i)
@@ -148,7 +158,16 @@ def paper_tables(repeats: int) -> tuple[Table, Table]:
 
     concepts = paper_concepts()
     table = Table(title="spg do on the paper's instructions (PyBullet execution)")
-    for col in ("example", "parse ms", "ground ms", "of which Z3 ms", "execute s", "check ms", "blocks", "checks"):
+    for col in (
+        "example",
+        "parse ms",
+        "ground ms",
+        "of which Z3 ms",
+        "execute s",
+        "check ms",
+        "blocks",
+        "checks",
+    ):
         table.add_column(col, justify="right")
     for i, text in enumerate(PAPER_EXAMPLES, start=1):
         out = do_instruction(text, concepts, seed=i)
@@ -168,7 +187,9 @@ def paper_tables(repeats: int) -> tuple[Table, Table]:
     shapes = ["cube", "dice", "lego"]
     scene = [SceneBlock(i, colours[i % 4], shapes[(i // 4) % 3], (0.0, 0.0, 0.0)) for i in range(100)]
     reading = read_instruction(PAPER_EXAMPLES[0])
-    z3_table = Table(title="Z3: λ1's constraints on a large staircase, 100-block scene (target < 100 ms at ~30)")
+    z3_table = Table(
+        title="Z3: λ1's constraints on a large staircase, 100-block scene (target < 100 ms at ~30)"
+    )
     for col in ("size", "blocks", "median ms", "min ms", "max ms"):
         z3_table.add_column(col, justify="right")
     for size in (7, 8):
@@ -179,7 +200,11 @@ def paper_tables(repeats: int) -> tuple[Table, Table]:
             solve(slots, reading.constraints, scene, f"a staircase of size {size}")
             times.append((time.perf_counter() - t0) * 1000)
         z3_table.add_row(
-            str(size), str(len(slots)), f"{statistics.median(times):.1f}", f"{min(times):.1f}", f"{max(times):.1f}"
+            str(size),
+            str(len(slots)),
+            f"{statistics.median(times):.1f}",
+            f"{min(times):.1f}",
+            f"{max(times):.1f}",
         )
     return table, z3_table
 

@@ -159,11 +159,11 @@ def _evaluate(
         return width == c.n, f"the bottom layer is {width} blocks wide"
     if isinstance(c, Position):
         for i in place_indices(c.place, cells):
-            o = seen.get(cells[i])
-            if o is None:
+            there = seen.get(cells[i])
+            if there is None:
                 return False, f"block {i + 1} (build order) is missing"
-            if not _is(o, c.subject):
-                return False, f"block {o.id} there is {o.color} {o.shape}"
+            if not _is(there, c.subject):
+                return False, f"block {there.id} there is {there.color} {there.shape}"
         return True, ""
     if isinstance(c, (AllSame, AllDifferent)):
         first: dict[str, Observed] = {}

@@ -121,15 +121,24 @@ RULES: list[tuple[str, Build]] = [
     ("?of|at ?size <num:a> by|x|times <num:b>", lambda c: [("size", (c["a"], c["b"]))]),
     ("?that|which ?is|are <num> ?<noun> " + _ADJ, _size),
     ("?of|with|having|in <num> " + _UNITS + " ?high|tall", _size),
-    ("?whose|with|having|and ?a|an|its|the base ?layer ?is|of ?<num> ?<noun> wide|across", lambda c: [("base", c["num"])]),
-    ("?with|and|having|whose|that_is ?a|an|its|the base ?layer ?is|of <num> ?<noun>", lambda c: [("base", c["num"])]),
+    (
+        "?whose|with|having|and ?a|an|its|the base ?layer ?is|of ?<num> ?<noun> wide|across",
+        lambda c: [("base", c["num"])],
+    ),
+    (
+        "?with|and|having|whose|that_is ?a|an|its|the base ?layer ?is|of <num> ?<noun>",
+        lambda c: [("base", c["num"])],
+    ),
     ("<num> ?<noun> wide|across at|on the base|bottom", lambda c: [("base", c["num"])]),
     # ---- totals and counted kinds ----
     ("?of|with|using|in ?a|an|the total ?of|number_of <num> ?<noun>", lambda c: [("total", c["num"])]),
     ("in total <num> ?<noun>", lambda c: [("total", c["num"])]),
     ("<num> <noun> in_total|total|altogether|overall", lambda c: [("total", c["num"])]),
     ("?" + _FPREP + " ?the|some <num> <kind>", lambda c: [("nkind", c["num"], _k(c))]),
-    ("?" + _FPREP + " ?the <num> <kind> in_total|altogether", lambda c: [("total", c["num"]), ("filter", _k(c))]),
+    (
+        "?" + _FPREP + " ?the <num> <kind> in_total|altogether",
+        lambda c: [("total", c["num"]), ("filter", _k(c))],
+    ),
     ("?" + _FPREP + " ?exactly <num:n1> <ckind:a> and|, <num:n2> <ckind:b>", _counts),
     ("?" + _FPREP + " ?exactly <num:n1> <ckind:a> , <num:n2> <ckind:b> and <num:n3> <ckind:d>", _counts),
     # ---- the object filter ----
@@ -139,88 +148,213 @@ RULES: list[tuple[str, Build]] = [
     ("?use|using|with|from|of|made_of|out_of only|just <skind:kind> ?only", lambda c: [("c", Only(_k(c)))]),
     ("<skind:kind> only", lambda c: [("c", Only(_k(c)))]),
     ("blocks|block|objects|pieces|bricks|any_blocks only", _filler),
-    ("?and|with|where|so_that|such_that " + _ALL + " ?of ?the|them ?<noun> " + _MODAL + " ?be|are|is|being <ckind>",
-     lambda c: [("c", Only(_k(c, "ckind")))]),
+    (
+        "?and|with|where|so_that|such_that "
+        + _ALL
+        + " ?of ?the|them ?<noun> "
+        + _MODAL
+        + " ?be|are|is|being <ckind>",
+        lambda c: [("c", Only(_k(c, "ckind")))],
+    ),
     ("all <ckind>", lambda c: [("c", Only(_k(c, "ckind")))]),
     ("?and|with|but|use|using no|without <skind:kind> ?at_all|allowed", lambda c: [("c", NoneOf(_k(c)))]),
     ("dont|do_not|don't use ?any <skind:kind>", lambda c: [("c", NoneOf(_k(c)))]),
     ("no <noun> " + _MODAL + " " + _BE + " ?a|an <ckind>", lambda c: [("c", NoneOf(_k(c, "ckind")))]),
-    ("none of the <noun> " + _MODAL + " " + _BE + " ?a|an <ckind>", lambda c: [("c", NoneOf(_k(c, "ckind")))]),
+    (
+        "none of the <noun> " + _MODAL + " " + _BE + " ?a|an <ckind>",
+        lambda c: [("c", NoneOf(_k(c, "ckind")))],
+    ),
     # ---- counts ----
     *[
-        ("?with|where|and|having|so_that|such_that " + op + " <num> ?of ?the|them ?<noun> " + _MODAL + " " + _BE
-         + " ?a|an <skind:kind>", _count_op(op))
+        (
+            "?with|where|and|having|so_that|such_that "
+            + op
+            + " <num> ?of ?the|them ?<noun> "
+            + _MODAL
+            + " "
+            + _BE
+            + " ?a|an <skind:kind>",
+            _count_op(op),
+        )
         for op in _OP
     ],
     *[("?with|where|and|having|containing " + op + " <num> <skind:kind>", _count_op(op)) for op in _OP],
-    ("?with|where|and <num> of_them|of_the_blocks " + _MODAL + " " + _BE + " <skind:kind>", _count_op("exactly")),
-    ("?and ?the rest|others|remaining ?<noun> " + _MODAL + " " + _BE + " ?a|an <skind:kind>",
-     lambda c: [("c", Rest(_k(c), ()))]),
-    ("?and all|every other <noun> " + _MODAL + " " + _BE + " ?a|an <skind:kind>", lambda c: [("c", Rest(_k(c), ()))]),
+    (
+        "?with|where|and <num> of_them|of_the_blocks " + _MODAL + " " + _BE + " <skind:kind>",
+        _count_op("exactly"),
+    ),
+    (
+        "?and ?the rest|others|remaining ?<noun> " + _MODAL + " " + _BE + " ?a|an <skind:kind>",
+        lambda c: [("c", Rest(_k(c), ()))],
+    ),
+    (
+        "?and all|every other <noun> " + _MODAL + " " + _BE + " ?a|an <skind:kind>",
+        lambda c: [("c", Rest(_k(c), ()))],
+    ),
     # ---- positions ----
-    ("?where|with|and|so_that|such_that|in_which|whose|that|but ?the|its <place> ?<noun> ?of_it|of_them " + _MODAL
-     + " ?is|be|being|=|=_to ?a|an <ckind>", _pos()),
-    ("?that|which|and|so_that ?it " + _MODAL + " starts|start|begins|begin|starting|beginning with ?a|an <ckind>",
-     _pos("first")),
-    ("?that|which|and|so_that ?it " + _MODAL + " ends|end|ending|finishes|finish|finishing with ?a|an <ckind>",
-     _pos("last")),
+    (
+        "?where|with|and|so_that|such_that|in_which|whose|that|but ?the|its <place> ?<noun> ?of_it|of_them "
+        + _MODAL
+        + " ?is|be|being|=|=_to ?a|an <ckind>",
+        _pos(),
+    ),
+    (
+        "?that|which|and|so_that ?it "
+        + _MODAL
+        + " starts|start|begins|begin|starting|beginning with ?a|an <ckind>",
+        _pos("first"),
+    ),
+    (
+        "?that|which|and|so_that ?it "
+        + _MODAL
+        + " ends|end|ending|finishes|finish|finishing with ?a|an <ckind>",
+        _pos("last"),
+    ),
     ("?with|and|put ?a|an|the <ckind> first", _pos("first")),
     ("?with|and|put ?a|an|the <ckind> last", _pos("last")),
     ("?with|and|put ?a|an|the <ckind> at_the_bottom|on_the_bottom", _pos("bottom")),
     ("?with|and|put ?a|an|the <ckind> on_top|at_the_top", _pos("top")),
     # ---- all the same / all different ----
-    ("?with|where|and|so_that|such_that ?all|every|each ?of ?the|them ?<noun> " + _MODAL
-     + " ?are|is|be|in|of|have|has|sharing|share ?the same|one <attr>", lambda c: [("c", AllSame(_attr(c)))]),
-    ("?with|where|and|so_that|such_that ?all|every|each ?of ?the|them ?<noun> " + _MODAL
-     + " ?are|is|be|in|of|have|has ?a|an ?single|one <attr>", lambda c: [("c", AllSame(_attr(c)))]),
-    ("?with|where|and|so_that|such_that ?make ?all|every|each ?of ?the|them ?<noun> " + _MODAL
-     + " ?is|are|be|in|of|have|has ?a|an|all different|distinct|unique <attr>",
-     lambda c: [("c", AllDifferent(_attr(c)))]),
-    ("?with|where|and|so_that|such_that no two ?<noun> " + _MODAL + " ?are|be|have|share|of|in|with ?the same <attr>",
-     lambda c: [("c", AllDifferent(_attr(c)))]),
+    (
+        "?with|where|and|so_that|such_that ?all|every|each ?of ?the|them ?<noun> "
+        + _MODAL
+        + " ?are|is|be|in|of|have|has|sharing|share ?the same|one <attr>",
+        lambda c: [("c", AllSame(_attr(c)))],
+    ),
+    (
+        "?with|where|and|so_that|such_that ?all|every|each ?of ?the|them ?<noun> "
+        + _MODAL
+        + " ?are|is|be|in|of|have|has ?a|an ?single|one <attr>",
+        lambda c: [("c", AllSame(_attr(c)))],
+    ),
+    (
+        "?with|where|and|so_that|such_that ?make ?all|every|each ?of ?the|them ?<noun> "
+        + _MODAL
+        + " ?is|are|be|in|of|have|has ?a|an|all different|distinct|unique <attr>",
+        lambda c: [("c", AllDifferent(_attr(c)))],
+    ),
+    (
+        "?with|where|and|so_that|such_that no two ?<noun> "
+        + _MODAL
+        + " ?are|be|have|share|of|in|with ?the same <attr>",
+        lambda c: [("c", AllDifferent(_attr(c)))],
+    ),
     ("?with|in|of <num> different|distinct <attr>", lambda c: [("c", AllDifferent(_attr(c)))]),
     # ---- alternation ----
     ("?using|with|in alternating|alternate|alternately ?between <kinds> ?<noun>", _alt),
-    ("?with|using ?alternating|alternately|alternate <kinds> ?<noun> in_turns|taking_turns|in_turn|alternately|"
-     "alternating|in_alternation|one_after_the_other", _alt),
+    (
+        "?with|using ?alternating|alternately|alternate <kinds> ?<noun> in_turns|taking_turns|in_turn|alternately|"
+        "alternating|in_alternation|one_after_the_other",
+        _alt,
+    ),
     ("?with|using|in ?alternating|alternate <attr>", lambda c: [("c", Alternating(_attr(c)))]),
-    ("?the|their ?<noun> <attr> " + _MODAL + " alternate|alternates", lambda c: [("c", Alternating(_attr(c)))]),
-    ("?where|so_that|such_that ?the <noun> " + _MODAL + " alternate|alternates ?in|between <attr>",
-     lambda c: [("c", Alternating(_attr(c)))]),
+    (
+        "?the|their ?<noun> <attr> " + _MODAL + " alternate|alternates",
+        lambda c: [("c", Alternating(_attr(c)))],
+    ),
+    (
+        "?where|so_that|such_that ?the <noun> " + _MODAL + " alternate|alternates ?in|between <attr>",
+        lambda c: [("c", Alternating(_attr(c)))],
+    ),
     ("?where|so_that|such_that ?the <noun> " + _MODAL + " alternate|alternates ?between|in <kinds>", _alt),
     # ---- near / not near ----
-    ("?where|so_that|such_that|and no <kind:s> " + _MODAL + " " + _BE + " <adj> ?a|an|any <kindsor:o>",
-     lambda c: [("c", NotNear(_k(c, "s"), _ks(c, "o")))]),
-    ("?where|so_that|such_that|and ?the <kind:s> " + _MODAL + " never|not " + _BE + " <adj> ?a|an|any <kindsor:o>",
-     lambda c: [("c", NotNear(_k(c, "s"), _ks(c, "o")))]),
-    ("?where|so_that|such_that|and ?the <ckind:s> " + _MODAL
-     + " ?never|not touch|be_next_to|be_adjacent|be_adjacent_to|be_beside ?each_other|one_another",
-     lambda c: [("c", NotNear(_k(c, "s"), (_k(c, "s"),)))]),
-    ("?where|so_that|such_that|and ?the <ckind:s> " + _MODAL + " never|dont|do_not|dont_ever touch ?each_other|one_another",
-     lambda c: [("c", NotNear(_k(c, "s"), (_k(c, "s"),)))]),
-    ("?where|so_that|such_that|and no two <ckind:s> " + _MODAL + " " + _BE + " ?ever <adj> ?each_other|one_another",
-     lambda c: [("c", NotNear(_k(c, "s"), (_k(c, "s"),)))]),
-    ("?where|so_that|such_that|and no two <ckind:s> " + _MODAL + " touch|touches ?each_other|one_another",
-     lambda c: [("c", NotNear(_k(c, "s"), (_k(c, "s"),)))]),
-    ("?where|so_that|such_that|and ?" + _ALL.replace("all|", "") + " <ckind:s> " + _MODAL + " " + _BE
-     + " <adj> ?a|an|some|at_least_one <kindsor:o> ?one|block", lambda c: [("c", Near(_k(c, "s"), _ks(c, "o")))]),
+    (
+        "?where|so_that|such_that|and no <kind:s> " + _MODAL + " " + _BE + " <adj> ?a|an|any <kindsor:o>",
+        lambda c: [("c", NotNear(_k(c, "s"), _ks(c, "o")))],
+    ),
+    (
+        "?where|so_that|such_that|and ?the <kind:s> "
+        + _MODAL
+        + " never|not "
+        + _BE
+        + " <adj> ?a|an|any <kindsor:o>",
+        lambda c: [("c", NotNear(_k(c, "s"), _ks(c, "o")))],
+    ),
+    (
+        "?where|so_that|such_that|and ?the <ckind:s> "
+        + _MODAL
+        + " ?never|not touch|be_next_to|be_adjacent|be_adjacent_to|be_beside ?each_other|one_another",
+        lambda c: [("c", NotNear(_k(c, "s"), (_k(c, "s"),)))],
+    ),
+    (
+        "?where|so_that|such_that|and ?the <ckind:s> "
+        + _MODAL
+        + " never|dont|do_not|dont_ever touch ?each_other|one_another",
+        lambda c: [("c", NotNear(_k(c, "s"), (_k(c, "s"),)))],
+    ),
+    (
+        "?where|so_that|such_that|and no two <ckind:s> "
+        + _MODAL
+        + " "
+        + _BE
+        + " ?ever <adj> ?each_other|one_another",
+        lambda c: [("c", NotNear(_k(c, "s"), (_k(c, "s"),)))],
+    ),
+    (
+        "?where|so_that|such_that|and no two <ckind:s> " + _MODAL + " touch|touches ?each_other|one_another",
+        lambda c: [("c", NotNear(_k(c, "s"), (_k(c, "s"),)))],
+    ),
+    (
+        "?where|so_that|such_that|and ?"
+        + _ALL.replace("all|", "")
+        + " <ckind:s> "
+        + _MODAL
+        + " "
+        + _BE
+        + " <adj> ?a|an|some|at_least_one <kindsor:o> ?one|block",
+        lambda c: [("c", Near(_k(c, "s"), _ks(c, "o")))],
+    ),
     # ---- neighbour relations (the paper's phrasings) ----
-    ("?such_that|so_that|where|with ?" + _ALL + " ?the <noun> " + _MODAL + " have|has|be|is ?the same <attr> as "
-     "the|a <noun> <dir>", _neighbour(True)),
-    ("?such_that|so_that|where|with no <noun> " + _MODAL + " have|has|be|is the same <attr> as the|a <noun> <dir>",
-     _neighbour(False)),
-    ("?such_that|so_that|where|with " + _ALL + " ?the <noun> " + _MODAL + " have|has|be|is ?a different <attr> "
-     "from|than|to the|a <noun> <dir>", _neighbour(False)),
-    ("?such_that|so_that|where|with no two ?neighbouring|neighboring|adjacent|touching|neighbour|neighbor <noun> "
-     "?that_are|which_are <adj> each_other|one_another " + _MODAL + " have|share|be|are ?the same|of_the_same <attr>",
-     lambda c: [("c", AdjacentDiffer(_attr(c)))]),
-    ("?such_that|so_that|where|with no two neighbouring|neighboring|adjacent|touching|neighbour|neighbor <noun> "
-     + _MODAL + " have|share|be|are ?the same|of_the_same <attr>", lambda c: [("c", AdjacentDiffer(_attr(c)))]),
-    ("?such_that|so_that|where|with ?the neighbouring|neighboring|adjacent|touching|neighbour|neighbor <noun> "
-     + _MODAL + " have|has|be|are different <attr>", lambda c: [("c", AdjacentDiffer(_attr(c)))]),
-    ("?such_that|so_that|where|with " + _ALL + " ?the <noun> ?that_is|which_is|lying|placed|sitting|that_sits <rel> "
-     "a|an|the|any <kind:c> " + _MODAL + " " + _BE + " ?a|an <kind:q>",
-     lambda c: [("c", NeighbourImplies(cast(str, c["rel"]), _k(c, "c"), _k(c, "q")))]),
+    (
+        "?such_that|so_that|where|with ?"
+        + _ALL
+        + " ?the <noun> "
+        + _MODAL
+        + " have|has|be|is ?the same <attr> as "
+        "the|a <noun> <dir>",
+        _neighbour(True),
+    ),
+    (
+        "?such_that|so_that|where|with no <noun> "
+        + _MODAL
+        + " have|has|be|is the same <attr> as the|a <noun> <dir>",
+        _neighbour(False),
+    ),
+    (
+        "?such_that|so_that|where|with "
+        + _ALL
+        + " ?the <noun> "
+        + _MODAL
+        + " have|has|be|is ?a different <attr> "
+        "from|than|to the|a <noun> <dir>",
+        _neighbour(False),
+    ),
+    (
+        "?such_that|so_that|where|with no two ?neighbouring|neighboring|adjacent|touching|neighbour|neighbor <noun> "
+        "?that_are|which_are <adj> each_other|one_another "
+        + _MODAL
+        + " have|share|be|are ?the same|of_the_same <attr>",
+        lambda c: [("c", AdjacentDiffer(_attr(c)))],
+    ),
+    (
+        "?such_that|so_that|where|with no two neighbouring|neighboring|adjacent|touching|neighbour|neighbor <noun> "
+        + _MODAL
+        + " have|share|be|are ?the same|of_the_same <attr>",
+        lambda c: [("c", AdjacentDiffer(_attr(c)))],
+    ),
+    (
+        "?such_that|so_that|where|with ?the neighbouring|neighboring|adjacent|touching|neighbour|neighbor <noun> "
+        + _MODAL
+        + " have|has|be|are different <attr>",
+        lambda c: [("c", AdjacentDiffer(_attr(c)))],
+    ),
+    (
+        "?such_that|so_that|where|with "
+        + _ALL
+        + " ?the <noun> ?that_is|which_is|lying|placed|sitting|that_sits <rel> "
+        "a|an|the|any <kind:c> " + _MODAL + " " + _BE + " ?a|an <kind:q>",
+        lambda c: [("c", NeighbourImplies(cast(str, c["rel"]), _k(c, "c"), _k(c, "q")))],
+    ),
     # ---- sizes read off the scene ----
     ("?that|which ?is|are|has ?having ?the same <dim> as the ?existing <ref>", lambda c: [("ref", c["ref"])]),
     ("?that|which ?is|are ?just as " + _ADJ + " as the ?existing <ref>", lambda c: [("ref", c["ref"])]),

@@ -264,7 +264,11 @@ def concept_at(toks: list[str], pos: int, extra: dict[tuple[str, ...], str]) -> 
         for words, name in table.items():
             n = len(words)
             got = tuple(toks[pos : pos + n])
-            if len(got) == n and got[:-1] == words[:-1] and got[-1] in (words[-1], words[-1] + "s", words[-1] + "es"):
+            if (
+                len(got) == n
+                and got[:-1] == words[:-1]
+                and got[-1] in (words[-1], words[-1] + "s", words[-1] + "es")
+            ):
                 yield name, pos + n
 
 
@@ -283,17 +287,36 @@ def _reference(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
 
 
 def _dimension(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
-    for words in (("height",), ("size",), ("length",), ("width",), ("number", "of", "steps"),
-                  ("number", "of", "levels"), ("number", "of", "blocks")):
+    for words in (
+        ("height",),
+        ("size",),
+        ("length",),
+        ("width",),
+        ("number", "of", "steps"),
+        ("number", "of", "levels"),
+        ("number", "of", "blocks"),
+    ):
         if tuple(toks[pos : pos + len(words)]) == words:
             yield words[0], pos + len(words)
 
 
 def _adjacent(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
     """Words for sharing a face."""
-    for words in (("next", "to"), ("near", "to"), ("near",), ("adjacent", "to"), ("adjacent",), ("beside",),
-                  ("touching",), ("touches",), ("touch",), ("bordering",), ("neighbouring",), ("neighboring",),
-                  ("right", "next", "to")):
+    for words in (
+        ("next", "to"),
+        ("near", "to"),
+        ("near",),
+        ("adjacent", "to"),
+        ("adjacent",),
+        ("beside",),
+        ("touching",),
+        ("touches",),
+        ("touch",),
+        ("bordering",),
+        ("neighbouring",),
+        ("neighboring",),
+        ("right", "next", "to"),
+    ):
         if tuple(toks[pos : pos + len(words)]) == words:
             yield True, pos + len(words)
 

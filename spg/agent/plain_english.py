@@ -14,9 +14,9 @@ from dataclasses import dataclass, field
 from functools import cache
 from typing import Mapping
 
-from spg.agent.constraints import BaseWidth, Constraint, CountOf, Kind, Only, Total
+from spg.agent.constraints import BaseWidth, Constraint, CountOf, Kind, Only, SameSizeAs, Total
 from spg.agent.phrase_patterns import ASKS, FILLERS, PATTERNS, VERBS
-from spg.agent.phrase_slots import CONCEPT_NAMES, COLOUR_WORDS, RESERVED, SHAPE_WORDS, SLOTS, concept_at
+from spg.agent.phrase_slots import COLOUR_WORDS, CONCEPT_NAMES, RESERVED, SHAPE_WORDS, SLOTS, concept_at
 from spg.agent.word_patterns import SlotCache, longest_match, tokens_of
 
 MAX_SIZE = 30
@@ -27,7 +27,9 @@ class ReadFailure(ValueError):
     """An instruction the reader cannot read: `kind` (unknown_word, nonsense, bad_size, conflict),
     the words concerned, and a close word when there is one (`close`: (wrong, right))."""
 
-    def __init__(self, kind: str, message: str, words: tuple[str, ...] = (), close: tuple[str, str] | None = None):
+    def __init__(
+        self, kind: str, message: str, words: tuple[str, ...] = (), close: tuple[str, str] | None = None
+    ):
         super().__init__(message)
         self.kind = kind
         self.words = words
@@ -79,7 +81,9 @@ def close_word(word: str, known: Mapping[tuple[str, ...], str]) -> str | None:
     return got[0] if got else None
 
 
-def _scan(toks: list[str], known: Mapping[tuple[str, ...], str]) -> tuple[list[tuple[int, tuple[object, ...]]], list[bool], bool]:
+def _scan(
+    toks: list[str], known: Mapping[tuple[str, ...], str]
+) -> tuple[list[tuple[int, tuple[object, ...]]], list[bool], bool]:
     """Parts found (with the position of their first word), which words were read, and whether a verb was."""
     n = len(toks)
     read = [False] * n
@@ -136,7 +140,9 @@ def _quote(words: list[str]) -> str:
     return '"' + " ".join(words) + '"'
 
 
-def read_plain(text: str, known: Mapping[tuple[str, ...], str] | None = None, allow_new: bool = True) -> PlainReading:
+def read_plain(
+    text: str, known: Mapping[tuple[str, ...], str] | None = None, allow_new: bool = True
+) -> PlainReading:
     """Read an instruction (ReadFailure says why not).
 
     known: the library's concepts by their words (besides the paper's); allow_new: whether a
@@ -162,7 +168,7 @@ def read_plain(text: str, known: Mapping[tuple[str, ...], str] | None = None, al
             raise ReadFailure(
                 "nonsense",
                 f'cannot read "{text.strip()}": nothing to build in it (did not understand '
-                f"{_quote(toks[shown[0] : shown[1]])}; say e.g. \"build a tower of size 3 using red cubes\")",
+                f'{_quote(toks[shown[0] : shown[1]])}; say e.g. "build a tower of size 3 using red cubes")',
                 tuple(toks[shown[0] : shown[1]]),
             )
         i, j = runs.pop(0)
@@ -170,7 +176,9 @@ def read_plain(text: str, known: Mapping[tuple[str, ...], str] | None = None, al
         near = close_word(" ".join(name_words), known) or close_word(name_words[-1], known)
         if near and not allow_new and _prefix(CONCEPT_NAMES, near.split(), 0):
             raise ReadFailure(
-                "unknown_word", f'unknown word {_quote(list(name_words))} in "{text.strip()}"', name_words,
+                "unknown_word",
+                f'unknown word {_quote(list(name_words))} in "{text.strip()}"',
+                name_words,
                 (" ".join(name_words), near),
             )
         concepts = ["_".join(name_words)]
@@ -182,13 +190,16 @@ def read_plain(text: str, known: Mapping[tuple[str, ...], str] | None = None, al
         i, j = runs[0]
         before = " ".join(toks[max(0, i - 4) : i])
         where = f' after "{before}"' if before else ""
-        shown = " and ".join(_quote(toks[a:b]) for a, b in runs)
+        named = " and ".join(_quote(toks[a:b]) for a, b in runs)
         bad = tuple(t for a, b in runs for t in toks[a:b])
         close = next(((w, c) for w in bad if (c := close_word(w, known))), None)
-        raise ReadFailure("unknown_word", f'cannot read "{text.strip()}": did not understand {shown}{where}', bad, close)
+        raise ReadFailure(
+            "unknown_word", f'cannot read "{text.strip()}": did not understand {named}{where}', bad, close
+        )
     if len(set(concepts)) > 1:
         raise ReadFailure(
-            "conflict", f'cannot read "{text.strip()}": two structures named ({" and ".join(dict.fromkeys(concepts))})',
+            "conflict",
+            f'cannot read "{text.strip()}": two structures named ({" and ".join(dict.fromkeys(concepts))})',
             tuple(concepts),
         )
     return _assemble(text, concepts[0], parts, tuple(ignored), name_words, new)
@@ -207,17 +218,23 @@ def _merge(a: Kind, b: Kind, text: str) -> Kind:
 
 def _bad_size(text: str, what: str, n: int, limit: int) -> ReadFailure:
     why = "at least 1" if n < 1 else f"at most {limit}"
-    return ReadFailure("bad_size", f'cannot build "{text.strip()}": {what} "{n}" is impossible (it must be {why})', (str(n),))
+    return ReadFailure(
+        "bad_size", f'cannot build "{text.strip()}": {what} "{n}" is impossible (it must be {why})', (str(n),)
+    )
 
 
 def _assemble(
-    text: str, concept: str, parts: list[tuple[object, ...]], ignored: tuple[str, ...], name_words: tuple[str, ...],
+    text: str,
+    concept: str,
+    parts: list[tuple[object, ...]],
+    ignored: tuple[str, ...],
+    name_words: tuple[str, ...],
     new: bool,
 ) -> PlainReading:
     sizes: tuple[int, ...] = ()
     kind = Kind()
     out: list[Constraint] = []
-    said_size = any(p[0] in ("size", "total", "base", "ref") for p in parts)
+    said_size = any(p[0] in ("size", "total", "base") or isinstance(p[-1], SameSizeAs) for p in parts)
     for p in parts:
         tag = p[0]
         if tag == "size":
@@ -226,7 +243,9 @@ def _assemble(
                 if not 1 <= v <= MAX_SIZE:
                     raise _bad_size(text, "size", v, MAX_SIZE)
             if sizes and got != sizes:
-                raise ReadFailure("conflict", f'cannot read "{text.strip()}": two sizes ({sizes[0]} and {got[0]})', ())
+                raise ReadFailure(
+                    "conflict", f'cannot read "{text.strip()}": two sizes ({sizes[0]} and {got[0]})', ()
+                )
             sizes = got
         elif tag == "total":
             out.append(_total(text, int(p[1])))  # type: ignore[call-overload]
@@ -255,12 +274,9 @@ def _assemble(
             if isinstance(c, Only) and c.subject == Kind():
                 continue
             out.append(c)  # type: ignore[arg-type]
-        elif tag == "ref":
-            from spg.agent.constraints import SameSizeAs
-
-            name, k = p[1]  # type: ignore[misc]
-            out.append(SameSizeAs(str(name), k))
-    return PlainReading(concept, sizes, kind, tuple(dict.fromkeys(out)), ignored, name_words, new, tuple(parts))
+    return PlainReading(
+        concept, sizes, kind, tuple(dict.fromkeys(out)), ignored, name_words, new, tuple(parts)
+    )
 
 
 def _total(text: str, n: int) -> Total:

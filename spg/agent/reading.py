@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-
 from typing import TYPE_CHECKING, Sequence
 
 from spg.agent.constraints import (
@@ -23,11 +22,10 @@ from spg.agent.constraints import (
     Kind,
     Rest,
     SameSizeAs,
-    Total,
     kinds_of,
 )
-from spg.core.errors import BadInputError
 from spg.agent.plain_english import ReadFailure, close_word, read_plain
+from spg.core.errors import BadInputError
 from spg.sketch.types import ANY, Sketch, SketchError
 from spg.sketch.words import NUMBER_WORDS, SHAPE_WORDS
 from spg.world.config import COLORS, HELD_OUT_COLORS

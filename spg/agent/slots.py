@@ -88,4 +88,4 @@ def _nearest(values: list[int], want: int, unit: str) -> str:
     below = [v for v in values if v < want]
     above = [v for v in values if v > want]
     near = ([str(max(below))] if below else []) + ([str(min(above))] if above else [])
-    return f'; did you mean {" or ".join(near)} {unit}?' if near else ""
+    return f"; did you mean {' or '.join(near)} {unit}?" if near else ""

@@ -96,7 +96,9 @@ class SlotCache:
         return got
 
 
-def _match(p: Pattern, i: int, toks: list[str], pos: int, caps: Captures, cache: SlotCache) -> Iterator[tuple[int, Captures]]:
+def _match(
+    p: Pattern, i: int, toks: list[str], pos: int, caps: Captures, cache: SlotCache
+) -> Iterator[tuple[int, Captures]]:
     if i == len(p.elements):
         yield pos, caps
         return
@@ -112,7 +114,9 @@ def _match(p: Pattern, i: int, toks: list[str], pos: int, caps: Captures, cache:
         yield from _match(p, i + 1, toks, pos, caps, cache)
 
 
-def longest_match(patterns: list[Pattern], pos: int, cache: SlotCache) -> tuple[int, Pattern, Captures] | None:
+def longest_match(
+    patterns: list[Pattern], pos: int, cache: SlotCache
+) -> tuple[int, Pattern, Captures] | None:
     """The longest match of any pattern at `pos` (the first pattern listed wins a tie)."""
     best: tuple[int, Pattern, Captures] | None = None
     toks = cache.toks

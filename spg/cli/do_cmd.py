@@ -121,6 +121,10 @@ def do(
         surroundings = Surroundings(sf.blocks, sf.world)
     missing = missing_concepts(reading, lib.concepts())
     if missing and demos:
+        from spg.agent.learning import learn_missing
+        from spg.cli.options import LEARN_DEFAULTS, plan_config
+        from spg.library.learner import LearnConfig
+
         budget = expansions if expansions is not None else LEARN_DEFAULTS.plan.expansions
         config = LearnConfig(plan=plan_config("mcts+l+p", budget, analytic))
         lib, missing = learn_missing(missing, demos, lib, library, config, log=lambda m: err.print(m))

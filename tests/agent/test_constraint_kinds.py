@@ -72,7 +72,9 @@ def test_all_same_and_all_different_checked(concepts):
     same, diff = AllSame("color"), AllDifferent("color")
     mixed = _scene(concepts, "row", 3, ["red", "blue", "red"])
     checks = _checks(concepts, mixed, "row", 3, [same, diff])
-    assert not checks[same.text()].satisfied and checks[same.text()].detail == "block 1 is blue, block 0 is red"
+    assert (
+        not checks[same.text()].satisfied and checks[same.text()].detail == "block 1 is blue, block 0 is red"
+    )
     assert not checks[diff.text()].satisfied and checks[diff.text()].detail == "blocks 0 and 2 are both red"
     distinct = _scene(concepts, "row", 3, ["red", "blue", "green"])
     checks = _checks(concepts, distinct, "row", 3, [same, diff])
@@ -122,13 +124,24 @@ def test_z3_names_the_conflicting_new_kinds(concepts):
     two_colours = _blocks(["red", "red", "blue", "blue"])
     with pytest.raises(CannotBeDoneError, match="every block has a different color"):
         solve(slots, [AllDifferent("color")], two_colours, "a tower")
-    with pytest.raises(CannotBeDoneError, match="unsatisfiable.*bottom layer.*all blocks have the same color"):
-        solve(slots, [Position("bottom", Kind("red")), Position("top", Kind("blue")), AllSame("color")],
-              two_colours, "a tower")
+    with pytest.raises(
+        CannotBeDoneError, match="unsatisfiable.*bottom layer.*all blocks have the same color"
+    ):
+        solve(
+            slots,
+            [Position("bottom", Kind("red")), Position("top", Kind("blue")), AllSame("color")],
+            two_colours,
+            "a tower",
+        )
 
 
 def test_new_kinds_round_trip_through_json():
-    cs = [Position("middle", Kind("yellow")), AllSame("shape"), AllDifferent("color"),
-          Near(Kind("green"), (Kind("blue"), Kind("red", "cube"))), BaseWidth(7)]
+    cs = [
+        Position("middle", Kind("yellow")),
+        AllSame("shape"),
+        AllDifferent("color"),
+        Near(Kind("green"), (Kind("blue"), Kind("red", "cube"))),
+        BaseWidth(7),
+    ]
     data = [{"kind": d["kind"], "args": d["args"]} for d in map(constraint_json, cs)]
     assert constraints_from_json(data) == cs

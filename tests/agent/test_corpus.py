@@ -24,8 +24,22 @@ def test_corpus_size_and_coverage():
     assert len(concepts) == 15
     kinds = {c["kind"] for e in readings for c in e["constraints"]}
     assert kinds >= {
-        "neighbour", "adjacent_differ", "neighbour_implies", "not_near", "near", "alternating", "count", "only",
-        "none", "rest", "total", "same_size", "position", "all_same", "all_different", "base_width",
+        "neighbour",
+        "adjacent_differ",
+        "neighbour_implies",
+        "not_near",
+        "near",
+        "alternating",
+        "count",
+        "only",
+        "none",
+        "rest",
+        "total",
+        "same_size",
+        "position",
+        "all_same",
+        "all_different",
+        "base_width",
     }
     assert {e["refusal"] for e in entries["refuse"]} >= {"unknown_word", "nonsense", "bad_size", "no_size"}
 
@@ -45,12 +59,26 @@ def test_every_refusal_is_one_line_naming_the_words():
 
 
 def test_the_scorer_fails_a_wrong_reading_and_a_wrong_refusal():
-    wrong = [{"text": "build a tower of size 3 using red cubes", "call": "tower(4, filter('red', 'cube'))",
-              "constraints": []},
-             {"text": "build a tower of size 3", "call": "tower(3, filter('any', 'any'))",
-              "constraints": [json.loads('{"kind": "total", "args": {"n": 3}}')]}]
+    wrong = [
+        {
+            "text": "build a tower of size 3 using red cubes",
+            "call": "tower(4, filter('red', 'cube'))",
+            "constraints": [],
+        },
+        {
+            "text": "build a tower of size 3",
+            "call": "tower(3, filter('any', 'any'))",
+            "constraints": [json.loads('{"kind": "total", "args": {"n": 3}}')],
+        },
+    ]
     assert [o.passed for o in score_readings(wrong)] == [False, False]
-    refusals = [{"text": "build a tower of size 3", "refusal": "nonsense", "words": [], "suggestion": None},
-                {"text": "build a towr of size 3", "refusal": "unknown_word", "words": ["towr"],
-                 "suggestion": "pyramid"}]
+    refusals = [
+        {"text": "build a tower of size 3", "refusal": "nonsense", "words": [], "suggestion": None},
+        {
+            "text": "build a towr of size 3",
+            "refusal": "unknown_word",
+            "words": ["towr"],
+            "suggestion": "pyramid",
+        },
+    ]
     assert [o.passed for o in score_refusals(refusals)] == [False, False]

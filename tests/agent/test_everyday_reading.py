@@ -32,26 +32,88 @@ from spg.agent.reading import InstructionError, read_instruction
         ("build a staircase with 5 steps in green", "staircase", (5,), "green", "any", ()),
         ("build a pyramid whose base is 7 blocks wide", "pyramid", (), "any", "any", (BaseWidth(7),)),
         ("could you build a tower of size 3 using red cubes?", "tower", (3,), "red", "cube", ()),
-        ("I'd like a row of size 4, only orange ones please", "row", (4,), "any", "any", (Only(Kind("orange")),)),
-        ("Build a tower of size 4. Use only white blocks.", "tower", (4,), "any", "any", (Only(Kind("white")),)),
+        (
+            "I'd like a row of size 4, only orange ones please",
+            "row",
+            (4,),
+            "any",
+            "any",
+            (Only(Kind("orange")),),
+        ),
+        (
+            "Build a tower of size 4. Use only white blocks.",
+            "tower",
+            (4,),
+            "any",
+            "any",
+            (Only(Kind("white")),),
+        ),
         ("build a tower of size 4, lego only", "tower", (4,), "any", "any", (Only(Kind(None, "lego")),)),
-        ("build a tower of size 4 where the bottom block is white and the top one is red", "tower", (4,), "any",
-         "any", (Position("bottom", Kind("white")), Position("top", Kind("red")))),
-        ("build a row of size 3 that starts with a green block", "row", (3,), "any", "any",
-         (Position("first", Kind("green")),)),
-        ("build a tower of size 3, the middle block yellow", "tower", (3,), "any", "any",
-         (Position("middle", Kind("yellow")),)),
+        (
+            "build a tower of size 4 where the bottom block is white and the top one is red",
+            "tower",
+            (4,),
+            "any",
+            "any",
+            (Position("bottom", Kind("white")), Position("top", Kind("red"))),
+        ),
+        (
+            "build a row of size 3 that starts with a green block",
+            "row",
+            (3,),
+            "any",
+            "any",
+            (Position("first", Kind("green")),),
+        ),
+        (
+            "build a tower of size 3, the middle block yellow",
+            "tower",
+            (3,),
+            "any",
+            "any",
+            (Position("middle", Kind("yellow")),),
+        ),
         ("build a row of size 4 all the same colour", "row", (4,), "any", "any", (AllSame("color"),)),
-        ("build a row of size 4, every block a different colour", "row", (4,), "any", "any",
-         (AllDifferent("color"),)),
-        ("build a row of two green and three red blocks", "row", (), "any", "any",
-         (CountOf("exactly", 2, Kind("green")), CountOf("exactly", 3, Kind("red")), Total(5))),
-        ("build a tower of size 6 with red and blue in turns", "tower", (6,), "any", "any",
-         (Alternating("color", (Kind("red"), Kind("blue"))),)),
-        ("build a row of size 5. Blue blocks never touch.", "row", (5,), "any", "any",
-         (NotNear(Kind("blue"), (Kind("blue"),)),)),
-        ("build a row of size 3 where every green block is next to a blue one", "row", (3,), "any", "any",
-         (Near(Kind("green"), (Kind("blue"),)),)),
+        (
+            "build a row of size 4, every block a different colour",
+            "row",
+            (4,),
+            "any",
+            "any",
+            (AllDifferent("color"),),
+        ),
+        (
+            "build a row of two green and three red blocks",
+            "row",
+            (),
+            "any",
+            "any",
+            (CountOf("exactly", 2, Kind("green")), CountOf("exactly", 3, Kind("red")), Total(5)),
+        ),
+        (
+            "build a tower of size 6 with red and blue in turns",
+            "tower",
+            (6,),
+            "any",
+            "any",
+            (Alternating("color", (Kind("red"), Kind("blue"))),),
+        ),
+        (
+            "build a row of size 5. Blue blocks never touch.",
+            "row",
+            (5,),
+            "any",
+            "any",
+            (NotNear(Kind("blue"), (Kind("blue"),)),),
+        ),
+        (
+            "build a row of size 3 where every green block is next to a blue one",
+            "row",
+            (3,),
+            "any",
+            "any",
+            (Near(Kind("green"), (Kind("blue"),)),),
+        ),
     ],
 )
 def test_everyday_phrasings(text, concept, sizes, colour, shape, constraints):
@@ -103,6 +165,8 @@ def test_reading_is_fast():
     read_instruction("build a tower of size 3 using red cubes")
     t0 = time.perf_counter()
     for _ in range(20):
-        read_instruction("build a staircase of size 4 where the bottom block is white, every block a different colour")
+        read_instruction(
+            "build a staircase of size 4 where the bottom block is white, every block a different colour"
+        )
     per = (time.perf_counter() - t0) / 20
     assert per < 0.2, per  # a generous bound for a loaded machine; the benchmark measures the real figure

@@ -1,6 +1,6 @@
 """Write the corpus files (dev.jsonl, heldout.jsonl, refuse.jsonl) from the entry lists.
 
-    python -m spg.agent.corpus.build [--part heldout]
+python -m spg.agent.corpus.build [--part heldout]
 """
 
 from __future__ import annotations

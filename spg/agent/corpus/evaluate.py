@@ -105,7 +105,11 @@ def score_refusals(entries: list[Json]) -> list[Outcome]:
         low = msg.lower()
         ok = "\n" not in msg and kind == e["refusal"] and all(str(w).lower() in low for w in words)
         if e["suggestion"]:
-            ok = ok and "did you mean" in low and str(e["suggestion"]).lower() in low.split("did you mean", 1)[1]
+            ok = (
+                ok
+                and "did you mean" in low
+                and str(e["suggestion"]).lower() in low.split("did you mean", 1)[1]
+            )
         out.append(Outcome(str(e["text"]), ok, f"{kind}: {msg}", want, dt))
     return out
 
@@ -126,7 +130,9 @@ def main() -> None:
         outcomes = score(part)
         ok = sum(o.passed for o in outcomes)
         ms = statistics.median(o.seconds for o in outcomes) * 1000
-        print(f"{part}: {ok}/{len(outcomes)} = {100 * ok / len(outcomes):.1f} % (median {ms:.1f} ms per entry)")
+        print(
+            f"{part}: {ok}/{len(outcomes)} = {100 * ok / len(outcomes):.1f} % (median {ms:.1f} ms per entry)"
+        )
         if args.failures:
             for o in outcomes:
                 if not o.passed:

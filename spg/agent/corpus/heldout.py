@@ -81,11 +81,16 @@ def _templates(rng: random.Random) -> list[Json]:
             text = f"build {art} {name} of size {n}; the bottom block has to be {colour}"
             out.append(entry(text, concept, n, None, None, [position("bottom", colour)], src))
         elif t == 4:
-            text = f"Can you make {art} {name} of size {n} whose first block is {colour} and whose last block is {other}?"
+            text = (
+                f"Can you make {art} {name} of size {n} whose first block is {colour} "
+                f"and whose last block is {other}?"
+            )
             cons = [position("first", colour), position("last", other)]
             out.append(entry(text, concept, n, None, None, cons, src))
         elif t == 5:
-            text = f"please put together {art} {name} of size {_num(rng, n)} with every block in the same colour"
+            text = (
+                f"please put together {art} {name} of size {_num(rng, n)} with every block in the same colour"
+            )
             out.append(entry(text, concept, n, None, None, [all_same()], src))
         elif t == 6:
             text = f"build {art} {name} of height {n} where each block has its own colour"
@@ -98,7 +103,9 @@ def _templates(rng: random.Random) -> list[Json]:
             text = f"I need {art} {name} of size {n} that goes {colour}, {other}, {colour}, {other} and so on"
             out.append(entry(text, concept, n, None, None, [alternating(colour, other)], src))
         elif t == 9:
-            text = f"Make me {art} {name} of size {n}, and keep the {colour} blocks away from the {other} ones."
+            text = (
+                f"Make me {art} {name} of size {n}, and keep the {colour} blocks away from the {other} ones."
+            )
             out.append(entry(text, concept, n, None, None, [not_near(colour, other)], src))
         elif t == 10:
             text = f"build {art} {name} of size {n} in which the top block is {colour}, thanks"
@@ -123,58 +130,218 @@ def _hand() -> list[Json]:
         e("Build a 3-step staircase out of orange lego.", "staircase", 3, "orange", "lego"),
         e("a staircase with four steps, made from purple cubes", "staircase", 4, "purple", "cube"),
         e("make a pyramid whose bottom row is 5 blocks wide", "pyramid", None, None, None, [base_width(5)]),
-        e("build a pyramid with a base 9 blocks wide using white cubes", "pyramid", None, "white", "cube",
-          [base_width(9)]),
+        e(
+            "build a pyramid with a base 9 blocks wide using white cubes",
+            "pyramid",
+            None,
+            "white",
+            "cube",
+            [base_width(9)],
+        ),
         e("Build a staircase of 6 blocks.", "staircase", None, None, None, [total(6)]),
         e("please build a staircase using 15 cubes", "staircase", None, None, "cube", [total(15)]),
         e("build a beautiful tower of size 4 with green dice", "tower", 4, "green", "dice"),
         e("build a really tall tower of size 5", "tower", 5),
         e("make a simple row of size 3 in blue", "row", 3, "blue"),
-        e("make a tower of size 3. The top one should be white.", "tower", 3, None, None, [position("top", "white")]),
-        e("build a row of size 4 that starts with a red block and ends with a blue block", "row", 4, None, None,
-          [position("first", "red"), position("last", "blue")]),
+        e(
+            "make a tower of size 3. The top one should be white.",
+            "tower",
+            3,
+            None,
+            None,
+            [position("top", "white")],
+        ),
+        e(
+            "build a row of size 4 that starts with a red block and ends with a blue block",
+            "row",
+            4,
+            None,
+            None,
+            [position("first", "red"), position("last", "blue")],
+        ),
         e("Tower of size 5, middle block yellow.", "tower", 5, None, None, [position("middle", "yellow")]),
-        e("build a column of size 3 with a green block first", "column", 3, None, None, [position("first", "green")]),
-        e("build a tower of size 4, the lowest block red", "tower", 4, None, None, [position("bottom", "red")]),
-        e("build a tower of size 4 with the highest block cyan", "tower", 4, None, None, [position("top", "cyan")]),
-        e("Build a row of size 5 and make every block a different colour.", "row", 5, None, None, [all_different()]),
-        e("build a tower of size 3 with no two blocks of the same colour", "tower", 3, None, None, [all_different()]),
+        e(
+            "build a column of size 3 with a green block first",
+            "column",
+            3,
+            None,
+            None,
+            [position("first", "green")],
+        ),
+        e(
+            "build a tower of size 4, the lowest block red",
+            "tower",
+            4,
+            None,
+            None,
+            [position("bottom", "red")],
+        ),
+        e(
+            "build a tower of size 4 with the highest block cyan",
+            "tower",
+            4,
+            None,
+            None,
+            [position("top", "cyan")],
+        ),
+        e(
+            "Build a row of size 5 and make every block a different colour.",
+            "row",
+            5,
+            None,
+            None,
+            [all_different()],
+        ),
+        e(
+            "build a tower of size 3 with no two blocks of the same colour",
+            "tower",
+            3,
+            None,
+            None,
+            [all_different()],
+        ),
         e("build a row of size 4, all blocks one colour", "row", 4, None, None, [all_same()]),
-        e("I want a tower of size 3 where all the blocks have the same shape", "tower", 3, None, None,
-          [all_same("shape")]),
-        e("build a row of size 3 with three different shapes", "row", 3, None, None, [all_different("shape")]),
-        e("build a tower of two green and two red blocks", "tower", None, None, None,
-          [count("exactly", 2, "green"), count("exactly", 2, "red"), total(4)]),
-        e("build a row of size 6 containing three blue and three yellow blocks", "row", 6, None, None,
-          [count("exactly", 3, "blue"), count("exactly", 3, "yellow")]),
-        e("build a tower of size 6, red and white taking turns", "tower", 6, None, None,
-          [alternating("red", "white")]),
-        e("make a row of size 4 alternating green and yellow", "row", 4, None, None, [alternating("green", "yellow")]),
-        e("build a row of size 5. Red blocks must never touch.", "row", 5, None, None, [not_near("red", "red")]),
-        e("build a row of size 5 where no two blue blocks are next to each other", "row", 5, None, None,
-          [not_near("blue", "blue")]),
-        e("build a pyramid of size 2 so that every red block touches a green one", "pyramid", 2, None, None,
-          [near("red", "green")]),
-        e("build a row of size 4 where each yellow block is beside a blue block", "row", 4, None, None,
-          [near("yellow", "blue")]),
+        e(
+            "I want a tower of size 3 where all the blocks have the same shape",
+            "tower",
+            3,
+            None,
+            None,
+            [all_same("shape")],
+        ),
+        e(
+            "build a row of size 3 with three different shapes",
+            "row",
+            3,
+            None,
+            None,
+            [all_different("shape")],
+        ),
+        e(
+            "build a tower of two green and two red blocks",
+            "tower",
+            None,
+            None,
+            None,
+            [count("exactly", 2, "green"), count("exactly", 2, "red"), total(4)],
+        ),
+        e(
+            "build a row of size 6 containing three blue and three yellow blocks",
+            "row",
+            6,
+            None,
+            None,
+            [count("exactly", 3, "blue"), count("exactly", 3, "yellow")],
+        ),
+        e(
+            "build a tower of size 6, red and white taking turns",
+            "tower",
+            6,
+            None,
+            None,
+            [alternating("red", "white")],
+        ),
+        e(
+            "make a row of size 4 alternating green and yellow",
+            "row",
+            4,
+            None,
+            None,
+            [alternating("green", "yellow")],
+        ),
+        e(
+            "build a row of size 5. Red blocks must never touch.",
+            "row",
+            5,
+            None,
+            None,
+            [not_near("red", "red")],
+        ),
+        e(
+            "build a row of size 5 where no two blue blocks are next to each other",
+            "row",
+            5,
+            None,
+            None,
+            [not_near("blue", "blue")],
+        ),
+        e(
+            "build a pyramid of size 2 so that every red block touches a green one",
+            "pyramid",
+            2,
+            None,
+            None,
+            [near("red", "green")],
+        ),
+        e(
+            "build a row of size 4 where each yellow block is beside a blue block",
+            "row",
+            4,
+            None,
+            None,
+            [near("yellow", "blue")],
+        ),
         e("build a tower of size 4; no cubes", "tower", 4, None, None, [none_of(None, "cube")]),
         e("build a tower of size 4, lego only", "tower", 4, None, None, [only(None, "lego")]),
         e("build a row of size 3 from dice only", "row", 3, None, None, [only(None, "dice")]),
         e("Build a staircase of size 3. Use only white blocks.", "staircase", 3, None, None, [only("white")]),
         e("Build an x of size 3. Only magenta ones.", "x", 3, None, None, [only("magenta")]),
-        e("make a boundary of size 3, exactly two of the blocks purple", "boundary", 3, None, None,
-          [count("exactly", 2, "purple")]),
-        e("make a row of size 5 with at most 2 red blocks", "row", 5, None, None, [count("at most", 2, "red")]),
-        e("Build a row of size 5 with exactly 2 blue blocks and the rest red.", "row", 5, None, None,
-          [count("exactly", 2, "blue"), rest("red", "blue")]),
-        e("build a tower as tall as the existing tower of white dice, using green cubes", "tower", None, "green",
-          "cube", [same_size("tower", "white", "dice")]),
-        e("build a staircase of size 4 such that every block has the same colour as the block to its left",
-          "staircase", 4, None, None, [neighbour("color", "left", True)]),
-        e("build a tower of size 4 where no two touching blocks have the same colour", "tower", 4, None, None,
-          [adjacent_differ()]),
-        e("build a tower of size 4 such that every block on top of a red block is blue", "tower", 4, None, None,
-          [implies("top", "red", "blue")]),
+        e(
+            "make a boundary of size 3, exactly two of the blocks purple",
+            "boundary",
+            3,
+            None,
+            None,
+            [count("exactly", 2, "purple")],
+        ),
+        e(
+            "make a row of size 5 with at most 2 red blocks",
+            "row",
+            5,
+            None,
+            None,
+            [count("at most", 2, "red")],
+        ),
+        e(
+            "Build a row of size 5 with exactly 2 blue blocks and the rest red.",
+            "row",
+            5,
+            None,
+            None,
+            [count("exactly", 2, "blue"), rest("red", "blue")],
+        ),
+        e(
+            "build a tower as tall as the existing tower of white dice, using green cubes",
+            "tower",
+            None,
+            "green",
+            "cube",
+            [same_size("tower", "white", "dice")],
+        ),
+        e(
+            "build a staircase of size 4 such that every block has the same colour as the block to its left",
+            "staircase",
+            4,
+            None,
+            None,
+            [neighbour("color", "left", True)],
+        ),
+        e(
+            "build a tower of size 4 where no two touching blocks have the same colour",
+            "tower",
+            4,
+            None,
+            None,
+            [adjacent_differ()],
+        ),
+        e(
+            "build a tower of size 4 such that every block on top of a red block is blue",
+            "tower",
+            4,
+            None,
+            None,
+            [implies("top", "red", "blue")],
+        ),
         e("Hey, can you build an arch bridge of height 2? Thanks!", "arch_bridge", 2),
         e("Please, a diagonal at 45 degrees with 4 blocks.", "diagonal_45", None, None, None, [total(4)]),
         e("make an inverted staircase 3 high out of cyan cubes", "inverted_staircase", 3, "cyan", "cube"),
@@ -185,8 +352,14 @@ def _hand() -> list[Json]:
         e("build a 135 degree diagonal of size 3", "diagonal_135", 3),
         e("a 5 block tower in gray, please", "tower", None, "gray", None, [total(5)]),
         e("set up a line of four cubes", "row", None, None, "cube", [total(4)]),
-        e("I would like you to build a pyramid of height 3 using only green cubes", "pyramid", 3, None, None,
-          [only("green", "cube")]),
+        e(
+            "I would like you to build a pyramid of height 3 using only green cubes",
+            "pyramid",
+            3,
+            None,
+            None,
+            [only("green", "cube")],
+        ),
     ]
 
 

@@ -2,8 +2,9 @@
 
 Kinds: `unknown_word` (a word that is no colour, shape, concept or part of a phrase; a misspelt
 one gets a suggestion), `nonsense` (nothing to build), `bad_size` (a size no structure can have),
-`no_size` (the size is not said), `conflict` (two object filters). `words` are the words the one-line message must quote;
-`suggestion` a text the message's "did you mean: ..." must hold (None: no suggestion expected).
+`no_size` (the size is not said), `conflict` (two object filters). `words` are the words the
+one-line message must quote; `suggestion` a text the message's "did you mean: ..." must hold
+(None: no suggestion expected).
 """
 
 from __future__ import annotations
@@ -50,7 +51,12 @@ def refuse_entries() -> list[Json]:
         r("build a pyramid whose base is 6 blocks wide", "bad_size", ["6"], "5 or 7"),
         r("build a staircase of 2 blocks", "bad_size", ["2"], "1 or 3"),
         r("build a tower", "no_size", ["tower"], "a tower of size 3"),
-        r("make me a staircase out of red cubes", "no_size", ["staircase"], "a staircase of size 3 using red cubes"),
+        r(
+            "make me a staircase out of red cubes",
+            "no_size",
+            ["staircase"],
+            "a staircase of size 3 using red cubes",
+        ),
         r("could you build a pyramid please?", "no_size", ["pyramid"], "a pyramid of size 3"),
         r("build a row such that the first block is red", "no_size", ["row"], "a row of size 3"),
         r("build a tower of size 3 using red cubes and blue dice", "conflict", ["red", "blue"], None),
