@@ -70,6 +70,11 @@ class Kind:
         return {"color": self.color, "shape": self.shape}
 
 
+def a_(noun: str) -> str:
+    """The noun with its indefinite article ('a red block', 'an orange block')."""
+    return ("an " if noun[:1] in "aeiou" else "a ") + noun
+
+
 def _kinds_text(kinds: tuple[Kind, ...], plural: bool = False, joiner: str = "or") -> str:
     """'a blue or yellow block' style lists (colours share the noun when shapes agree)."""
     if len({k.shape for k in kinds}) == 1 and all(k.color for k in kinds):
@@ -137,7 +142,7 @@ class NeighbourImplies:
         """Canonical English."""
         cons = self.consequence
         what = cons.color if cons.color and not cons.shape else f"a {cons.text()}"
-        return f"every block {_POSITION_TEXT[self.position]} a {self.condition.text()} is {what}"
+        return f"every block {_POSITION_TEXT[self.position]} {a_(self.condition.text())} is {what}"
 
     def args(self) -> dict[str, object]:
         """Arguments for RESULT.json."""
@@ -224,7 +229,7 @@ class Only:
 
     def text(self) -> str:
         """Canonical English."""
-        return f"every block is a {self.subject.text()}"
+        return f"every block is {a_(self.subject.text())}"
 
     def args(self) -> dict[str, object]:
         """Arguments for RESULT.json."""
@@ -240,7 +245,7 @@ class NoneOf:
 
     def text(self) -> str:
         """Canonical English."""
-        return f"no block is a {self.subject.text()}"
+        return f"no block is {a_(self.subject.text())}"
 
     def args(self) -> dict[str, object]:
         """Arguments for RESULT.json."""
@@ -257,7 +262,7 @@ class Rest:
 
     def text(self) -> str:
         """Canonical English."""
-        return f"every block that is not a {_kinds_text(self.others)} is a {self.subject.text()}"
+        return f"every block that is not {a_(_kinds_text(self.others))} is {a_(self.subject.text())}"
 
     def args(self) -> dict[str, object]:
         """Arguments for RESULT.json."""
@@ -338,7 +343,7 @@ class Position:
 
     def text(self) -> str:
         """Canonical English."""
-        return f"{_PLACE_TEXT[self.place]} is a {self.subject.text()}"
+        return f"{_PLACE_TEXT[self.place]} is {a_(self.subject.text())}"
 
     def args(self) -> dict[str, object]:
         """Arguments for RESULT.json."""

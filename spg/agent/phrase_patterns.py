@@ -121,6 +121,7 @@ RULES: list[tuple[str, Build]] = [
     ("?of|at ?size <num:a> by|x|times <num:b>", lambda c: [("size", (c["a"], c["b"]))]),
     ("?that|which ?is|are <num> ?<noun> " + _ADJ, _size),
     ("?of|with|having|in <num> " + _UNITS + " ?high|tall", _size),
+    ("that|which ?is|are|has <num> " + _UNITS + " ?high|tall", _size),
     (
         "?whose|with|having|and ?a|an|its|the base ?layer ?is|of ?<num> ?<noun> wide|across",
         lambda c: [("base", c["num"])],
@@ -129,12 +130,12 @@ RULES: list[tuple[str, Build]] = [
         "?with|and|having|whose|that_is ?a|an|its|the base ?layer ?is|of <num> ?<noun>",
         lambda c: [("base", c["num"])],
     ),
-    ("<num> ?<noun> wide|across at|on the base|bottom", lambda c: [("base", c["num"])]),
+    ("?that|which ?is|are <num> ?<noun> wide|across at|on the|its base|bottom", lambda c: [("base", c["num"])]),
     # ---- totals and counted kinds ----
     ("?of|with|using|in ?a|an|the total ?of|number_of <num> ?<noun>", lambda c: [("total", c["num"])]),
     ("in total <num> ?<noun>", lambda c: [("total", c["num"])]),
     ("<num> <noun> in_total|total|altogether|overall", lambda c: [("total", c["num"])]),
-    ("?" + _FPREP + " ?the|some <num> <kind>", lambda c: [("nkind", c["num"], _k(c))]),
+    ("?" + _FPREP + " ?the|some|exactly <num> <kind>", lambda c: [("nkind", c["num"], _k(c))]),
     (
         "?" + _FPREP + " ?the <num> <kind> in_total|altogether",
         lambda c: [("total", c["num"]), ("filter", _k(c))],
@@ -147,6 +148,7 @@ RULES: list[tuple[str, Build]] = [
     # ---- only / none ----
     ("?use|using|with|from|of|made_of|out_of only|just <skind:kind> ?only", lambda c: [("c", Only(_k(c)))]),
     ("<skind:kind> only", lambda c: [("c", Only(_k(c)))]),
+    (_FPREP + " ?the <skind:kind> only", lambda c: [("c", Only(_k(c)))]),
     ("blocks|block|objects|pieces|bricks|any_blocks only", _filler),
     (
         "?and|with|where|so_that|such_that "
@@ -207,7 +209,7 @@ RULES: list[tuple[str, Build]] = [
     (
         "?that|which|and|so_that ?it "
         + _MODAL
-        + " ends|end|ending|finishes|finish|finishing with ?a|an <ckind>",
+        + " ends|end|ending|finishes|finish|finishing with|in|on ?a|an <ckind>",
         _pos("last"),
     ),
     ("?with|and|put ?a|an|the <ckind> first", _pos("first")),
@@ -240,6 +242,8 @@ RULES: list[tuple[str, Build]] = [
         lambda c: [("c", AllDifferent(_attr(c)))],
     ),
     ("?with|in|of <num> different|distinct <attr>", lambda c: [("c", AllDifferent(_attr(c)))]),
+    ("?made_of|in|of|using|with|all_in|all_of ?just|only one|a_single|the_same <attr> ?only",
+     lambda c: [("c", AllSame(_attr(c)))]),
     # ---- alternation ----
     ("?using|with|in alternating|alternate|alternately ?between <kinds> ?<noun>", _alt),
     (
@@ -364,6 +368,7 @@ RULES: list[tuple[str, Build]] = [
     ("stacked ?up ?on_top_of_each_other|on_top_of_one_another", lambda c: [("marker", "tower")]),
     ("in a line|row|straight_line", lambda c: [("marker", "row")]),
     ("side by side", lambda c: [("marker", "row")]),
+    ("for_me|for_us|hi|hey|thanks|thank_you|cheers|if_you_can|if_possible", _filler),
 ]
 
 

@@ -95,7 +95,8 @@ RESERVED = frozenset(
     "being has have should must will all every each no not only never any some size height length "
     "width tall high long wide steps step levels level layers layer total exactly least most more than "
     "first last middle bottom top same different alternating alternate next near touching touch "
-    "touches adjacent beside it its them their they where such so as please".split()
+    "touches adjacent beside it its them their they where such so as please without for at into onto like "
+    "about then also but".split()
 )
 
 

@@ -183,7 +183,7 @@ def read_plain(
             )
         concepts = ["_".join(name_words)]
         new = True
-    elif first_concept is not None and runs and runs[0][1] == first_concept and all(read[: runs[0][0]]):
+    elif first_concept is not None and runs and runs[0][1] <= first_concept and all(read[: runs[0][0]]):
         i, j = runs.pop(0)
         ignored = toks[i:j]
     if runs:
@@ -260,7 +260,7 @@ def _assemble(
             n, k = int(p[1]), p[2]  # type: ignore[call-overload]
             assert isinstance(k, Kind)
             if said_size:
-                out.append(CountOf("exactly", n, k))
+                out.append(CountOf("exactly", n, k) if k != Kind() else _total(text, n))
             else:
                 out.append(_total(text, n))
                 kind = _merge(kind, k, text)

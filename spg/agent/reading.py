@@ -95,7 +95,7 @@ class Reading:
         size = f" of size {' by '.join(map(str, sizes))}" if sizes else ""
         kind = self.filter_kind
         blocks = kind.text(plural=True) if (kind.color or kind.shape) else "any blocks"
-        article = "an" if what[:1] in "aeiou" else "a"
+        article = "an" if what[:1] in "aeiou" or what == "x" else "a"
         text = f"Build {article} {what}{size} using {blocks}"
         sized = [c.text() for c in self.constraints if isinstance(c, SIZE_CONSTRAINTS)]
         if sized:

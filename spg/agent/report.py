@@ -62,4 +62,9 @@ def instruction_following_section(run_dir: Path, log: Callable[[str], None]) -> 
                 "error": out.error,
             }
         )
+    from spg.agent.corpus.evaluate import summary_lines
+
+    corpus_lines, corpus_data = summary_lines()
+    lines += corpus_lines
+    data.append({"corpus": corpus_data})
     return ExtraSection("Instruction following", "\n".join(lines), tuple(images), data, preformatted=True)

@@ -120,12 +120,35 @@ def score(part: str) -> list[Outcome]:
     return score_refusals(entries) if part == "refuse" else score_readings(entries)
 
 
+def summary_lines() -> tuple[list[str], dict[str, object]]:
+    """The corpus scores and a table of every failure, as report lines and as data."""
+    lines = ["Reading everyday instructions: the paraphrase corpus (spg/agent/corpus), read by `spg do`'s reader:"]
+    data: dict[str, object] = {}
+    failures: list[tuple[str, Outcome]] = []
+    for part in ("dev", "heldout", "refuse"):
+        outcomes = score(part)
+        ok = sum(o.passed for o in outcomes)
+        what = "refused as expected" if part == "refuse" else "read exactly (call and constraints)"
+        lines.append(f"   {part}: {ok}/{len(outcomes)} {what} = {100 * ok / len(outcomes):.1f} %")
+        data[part] = {"passed": ok, "total": len(outcomes)}
+        failures += [(part, o) for o in outcomes if not o.passed]
+    if failures:
+        lines += ["", "   | part | instruction | read as | expected |", "   |---|---|---|---|"]
+        lines += [f"   | {p} | {o.text} | {o.got} | {o.expected} |" for p, o in failures]
+    data["failures"] = [{"part": p, "text": o.text, "got": o.got, "expected": o.expected} for p, o in failures]
+    return lines, data
+
+
 def main() -> None:
     """Print the scores (and the failures with --failures)."""
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--part", action="append", default=[])
     ap.add_argument("--failures", action="store_true")
+    ap.add_argument("--markdown", action="store_true", help="print the report lines (scores, failures table)")
     args = ap.parse_args()
+    if args.markdown:
+        print("\n".join(summary_lines()[0]))
+        return
     for part in args.part or ["dev", "heldout", "refuse"]:
         outcomes = score(part)
         ok = sum(o.passed for o in outcomes)
