@@ -123,14 +123,17 @@ RULES: list[tuple[str, Build]] = [
     ("?of|with|having|in <num> " + _UNITS + " ?high|tall", _size),
     ("that|which ?is|are|has <num> " + _UNITS + " ?high|tall", _size),
     (
-        "?whose|with|having|and ?a|an|its|the base ?layer ?is|of ?<num> ?<noun> wide|across",
+        "?whose|with|having|and ?a|an|its|the base|bottom_layer ?layer ?is|of ?<num> ?<noun> wide|across",
         lambda c: [("base", c["num"])],
     ),
     (
         "?with|and|having|whose|that_is ?a|an|its|the base ?layer ?is|of <num> ?<noun>",
         lambda c: [("base", c["num"])],
     ),
-    ("?that|which ?is|are <num> ?<noun> wide|across at|on the|its base|bottom", lambda c: [("base", c["num"])]),
+    (
+        "?that|which ?is|are <num> ?<noun> wide|across at|on the|its base|bottom",
+        lambda c: [("base", c["num"])],
+    ),
     # ---- totals and counted kinds ----
     ("?of|with|using|in ?a|an|the total ?of|number_of <num> ?<noun>", lambda c: [("total", c["num"])]),
     ("in total <num> ?<noun>", lambda c: [("total", c["num"])]),
@@ -226,7 +229,7 @@ RULES: list[tuple[str, Build]] = [
     (
         "?with|where|and|so_that|such_that ?all|every|each ?of ?the|them ?<noun> "
         + _MODAL
-        + " ?are|is|be|in|of|have|has ?a|an ?single|one <attr>",
+        + " ?are|is|be|in|of|have|has ?a|an single|one <attr>",
         lambda c: [("c", AllSame(_attr(c)))],
     ),
     (
@@ -242,8 +245,10 @@ RULES: list[tuple[str, Build]] = [
         lambda c: [("c", AllDifferent(_attr(c)))],
     ),
     ("?with|in|of <num> different|distinct <attr>", lambda c: [("c", AllDifferent(_attr(c)))]),
-    ("?made_of|in|of|using|with|all_in|all_of ?just|only one|a_single|the_same <attr> ?only",
-     lambda c: [("c", AllSame(_attr(c)))]),
+    (
+        "?made_of|in|of|using|with|all_in|all_of ?just|only one|a_single|the_same <attr> ?only",
+        lambda c: [("c", AllSame(_attr(c)))],
+    ),
     # ---- alternation ----
     ("?using|with|in alternating|alternate|alternately ?between <kinds> ?<noun>", _alt),
     (
@@ -307,6 +312,33 @@ RULES: list[tuple[str, Build]] = [
         + _BE
         + " <adj> ?a|an|some|at_least_one <kindsor:o> ?one|block",
         lambda c: [("c", Near(_k(c, "s"), _ks(c, "o")))],
+    ),
+    # ---- more everyday phrasings of the kinds above ----
+    (
+        "?with|and|where no repeated|repeating|duplicate|duplicated <attr>",
+        lambda c: [("c", AllDifferent(_attr(c)))],
+    ),
+    ("?where|so_that|such_that ?the|their <attr> " + _MODAL + " alternate|alternates ?between <kinds>", _alt),
+    (
+        "?where|so_that|such_that|and ?the <ckind:s> "
+        + _MODAL
+        + " "
+        + _BE
+        + " never|not <adj> each_other|one_another",
+        lambda c: [("c", NotNear(_k(c, "s"), (_k(c, "s"),)))],
+    ),
+    (
+        "?where|so_that|such_that|and every|each|any <ckind:s> "
+        + _MODAL
+        + " have|has ?a|an|at_least_one <kindsor:o> neighbour|neighbor",
+        lambda c: [("c", Near(_k(c, "s"), _ks(c, "o")))],
+    ),
+    ("?with|where|and <num> <noun> " + _MODAL + " " + _BE + " ?a|an <ckind:kind>", _count_op("exactly")),
+    ("next_to_each_other|next_to_one_another", lambda c: [("marker", "row")]),
+    ("only use|using|take ?the <skind:kind>", lambda c: [("c", Only(_k(c)))]),
+    (  # "only red and blue blocks": every block that is not red is blue
+        "?use|using|with|from|of|made_of|out_of only|just <kinds>",
+        lambda c: [("c", Rest(_ks(c, "kinds")[-1], _ks(c, "kinds")[:-1]))],
     ),
     # ---- neighbour relations (the paper's phrasings) ----
     (

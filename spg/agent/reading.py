@@ -202,7 +202,7 @@ def _fill_rest(constraints: list[Constraint], text: str) -> list[Constraint]:
     """'the rest red': the rest are the blocks not counted by the counts before it."""
     out: list[Constraint] = []
     for c in constraints:
-        if isinstance(c, Rest):
+        if isinstance(c, Rest) and not c.others:
             counted = tuple(p.subject for p in out if isinstance(p, CountOf))
             if not counted:
                 raise InstructionError(f'cannot read "{text}": "the rest" needs a count before it')

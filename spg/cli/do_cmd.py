@@ -16,18 +16,22 @@ from spg.core.files import write_text_atomic
 _HELP = """Follow an instruction with constraints: read it, ground it in the scene with Z3, build it with
 physics, re-check every constraint on the final scene.
 
-Constraints (combine with "and", commas, more sentences): neighbour relations on colour or shape
-("all blocks have the same color as the block to their left", "no block should have the same color
-as the block on top of it", "every block on top of a red block is blue"; left/right/front/back/on
-top/below); near ("no green block is next to a blue or yellow block": next to, near, adjacent all
-mean sharing a face); alternation ("alternating blue and red blocks", "alternating colors", in
-build order); counts ("exactly/at least/at most 2 blocks are blue", "only lego", "no dice", "the
-rest red"); totals ("a tower of total 6 blocks"); sizes from the scene ("having the same height as
-the existing tower of white dice", "as long as the row of red cubes"). Constraints range over the
-blocks placed. When the scene holds built blocks of the kind asked for, or the --at cells are
-taken, goal-conditioned planning reuses what already stands right, unstacks and restacks to
-replace wrong blocks, clears the cells, and prints the plan in words; otherwise loose blocks are
-used and what is built stays where it is. Structures the instruction refers to never move.
+Constraints (combine with "and", commas, more sentences; everyday phrasings, questions and
+"please" are fine): neighbour relations on colour or shape ("all blocks have the same color as
+the block to their left", "every block on top of a red block is blue"; left/right/front/back/on
+top/below); near ("no green block is next to a blue one", "blue blocks never touch", "every green
+block is next to a blue one": sharing a face); alternation ("alternating blue and red blocks",
+"red and blue in turns", in build order); counts ("exactly/at least/at most 2 blocks are blue",
+"two green and three red blocks", "only lego", "no dice", "the rest red"); positions ("the bottom
+block is white", "the top one is red": the lowest/highest layer; "starts with a green block",
+"ends with", "the middle block is yellow": in build order); "all the same colour", "every block a
+different colour"; totals ("a tower of total 6 blocks", "a staircase of 10 blocks"), base widths
+("a pyramid whose base is 7 blocks wide"); sizes from the scene ("having the same height as the
+existing tower of white dice"). Constraints range over the blocks placed. When the scene holds
+built blocks of the kind asked for, or the --at cells are taken, goal-conditioned planning
+reuses what already stands right, unstacks and restacks to replace wrong blocks, clears the
+cells, and prints the plan in words; otherwise loose blocks are used and what is built stays
+where it is. Structures the instruction refers to never move.
 
 Exit codes: 0 done; 2 bad input; 3 unknown concept (give --demos); 4 cannot be done
 (unsatisfiable, not enough blocks, no room). On 2, 3 and 4 nothing moves and no RESULT.json is
@@ -93,7 +97,7 @@ def do(
     llm_model: str | None = typer.Option(None, "--llm-model", help="Model name for --llm-url."),
 ) -> None:
     from spg.agent.agent import Surroundings, do_instruction, missing_concepts, unknown_concept_error
-    from spg.agent.readers import READERS, ReaderOptions
+    from spg.agent.reader_registry import READERS, ReaderOptions
     from spg.lang import ExecutionError
     from spg.library import LibraryError, load_library
     from spg.robot.results import add_robot_fields

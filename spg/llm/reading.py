@@ -8,7 +8,7 @@ constraint kind, a missing or extra field, a wrong type is refused, naming the f
 like every reading (known colours, a size). A refused answer is a BadInputError (exit 2): nothing
 moves and no RESULT.json is written.
 
-Importing this module registers the reader `llm` in spg.agent.readers.READERS.
+Importing this module registers the reader `llm` in spg.agent.reader_registry.READERS.
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ import json
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from spg.agent.constraint_json import KIND_NAMES, ShapeName, constraints_from_json, validation_message
-from spg.agent.readers import READERS, Reader, ReaderOptions
+from spg.agent.reader_registry import READERS, Reader, ReaderOptions
 from spg.agent.reading import Reading, checked_reading, read_instruction
 from spg.core.errors import BadInputError
 from spg.llm.answers import code_of

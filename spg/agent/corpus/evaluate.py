@@ -122,7 +122,9 @@ def score(part: str) -> list[Outcome]:
 
 def summary_lines() -> tuple[list[str], dict[str, object]]:
     """The corpus scores and a table of every failure, as report lines and as data."""
-    lines = ["Reading everyday instructions: the paraphrase corpus (spg/agent/corpus), read by `spg do`'s reader:"]
+    lines = [
+        "Reading everyday instructions: the paraphrase corpus (spg/agent/corpus), read by `spg do`'s reader:"
+    ]
     data: dict[str, object] = {}
     failures: list[tuple[str, Outcome]] = []
     for part in ("dev", "heldout", "refuse"):
@@ -135,7 +137,9 @@ def summary_lines() -> tuple[list[str], dict[str, object]]:
     if failures:
         lines += ["", "   | part | instruction | read as | expected |", "   |---|---|---|---|"]
         lines += [f"   | {p} | {o.text} | {o.got} | {o.expected} |" for p, o in failures]
-    data["failures"] = [{"part": p, "text": o.text, "got": o.got, "expected": o.expected} for p, o in failures]
+    data["failures"] = [
+        {"part": p, "text": o.text, "got": o.got, "expected": o.expected} for p, o in failures
+    ]
     return lines, data
 
 
