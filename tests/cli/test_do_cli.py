@@ -144,3 +144,38 @@ def test_unknown_concept_exits_3_then_is_learned_from_demos(tmp_path, spg):
     assert [c["name"] for c in stored["concepts"]] == ["tower", "staircase"]
     data = json.loads(out.read_text())
     assert data["call"].startswith("staircase(3") and all(c["satisfied"] for c in data["checks"])
+
+
+def test_everyday_instruction_positions_and_refusals_that_help(tmp_path, spg):
+    lib, out = _library(tmp_path), tmp_path / "r.json"
+    spg(
+        "do",
+        "Could you pile up four dice? The bottom one should be white, please, and every block a different colour.",
+        "--library",
+        lib,
+        "--out",
+        out,
+        check=True,
+    )
+    data = json.loads(out.read_text())
+    assert data["call"].startswith("tower(4, filter('any', 'dice'))")
+    kinds = [c["kind"] for c in data["constraints"]]
+    assert kinds == ["total", "position", "all_different"]
+    assert all(c["satisfied"] for c in data["checks"]) and len(data["checks"]) == 4
+    scene = data["final_scene"]
+    objects = scene["objects"] if isinstance(scene, dict) else scene
+    colour_of = {o["id"]: o["color"] for o in objects}
+    colours = [colour_of[a["object_id"]] for a in sorted(data["assignment"], key=lambda a: a["slot"])]
+    assert colours[0] == "white" and len(set(colours)) == 4
+    # a misspelt concept: exit 2, one line naming the word, with the reading it would build
+    bad = spg(
+        "do", "build a towr of size 4 using green cubes", "--library", lib, "--out", tmp_path / "x.json"
+    )
+    assert bad.returncode == 2
+    line = _error_line(bad)
+    assert '"towr"' in line and 'did you mean "tower": a tower of size 4 using green cubes?' in line
+    # a new concept name only when no known concept fits, and the words it was taken from are said
+    new = spg("do", "build a nice zigzag of size 3", "--library", lib, "--out", tmp_path / "y.json")
+    assert new.returncode == 3
+    assert "unknown concept 'nice_zigzag'" in new.stderr and 'the words "nice zigzag"' in new.stderr
+    assert not (tmp_path / "x.json").exists() and not (tmp_path / "y.json").exists()
