@@ -120,6 +120,7 @@ RULES: list[tuple[str, Build]] = [
     ("?of|with|having|at ?a|an|the size|height|length|width|side_length|side ?of|is|=|equal_to <num>", _size),
     ("?of|at ?size <num:a> by|x|times <num:b>", lambda c: [("size", (c["a"], c["b"]))]),
     ("?that|which ?is|are <num> ?<noun> " + _ADJ, _size),
+    ("?it|that|which " + _MODAL + " be|is|are <num> ?<noun> " + _ADJ, _size),
     ("?of|with|having|in <num> " + _UNITS + " ?high|tall", _size),
     ("that|which ?is|are|has <num> " + _UNITS + " ?high|tall", _size),
     (
@@ -339,6 +340,15 @@ RULES: list[tuple[str, Build]] = [
     (  # "only red and blue blocks": every block that is not red is blue
         "?use|using|with|from|of|made_of|out_of only|just <kinds>",
         lambda c: [("c", Rest(_ks(c, "kinds")[-1], _ks(c, "kinds")[:-1]))],
+    ),
+    (
+        "?such_that|so_that|where|with|in_which no two neighbouring|neighboring|adjacent|touching|neighbour|neighbor"
+        " <noun> " + _MODAL + " share|have ?a|the|one <attr>",
+        lambda c: [("c", AdjacentDiffer(_attr(c)))],
+    ),
+    (
+        "?such_that|so_that|where|with|in_which no two <noun> " + _MODAL + " share|have ?a|the|one <attr>",
+        lambda c: [("c", AllDifferent(_attr(c)))],
     ),
     # ---- neighbour relations (the paper's phrasings) ----
     (

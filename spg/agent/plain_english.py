@@ -19,6 +19,11 @@ from spg.agent.phrase_patterns import ASKS, FILLERS, PATTERNS, VERBS
 from spg.agent.phrase_slots import COLOUR_WORDS, CONCEPT_NAMES, RESERVED, SHAPE_WORDS, SLOTS, concept_at
 from spg.agent.word_patterns import SlotCache, longest_match, tokens_of
 
+# Words that only praise or describe (never a constraint): ignored wherever they stand, and said so.
+ADJECTIVES = frozenset(
+    "nice pretty beautiful lovely neat cool simple small little big large tall short sturdy solid new good "
+    "great fine tidy straight and".split()
+)
 MAX_SIZE = 30
 MAX_TOTAL = 100
 
@@ -186,6 +191,9 @@ def read_plain(
     elif first_concept is not None and runs and runs[0][1] <= first_concept and all(read[: runs[0][0]]):
         i, j = runs.pop(0)
         ignored = toks[i:j]
+    loose = [r for r in runs if all(t in ADJECTIVES for t in toks[r[0] : r[1]])]
+    ignored += [t for a, b in loose for t in toks[a:b] if t != "and"]
+    runs = [r for r in runs if r not in loose]
     if runs:
         i, j = runs[0]
         before = " ".join(toks[max(0, i - 4) : i])

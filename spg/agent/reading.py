@@ -20,6 +20,7 @@ from spg.agent.constraints import (
     Constraint,
     CountOf,
     Kind,
+    Position,
     Rest,
     SameSizeAs,
     kinds_of,
@@ -199,11 +200,11 @@ def _check_colours(sketch: Sketch, constraints: list[Constraint], text: str) -> 
 
 
 def _fill_rest(constraints: list[Constraint], text: str) -> list[Constraint]:
-    """'the rest red': the rest are the blocks not counted by the counts before it."""
+    """'the rest red': the rest are the blocks not of the kinds counted (or placed) before it."""
     out: list[Constraint] = []
     for c in constraints:
         if isinstance(c, Rest) and not c.others:
-            counted = tuple(p.subject for p in out if isinstance(p, CountOf))
+            counted = tuple(dict.fromkeys(p.subject for p in out if isinstance(p, (CountOf, Position))))
             if not counted:
                 raise InstructionError(f'cannot read "{text}": "the rest" needs a count before it')
             c = Rest(c.subject, counted)
