@@ -15,10 +15,15 @@ from spg.core.files import write_text_atomic
 
 
 def _makers() -> dict[str, Callable[[], list[Json]]]:
-    from spg.agent.corpus.heldout import heldout_entries
+    from spg.agent.corpus.heldout1 import heldout_entries
+    from spg.agent.corpus.heldout2 import heldout2_entries
     from spg.agent.corpus.refuse import refuse_entries
 
-    makers: dict[str, Callable[[], list[Json]]] = {"heldout": heldout_entries, "refuse": refuse_entries}
+    makers: dict[str, Callable[[], list[Json]]] = {
+        "heldout1": heldout_entries,
+        "heldout2": heldout2_entries,
+        "refuse": refuse_entries,
+    }
     try:
         from spg.agent.corpus.dev import dev_entries
     except ImportError:
