@@ -95,7 +95,7 @@ def _share(kinds: list[Kind]) -> tuple[Kind, ...]:
 
 
 def _alt(c: Captures) -> list[object]:
-    values = _ks(c, "kinds")
+    values = tuple(dict.fromkeys(_ks(c, "kinds")))  # "red, blue, red, blue": red and blue
     attr: Attribute = "color" if all(v.color for v in values) else "shape"
     return [("c", Alternating(attr, values))]
 
@@ -124,7 +124,8 @@ RULES: list[tuple[str, Build]] = [
     ("?of|with|having|in <num> " + _UNITS + " ?high|tall", _size),
     ("that|which ?is|are|has <num> " + _UNITS + " ?high|tall", _size),
     (
-        "?whose|with|having|and ?a|an|its|the base|bottom_layer ?layer ?is|of ?<num> ?<noun> wide|across",
+        "?whose|with|having|and ?a|an|its|the base|bottom_layer|bottom_row|bottom_level ?layer ?is|of ?<num> ?<noun> "
+        "wide|across",
         lambda c: [("base", c["num"])],
     ),
     (
@@ -144,8 +145,16 @@ RULES: list[tuple[str, Build]] = [
         "?" + _FPREP + " ?the <num> <kind> in_total|altogether",
         lambda c: [("total", c["num"]), ("filter", _k(c))],
     ),
-    ("?" + _FPREP + " ?exactly <num:n1> <ckind:a> and|, <num:n2> <ckind:b>", _counts),
-    ("?" + _FPREP + " ?exactly <num:n1> <ckind:a> , <num:n2> <ckind:b> and <num:n3> <ckind:d>", _counts),
+    (
+        "?" + _FPREP + "|containing|that_has|having ?exactly <num:n1> <ckind:a> and|, <num:n2> <ckind:b>",
+        _counts,
+    ),
+    (
+        "?"
+        + _FPREP
+        + "|containing|that_has|having ?exactly <num:n1> <ckind:a> , <num:n2> <ckind:b> and <num:n3> <ckind:d>",
+        _counts,
+    ),
     # ---- the object filter ----
     (_FPREP + " ?the|some <kind>", lambda c: [("filter", _k(c))]),
     ("<kind> ?coloured|colored", lambda c: [("filter", _k(c))]),
@@ -349,6 +358,18 @@ RULES: list[tuple[str, Build]] = [
     (
         "?such_that|so_that|where|with|in_which no two <noun> " + _MODAL + " share|have ?a|the|one <attr>",
         lambda c: [("c", AllDifferent(_attr(c)))],
+    ),
+    (
+        "?where|so_that|such_that|with|and every|each|all ?the <noun> "
+        + _MODAL
+        + " have|has|is_in|in|are_in "
+        "its|their own <attr>",
+        lambda c: [("c", AllDifferent(_attr(c)))],
+    ),
+    ("?that|which|it goes|go|runs|run|reads ?like <kinds> ?and_so_on|etc|and_so_forth|and_on", _alt),
+    (
+        "?and|but|please keep ?the|all_the|any <ckind:s> away|apart from ?the|any <kindsor:o>",
+        lambda c: [("c", NotNear(_k(c, "s"), _ks(c, "o")))],
     ),
     # ---- neighbour relations (the paper's phrasings) ----
     (

@@ -15,8 +15,11 @@ def test_section_shows_the_three_examples_with_pictures_and_checks(tmp_path):
     assert calls[1].startswith("tower(") and calls[1].endswith(", filter('green', 'dice'))")
     assert all(c["satisfied"] for d in examples for c in d["checks"]) and "✗" not in section.text
     corpus = next(d["corpus"] for d in section.data if "corpus" in d)
-    assert corpus["dev"]["total"] >= 250 and corpus["heldout"]["total"] >= 150
-    assert "heldout: " in section.text and "read exactly (call and constraints)" in section.text
+    assert corpus["dev"]["total"] >= 250 and corpus["heldout2"]["total"] >= 150
+    assert (
+        "heldout2, second held-out part" in section.text
+        and "read exactly (call and constraints)" in section.text
+    )
     assert "understood: Build a staircase of size 5" in section.text
     html = write_report(tmp_path, eval_report=None, library=Library(), extra_sections=[section]).read_text()
     assert "Instruction following" in html and html.count("data:image/png") >= 3

@@ -1,6 +1,6 @@
 """Read the corpus with `spg do`'s reader and score it: exact readings (call and constraints) and refusals.
 
-    python -m spg.agent.corpus.evaluate [--part dev] [--failures]
+    python -m spg.agent.corpus.evaluate [--part dev|heldout1|heldout2|refuse] [--failures] [--markdown]
 
 A reading is exact when its grounded call (sizes from a total or base width solved by executing
 the paper's programs, spg.agent.grounding.resolve_sizes) equals the entry's and its constraints
@@ -120,6 +120,16 @@ def score(part: str) -> list[Outcome]:
     return score_refusals(entries) if part == "refuse" else score_readings(entries)
 
 
+# The first held-out part's one measurement, before it was burned (heldout1_first_measurement.md).
+FIRST_MEASUREMENT: dict[str, tuple[int, int]] = {"heldout1": (143, 175)}
+_WHAT = {
+    "dev": "development part (tuned on)",
+    "heldout1": "first held-out part (burned: tuned on after its one measurement)",
+    "heldout2": "second held-out part (never tuned on; measured once, at the end)",
+    "refuse": "must-refuse part",
+}
+
+
 def summary_lines() -> tuple[list[str], dict[str, object]]:
     """The corpus scores and a table of every failure, as report lines and as data."""
     lines = [
@@ -127,12 +137,24 @@ def summary_lines() -> tuple[list[str], dict[str, object]]:
     ]
     data: dict[str, object] = {}
     failures: list[tuple[str, Outcome]] = []
-    for part in ("dev", "heldout", "refuse"):
+    for part in ("dev", "heldout1", "heldout2", "refuse"):
         outcomes = score(part)
         ok = sum(o.passed for o in outcomes)
         what = "refused as expected" if part == "refuse" else "read exactly (call and constraints)"
-        lines.append(f"   {part}: {ok}/{len(outcomes)} {what} = {100 * ok / len(outcomes):.1f} %")
+        lines.append(
+            f"   {part}, {_WHAT[part]}: {ok}/{len(outcomes)} {what} = {100 * ok / len(outcomes):.1f} %"
+        )
         data[part] = {"passed": ok, "total": len(outcomes)}
+        if part in FIRST_MEASUREMENT:
+            first, n = FIRST_MEASUREMENT[part]
+            lines.append(
+                f"      (its one measurement before it was burned: {first}/{n} = {100 * first / n:.1f} %)"
+            )
+            data[part] = {
+                "passed": ok,
+                "total": len(outcomes),
+                "first_measurement": {"passed": first, "total": n},
+            }
         failures += [(part, o) for o in outcomes if not o.passed]
     if failures:
         lines += ["", "   | part | instruction | read as | expected |", "   |---|---|---|---|"]
@@ -153,7 +175,7 @@ def main() -> None:
     if args.markdown:
         print("\n".join(summary_lines()[0]))
         return
-    for part in args.part or ["dev", "heldout", "refuse"]:
+    for part in args.part or ["dev", "heldout1", "heldout2", "refuse"]:
         outcomes = score(part)
         ok = sum(o.passed for o in outcomes)
         ms = statistics.median(o.seconds for o in outcomes) * 1000
