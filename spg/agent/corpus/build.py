@@ -17,11 +17,13 @@ from spg.core.files import write_text_atomic
 def _makers() -> dict[str, Callable[[], list[Json]]]:
     from spg.agent.corpus.heldout1 import heldout_entries
     from spg.agent.corpus.heldout2 import heldout2_entries
+    from spg.agent.corpus.heldout3 import heldout3_entries
     from spg.agent.corpus.refuse import refuse_entries
 
     makers: dict[str, Callable[[], list[Json]]] = {
         "heldout1": heldout_entries,
         "heldout2": heldout2_entries,
+        "heldout3": heldout3_entries,
         "refuse": refuse_entries,
     }
     try:
