@@ -172,7 +172,14 @@ RULES: list[tuple[str, Build]] = [
         lambda c: [("c", Only(_k(c, "ckind")))],
     ),
     ("all <ckind>", lambda c: [("c", Only(_k(c, "ckind")))]),
-    ("?and|with|but|use|using no|without <skind:kind> ?at_all|allowed", lambda c: [("c", NoneOf(_k(c)))]),
+    (
+        "?and|with|but|use|using no|without|without_any|not_any <skind:kind> ?at_all|allowed",
+        lambda c: [("c", NoneOf(_k(c)))],
+    ),
+    (
+        "everything|all_of_it ?is|in|should_be|must_be|be ?a|an <ckind>",
+        lambda c: [("c", Only(_k(c, "ckind")))],
+    ),
     ("dont|do_not|don't use ?any <skind:kind>", lambda c: [("c", NoneOf(_k(c)))]),
     ("no <noun> " + _MODAL + " " + _BE + " ?a|an <ckind>", lambda c: [("c", NoneOf(_k(c, "ckind")))]),
     (
@@ -193,7 +200,15 @@ RULES: list[tuple[str, Build]] = [
         )
         for op in _OP
     ],
-    *[("?with|where|and|having|containing " + op + " <num> <skind:kind>", _count_op(op)) for op in _OP],
+    *[
+        (
+            "?with|where|and|having|containing|that_has|which_has|that_have|that_contains "
+            + op
+            + " <num> <skind:kind>",
+            _count_op(op),
+        )
+        for op in _OP
+    ],
     (
         "?with|where|and <num> of_them|of_the_blocks " + _MODAL + " " + _BE + " <skind:kind>",
         _count_op("exactly"),
@@ -228,6 +243,7 @@ RULES: list[tuple[str, Build]] = [
     ("?with|and|put ?a|an|the <ckind> first", _pos("first")),
     ("?with|and|put ?a|an|the <ckind> last", _pos("last")),
     ("?with|and|put ?a|an|the <ckind> at_the_bottom|on_the_bottom", _pos("bottom")),
+    ("?with|and|put ?a|an|the <ckind> in_the_middle|in_the_centre|in_the_center", _pos("middle")),
     ("?with|and|put ?a|an|the <ckind> on_top|at_the_top", _pos("top")),
     # ---- all the same / all different ----
     (
@@ -254,7 +270,14 @@ RULES: list[tuple[str, Build]] = [
         + " ?are|be|have|share|of|in|with ?the same <attr>",
         lambda c: [("c", AllDifferent(_attr(c)))],
     ),
-    ("?with|in|of <num> different|distinct <attr>", lambda c: [("c", AllDifferent(_attr(c)))]),
+    ("?with|in|of|using|in_which <num> different|distinct <attr>", lambda c: [("c", AllDifferent(_attr(c)))]),
+    (
+        "?whose|where|with|and ?the <noun> ?all|each "
+        + _MODAL
+        + " ?are|have|has|share|be ?all ?the same|one <attr>",
+        lambda c: [("c", AllSame(_attr(c)))],
+    ),
+    ("?and|then|and_then call_it_a_day", _filler),
     (
         "?made_of|in|of|using|with|all_in|all_of ?just|only one|a_single|the_same <attr> ?only",
         lambda c: [("c", AllSame(_attr(c)))],

@@ -11,9 +11,9 @@ import pytest
 from spg.agent.corpus import PARTS, load_part
 from spg.agent.corpus.evaluate import score, score_readings, score_refusals
 
-# dev and the first held-out part (burned after its one measurement, 81.7 %) were tuned on;
-# the second held-out part never was.
-THRESHOLD = {"dev": 0.98, "heldout1": 0.98, "heldout2": 0.95}
+# dev and the first two held-out parts (each burned after its one measurement: 81.7 % and 78.3 %)
+# were tuned on; the third held-out part never was.
+THRESHOLD = {"dev": 0.98, "heldout1": 0.98, "heldout2": 0.98, "heldout3": 0.95}
 
 
 def test_corpus_size_and_coverage():
@@ -21,7 +21,7 @@ def test_corpus_size_and_coverage():
     assert sum(len(v) for v in entries.values()) >= 400
     texts = [e["text"] for v in entries.values() for e in v]
     assert len(texts) == len(set(texts)), "an instruction in two parts"
-    readings = entries["dev"] + entries["heldout1"] + entries["heldout2"]
+    readings = entries["dev"] + entries["heldout1"] + entries["heldout2"] + entries["heldout3"]
     concepts = {e["call"].split("(")[0] for e in readings}
     assert len(concepts) == 15
     kinds = {c["kind"] for e in readings for c in e["constraints"]}
@@ -46,7 +46,7 @@ def test_corpus_size_and_coverage():
     assert {e["refusal"] for e in entries["refuse"]} >= {"unknown_word", "nonsense", "bad_size", "no_size"}
 
 
-@pytest.mark.parametrize("part", ["dev", "heldout1", "heldout2"])
+@pytest.mark.parametrize("part", ["dev", "heldout1", "heldout2", "heldout3"])
 def test_exact_readings(part):
     outcomes = score(part)
     rate = sum(o.passed for o in outcomes) / len(outcomes)

@@ -1,6 +1,6 @@
 """Read the corpus with `spg do`'s reader and score it: exact readings (call and constraints) and refusals.
 
-    python -m spg.agent.corpus.evaluate [--part dev|heldout1|heldout2|refuse] [--failures] [--markdown]
+    python -m spg.agent.corpus.evaluate [--part dev|heldout1|heldout2|heldout3|refuse] [--failures] [--markdown]
 
 A reading is exact when its grounded call (sizes from a total or base width solved by executing
 the paper's programs, spg.agent.grounding.resolve_sizes) equals the entry's and its constraints
@@ -121,11 +121,12 @@ def score(part: str) -> list[Outcome]:
 
 
 # The first held-out part's one measurement, before it was burned (heldout1_first_measurement.md).
-FIRST_MEASUREMENT: dict[str, tuple[int, int]] = {"heldout1": (143, 175)}
+FIRST_MEASUREMENT: dict[str, tuple[int, int]] = {"heldout1": (143, 175), "heldout2": (123, 157)}
 _WHAT = {
     "dev": "development part (tuned on)",
     "heldout1": "first held-out part (burned: tuned on after its one measurement)",
-    "heldout2": "second held-out part (never tuned on; measured once, at the end)",
+    "heldout2": "second held-out part (burned: tuned on after its one measurement)",
+    "heldout3": "third held-out part (never tuned on; measured once, at the end)",
     "refuse": "must-refuse part",
 }
 
@@ -137,7 +138,7 @@ def summary_lines() -> tuple[list[str], dict[str, object]]:
     ]
     data: dict[str, object] = {}
     failures: list[tuple[str, Outcome]] = []
-    for part in ("dev", "heldout1", "heldout2", "refuse"):
+    for part in ("dev", "heldout1", "heldout2", "heldout3", "refuse"):
         outcomes = score(part)
         ok = sum(o.passed for o in outcomes)
         what = "refused as expected" if part == "refuse" else "read exactly (call and constraints)"
@@ -175,7 +176,7 @@ def main() -> None:
     if args.markdown:
         print("\n".join(summary_lines()[0]))
         return
-    for part in args.part or ["dev", "heldout1", "heldout2", "refuse"]:
+    for part in args.part or ["dev", "heldout1", "heldout2", "heldout3", "refuse"]:
         outcomes = score(part)
         ok = sum(o.passed for o in outcomes)
         ms = statistics.median(o.seconds for o in outcomes) * 1000
