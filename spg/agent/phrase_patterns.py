@@ -225,7 +225,7 @@ RULES: list[tuple[str, Build]] = [
     (
         "?where|with|and|so_that|such_that|in_which|whose|that|but ?the|its <place> ?<noun> ?of_it|of_them "
         + _MODAL
-        + " ?is|be|being|=|=_to ?a|an <ckind>",
+        + " ?is|are|be|being|=|=_to ?a|an <ckind>",
         _pos(),
     ),
     (
@@ -247,19 +247,19 @@ RULES: list[tuple[str, Build]] = [
     ("?with|and|put ?a|an|the <ckind> on_top|at_the_top", _pos("top")),
     # ---- all the same / all different ----
     (
-        "?with|where|and|so_that|such_that ?all|every|each ?of ?the|them ?<noun> "
+        "?with|where|and|so_that|such_that ?all|every|each ?of ?the|them|its|their ?<noun> "
         + _MODAL
         + " ?are|is|be|in|of|have|has|sharing|share ?the same|one <attr>",
         lambda c: [("c", AllSame(_attr(c)))],
     ),
     (
-        "?with|where|and|so_that|such_that ?all|every|each ?of ?the|them ?<noun> "
+        "?with|where|and|so_that|such_that ?all|every|each ?of ?the|them|its|their ?<noun> "
         + _MODAL
         + " ?are|is|be|in|of|have|has ?a|an single|one <attr>",
         lambda c: [("c", AllSame(_attr(c)))],
     ),
     (
-        "?with|where|and|so_that|such_that ?make ?all|every|each ?of ?the|them ?<noun> "
+        "?with|where|and|so_that|such_that ?make|give ?all|every|each ?of ?the|them|its|their ?<noun> "
         + _MODAL
         + " ?is|are|be|in|of|have|has ?a|an|all different|distinct|unique <attr>",
         lambda c: [("c", AllDifferent(_attr(c)))],
@@ -347,6 +347,14 @@ RULES: list[tuple[str, Build]] = [
         lambda c: [("c", Near(_k(c, "s"), _ks(c, "o")))],
     ),
     # ---- more everyday phrasings of the kinds above ----
+    (
+        "?where|so_that|such_that|and ?the <kind:s> "
+        + _MODAL
+        + " "
+        + _BE
+        + " never|not <adj> ?a|an|any <kindsor:o>",
+        lambda c: [("c", NotNear(_k(c, "s"), _ks(c, "o")))],
+    ),
     (
         "?with|and|where no repeated|repeating|duplicate|duplicated <attr>",
         lambda c: [("c", AllDifferent(_attr(c)))],

@@ -120,13 +120,19 @@ def score(part: str) -> list[Outcome]:
     return score_refusals(entries) if part == "refuse" else score_readings(entries)
 
 
-# The first held-out part's one measurement, before it was burned (heldout1_first_measurement.md).
-FIRST_MEASUREMENT: dict[str, tuple[int, int]] = {"heldout1": (143, 175), "heldout2": (123, 157)}
+# Each held-out part's one measurement, before it was burned (heldoutN_first_measurement.md): the
+# held-out figures of this reader. Each part was written and committed before the reader changes
+# that followed the previous part's measurement.
+FIRST_MEASUREMENT: dict[str, tuple[int, int]] = {
+    "heldout1": (143, 175),
+    "heldout2": (123, 157),
+    "heldout3": (80, 105),
+}
 _WHAT = {
     "dev": "development part (tuned on)",
     "heldout1": "first held-out part (burned: tuned on after its one measurement)",
     "heldout2": "second held-out part (burned: tuned on after its one measurement)",
-    "heldout3": "third held-out part (never tuned on; measured once, at the end)",
+    "heldout3": "third held-out part (burned: tuned on after its one measurement)",
     "refuse": "must-refuse part",
 }
 
@@ -157,6 +163,13 @@ def summary_lines() -> tuple[list[str], dict[str, object]]:
                 "first_measurement": {"passed": first, "total": n},
             }
         failures += [(part, o) for o in outcomes if not o.passed]
+    first = [FIRST_MEASUREMENT[p] for p in ("heldout1", "heldout2", "heldout3")]
+    ok_first, n_first = sum(a for a, _ in first), sum(b for _, b in first)
+    lines.append(
+        f"   held-out (each part's one measurement before it was tuned on, pooled): {ok_first}/{n_first} = "
+        f"{100 * ok_first / n_first:.1f} % exact; the failures are listed in spg/agent/corpus/heldout*_first_measurement.md"
+    )
+    data["heldout_first_measurements"] = {"passed": ok_first, "total": n_first}
     if failures:
         lines += ["", "   | part | instruction | read as | expected |", "   |---|---|---|---|"]
         lines += [f"   | {p} | {o.text} | {o.got} | {o.expected} |" for p, o in failures]
