@@ -163,11 +163,11 @@ def summary_lines() -> tuple[list[str], dict[str, object]]:
                 "first_measurement": {"passed": first, "total": n},
             }
         failures += [(part, o) for o in outcomes if not o.passed]
-    first = [FIRST_MEASUREMENT[p] for p in ("heldout1", "heldout2", "heldout3")]
-    ok_first, n_first = sum(a for a, _ in first), sum(b for _, b in first)
+    once = [FIRST_MEASUREMENT[p] for p in ("heldout1", "heldout2", "heldout3")]
+    ok_first, n_first = sum(a for a, _ in once), sum(b for _, b in once)
     lines.append(
         f"   held-out (each part's one measurement before it was tuned on, pooled): {ok_first}/{n_first} = "
-        f"{100 * ok_first / n_first:.1f} % exact; the failures are listed in spg/agent/corpus/heldout*_first_measurement.md"
+        f"{100 * ok_first / n_first:.1f} % exact; failures: spg/agent/corpus/heldout*_first_measurement.md"
     )
     data["heldout_first_measurements"] = {"passed": ok_first, "total": n_first}
     if failures:
