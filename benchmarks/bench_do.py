@@ -151,10 +151,10 @@ def paper_tables(repeats: int) -> tuple[Table, Table]:
     from spg.agent.agent import do_instruction
     from spg.agent.find_size import SceneBlock
     from spg.agent.reading import read_instruction
-    from spg.agent.report import PAPER_EXAMPLES
     from spg.agent.slots import concept_slots
     from spg.agent.solver import solve
     from spg.concepts import paper_concepts
+    from spg.pipeline.sections.instruction_following import PAPER_EXAMPLES
 
     concepts = paper_concepts()
     table = Table(title="spg do on the paper's instructions (PyBullet execution)")

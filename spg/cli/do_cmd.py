@@ -98,10 +98,10 @@ def do(
 ) -> None:
     from spg.agent.agent import Surroundings, do_instruction, missing_concepts, unknown_concept_error
     from spg.agent.reader_registry import READERS, ReaderOptions
+    from spg.demos.scene_file import load_scene_file
     from spg.lang import ExecutionError
     from spg.library import LibraryError, load_library
     from spg.robot.results import add_robot_fields
-    from spg.world.scene_file import load_scene_file
 
     err = stderr_console()
     where = _parse_at(at)
@@ -136,7 +136,7 @@ def do(
         raise unknown_concept_error(missing, str(library), instruction, reading.name_words)
     perceive = None
     if perception:
-        from spg.perception.provide import grounder_from
+        from spg.perception.loaders import grounder_from
         from spg.perception.scene_blocks import scene_perceiver
 
         perceive = scene_perceiver(grounder_from(neural_dir, err.print)())

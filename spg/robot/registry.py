@@ -11,7 +11,7 @@ from typing import Callable, Mapping
 
 from spg.core.errors import BadInputError
 from spg.core.types import Vec3
-from spg.world.episode import Region
+from spg.demos.episode import Region
 from spg.world.placer import Placer, TeleportPlacer
 from spg.world.tabletop import TabletopEnv
 

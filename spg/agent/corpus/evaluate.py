@@ -3,7 +3,7 @@
     python -m spg.agent.corpus.evaluate [--part dev|heldout1|heldout2|heldout3|refuse] [--failures] [--markdown]
 
 A reading is exact when its grounded call (sizes from a total or base width solved by executing
-the paper's programs, spg.agent.grounding.resolve_sizes) equals the entry's and its constraints
+the paper's programs, spg.agent.slot_assignment.resolve_sizes) equals the entry's and its constraints
 are the entry's (same kinds and arguments, in any order). A refusal passes when the reader (or
 the size resolution) refuses with one line that holds every expected word, the expected kind,
 and the expected suggestion after "did you mean".
@@ -35,10 +35,10 @@ class Outcome:
 def _reading_json(text: str) -> tuple[str, list[Json]]:
     """(call, constraints) of an instruction as the corpus writes them; raises the refusal."""
     from spg.agent.constraints import SameSizeAs, constraint_json
-    from spg.agent.grounding import resolve_sizes
     from spg.agent.reading import read_instruction
+    from spg.agent.slot_assignment import resolve_sizes
     from spg.concepts import paper_concepts
-    from spg.demos.types import TaskSpec
+    from spg.ground.demonstration import TaskSpec
 
     reading = read_instruction(text, allow_new=False)
     concepts = paper_concepts()

@@ -95,7 +95,7 @@ class NeuralGrounding:
 @lru_cache(maxsize=4)
 def _modules(directory: str | None) -> NeuralModules:
     """Load (once per folder) the pre-trained modules."""
-    from spg.neural.provide import ensure_modules
+    from spg.neural.planner_modules import ensure_modules
 
     return ensure_modules(Path(directory) if directory else None, log=lambda _m: None, progress=False)
 
