@@ -202,7 +202,7 @@ RULES: list[tuple[str, Build]] = [
     ],
     *[
         (
-            "?with|where|and|having|containing|that_has|which_has|that_have|that_contains "
+            "?with|where|and|having|containing|that_has|which_has|that_have|that_contains|using "
             + op
             + " <num> <skind:kind>",
             _count_op(op),

@@ -16,6 +16,7 @@ import json
 import statistics
 import time
 from dataclasses import dataclass
+from importlib import resources
 
 from spg.agent.corpus import load_part
 from spg.agent.corpus.entries import Json
@@ -170,8 +171,20 @@ def summary_lines() -> tuple[list[str], dict[str, object]]:
         f"{100 * ok_first / n_first:.1f} % exact; failures: spg/agent/corpus/heldout*_first_measurement.md"
     )
     data["heldout_first_measurements"] = {"passed": ok_first, "total": n_first}
+    lines += ["", "   The held-out failures at each part's one measurement:", ""]
+    lines += ["   | part | instruction | read as | expected |", "   |---|---|---|---|"]
+    for part in ("heldout1", "heldout2", "heldout3"):
+        md = resources.files("spg.agent.corpus").joinpath(f"{part}_first_measurement.md").read_text()
+        rows = [r for r in md.splitlines() if r.startswith("| ") and not r.startswith("| instruction")]
+        lines += [f"   | {part} |{r[1:]}" for r in rows]
     if failures:
-        lines += ["", "   | part | instruction | read as | expected |", "   |---|---|---|---|"]
+        lines += [
+            "",
+            "   Failures now:",
+            "",
+            "   | part | instruction | read as | expected |",
+            "   |---|---|---|---|",
+        ]
         lines += [f"   | {p} | {o.text} | {o.got} | {o.expected} |" for p, o in failures]
     data["failures"] = [
         {"part": p, "text": o.text, "got": o.got, "expected": o.expected} for p, o in failures
