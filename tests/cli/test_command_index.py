@@ -16,7 +16,7 @@ def test_index_equals_the_registered_commands():
         for name, cmd in real.commands.items()
         if getattr(cmd.callback, "__name__", "") != "placeholder"
     ]
-    assert listed == list(COMMANDS)
+    assert listed == list(COMMANDS), "a command was added or renamed: run python -m spg.cli.command_index"
 
 
 def test_top_help_lists_every_command_and_the_real_commands_still_run():
