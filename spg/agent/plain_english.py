@@ -14,9 +14,19 @@ from dataclasses import dataclass, field
 from functools import cache
 from typing import Mapping
 
-from spg.agent.constraints import BaseWidth, Constraint, CountOf, Kind, Only, SameSizeAs, Total
+from spg.agent.constraints import BaseWidth, Constraint, CountOf, Kind, NoneOf, Only, SameSizeAs, Total
 from spg.agent.phrase_patterns import ASKS, FILLERS, PATTERNS, VERBS
-from spg.agent.phrase_slots import COLOUR_WORDS, CONCEPT_NAMES, RESERVED, SHAPE_WORDS, SLOTS, concept_at
+from spg.agent.clause_cues import read_clause
+from spg.agent.phrase_slots import (
+    ANY_SHAPE_WORDS,
+    COLOUR_WORDS,
+    CONCEPT_NAMES,
+    NUMBERS,
+    RESERVED,
+    SHAPE_WORDS,
+    SLOTS,
+    concept_at,
+)
 from spg.agent.word_patterns import SlotCache, longest_match, tokens_of
 
 # Words that only praise or describe (never a constraint): ignored wherever they stand, and said so.
@@ -87,9 +97,10 @@ def close_word(word: str, known: Mapping[tuple[str, ...], str]) -> str | None:
 
 
 def _scan(
-    toks: list[str], known: Mapping[tuple[str, ...], str]
+    toks: list[str], known: Mapping[tuple[str, ...], str], ends: list[int]
 ) -> tuple[list[tuple[int, tuple[object, ...]]], list[bool], bool]:
-    """Parts found (with the position of their first word), which words were read, and whether a verb was."""
+    """Parts found (with the position of their first word; `ends` gets where each one ends),
+    which words were read, and whether a verb was."""
     n = len(toks)
     read = [False] * n
     parts: list[tuple[int, tuple[object, ...]]] = []
@@ -116,6 +127,7 @@ def _scan(
                 if p[0] == "verb":
                     verb = True
                 parts.append((pos, p))
+                ends.append(end)
             for i in range(pos, end):
                 read[i] = True
             pos = end
@@ -158,7 +170,8 @@ def read_plain(
     words = [t for t in toks if t.isalnum() or "_" in t]
     if not words:
         raise ReadFailure("nonsense", f'cannot read "{text.strip()}": nothing to build in it', ())
-    parts_at, read, verb = _scan(toks, known)
+    ends: list[int] = []
+    parts_at, read, verb = _scan(toks, known, ends)
     parts = [p for _, p in parts_at]
     concepts = [str(p[1]) for p in parts if p[0] == "concept"]
     concepts += [str(p[1]) for p in parts if p[0] in ("verb", "marker") and p[1]]
@@ -194,6 +207,9 @@ def read_plain(
     loose = [r for r in runs if all(t in ADJECTIVES for t in toks[r[0] : r[1]])]
     ignored += [t for a, b in loose for t in toks[a:b] if t != "and"]
     runs = [r for r in runs if r not in loose]
+    if runs and concepts and not new:
+        parts_at, ends, runs = _read_clauses(toks, parts_at, ends, read, runs)
+        parts = [p for _, p in parts_at]
     if runs:
         i, j = runs[0]
         before = " ".join(toks[max(0, i - 4) : i])
@@ -211,6 +227,76 @@ def read_plain(
             tuple(concepts),
         )
     return _assemble(text, concepts[0], parts, tuple(ignored), name_words, new)
+
+
+# Parts a constraint clause never swallows: they stop a clause where they stand.
+_KEPT = frozenset({"concept", "verb", "size", "total", "base", "marker", "ref"})
+# Words that end a clause (punctuation; "and", "but", "where" ... starting a new one).
+_BREAKS = frozenset(". ; ! ? : where but while whereas so_that such_that".split())
+
+
+def _clause_break(toks: list[str], i: int) -> bool:
+    """Whether toks[i] separates two clauses (a comma or "and" inside a list of colours does not)."""
+    t = toks[i]
+    if t in _BREAKS:
+        return not (t == "but" and i > 0 and toks[i - 1] in ("nothing", "anything", "all"))
+    if t in (",", "and", "plus", "also"):
+        nxt = toks[i + 1] if i + 1 < len(toks) else ""
+        if nxt in ("and", "so", "etc", "then", "or") or t == "and" and nxt == "on":
+            return False
+        listed = nxt in COLOUR_WORDS or nxt in NUMBERS or nxt.isdigit()
+        prev = toks[i - 1] if i > 0 else ""
+        return not (
+            listed and (prev in COLOUR_WORDS or prev in ANY_SHAPE_WORDS or _prefix(SHAPE_WORDS, toks, i - 1))
+        )
+    return False
+
+
+def _read_clauses(
+    toks: list[str],
+    parts_at: list[tuple[int, tuple[object, ...]]],
+    ends: list[int],
+    read: list[bool],
+    runs: list[tuple[int, int]],
+) -> tuple[list[tuple[int, tuple[object, ...]]], list[int], list[tuple[int, int]]]:
+    """Each clause holding unread words read again by its cue words (spg.agent.clause_cues);
+    a clause that reads replaces the parts found in it. Returns the parts and the runs still unread."""
+    left: list[tuple[int, int]] = []
+    for a, b in runs:
+        if all(read[a:b]):
+            continue
+        named = next((s for s, p in parts_at if p[0] == "concept"), len(toks))
+        # a plain verb after the structure is named ("don't put orange next to cyan") is the clause's
+        kept = [
+            (s, e)
+            for (s, p), e in zip(parts_at, ends)
+            if p[0] in _KEPT and not (p[0] == "verb" and not p[1] and s > named)
+        ]
+        lo = a
+        while lo > 0 and not _clause_break(toks, lo - 1) and not any(s <= lo - 1 < e for s, e in kept):
+            lo -= 1
+        hi = b
+        while hi < len(toks) and not _clause_break(toks, hi) and not any(s <= hi < e for s, e in kept):
+            hi += 1
+        # a part that straddles the clause's edge belongs to it
+        for (s, p), e in zip(parts_at, ends):
+            if p[0] not in _KEPT and s < hi and e > lo:
+                lo, hi = min(lo, s), max(hi, e)
+        if any(s < hi and e > lo for s, e in kept):
+            left.append((a, b))
+            continue
+        got = read_clause(toks[lo:hi])
+        if got is None:
+            left.append((a, b))
+            continue
+        keep = [i for i, ((s, _), e) in enumerate(zip(parts_at, ends)) if not (lo <= s and e <= hi)]
+        parts_at = [parts_at[i] for i in keep] + [(lo, tuple(p)) for p in got]
+        ends = [ends[i] for i in keep] + [hi] * len(got)
+        order = sorted(range(len(parts_at)), key=lambda i: parts_at[i][0])
+        parts_at, ends = [parts_at[i] for i in order], [ends[i] for i in order]
+        for i in range(lo, hi):
+            read[i] = True
+    return parts_at, ends, [r for r in left if not all(read[r[0] : r[1]])]
 
 
 def _merge(a: Kind, b: Kind, text: str) -> Kind:
@@ -267,7 +353,9 @@ def _assemble(
         elif tag == "nkind":
             n, k = int(p[1]), p[2]  # type: ignore[call-overload]
             assert isinstance(k, Kind)
-            if said_size:
+            if said_size and n == 0 and k != Kind():
+                out.append(NoneOf(k))  # "with zero red blocks": none of them
+            elif said_size:
                 out.append(CountOf("exactly", n, k) if k != Kind() else _total(text, n))
             else:
                 out.append(_total(text, n))

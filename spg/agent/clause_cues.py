@@ -1,0 +1,360 @@
+"""Constraint clauses read by their cue words, whatever the sentence frame.
+
+The phrase patterns (spg.agent.phrase_patterns) read the frames they know. A clause they leave
+words of unread ("keep the red blocks away from the blue ones", "each block has its own colour",
+"that goes red, blue, red, blue and so on") is read here instead, compositionally: every word of
+the clause is classified on its own — a colour or shape word (a kind), a number, an attribute
+("colour", "shape"), a cue word of one constraint family, or a glue word (verbs and function words
+that carry no constraint: "keep", "give", "has", "its", "should") — and a small rule per
+constraint family builds the constraint from the cues present and the kinds they scope over.
+A clause holding a word of none of these classes (a misspelling, "frobnicate") is not read here,
+so the reader still refuses it and names the word.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import cast
+
+from spg.agent.constraints import (
+    AdjacentDiffer,
+    AllDifferent,
+    AllSame,
+    Alternating,
+    Attribute,
+    CountOf,
+    CountOp,
+    Kind,
+    Near,
+    NoneOf,
+    NotNear,
+    Only,
+    Place,
+    Position,
+    Rest,
+)
+from spg.agent.phrase_slots import COLOUR_WORDS, NUMBERS, SHAPE_WORDS
+
+Part = tuple[object, ...]
+
+# cue phrase -> (family, value); the longest phrase at a position wins.
+_CUE_TABLE: dict[str, tuple[str, str]] = {}
+
+
+def _cues(family: str, phrases: str, value: str = "") -> None:
+    for p in phrases.split(","):
+        p = p.strip()
+        if p:
+            _CUE_TABLE[p] = (family, value)
+
+
+_cues(
+    "neg",
+    "never, not, no, without, dont, do not, does not, doesnt, none, avoid, avoiding, exclude, excluding",
+)
+_cues(
+    "neg",
+    "except, leave out, leaving out, leave off, skip, skipping, free of, lacking, nor, neither, nothing of",
+)
+_cues(
+    "neg",
+    "minus, forbid, forbidden, banned, ban, prohibited, shouldnt, mustnt, cant, cannot, wont, isnt, arent",
+)
+_cues("apart", "away, apart, separate, separated, far, far from, away from, apart from, clear of")
+_cues(
+    "adj", "next to, beside, touch, touching, touches, touched, adjacent, adjacent to, near, near to, nearby"
+)
+_cues(
+    "adj", "neighbour, neighbours, neighbor, neighbors, neighbouring, neighboring, bordering, border, borders"
+)
+_cues(
+    "adj",
+    "against, alongside, side by side, right next to, in contact with, in contact, meet, meets, contact",
+)
+_cues("self", "each other, one another, themselves, together")
+_cues(
+    "same", "same, matching, match, matches, uniform, identical, consistent, single, one, a single, just one"
+)
+_cues("same", "all one, the one, share, shares, sharing, shared, in common")
+_cues("diff", "different, distinct, unique, own, varied, various, differing, differently, mixed, no repeated")
+_cues("diff", "no repeating, no duplicate, separate colours, another, individual, its own, their own")
+_cues(
+    "alt", "alternate, alternating, alternates, alternately, alternation, turns, turn, in turn, taking turns"
+)
+_cues(
+    "alt",
+    "switch, switches, switching, swap, swaps, swapping, then, so on, and so on, so forth, and so forth",
+)
+_cues(
+    "alt",
+    "etc, pattern, repeat, repeats, repeating, repeated, back and forth, by turns, interleaved, interleave",
+)
+_cues(
+    "alt", "cycle, cycles, cycling, rotate, rotating, change, changes, changing, toggle, toggles, flip, flips"
+)
+_cues("alt", "each time, every other, over and over, one after the other, one after another")
+for _w, _p in (
+    ("bottom", "bottom"),
+    ("lowest", "bottom"),
+    ("bottommost", "bottom"),
+    ("base", "bottom"),
+    ("foot", "bottom"),
+    ("ground", "bottom"),
+    ("underneath", "bottom"),
+    ("top", "top"),
+    ("highest", "top"),
+    ("topmost", "top"),
+    ("uppermost", "top"),
+    ("summit", "top"),
+    ("peak", "top"),
+    ("tip", "top"),
+    ("first", "first"),
+    (
+        "start, starts, begin, begins, beginning, starting, open, opens, opening, lead, leads, leading",
+        "first",
+    ),
+    ("last, final, finally, end, ends, ending, finish, finishes, finishing, close, closes, closing", "last"),
+    ("middle, centre, center, central, halfway, midpoint", "middle"),
+):
+    _cues("place", _w, _p)
+for _w, _op in (
+    (
+        "at least, no fewer than, not fewer than, no less than, not less than, a minimum of, minimum of",
+        "at least",
+    ),
+    ("at minimum, minimum, or more, or above, and up, min", "at least"),
+    ("at most, no more than, not more than, up to, a maximum of, maximum of, at maximum, maximum", "at most"),
+    ("or fewer, or less, max, a max of, tops, not exceeding, no greater than", "at most"),
+    ("exactly, precisely, exact", "exactly"),
+    ("fewer than, less than", "fewer"),
+    ("more than, greater than", "more"),
+):
+    _cues("op", _w, _op)
+_cues(
+    "only",
+    "only, just, everything, entirely, exclusively, solely, purely, nothing but, nothing except, completely",
+)
+_cues(
+    "only", "wholly, fully, totally, all of it, the whole thing, whole thing, throughout, all over, only ever"
+)
+_cues("all", "all, every, each, any, all of, all the")
+
+# Words that carry no constraint of their own (verbs of having, being, placing, keeping, and
+# function words): skipped, never a reason to refuse a clause.
+GLUE = frozenset(
+    """a an the of with using use uses used in on at to for from by into onto out made built make makes
+    and or but also so that which who whose where when while such as like it its it's this these those
+    them they their there here is are be been being was were am has have having had get gets got give
+    gives giving let lets keep keeps kept stay stays staying remain remains sit sits sitting stand stands
+    lie lies go goes going went run runs come comes put puts putting place places placed set paint
+    painted colour coloured color colored include includes including included contain contains
+    containing hold holds holding feature features featuring show shows see look looks appear appears
+    want wanted need needs needed like please should must will shall can could may might would ought
+    has_to do does did very really always ever sure make_sure ensure whole way time times piece part
+    parts please also too both either other others rest remaining way style look sort kind of ones
+    all just entire throughout block blocks cube cubes brick bricks item items thing things object
+    objects one structure build building form shape_of thing stuff across along up down over
+    i you we me us my your our between among amongst take takes taking taken go_with""".split()
+)
+_ATTR = {
+    "colour": "color",
+    "color": "color",
+    "colours": "color",
+    "colors": "color",
+    "shade": "color",
+    "shades": "color",
+    "hue": "color",
+    "hues": "color",
+    "shape": "shape",
+    "shapes": "shape",
+    "type": "shape",
+    "types": "shape",
+}
+_FILTER_WORDS = frozenset("using use uses with of from in out made built".split())
+_MAX_CUE = max(len(p.split()) for p in _CUE_TABLE)
+
+
+@dataclass
+class _Items:
+    kinds: list[tuple[int, Kind]] = field(default_factory=list)
+    numbers: list[tuple[int, int]] = field(default_factory=list)
+    cues: list[tuple[int, str, str]] = field(default_factory=list)  # (position, family, value)
+    attrs: list[str] = field(default_factory=list)
+    filter_word: bool = False
+
+    def families(self) -> set[str]:
+        return {f for _, f, _ in self.cues}
+
+    def values(self, family: str) -> list[tuple[int, str]]:
+        return [(p, v) for p, f, v in self.cues if f == family]
+
+
+def _kind_at(toks: list[str], pos: int) -> tuple[Kind, int] | None:
+    """[colour] [shape word] at pos (known colours only), the longest."""
+    colour = COLOUR_WORDS.get(toks[pos]) if pos < len(toks) else None
+    p = pos + 1 if colour else pos
+    if p < len(toks) and toks[p] in ("coloured", "colored"):
+        p += 1
+    best: tuple[str | None, int] | None = None
+    for words, shape in SHAPE_WORDS.items():
+        if tuple(toks[p : p + len(words)]) == words and (best is None or p + len(words) > best[1]):
+            best = (shape, p + len(words))
+    if (
+        best is None
+        and p < len(toks)
+        and toks[p] in ("block", "blocks", "ones", "one", "bricks", "brick", "pieces", "piece")
+    ):
+        if colour:
+            best = (None, p + 1)
+    if colour or (best and best[0]):
+        return Kind(colour, best[0] if best else None), best[1] if best else p
+    return None
+
+
+def _classify(toks: list[str]) -> _Items | None:
+    """Every word of the clause classified, or None when one fits no class."""
+    items = _Items()
+    pos = 0
+    n = len(toks)
+    while pos < n:
+        t = toks[pos]
+        cue = None
+        for k in range(min(_MAX_CUE, n - pos), 0, -1):
+            got = _CUE_TABLE.get(" ".join(toks[pos : pos + k]))
+            if got:
+                cue = (k, got)
+                break
+        kind = _kind_at(toks, pos)
+        if kind and (cue is None or kind[1] - pos >= cue[0]) and not (t == "one" and kind[0].color is None):
+            items.kinds.append((pos, kind[0]))
+            pos = kind[1]
+            continue
+        if (
+            t.isdigit()
+            or (t in NUMBERS and t not in ("one", "a_dozen"))
+            or (t == "one" and _kind_at(toks, pos + 1))
+        ):
+            items.numbers.append((pos, int(t) if t.isdigit() else NUMBERS[t]))
+            pos += 1
+            continue
+        if cue:
+            items.cues.append((pos, *cue[1]))
+            pos += cue[0]
+            continue
+        if t in _ATTR:
+            items.attrs.append(_ATTR[t])
+        elif t in _FILTER_WORDS:
+            items.filter_word = True
+        elif t not in GLUE and t not in ",.;:!?":
+            return None
+        pos += 1
+    return items
+
+
+def _attribute(items: _Items, values: tuple[Kind, ...] = ()) -> Attribute:
+    if items.attrs:
+        return cast(Attribute, items.attrs[0])
+    if values and not all(v.color for v in values):
+        return "shape"
+    return "color"
+
+
+def read_clause(toks: list[str]) -> list[Part] | None:
+    """The parts a constraint clause reads as (None when the cues do not compose into one)."""
+    items = _classify(toks)
+    if items is None or not (items.kinds or items.cues or items.attrs):
+        return None
+    fam = items.families() - {"all"}
+    kinds = [k for _, k in items.kinds]
+    # counted kinds: a number right before a kind ("at most 2 white blocks", "three blue")
+    counted = [(p, n) for p, n in items.numbers if any(q == p + 1 for q, _ in items.kinds)]
+    if counted and not (fam - {"op", "only"}):
+        return _counts(items, counted)
+    if fam & {"adj", "apart"}:
+        return _near(items, kinds, fam)
+    if "place" in fam and kinds and not (fam - {"place", "neg"}) and "neg" not in fam:
+        return _places(items)
+    if "alt" in fam or _repeats(kinds):
+        values = tuple(dict.fromkeys(kinds))
+        if len(values) >= 2 and not (fam - {"alt"}) and not items.numbers:
+            return [("c", Alternating(_attribute(items, values), values))]
+        if not values and items.attrs and not (fam - {"alt", "diff"}):
+            return [("c", Alternating(_attribute(items)))]
+        return None
+    if fam & {"same", "diff"} and not kinds:
+        if "diff" in fam or {"neg", "same"} <= fam:
+            return [("c", AllDifferent(_attribute(items)))]
+        if fam <= {"same", "only"}:
+            return [("c", AllSame(_attribute(items)))]
+        return None
+    if "neg" in fam and kinds and not (fam - {"neg"}) and not items.numbers:
+        return [("c", NoneOf(k)) for k in kinds]
+    if kinds and not items.numbers and not (fam - {"only"}):
+        if "only" in fam or any(f == "all" for _, f, _ in items.cues):
+            if len(kinds) == 1:
+                return [("c", Only(kinds[0]))]
+            return [("c", Rest(kinds[-1], tuple(kinds[:-1])))]
+        if items.filter_word and len(kinds) == 1:
+            return [("filter", kinds[0])]
+    return None
+
+
+def _repeats(kinds: list[Kind]) -> bool:
+    """'red, blue, red, blue': a list of kinds that comes back to its first one."""
+    return len(kinds) >= 3 and kinds[0] in kinds[1:] and len(set(kinds)) >= 2
+
+
+def _counts(items: _Items, counted: list[tuple[int, int]]) -> list[Part] | None:
+    kinds_at = dict(items.kinds)
+    if len(counted) != len(items.kinds):
+        return None
+    ops = items.values("op")
+    if not ops and "only" not in items.families():
+        if len(counted) == 1:
+            p, n = counted[0]
+            return [("c", NoneOf(kinds_at[p + 1]))] if n == 0 else [("nkind", n, kinds_at[p + 1])]
+        shape = kinds_at[counted[-1][0] + 1].shape
+        pairs = tuple((n, Kind(kinds_at[p + 1].color, kinds_at[p + 1].shape or shape)) for p, n in counted)
+        return [("counts", pairs)]
+    out: list[Part] = []
+    for p, n in counted:
+        before = [v for q, v in ops if q < p]
+        op = before[-1] if before else (ops[0][1] if ops else "exactly")
+        if op == "fewer":
+            op, n = "at most", n - 1
+        elif op == "more":
+            op, n = "at least", n + 1
+        k = kinds_at[p + 1]
+        if n == 0 and op in ("exactly", "at most"):
+            out.append(("c", NoneOf(k)))
+        elif n >= 0:
+            out.append(("c", CountOf(cast(CountOp, op), n, k)))
+        else:
+            return None
+    return out
+
+
+def _near(items: _Items, kinds: list[Kind], fam: set[str]) -> list[Part] | None:
+    negative = bool(fam & {"neg", "apart"})
+    if fam - {"adj", "apart", "neg", "self", "same", "diff"} or items.numbers:
+        return None
+    if not kinds:
+        if items.attrs and ("diff" in fam or {"neg", "same"} <= fam):
+            return [("c", AdjacentDiffer(_attribute(items)))]
+        return None
+    if fam & {"same", "diff"}:
+        return None
+    subject, others = kinds[0], tuple(dict.fromkeys(kinds[1:]))
+    if not others:
+        others = (subject,)
+    if negative:
+        return [("c", NotNear(subject, others))]
+    return [("c", Near(subject, others))]
+
+
+def _places(items: _Items) -> list[Part] | None:
+    places = items.values("place")
+    kinds = items.kinds
+    if not places or len(places) != len(kinds) or any(k.color is None for _, k in kinds):
+        return None
+    return [("c", Position(cast(Place, v), k)) for (_, v), (_, k) in zip(places, kinds)]
