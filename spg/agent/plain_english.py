@@ -14,9 +14,9 @@ from dataclasses import dataclass, field
 from functools import cache
 from typing import Mapping
 
+from spg.agent.clause_cues import read_clause
 from spg.agent.constraints import BaseWidth, Constraint, CountOf, Kind, NoneOf, Only, SameSizeAs, Total
 from spg.agent.phrase_patterns import ASKS, FILLERS, PATTERNS, VERBS
-from spg.agent.clause_cues import read_clause
 from spg.agent.phrase_slots import (
     ANY_SHAPE_WORDS,
     COLOUR_WORDS,
