@@ -77,6 +77,7 @@ _cues(
 )
 _cues("same", "all one, the one, share, shares, sharing, shared, in common")
 _cues("diff", "different, distinct, unique, own, varied, various, differing, differently, mixed, no repeated")
+_cues("diff", "differ, differs, vary, varies, varying, variety, assorted, contrasting, contrast, contrasts")
 _cues("diff", "no repeating, no duplicate, separate colours, another, individual, its own, their own")
 _cues(
     "alt", "alternate, alternating, alternates, alternately, alternation, turns, turn, in turn, taking turns"
@@ -87,8 +88,9 @@ _cues(
 )
 _cues(
     "alt",
-    "etc, pattern, repeat, repeats, repeating, repeated, back and forth, by turns, interleaved, interleave",
+    "etc, pattern, back and forth, by turns, interleaved, interleave",
 )
+_cues("repeat", "repeat, repeats, repeating, repeated, repetition, recurring, recur, recurs, reuse, reused")
 _cues(
     "alt", "cycle, cycles, cycling, rotate, rotating, change, changes, changing, toggle, toggles, flip, flips"
 )
@@ -106,6 +108,7 @@ for _w, _p in (
     ("topmost", "top"),
     ("uppermost", "top"),
     ("summit", "top"),
+    ("topped, capped, crowned, roof, cap, crown", "top"),
     ("peak", "top"),
     ("tip", "top"),
     ("first", "first"),
@@ -267,13 +270,17 @@ def read_clause(toks: list[str]) -> list[Part] | None:
     fam = items.families() - {"all"}
     kinds = [k for _, k in items.kinds]
     # counted kinds: a number right before a kind ("at most 2 white blocks", "three blue")
-    counted = [(p, n) for p, n in items.numbers if any(q == p + 1 for q, _ in items.kinds)]
+    counted = [(p, n) for p, n in items.numbers if _kind_after(toks, items, p) is not None]
     if counted and not (fam - {"op", "only"}):
-        return _counts(items, counted)
+        return _counts(toks, items, counted)
     if fam & {"adj", "apart"}:
         return _near(items, kinds, fam)
     if "place" in fam and kinds and not (fam - {"place", "neg"}) and "neg" not in fam:
         return _places(items)
+    if "repeat" in fam:  # "no block repeats a colour"; "a repeating red, white pattern"
+        if "neg" in fam and not kinds and not (fam - {"repeat", "neg", "same"}):
+            return [("c", AllDifferent(_attribute(items)))]
+        fam = (fam - {"repeat"}) | {"alt"}
     if "alt" in fam or _repeats(kinds):
         values = tuple(dict.fromkeys(kinds))
         if len(values) >= 2 and not (fam - {"alt"}) and not items.numbers:
@@ -299,22 +306,35 @@ def read_clause(toks: list[str]) -> list[Part] | None:
     return None
 
 
+_BETWEEN = frozenset("or more fewer less above and up of the".split())
+
+
+def _kind_after(toks: list[str], items: _Items, p: int) -> int | None:
+    """The position of the kind a number at p counts: right after it, or after an op in between
+    ("2 or more red blocks")."""
+    for q, _ in items.kinds:
+        if q > p:
+            return q if all(t in _BETWEEN for t in toks[p + 1 : q]) else None
+    return None
+
+
 def _repeats(kinds: list[Kind]) -> bool:
     """'red, blue, red, blue': a list of kinds that comes back to its first one."""
     return len(kinds) >= 3 and kinds[0] in kinds[1:] and len(set(kinds)) >= 2
 
 
-def _counts(items: _Items, counted: list[tuple[int, int]]) -> list[Part] | None:
-    kinds_at = dict(items.kinds)
+def _counts(toks: list[str], items: _Items, counted: list[tuple[int, int]]) -> list[Part] | None:
+    at = dict(items.kinds)
     if len(counted) != len(items.kinds):
         return None
+    kinds_at = {p: at[cast(int, _kind_after(toks, items, p))] for p, _ in counted}
     ops = items.values("op")
     if not ops and "only" not in items.families():
         if len(counted) == 1:
             p, n = counted[0]
-            return [("c", NoneOf(kinds_at[p + 1]))] if n == 0 else [("nkind", n, kinds_at[p + 1])]
-        shape = kinds_at[counted[-1][0] + 1].shape
-        pairs = tuple((n, Kind(kinds_at[p + 1].color, kinds_at[p + 1].shape or shape)) for p, n in counted)
+            return [("c", NoneOf(kinds_at[p]))] if n == 0 else [("nkind", n, kinds_at[p])]
+        shape = kinds_at[counted[-1][0]].shape
+        pairs = tuple((n, Kind(kinds_at[p].color, kinds_at[p].shape or shape)) for p, n in counted)
         return [("counts", pairs)]
     out: list[Part] = []
     for p, n in counted:
@@ -324,7 +344,7 @@ def _counts(items: _Items, counted: list[tuple[int, int]]) -> list[Part] | None:
             op, n = "at most", n - 1
         elif op == "more":
             op, n = "at least", n + 1
-        k = kinds_at[p + 1]
+        k = kinds_at[p]
         if n == 0 and op in ("exactly", "at most"):
             out.append(("c", NoneOf(k)))
         elif n >= 0:
