@@ -78,7 +78,7 @@ _cues(
 _cues("same", "all one, the one, share, shares, sharing, shared, in common")
 _cues("diff", "different, distinct, unique, own, varied, various, differing, differently, mixed, no repeated")
 _cues("diff", "differ, differs, vary, varies, varying, variety, assorted, contrasting, contrast, contrasts")
-_cues("diff", "no repeating, no duplicate, separate colours, another, individual, its own, their own")
+_cues("diff", "no repeating, no duplicate, separate colours, individual, its own, their own")
 _cues(
     "alt", "alternate, alternating, alternates, alternately, alternation, turns, turn, in turn, taking turns"
 )
@@ -157,7 +157,12 @@ GLUE = frozenset(
     parts please also too both either other others rest remaining way style look sort kind of ones
     all just entire throughout block blocks cube cubes brick bricks item items thing things object
     objects one structure build building form shape_of thing stuff across along up down over
-    i you we me us my your our between among amongst take takes taking taken go_with""".split()
+    i you we me us my your our between among amongst take takes taking taken another
+    consist consists consisting composed comprising comprised comprise constructed assembled formed
+    create created creating arrange arranged arranging stack stacked stacking pile piled lay laid
+    line lined place placing positioned position choose chose chosen pick picked select selected
+    allow allowed allows permit permitted okay ok fine wish prefer preferred rather there's theres
+    whats what how many much should've every_single certain certainly definitely absolutely""".split()
 )
 _ATTR = {
     "colour": "color",
@@ -173,6 +178,8 @@ _ATTR = {
     "type": "shape",
     "types": "shape",
 }
+# Everyday words for a number of blocks ("a couple of red blocks").
+_MORE_NUMBERS = {"couple": 2, "pair": 2, "both": 2, "single": 1, "lone": 1}
 _FILTER_WORDS = frozenset("using use uses with of from in out made built".split())
 _MAX_CUE = max(len(p.split()) for p in _CUE_TABLE)
 
@@ -232,6 +239,10 @@ def _classify(toks: list[str]) -> _Items | None:
             items.kinds.append((pos, kind[0]))
             pos = kind[1]
             continue
+        if t in _MORE_NUMBERS:
+            items.numbers.append((pos, _MORE_NUMBERS[t]))
+            pos += 1
+            continue
         if (
             t.isdigit()
             or (t in NUMBERS and t not in ("one", "a_dozen"))
@@ -274,7 +285,7 @@ def read_clause(toks: list[str]) -> list[Part] | None:
     if counted and not (fam - {"op", "only"}):
         return _counts(toks, items, counted)
     if fam & {"adj", "apart"}:
-        return _near(items, kinds, fam)
+        return _near(items, kinds, fam, counted)
     if "place" in fam and kinds and not (fam - {"place", "neg"}) and "neg" not in fam:
         return _places(items)
     if "repeat" in fam:  # "no block repeats a colour"; "a repeating red, white pattern"
@@ -354,9 +365,11 @@ def _counts(toks: list[str], items: _Items, counted: list[tuple[int, int]]) -> l
     return out
 
 
-def _near(items: _Items, kinds: list[Kind], fam: set[str]) -> list[Part] | None:
+def _near(
+    items: _Items, kinds: list[Kind], fam: set[str], counted: list[tuple[int, int]]
+) -> list[Part] | None:
     negative = bool(fam & {"neg", "apart"})
-    if fam - {"adj", "apart", "neg", "self", "same", "diff"} or items.numbers:
+    if fam - {"adj", "apart", "neg", "self", "same", "diff"} or counted:
         return None
     if not kinds:
         if items.attrs and ("diff" in fam or {"neg", "same"} <= fam):

@@ -289,7 +289,7 @@ RULES: list[tuple[str, Build]] = [
         "alternating|in_alternation|one_after_the_other",
         _alt,
     ),
-    ("?with|using|in ?alternating|alternate <attr>", lambda c: [("c", Alternating(_attr(c)))]),
+    ("?with|using|in alternating|alternate <attr>", lambda c: [("c", Alternating(_attr(c)))]),
     (
         "?the|their ?<noun> <attr> " + _MODAL + " alternate|alternates",
         lambda c: [("c", Alternating(_attr(c)))],
