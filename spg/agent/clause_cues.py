@@ -158,6 +158,7 @@ GLUE = frozenset(
     all just entire throughout block blocks cube cubes brick bricks item items thing things object
     objects one structure build building form shape_of thing stuff across along up down over
     i you we me us my your our between among amongst take takes taking taken another
+    standing stands measuring measures reaching reaches rising rises whatsoever at_all
     consist consists consisting composed comprising comprised comprise constructed assembled formed
     create created creating arrange arranged arranging stack stacked stacking pile piled lay laid
     line lined place placing positioned position choose chose chosen pick picked select selected
@@ -388,6 +389,6 @@ def _near(
 def _places(items: _Items) -> list[Part] | None:
     places = items.values("place")
     kinds = items.kinds
-    if not places or len(places) != len(kinds) or any(k.color is None for _, k in kinds):
+    if not places or len(places) != len(kinds):
         return None
     return [("c", Position(cast(Place, v), k)) for (_, v), (_, k) in zip(places, kinds)]

@@ -98,6 +98,13 @@ RESERVED = frozenset(
     "touches adjacent beside it its them their they where such so as please without for at into onto like "
     "about then also but whose everything".split()
 )
+# Cue words of the constraint families (spg.agent.clause_cues): never taken for an unknown colour
+# before a shape word ("alternates cubes and dice" is not a colour "alternates").
+CUE_VERBS = frozenset(
+    "alternates alternately alternating switching switches repeating repeated matching touching avoid "
+    "avoiding without except excluding including containing consisting comprising differ differs "
+    "distinct unique own never always only just mostly entirely solely exclusively whatsoever".split()
+)
 
 
 def _number(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
@@ -140,7 +147,13 @@ def _colourish(toks: list[str], pos: int) -> Iterator[tuple[str, int]]:
     t = toks[pos]
     if t in COLOUR_WORDS:
         yield COLOUR_WORDS[t], pos + 1
-    elif t.isalpha() and t not in RESERVED and t not in NUMBERS and any(_shape_at(toks, pos + 1)):
+    elif (
+        t.isalpha()
+        and t not in RESERVED
+        and t not in CUE_VERBS
+        and t not in NUMBERS
+        and any(_shape_at(toks, pos + 1))
+    ):
         if not any(_shape_at(toks, pos)):
             yield t, pos + 1
 

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from functools import cache
 from typing import Mapping
 
-from spg.agent.clause_cues import read_clause
+from spg.agent.clause_cues import GLUE, read_clause
 from spg.agent.constraints import BaseWidth, Constraint, CountOf, Kind, NoneOf, Only, SameSizeAs, Total
 from spg.agent.phrase_patterns import ASKS, FILLERS, PATTERNS, VERBS
 from spg.agent.phrase_slots import (
@@ -244,7 +244,9 @@ def _clause_break(toks: list[str], i: int) -> bool:
         nxt = toks[i + 1] if i + 1 < len(toks) else ""
         if nxt in ("and", "so", "etc", "then", "or") or t == "and" and nxt == "on":
             return False
-        listed = nxt in COLOUR_WORDS or nxt in NUMBERS or nxt.isdigit()
+        listed = (
+            nxt in COLOUR_WORDS or nxt in NUMBERS or nxt.isdigit() or bool(_prefix(SHAPE_WORDS, toks, i + 1))
+        )
         prev = toks[i - 1] if i > 0 else ""
         return not (
             listed and (prev in COLOUR_WORDS or prev in ANY_SHAPE_WORDS or _prefix(SHAPE_WORDS, toks, i - 1))
@@ -286,6 +288,11 @@ def _read_clauses(
             left.append((a, b))
             continue
         got = read_clause(toks[lo:hi])
+        if got is None and all(t in GLUE for t in toks[a:b]):
+            # "a tower standing 3 blocks tall": words of no meaning between parts read already
+            for i in range(a, b):
+                read[i] = True
+            continue
         if got is None:
             left.append((a, b))
             continue
