@@ -71,12 +71,13 @@ _cues(
     "adj",
     "against, alongside, side by side, right next to, in contact with, in contact, meet, meets, contact",
 )
+_cues("adj", "stacked on, stacked onto, piled on")
 _cues("self", "each other, one another, themselves, together")
 _cues(
     "same", "same, matching, match, matches, uniform, identical, consistent, single, one, a single, just one"
 )
-_cues("same", "all one, the one, share, shares, sharing, shared, in common")
-_cues("diff", "different, distinct, unique, own, varied, various, differing, differently, mixed, no repeated")
+_cues("same", "all one, the one, share, shares, sharing, shared, in common, alike, similar, equal, the same")
+_cues("diff", "different, distinct, unique, own, varied, various, differing, differently, no repeated")
 _cues("diff", "differ, differs, vary, varies, varying, variety, assorted, contrasting, contrast, contrasts")
 _cues("diff", "no repeating, no duplicate, separate colours, individual, its own, their own")
 _cues(
@@ -90,7 +91,11 @@ _cues(
     "alt",
     "etc, pattern, back and forth, by turns, interleaved, interleave",
 )
-_cues("repeat", "repeat, repeats, repeating, repeated, repetition, recurring, recur, recurs, reuse, reused")
+_cues(
+    "repeat",
+    "twice, again, more than once, repeat, repeats, repeating, repeated, repetition, recurring, recur, recurs, "
+    "reuse, reused",
+)
 _cues(
     "alt", "cycle, cycles, cycling, rotate, rotating, change, changes, changing, toggle, toggles, flip, flips"
 )
@@ -158,6 +163,7 @@ GLUE = frozenset(
     all just entire throughout block blocks cube cubes brick bricks item items thing things object
     objects one structure build building form shape_of thing stuff across along up down over
     i you we me us my your our between among amongst take takes taking taken another
+    mix mixes mixed mixing combine combines combined
     standing stands measuring measures reaching reaches rising rises whatsoever at_all
     consist consists consisting composed comprising comprised comprise constructed assembled formed
     create created creating arrange arranged arranging stack stacked stacking pile piled lay laid
@@ -183,6 +189,8 @@ _ATTR = {
 _MORE_NUMBERS = {"couple": 2, "pair": 2, "both": 2, "single": 1, "lone": 1}
 _FILTER_WORDS = frozenset("using use uses with of from in out made built".split())
 _MAX_CUE = max(len(p.split()) for p in _CUE_TABLE)
+# Words a clause may hold: never taken for an unknown colour word before a shape word.
+CUE_WORDS = frozenset(w for w in _CUE_TABLE if " " not in w) | GLUE | frozenset(_ATTR)
 
 
 @dataclass

@@ -140,6 +140,13 @@ def _noun(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
     yield from _shape_at(toks, pos)
 
 
+def _cue_word(t: str) -> bool:
+    """A cue or glue word of the constraint clauses (spg.agent.clause_cues), never an unknown colour."""
+    from spg.agent.clause_cues import CUE_WORDS  # a cycle: clause_cues reads this module's words
+
+    return t in CUE_WORDS
+
+
 def _colourish(toks: list[str], pos: int) -> Iterator[tuple[str, int]]:
     """A colour word: a known colour, or any unreserved word right before a shape word (named later)."""
     if pos >= len(toks):
@@ -151,6 +158,7 @@ def _colourish(toks: list[str], pos: int) -> Iterator[tuple[str, int]]:
         t.isalpha()
         and t not in RESERVED
         and t not in CUE_VERBS
+        and not _cue_word(t)
         and t not in NUMBERS
         and any(_shape_at(toks, pos + 1))
     ):

@@ -207,7 +207,8 @@ def read_plain(
     loose = [r for r in runs if all(t in ADJECTIVES for t in toks[r[0] : r[1]])]
     ignored += [t for a, b in loose for t in toks[a:b] if t != "and"]
     runs = [r for r in runs if r not in loose]
-    if runs and concepts and not new:
+    if concepts and not new:
+        runs = runs + _mixed_clauses(toks, parts_at, ends)
         parts_at, ends, runs = _read_clauses(toks, parts_at, ends, read, runs)
         parts = [p for _, p in parts_at]
     if runs:
@@ -241,17 +242,42 @@ def _clause_break(toks: list[str], i: int) -> bool:
     if t in _BREAKS:
         return not (t == "but" and i > 0 and toks[i - 1] in ("nothing", "anything", "all"))
     if t in (",", "and", "plus", "also"):
-        nxt = toks[i + 1] if i + 1 < len(toks) else ""
+        j = i + 1
+        while j < len(toks) - 1 and toks[j] in ("the", "a", "an", "all", "any", "some"):
+            j += 1
+        nxt = toks[j] if j < len(toks) else ""
         if nxt in ("and", "so", "etc", "then", "or") or t == "and" and nxt == "on":
             return False
-        listed = (
-            nxt in COLOUR_WORDS or nxt in NUMBERS or nxt.isdigit() or bool(_prefix(SHAPE_WORDS, toks, i + 1))
-        )
+        listed = nxt in COLOUR_WORDS or nxt in NUMBERS or nxt.isdigit() or bool(_prefix(SHAPE_WORDS, toks, j))
         prev = toks[i - 1] if i > 0 else ""
         return not (
             listed and (prev in COLOUR_WORDS or prev in ANY_SHAPE_WORDS or _prefix(SHAPE_WORDS, toks, i - 1))
         )
     return False
+
+
+def _mixed_clauses(
+    toks: list[str], parts_at: list[tuple[int, tuple[object, ...]]], ends: list[int]
+) -> list[tuple[int, int]]:
+    """Clauses whose patterns read both an object filter and a constraint ("where the magenta blocks
+    and the cyan blocks never touch"): a constraint clause sets no filter, so they are read again
+    by their cue words (as (start, end) of the filter's words)."""
+    out = []
+    named = next((s for s, p in parts_at if p[0] == "concept"), len(toks))
+    for (s, p), e in zip(parts_at, ends):
+        if p[0] != "filter" or s < named:
+            continue
+        lo = s
+        while lo > 0 and not _clause_break(toks, lo - 1):
+            lo -= 1
+        hi = e
+        while hi < len(toks) and not _clause_break(toks, hi):
+            hi += 1
+        if any(p2[0] == "c" and lo <= s2 < hi for s2, p2 in parts_at) and not any(
+            p2[0] in _KEPT and lo <= s2 < hi for s2, p2 in parts_at
+        ):
+            out.append((s, e))
+    return out
 
 
 def _read_clauses(
@@ -265,14 +291,16 @@ def _read_clauses(
     a clause that reads replaces the parts found in it. Returns the parts and the runs still unread."""
     left: list[tuple[int, int]] = []
     for a, b in runs:
-        if all(read[a:b]):
+        if all(read[a:b]) and not any(
+            s == a and e == b and p[0] == "filter" for (s, p), e in zip(parts_at, ends)
+        ):
             continue
         named = next((s for s, p in parts_at if p[0] == "concept"), len(toks))
         # a plain verb after the structure is named ("don't put orange next to cyan") is the clause's
         kept = [
             (s, e)
             for (s, p), e in zip(parts_at, ends)
-            if p[0] in _KEPT and not (p[0] == "verb" and not p[1] and s > named)
+            if p[0] in _KEPT and not (p[0] in ("verb", "marker") and s > named)
         ]
         lo = a
         while lo > 0 and not _clause_break(toks, lo - 1) and not any(s <= lo - 1 < e for s, e in kept):
