@@ -73,9 +73,7 @@ _cues(
 )
 _cues("adj", "stacked on, stacked onto, piled on")
 _cues("self", "each other, one another, themselves, together")
-_cues(
-    "same", "same, matching, match, matches, uniform, identical, consistent, single, one, a single, just one"
-)
+_cues("same", "same, matching, match, matches, uniform, identical, consistent, just one")
 _cues("same", "all one, the one, share, shares, sharing, shared, in common, alike, similar, equal, the same")
 _cues("diff", "different, distinct, unique, own, varied, various, differing, differently, no repeated")
 _cues("diff", "differ, differs, vary, varies, varying, variety, assorted, contrasting, contrast, contrasts")
@@ -162,7 +160,7 @@ GLUE = frozenset(
     parts please also too both either other others rest remaining way style look sort kind of ones
     all just entire throughout block blocks cube cubes brick bricks item items thing things object
     objects one structure build building form shape_of thing stuff across along up down over
-    i you we me us my your our between among amongst take takes taking taken another
+    i you we me us my your our well between among amongst take takes taking taken another
     mix mixes mixed mixing combine combines combined
     standing stands measuring measures reaching reaches rising rises whatsoever at_all
     consist consists consisting composed comprising comprised comprise constructed assembled formed
@@ -247,6 +245,10 @@ def _classify(toks: list[str]) -> _Items | None:
         if kind and (cue is None or kind[1] - pos >= cue[0]) and not (t == "one" and kind[0].color is None):
             items.kinds.append((pos, kind[0]))
             pos = kind[1]
+            continue
+        if t in ("one", "single") and pos + 1 < n and toks[pos + 1] in _ATTR:  # "one colour"
+            items.cues.append((pos, "same", ""))
+            pos += 1
             continue
         if t in _MORE_NUMBERS:
             items.numbers.append((pos, _MORE_NUMBERS[t]))
