@@ -123,6 +123,7 @@ for _w, _p in (
     ("middle, centre, center, central, halfway, midpoint", "middle"),
 ):
     _cues("place", _w, _p)
+_cues("place", "each end, both ends, either end, the ends, its ends, two ends", "ends")
 for _w, _op in (
     (
         "at least, no fewer than, not fewer than, no less than, not less than, a minimum of, minimum of",
@@ -291,6 +292,9 @@ def read_clause(toks: list[str]) -> list[Part] | None:
         return None
     fam = items.families() - {"all"}
     kinds = [k for _, k in items.kinds]
+    ranged = _between(toks, items)
+    if ranged is not None:
+        return ranged
     # counted kinds: a number right before a kind ("at most 2 white blocks", "three blue")
     counted = [(p, n) for p, n in items.numbers if _kind_after(toks, items, p) is not None]
     if counted and not (fam - {"op", "only"}):
@@ -328,7 +332,24 @@ def read_clause(toks: list[str]) -> list[Part] | None:
     return None
 
 
-_BETWEEN = frozenset("or more fewer less above and up of the".split())
+_BETWEEN = frozenset("or more fewer less above and up of the which them whom are is be should must".split())
+
+
+def _between(toks: list[str], items: _Items) -> list[Part] | None:
+    """'between 1 and 2 green blocks': at least the one, at most the other."""
+    if len(items.numbers) != 2 or len(items.kinds) != 1 or items.families() - {"all"}:
+        return None
+    (p, a), (q, b) = items.numbers
+    k_at = items.kinds[0][0]
+    if (
+        p > 0
+        and toks[p - 1] in ("between", "from")
+        and toks[p + 1 : q] in (["and"], ["to"])
+        and k_at == q + 1
+    ):
+        k = items.kinds[0][1]
+        return [("c", CountOf("at least", min(a, b), k)), ("c", CountOf("at most", max(a, b), k))]
+    return None
 
 
 def _kind_after(toks: list[str], items: _Items, p: int) -> int | None:
@@ -401,4 +422,8 @@ def _places(items: _Items) -> list[Part] | None:
     kinds = items.kinds
     if not places or len(places) != len(kinds):
         return None
-    return [("c", Position(cast(Place, v), k)) for (_, v), (_, k) in zip(places, kinds)]
+    out: list[Part] = []
+    for (_, v), (_, k) in zip(places, kinds):
+        for place in ("first", "last") if v == "ends" else (v,):  # "a blue block at each end"
+            out.append(("c", Position(cast(Place, place), k)))
+    return out

@@ -250,9 +250,8 @@ def _clause_break(toks: list[str], i: int) -> bool:
             return False
         listed = nxt in COLOUR_WORDS or nxt in NUMBERS or nxt.isdigit() or bool(_prefix(SHAPE_WORDS, toks, j))
         prev = toks[i - 1] if i > 0 else ""
-        return not (
-            listed and (prev in COLOUR_WORDS or prev in ANY_SHAPE_WORDS or _prefix(SHAPE_WORDS, toks, i - 1))
-        )
+        prev_listed = prev in COLOUR_WORDS or prev in ANY_SHAPE_WORDS or prev in NUMBERS or prev.isdigit()
+        return not (listed and (prev_listed or bool(_prefix(SHAPE_WORDS, toks, i - 1))))
     return False
 
 
