@@ -424,6 +424,6 @@ def _places(items: _Items) -> list[Part] | None:
         return None
     out: list[Part] = []
     for (_, v), (_, k) in zip(places, kinds):
-        for place in ("first", "last") if v == "ends" else (v,):  # "a blue block at each end"
-            out.append(("c", Position(cast(Place, place), k)))
+        names: tuple[str, ...] = ("first", "last") if v == "ends" else (v,)  # "a blue block at each end"
+        out += [("c", Position(cast(Place, place), k)) for place in names]
     return out
