@@ -60,7 +60,11 @@ _cues(
     "neg",
     "minus, forbid, forbidden, banned, ban, prohibited, shouldnt, mustnt, cant, cannot, wont, isnt, arent",
 )
-_cues("apart", "away, apart, separate, separated, far, far from, away from, apart from, clear of")
+_cues(
+    "apart",
+    "distance, at a distance, isolated, isolate, away, apart, separate, separated, far, far from, away from, "
+    "apart from, clear of",
+)
 _cues(
     "adj", "next to, beside, touch, touching, touches, touched, adjacent, adjacent to, near, near to, nearby"
 )
@@ -161,7 +165,7 @@ GLUE = frozenset(
     parts please also too both either other others rest remaining way style look sort kind of ones
     all just entire throughout block blocks cube cubes brick bricks item items thing things object
     objects one structure build building form shape_of thing stuff across along up down over
-    i you we me us my your our well between among amongst take takes taking taken another
+    i you we me us my your our well off between among amongst take takes taking taken another
     mix mixes mixed mixing combine combines combined
     standing stands measuring measures reaching reaches rising rises whatsoever at_all
     consist consists consisting composed comprising comprised comprise constructed assembled formed
