@@ -232,6 +232,7 @@ def read_plain(
 
 # Parts a constraint clause never swallows: they stop a clause where they stand.
 _KEPT = frozenset({"concept", "verb", "size", "total", "base", "marker", "ref"})
+_SIZE_WORDS = frozenset("wide across high tall long big large deep in width height length".split())
 # Words that end a clause (punctuation; "and", "but", "where" ... starting a new one).
 _BREAKS = frozenset(". ; ! ? : where but while whereas so_that such_that".split())
 
@@ -263,18 +264,25 @@ def _mixed_clauses(
     by their cue words (as (start, end) of the filter's words)."""
     out = []
     named = next((s for s, p in parts_at if p[0] == "concept"), len(toks))
-    for (s, p), e in zip(parts_at, ends):
-        if p[0] != "filter" or s < named:
-            continue
+    filters = [
+        (s, e, p[1] if p[0] == "filter" else p[2])
+        for (s, p), e in zip(parts_at, ends)
+        if p[0] in ("filter", "nkind") and s >= named and (p[1] if p[0] == "filter" else p[2]) != Kind()
+    ]
+    kept = [
+        (s, e) for (s, p), e in zip(parts_at, ends) if p[0] in _KEPT and not (p[0] == "verb" and s > named)
+    ]
+    for s, e, kind in filters:
         lo = s
-        while lo > 0 and not _clause_break(toks, lo - 1):
+        while lo > 0 and not _clause_break(toks, lo - 1) and not any(a <= lo - 1 < b for a, b in kept):
             lo -= 1
         hi = e
-        while hi < len(toks) and not _clause_break(toks, hi):
+        while hi < len(toks) and not _clause_break(toks, hi) and not any(a <= hi < b for a, b in kept):
             hi += 1
-        if any(p2[0] == "c" and lo <= s2 < hi for s2, p2 in parts_at) and not any(
-            p2[0] in _KEPT and lo <= s2 < hi for s2, p2 in parts_at
-        ):
+        # "of two green and two red blocks": two kinds in one clause are counts, not two filters
+        other = any(lo <= s2 < hi and k2 != kind for s2, _, k2 in filters)
+        subordinate = lo > 0 and toks[lo - 1] in _BREAKS  # "where ...", "; ...": a constraint clause
+        if other or subordinate and any(p2[0] == "c" and lo <= s2 < hi for s2, p2 in parts_at):
             out.append((s, e))
     return out
 
@@ -291,7 +299,7 @@ def _read_clauses(
     left: list[tuple[int, int]] = []
     for a, b in runs:
         if all(read[a:b]) and not any(
-            s == a and e == b and p[0] == "filter" for (s, p), e in zip(parts_at, ends)
+            s == a and e == b and p[0] in ("filter", "nkind") for (s, p), e in zip(parts_at, ends)
         ):
             continue
         named = next((s for s, p in parts_at if p[0] == "concept"), len(toks))
@@ -315,6 +323,11 @@ def _read_clauses(
             left.append((a, b))
             continue
         got = read_clause(toks[lo:hi])
+        after_size = any(e == a and p[0] in ("size", "base", "total") for (_, p), e in zip(parts_at, ends))
+        if got is None and after_size and all(t in _SIZE_WORDS for t in toks[a:b]):
+            for i in range(a, b):  # "a base 9 blocks wide": the size word after a size said
+                read[i] = True
+            continue
         if got is None and all(t in GLUE for t in toks[a:b]):
             # "a tower standing 3 blocks tall": words of no meaning between parts read already
             for i in range(a, b):
