@@ -60,6 +60,7 @@ _cues(
     "neg",
     "minus, forbid, forbidden, banned, ban, prohibited, shouldnt, mustnt, cant, cannot, wont, isnt, arent",
 )
+_cues("neg", "kept from, keep from, keeps from, prevented from, prevent, stop, stopped from, refrain from")
 _cues(
     "apart",
     "distance, at a distance, isolated, isolate, away, apart, separate, separated, far, far from, away from, "
@@ -133,9 +134,12 @@ for _w, _op in (
         "at least, no fewer than, not fewer than, no less than, not less than, a minimum of, minimum of",
         "at least",
     ),
-    ("at minimum, minimum, or more, or above, and up, min", "at least"),
+    ("at the least, at the very least, at minimum, minimum, or more, or above, and up, min", "at least"),
     ("at most, no more than, not more than, up to, a maximum of, maximum of, at maximum, maximum", "at most"),
-    ("or fewer, or less, max, a max of, tops, not exceeding, no greater than", "at most"),
+    (
+        "at the most, at the very most, or fewer, or less, max, a max of, tops, not exceeding, no greater than",
+        "at most",
+    ),
     ("exactly, precisely, exact", "exactly"),
     ("fewer than, less than", "fewer"),
     ("more than, greater than", "more"),
