@@ -38,5 +38,8 @@ def test_every_reader_reads_the_alternating_tower(name, stub_llm):  # noqa: F811
     reader = READERS.get(name)(ReaderOptions(llm_url=stub_llm.url, llm_model="stub-model"))
     reading = reader(INSTRUCTION)
     assert isinstance(reading, Reading)
-    assert reading.concept == "tower" and reading.sketch.sizes == (6,)
-    assert len(reading.constraints) == 1 and "alternat" in type(reading.constraints[0]).__name__.lower()
+    # "a tower of 6 blocks": the size itself, or a total of 6 (the corpus's convention, solved to a size)
+    totals = [c for c in reading.constraints if type(c).__name__ == "Total"]
+    assert reading.concept == "tower" and (reading.sketch.sizes == (6,) or [t.n for t in totals] == [6])
+    others = [c for c in reading.constraints if c not in totals]
+    assert len(others) == 1 and "alternat" in type(others[0]).__name__.lower()
