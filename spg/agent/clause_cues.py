@@ -169,7 +169,7 @@ GLUE = frozenset(
     parts please also too both either other others rest remaining way style look sort kind of ones
     all just entire throughout block blocks cube cubes brick bricks item items thing things object
     objects one structure build building form shape_of thing stuff across along up down over
-    i you we me us my your our well off between among amongst take takes taking taken another
+    i you we me us my your our well off right between among amongst take takes taking taken another
     mix mixes mixed mixing combine combines combined
     standing stands measuring measures reaching reaches rising rises whatsoever at_all
     consist consists consisting composed comprising comprised comprise constructed assembled formed
