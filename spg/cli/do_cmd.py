@@ -10,26 +10,28 @@ import typer
 from spg.cli.app import app
 from spg.cli.build_outputs import BuildOutputs, replay_option, robot_option, video_option
 from spg.cli.console import stderr_console, stdout_console, styled
-from spg.cli.options import LEARN_DEFAULTS
 from spg.core.errors import BadInputError
 from spg.core.files import write_text_atomic
-from spg.robot.results import add_robot_fields
 
 _HELP = """Follow an instruction with constraints: read it, ground it in the scene with Z3, build it with
 physics, re-check every constraint on the final scene.
 
-Constraints (combine with "and", commas, more sentences): neighbour relations on colour or shape
-("all blocks have the same color as the block to their left", "no block should have the same color
-as the block on top of it", "every block on top of a red block is blue"; left/right/front/back/on
-top/below); near ("no green block is next to a blue or yellow block": next to, near, adjacent all
-mean sharing a face); alternation ("alternating blue and red blocks", "alternating colors", in
-build order); counts ("exactly/at least/at most 2 blocks are blue", "only lego", "no dice", "the
-rest red"); totals ("a tower of total 6 blocks"); sizes from the scene ("having the same height as
-the existing tower of white dice", "as long as the row of red cubes"). Constraints range over the
-blocks placed. When the scene holds built blocks of the kind asked for, or the --at cells are
-taken, goal-conditioned planning reuses what already stands right, unstacks and restacks to
-replace wrong blocks, clears the cells, and prints the plan in words; otherwise loose blocks are
-used and what is built stays where it is. Structures the instruction refers to never move.
+Constraints (combine with "and", commas, more sentences; everyday phrasings, questions and
+"please" are fine): neighbour relations on colour or shape ("all blocks have the same color as
+the block to their left", "every block on top of a red block is blue"; left/right/front/back/on
+top/below); near ("no green block is next to a blue one", "blue blocks never touch", "every green
+block is next to a blue one": sharing a face); alternation ("alternating blue and red blocks",
+"red and blue in turns", in build order); counts ("exactly/at least/at most 2 blocks are blue",
+"two green and three red blocks", "only lego", "no dice", "the rest red"); positions ("the bottom
+block is white", "the top one is red": the lowest/highest layer; "starts with a green block",
+"ends with", "the middle block is yellow": in build order); "all the same colour", "every block a
+different colour"; totals ("a tower of total 6 blocks", "a staircase of 10 blocks"), base widths
+("a pyramid whose base is 7 blocks wide"); sizes from the scene ("having the same height as the
+existing tower of white dice"). Constraints range over the blocks placed. When the scene holds
+built blocks of the kind asked for, or the --at cells are taken, goal-conditioned planning
+reuses what already stands right, unstacks and restacks to replace wrong blocks, clears the
+cells, and prints the plan in words; otherwise loose blocks are used and what is built stays
+where it is. Structures the instruction refers to never move.
 
 Exit codes: 0 done; 2 bad input; 3 unknown concept (give --demos); 4 cannot be done
 (unsatisfiable, not enough blocks, no room). On 2, 3 and 4 nothing moves and no RESULT.json is
@@ -69,8 +71,8 @@ def do(
     analytic: bool = typer.Option(
         False, "--analytic", help="Learning with --demos: analytic move_head instead of the neural modules."
     ),
-    expansions: int = typer.Option(
-        LEARN_DEFAULTS.plan.expansions, "--expansions", help="Learning with --demos: MCTS budget."
+    expansions: int | None = typer.Option(
+        None, "--expansions", help="Learning with --demos: MCTS budget (default: the learner's)."
     ),
     perception: bool = typer.Option(
         False,
@@ -114,14 +116,11 @@ def do(
     llm_model: str | None = typer.Option(None, "--llm-model", help="Model name for --llm-url."),
 ) -> None:
     from spg.agent.agent import Surroundings, do_instruction, missing_concepts, unknown_concept_error
-    from spg.agent.learning import learn_missing
-    from spg.agent.readers import READERS, ReaderOptions
-    from spg.cli.options import plan_config
+    from spg.agent.reader_registry import READERS, ReaderOptions
     from spg.demos.scene_file import load_scene_file
     from spg.lang import ExecutionError
     from spg.library import LibraryError, load_library
-    from spg.library.learner import LearnConfig
-    from spg.llm import reading as _llm_reading  # noqa: F401  (registers the reader `llm`)
+    from spg.robot.results import add_robot_fields
 
     err = stderr_console()
     where = _parse_at(at)
@@ -130,12 +129,15 @@ def do(
     for d in demos:
         if not d.exists():
             raise BadInputError(f"--demos: {d}: no such folder")
-    reader_name = "llm" if llm_url or llm_model else "grammar"
-    reading = READERS.get(reader_name)(ReaderOptions(llm_url, llm_model))(instruction)
     try:
         lib = load_library(library, missing_ok=bool(demos))
     except LibraryError as exc:
         raise BadInputError(str(exc)) from None
+    reader_name = "llm" if llm_url or llm_model else "grammar"
+    if reader_name == "llm":
+        from spg.llm import reading as _llm_reading  # noqa: F401  (registers the reader `llm`)
+    options = ReaderOptions(llm_url, llm_model, tuple(lib.concepts()), allow_new=bool(demos))
+    reading = READERS.get(reader_name)(options)(instruction)
     surroundings = None
     if scene is not None:
         sf = load_scene_file(scene)
@@ -148,9 +150,13 @@ def do(
         learn_new_words(find_demo_files(demos), neural_dir or default_dir(), err.print)
     missing = missing_concepts(reading, lib.concepts())
     if missing and demos:
-        config = LearnConfig(plan=plan_config("mcts+l+p", expansions, analytic))
+        from spg.agent.learning import learn_missing
+        from spg.cli.options import LEARN_DEFAULTS, plan_config
+        from spg.library.learner import LearnConfig
         from spg.perception.loaders import demo_reader
 
+        budget = expansions if expansions is not None else LEARN_DEFAULTS.plan.expansions
+        config = LearnConfig(plan=plan_config("mcts+l+p", budget, analytic))
         lib, missing = learn_missing(
             missing,
             demos,
@@ -161,7 +167,7 @@ def do(
             read=demo_reader(neural_dir, err.print),
         )
     if missing:
-        raise unknown_concept_error(missing, str(library), instruction)
+        raise unknown_concept_error(missing, str(library), instruction, reading.name_words)
     perceive = None
     if goal_grounding not in ("neural", "analytic"):
         raise BadInputError(f"--goal-grounding: expected neural or analytic, got {goal_grounding!r}")

@@ -1,7 +1,7 @@
 """Every registered instruction reader reads the paper's alternating tower (the LLM one from the
 STUB server, which answers what a model would).
 
-A reader registered in spg.agent.readers.READERS is run here without a test of its own.
+A reader registered in spg.agent.reader_registry.READERS is run here without a test of its own.
 """
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import json
 import pytest
 
 import spg.llm.reading  # noqa: F401  (registers the "llm" reader)
-from spg.agent.readers import READERS, ReaderOptions
+from spg.agent.reader_registry import READERS, ReaderOptions
 from spg.agent.reading import Reading
 from tests.llm.conftest import stub_llm  # noqa: F401  (the STUB server fixture)
 
@@ -38,5 +38,8 @@ def test_every_reader_reads_the_alternating_tower(name, stub_llm):  # noqa: F811
     reader = READERS.get(name)(ReaderOptions(llm_url=stub_llm.url, llm_model="stub-model"))
     reading = reader(INSTRUCTION)
     assert isinstance(reading, Reading)
-    assert reading.concept == "tower" and reading.sketch.sizes == (6,)
-    assert len(reading.constraints) == 1 and "alternat" in type(reading.constraints[0]).__name__.lower()
+    # "a tower of 6 blocks": the size itself, or a total of 6 (the corpus's convention, solved to a size)
+    totals = [c for c in reading.constraints if type(c).__name__ == "Total"]
+    assert reading.concept == "tower" and (reading.sketch.sizes == (6,) or [t.n for t in totals] == [6])
+    others = [c for c in reading.constraints if c not in totals]
+    assert len(others) == 1 and "alternat" in type(others[0]).__name__.lower()

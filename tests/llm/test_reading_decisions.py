@@ -8,7 +8,7 @@ import re
 import pytest
 
 from spg.agent.constraint_json import KIND_NAMES
-from spg.agent.readers import READERS, ReaderOptions
+from spg.agent.reader_registry import READERS, ReaderOptions
 from spg.agent.reading import read_instruction
 from spg.llm.reading import (
     EXAMPLES,
