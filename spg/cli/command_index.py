@@ -9,69 +9,69 @@ from __future__ import annotations
 
 COMMANDS: tuple[tuple[str, str], ...] = (
     (
-        'demo',
-        'Generate data, learn the curriculum (I and II), evaluate (I, II, III), write runs/<time>/report.html.',
+        "demo",
+        "Generate data, learn the curriculum (I and II), evaluate (I, II, III), write runs/<time>/report.html.",
     ),
     (
-        'do',
-        'Follow an instruction with constraints: read it, ground it in the scene with Z3, build it with\n'
-        'physics, re-check every constraint on the final scene.',
+        "do",
+        "Follow an instruction with constraints: read it, ground it in the scene with Z3, build it with\n"
+        "physics, re-check every constraint on the final scene.",
     ),
     (
-        'eval',
+        "eval",
         "Execute the test tasks with the learned library and score them against the paper's programs.",
     ),
     (
-        'execute',
-        'Execute a call on a random scene with physics; write the initial/final scenes and the actions.',
+        "execute",
+        "Execute a call on a random scene with physics; write the initial/final scenes and the actions.",
     ),
     (
-        'learn',
+        "learn",
         "Learn the concept named by the demonstrations' instructions and store it in the library.",
     ),
     (
-        'curriculum',
-        'Learn the 15 concepts in curriculum order, from primitives only, each reusing the ones before.',
+        "curriculum",
+        "Learn the 15 concepts in curriculum order, from primitives only, each reusing the ones before.",
     ),
     (
-        'learn-color',
-        'Learn the embedding of a colour word with everything else frozen; store it in grounding.pt.',
+        "learn-color",
+        "Learn the embedding of a colour word with everything else frozen; store it in grounding.pt.",
     ),
     (
-        'perceive',
-        'Detect the blocks of a keyframe from its RGB-D images and the camera; ground colour and shape.',
+        "perceive",
+        "Detect the blocks of a keyframe from its RGB-D images and the camera; ground colour and shape.",
     ),
     (
-        'plan',
+        "plan",
         "Search the plans that best explain a demonstration with the library's concepts.",
     ),
     (
-        'pretrain',
-        'Pre-train move_head, pi_neural, the on-table classifier and the VAE; print held-out accuracies.',
+        "pretrain",
+        "Pre-train move_head, pi_neural, the on-table classifier and the VAE; print held-out accuracies.",
     ),
     (
-        'sketch',
-        'Print the task sketch (concept, sizes, colour, shape) and its call.',
+        "sketch",
+        "Print the task sketch (concept, sizes, colour, shape) and its call.",
     ),
     (
-        'studio',
-        'Serve the studio on 127.0.0.1: place blocks in 3-D, save demonstrations, learn, run and replay.',
+        "studio",
+        "Serve the studio on 127.0.0.1: place blocks in 3-D, save demonstrations, learn, run and replay.",
     ),
     (
-        'library',
-        'Inspect and extend a concept library.',
+        "library",
+        "Inspect and extend a concept library.",
     ),
     (
-        'demos',
-        'Generate, record and collect demonstrations.',
+        "demos",
+        "Generate, record and collect demonstrations.",
     ),
     (
-        'baseline',
-        'Baselines measured beside SPG (spg eval --baseline).',
+        "baseline",
+        "Baselines measured beside SPG (spg eval --baseline).",
     ),
     (
-        'llm',
-        'A local language model for --llm-url (the llm-local extra of spg).',
+        "llm",
+        "A local language model for --llm-url (the llm-local extra of spg).",
     ),
 )
 
