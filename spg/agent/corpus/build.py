@@ -18,12 +18,14 @@ def _makers() -> dict[str, Callable[[], list[Json]]]:
     from spg.agent.corpus.heldout1 import heldout_entries
     from spg.agent.corpus.heldout2 import heldout2_entries
     from spg.agent.corpus.heldout3 import heldout3_entries
+    from spg.agent.corpus.heldout4 import heldout4_entries
     from spg.agent.corpus.refuse import refuse_entries
 
     makers: dict[str, Callable[[], list[Json]]] = {
         "heldout1": heldout_entries,
         "heldout2": heldout2_entries,
         "heldout3": heldout3_entries,
+        "heldout4": heldout4_entries,
         "refuse": refuse_entries,
     }
     try:
