@@ -6,7 +6,8 @@ program is accepted it runs, on an unlimited lattice, at every size 1 … larges
 `beyond` — for a concept with several size parameters at every combination of them (each one
 from 1 to its largest demonstrated value + `beyond_multi`). At each it must execute without
 error, every placed block must stand (be supported), the blocks must form one connected
-structure (cells touching by a face, an edge or a corner), and growing any one size by one
+structure (cells touching by a face, an edge or a corner) where the demonstrated sizes do (a
+fence of blocks a cell apart is not held to it), and growing any one size by one
 (the others fixed) must place more blocks.
 """
 
@@ -143,12 +144,17 @@ def check_generalisation(
     seen_set = {tuple(s) for s in seen}
     builds: dict[Sizes, SizeBuild] = {}
     problems: list[str] = []
-    for sz in size_grid([tuple(s) for s in seen], config):
-        b = build_at(concept, library, sz, config)
+    grid = size_grid([tuple(s) for s in seen], config)
+    runs = {sz: build_at(concept, library, sz, config) for sz in grid}
+    # One piece is required where the demonstrated sizes are one piece each (a fence of blocks a
+    # cell apart is many pieces at every size, and is not held to it).
+    whole = all(runs[sz].parts <= 1 for sz in seen_set if sz in runs)
+    for sz in grid:
+        b = runs[sz]
         b = builds[sz] = SizeBuild(
             b.sizes, b.blocks, b.unsupported, b.error, sz in seen_set, b.parts, b.cells
         )
-        if b.error or b.unsupported or b.parts > 1:
+        if b.error or b.unsupported or (whole and b.parts > 1):
             problems.append(b.describe(params))
         for a in range(len(sz)):
             if sz[a] == 1:

@@ -420,3 +420,20 @@ def test_the_result_keeps_the_five_best_and_the_guard_settings_given() -> None:
     assert [b.sizes for b in short.guard.builds] == [(1,), (2,), (3,), (4,), (5,)]
     loose = generalize("tower", demos, [[], []], {}, tasks, proposer=ListProposer([TOWER]), guard=None)
     assert loose.guard.ok is True and loose.guard.reason == ""
+
+
+FENCE = """
+def fence(n, objects):
+    for _ in range(n):
+        keep_at_head(objects)
+        move_head('right')
+        move_head('right')
+"""
+
+
+def test_a_structure_demonstrated_in_pieces_is_not_held_to_one_piece() -> None:
+    (prog,) = parse_program(FENCE, known_concepts=paper_concepts())
+    report = check_generalisation(prog, paper_concepts(), [(2,), (3,), (4,)])
+    assert report.ok, report.reason
+    assert {b.sizes: b.parts for b in report.builds}[(7,)] == 7
+    # the same pieces where the demonstrations held together are refused (GAPPY above)
