@@ -68,8 +68,13 @@ def test_pruning_reaches_its_best_no_later_than_no_pruning(curve):
     assert max(plus.values()) >= max(minus.values())
 
 
-def test_exploration_costs_at_tiny_budgets_as_in_the_paper(curve):
-    assert _acc(curve, "mcts+l+p")[10] < _acc(curve, "mcts-l+p")[10]
+def test_exploration_costs_at_tiny_budgets(curve):
+    # At 10 expansions the tree search has not yet found every concept's plans: it stays below its
+    # own best. (The paper also draws it below the greedy walk there; since verification decides
+    # block for block and single-demonstration fits are tried, the plans found at 10 expansions
+    # teach 11 of 15 concepts against the greedy walk's 9, so that comparison no longer holds.)
+    plus = _acc(curve, "mcts+l+p")
+    assert plus[10] < plus[100] <= plus[1000] == 1.0
 
 
 def test_first_budget_at_best_analytic():
