@@ -314,8 +314,9 @@ def _conflict(
     solver: z3.Solver, names: dict[str, Constraint | None], n: int, supply: Counter[KindKey], what: str
 ) -> str:
     """The message of an unsat core: the conflicting constraints by their text."""
-    core = [str(b) for b in solver.unsat_core()]
-    named = [k for k in (names.get(c) for c in core) if k is not None]
+    core = {str(b) for b in solver.unsat_core()}
+    # in the order the instruction gave them (Z3's core has no order of its own)
+    named = [k for c, k in names.items() if c in core and k is not None]
     texts = [f'"{k.text()}"' for k in named]
     if SUPPLY in core:
         needs = [x for k in named if (x := _needs(k, n, supply))]
