@@ -132,7 +132,7 @@ class TrainConfig:
 
 
 SMALL = TrainConfig(d_model=32, diffusion_steps=20, paraphrases=8, discriminator_steps=300, eval_every=200)
-DEMO = dataclasses.replace(SMALL, lr=2e-3, eval_every=100, patience=2, max_seconds=30.0)  # `make demo`
+DEMO = dataclasses.replace(SMALL, lr=2e-3, eval_every=100, patience=2, max_seconds=20.0)  # `make demo`
 
 
 def load_demos(paths: Sequence[Path]) -> tuple[list[Demonstration], list[Path]]:

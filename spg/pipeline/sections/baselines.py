@@ -1,9 +1,9 @@
 """The baselines in `spg demo`: models trained on the run's learning demonstrations.
 
 A model per dataset (spg.baselines.train.DEMO: the small architecture, its stopping rule, a
-wall-clock budget each), trained while the neural modules pre-train, scored with
-physics on the same test tasks as SPG's rows. `benchmarks/bench_baseline.py` trains the full
-model and measures the data-scaling curve.
+wall-clock budget each), trained while the neural modules pre-train, scored on the lattice on
+SPG's test tasks, one scene per size (the demo's time). The physics rows are the stored
+measurement of `benchmarks/bench_baseline.py`, shown in the data-scaling section.
 """
 
 from __future__ import annotations
@@ -17,7 +17,9 @@ from spg.baselines.train import DEMO, TrainConfig, load_demos, train_baseline
 from spg.eval.results import EvalConfig, MeasuredBaseline
 
 Log = Callable[[str], None]
-DEMO_EVAL = EvalConfig(physics=True, accuracy_seeds=(0,))
+# The lattice, one scene per size: scoring with physics here took ~2 min of the demo's critical path;
+# the physics rows are the stored measurement of benchmarks/bench_baseline.py (the scaling section).
+DEMO_EVAL = EvalConfig(physics=False, per_size=1, accuracy_seeds=(0,))
 DEMO_OPTIONS = BaselineEvalConfig(accuracy_seeds=(0,), early_exit=True)
 
 
@@ -32,12 +34,15 @@ def demo_baselines(
         demos, files = load_demos([run_dir / "data" / ds])
         models[ds] = train_baseline(demos, cfg, "neural", lambda m: None, [str(f) for f in files])
     models["III"] = models["I"]
-    log("scoring the baselines SD and SD+G on the test tasks of Datasets I, II, III (physics)")
+    log(
+        "scoring the baselines SD and SD+G on the test tasks of Datasets I, II, III (lattice, one scene per size)"
+    )
     rows = evaluate_baseline(models, ("I", "II", "III"), DEMO_EVAL, DEMO_OPTIONS)
     notes = [
         *baseline_notes(rows, models),
         f"demo: baseline models of width {cfg.d_model}, {cfg.diffusion_steps} diffusion steps, trained to their "
-        f"stopping rule or {_budget(cfg)} each (see their notes for steps, time and fit); "
+        f"stopping rule or {_budget(cfg)} each (see their notes for steps, time and fit); scored on the lattice, "
+        "one scene per size, for the demo's time (the physics rows: the data-scaling section); "
         "`benchmarks/bench_baseline.py` trains the full model and measures the data-scaling curve",
     ]
     return rows, tuple(notes)
