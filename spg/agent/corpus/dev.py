@@ -6,6 +6,8 @@ from __future__ import annotations
 import random
 
 from spg.agent.corpus.entries import (
+    COLOURS,
+    NUMBERS,
     Json,
     adjacent_differ,
     all_different,
@@ -26,8 +28,6 @@ from spg.agent.corpus.entries import (
     total,
 )
 
-NUMBERS = ["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"]
-COLOURS = ["red", "green", "blue", "yellow", "cyan", "magenta", "white", "orange", "purple", "gray"]
 SHAPES = [("cubes", "cube"), ("dice", "dice"), ("lego", "lego"), ("blocks", None), ("lego blocks", "lego")]
 NAMES = {
     "tower": ["tower", "tower", "pile"],

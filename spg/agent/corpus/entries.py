@@ -17,6 +17,9 @@ from spg.lang import ConceptDef
 
 Json = dict[str, object]
 
+# The words every part's generator fills its frames with (number words 0-10, the colours).
+NUMBERS = ["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"]
+COLOURS = ["red", "green", "blue", "yellow", "cyan", "magenta", "white", "orange", "purple", "gray"]
 SHAPE_OF = {"cubes": "cube", "cube": "cube", "dice": "dice", "die": "dice", "lego": "lego", "legos": "lego"}
 
 

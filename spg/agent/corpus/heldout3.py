@@ -7,6 +7,8 @@ from __future__ import annotations
 import random
 
 from spg.agent.corpus.entries import (
+    COLOURS,
+    NUMBERS,
     Json,
     all_different,
     all_same,
@@ -22,8 +24,6 @@ from spg.agent.corpus.entries import (
     total,
 )
 
-NUMBERS = ["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"]
-COLOURS = ["red", "green", "blue", "yellow", "cyan", "magenta", "white", "orange", "purple", "gray"]
 SHAPES = [("cubes", "cube"), ("dice", "dice"), ("lego", "lego"), ("blocks", None)]
 NAMES = {
     "tower": ["tower", "stack"],
