@@ -7,7 +7,19 @@ from typing import Sequence
 
 from spg.generalize.fit import Sizes, evaluate
 from spg.generalize.forms import Form, Loop, Node
-from spg.generalize.tokens import CALL, KEEP, RESET, SHIFT, STORE, GLin, Number, Tok, as_glin
+from spg.generalize.tokens import (
+    CALL,
+    HEAD_STATEMENT,
+    KEEP,
+    RESET,
+    SHIFT,
+    STATEMENT,
+    STORE,
+    GLin,
+    Number,
+    Tok,
+    as_glin,
+)
 
 AXES: tuple[tuple[str, str | None], ...] = (("right", "left"), ("back", "front"), ("top", None))
 LOOP_NAMES: tuple[str, ...] = ("i", "j", "k", "l", "m", "p", "q", "r", "t", "u")
@@ -133,6 +145,10 @@ class _Writer:
                 self.lines.append(f"{pad}{n.name}({args}, objects)")
             elif n.kind == SHIFT:
                 self.lines.extend(self.shift(n, loops, path + (idx,), depth))
+            elif n.kind in (STATEMENT, HEAD_STATEMENT):  # a registered primitive's call, as planned
+                self.lines.append(f"{pad}{n.name}")
+            else:
+                raise EmitError(f"no statement for token kind {n.kind!r}")
 
     def loop(self, n: Loop, loops: list[str], path: Path, depth: int, tail: bool, after: Node | None) -> None:
         """Emit a for-loop; the omitted tail of the final iteration goes under an `if` unless moot."""

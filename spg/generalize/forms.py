@@ -11,9 +11,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Iterable, Sequence
 
-from spg.generalize.tokens import CALL, RESET, SHIFT, STORE, Lin, Number, Tok, as_lin
+from spg.generalize.tokens import CALL, HEAD_STATEMENT, RESET, SHIFT, STORE, Lin, Number, Tok, as_lin
 
-NON_PLACING = frozenset({SHIFT, STORE, RESET})
+NON_PLACING = frozenset({SHIFT, STORE, RESET, HEAD_STATEMENT})
 
 MAX_PERIOD = 8
 MAX_LEVELS = 3

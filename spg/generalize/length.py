@@ -17,17 +17,23 @@ import ast
 import math
 
 from spg.lang import ConceptDef
+from spg.lang.primitives import planned_primitives
 
 LITERAL_WEIGHT = 0.25
 CONSTANT_LOOP = 2.0
-_NON_PLACING = frozenset({"move_head", "store_head", "reset_head"})
+
+
+def _non_placing() -> frozenset[str]:
+    """The head primitives: planned primitives whose row says they place nothing (move/store/reset)."""
+    return frozenset(p.name for p in planned_primitives() if p.planning is not None and not p.planning.places)
 
 
 def _places(body: list[ast.stmt]) -> bool:
     """Does a statement list call anything but the head primitives (so it may place blocks)?"""
+    non_placing = _non_placing()
     for node in ast.walk(ast.Module(body=body, type_ignores=[])):
         if isinstance(node, ast.Call) and not (
-            isinstance(node.func, ast.Name) and node.func.id in _NON_PLACING
+            isinstance(node.func, ast.Name) and node.func.id in non_placing
         ):
             if not (isinstance(node.func, ast.Name) and node.func.id == "range"):
                 return True

@@ -1,7 +1,10 @@
 """Plans as canonical token sequences: macro calls, keeps, store/reset and net head shifts.
 
 Consecutive moves collapse into one integer shift vector (so their order does not matter),
-shifts that a `reset_head` or the end of the plan makes irrelevant are dropped.
+shifts that a `reset_head` or the end of the plan makes irrelevant are dropped. Each primitive's
+row says what its action is in tokens (`Planning.tokens`, spg.lang.planning); a registered
+primitive without a tokeniser is its own statement token (STATEMENT, or HEAD_STATEMENT when it
+places nothing), which emission writes back verbatim.
 """
 
 from __future__ import annotations
@@ -9,8 +12,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Iterable, Mapping, Sequence
 
-from spg.core.types import Action, KeepAtHead, MakeConcept, MoveHead, Plan, ResetHead, StoreHead
+from spg.core.types import Action, MakeConcept, Plan
 from spg.lang import ConceptDef, ExecutionError, Interpreter, parse_call
+from spg.lang.planning import Offset
+from spg.lang.primitives import planned
 from spg.world.lattice import LatticeBuilder
 
 
@@ -54,7 +59,8 @@ def as_glin(x: Number) -> GLin:
 
 
 CALL, KEEP, STORE, RESET, SHIFT = "call", "keep", "store", "reset", "shift"
-PLACING = frozenset({CALL, KEEP})
+STATEMENT, HEAD_STATEMENT = "statement", "head-statement"  # a registered primitive's call, as is
+PLACING = frozenset({CALL, KEEP, STATEMENT})
 
 
 @dataclass(frozen=True)
@@ -85,45 +91,81 @@ def _action_sizes(action: MakeConcept) -> tuple[int, ...]:
     return tuple(sizes) if sizes else (action.size,)
 
 
-def canonical_tokens(actions: Plan | Iterable[Action]) -> tuple[Tok, ...]:
-    """Canonicalise a plan: merge moves into net shifts, drop no-op shifts and trailing steps."""
-    seq = actions.actions if isinstance(actions, Plan) else tuple(actions)
-    out: list[Tok] = []
-    pending = [0, 0, 0]
+class _Canonical:
+    """The token sequence being written (a spg.lang.planning.TokenSink): shifts wait to merge."""
 
-    def flush() -> None:
+    def __init__(self) -> None:
+        self.out: list[Tok] = []
+        self.pending = [0, 0, 0]
+
+    def flush(self) -> None:
         """Emit the pending net shift, if any."""
-        if any(pending):
-            out.append(shift_tok(pending))
-        pending[:] = [0, 0, 0]
+        if any(self.pending):
+            self.out.append(shift_tok(self.pending))
+        self.pending[:] = [0, 0, 0]
 
-    for a in seq:
-        if isinstance(a, MoveHead):
-            u = a.direction.unit
-            for k in range(3):
-                pending[k] += u[k]
-        elif isinstance(a, ResetHead):
-            pending[:] = [0, 0, 0]  # a reset makes the moves before it irrelevant
-            if out and out[-1].kind == STORE:
-                out.pop()  # store immediately undone
-            else:
-                out.append(Tok(RESET))
+    def shift(self, unit: Offset) -> None:
+        """A head move: added to the pending net shift."""
+        for k in range(3):
+            self.pending[k] += unit[k]
+
+    def reset(self) -> None:
+        """reset_head: the moves before it are irrelevant; a store just before it is undone."""
+        self.pending[:] = [0, 0, 0]
+        if self.out and self.out[-1].kind == STORE:
+            self.out.pop()
         else:
-            flush()
-            if isinstance(a, KeepAtHead):
-                out.append(Tok(KEEP))
-            elif isinstance(a, StoreHead):
-                # keep_at_head does not move the head: storing after the keeps that precede
-                # the store is storing before them (so `keep; store; up ...` lines up with
-                # `store; keep; up ...`).
-                at = len(out)
-                while at > 0 and out[at - 1].kind == KEEP:
-                    at -= 1
-                out.insert(at, Tok(STORE))
-            elif isinstance(a, MakeConcept):
-                out.append(call_tok(a.concept, _action_sizes(a)))
-            else:
-                raise TypeError(f"unknown plan action {a!r}")
+            self.out.append(Tok(RESET))
+
+    def keep(self) -> None:
+        """keep_at_head."""
+        self.flush()
+        self.out.append(Tok(KEEP))
+
+    def store(self) -> None:
+        """store_head, moved before the keeps just before it.
+
+        keep_at_head does not move the head: storing after the keeps that precede the store is
+        storing before them (so `keep; store; up ...` lines up with `store; keep; up ...`).
+        """
+        self.flush()
+        at = len(self.out)
+        while at > 0 and self.out[at - 1].kind == KEEP:
+            at -= 1
+        self.out.insert(at, Tok(STORE))
+
+    def call(self, name: str, sizes: Sequence[int]) -> None:
+        """A macro call."""
+        self.flush()
+        self.out.append(call_tok(name, sizes))
+
+    def statement(self, text: str, places: bool) -> None:
+        """A primitive's call written as is."""
+        self.flush()
+        self.out.append(Tok(STATEMENT if places else HEAD_STATEMENT, text))
+
+
+def canonical_tokens(actions: Plan | Iterable[Action]) -> tuple[Tok, ...]:
+    """Canonicalise a plan: merge moves into net shifts, drop no-op shifts and trailing steps.
+
+    A primitive's action becomes what its row's tokeniser writes (spg.lang.primitives.planned);
+    TypeError for an action no row plans.
+    """
+    seq = actions.actions if isinstance(actions, Plan) else tuple(actions)
+    sink = _Canonical()
+    for a in seq:
+        if isinstance(a, MakeConcept):
+            sink.call(a.concept, _action_sizes(a))
+            continue
+        try:
+            plan = planned(a)
+        except TypeError:
+            raise TypeError(f"unknown plan action {a!r}") from None
+        if plan.tokens is None:
+            sink.statement(str(a), plan.places)
+        else:
+            plan.tokens(sink, a)
+    out = sink.out
     while out and out[-1].kind not in PLACING:
         out.pop()
     return tuple(out)

@@ -7,11 +7,20 @@ from dataclasses import dataclass, field
 from typing import Iterable, NoReturn
 
 from spg.lang.errors import ProgramError
-from spg.lang.primitives import BUILTIN_NAMES, PRIMITIVE_NAMES
+from spg.lang.primitives import BUILTIN_NAMES, PRIMITIVE_NAMES, PRIMITIVES_BY_NAME
 
-PRIMITIVES: frozenset[str] = PRIMITIVE_NAMES
+PRIMITIVES: frozenset[str] = PRIMITIVE_NAMES  # the built-in ones
 BUILTINS: frozenset[str] = BUILTIN_NAMES
-RESERVED: frozenset[str] = PRIMITIVES | BUILTINS
+
+
+class _Reserved:
+    """The names a program may call without defining them: the live primitive table and the builtins."""
+
+    def __contains__(self, name: object) -> bool:
+        return name in PRIMITIVES_BY_NAME or name in BUILTINS
+
+
+RESERVED = _Reserved()
 
 _BINOPS = (ast.Add, ast.Sub, ast.Mult, ast.FloorDiv, ast.Mod)
 _CMPOPS = (ast.Eq, ast.NotEq, ast.Lt, ast.LtE, ast.Gt, ast.GtE)

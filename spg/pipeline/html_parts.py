@@ -12,7 +12,7 @@ import tokenize
 from pathlib import Path
 from typing import Any, Iterable, Sequence
 
-from spg.lang.primitives import PRIMITIVE_NAMES as PRIMITIVES
+from spg.lang.primitives import PRIMITIVES_BY_NAME as PRIMITIVES
 
 BUILTINS = frozenset({"range"})
 

@@ -26,6 +26,7 @@ from spg.core.types import (
     StoreHead,
     box_similarity,
 )
+from spg.lang.primitives import planned
 from spg.plan.cells import CellSpace
 from spg.plan.macros import MacroTable, Offsets, Sizes, make_action
 from spg.plan.relevance import FAMILIES, MACRO_BUDGET, MacroChoice, choose, fitting_macros
@@ -276,18 +277,18 @@ class AbstractModel:
         return out
 
     def apply(self, state: State, action: Action) -> Outcome | None:
-        """Any grounded action (macros with their explicit size); None if invalid."""
-        if isinstance(action, MoveHead):
-            return self.move(state, action)
-        if isinstance(action, KeepAtHead):
-            return self.keep(state)
+        """Any grounded action (macros with their explicit size); None if invalid.
+
+        A primitive's action runs its row's transition (spg.lang.primitives.planned); TypeError
+        for an action no row plans.
+        """
         if isinstance(action, MakeConcept):
             return self.make(state, action.concept, action.args)
-        if isinstance(action, StoreHead):
-            return self.store(state)
-        if isinstance(action, ResetHead):
-            return self.reset(state)
-        raise TypeError(f"unknown action {action!r}")
+        transition = planned(action).transition
+        if transition is None:  # registration refuses such a row
+            raise TypeError(f"{action!r} has no abstract transition")
+        out: Outcome | None = transition(self, state, action)
+        return out
 
     def replay(self, actions: Sequence[Action]) -> list[Outcome] | None:
         """Execute a plan from the initial state; None if any step is invalid."""

@@ -16,8 +16,9 @@ import random
 from dataclasses import dataclass
 
 from spg.core.movers import PrimitivePolicy
-from spg.core.types import Action, Box, Direction, KeepAtHead, MakeConcept, MoveHead
-from spg.plan.abstract_model import MOVES, AbstractModel, Outcome, State
+from spg.core.types import Action, Box, Direction, MakeConcept, MoveHead
+from spg.lang.primitives import planned, primitive_actions
+from spg.plan.abstract_model import AbstractModel, Outcome, State
 from spg.plan.variants import DEFAULT_VARIANT, SEARCH_VARIANTS, SearchVariant
 
 VARIANTS: tuple[str, ...] = SEARCH_VARIANTS.names()  # the built-in ones; the registry is authoritative
@@ -105,8 +106,8 @@ class SearchResult:
 
 
 def is_placing(action: Action) -> bool:
-    """True for actions that place blocks (keep_at_head and macros)."""
-    return isinstance(action, (KeepAtHead, MakeConcept))
+    """True for actions that place blocks (macros, and primitives whose row says so: keep_at_head)."""
+    return isinstance(action, MakeConcept) or planned(action).places
 
 
 class _Proposer:
@@ -164,21 +165,20 @@ class MCTS:
         """Valid distinct transitions from a node: (equivalent actions, outcome)."""
         s, model = node.state, self.model
         outs: list[Outcome | None] = []
-        if self.pruned:
+        offered = primitive_actions(pruned=self.pruned)  # every primitive's actions (table order)
+        if self.pruned:  # pi's proposal, and the actions of primitives pi does not know
             act = self.propose(s)
             if act is not None:
                 outs.append(model.apply(s, act))
             if self.config.head_stack:
                 outs.extend(self.head_stack(s, act))
-        else:
-            outs.extend(model.move(s, m) for m in MOVES)
-            outs.extend((model.keep(s), model.store(s), model.reset(s)))
+        outs.extend(model.apply(s, a) for a in offered)
         if node.idle >= self.max_idle:
             outs = [o for o in outs if o is not None and o.cells]
         if self.macros:
             outs.extend(model.macros(s))
             self.transitions += len(model.macro_names)
-        self.transitions += 1 if self.pruned else 8
+        self.transitions += len(offered) + (1 if self.pruned else 0)
         merged: dict[tuple[State, float], tuple[list[Action], Outcome]] = {}
         for o in outs:
             if o is None:

@@ -9,7 +9,7 @@ from typing import Mapping
 import numpy as np
 from PIL import Image, ImageDraw
 
-from spg.core.types import BlockSpec, KeepAtHead, MakeConcept, MoveHead, Plan, ResetHead, Scene, StoreHead
+from spg.core.types import BlockSpec, Plan, Scene
 from spg.demos.episode import Layout, run_episode
 from spg.ground.alignment import moved_objects
 from spg.ground.demonstration import Demonstration
@@ -23,19 +23,12 @@ PLAN_CONCEPT = "best_plan"
 
 
 def plan_program(plan: Plan, name: str = PLAN_CONCEPT) -> str:
-    """A plan as a straight-line SPG concept (so the interpreter, not Python, executes it)."""
+    """A plan as a straight-line SPG concept (so the interpreter, not Python, executes it).
+
+    Every grounded action prints as its call (`move_head('top')`, `tower(3, objects)`).
+    """
     lines = [f"def {name}(n, objects):"]
-    for a in plan.actions:
-        if isinstance(a, MoveHead):
-            lines.append(f"    move_head('{a.direction.value}')")
-        elif isinstance(a, KeepAtHead):
-            lines.append("    keep_at_head(objects)")
-        elif isinstance(a, StoreHead):
-            lines.append("    store_head()")
-        elif isinstance(a, ResetHead):
-            lines.append("    reset_head()")
-        elif isinstance(a, MakeConcept):
-            lines.append(f"    {a}")
+    lines.extend(f"    {a}" for a in plan.actions)
     if len(lines) == 1:
         lines.append("    pass")
     return "\n".join(lines) + "\n"

@@ -19,6 +19,7 @@ from spg.world.lattice import Cell
 
 Step = tuple[Action, ...]  # equivalent actions, representative first
 _EMPTY: frozenset[Cell] = frozenset()
+_HEAD_KEPT: frozenset[type] = frozenset({KeepAtHead, MakeConcept})  # actions that leave the head where it is
 _AXIS_DIRS = (
     (Direction.LEFT, Direction.RIGHT),
     (Direction.FRONT, Direction.BACK),
@@ -27,14 +28,19 @@ _AXIS_DIRS = (
 
 
 def kind(action: Action) -> str:
-    """What an action is, ignoring sizes: 'keep', 'move:right', 'make:tower', 'store', 'reset'."""
+    """What an action is, ignoring sizes: 'keep', 'move:right', 'make:tower', 'store', 'reset'.
+
+    A registered primitive's action is its own kind (its call text).
+    """
     if isinstance(action, MoveHead):
         return f"move:{action.direction.value}"
     if isinstance(action, MakeConcept):
         return f"make:{action.concept}"
     if isinstance(action, KeepAtHead):
         return "keep"
-    return "store" if isinstance(action, StoreHead) else "reset"
+    if isinstance(action, StoreHead):
+        return "store"
+    return "reset" if isinstance(action, ResetHead) else str(action)
 
 
 def _placements(model: AbstractModel, actions: Sequence[Action]) -> tuple[Cell, ...] | None:
@@ -62,6 +68,8 @@ def _drop_idle_stack(model: AbstractModel, steps: list[Step]) -> list[Step]:
             if cell == head:
                 drop.update((i, j))
             head = cell
+        elif type(a) not in _HEAD_KEPT:
+            return steps  # a registered primitive: where it leaves the head is its own business
     drop.update(j for _, j in stack)
     return [st for i, st in enumerate(steps) if i not in drop]
 
