@@ -1,6 +1,7 @@
 """Every `spg …` command in the README's and docs/*.md's code blocks names a real command and only
 options that command has, and `spg <command> --help` answers (so the documentation cannot drift
-from the CLI: a renamed option fails here)."""
+from the CLI: a renamed option fails here). The README's own commands also run, in
+tests/cli/test_readme_tour.py."""
 
 from __future__ import annotations
 
@@ -53,7 +54,7 @@ def _resolve(words: list[str]) -> tuple[Any, list[str], list[str]]:
 
 
 def test_the_readme_has_commands():
-    assert sum(page == "README.md" for page, _ in COMMANDS) >= 15
+    assert sum(page == "README.md" for page, _ in COMMANDS) >= 8  # the tour; tests/cli/test_readme_tour.py runs them
 
 
 @pytest.mark.parametrize(("page", "line"), COMMANDS, ids=[f"{p}:{c[:60]}" for p, c in COMMANDS])
