@@ -54,7 +54,9 @@ def _resolve(words: list[str]) -> tuple[Any, list[str], list[str]]:
 
 
 def test_the_readme_has_commands():
-    assert sum(page == "README.md" for page, _ in COMMANDS) >= 8  # the tour; tests/cli/test_readme_tour.py runs them
+    assert (
+        sum(page == "README.md" for page, _ in COMMANDS) >= 8
+    )  # the tour; tests/cli/test_readme_tour.py runs them
 
 
 @pytest.mark.parametrize(("page", "line"), COMMANDS, ids=[f"{p}:{c[:60]}" for p, c in COMMANDS])
