@@ -138,6 +138,8 @@ class MCTS:
         self.rng = random.Random(config.seed)
         variant = config.search_variant
         self.macros, self.pruned, self.tree = variant.macros, variant.pruned, variant.tree
+        # the primitives' actions tried at every step, in table order (pruned: those pi does not know)
+        self.offered = primitive_actions(pruned=self.pruned)
         self.max_idle = config.max_idle if config.max_idle is not None else model.region_span + 2
         self.thr = model.limits.match_threshold
         self.expansions = 0
@@ -165,7 +167,7 @@ class MCTS:
         """Valid distinct transitions from a node: (equivalent actions, outcome)."""
         s, model = node.state, self.model
         outs: list[Outcome | None] = []
-        offered = primitive_actions(pruned=self.pruned)  # every primitive's actions (table order)
+        offered = self.offered
         if self.pruned:  # pi's proposal, and the actions of primitives pi does not know
             act = self.propose(s)
             if act is not None:
