@@ -22,8 +22,10 @@ from typing import Callable
 
 import pytest
 
+from spg.concepts import paper_concepts
 from spg.demos.schema import load_demonstration
-from spg.library import load_library
+from spg.library import Library, load_library
+from spg.library.store import add_program, save_library
 from tests.cli.conftest import run_in_process
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -200,3 +202,35 @@ def test_the_tour_reader_finds_commands_files_and_promises() -> None:
         _not_run(Step("rm -rf data", ("rm", "-rf", "data")), Path("/nonexistent"))
     with pytest.raises(AssertionError, match="say in CHECKS"):
         _check_for(("spg", "studio"))
+
+
+def test_the_checks_fail_on_what_the_readme_does_not_promise(tmp_path) -> None:
+    done = subprocess.CompletedProcess(["spg"], 0, "saved to lib.json\n", "")
+    line = "spg learn data/staircase --library lib.json   # -> for i in range(n): tower(i + 1, objects); move_head('right')"
+    step = Step(line, tuple(shlex.split(line, comments=True)))
+    tower = paper_concepts()["tower"].source + "\n"
+    stair = "def staircase(n, objects):\n    for i in range(n):\n        tower(i + 1, objects)\n        move_head('{}')\n"
+    for way, ok in (("right", True), ("back", False)):  # the promised staircase, then one climbing backwards
+        text = tower + stair.format(way)
+        save_library(add_program(Library(), text, "x.spg"), tmp_path / "lib.json")
+        if ok:
+            _learn(step, done, tmp_path)
+        else:
+            with pytest.raises(AssertionError):
+                _learn(step, done, tmp_path)
+    run = Step("spg execute --out r.json", ("spg", "execute", "--out", "r.json"))
+    result = {
+        "edge": 0.05,
+        "initial_scene": [],
+        "final_scene": [],
+        "actions": [],
+        "error": "",
+        "placements": [{}],
+    }
+    for standing, ok in ((True, True), (False, False)):
+        (tmp_path / "r.json").write_text(json.dumps({**result, "all_supported": standing}))
+        if ok:
+            _execute(run, done, tmp_path)
+        else:
+            with pytest.raises(AssertionError):
+                _execute(run, done, tmp_path)
