@@ -17,7 +17,7 @@ canonicaliser implement.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Callable, Protocol, Sequence
+from typing import Any, Callable, Protocol
 
 Offset = tuple[int, int, int]
 
@@ -32,7 +32,7 @@ class AbstractPlanner(Protocol):
         """move_head(action.direction) through the head mover."""
         ...
 
-    def place(self, state: Any, offs: Sequence[Offset], action: Any) -> Any:
+    def place(self, state: Any, offs: tuple[Offset, ...], action: Any) -> Any:
         """Fill the head-relative lattice cells `offs` in order (labelled `action`), head unchanged."""
         ...
 
@@ -73,7 +73,7 @@ class TokenSink(Protocol):
         ...
 
 
-Transition = Callable[[Any, Any, Any], Any]
+Transition = Callable[[AbstractPlanner, Any, Any], Any]
 """(model: AbstractPlanner, state, action) -> the model's Outcome, or None when the action is invalid."""
 Tokeniser = Callable[[TokenSink, Any], None]
 """(sink, action) -> None: what the action is in the synthesiser's tokens."""
