@@ -182,7 +182,8 @@ def sighted_goal(
     png: Path | None,
 ) -> Execution:
     """Goal-conditioned planning over the perceived blocks (spg.goal), executed move by move by sight;
-    a goal still missing on the last image is planned again from it, once."""
+    a goal still missing on the last image, or a block of it read again as not of its slot's kind (a
+    covered block seen once uncovered), is planned again from that image, once."""
     from spg.agent.goal_bridge import plan_goal
     from spg.goal.execute import check_goal
     from spg.goal.planner import plan_to_goal
@@ -203,11 +204,17 @@ def sighted_goal(
                 error = f"move {len(placements)} ({m.words}) failed: {out.reason}"
                 break
         missing, unmet = check_goal(sight.scene(), plan, config)
-        if not error and not missing and not unmet:
+        misread = misread_blocks(plan.assignment, goal, seen_specs(sight.state))
+        if not error and not missing and not unmet and not misread:
             break
         if attempt == 2 or error:
             if not error:
-                error = f"the goal does not hold on the last image (missing: {', '.join(map(str, missing))})"
+                wrong = (
+                    f"; read again, not of their slot's kind: {', '.join(map(str, misread))}"
+                    if misread
+                    else ""
+                )
+                error = f"the goal does not hold on the last image (missing: {', '.join(map(str, missing))}{wrong})"
             break
         plan = plan_to_goal(seen_specs(sight.state), dataclasses.replace(goal, assignment=()), config)
     final = record(
@@ -215,6 +222,20 @@ def sighted_goal(
     )
     built = built_goal(agent_goal, plan, sight, concepts, world)
     return Execution(initial, final, tuple(placements), (), error, goal=built, words=tuple(words))
+
+
+def misread_blocks(
+    assignment: Sequence[tuple[int, int]], goal: Any, blocks: Sequence[BlockSpec]
+) -> tuple[int, ...]:
+    """The assigned blocks the last image shows not of their slot's kind (a block read under another,
+    its top hidden, and read again once uncovered: spg.perception.scene_state)."""
+    by_id = {b.id: b for b in blocks}
+    slots = {s.index: s for s in goal.slots}
+    return tuple(
+        oid
+        for index, oid in assignment
+        if oid in by_id and not slots[index].accepts(by_id[oid].color, by_id[oid].shape)
+    )
 
 
 def built_goal(

@@ -192,7 +192,15 @@ class PerceivedWorld:
                 self.state = tuple(b for b in self.state if b.id != found.id)
                 self.state = tuple(
                     PerceivedBlock(
-                        b.id, found.position, found.yaw, b.p_color, b.p_shape, b.votes, True, b.named
+                        b.id,
+                        found.position,
+                        found.yaw,
+                        b.p_color,
+                        b.p_shape,
+                        b.votes,
+                        True,
+                        b.named,
+                        b.covered,
                     )
                     if b.id == block_id
                     else b

@@ -13,6 +13,15 @@ nearest detection within half an edge of that place; a block that stayed keeps i
 (a neighbour placed beside it shifts the lattice its depth is read on, not the block); a
 block the new image does not show stays where it was last seen, marked unseen; a detection no
 block claims is a newcomer.
+
+A block another rests on is *covered*: its top is hidden, and what tells a cube from a lego
+brick (the studs) is on top, so no view of it can tell them apart (spg.perception.shape_evidence:
+0 pixels differ) and the grounding network splits between the two. A covered block is taken to
+be of a shape word the instruction names unless its pixels rule the word out (PLAUSIBLE), and
+its shape is read again once it is uncovered: `track` prefers a reading with nothing on the
+block to any covered one (as the demonstrations' tracking does, spg.perception.demos). So an
+agent repairing a tower keeps a covered block it needs, sees its top when the arm has taken
+off what stood on it, and plans again from that image if it was wrong.
 """
 
 from __future__ import annotations
@@ -27,12 +36,16 @@ from spg.core.types import BlockSpec, ObjectState, Pose, Scene, Vec3
 from spg.perception.demos import SeenFrame, perceive_frame
 from spg.perception.detect import DetectorConfig
 from spg.perception.grounding_net import Attributes, Grounder
+from spg.perception.support import is_covered
 from spg.world.config import CameraConfig
 from spg.world.geometry import Camera
 from spg.world.tabletop import TabletopEnv
 
 SURE = 0.5
 """A colour word the instruction names is a block's colour when its probability reaches this."""
+
+PLAUSIBLE = 0.2
+"""A covered block is of a named shape word whose probability reaches this (its pixels do not rule it out)."""
 
 STAY = 0.15
 """A block matched within this many edges of where it was is taken not to have moved."""
@@ -52,6 +65,8 @@ class PerceivedBlock:
     """Whether the last observation detected it (`votes`: the most pixels any observation showed)."""
     named: frozenset[str] = frozenset()
     """Colour and shape words the instruction names: one of them is the block's when sure (SURE)."""
+    covered: bool = False
+    """Whether its shape words were read with a block resting on it (its top hidden)."""
 
     @property
     def attributes(self) -> Attributes:
@@ -68,9 +83,11 @@ class PerceivedBlock:
 
     @property
     def shape(self) -> str:
-        """Its shape word, by the same rule as `color` (a cube under a block may show no top: a lego
-        brick's studs would be hidden there too, and the network is unsure between the two)."""
-        sure = [(p, w) for w, p in self.p_shape if w in self.named and p >= SURE]
+        """Its shape word, by the same rule as `color`; a covered block's by PLAUSIBLE (a cube under a
+        block shows no top: a lego brick's studs would be hidden there too, and the network is
+        unsure between the two until the block is uncovered)."""
+        bar = PLAUSIBLE if self.covered else SURE
+        sure = [(p, w) for w, p in self.p_shape if w in self.named and p >= bar]
         return max(sure)[1] if sure else self.attributes.shape
 
     def spec(self) -> BlockSpec:
@@ -131,7 +148,16 @@ def observe(
         frame = perceive_frame(rgb, depth, cam, env.config.edge, grounder, detector)
         per_view.append(blocks_of_frame(frame, grounder, named=named))
     blocks = fuse(per_view, env.config.edge) if len(per_view) > 1 else list(per_view[0])
-    return tuple(replace(b, id=i) for i, b in enumerate(blocks))
+    return with_cover(tuple(replace(b, id=i) for i, b in enumerate(blocks)), env.config.edge)
+
+
+def with_cover(blocks: Sequence[PerceivedBlock], edge: float) -> tuple[PerceivedBlock, ...]:
+    """The blocks of one observation, each marked covered when another of them rests on it."""
+    centres = [b.position for b in blocks]
+    return tuple(
+        replace(b, covered=is_covered(b.position, [c for k, c in enumerate(centres) if k != i], edge))
+        for i, b in enumerate(blocks)
+    )
 
 
 def track(
@@ -166,8 +192,12 @@ def track(
         d = seen[taken_b[k]]
         stayed = math.dist(b.position, d.position) < STAY * edge
         pos, yaw = (b.position, b.yaw) if stayed else (d.position, d.yaw)
-        words = (b.p_color, b.p_shape) if b.votes >= d.votes else (d.p_color, d.p_shape)
-        out.append(PerceivedBlock(b.id, pos, yaw, words[0], words[1], max(b.votes, d.votes), True, b.named))
+        color = b.p_color if b.votes >= d.votes else d.p_color
+        # shape: a reading with nothing on the block beats a covered one, else the most pixels
+        keep = (not b.covered, b.votes) >= (not d.covered, d.votes)
+        shape, covered = (b.p_shape, b.covered) if keep else (d.p_shape, d.covered)
+        votes = max(b.votes, d.votes)
+        out.append(PerceivedBlock(b.id, pos, yaw, color, shape, votes, True, b.named, covered))
     next_id = max((b.id for b in state), default=-1) + 1
     for j, d in enumerate(seen):
         if j not in taken_d:
