@@ -225,18 +225,27 @@ def perceive_frames(
 
 
 SURE = 0.5
-"""A block is of the instruction's colour word when the word's probability reaches this (filter's `sure`)."""
+"""A block is of the instruction's colour (shape) word when the word's probability reaches this (filter's `sure`)."""
 
 
 def named_color(instruction: str, colors: Sequence[str]) -> str | None:
     """The colour word the instruction names, if the network knows it (None: none, or unreadable)."""
+    return _named(instruction, colors, "color")
+
+
+def named_shape(instruction: str, shapes: Sequence[str]) -> str | None:
+    """The shape word the instruction names, if the network knows it (None: none, or unreadable)."""
+    return _named(instruction, shapes, "shape")
+
+
+def _named(instruction: str, words: Sequence[str], kind: str) -> str | None:
     from spg.sketch import SketchError, parse_instruction
 
     try:
-        word = parse_instruction(instruction).color
+        word = getattr(parse_instruction(instruction), kind)
     except SketchError:
         return None
-    return word if word in colors else None
+    return word if word in words else None
 
 
 def track_color(tr: Track, colors: Sequence[str], named: str | None) -> str:
@@ -249,6 +258,16 @@ def track_color(tr: Track, colors: Sequence[str], named: str | None) -> str:
     return colors[int(np.argmax(tr.color_log))]
 
 
+def track_shape(tr: Track, shapes: Sequence[str], named: str | None) -> str:
+    """A track's shape word, by the rule of `track_color` over the keyframes its shape is read from
+    (`Track.shape_scores`): a shape word learned after the others is independent of them too."""
+    scores = tr.shape_scores
+    frames = tr.open_frames if tr.open_frames > 0 else max(tr.seen - tr.open_frames, 1)
+    if named is not None and math.exp(scores[shapes.index(named)] / frames) >= SURE:
+        return named
+    return shapes[int(np.argmax(scores))]
+
+
 def perceive_demonstration(
     demo: ImagesDemonstration, folder: Path, grounder: Grounder, detector: DetectorConfig = DetectorConfig()
 ) -> Demonstration:
@@ -257,10 +276,8 @@ def perceive_demonstration(
     tracks, _ = track_objects(frames, demo.edge)
     cam = Camera(demo.camera)
     colors, shapes = grounder.config.colors, grounder.config.shapes
-    named = named_color(demo.instruction, colors)
-    words = {
-        tr.id: (track_color(tr, colors, named), shapes[int(np.argmax(tr.shape_scores))]) for tr in tracks
-    }
+    named, named_s = named_color(demo.instruction, colors), named_shape(demo.instruction, shapes)
+    words = {tr.id: (track_color(tr, colors, named), track_shape(tr, shapes, named_s)) for tr in tracks}
     scenes = []
     for t in range(len(frames)):
         objs = []

@@ -151,6 +151,22 @@ class Grounder(nn.Module):
         out.eval()
         return out
 
+    def with_shape(self, name: str, embedding: torch.Tensor) -> Grounder:
+        """A copy that knows one more shape word, with the given embedding (everything else equal)."""
+        cfg = GrounderConfig(
+            self.config.colors,
+            self.config.shapes + (name,),
+            self.config.width,
+            self.config.feature,
+            self.config.embed,
+        )
+        out = Grounder(cfg)
+        state = dict(self.state_dict())
+        state["shape_emb"] = torch.cat([self.shape_emb.detach(), embedding.detach().reshape(1, -1)])
+        out.load_state_dict(state)
+        out.eval()
+        return out
+
 
 @dataclass(frozen=True)
 class Attributes:

@@ -3,10 +3,12 @@ images-only demonstrations, every colour word their instructions name that the g
 does not know is learned first (spg.perception.new_word: one new embedding, everything else frozen;
 paper App. "Disentanglement"), and the checkpoint is saved, so perception then reads the word.
 
-Only colour words can be learned this way (a new shape word would need the shape space to
-grow the same way; not built): an unknown shape word is a BadInputError (exit 2), and so is a
-colour word the demonstrations cannot teach (no visible block placed). Demonstrations that carry
-scenes name their blocks' words themselves: nothing is learned for them.
+Shape words are learned the same way in the shape space (spg.perception.new_shape_word), after
+the colour words, so an instruction naming a new colour and a new shape learns the colour first
+(its selection needs no shape) and then the shape with that colour known. A word the
+demonstrations cannot teach (no visible block placed; for a shape, frozen features that do not
+tell it apart from the known shapes) is a BadInputError (exit 2) naming the demonstration.
+Demonstrations that carry scenes name their blocks' words themselves: nothing is learned for them.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from spg.demos.images_schema import is_images_only, load_images_demonstration
 from spg.ground.demonstration import ImagesDemonstration
 from spg.perception.grounding_net import Grounder
 from spg.perception.grounding_train import CHECKPOINT_FILE, GroundingReport, ensure_grounder, save_grounder
+from spg.perception.new_shape_word import learn_shape_word
 from spg.perception.new_word import NewWordConfig, NewWordError, learn_color_word
 from spg.sketch import SketchError, parse_instruction
 
@@ -57,37 +60,38 @@ def learn_new_words(
     log: Callable[[str], None],
     config: NewWordConfig = NewWordConfig(),
 ) -> list[LearnedWord]:
-    """Learn every colour word the demonstrations' instructions name that the network of `directory`
-    lacks; save the network there. Only reads the network when some file is images-only."""
+    """Learn every colour word, then every shape word, the demonstrations' instructions name that the
+    network of `directory` lacks; save the network there after each. Only reads the network when
+    some file is images-only."""
     images = [f for f in files if is_images_only(f)]
     if not images:
         return []
     grounder: Grounder = ensure_grounder(directory, log)
     colors, shapes = set(grounder.config.colors), set(grounder.config.shapes)
-    wanted: dict[str, list[tuple[ImagesDemonstration, Path]]] = {}
+    new_colors: dict[str, list[tuple[ImagesDemonstration, Path]]] = {}
+    new_shapes: dict[str, list[tuple[ImagesDemonstration, Path]]] = {}
     for f in images:
         demo = load_images_demonstration(f)
         color, shape = _words(f, demo.instruction)
-        if shape not in ANY and shape not in shapes:
-            raise BadInputError(
-                f"{f}: instruction: the shape word {shape!r} is new to the grounding network, and only "
-                f"new colour words can be learned from demonstrations (known shapes: {', '.join(sorted(shapes))})"
-            )
         if color not in ANY and color is not None and color not in colors:
-            wanted.setdefault(color, []).append((demo, f.parent))
+            new_colors.setdefault(color, []).append((demo, f.parent))
+        if shape not in ANY and shape is not None and shape not in shapes and shape != "die":
+            new_shapes.setdefault(shape, []).append((demo, f.parent))
     learned = []
-    for word, demos in wanted.items():
-        try:
-            result = learn_color_word(word, demos, grounder, config)
-        except NewWordError as err:
-            raise BadInputError(
-                f"{demos[0][1] / 'demo.json'}: instruction: cannot learn {word!r}: {err}"
-            ) from None
-        grounder = result.grounder
-        path = save_grounder(
-            grounder, directory, GroundingReport(0, 0.0, float("nan"), float("nan")), CHECKPOINT_FILE
-        )
-        item = LearnedWord(word, "colour", len(demos), result.losses[-1])
-        log(item.line(path))
-        learned.append(item)
+    for kind, wanted in (("colour", new_colors), ("shape", new_shapes)):
+        for word, demos in wanted.items():
+            try:
+                learn = learn_color_word if kind == "colour" else learn_shape_word
+                result = learn(word, demos, grounder, config)
+            except NewWordError as err:
+                raise BadInputError(
+                    f"{demos[0][1] / 'demo.json'}: instruction: cannot learn the {kind} word {word!r}: {err}"
+                ) from None
+            grounder = result.grounder
+            path = save_grounder(
+                grounder, directory, GroundingReport(0, 0.0, float("nan"), float("nan")), CHECKPOINT_FILE
+            )
+            item = LearnedWord(word, kind, len(demos), result.losses[-1])
+            log(item.line(path))
+            learned.append(item)
     return learned
