@@ -1,7 +1,7 @@
 """Benchmark the closed loop of `--perception`: the agent acting on what its camera sees.
 
     PYTHONPATH=. python benchmarks/bench_closed_loop.py [--neural-dir DIR] [--robots teleport,panda]
-        [--nudge-seeds 5] [--out DIR]
+        [--nudge-seeds 5] [--out DIR] [--store]
 
 Prints, per run of the paper's three constrained instructions (paper §5, Q4) and its two
 goal-planning scenes, followed by sight (blocks from depth, words from pixels, every move by
@@ -21,6 +21,7 @@ import torch
 from spg.concepts import paper_concepts
 from spg.neural.planner_modules import default_dir
 from spg.perception.grounding_train import ensure_grounder
+from spg.perception.stored import LOOP
 from spg.pipeline.closed_loop import nudge_experiment, paper_runs
 
 
@@ -31,6 +32,9 @@ def main() -> None:
     ap.add_argument("--robots", default="teleport,panda")
     ap.add_argument("--nudge-seeds", type=int, default=5)
     ap.add_argument("--out", type=Path, default=Path("benchmarks/out/closed_loop"))
+    ap.add_argument(
+        "--store", action="store_true", help=f"also write the runs to {LOOP} (the report's stored rows)"
+    )
     args = ap.parse_args()
     torch.set_num_threads(1)
     directory = args.neural_dir or default_dir()
@@ -56,6 +60,12 @@ def main() -> None:
     data = {"runs": [r.to_json() for r in runs], "nudge": nudge.to_json()}
     (args.out / "results.json").write_text(json.dumps(data, indent=1))
     print(f"results: {args.out / 'results.json'}")
+    if args.store:
+        LOOP.parent.mkdir(parents=True, exist_ok=True)
+        tmp = LOOP.with_suffix(".tmp")
+        tmp.write_text(json.dumps(data, indent=1) + "\n")
+        tmp.replace(LOOP)
+        print(f"stored: {LOOP}")
 
 
 if __name__ == "__main__":

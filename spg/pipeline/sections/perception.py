@@ -26,6 +26,7 @@ from spg.perception.grounding_train import (
 from spg.perception.measure import CONDITIONS, measure_detection
 from spg.perception.new_word import NewWordConfig
 from spg.perception.new_word_eval import new_word_experiment
+from spg.perception.stored import eval_lines, loop_lines
 from spg.perception.tracking_eval import tracking_accuracy, write_episodes
 from spg.pipeline.report import ExtraSection
 
@@ -124,10 +125,12 @@ def perception_section(
     _m, word = new_word_experiment(
         grounder, out, test_scenes=config.new_word_test_scenes, config=config.new_word
     )
-    loop_lines, loop_images, loop_data = _closed_loop(grounder, out, config, log)
+    loop_run_lines, loop_images, loop_data = _closed_loop(grounder, out, config, log)
     text = "\n".join(
         [
-            *loop_lines,
+            *eval_lines(),
+            *loop_lines(),
+            *loop_run_lines,
             f"Detection (geometry on the depth point cloud), {det.frames} held-out scenes of 3-30 blocks, "
             f"{det.blocks} blocks: precision {det.precision:.3f}; recall over all blocks {det.recall:.3f}, "
             f"over the {det.visible_blocks} blocks with at least one visible pixel {det.recall_visible:.3f} "
