@@ -91,6 +91,7 @@ def main() -> None:
     ap.add_argument("--chunks", type=Path, default=Path("benchmarks/out/eval_perception"))
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--only-done", action="store_true", help="summarise the chunks already there, run none")
+    ap.add_argument("--note", default="", help="stored beside the numbers (what library, which network)")
     ap.add_argument("--out", type=Path, default=EVAL)
     args = ap.parse_args()
     args.chunks.mkdir(parents=True, exist_ok=True)
@@ -102,6 +103,7 @@ def main() -> None:
         paths.append(run_chunk(dataset, size, args))
     data = summarise(paths)
     data["complete"] = len(paths) == len(CHUNKS)
+    data["note"] = args.note
     for d, kinds in data["iou"].items():
         cells = ", ".join(
             f"{k} {v['mean']:.4f} ({v['tasks']} tasks, {v['missing']} missing)" for k, v in kinds.items()

@@ -112,8 +112,8 @@ def learn(
 ) -> None:
     """Learn the concept named by the demonstrations' instructions and store it in the library.
 
-    Images-only demonstrations whose instructions name a colour word the grounding network does not
-    know teach that word first (everything else frozen, as `spg learn-color`), then the concept.
+    Images-only demonstrations whose instructions name a colour or shape word the grounding network
+    does not know teach that word first (everything else frozen, as `spg learn-color`), then the concept.
     """
     from spg.library import load_library, save_library
     from spg.library.learner import find_demo_files, learn_concept
