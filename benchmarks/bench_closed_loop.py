@@ -61,9 +61,11 @@ def main() -> None:
     (args.out / "results.json").write_text(json.dumps(data, indent=1))
     print(f"results: {args.out / 'results.json'}")
     if args.store:
+        # the figure lives in --out, a scratch folder: the stored copy names it relative to that folder
+        stored = {**data, "nudge": {**data["nudge"], "figure": Path(str(nudge.figure)).name}}
         LOOP.parent.mkdir(parents=True, exist_ok=True)
         tmp = LOOP.with_suffix(".tmp")
-        tmp.write_text(json.dumps(data, indent=1) + "\n")
+        tmp.write_text(json.dumps(stored, indent=1) + "\n")
         tmp.replace(LOOP)
         print(f"stored: {LOOP}")
 
