@@ -1,10 +1,11 @@
 """Time the baseline section of `make demo` (spg.pipeline.sections.baselines.demo_baselines): its CPU and wall time.
 
-The section trains a model per dataset on a run folder's data/I and data/II (the learning
-demonstrations `make demo` generates; spg.baselines.train.DEMO: its stopping rule or its time
-budget) and scores SD and SD+G on Datasets I, II, III (physics). It runs beside pre-training in
-`make demo`; its budget is about 1-1.5 min of one core for training plus the scoring. Without
---run, the learning demonstrations of I and II are generated first (PyBullet, no images).
+The section loads the stored model of each learning dataset (spg.baselines.stored; without one it
+trains one within spg.baselines.train.DEMO's budget), re-measures its fit on a run folder's
+data/I and data/II (the learning demonstrations `make demo` generates) and scores SD and SD+G on
+Datasets I, II, III (spg.pipeline.sections.baselines.DEMO_EVAL: physics, one scene per size). It
+runs beside pre-training in `make demo`. Without --run, the learning demonstrations of I and II
+are generated first (PyBullet, no images).
 
     .venv/bin/python benchmarks/bench_baseline_section.py [--run RUN_DIR] [--seed S]
 """
@@ -43,14 +44,21 @@ def main() -> None:
     for ds, rec in rows[0].training.items():
         record: dict[str, Any] = dict(rec)
         fit = record.get("fit", {}).get("training", {})
+        now = record.get("demo_fit")
+        again = (
+            f"; re-measured on this run's demonstrations ({'its' if now['its_training_scenes'] else 'NOT its'} "
+            f"training scenes): {now['error_edges']} edges/block, IoU {now['iou']}"
+            if now
+            else ""
+        )
         print(
             f"  Dataset {ds} model: {record.get('demonstrations')} demonstrations, {record.get('steps')} "
             f"steps, {record.get('seconds')} s, training scenes {fit.get('error_edges')} edges/block, "
-            f"IoU {fit.get('iou')}"
+            f"IoU {fit.get('iou')}{again}"
         )
     for r in rows:
-        cells = ", ".join(f"{s.dataset} {s.kind} IoU {s.iou.mean:.2f}" for s in r.summaries)
-        print(f"  {r.model}: {cells}")
+        cells = ", ".join(f"{s.dataset} {s.kind} IoU {s.iou.mean:.3f}" for s in r.summaries)
+        print(f"  {r.model} ({r.execution}, {r.seconds:.1f} s): {cells}")
 
 
 if __name__ == "__main__":

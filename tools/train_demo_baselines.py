@@ -11,9 +11,9 @@ commands) without training.
     .venv/bin/python tools/train_demo_baselines.py [--data DIR] [--datasets I,II] [--seed 0]
         [--record-only]
 
-Dataset I's model was trained with a 720 s budget (the stopping rule's check was still improving:
-budget-limited, so a re-run on another machine stops at another step); Dataset II's with at most
-5 000 steps per network and no budget (deterministic: the same weights on any machine).
+Both are budget-limited (Dataset I: 720 s, II: 2 700 s of wall time on the shared 2-core machine;
+the validation metric was still improving when the budget ended), so a re-run on another machine
+stops at another step and gives close, not identical, weights; the record keeps the steps.
 """
 
 from __future__ import annotations
@@ -28,7 +28,7 @@ from spg.baselines.stored import MODELS_DIR, checkpoint_name, record_entry, writ
 from spg.baselines.train import TrainConfig, load_demos, train_baseline
 
 # Per dataset: the options of `spg baseline train` beyond --data, --out, --seed (TrainConfig fields).
-RECIPES: dict[str, dict[str, float | int]] = {"I": {"max_seconds": 720.0}, "II": {"steps": 5000}}
+RECIPES: dict[str, dict[str, float | int]] = {"I": {"max_seconds": 720.0}, "II": {"max_seconds": 2700.0}}
 
 
 def main() -> None:
