@@ -105,6 +105,13 @@ VARIANTS: dict[str, Variant] = {
         "ranks most plausible kept",
         "learned",
     ),
+    "SD+G(16)": Variant(
+        "SD+G(16)",
+        True,
+        16,
+        "as SD+G with 16 diffusion samples for the learned discriminator to choose among",
+        "learned",
+    ),
     "SD+G(analytic)": Variant(
         "SD+G(analytic)",
         True,
