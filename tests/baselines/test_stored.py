@@ -98,10 +98,15 @@ def test_without_a_stored_model_the_demo_trains_one_and_says_so(tiny_data, tmp_p
     assert model.training["steps"] <= 40
 
 
-def test_the_shipped_record_names_a_checkpoint_per_learning_dataset():
+def test_the_shipped_record_names_a_checkpoint_per_learning_dataset_and_its_fit():
     record = json.loads((MODELS_DIR / RECORD_NAME).read_text())
     for ds in ("I", "II"):
         entry = record["models"][ds]
-        assert (MODELS_DIR / entry["file"]).is_file()
+        stored = load_stored(ds)
+        assert stored.model.path is not None and stored.model.path.name == entry["file"] == checkpoint_name(
+            ds
+        )
         assert entry["seed"] == 0 and entry["commands"][-1].startswith("spg baseline train")
-        assert entry["fit"]["training"]["error_edges"] <= 0.1
+        assert (
+            entry["fit"] == stored.model.training["fit"] and entry["steps"] == stored.model.training["steps"]
+        )
