@@ -60,7 +60,7 @@ def collate(examples: Sequence[Example], vocab: Sequence[str]) -> Batch:
     for i, (e, t) in enumerate(zip(examples, toks)):
         k = len(e.ids)
         words[i, : len(t)] = torch.tensor(t)
-        values[i, : len(t)] = torch.tensor(encode_numbers(e.instruction)[: len(t)])
+        values[i, : len(t)] = torch.tensor(encode_numbers(e.instruction, vocab)[: len(t)])
         colors[i, :k] = torch.tensor(e.colors)
         shapes[i, :k] = torch.tensor(e.shapes)
         positions[i, :k] = torch.from_numpy(np.asarray(e.positions, dtype=np.float32) / POSITION_SCALE)

@@ -24,19 +24,35 @@ MAX_WORDS = 24
 MOVE_TOLERANCE = 0.25  # edges: a block that moved further than this is part of the structure
 
 
+NAME_DIGITS = "_"  # marks the digits of an underscore-joined name ("513_lanogaid" -> "_513", "lanogaid")
+
+
 def words(instruction: str) -> list[str]:
     """The instruction's words, normalised as the sketch parser normalises them.
 
     The tokenizer's only world knowledge: number words are written as digits ("three" -> "3")
-    and underscores split words ("arch_bridge" -> "arch", "bridge").
+    and underscores split words ("arch_bridge" -> "arch", "bridge"); the digits of such a name are
+    a word, not a number ("diagonal_315" -> "diagonal", "_315"): read as values, Dataset II's
+    "513_lanogaid", "522_lanogaid" and "531_lanogaid" were three nearly equal numbers, one concept.
     """
-    text = normalise_text(instruction).replace("_", " ")
     out = []
-    for w in text.split():
-        w = w.strip(".,;:!?()")
-        if w:
-            out.append(str(number_value(w)) if w in NUMBER_WORDS[1:] else w)
+    for raw in normalise_text(instruction).split():
+        parts = [p.strip(".,;:!?()") for p in raw.split("_")]
+        joined = len([p for p in parts if p]) > 1
+        for w in parts:
+            if not w:
+                continue
+            if joined and w.isdigit():
+                out.append(NAME_DIGITS + w)
+            else:
+                out.append(str(number_value(w)) if w in NUMBER_WORDS[1:] else w)
     return out[:MAX_WORDS]
+
+
+def _known(w: str, index: dict[str, int]) -> str:
+    """A name's digits as the vocabulary knows them: the word ("_315"), or, in a vocabulary built
+    before names kept their digits as words (checkpoints of 2026-12-23 and earlier), the number."""
+    return w[len(NAME_DIGITS) :] if w.startswith(NAME_DIGITS) and w not in index else w
 
 
 def build_vocab(instructions: Iterable[str], numbers: bool = True) -> tuple[str, ...]:
@@ -53,12 +69,15 @@ def encode_words(instruction: str, vocab: Sequence[str]) -> list[int]:
     """Word indices (UNK for words never seen in training; NUM for numbers when the vocabulary has it)."""
     index = {w: i for i, w in enumerate(vocab)}
     num = index.get(NUM)
-    return [num if num is not None and w.isdigit() else index.get(w, 1) for w in words(instruction)] or [1]
+    known = [_known(w, index) for w in words(instruction)]
+    return [num if num is not None and w.isdigit() else index.get(w, 1) for w in known] or [1]
 
 
-def encode_numbers(instruction: str) -> list[float]:
+def encode_numbers(instruction: str, vocab: Sequence[str] = ()) -> list[float]:
     """Each word's value as a number (0 for words that are not numbers), aligned with encode_words."""
-    return [float(w) if w.isdigit() else 0.0 for w in words(instruction)] or [0.0]
+    index = {w: i for i, w in enumerate(vocab)}
+    known = [_known(w, index) for w in words(instruction)]
+    return [float(w) if w.isdigit() else 0.0 for w in known] or [0.0]
 
 
 @dataclass(frozen=True)

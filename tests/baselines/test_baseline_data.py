@@ -33,6 +33,22 @@ def test_sizes_are_numbers_so_unseen_sizes_are_not_unknown_words():
     assert "3" in old and encode_words("tower of size 7", old)[-1] == old.index(UNK)
 
 
+def test_the_digits_of_a_name_are_words_not_sizes():
+    texts = [f"{n}_lanogaid of size 3 made from red cubes" for n in (513, 522, 531)]
+    vocab = build_vocab(texts)
+    ids = [encode_words(t, vocab) for t in texts]
+    assert len({i[0] for i in ids}) == 3 and vocab.index(NUM) not in {i[0] for i in ids}
+    assert all(encode_numbers(t, vocab)[:1] == [0.0] and encode_numbers(t, vocab)[4] == 3.0 for t in texts)
+    # a vocabulary without them (checkpoints before the change) reads them as numbers, as it was trained
+    before = ("<pad>", UNK, NUM, "lanogaid", "of", "size")
+    assert (
+        encode_words(texts[0], before)[0] == before.index(NUM)
+        and encode_numbers(texts[0], before)[0] == 513.0
+    )
+    # a size written on its own stays a number
+    assert encode_numbers("a row of 7", vocab)[-1] == 7.0
+
+
 def test_paraphrases_keep_the_task_and_can_change_only_the_attributes():
     rng = np.random.default_rng(0)
     text = "build a staircase of size 4 using cyan lego blocks"
