@@ -3,7 +3,7 @@
 The section loads the stored model of each learning dataset (spg.baselines.stored; without one it
 trains one within spg.baselines.train.DEMO's budget), re-measures its fit on a run folder's
 data/I and data/II (the learning demonstrations `make demo` generates) and scores SD and SD+G on
-Datasets I, II, III (spg.pipeline.sections.baselines.DEMO_EVAL: physics, one scene per size). It
+Datasets I, II, III (spg.pipeline.sections.baselines.DEMO_EVAL: the lattice, one scene per size). It
 runs beside pre-training in `make demo`. Without --run, the learning demonstrations of I and II
 are generated first (PyBullet, no images).
 

@@ -5,7 +5,8 @@ beside pre-training (0.6 edge per block on its training scenes at that budget). 
 the checkpoint trained once per learning dataset by `tools/train_demo_baselines.py`
 (spg.baselines.stored: the `spg baseline train` command, seed, configuration and data digest
 recorded next to it), re-measures its fit on this run's demonstrations of I and II (and says
-whether they are the ones it learned from), and scores SD and SD+G on SPG's test tasks. Without
+whether they are the ones it learned from), and scores SD and SD+G on SPG's test tasks (on the
+lattice, one scene per size: DEMO_EVAL). Without
 a stored model (or with an unreadable one) it trains one within spg.baselines.train.DEMO's budget,
 as before, and says so.
 """
@@ -23,9 +24,11 @@ from spg.baselines.train import DEMO, TrainConfig, load_demos, train_baseline
 from spg.eval.results import EvalConfig, MeasuredBaseline
 
 Log = Callable[[str], None]
-# Physics, the simulator and metric of SPG's rows, one scene per size of I and II (SPG's rows: two;
-# III: one, as SPG's) for the demo's time; structure accuracy on one seed.
-DEMO_EVAL = EvalConfig(physics=True, per_size=1, accuracy_seeds=(0,))
+# The lattice, one scene per size, for the demo's time: with physics (the simulator of SPG's rows) the
+# section took 141 s of CPU instead of ~30 (benchmarks/bench_baseline_section.py, 2026-12-23), about
+# 70 s more on the demo's critical path than the 6 min it has; the physics rows of the same stored
+# Dataset I model are the stored measurement of the data-scaling section (its 45-demonstration point).
+DEMO_EVAL = EvalConfig(physics=False, per_size=1, accuracy_seeds=(0,))
 DEMO_OPTIONS = BaselineEvalConfig(accuracy_seeds=(0,), early_exit=True)
 
 
@@ -97,11 +100,22 @@ def demo_baselines(
     notes = [
         *baseline_notes(rows, models),
         *notes,
-        f"demo: the baseline rows are scored with {rows[0].execution if rows else where} on SPG's test tasks, "
-        f"{scenes} (SPG's rows: 2 per size on I and II, 1 on III); `benchmarks/bench_baseline.py` measures "
-        "all of SPG's scenes and the data-scaling curve",
+        f"demo: the baseline rows are scored {_how(rows[0].execution if rows else where)} on SPG's test tasks, "
+        f"{scenes}, for the demo's time (SPG's rows: physics, 2 per size on I and II, 1 on III)"
+        + (
+            "; the physics rows of the same Dataset I model (spg/baselines/models/demo_I.pt, all of SPG's "
+            "scenes) are the 45-demonstration point of the data-scaling section"
+            if not eval_config.physics
+            else ""
+        )
+        + "; `benchmarks/bench_baseline.py` measures them and the data-scaling curve",
     ]
     return rows, tuple(notes)
+
+
+def _how(execution: str) -> str:
+    """'with physics' or 'on the lattice'."""
+    return "with physics" if execution == "physics" else "on the lattice"
 
 
 def _budget(cfg: TrainConfig) -> str:
