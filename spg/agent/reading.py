@@ -1,19 +1,17 @@
 """Reading an instruction: the build part (a task sketch) and its constraints, in canonical English.
 
-The fast reader of everyday phrasings (spg.agent.plain_english: word patterns, one pass, no
-parser) reads it first. What it cannot read, and has no close word for, is tried with the lark
-grammars: the first sentence holds the build part ("construct a staircase of size 5"), read by
-the sketch grammar (spg/sketch), and maybe constraint clauses after it, read by the constraint
-grammar (constraints.lark); the split point is the earliest word from which the rest reads as
-constraints while the words before it read as a build instruction. Further sentences are
-constraint clauses. A refusal names the words and offers the closest reading it can build.
+The reader of everyday phrasings (spg.agent.plain_english: word patterns and clause cues, one
+pass, no parser) reads it. It reads every phrasing the lark grammars (spg/sketch,
+constraints.lark) read, so they are not tried on the reading path any more: loading them took
+~200 ms, which every refusal paid. A refusal names the words and offers the closest reading it
+can build.
 """
 
 from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Sequence
+from typing import Sequence
 
 from spg.agent.constraints import (
     SIZE_CONSTRAINTS,
@@ -28,11 +26,7 @@ from spg.agent.constraints import (
 from spg.agent.plain_english import ReadFailure, close_word, read_plain
 from spg.core.errors import BadInputError
 from spg.sketch.types import ANY, Sketch, SketchError
-from spg.sketch.words import NUMBER_WORDS, SHAPE_WORDS
 from spg.world.config import COLORS, HELD_OUT_COLORS
-
-if TYPE_CHECKING:
-    from spg.agent.constraint_parser import Clause
 
 KNOWN_COLOURS: tuple[str, ...] = COLORS + HELD_OUT_COLORS
 
@@ -109,81 +103,6 @@ class Reading:
         return text + "."
 
 
-_SENTENCE = re.compile(r"[.!?]+")
-
-
-def _sentences(norm: str) -> list[str]:
-    """Sentences of normalised text (without their final punctuation)."""
-    return [s.strip() for s in _SENTENCE.split(norm) if s.strip()]
-
-
-# Words a constraint clause can start with (the grammar's first words, colours, shapes, numbers):
-# only there is a split tried, which keeps reading fast.
-_OPENERS = (
-    frozenset(
-        "such so where with using use by of in make ensure given having made out from all every each any the a an "
-        "no none alternating alternate alternately alternates exactly at not only total that which lying placed "
-        "sitting being as equal color colour colors colours shape shapes".split()
-    )
-    | frozenset(KNOWN_COLOURS)
-    | frozenset(SHAPE_WORDS)
-    | frozenset(NUMBER_WORDS)
-)
-
-
-def _split_build(sentence: str, text: str) -> tuple[Sketch, list[Clause]]:
-    """The build part and the constraint clauses of the first sentence."""
-    from spg.agent.constraint_parser import ConstraintSyntaxError, parse_constraints
-    from spg.sketch.parser import parse_instruction
-
-    words = sentence.split()
-    for i in range(1, len(words)):
-        if words[i] not in _OPENERS and not words[i].isdigit():
-            continue
-        try:
-            found = parse_constraints(" ".join(words[i:]))
-        except ConstraintSyntaxError:
-            continue
-        try:
-            return parse_instruction(" ".join(words[:i]), require_size=False), found
-        except SketchError:
-            continue
-    try:
-        return parse_instruction(sentence, require_size=False), []
-    except SketchError as err:
-        raise InstructionError(_not_understood(words, text, err)) from None
-
-
-def _not_understood(words: list[str], text: str, err: SketchError) -> str:
-    """Name the words after the longest prefix that reads as a build instruction."""
-    from spg.sketch.parser import parse_instruction
-
-    for i in range(len(words) - 1, 0, -1):
-        try:
-            parse_instruction(" ".join(words[:i]), require_size=False)
-        except SketchError:
-            continue
-        return (
-            f'cannot read "{text}": did not understand "{" ".join(words[i:])}" after "{" ".join(words[:i])}"'
-        )
-    return str(err)
-
-
-def _clause(sentence: str, text: str) -> list[Clause]:
-    """Constraints of one further sentence."""
-    from spg.agent.constraint_parser import ConstraintSyntaxError, parse_constraints
-
-    try:
-        return parse_constraints(sentence)
-    except ConstraintSyntaxError as err:
-        before, after = sentence[: err.position].split(), sentence[err.position :].split()
-        where = f' after "{" ".join(before[-4:])}"' if before else ""
-        raise InstructionError(
-            f'cannot read "{text}": did not understand "{" ".join(after) or sentence}"{where} '
-            f'in the sentence "{sentence}"'
-        ) from None
-
-
 def _check_colours(sketch: Sketch, constraints: list[Constraint], text: str) -> None:
     """Every colour word must be a colour the world has (a misspelt one gets a suggestion)."""
     colours = [sketch.color] if sketch.color != ANY else []
@@ -210,38 +129,6 @@ def _fill_rest(constraints: list[Constraint], text: str) -> list[Constraint]:
             c = Rest(c.subject, counted)
         out.append(c)
     return out
-
-
-def _with_filter(sketch: Sketch, kind: Kind, text: str) -> Sketch:
-    """The sketch with an object filter written after the constraints ("... using green blocks")."""
-    color, shape = kind.color or ANY, kind.shape or ANY
-    for mine, theirs in ((sketch.color, color), (sketch.shape, shape)):
-        if mine != ANY and theirs != ANY and mine != theirs:
-            raise InstructionError(f'cannot read "{text}": two different object filters ({mine}, {theirs})')
-    return Sketch(
-        sketch.concept,
-        sketch.sizes,
-        sketch.color if color == ANY else color,
-        sketch.shape if shape == ANY else shape,
-    )
-
-
-def _read_with_grammars(text: str) -> Reading:
-    """The lark grammars' reading (sketch grammar + constraint grammar)."""
-    from spg.agent.constraint_parser import UsesBlocks
-    from spg.sketch.parser import normalise_text
-
-    norm = normalise_text(text)
-    sentences = _sentences(norm)
-    if not sentences:
-        raise InstructionError("empty instruction", "nonsense")
-    sketch, clauses = _split_build(sentences[0], text.strip())
-    for s in sentences[1:]:
-        clauses += _clause(s, text.strip())
-    for use in (c for c in clauses if isinstance(c, UsesBlocks)):
-        sketch = _with_filter(sketch, use.kind, text.strip())
-    constraints = _fill_rest([c for c in clauses if not isinstance(c, UsesBlocks)], text.strip())
-    return checked_reading(text, sketch, constraints)
 
 
 def _known(concepts: Sequence[str]) -> dict[tuple[str, ...], str]:
@@ -291,14 +178,6 @@ def read_instruction(
     try:
         plain = read_plain(text, _known(known_concepts), allow_new)
     except ReadFailure as failure:
-        if failure.kind == "unknown_word" and failure.close is None:
-            try:
-                return _read_with_grammars(text)
-            except InstructionError as err:
-                if str(err).startswith("unknown colour word"):
-                    raise
-            except SketchError:
-                pass
         message = str(failure)
         if suggest and failure.close is not None:
             message += _suggestion(text.strip(), failure.close[0], failure.close[1], known_concepts)

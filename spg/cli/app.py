@@ -2,10 +2,12 @@
 
 import typer
 
+from spg.cli.top_help import DESCRIPTION
+
 app = typer.Typer(
     name="spg",
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
-    help="Sketch-Plan-Generalize: learn spatial concepts as programs from demonstrations.",
+    help=DESCRIPTION,
 )

@@ -5,11 +5,6 @@ from __future__ import annotations
 import os
 import sys
 
-import typer
-
-from spg.cli.app import app
-from spg.cli.console import stderr_console, styled
-
 
 def _register() -> None:
     """Attach the command modules (each is one small file; only the one asked for when known)."""
@@ -20,6 +15,16 @@ def _register() -> None:
 
 def run() -> None:
     """Entry point of the `spg` executable."""
+    if sys.argv[1:] == ["--help"]:  # the command index only: no typer, no command module
+        from spg.cli.top_help import print_top_help
+
+        print_top_help()
+        sys.exit(0)
+    import typer
+
+    from spg.cli.app import app
+    from spg.cli.console import stderr_console, styled
+
     err = stderr_console()
     _register()
     try:
