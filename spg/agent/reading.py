@@ -13,6 +13,7 @@ import re
 from dataclasses import dataclass
 from typing import Sequence
 
+from spg.agent.clause_cues import GLUE
 from spg.agent.constraints import (
     SIZE_CONSTRAINTS,
     Constraint,
@@ -23,6 +24,7 @@ from spg.agent.constraints import (
     SameSizeAs,
     kinds_of,
 )
+from spg.agent.phrase_slots import RESERVED
 from spg.agent.plain_english import ReadFailure, close_word, read_plain
 from spg.core.errors import BadInputError
 from spg.sketch.types import ANY, Sketch, SketchError
@@ -178,6 +180,8 @@ def read_instruction(
     try:
         plain = read_plain(text, _known(known_concepts), allow_new)
     except ReadFailure as failure:
+        if failure.kind == "unknown_word" and failure.close is None:
+            _refuse_unknown_colour(text.strip(), failure.words, known_concepts)
         message = str(failure)
         if suggest and failure.close is not None:
             message += _suggestion(text.strip(), failure.close[0], failure.close[1], known_concepts)
@@ -187,6 +191,24 @@ def read_instruction(
     sketch = Sketch(plain.concept, plain.sizes, plain.kind.color or ANY, plain.kind.shape or ANY)
     constraints = _fill_rest(list(plain.constraints), text.strip())
     return checked_reading(text, sketch, constraints, ignored=plain.ignored, name_words=plain.name_words)
+
+
+def _refuse_unknown_colour(text: str, words: Sequence[str], known: Sequence[str]) -> None:
+    """'... exactly 2 blocks are teal': a lone word not understood that reads where a colour
+    would (the text reads with a known colour in its place) is refused as an unknown colour word;
+    a verb's form ("must be frobnicated", "wobbling") is no colour word."""
+    unknown = [w for w in words if w.isalpha() and w not in RESERVED and w not in GLUE]
+    unknown = [w for w in unknown if not (len(w) > 4 and w.endswith(("ed", "ing", "ly")))]
+    if len(unknown) != 1:
+        return
+    fixed = re.sub(rf"(?i)\b{re.escape(unknown[0])}\b", KNOWN_COLOURS[0], text, count=1)
+    try:
+        read_plain(fixed, _known(known), True)
+    except ReadFailure:
+        return
+    raise InstructionError(
+        f'unknown colour word "{unknown[0]}" in "{text}" (known colours: {", ".join(KNOWN_COLOURS)})'
+    )
 
 
 def checked_reading(
