@@ -176,7 +176,9 @@ GLUE = frozenset(
     create created creating arrange arranged arranging stack stacked stacking pile piled lay laid
     line lined place placing positioned position choose chose chosen pick picked select selected
     allow allowed allows permit permitted okay ok fine wish prefer preferred rather there's theres
-    whats what how many much should've every_single certain certainly definitely absolutely""".split()
+    whats what how many much should've every_single certain certainly definitely absolutely
+    layer layers level levels tier tiers floor floors course courses storey storeys section
+    keeping letting making getting ensuring leaving having""".split()
 )
 _ATTR = {
     "colour": "color",
@@ -409,6 +411,8 @@ def _near(
     items: _Items, kinds: list[Kind], fam: set[str], counted: list[tuple[int, int]]
 ) -> list[Part] | None:
     negative = bool(fam & {"neg", "apart"})
+    if negative and [n for _, n in counted] == [2]:  # "don't let two blue blocks touch": a pair, not a count
+        counted = []
     if fam - {"adj", "apart", "neg", "self", "same", "diff"} or counted:
         return None
     if not kinds:

@@ -223,7 +223,8 @@ RULES: list[tuple[str, Build]] = [
     ),
     # ---- positions ----
     (
-        "?where|with|and|so_that|such_that|in_which|whose|that|but ?the|its <place> ?<noun> ?of_it|of_them "
+        "?where|with|and|so_that|such_that|in_which|whose|that|but ?the|its <place> "
+        "?layer|level|tier|floor|course|storey|row|part|section|bit|end ?<noun> ?of_it|of_them "
         + _MODAL
         + " ?is|are|be|being|=|=_to ?a|an <ckind>",
         _pos(),
@@ -478,13 +479,54 @@ PATTERNS: list[Pattern] = [
 # Words that may stand anywhere without a meaning of their own.
 FILLERS = frozenset(
     "a an the and with where such that so which whose in also but then while me us it this one some "
-    ", . ; : ! ? please kindly thanks thank you now just make sure ensure should structure shape".split()
+    ", . ; : ! ? please kindly thanks thank you now just make sure ensure should structure shape "
+    "maybe perhaps quickly ok okay alright hey hi hello robot pls plz thx ty cheers yeah yes so um uh".split()
 )
 # Polite openings and asks: read as "build" (they say that something is wanted).
 ASKS: tuple[tuple[str, ...], ...] = tuple(
     tuple(a.split())
     for a in (
         "would you mind",
+        "is it possible to",
+        "is it possible for you to",
+        "would it be possible to",
+        "would it be possible for you to",
+        "would you be able to",
+        "could you possibly",
+        "can you possibly",
+        "do you think you could",
+        "i wonder if you could",
+        "i was wondering if you could",
+        "would you kindly",
+        "please could you",
+        "please can you",
+        "id appreciate it if you could",
+        "i would appreciate it if you could",
+        "can i get",
+        "can i have",
+        "could i get",
+        "could i have",
+        "may i have",
+        "can we get",
+        "can we have",
+        "could we get",
+        "could we have",
+        "how about",
+        "what about",
+        "i want to see",
+        "id like to see",
+        "i would like to see",
+        "show me",
+        "i wish for",
+        "we need",
+        "we want",
+        "id want",
+        "try and",
+        "do me",
+        "you should",
+        "you could",
+        "you can",
+        "time to",
         "could you please",
         "could you",
         "can you please",

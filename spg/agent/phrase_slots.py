@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from typing import Iterator
 
+from spg.agent.concept_names import AMBIGUOUS, SHAPE_TAILS, concept_names
 from spg.agent.constraints import Kind
 from spg.agent.word_patterns import SlotReader
 from spg.sketch.words import NUMBER_WORDS
@@ -36,40 +37,13 @@ ANY_SHAPE_WORDS = frozenset(
 NUMBERS: dict[str, int] = {w: i for i, w in enumerate(NUMBER_WORDS)} | {"a_dozen": 12, "dozen": 12}
 
 # Known concepts by the words that name them (the paper's 15 and their everyday names).
-CONCEPT_NAMES: dict[tuple[str, ...], str] = {
-    ("tower",): "tower",
-    ("stack",): "tower",
-    ("pile",): "tower",
-    ("row",): "row",
-    ("line",): "row",
-    ("column",): "column",
-    ("inverted", "row"): "inverted_row",
-    ("inverted", "column"): "inverted_column",
-    ("staircase",): "staircase",
-    ("stairs",): "staircase",
-    ("stair", "case"): "staircase",
-    ("stairway",): "staircase",
-    ("inverted", "staircase"): "inverted_staircase",
-    ("inverted", "stairs"): "inverted_staircase",
-    ("pyramid",): "pyramid",
-    ("arch", "bridge"): "arch_bridge",
-    ("bridge",): "arch_bridge",
-    ("arch",): "arch_bridge",
-    ("boundary",): "boundary",
-    ("x",): "x",
-    ("cross",): "x",
-    ("x", "shape"): "x",
-    ("x", "shaped", "structure"): "x",
-}
-for _angle in ("45", "135", "225", "315"):
-    CONCEPT_NAMES[("diagonal", _angle)] = f"diagonal_{_angle}"
-    CONCEPT_NAMES[(f"diagonal_{_angle}",)] = f"diagonal_{_angle}"
-    CONCEPT_NAMES[(_angle, "degree", "diagonal")] = f"diagonal_{_angle}"
-    CONCEPT_NAMES[(_angle, "degrees", "diagonal")] = f"diagonal_{_angle}"
-    CONCEPT_NAMES[("diagonal", "at", _angle, "degrees")] = f"diagonal_{_angle}"
-    CONCEPT_NAMES[("diagonal", "at", _angle, "degree")] = f"diagonal_{_angle}"
-    CONCEPT_NAMES[("diagonal", "of", _angle, "degrees")] = f"diagonal_{_angle}"
-    CONCEPT_NAMES[("diagonal", _angle, "degrees")] = f"diagonal_{_angle}"
+CONCEPT_NAMES: dict[tuple[str, ...], str] = concept_names()
+# the names by their first word (a one-word name also by its plural forms)
+_BY_FIRST: dict[str, list[tuple[tuple[str, ...], str]]] = {}
+for _words, _name in CONCEPT_NAMES.items():
+    _firsts = (_words[0], _words[0] + "s", _words[0] + "es") if len(_words) == 1 else (_words[0],)
+    for _first in _firsts:
+        _BY_FIRST.setdefault(_first, []).append((_words, _name))
 
 PLACES: dict[tuple[str, ...], str] = {
     ("first",): "first",
@@ -281,9 +255,15 @@ def _relation(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
 
 
 def concept_at(toks: list[str], pos: int, extra: dict[tuple[str, ...], str]) -> Iterator[tuple[str, int]]:
-    """Known concept names at pos (plural forms too)."""
+    """Known concept names at pos (plural forms too; a shape word after one is part of it;
+    spg.agent.concept_names.AMBIGUOUS names not after a block noun or a number)."""
+    if pos >= len(toks):
+        return
+    prev = toks[pos - 1] if pos > 0 else ""
+    after_noun = prev in ANY_SHAPE_WORDS or (prev,) in SHAPE_WORDS or prev in NUMBERS or prev.isdigit()
     for table in (CONCEPT_NAMES, extra):
-        for words, name in table.items():
+        entries = _BY_FIRST.get(toks[pos], ()) if table is CONCEPT_NAMES else table.items()
+        for words, name in entries:
             n = len(words)
             got = tuple(toks[pos : pos + n])
             if (
@@ -291,7 +271,15 @@ def concept_at(toks: list[str], pos: int, extra: dict[tuple[str, ...], str]) -> 
                 and got[:-1] == words[:-1]
                 and got[-1] in (words[-1], words[-1] + "s", words[-1] + "es")
             ):
+                if after_noun and words[0] in AMBIGUOUS and table is CONCEPT_NAMES:
+                    continue
                 yield name, pos + n
+                if (
+                    pos + n < len(toks)
+                    and toks[pos + n] in SHAPE_TAILS
+                    and not (toks[pos + n] == "line" and name in ("row", "inverted_row"))
+                ):
+                    yield name, pos + n + 1
 
 
 def _reference(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:

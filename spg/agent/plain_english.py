@@ -15,6 +15,7 @@ from functools import cache
 from typing import Mapping
 
 from spg.agent.clause_cues import GLUE, read_clause
+from spg.agent.concept_names import ANGLES, NAMES, SHAPE_TAILS
 from spg.agent.constraints import BaseWidth, Constraint, CountOf, Kind, NoneOf, Only, SameSizeAs, Total
 from spg.agent.phrase_patterns import ASKS, FILLERS, PATTERNS, VERBS
 from spg.agent.phrase_slots import (
@@ -34,6 +35,33 @@ ADJECTIVES = frozenset(
     "nice pretty beautiful lovely neat cool simple small little big large tall short sturdy solid new good "
     "great fine tidy straight and".split()
 )
+# Misspellings of the glue words people type fast (never of a colour or a concept's name: those
+# are refused with a "did you mean" suggestion).
+TYPOS: dict[str, str] = {
+    typo: word
+    for word, typos in (
+        ("the", "teh hte th"),
+        ("with", "wiht wtih iwth wih wit"),
+        ("using", "usign uisng useing usng"),
+        ("size", "sise szie siez sizee"),
+        ("of", "fo"),
+        ("and", "adn nad"),
+        ("you", "u yu"),
+        ("your", "ur"),
+        ("please", "pleas plese pleae"),
+        ("build", "bulid biuld buidl buld bild"),
+        ("make", "mkae amke"),
+        ("blocks", "blcoks bloks blokcs blosk"),
+        ("block", "blcok blok"),
+        ("colour", "colur coulor collor"),
+        ("color", "colr"),
+        ("where", "wher whre"),
+        ("every", "evry"),
+        ("should", "shoud shuold"),
+        ("thanks", "thnks thanx"),
+    )
+    for typo in typos.split()
+}
 MAX_SIZE = 30
 MAX_TOTAL = 100
 
@@ -83,7 +111,10 @@ def vocabulary(known: Mapping[tuple[str, ...], str]) -> list[str]:
 def _vocabulary(known: tuple[tuple[str, ...], ...]) -> list[str]:
     words = set(COLOUR_WORDS) | {w for ws in SHAPE_WORDS for w in ws} | {"blocks", "block"}
     words |= {" ".join(ws) for ws in (*CONCEPT_NAMES, *known) if not any(w.isdigit() for w in ws)}
-    words |= {w for ws in (*CONCEPT_NAMES, *known) for w in ws if w.isalpha() and len(w) > 3}
+    # single words: the concepts' own names only ("down" of "upside down" is no suggestion for "dont")
+    names = [(n.split()[-1],) for ns in NAMES.values() for n in ns] + [("inverted",), ("diagonal",)]
+    names = [w for w in names if w[0] not in SHAPE_TAILS]
+    words |= {w for ws in (*names, *known) for w in ws if w.isalpha() and len(w) > 3}
     return sorted(words)
 
 
@@ -94,6 +125,65 @@ def close_word(word: str, known: Mapping[tuple[str, ...], str]) -> str | None:
         return None
     got = difflib.get_close_matches(word, vocab, n=1, cutoff=0.6)
     return got[0] if got else None
+
+
+_ANGLES = frozenset(ANGLES)
+# words that may say the angle of a diagonal said apart from it ("at 45 degrees", "tilted 45 degrees")
+_ANGLE_LEADS: tuple[tuple[str, ...], ...] = tuple(
+    tuple(w.split())
+    for w in (
+        "at an angle of",
+        "at angle",
+        "at",
+        "of",
+        "angled at",
+        "angled",
+        "tilted at",
+        "tilted",
+        "going at",
+        "with an angle of",
+        "",
+    )
+)
+
+
+def _angle_to_diagonal(toks: list[str], text: str) -> list[str]:
+    """'a diagonal of size 4 at 225 degrees': the angle said apart from "diagonal" names the
+    diagonal ("diagonal_225"), its words taken out; any other text is returned as it is."""
+    if "diagonal" not in toks:
+        return toks
+    i = toks.index("diagonal")
+    if (
+        toks[i + 1 : i + 2]
+        and toks[i + 1] in _ANGLES
+        or i > 0
+        and toks[i - 1] in ("degree", "degrees", "deg")
+    ):
+        return toks
+    if i > 0 and toks[i - 1] in _ANGLES:
+        return toks
+    for j in range(i + 1, len(toks)):
+        for lead in _ANGLE_LEADS:
+            k = j + len(lead)
+            if (
+                tuple(toks[j:k]) == lead
+                and toks[k : k + 1]
+                and toks[k].isdigit()
+                and toks[k + 1 : k + 2]
+                and toks[k + 1] in ("degree", "degrees", "deg")
+            ):
+                if toks[k] not in _ANGLES:
+                    raise ReadFailure(
+                        "unknown_word",
+                        f'cannot read "{text.strip()}": no diagonal at {toks[k]} degrees (the diagonals are '
+                        "at 45, 135, 225 and 315 degrees)",
+                        (toks[k], toks[k + 1]),
+                    )
+                return [*toks[:i], f"diagonal_{toks[k]}", *toks[i + 1 : j], *toks[k + 2 :]]
+    return toks
+
+
+_ASK_TABLE = dict.fromkeys(ASKS, "")
 
 
 def _scan(
@@ -110,7 +200,7 @@ def _scan(
     extra = dict(known)
     while pos < n:
         options: list[tuple[int, int, list[tuple[object, ...]]]] = []  # (end, priority, parts)
-        ask = _prefix(dict.fromkeys(ASKS, ""), toks, pos)
+        ask = _prefix(_ASK_TABLE, toks, pos)
         if ask:
             options.append((pos + ask[0], 3, [("verb", "")]))
         v = _prefix(VERBS, toks, pos)
@@ -136,6 +226,33 @@ def _scan(
             read[pos] = True
         pos += 1
     return parts, read, verb
+
+
+def _drop_stray_markers(
+    parts_at: list[tuple[int, tuple[object, ...]]], ends: list[int], read: list[bool]
+) -> tuple[list[tuple[int, tuple[object, ...]]], list[int]]:
+    """A structure's hint ("next to each other": a row) where another structure is named is no
+    hint: its words are left unread, for the clause they stand in ("no two blocks next to each
+    other share a colour")."""
+    named = {p[1] for _, p in parts_at if p[0] == "concept"}
+    if not named:
+        return parts_at, ends
+    keep = []
+    for i, ((s, p), e) in enumerate(zip(parts_at, ends)):
+        if p[0] == "marker" and p[1] not in named:
+            for j in range(s, e):
+                read[j] = False
+        else:
+            keep.append(i)
+    return [parts_at[i] for i in keep], [ends[i] for i in keep]
+
+
+def _modifies(toks: list[str], run: tuple[int, int], concept_at_: int) -> bool:
+    """Whether unread words stand right before the structure's name, as its adjectives ("a nice
+    tower", "a nice, big tower"); words further off ("frobnicate a tower") do not."""
+    return run[1] <= concept_at_ and all(
+        t in (",", "and") or t in ADJECTIVES for t in toks[run[1] : concept_at_]
+    )
 
 
 def _runs(read: list[bool]) -> list[tuple[int, int]]:
@@ -166,12 +283,13 @@ def read_plain(
     word close to a known concept's name may still name a new concept (--demos given).
     """
     known = known or {}
-    toks = tokens_of(text)
+    toks = _angle_to_diagonal([TYPOS.get(t, t) for t in tokens_of(text)], text)
     words = [t for t in toks if t.isalnum() or "_" in t]
     if not words:
         raise ReadFailure("nonsense", f'cannot read "{text.strip()}": nothing to build in it', ())
     ends: list[int] = []
     parts_at, read, verb = _scan(toks, known, ends)
+    parts_at, ends = _drop_stray_markers(parts_at, ends, read)
     parts = [p for _, p in parts_at]
     concepts = [str(p[1]) for p in parts if p[0] == "concept"]
     concepts += [str(p[1]) for p in parts if p[0] in ("verb", "marker") and p[1]]
@@ -201,7 +319,12 @@ def read_plain(
             )
         concepts = ["_".join(name_words)]
         new = True
-    elif first_concept is not None and runs and runs[0][1] <= first_concept and all(read[: runs[0][0]]):
+    elif (
+        first_concept is not None
+        and runs
+        and _modifies(toks, runs[0], first_concept)
+        and all(read[: runs[0][0]])
+    ):
         i, j = runs.pop(0)
         ignored = toks[i:j]
     loose = [r for r in runs if all(t in ADJECTIVES for t in toks[r[0] : r[1]])]
@@ -233,6 +356,8 @@ def read_plain(
 # Parts a constraint clause never swallows: they stop a clause where they stand.
 _KEPT = frozenset({"concept", "verb", "size", "total", "base", "marker", "ref"})
 _SIZE_WORDS = frozenset("wide across high tall long big large deep in width height length".split())
+# Words that introduce an object filter ("using red cubes", "made of dice").
+_FILTER_PREPS = frozenset("using use with of from in out made built consisting composed by".split())
 # Words that end a clause (punctuation; "and", "but", "where" ... starting a new one).
 _BREAKS = frozenset(". ; ! ? : where but while whereas so_that such_that".split())
 
@@ -240,6 +365,12 @@ _BREAKS = frozenset(". ; ! ? : where but while whereas so_that such_that".split(
 def _clause_break(toks: list[str], i: int) -> bool:
     """Whether toks[i] separates two clauses (a comma or "and" inside a list of colours does not)."""
     t = toks[i]
+    nxt1 = toks[i + 1] if i + 1 < len(toks) else ""
+    prev1 = toks[i - 1] if i > 0 else ""
+    if t in ("so", "such") and nxt1 == "that" or t == "that" and prev1 in ("so", "such"):
+        return True
+    if t in ("sure", "ensure") or t == "make" and nxt1 == "sure":  # "... and make sure the red ones ..."
+        return True
     if t in _BREAKS:
         return not (t == "but" and i > 0 and toks[i - 1] in ("nothing", "anything", "all"))
     if t in (",", "and", "plus", "also"):
@@ -281,6 +412,9 @@ def _mixed_clauses(
             hi += 1
         # "of two green and two red blocks": two kinds in one clause are counts, not two filters
         other = any(lo <= s2 < hi and k2 != kind for s2, _, k2 in filters)
+        # "the orange blocks never touch the green ones": a bare kind after a constraint is its object
+        bare = toks[s] not in _FILTER_PREPS and any(p2[0] == "c" and lo <= s2 < s for s2, p2 in parts_at)
+        other = other or bare
         subordinate = lo > 0 and toks[lo - 1] in _BREAKS  # "where ...", "; ...": a constraint clause
         if other or subordinate and any(p2[0] == "c" and lo <= s2 < hi for s2, p2 in parts_at):
             out.append((s, e))

@@ -24,8 +24,9 @@ from spg.agent.constraints import (
     SameSizeAs,
     kinds_of,
 )
-from spg.agent.phrase_slots import RESERVED
+from spg.agent.phrase_slots import ANY_SHAPE_WORDS, RESERVED, SHAPE_WORDS
 from spg.agent.plain_english import ReadFailure, close_word, read_plain
+from spg.agent.word_patterns import tokens_of
 from spg.core.errors import BadInputError
 from spg.sketch.types import ANY, Sketch, SketchError
 from spg.world.config import COLORS, HELD_OUT_COLORS
@@ -193,6 +194,12 @@ def read_instruction(
     return checked_reading(text, sketch, constraints, ignored=plain.ignored, name_words=plain.name_words)
 
 
+# words a colour word follows ("are teal", "in teal", "all teal", "coloured teal")
+_COLOUR_LEADS = frozenset(
+    "is are be in all of coloured colored painted colour color only just and or".split()
+)
+
+
 def _refuse_unknown_colour(text: str, words: Sequence[str], known: Sequence[str]) -> None:
     """'... exactly 2 blocks are teal': a lone word not understood that reads where a colour
     would (the text reads with a known colour in its place) is refused as an unknown colour word;
@@ -201,6 +208,12 @@ def _refuse_unknown_colour(text: str, words: Sequence[str], known: Sequence[str]
     unknown = [w for w in unknown if not (len(w) > 4 and w.endswith(("ed", "ing", "ly")))]
     if len(unknown) != 1:
         return
+    toks = tokens_of(text)
+    at = toks.index(unknown[0]) if unknown[0] in toks else -1
+    before = toks[at - 1] if at > 0 else ""
+    after = toks[at + 1] if 0 <= at < len(toks) - 1 else ""
+    if before not in _COLOUR_LEADS and after not in ANY_SHAPE_WORDS and (after,) not in SHAPE_WORDS:
+        return  # not where a colour word stands ("where the blocks cross")
     fixed = re.sub(rf"(?i)\b{re.escape(unknown[0])}\b", KNOWN_COLOURS[0], text, count=1)
     try:
         read_plain(fixed, _known(known), True)

@@ -1,7 +1,7 @@
 """The paraphrase corpus (spg/agent/corpus): exact readings on every part, and every must-refuse
 instruction refused in one line naming the words, with the suggestion.
 
-Each held-out part was measured once before the reader was tuned on it (81.7 %, 78.3 %, 76.2 %:
+Each held-out part was measured once before the reader was tuned on it (81.7 %, 78.3 %, 76.2 %, 85.6 %:
 the held-out figures, recorded in spg/agent/corpus/heldout*_first_measurement.md and below the
 issue's 95 %); after that it was burned, so here all parts are regression checks of what the reader
 was tuned to read, at the issue's development threshold (98 %)."""
@@ -13,7 +13,7 @@ import pytest
 from spg.agent.corpus import PARTS, load_part
 from spg.agent.corpus.evaluate import score, score_readings, score_refusals
 
-THRESHOLD = {"dev": 0.98, "heldout1": 0.98, "heldout2": 0.98, "heldout3": 0.98}
+THRESHOLD = {"dev": 0.98, "heldout1": 0.98, "heldout2": 0.98, "heldout3": 0.98, "heldout4": 0.98}
 
 
 def test_corpus_size_and_coverage():
@@ -46,7 +46,7 @@ def test_corpus_size_and_coverage():
     assert {e["refusal"] for e in entries["refuse"]} >= {"unknown_word", "nonsense", "bad_size", "no_size"}
 
 
-@pytest.mark.parametrize("part", ["dev", "heldout1", "heldout2", "heldout3"])
+@pytest.mark.parametrize("part", ["dev", "heldout1", "heldout2", "heldout3", "heldout4"])
 def test_exact_readings(part):
     outcomes = score(part)
     rate = sum(o.passed for o in outcomes) / len(outcomes)

@@ -2441,4 +2441,6 @@ def _unseen_frames() -> list[Json]:
 
 def dev_entries() -> list[Json]:
     """Every development entry, templates first."""
-    return _templates(random.Random(7)) + _hand() + _unseen_frames()
+    from spg.agent.corpus.dev_batches import batches
+
+    return _templates(random.Random(7)) + _hand() + _unseen_frames() + batches()

@@ -1,6 +1,6 @@
 """Read the corpus with `spg do`'s reader and score it: exact readings (call and constraints) and refusals.
 
-    python -m spg.agent.corpus.evaluate [--part dev|heldout1|heldout2|heldout3|refuse] [--failures] [--markdown]
+    python -m spg.agent.corpus.evaluate [--part dev|heldout1|...|heldout4|refuse] [--failures] [--markdown]
 
 A reading is exact when its grounded call (sizes from a total or base width solved by executing
 the paper's programs, spg.agent.slot_assignment.resolve_sizes) equals the entry's and its constraints
@@ -18,7 +18,7 @@ import time
 from dataclasses import dataclass
 from importlib import resources
 
-from spg.agent.corpus import load_part
+from spg.agent.corpus import PARTS, load_part
 from spg.agent.corpus.entries import Json
 
 
@@ -128,12 +128,14 @@ FIRST_MEASUREMENT: dict[str, tuple[int, int]] = {
     "heldout1": (143, 175),
     "heldout2": (123, 157),
     "heldout3": (80, 105),
+    "heldout4": (143, 167),
 }
 _WHAT = {
     "dev": "development part (tuned on)",
     "heldout1": "first held-out part (burned: tuned on after its one measurement)",
     "heldout2": "second held-out part (burned: tuned on after its one measurement)",
     "heldout3": "third held-out part (burned: tuned on after its one measurement)",
+    "heldout4": "fourth held-out part, written blind to the reader (burned: tuned on after its one measurement)",
     "refuse": "must-refuse part",
 }
 
@@ -145,7 +147,7 @@ def summary_lines() -> tuple[list[str], dict[str, object]]:
     ]
     data: dict[str, object] = {}
     failures: list[tuple[str, Outcome]] = []
-    for part in ("dev", "heldout1", "heldout2", "heldout3", "refuse"):
+    for part in PARTS:
         outcomes = score(part)
         ok = sum(o.passed for o in outcomes)
         what = "refused as expected" if part == "refuse" else "read exactly (call and constraints)"
@@ -164,7 +166,7 @@ def summary_lines() -> tuple[list[str], dict[str, object]]:
                 "first_measurement": {"passed": first, "total": n},
             }
         failures += [(part, o) for o in outcomes if not o.passed]
-    once = [FIRST_MEASUREMENT[p] for p in ("heldout1", "heldout2", "heldout3")]
+    once = list(FIRST_MEASUREMENT.values())
     ok_first, n_first = sum(a for a, _ in once), sum(b for _, b in once)
     lines.append(
         f"   held-out (each part's one measurement before it was tuned on, pooled): {ok_first}/{n_first} = "
@@ -202,7 +204,7 @@ def main() -> None:
     if args.markdown:
         print("\n".join(summary_lines()[0]))
         return
-    for part in args.part or ["dev", "heldout1", "heldout2", "heldout3", "refuse"]:
+    for part in args.part or list(PARTS):
         outcomes = score(part)
         ok = sum(o.passed for o in outcomes)
         ms = statistics.median(o.seconds for o in outcomes) * 1000

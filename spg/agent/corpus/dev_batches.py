@@ -1,0 +1,333 @@
+"""Paraphrase batches of the development part written in the reader's third pass (issue 29):
+each batch in frames and names none of the parts had, scored *before* the reader was changed
+for it (the figure is in the batch's docstring and in README.md), then added to the dev part."""
+
+from __future__ import annotations
+
+from spg.agent.corpus.entries import (
+    Json,
+    adjacent_differ,
+    all_different,
+    all_same,
+    alternating,
+    base_width,
+    count,
+    entry,
+    near,
+    none_of,
+    not_near,
+    only,
+    position,
+    rest,
+    total,
+)
+
+
+def batch10() -> list[Json]:
+    """Politeness and questions, everyday names of the concepts, typed the way people type.
+    Before the reader was changed for it: see README.md."""
+    e = entry
+    return [
+        e("Is it possible to make a staircase of size 4 out of blue cubes?", "staircase", 4, "blue", "cube"),
+        e("would it be possible to build a pyramid of size 3 with green blocks", "pyramid", 3, "green"),
+        e("can I get a tower of size 5 in red", "tower", 5, "red"),
+        e("how about a row of size 6 using dice", "row", 6, None, "dice"),
+        e("I need a square frame of size 4 made of purple lego", "boundary", 4, "purple", "lego"),
+        e("make me an outline of size 5 with white cubes", "boundary", 5, "white", "cube"),
+        e("build a reversed line of size 3 in orange", "inverted_row", 3, "orange"),
+        e("backwards column of size 4, yellow blocks", "inverted_column", 4, "yellow"),
+        e("an upside down staircase of size 3 please", "inverted_staircase", 3),
+        e("build some steps of size 4 using gray cubes", "staircase", 4, "gray", "cube"),
+        e("Build a flight of stairs of size 3.", "staircase", 3),
+        e("put up an archway of size 4 with cyan dice", "arch_bridge", 4, "cyan", "dice"),
+        e("build a pillar of size 6 from magenta cubes", "tower", 6, "magenta", "cube"),
+        e("construct a triangle of size 3 out of lego", "pyramid", 3, None, "lego"),
+        e(
+            "create a cross of size 3 where every block is a different colour",
+            "x",
+            3,
+            constraints=[all_different()],
+        ),
+        e("build an X-shaped structure of size 2 using red cubes", "x", 2, "red", "cube"),
+        e("go ahead and build a 135 degree diagonal line of size 4", "diagonal_135", 4),
+        e("build a diagonal at 315 degrees of size 3 with blue lego", "diagonal_315", 3, "blue", "lego"),
+        e("tower, size 4, green cubes, thanks", "tower", 4, "green", "cube"),
+        e("TOWER OF SIZE 3 USING RED CUBES!!!", "tower", 3, "red", "cube"),
+        e(
+            "build a tower of size 4. make sure the bottom block is white.",
+            "tower",
+            4,
+            constraints=[position("bottom", "white")],
+        ),
+        e(
+            "build a row of size 5; the block in the middle has to be red",
+            "row",
+            5,
+            constraints=[position("middle", "red")],
+        ),
+        e(
+            "build a column of size 4 and don't let two blue blocks touch",
+            "column",
+            4,
+            constraints=[not_near("blue", "blue")],
+        ),
+        e(
+            "build a staircase of size 3 where no two touching blocks are the same colour",
+            "staircase",
+            3,
+            constraints=[adjacent_differ()],
+        ),
+        e(
+            "build a pyramid of size 3 with every block the same colour",
+            "pyramid",
+            3,
+            constraints=[all_same()],
+        ),
+        e("stack up a dozen blocks", "tower", constraints=[total(12)]),
+        e("line up eleven green cubes", "row", None, "green", "cube", [total(11)]),
+        e(
+            "build a row of size 7 with no more than two yellow blocks",
+            "row",
+            7,
+            constraints=[count("at most", 2, "yellow")],
+        ),
+        e(
+            "build a boundary of size 4 using at least three red blocks",
+            "boundary",
+            4,
+            constraints=[count("at least", 3, "red")],
+        ),
+        e(
+            "build a tower of size 4 with red and blue blocks taking turns",
+            "tower",
+            4,
+            constraints=[alternating("red", "blue")],
+        ),
+        e("in a tower of size 3, use only white cubes", "tower", 3, constraints=[only("white", "cube")]),
+        e("using only green dice, build a row of size 4", "row", 4, constraints=[only("green", "dice")]),
+        e(
+            "Without any red blocks, build a staircase of size 3.",
+            "staircase",
+            3,
+            constraints=[none_of("red")],
+        ),
+        e("I'd like a pyramid of size 4, all of it in blue", "pyramid", 4, constraints=[only("blue")]),
+        e(
+            "build a boundary of size 3 and keep every block the same shape",
+            "boundary",
+            3,
+            constraints=[all_same("shape")],
+        ),
+        e(
+            "make a tower of size 5 whose top block is orange",
+            "tower",
+            5,
+            constraints=[position("top", "orange")],
+        ),
+        e(
+            "build a row of size 4 that starts with a blue block and ends with a red one",
+            "row",
+            4,
+            constraints=[position("first", "blue"), position("last", "red")],
+        ),
+        e(
+            "build an inverted row of size 5 where the yellow blocks sit next to the green ones",
+            "inverted_row",
+            5,
+            constraints=[near("yellow", "green")],
+        ),
+        e("please build me a tower of size three out of cubes, thank you!", "tower", 3, None, "cube"),
+        e("hey, could u make a row of size 3 with red blocks", "row", 3, "red"),
+        e("build a tower of size 4 wiht blue cubes", "tower", 4, "blue", "cube"),
+        e("build teh pyramid of size 2 using red dice", "pyramid", 2, "red", "dice"),
+        e("a twelve block tower of yellow cubes", "tower", None, "yellow", "cube", [total(12)]),
+        e(
+            "build a row of size 3 so that no two blocks have the same shape",
+            "row",
+            3,
+            constraints=[all_different("shape")],
+        ),
+        e(
+            "build a staircase of size 3 where none of the blocks share a colour",
+            "staircase",
+            3,
+            constraints=[all_different()],
+        ),
+        e(
+            "build a tower of size 3 where no colour appears twice",
+            "tower",
+            3,
+            constraints=[all_different()],
+        ),
+        e("build an x of size 2, no lego", "x", 2, constraints=[none_of(None, "lego")]),
+        e(
+            "build a row of size 5 with exactly two cyan blocks and the rest white",
+            "row",
+            5,
+            constraints=[count("exactly", 2, "cyan"), rest("white", "cyan")],
+        ),
+    ]
+
+
+def batch11() -> list[Json]:
+    """Constraints before the structure, two sentences, terse and chatty, number words up to
+    twenty, sizes and totals said other ways. Before the reader was changed for it: see README.md."""
+    e = entry
+    return [
+        e("I need a pile of seven red dice", "tower", None, "red", "dice", [total(7)]),
+        e("make me a line of fifteen blocks", "row", constraints=[total(15)]),
+        e("stack twenty cubes", "tower", None, None, "cube", [total(20)]),
+        e("How about a tower 6 blocks tall?", "tower", 6),
+        e("A row, 8 long, all magenta.", "row", 8, constraints=[only("magenta")]),
+        e("Red cubes only. Tower of size 4.", "tower", 4, constraints=[only("red", "cube")]),
+        e("No green blocks please. Build a pyramid of size 3.", "pyramid", 3, constraints=[none_of("green")]),
+        e("Use blue lego for a staircase of size 5", "staircase", 5, "blue", "lego"),
+        e(
+            "i want a boundary of size 6, every block a different colour",
+            "boundary",
+            6,
+            constraints=[all_different()],
+        ),
+        e("could you stack up nine yellow blocks for me?", "tower", None, "yellow", None, [total(9)]),
+        e(
+            "build an arch of size 3 where none of the blocks are red",
+            "arch_bridge",
+            3,
+            constraints=[none_of("red")],
+        ),
+        e("make a tower of size 4 but don't use any dice", "tower", 4, constraints=[none_of(None, "dice")]),
+        e(
+            "build a row of size 6 where any two neighbouring blocks differ in colour",
+            "row",
+            6,
+            constraints=[adjacent_differ()],
+        ),
+        e("build a pyramid of size 3 where every block is green", "pyramid", 3, constraints=[only("green")]),
+        e(
+            "build a row of size 4 that begins with a yellow cube",
+            "row",
+            4,
+            constraints=[position("first", "yellow", "cube")],
+        ),
+        e(
+            "build an inverted column of size 3 finishing with a white block",
+            "inverted_column",
+            3,
+            constraints=[position("last", "white")],
+        ),
+        e("build a tower of size 3: top block purple", "tower", 3, constraints=[position("top", "purple")]),
+        e(
+            "build a row of size 5 \u2014 middle one green",
+            "row",
+            5,
+            constraints=[position("middle", "green")],
+        ),
+        e(
+            "boundary of size 4, 2 red blocks, rest blue",
+            "boundary",
+            4,
+            constraints=[count("exactly", 2, "red"), rest("blue", "red")],
+        ),
+        e(
+            "tower of size 6 alternating green and white",
+            "tower",
+            6,
+            constraints=[alternating("green", "white")],
+        ),
+        e(
+            "a row of size 6 going red white red white",
+            "row",
+            6,
+            constraints=[alternating("red", "white")],
+        ),
+        e(
+            "build a column of size 4 with orange and cyan alternating",
+            "column",
+            4,
+            constraints=[alternating("orange", "cyan")],
+        ),
+        e(
+            "build a tower of size 4 where every block is a different shape",
+            "tower",
+            4,
+            constraints=[all_different("shape")],
+        ),
+        e(
+            "build a pyramid of size 3 with all blocks of one shape",
+            "pyramid",
+            3,
+            constraints=[all_same("shape")],
+        ),
+        e(
+            "build a staircase of size 3 where the red blocks aren't next to the blue blocks",
+            "staircase",
+            3,
+            constraints=[not_near("red", "blue")],
+        ),
+        e(
+            "build a row of size 6 keeping the yellow blocks apart",
+            "row",
+            6,
+            constraints=[not_near("yellow", "yellow")],
+        ),
+        e(
+            "build a tower of size 5 with at most one red block",
+            "tower",
+            5,
+            constraints=[count("at most", 1, "red")],
+        ),
+        e(
+            "build a row of size 8 with between two and four green blocks",
+            "row",
+            8,
+            constraints=[count("at least", 2, "green"), count("at most", 4, "green")],
+        ),
+        e(
+            "build a boundary of size 5 containing exactly four purple blocks",
+            "boundary",
+            5,
+            constraints=[count("exactly", 4, "purple")],
+        ),
+        e("Build me a staircase whose base is 4 blocks wide.", "staircase", constraints=[base_width(4)]),
+        e("build me a pyramid with a base of 7 blocks", "pyramid", constraints=[base_width(7)]),
+        e("build a staircase out of 10 blocks", "staircase", constraints=[total(10)]),
+        e(
+            "please build a reversed staircase of size 4 with yellow dice",
+            "inverted_staircase",
+            4,
+            "yellow",
+            "dice",
+        ),
+        e("put together a backwards row of size 3 using cyan cubes", "inverted_row", 3, "cyan", "cube"),
+        e("build a square of size 4 with gray lego", "boundary", 4, "gray", "lego"),
+        e("make a cross shape of size 3 from red blocks", "x", 3, "red"),
+        e("build a 45\u00b0 diagonal of size 5 with blue cubes", "diagonal_45", 5, "blue", "cube"),
+        e("build a diagonal line of size 4 at 225 degrees", "diagonal_225", 4),
+        e("Build A Tower Of Size 3 Using Green Cubes Please.", "tower", 3, "green", "cube"),
+        e("build a tower of size 4 . use red cubes", "tower", 4, "red", "cube"),
+        e(
+            "build a pyramid of size 2 and make every block yellow",
+            "pyramid",
+            2,
+            constraints=[only("yellow")],
+        ),
+        e(
+            "build a row of size 3 and no two blocks should be the same colour",
+            "row",
+            3,
+            constraints=[all_different()],
+        ),
+        e(
+            "build a row of size 4 where each green block touches a blue block",
+            "row",
+            4,
+            constraints=[near("green", "blue")],
+        ),
+        e("so, um, build a tower of size 2 with white cubes?", "tower", 2, "white", "cube"),
+        e("I would love a pyramid of size 4 in orange", "pyramid", 4, "orange"),
+    ]
+
+
+def batches() -> list[Json]:
+    """Every batch, in the order written."""
+    return batch10() + batch11()
