@@ -257,6 +257,10 @@ def _classify(toks: list[str]) -> _Items | None:
             items.kinds.append((pos, kind[0]))
             pos = kind[1]
             continue
+        if cue and cue[0] > 1:  # a cue of several words first ("both ends" is no count of two)
+            items.cues.append((pos, *cue[1]))
+            pos += cue[0]
+            continue
         if t in ("one", "single") and pos + 1 < n and toks[pos + 1] in _ATTR:  # "one colour"
             items.cues.append((pos, "same", ""))
             pos += 1
@@ -413,6 +417,8 @@ def _near(
     negative = bool(fam & {"neg", "apart"})
     if negative and [n for _, n in counted] == [2]:  # "don't let two blue blocks touch": a pair, not a count
         counted = []
+    if not negative and [n for _, n in counted] == [1] and {v for _, v in items.values("op")} <= {"at least"}:
+        counted, fam = [], fam - {"op"}  # "touching at least one white block": some white block
     if fam - {"adj", "apart", "neg", "self", "same", "diff"} or counted:
         return None
     if not kinds:

@@ -133,6 +133,11 @@ RULES: list[tuple[str, Build]] = [
         lambda c: [("base", c["num"])],
     ),
     (
+        "?with|and|having|whose|that_is ?a|an|its|the base|bottom|lowest row|layer|level|tier ?has|holds|contains|of "
+        "?exactly <num> <noun>",
+        lambda c: [("base", c["num"])],
+    ),
+    (
         "?that|which ?is|are <num> ?<noun> wide|across at|on the|its base|bottom",
         lambda c: [("base", c["num"])],
     ),
@@ -450,7 +455,7 @@ RULES: list[tuple[str, Build]] = [
     (
         "?such_that|so_that|where|with "
         + _ALL
-        + " ?the <noun> ?that_is|which_is|lying|placed|sitting|that_sits <rel> "
+        + "|any ?the <noun> ?that_is|which_is|lying|placed|sitting|that_sits <rel> "
         "a|an|the|any <kind:c> " + _MODAL + " " + _BE + " ?a|an <kind:q>",
         lambda c: [("c", NeighbourImplies(cast(str, c["rel"]), _k(c, "c"), _k(c, "q")))],
     ),

@@ -457,6 +457,14 @@ def _read_clauses(
             left.append((a, b))
             continue
         got = read_clause(toks[lo:hi])
+        if got is None and lo > 0 and toks[lo - 1] == ",":
+            # "in green and white, alternating": a trailing cue belongs to the clause before the comma
+            lo2 = lo - 1
+            while lo2 > 0 and not _clause_break(toks, lo2 - 1) and not any(s <= lo2 - 1 < e for s, e in kept):
+                lo2 -= 1
+            if lo2 < lo - 1 and not any(s < hi and e > lo2 for s, e in kept):
+                got = read_clause(toks[lo2:hi])
+                lo = lo2 if got is not None else lo
         after_size = any(e == a and p[0] in ("size", "base", "total") for (_, p), e in zip(parts_at, ends))
         if got is None and after_size and all(t in _SIZE_WORDS for t in toks[a:b]):
             for i in range(a, b):  # "a base 9 blocks wide": the size word after a size said

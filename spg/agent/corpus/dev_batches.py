@@ -13,7 +13,10 @@ from spg.agent.corpus.entries import (
     base_width,
     count,
     entry,
+    implies,
+    kind,
     near,
+    neighbour,
     none_of,
     not_near,
     only,
@@ -328,6 +331,207 @@ def batch11() -> list[Json]:
     ]
 
 
+def batch12() -> list[Json]:
+    """One sentence frame after another, as a template writer blind to the reader might write
+    them, each with another name of a concept. Before the reader was changed for it: see README.md."""
+    e = entry
+    return [
+        e(
+            "Could you arrange a stack of size 4 using only cyan pieces?",
+            "tower",
+            4,
+            constraints=[only("cyan")],
+        ),
+        e(
+            "Border of size 4 please, with every red block touching at least one white block",
+            "boundary",
+            4,
+            constraints=[near("red", "white")],
+        ),
+        e(
+            "build a reversed column of size 5 in which the blue and yellow blocks are never adjacent",
+            "inverted_column",
+            5,
+            constraints=[not_near("blue", "yellow")],
+        ),
+        e(
+            "make a set of stairs of size 3 with no more than two green cubes",
+            "staircase",
+            3,
+            constraints=[count("at most", 2, "green", "cube")],
+        ),
+        e(
+            "Build a bridge of size 3. Every block must be orange.",
+            "arch_bridge",
+            3,
+            constraints=[only("orange")],
+        ),
+        e(
+            "build a line of size 6 where exactly three of the blocks are purple",
+            "row",
+            6,
+            constraints=[count("exactly", 3, "purple")],
+        ),
+        e(
+            "I want a pillar of size 5 whose blocks alternate between gray and cyan",
+            "tower",
+            5,
+            constraints=[alternating("gray", "cyan")],
+        ),
+        e(
+            "create a cross of size 3 and keep all magenta blocks away from green blocks",
+            "x",
+            3,
+            constraints=[not_near("magenta", "green")],
+        ),
+        e(
+            "Build a 315 degree diagonal of size 4; its last block must be white",
+            "diagonal_315",
+            4,
+            constraints=[position("last", "white")],
+        ),
+        e(
+            "build a reversed row of size 4, the first block yellow",
+            "inverted_row",
+            4,
+            constraints=[position("first", "yellow")],
+        ),
+        e(
+            "construct a pile of size 4 with the red block at the very top",
+            "tower",
+            4,
+            constraints=[position("top", "red")],
+        ),
+        e(
+            "build a pyramid of size 3 where the colours are all different",
+            "pyramid",
+            3,
+            constraints=[all_different()],
+        ),
+        e(
+            "make a column of size 3 using blocks that are all the same colour",
+            "column",
+            3,
+            constraints=[all_same()],
+        ),
+        e(
+            "build a frame of size 4 and don't put any blue blocks in it",
+            "boundary",
+            4,
+            constraints=[none_of("blue")],
+        ),
+        e(
+            "build an inverted staircase of size 3 where neighbouring blocks never share a colour",
+            "inverted_staircase",
+            3,
+            constraints=[adjacent_differ()],
+        ),
+        e(
+            "build a row of size 6 with fewer than three white blocks",
+            "row",
+            6,
+            constraints=[count("at most", 2, "white")],
+        ),
+        e(
+            "build a staircase of size 4 that has more than two red blocks",
+            "staircase",
+            4,
+            constraints=[count("at least", 3, "red")],
+        ),
+        e(
+            "build a diagonal at 135 degrees of size 3 in which each block is a different shape",
+            "diagonal_135",
+            3,
+            constraints=[all_different("shape")],
+        ),
+        e(
+            "build a tower of size 4 where every block is the same colour as the block beneath it",
+            "tower",
+            4,
+            constraints=[neighbour("color", "below", True)],
+        ),
+        e(
+            "build a line of size 5 where no block is the same colour as the one to its left",
+            "row",
+            5,
+            constraints=[neighbour("color", "left", False)],
+        ),
+        e(
+            "build a staircase of size 3 such that any block above a blue block is red",
+            "staircase",
+            3,
+            constraints=[implies("top", "blue", "red")],
+        ),
+        e("build an archway out of 12 orange cubes", "arch_bridge", None, "orange", "cube", [total(12)]),
+        e("build a frame with 12 blocks in total", "boundary", constraints=[total(12)]),
+        e("build a column that is 7 blocks long", "column", 7),
+        e("build a pyramid that uses exactly 9 blocks", "pyramid", constraints=[total(9)]),
+        e("build a triangle whose bottom row has 5 blocks", "pyramid", constraints=[base_width(5)]),
+        e(
+            "build a tower of height 4 in green and white, alternating",
+            "tower",
+            4,
+            constraints=[alternating("green", "white")],
+        ),
+        e(
+            "build a row of size 5 with the middle block in yellow",
+            "row",
+            5,
+            constraints=[position("middle", "yellow")],
+        ),
+        e(
+            "make a line of size 4, with red at both ends",
+            "row",
+            4,
+            constraints=[position("first", "red"), position("last", "red")],
+        ),
+        e("build a stack of size 3 but with no lego", "tower", 3, constraints=[none_of(None, "lego")]),
+        e("build a bridge of size 2, none of them purple", "arch_bridge", 2, constraints=[none_of("purple")]),
+        e("build an outline of size 3 having only dice", "boundary", 3, constraints=[only(None, "dice")]),
+        e(
+            "build a row of size 5 where 2 blocks are green and the others are blue",
+            "row",
+            5,
+            constraints=[count("exactly", 2, "green"), rest("blue", "green")],
+        ),
+        e(
+            "Build a tower of size 3 with a white block on the bottom and a purple one on top",
+            "tower",
+            3,
+            constraints=[position("bottom", "white"), position("top", "purple")],
+        ),
+        e(
+            "build a staircase of size 3, and the top block has to be cyan",
+            "staircase",
+            3,
+            constraints=[position("top", "cyan")],
+        ),
+        e(
+            "build a boundary of size 4 where there are exactly 4 magenta blocks",
+            "boundary",
+            4,
+            constraints=[count("exactly", 4, "magenta")],
+        ),
+        e(
+            "build a diagonal of size 3 at 45 degrees where the blue cubes do not touch each other",
+            "diagonal_45",
+            3,
+            constraints=[
+                {
+                    "kind": "not_near",
+                    "args": {"subject": kind("blue", "cube"), "others": [kind("blue", "cube")]},
+                }
+            ],
+        ),
+        e(
+            "build a square border of size 3 with two red blocks and the rest green",
+            "boundary",
+            3,
+            constraints=[count("exactly", 2, "red"), rest("green", "red")],
+        ),
+    ]
+
+
 def batches() -> list[Json]:
     """Every batch, in the order written."""
-    return batch10() + batch11()
+    return batch10() + batch11() + batch12()
