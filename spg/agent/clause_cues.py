@@ -79,7 +79,7 @@ _cues(
 _cues("adj", "stacked on, stacked onto, piled on")
 _cues("self", "each other, one another, themselves, together")
 _cues("same", "same, matching, match, matches, uniform, identical, consistent, just one")
-_cues("same", "all one, the one, share, shares, sharing, shared, in common, alike, similar, equal, the same")
+_cues("same", "all one, share, shares, sharing, shared, in common, alike, similar, equal, the same")
 _cues("diff", "different, distinct, unique, own, varied, various, differing, differently, no repeated")
 _cues("diff", "differ, differs, vary, varies, varying, variety, assorted, contrasting, contrast, contrasts")
 _cues("diff", "no repeating, no duplicate, separate colours, individual, its own, their own")
@@ -438,6 +438,8 @@ def _near(
 def _places(items: _Items) -> list[Part] | None:
     places = items.values("place")
     kinds = items.kinds
+    if len(kinds) == 1 and len(places) > 1 and all(p < kinds[0][0] for p, _ in places):
+        kinds = kinds * len(places)  # "the first and last blocks are red"
     if not places or len(places) != len(kinds):
         return None
     out: list[Part] = []

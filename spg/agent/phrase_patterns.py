@@ -66,6 +66,12 @@ def _ks(c: Captures, name: str) -> tuple[Kind, ...]:
     return cast(tuple[Kind, ...], c[name])
 
 
+def _noun_kind(c: Captures) -> Kind:
+    """The colour said with the shape of the noun it is said of ("none of the cubes are blue")."""
+    k, shape = _k(c, "ckind"), c.get("noun")
+    return Kind(k.color, k.shape or (shape if isinstance(shape, str) else None))
+
+
 def _attr(c: Captures) -> Attribute:
     return cast(Attribute, c.get("attr", "color"))
 
@@ -186,10 +192,10 @@ RULES: list[tuple[str, Build]] = [
         lambda c: [("c", Only(_k(c, "ckind")))],
     ),
     ("dont|do_not|don't use ?any <skind:kind>", lambda c: [("c", NoneOf(_k(c)))]),
-    ("no <noun> " + _MODAL + " " + _BE + " ?a|an <ckind>", lambda c: [("c", NoneOf(_k(c, "ckind")))]),
+    ("no <noun> " + _MODAL + " " + _BE + " ?a|an <ckind>", lambda c: [("c", NoneOf(_noun_kind(c)))]),
     (
         "none of the <noun> " + _MODAL + " " + _BE + " ?a|an <ckind>",
-        lambda c: [("c", NoneOf(_k(c, "ckind")))],
+        lambda c: [("c", NoneOf(_noun_kind(c)))],
     ),
     # ---- counts ----
     *[

@@ -23,6 +23,7 @@ from spg.agent.phrase_slots import (
     COLOUR_WORDS,
     CONCEPT_NAMES,
     NUMBERS,
+    PLACES,
     RESERVED,
     SHAPE_WORDS,
     SLOTS,
@@ -379,6 +380,8 @@ def _clause_break(toks: list[str], i: int) -> bool:
             j += 1
         nxt = toks[j] if j < len(toks) else ""
         if nxt in ("and", "so", "etc", "then", "or") or t == "and" and nxt == "on":
+            return False
+        if (toks[i - 1] if i > 0 else "",) in PLACES and (nxt,) in PLACES:  # "the first and last blocks"
             return False
         listed = nxt in COLOUR_WORDS or nxt in NUMBERS or nxt.isdigit() or bool(_prefix(SHAPE_WORDS, toks, j))
         prev = toks[i - 1] if i > 0 else ""

@@ -532,6 +532,143 @@ def batch12() -> list[Json]:
     ]
 
 
+def batch13() -> list[Json]:
+    """Number words up to twenty, quantifiers, places said other ways, the structure as the
+    subject ("the tower must be ..."), second sentences with "it". Before the reader was changed
+    for it: see README.md."""
+    e = entry
+    return [
+        e("build a tower of fourteen blocks", "tower", constraints=[total(14)]),
+        e("a row of size twelve in cyan", "row", 12, "cyan"),
+        e("make a column of size eleven from white cubes", "column", 11, "white", "cube"),
+        e(
+            "build a row of size 5 where the first and last blocks are red",
+            "row",
+            5,
+            constraints=[position("first", "red"), position("last", "red")],
+        ),
+        e(
+            "build a tower of size 4 where the topmost block is blue",
+            "tower",
+            4,
+            constraints=[position("top", "blue")],
+        ),
+        e(
+            "build a pyramid of size 3 with the one at the bottom in green",
+            "pyramid",
+            3,
+            constraints=[position("bottom", "green")],
+        ),
+        e(
+            "build a tower of size 3 with the block at the top white",
+            "tower",
+            3,
+            constraints=[position("top", "white")],
+        ),
+        e("a red tower of size 3", "tower", 3, "red"),
+        e("a 5 high tower of blue dice", "tower", 5, "blue", "dice"),
+        e("a tower five tall", "tower", 5),
+        e("build a staircase 3 steps high out of orange lego", "staircase", 3, "orange", "lego"),
+        e(
+            "build a pyramid of size 3 where exactly one block is red",
+            "pyramid",
+            3,
+            constraints=[count("exactly", 1, "red")],
+        ),
+        e(
+            "build a row of size 4 where none of the cubes are blue",
+            "row",
+            4,
+            constraints=[none_of("blue", "cube")],
+        ),
+        e(
+            "a row of size 5, no two adjacent blocks the same colour",
+            "row",
+            5,
+            constraints=[adjacent_differ()],
+        ),
+        e("a row of size 5 where colours don't repeat", "row", 5, constraints=[all_different()]),
+        e("Make a column of size 3 and paint every block green", "column", 3, constraints=[only("green")]),
+        e("build a pyramid of size 3 with only one colour", "pyramid", 3, constraints=[all_same()]),
+        e("Build a tower of size 4, red on the bottom", "tower", 4, constraints=[position("bottom", "red")]),
+        e(
+            "Build a tower of size 3 - cubes only, no dice",
+            "tower",
+            3,
+            constraints=[only(None, "cube"), none_of(None, "dice")],
+        ),
+        e(
+            "build a row of size 6 with 3 red and 3 blue blocks",
+            "row",
+            6,
+            constraints=[count("exactly", 3, "red"), count("exactly", 3, "blue")],
+        ),
+        e(
+            "stack 5 blocks: 2 green, 3 yellow",
+            "tower",
+            constraints=[total(5), count("exactly", 2, "green"), count("exactly", 3, "yellow")],
+        ),
+        e("I'd like the tower of size 3 to be all green", "tower", 3, constraints=[only("green")]),
+        e("tower size 3 red", "tower", 3, "red"),
+        e("Please, build a row (size 4) with blue cubes.", "row", 4, "blue", "cube"),
+        e(
+            "build a row of size 4 using red, green and blue blocks only",
+            "row",
+            4,
+            constraints=[rest("blue", "red", "green")],
+        ),
+        e("the tower must be of size 4 and made of white dice", "tower", 4, "white", "dice"),
+        e("what I want is a staircase of size 3 in purple", "staircase", 3, "purple"),
+        e("We need a tower of size 3. It should be made of blue cubes.", "tower", 3, "blue", "cube"),
+        e(
+            "Build a row of size 4. It has to start with a white block.",
+            "row",
+            4,
+            constraints=[position("first", "white")],
+        ),
+        e(
+            "Build a tower of size 5. Make the top one red and the bottom one blue.",
+            "tower",
+            5,
+            constraints=[position("top", "red"), position("bottom", "blue")],
+        ),
+        e(
+            "build a boundary of size 4 in which every block differs in colour from its neighbours",
+            "boundary",
+            4,
+            constraints=[adjacent_differ()],
+        ),
+        e(
+            "build a tower of size 6 whose colours go blue, yellow, blue, yellow",
+            "tower",
+            6,
+            constraints=[alternating("blue", "yellow")],
+        ),
+        e(
+            "build an x of size 3 where the white blocks are kept apart from the red ones",
+            "x",
+            3,
+            constraints=[not_near("white", "red")],
+        ),
+        e(
+            "build a staircase of size 4 with at least 1 cyan block and at most 3 gray blocks",
+            "staircase",
+            4,
+            constraints=[count("at least", 1, "cyan"), count("at most", 3, "gray")],
+        ),
+        e("give me a staircase built out of six cubes", "staircase", None, None, "cube", [total(6)]),
+        e("I'd like to see a bridge of size 4 in purple dice", "arch_bridge", 4, "purple", "dice"),
+        e("build a row of nineteen blocks", "row", constraints=[total(19)]),
+        e("build a tower of size 2 with every block a cube", "tower", 2, constraints=[only(None, "cube")]),
+        e(
+            "make a 225 degree diagonal of size 3 with no block the same colour as another",
+            "diagonal_225",
+            3,
+            constraints=[all_different()],
+        ),
+    ]
+
+
 def batches() -> list[Json]:
     """Every batch, in the order written."""
-    return batch10() + batch11() + batch12()
+    return batch10() + batch11() + batch12() + batch13()
