@@ -58,6 +58,7 @@ _cues(
 )
 _cues(
     "neg",
+    "excludes, excluded, omit, omits, omitting, omitted, lacks, lack, "
     "minus, forbid, forbidden, banned, ban, prohibited, shouldnt, mustnt, cant, cannot, wont, isnt, arent",
 )
 _cues("neg", "kept from, keep from, keeps from, prevented from, prevent, stop, stopped from, refrain from")

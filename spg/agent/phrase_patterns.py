@@ -123,7 +123,11 @@ def _filler(_: Captures) -> list[object]:
 
 RULES: list[tuple[str, Build]] = [
     # ---- sizes ----
-    ("?of|with|having|at ?a|an|the size|height|length|width|side_length|side ?of|is|=|equal_to <num>", _size),
+    (
+        "?of|with|having|at ?a|an|the size|height|length|width|side_length|side ?of|is|=|equal_to|: <num>",
+        _size,
+    ),
+    ("sized|sized_at|size_of <num>", _size),
     ("?of|at ?size <num:a> by|x|times <num:b>", lambda c: [("size", (c["a"], c["b"]))]),
     ("?that|which ?is|are <num> ?<noun> " + _ADJ, _size),
     ("?it|that|which " + _MODAL + " be|is|are <num> ?<noun> " + _ADJ, _size),
@@ -192,6 +196,7 @@ RULES: list[tuple[str, Build]] = [
         lambda c: [("c", Only(_k(c, "ckind")))],
     ),
     ("dont|do_not|don't use ?any <skind:kind>", lambda c: [("c", NoneOf(_k(c)))]),
+    ("make|paint|colour|color it|them|everything ?all ?in <ckind>", lambda c: [("c", Only(_k(c, "ckind")))]),
     ("no <noun> " + _MODAL + " " + _BE + " ?a|an <ckind>", lambda c: [("c", NoneOf(_noun_kind(c)))]),
     (
         "none of the <noun> " + _MODAL + " " + _BE + " ?a|an <ckind>",
@@ -499,6 +504,12 @@ ASKS: tuple[tuple[str, ...], ...] = tuple(
     for a in (
         "would you mind",
         "is it possible to",
+        "im after",
+        "i am after",
+        "im looking for",
+        "i am looking for",
+        "looking for",
+        "im hoping for",
         "is it possible for you to",
         "would it be possible to",
         "would it be possible for you to",

@@ -22,6 +22,7 @@ from spg.agent.corpus.entries import (
     only,
     position,
     rest,
+    same_size,
     total,
 )
 
@@ -669,6 +670,145 @@ def batch13() -> list[Json]:
     ]
 
 
+def batch14() -> list[Json]:
+    """Sizes said before the name, neighbour and alternation said other ways, exclusions, tops,
+    counts of two kinds, references to the scene. Before the reader was changed for it: see README.md.
+    Three more were written and dropped after scoring, their expected reading being none the
+    constraint language has: "every other block is white" (an alternation of one colour), "exactly
+    half of the blocks are red" (a count derived from the size) and "the second block is red"
+    (no place "second"); the last is refused, naming "second"."""
+    e = entry
+    return [
+        e("build a size-4 tower of green cubes", "tower", 4, "green", "cube"),
+        e("make a size 3 staircase with red blocks", "staircase", 3, "red"),
+        e("build a height-3 tower in white", "tower", 3, "white"),
+        e("a tower (size 3) of blue dice", "tower", 3, "blue", "dice"),
+        e("build a tower sized 5 using purple lego", "tower", 5, "purple", "lego"),
+        e("a pyramid, size: 2, cubes", "pyramid", 2, None, "cube"),
+        e("build a 4-block-long row of yellow blocks", "row", 4, "yellow"),
+        e(
+            "build a column of size 4 in alternating colours of red and blue",
+            "column",
+            4,
+            constraints=[alternating("red", "blue")],
+        ),
+        e(
+            "build a tower of size 4, red and blue, one after the other",
+            "tower",
+            4,
+            constraints=[alternating("red", "blue")],
+        ),
+        e(
+            "build a row of size 6 such that the colours red and yellow alternate",
+            "row",
+            6,
+            constraints=[alternating("red", "yellow")],
+        ),
+        e(
+            "build a boundary of size 4 where no block touches another block of the same colour",
+            "boundary",
+            4,
+            constraints=[adjacent_differ()],
+        ),
+        e(
+            "build a staircase of size 3 where blocks of the same colour never touch",
+            "staircase",
+            3,
+            constraints=[adjacent_differ()],
+        ),
+        e(
+            "build a row of size 5 such that each red block has a blue neighbour",
+            "row",
+            5,
+            constraints=[near("red", "blue")],
+        ),
+        e(
+            "build a pyramid of size 3 which contains no purple blocks at all",
+            "pyramid",
+            3,
+            constraints=[none_of("purple")],
+        ),
+        e(
+            "build a tower of size 3 that excludes red cubes",
+            "tower",
+            3,
+            constraints=[none_of("red", "cube")],
+        ),
+        e(
+            "build a tower of size 4 that has a yellow top",
+            "tower",
+            4,
+            constraints=[position("top", "yellow")],
+        ),
+        e(
+            "build a tower of size 3 topped with a red block",
+            "tower",
+            3,
+            constraints=[position("top", "red")],
+        ),
+        e(
+            "build an inverted row of size 4 whose final block is orange",
+            "inverted_row",
+            4,
+            constraints=[position("last", "orange")],
+        ),
+        e(
+            "build a tower made from 3 red and 2 blue cubes",
+            "tower",
+            constraints=[count("exactly", 3, "red", "cube"), count("exactly", 2, "blue", "cube"), total(5)],
+        ),
+        e(
+            "build a row of size 6 using two yellow blocks and four green blocks",
+            "row",
+            6,
+            constraints=[count("exactly", 2, "yellow"), count("exactly", 4, "green")],
+        ),
+        e(
+            "build a tower of white cubes as tall as the existing stack of red cubes",
+            "tower",
+            None,
+            "white",
+            "cube",
+            [same_size("tower", "red", "cube")],
+        ),
+        e(
+            "build a row of green dice the same length as the row of blue lego",
+            "row",
+            None,
+            "green",
+            "dice",
+            [same_size("row", "blue", "lego")],
+        ),
+        e(
+            "build an arch of size 3 in which all the cubes are the same colour",
+            "arch_bridge",
+            3,
+            constraints=[all_same()],
+        ),
+        e(
+            "build a row of size 3 where each block has a unique colour",
+            "row",
+            3,
+            constraints=[all_different()],
+        ),
+        e(
+            "build a staircase of size 3 with no more than one white block and no green blocks",
+            "staircase",
+            3,
+            constraints=[count("at most", 1, "white"), none_of("green")],
+        ),
+        e(
+            "build a boundary of size 3 where all blocks are either red or blue",
+            "boundary",
+            3,
+            constraints=[rest("blue", "red")],
+        ),
+        e("Build an X of size 4! Make it orange!", "x", 4, constraints=[only("orange")]),
+        e("I'm after a row of size 3 in gray cubes", "row", 3, "gray", "cube"),
+        e("Build a tower of size 3... with lego.", "tower", 3, None, "lego"),
+    ]
+
+
 def batches() -> list[Json]:
     """Every batch, in the order written."""
-    return batch10() + batch11() + batch12() + batch13()
+    return batch10() + batch11() + batch12() + batch13() + batch14()
