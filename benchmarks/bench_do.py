@@ -130,7 +130,11 @@ def reading_table() -> Table:
     t0 = time.perf_counter()
     read_instruction(INSTRUCTION)
     first = time.perf_counter() - t0
-    table = Table(title=f"reading (first reading in this process: {first * 1000:.1f} ms)")
+    fresh = _fresh_process_reading()
+    table = Table(
+        title=f"reading (first reading in this process: {first * 1000:.1f} ms; in a fresh process, "
+        f"after importing the reader: {fresh})"
+    )
     for col in ("part", "instructions", "median ms", "max ms"):
         table.add_column(col, justify="right")
     for part in PARTS:
@@ -144,6 +148,30 @@ def reading_table() -> Table:
             times.append((time.perf_counter() - t0) * 1000)
         table.add_row(part, str(len(times)), f"{statistics.median(times):.2f}", f"{max(times):.1f}")
     return table
+
+
+_FRESH = """
+import time
+t0 = time.perf_counter()
+from spg.agent.reading import InstructionError, read_instruction
+t1 = time.perf_counter()
+read_instruction("build a tower of size 3 using red cubes")
+t2 = time.perf_counter()
+try:
+    read_instruction("build a tower of size 3 and frobnicate it", allow_new=False)
+except InstructionError:
+    pass
+t3 = time.perf_counter()
+print(f"import {(t1 - t0) * 1000:.0f} ms, first reading {(t2 - t1) * 1000:.1f} ms, "
+      f"first refusal {(t3 - t2) * 1000:.1f} ms")
+"""
+
+
+def _fresh_process_reading() -> str:
+    """The reader's import, first reading and first refusal in a fresh process (a refusal once
+    loaded the lark grammars: ~200 ms)."""
+    out = subprocess.run([sys.executable, "-c", _FRESH], capture_output=True, text=True, check=True)
+    return out.stdout.strip()
 
 
 def paper_tables(repeats: int) -> tuple[Table, Table]:

@@ -90,7 +90,7 @@ def concept_names() -> dict[tuple[str, ...], str]:
     for angle in ANGLES:
         c = f"diagonal_{angle}"
         out[(c,)] = c
-        for deg in ("degree", "degrees", "deg", "degree angle"):
+        for deg in ("degree", "degrees", "deg", "degree angle", "degrees angle"):
             d = deg.split()
             out[(angle, *d, "diagonal")] = c
             out[("diagonal", "at", angle, *d)] = c

@@ -180,7 +180,8 @@ def _angle_to_diagonal(toks: list[str], text: str) -> list[str]:
                         "at 45, 135, 225 and 315 degrees)",
                         (toks[k], toks[k + 1]),
                     )
-                return [*toks[:i], f"diagonal_{toks[k]}", *toks[i + 1 : j], *toks[k + 2 :]]
+                rest = k + 3 if toks[k + 2 : k + 3] == ["angle"] else k + 2
+                return [*toks[:i], f"diagonal_{toks[k]}", *toks[i + 1 : j], *toks[rest:]]
     return toks
 
 
