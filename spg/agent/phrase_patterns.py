@@ -196,6 +196,16 @@ RULES: list[tuple[str, Build]] = [
         lambda c: [("c", Only(_k(c, "ckind")))],
     ),
     ("dont|do_not|don't use ?any <skind:kind>", lambda c: [("c", NoneOf(_k(c)))]),
+    (
+        "?with|using|in|of anything|everything|all|any_colour|any_color|any_blocks but|except|other_than|apart_from "
+        "<skind:kind>",
+        lambda c: [("c", NoneOf(_k(c)))],
+    ),
+    (
+        "?in|of|with|using any|whatever|every|all_kinds_of|any_kind_of|any_old colour|color|colours|colors|shape|"
+        "shapes|kind|kinds|type|types ?of_block|of_blocks ?is_fine|will_do|you_like|is_ok|is_okay",
+        _filler,
+    ),
     ("make|paint|colour|color it|them|everything ?all ?in <ckind>", lambda c: [("c", Only(_k(c, "ckind")))]),
     ("no <noun> " + _MODAL + " " + _BE + " ?a|an <ckind>", lambda c: [("c", NoneOf(_noun_kind(c)))]),
     (

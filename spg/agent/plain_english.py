@@ -22,6 +22,7 @@ from spg.agent.phrase_slots import (
     ANY_SHAPE_WORDS,
     COLOUR_WORDS,
     CONCEPT_NAMES,
+    CUE_VERBS,
     NUMBERS,
     PLACES,
     RESERVED,
@@ -123,6 +124,8 @@ def close_word(word: str, known: Mapping[tuple[str, ...], str]) -> str | None:
     """The known word a misspelt one is closest to (difflib, ratio at least 0.6), if any."""
     vocab = vocabulary(known)
     if len(word) < 3 or not word.replace(" ", "").isalpha() or word in vocab or word in RESERVED:
+        return None
+    if word in GLUE or word in CUE_VERBS:  # a word the reader knows is no misspelling
         return None
     got = difflib.get_close_matches(word, vocab, n=1, cutoff=0.6)
     return got[0] if got else None

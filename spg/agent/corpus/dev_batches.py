@@ -809,6 +809,139 @@ def batch14() -> list[Json]:
     ]
 
 
+def batch15() -> list[Json]:
+    """Sizes as levels and lengths, filters and exclusions said other ways, counts with their
+    operator after the number, places with a colour alone. Before the reader was changed for it:
+    see README.md."""
+    e = entry
+    return [
+        e("a tower, four blocks high, in red", "tower", 4, "red"),
+        e("build a staircase with 3 levels", "staircase", 3),
+        e("build a pyramid 3 layers tall out of cubes", "pyramid", 3, None, "cube"),
+        e("build a pyramid with 4 tiers", "pyramid", 4),
+        e("build a pillar with a height of 4", "tower", 4),
+        e("build a row with a length of five using dice", "row", 5, None, "dice"),
+        e("build a row of red-coloured cubes of size 3", "row", 3, "red", "cube"),
+        e("make a tower of size 3 out of lego bricks", "tower", 3, None, "lego"),
+        e("build a column of size 3 with legos", "column", 3, None, "lego"),
+        e("build a tower of size 4 in any colour", "tower", 4),
+        e(
+            "build a tower of size 3; the blocks can be any colour except red",
+            "tower",
+            3,
+            constraints=[none_of("red")],
+        ),
+        e("build a row of size 4 with anything but blue", "row", 4, constraints=[none_of("blue")]),
+        e("build a staircase of size 3, red ones only, please", "staircase", 3, constraints=[only("red")]),
+        e("build a tower of size 3, just green", "tower", 3, constraints=[only("green")]),
+        e("build a pyramid of size 2 with only the cubes", "pyramid", 2, constraints=[only(None, "cube")]),
+        e(
+            "build a row of size 4 with no cubes or dice",
+            "row",
+            4,
+            constraints=[none_of(None, "cube"), none_of(None, "dice")],
+        ),
+        e(
+            "build a tower of size 4 with neither red nor blue blocks",
+            "tower",
+            4,
+            constraints=[none_of("red"), none_of("blue")],
+        ),
+        e(
+            "build a row of size 5 where at least two of the blocks should be white",
+            "row",
+            5,
+            constraints=[count("at least", 2, "white")],
+        ),
+        e(
+            "build a boundary of size 3 with no fewer than 2 cyan cubes",
+            "boundary",
+            3,
+            constraints=[count("at least", 2, "cyan", "cube")],
+        ),
+        e(
+            "build a staircase of size 4 with a maximum of three green blocks",
+            "staircase",
+            4,
+            constraints=[count("at most", 3, "green")],
+        ),
+        e(
+            "build a pyramid of size 3 with 3 or more red blocks",
+            "pyramid",
+            3,
+            constraints=[count("at least", 3, "red")],
+        ),
+        e(
+            "build a row of size 6 with two or fewer blue blocks",
+            "row",
+            6,
+            constraints=[count("at most", 2, "blue")],
+        ),
+        e(
+            "build a tower of size 3 with exactly one purple cube",
+            "tower",
+            3,
+            constraints=[count("exactly", 1, "purple", "cube")],
+        ),
+        e(
+            "build a tower of size 4 with a single white block at the top",
+            "tower",
+            4,
+            constraints=[position("top", "white")],
+        ),
+        e("build a tower of size 3 with white on top", "tower", 3, constraints=[position("top", "white")]),
+        e(
+            "build a tower of size 3, green at the bottom",
+            "tower",
+            3,
+            constraints=[position("bottom", "green")],
+        ),
+        e(
+            "build a row of size 4 starting from a blue block",
+            "row",
+            4,
+            constraints=[position("first", "blue")],
+        ),
+        e("Build a row of size 3. Also, no red blocks.", "row", 3, constraints=[none_of("red")]),
+        e(
+            "Build a tower of size 4. And make it alternate red and yellow.",
+            "tower",
+            4,
+            constraints=[alternating("red", "yellow")],
+        ),
+        e(
+            "Build a bridge of size 3. The structure should be all white.",
+            "arch_bridge",
+            3,
+            constraints=[only("white")],
+        ),
+        e(
+            "make a pyramid of size 4 where each block is different in colour from the block next to it",
+            "pyramid",
+            4,
+            constraints=[adjacent_differ()],
+        ),
+        e(
+            "build a row of size 5 where red blocks are never next to other red blocks",
+            "row",
+            5,
+            constraints=[not_near("red", "red")],
+        ),
+        e(
+            "build a column of size 4 where every block is a cube",
+            "column",
+            4,
+            constraints=[only(None, "cube")],
+        ),
+        e(
+            "build a row of size 3 that has no two blocks of the same shape",
+            "row",
+            3,
+            constraints=[all_different("shape")],
+        ),
+    ]
+
+
 def batches() -> list[Json]:
     """Every batch, in the order written."""
-    return batch10() + batch11() + batch12() + batch13() + batch14()
+    return batch10() + batch11() + batch12() + batch13() + batch14() + batch15()
