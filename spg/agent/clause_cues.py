@@ -79,6 +79,7 @@ _cues(
 )
 _cues("adj", "stacked on, stacked onto, piled on")
 _cues("self", "each other, one another, themselves, together")
+_cues("same", "uniformly, monochrome, monochromatic, single coloured, single colored")
 _cues("same", "same, matching, match, matches, uniform, identical, consistent, just one")
 _cues("same", "all one, share, shares, sharing, shared, in common, alike, similar, equal, the same")
 _cues("diff", "different, distinct, unique, own, varied, various, differing, differently, no repeated")

@@ -148,6 +148,10 @@ RULES: list[tuple[str, Build]] = [
         lambda c: [("base", c["num"])],
     ),
     (
+        "?with|and|having|whose|that_is ?a|an|its|the base has|holds|contains ?exactly <num> <noun>",
+        lambda c: [("base", c["num"])],
+    ),
+    (
         "?that|which ?is|are <num> ?<noun> wide|across at|on the|its base|bottom",
         lambda c: [("base", c["num"])],
     ),
@@ -240,7 +244,7 @@ RULES: list[tuple[str, Build]] = [
         _count_op("exactly"),
     ),
     (
-        "?and ?the rest|others|remaining ?<noun> " + _MODAL + " " + _BE + " ?a|an <skind:kind>",
+        "?and ?the rest|others|remaining ?<noun> " + _MODAL + " " + _BE + " ?in|all_in|of ?a|an <skind:kind>",
         lambda c: [("c", Rest(_k(c), ()))],
     ),
     (
@@ -444,6 +448,22 @@ RULES: list[tuple[str, Build]] = [
         + _MODAL
         + " have|has|be|is the same <attr> as the|a <noun> <dir>",
         _neighbour(False),
+    ),
+    (
+        "?such_that|so_that|where|with ?"
+        + _ALL
+        + " ?the <noun> "
+        + _MODAL
+        + " match|matches|shares|share ?the|its <attr> ?with|of the|a <noun> <dir>",
+        _neighbour(True),
+    ),
+    (
+        "?such_that|so_that|where|with ?the|a <noun> <rel> each|every|any|a|an <kind:c> "
+        + _MODAL
+        + " "
+        + _BE
+        + " ?a|an|always ?a|an <kind:q>",
+        lambda c: [("c", NeighbourImplies(cast(str, c["rel"]), _k(c, "c"), _k(c, "q")))],
     ),
     (
         "?such_that|so_that|where|with "

@@ -942,6 +942,149 @@ def batch15() -> list[Json]:
     ]
 
 
+def batch16() -> list[Json]:
+    """Every constraint family said in words the earlier batches did not use: neighbours and
+    implications, near, one colour / every colour, the rest, only, none, counts. Before the
+    reader was changed for it: see README.md."""
+    e = entry
+    return [
+        e("a tower three blocks tall using green lego", "tower", 3, "green", "lego"),
+        e("a row six long of white cubes", "row", 6, "white", "cube"),
+        e("build a staircase of four steps", "staircase", 4),
+        e("build a pyramid whose base has 7 blocks", "pyramid", constraints=[base_width(7)]),
+        e(
+            "build a row of size 4 where each block matches the colour of the block to its right",
+            "row",
+            4,
+            constraints=[neighbour("color", "right", True)],
+        ),
+        e(
+            "build a tower of size 4 where the block on top of each red block must be blue",
+            "tower",
+            4,
+            constraints=[implies("top", "red", "blue")],
+        ),
+        e(
+            "build a staircase of size 3 where every block below a green block is white",
+            "staircase",
+            3,
+            constraints=[implies("below", "green", "white")],
+        ),
+        e(
+            "build a boundary of size 4 where every green block should have a blue block next to it",
+            "boundary",
+            4,
+            constraints=[near("green", "blue")],
+        ),
+        e(
+            "build a row of size 5 where each yellow block must be adjacent to a red one",
+            "row",
+            5,
+            constraints=[near("yellow", "red")],
+        ),
+        e("build a tower of size 4 in a single colour", "tower", 4, constraints=[all_same()]),
+        e("build a pyramid of size 3, one colour only", "pyramid", 3, constraints=[all_same()]),
+        e("build an x of size 3, all one colour", "x", 3, constraints=[all_same()]),
+        e("build a row of size 4 with matching colours", "row", 4, constraints=[all_same()]),
+        e("build a column of size 3 that is uniformly coloured", "column", 3, constraints=[all_same()]),
+        e(
+            "build a staircase of size 3 with no colour used twice",
+            "staircase",
+            3,
+            constraints=[all_different()],
+        ),
+        e("build a row of size 4, each a different colour", "row", 4, constraints=[all_different()]),
+        e("build a tower of size 3 in all different colours", "tower", 3, constraints=[all_different()]),
+        e(
+            "build a row of size 5 with three red blocks and the remaining ones blue",
+            "row",
+            5,
+            constraints=[count("exactly", 3, "red"), rest("blue", "red")],
+        ),
+        e(
+            "build a tower of size 4 with one green block and the others in white",
+            "tower",
+            4,
+            constraints=[count("exactly", 1, "green"), rest("white", "green")],
+        ),
+        e(
+            "build a bridge of size 3 with nothing but red cubes",
+            "arch_bridge",
+            3,
+            constraints=[only("red", "cube")],
+        ),
+        e("build a tower of size 3, exclusively blue", "tower", 3, constraints=[only("blue")]),
+        e("build a row of size 4 made solely of lego", "row", 4, constraints=[only(None, "lego")]),
+        e("build a pyramid of size 3 and avoid yellow", "pyramid", 3, constraints=[none_of("yellow")]),
+        e(
+            "build a staircase of size 3 but leave out the cubes",
+            "staircase",
+            3,
+            constraints=[none_of(None, "cube")],
+        ),
+        e("build a tower of size 4, no purple whatsoever", "tower", 4, constraints=[none_of("purple")]),
+        e(
+            "build a row of size 4 with precisely 2 red blocks",
+            "row",
+            4,
+            constraints=[count("exactly", 2, "red")],
+        ),
+        e(
+            "build a boundary of size 3 including exactly 3 white blocks",
+            "boundary",
+            3,
+            constraints=[count("exactly", 3, "white")],
+        ),
+        e(
+            "build an inverted staircase of size 3 containing at most 1 green block",
+            "inverted_staircase",
+            3,
+            constraints=[count("at most", 1, "green")],
+        ),
+        e(
+            "build a tower of size 5 where no block is the same colour as the block under it",
+            "tower",
+            5,
+            constraints=[neighbour("color", "below", False)],
+        ),
+        e(
+            "build a row of size 4 where every block has a different colour from the block on its left",
+            "row",
+            4,
+            constraints=[neighbour("color", "left", False)],
+        ),
+        e(
+            "build a column of size 4 where the blue blocks and the red blocks are kept apart",
+            "column",
+            4,
+            constraints=[not_near("blue", "red")],
+        ),
+        e(
+            "build a boundary of size 4 where red is never beside green",
+            "boundary",
+            4,
+            constraints=[not_near("red", "green")],
+        ),
+        e(
+            "build a row of size 6 alternating between cubes and dice",
+            "row",
+            6,
+            constraints=[
+                {
+                    "kind": "alternating",
+                    "args": {"attribute": "shape", "values": [kind(None, "cube"), kind(None, "dice")]},
+                }
+            ],
+        ),
+        e(
+            "build a tower of size 4 where the bottom block is a red cube and the top block is a blue die",
+            "tower",
+            4,
+            constraints=[position("bottom", "red", "cube"), position("top", "blue", "dice")],
+        ),
+    ]
+
+
 def batches() -> list[Json]:
     """Every batch, in the order written."""
-    return batch10() + batch11() + batch12() + batch13() + batch14() + batch15()
+    return batch10() + batch11() + batch12() + batch13() + batch14() + batch15() + batch16()
