@@ -80,6 +80,12 @@ def _size(c: Captures) -> list[object]:
     return [("size", (c["num"],))]
 
 
+def _size_noun(c: Captures) -> list[object]:
+    """'5 cubes high': the size, and the shape its noun names."""
+    shape = c.get("noun")
+    return _size(c) + ([("filter", Kind(None, shape))] if isinstance(shape, str) else [])
+
+
 def _count_op(words: str) -> Build:
     op = cast(CountOp, _OP[words])
 
@@ -129,8 +135,8 @@ RULES: list[tuple[str, Build]] = [
     ),
     ("sized|sized_at|size_of <num>", _size),
     ("?of|at ?size <num:a> by|x|times <num:b>", lambda c: [("size", (c["a"], c["b"]))]),
-    ("?that|which ?is|are <num> ?<noun> " + _ADJ, _size),
-    ("?it|that|which " + _MODAL + " be|is|are <num> ?<noun> " + _ADJ, _size),
+    ("?that|which ?is|are <num> ?<noun> " + _ADJ, _size_noun),
+    ("?it|that|which " + _MODAL + " be|is|are <num> ?<noun> " + _ADJ, _size_noun),
     ("?of|with|having|in <num> " + _UNITS + " ?high|tall", _size),
     ("that|which ?is|are|has <num> " + _UNITS + " ?high|tall", _size),
     (
@@ -158,6 +164,7 @@ RULES: list[tuple[str, Build]] = [
     # ---- totals and counted kinds ----
     ("?of|with|using|in ?a|an|the total ?of|number_of <num> ?<noun>", lambda c: [("total", c["num"])]),
     ("in total <num> ?<noun>", lambda c: [("total", c["num"])]),
+    ("of <num>", lambda c: [("total", c["num"])]),  # "a tower of 6"
     ("<num> <noun> in_total|total|altogether|overall", lambda c: [("total", c["num"])]),
     ("?" + _FPREP + " ?the|some|exactly <num> <kind>", lambda c: [("nkind", c["num"], _k(c))]),
     (

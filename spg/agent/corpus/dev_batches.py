@@ -1085,6 +1085,113 @@ def batch16() -> list[Json]:
     ]
 
 
+def batch17() -> list[Json]:
+    """The structure as a subject or object ("it needs", "I want it to have"), two constraints at
+    once, the filter first, lengths and heights. Before the reader was changed for it: see README.md.
+    Three more were dropped: two before scoring ("the lowest two blocks are red", "the corners
+    don't matter": no reading the language has), one after ("the colours blue, red and yellow, in
+    that order": a sequence, which the language has only as first/middle/last)."""
+    e = entry
+    return [
+        e("Using red cubes, make a tower of size 3", "tower", 3, "red", "cube"),
+        e("With green dice, build a staircase of size 4.", "staircase", 4, "green", "dice"),
+        e("build a row of length 3 out of purple lego", "row", 3, "purple", "lego"),
+        e("build a tower of height 4 blocks", "tower", 4),
+        e(
+            "build a tower of size 4; it needs at least two white blocks",
+            "tower",
+            4,
+            constraints=[count("at least", 2, "white")],
+        ),
+        e(
+            "build a row of size 5. I want it to have exactly one red block.",
+            "row",
+            5,
+            constraints=[count("exactly", 1, "red")],
+        ),
+        e(
+            "build a pyramid of size 3, it must contain no blue blocks",
+            "pyramid",
+            3,
+            constraints=[none_of("blue")],
+        ),
+        e(
+            "build a boundary of size 4 and colour the blocks red and white alternately",
+            "boundary",
+            4,
+            constraints=[alternating("red", "white")],
+        ),
+        e(
+            "build a staircase of size 3 with only cubes, and no two blocks of the same colour",
+            "staircase",
+            3,
+            constraints=[only(None, "cube"), all_different()],
+        ),
+        e(
+            "build a tower of size 5 with a red block at the bottom and at most two green blocks",
+            "tower",
+            5,
+            constraints=[position("bottom", "red"), count("at most", 2, "green")],
+        ),
+        e(
+            "build a row of size 4 in which the first block is blue and every block is a cube",
+            "row",
+            4,
+            constraints=[position("first", "blue"), only(None, "cube")],
+        ),
+        e(
+            "make a column of size 4 without yellow blocks where the red blocks never touch",
+            "column",
+            4,
+            constraints=[none_of("yellow"), not_near("red", "red")],
+        ),
+        e(
+            "build a bridge of size 3 out of white cubes and keep the colours all the same",
+            "arch_bridge",
+            3,
+            "white",
+            "cube",
+            [all_same()],
+        ),
+        e(
+            "a reversed staircase of size 3, please, with a purple block at the top",
+            "inverted_staircase",
+            3,
+            constraints=[position("top", "purple")],
+        ),
+        e("a 7-block row", "row", constraints=[total(7)]),
+        e("a tower of 6", "tower", constraints=[total(6)]),
+        e("build a stack that is five cubes high", "tower", 5, None, "cube"),
+        e("build a line that is 8 blocks long using gray blocks", "row", 8, "gray"),
+        e(
+            "Build an X of size 2 where the middle block is white.",
+            "x",
+            2,
+            constraints=[position("middle", "white")],
+        ),
+        e(
+            "Make a 135 degree diagonal of size 5 with blue and green taking turns.",
+            "diagonal_135",
+            5,
+            constraints=[alternating("blue", "green")],
+        ),
+        e(
+            "construct a tower of size 3 where all blocks have different shapes",
+            "tower",
+            3,
+            constraints=[all_different("shape")],
+        ),
+        e(
+            "build an arch bridge of size 2 in which every block is either a cube or a die",
+            "arch_bridge",
+            2,
+            constraints=[
+                {"kind": "rest", "args": {"subject": kind(None, "dice"), "others": [kind(None, "cube")]}}
+            ],
+        ),
+    ]
+
+
 def batches() -> list[Json]:
     """Every batch, in the order written."""
-    return batch10() + batch11() + batch12() + batch13() + batch14() + batch15() + batch16()
+    return batch10() + batch11() + batch12() + batch13() + batch14() + batch15() + batch16() + batch17()
