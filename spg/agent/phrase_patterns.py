@@ -86,6 +86,15 @@ def _size_noun(c: Captures) -> list[object]:
     return _size(c) + ([("filter", Kind(None, shape))] if isinstance(shape, str) else [])
 
 
+def _shared_rest(c: Captures) -> list[object]:
+    """'using red and blue cubes': Rest when the colours share the last one's noun; 'red cubes and
+    blue dice' is two object filters (refused as such), not read here."""
+    kinds = _ks(c, "kinds")
+    if len({k.shape for k in kinds}) > 1:
+        return [("filter", kinds[0]), ("filter", kinds[-1])]
+    return [("c", Rest(kinds[-1], kinds[:-1]))]
+
+
 def _count_op(words: str) -> Build:
     op = cast(CountOp, _OP[words])
 
@@ -183,6 +192,11 @@ RULES: list[tuple[str, Build]] = [
     ),
     # ---- the object filter ----
     (_FPREP + " ?the|some <kind>", lambda c: [("filter", _k(c))]),
+    (  # "made of red and blue cubes": every block is one of them (colours sharing one noun)
+        "using|use|with|from|out_of|made_of|made_from|made_out_of|built_from|built_with|built_out_of "
+        "?the|some ?a_mix_of|a_mixture_of|both <kinds>",
+        _shared_rest,
+    ),
     ("<kind> ?coloured|colored", lambda c: [("filter", _k(c))]),
     # ---- only / none ----
     ("?use|using|with|from|of|made_of|out_of only|just <skind:kind> ?only", lambda c: [("c", Only(_k(c)))]),
