@@ -203,6 +203,11 @@ RULES: list[tuple[str, Build]] = [
     ("<skind:kind> only", lambda c: [("c", Only(_k(c)))]),
     (_FPREP + " ?the <skind:kind> only", lambda c: [("c", Only(_k(c)))]),
     ("blocks|block|objects|pieces|bricks|any_blocks only", _filler),
+    (  # "from whatever blocks are around", "with any blocks you like": no constraint
+        "?from|with|using|of|out_of any|whatever|available|some|the_available blocks|block|pieces|bricks|ones "
+        "?you_like|you_want|you_have|are_around|there_are|are_available|available|at_hand|you_can_find|are_there",
+        _filler,
+    ),
     (
         "?and|with|where|so_that|such_that "
         + _ALL

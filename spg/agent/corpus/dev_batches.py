@@ -1192,6 +1192,59 @@ def batch17() -> list[Json]:
     ]
 
 
+def batch18() -> list[Json]:
+    """Everyday verbs with a number of blocks (arrange, lay out, use N blocks to make ...), and
+    the materials said other ways. Before the reader was changed for it: see README.md."""
+    e = entry
+    return [
+        e("arrange 6 blocks into a staircase", "staircase", constraints=[total(6)]),
+        e("use 9 blocks to make a pyramid", "pyramid", constraints=[total(9)]),
+        e("form a pyramid from 4 red cubes", "pyramid", None, "red", "cube", [total(4)]),
+        e("make a tower using 5 cubes", "tower", None, None, "cube", [total(5)]),
+        e("lay out seven blue dice in a line", "row", None, "blue", "dice", [total(7)]),
+        e("place four green blocks side by side", "row", None, "green", None, [total(4)]),
+        e("stack three lego bricks on top of each other", "tower", None, None, "lego", [total(3)]),
+        e("arrange five white cubes in a row", "row", None, "white", "cube", [total(5)]),
+        e("put 3 orange blocks one on top of another", "tower", None, "orange", None, [total(3)]),
+        e("pile eight cubes into a tower", "tower", None, None, "cube", [total(8)]),
+        e("build a tower of size 3 from whatever blocks are around", "tower", 3),
+        e("build a row of size 4 with any blocks you like", "row", 4),
+        e("build a tower of size 3 using the yellow ones", "tower", 3, "yellow"),
+        e("build a staircase of size 3 using the cubes", "staircase", 3, None, "cube"),
+        e("build a pyramid of size 2 with green lego pieces", "pyramid", 2, "green", "lego"),
+        e("make a row of size 3 out of dice, all blue", "row", 3, None, "dice", [only("blue")]),
+        e("build a column of size 4 that uses only lego", "column", 4, constraints=[only(None, "lego")]),
+        e("build a tower of size 3 and only use blue ones", "tower", 3, constraints=[only("blue")]),
+        e("build a row of size 4 where the blocks are all dice", "row", 4, constraints=[only(None, "dice")]),
+        e("build a tower of size 3 - no lego please", "tower", 3, constraints=[none_of(None, "lego")]),
+        e(
+            "Use only purple and orange blocks to build a row of size 4",
+            "row",
+            4,
+            constraints=[rest("orange", "purple")],
+        ),
+        e(
+            "build a boundary of size 3 entirely out of cyan cubes",
+            "boundary",
+            3,
+            constraints=[only("cyan", "cube")],
+        ),
+        e("build a tower of size 2 in magenta lego", "tower", 2, "magenta", "lego"),
+        e("build an arch of size 2 with cubes of any colour", "arch_bridge", 2, None, "cube"),
+        e("Please stack up a dozen lego blocks", "tower", None, None, "lego", [total(12)]),
+    ]
+
+
 def batches() -> list[Json]:
     """Every batch, in the order written."""
-    return batch10() + batch11() + batch12() + batch13() + batch14() + batch15() + batch16() + batch17()
+    return (
+        batch10()
+        + batch11()
+        + batch12()
+        + batch13()
+        + batch14()
+        + batch15()
+        + batch16()
+        + batch17()
+        + batch18()
+    )
