@@ -97,10 +97,16 @@ def _colour(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
         yield COLOUR_WORDS[toks[pos]], pos + 1
 
 
+_SHAPE_FIRST = {w[0] for w in SHAPE_WORDS}
+
+
 def _shape_at(toks: list[str], pos: int) -> Iterator[tuple[str | None, int]]:
-    for words, shape in SHAPE_WORDS.items():
-        if tuple(toks[pos : pos + len(words)]) == words:
-            yield shape, pos + len(words)
+    if pos >= len(toks):
+        return
+    if toks[pos] in _SHAPE_FIRST:
+        for words, shape in SHAPE_WORDS.items():
+            if tuple(toks[pos : pos + len(words)]) == words:
+                yield shape, pos + len(words)
     if pos < len(toks) and toks[pos] in ANY_SHAPE_WORDS:
         yield None, pos + 1
 

@@ -97,11 +97,31 @@ class PlainReading:
 
 def _prefix(table: Mapping[tuple[str, ...], object], toks: list[str], pos: int) -> tuple[int, object] | None:
     """The longest entry of a word-sequence table at pos."""
+    if pos >= len(toks):
+        return None
     best = None
-    for words, value in table.items():
+    for words, value in _by_first(table).get(toks[pos], ()):
         if tuple(toks[pos : pos + len(words)]) == words and (best is None or len(words) > best[0]):
             best = (len(words), value)
     return best
+
+
+_FIRST_INDEX: dict[
+    int, tuple[Mapping[tuple[str, ...], object], dict[str, list[tuple[tuple[str, ...], object]]]]
+] = {}
+
+
+def _by_first(table: Mapping[tuple[str, ...], object]) -> dict[str, list[tuple[tuple[str, ...], object]]]:
+    """A table's entries by their first word (built once per table object)."""
+    got = _FIRST_INDEX.get(id(table))
+    if got is None or got[0] is not table:
+        index: dict[str, list[tuple[tuple[str, ...], object]]] = {}
+        for words, value in table.items():
+            index.setdefault(words[0], []).append((words, value))
+        if len(_FIRST_INDEX) > 64:
+            _FIRST_INDEX.clear()
+        got = _FIRST_INDEX[id(table)] = (table, index)
+    return got[1]
 
 
 def vocabulary(known: Mapping[tuple[str, ...], str]) -> list[str]:
