@@ -54,7 +54,7 @@ _cues(
 )
 _cues(
     "neg",
-    "except, leave out, leaving out, leave off, skip, skipping, free of, lacking, nor, neither, nothing of",
+    "except, leave out, leaving out, leave off, skip, skipping, free of, free from, lacking, nor, neither, nothing of",
 )
 _cues(
     "neg",
@@ -65,7 +65,7 @@ _cues("neg", "kept from, keep from, keeps from, prevented from, prevent, stop, s
 _cues(
     "apart",
     "distance, at a distance, isolated, isolate, away, apart, separate, separated, far, far from, away from, "
-    "apart from, clear of",
+    "apart from, clear of, separating, separates",
 )
 _cues(
     "adj", "next to, beside, touch, touching, touches, touched, adjacent, adjacent to, near, near to, nearby"
@@ -85,6 +85,7 @@ _cues("same", "all one, share, shares, sharing, shared, in common, alike, simila
 _cues("diff", "different, distinct, unique, own, varied, various, differing, differently, no repeated")
 _cues("diff", "differ, differs, vary, varies, varying, variety, assorted, contrasting, contrast, contrasts")
 _cues("diff", "no repeating, no duplicate, separate colours, individual, its own, their own")
+_cues("diff", "at most once, only once, just once, no more than once, once only, once each, once")
 _cues(
     "alt", "alternate, alternating, alternates, alternately, alternation, turns, turn, in turn, taking turns"
 )

@@ -1235,16 +1235,170 @@ def batch18() -> list[Json]:
     ]
 
 
+def batch19() -> list[Json]:
+    """Each constraint family once more, in phrasings none of the batches before had. Before the
+    reader was changed for it: see README.md."""
+    e = entry
+    return [
+        e(
+            "build a tower of size 4; the block at the very bottom should be red",
+            "tower",
+            4,
+            constraints=[position("bottom", "red")],
+        ),
+        e(
+            "build a tower of size 3 and put a yellow block at the top",
+            "tower",
+            3,
+            constraints=[position("top", "yellow")],
+        ),
+        e(
+            "build a tower of size 3. The tower's top block is green.",
+            "tower",
+            3,
+            constraints=[position("top", "green")],
+        ),
+        e(
+            "build a row of size 4 and have the first block be white",
+            "row",
+            4,
+            constraints=[position("first", "white")],
+        ),
+        e(
+            "build a row of size 4 and let the last block be orange",
+            "row",
+            4,
+            constraints=[position("last", "orange")],
+        ),
+        e(
+            "build a row of size 5; the block in the centre must be blue",
+            "row",
+            5,
+            constraints=[position("middle", "blue")],
+        ),
+        e(
+            "build a tower of size 3 and make the bottom one gray",
+            "tower",
+            3,
+            constraints=[position("bottom", "gray")],
+        ),
+        e(
+            "build a row of size 3 with a cyan cube as the first block",
+            "row",
+            3,
+            constraints=[position("first", "cyan", "cube")],
+        ),
+        e(
+            "build a column of size 4 ending on a purple block",
+            "column",
+            4,
+            constraints=[position("last", "purple")],
+        ),
+        e(
+            "build a row of size 6 switching between red and green",
+            "row",
+            6,
+            constraints=[alternating("red", "green")],
+        ),
+        e(
+            "build a tower of size 5 in a red-blue-red pattern",
+            "tower",
+            5,
+            constraints=[alternating("red", "blue")],
+        ),
+        e(
+            "build a row of size 4 with colours that alternate between yellow and purple",
+            "row",
+            4,
+            constraints=[alternating("yellow", "purple")],
+        ),
+        e(
+            "build a pyramid of size 3 where all the blocks share one colour",
+            "pyramid",
+            3,
+            constraints=[all_same()],
+        ),
+        e(
+            "build a staircase of size 3 keeping everything the same colour",
+            "staircase",
+            3,
+            constraints=[all_same()],
+        ),
+        e("build a row of size 3 with identical colours", "row", 3, constraints=[all_same()]),
+        e(
+            "build a tower of size 3 with each block coloured differently",
+            "tower",
+            3,
+            constraints=[all_different()],
+        ),
+        e(
+            "build a row of size 4 where every colour is used at most once",
+            "row",
+            4,
+            constraints=[all_different()],
+        ),
+        e(
+            "build a boundary of size 3 where touching blocks always have different colours",
+            "boundary",
+            3,
+            constraints=[adjacent_differ()],
+        ),
+        e(
+            "build a staircase of size 4 so that adjacent blocks are different colours",
+            "staircase",
+            4,
+            constraints=[adjacent_differ()],
+        ),
+        e(
+            "build a row of size 5 where the green blocks may not be next to any blue blocks",
+            "row",
+            5,
+            constraints=[not_near("green", "blue")],
+        ),
+        e(
+            "build a column of size 4 with no red block beside a yellow one",
+            "column",
+            4,
+            constraints=[not_near("red", "yellow")],
+        ),
+        e(
+            "build a boundary of size 4 separating the red blocks from the white ones",
+            "boundary",
+            4,
+            constraints=[not_near("red", "white")],
+        ),
+        e(
+            "build a row of size 5 with each blue block next to at least one red block",
+            "row",
+            5,
+            constraints=[near("blue", "red")],
+        ),
+        e(
+            "build a tower of size 4 having two white blocks",
+            "tower",
+            4,
+            constraints=[count("exactly", 2, "white")],
+        ),
+        e(
+            "build a row of size 4 with a pair of red blocks",
+            "row",
+            4,
+            constraints=[count("exactly", 2, "red")],
+        ),
+        e("build a pyramid of size 3 free from red blocks", "pyramid", 3, constraints=[none_of("red")]),
+        e(
+            "build a tower of size 3 made only from gray cubes",
+            "tower",
+            3,
+            constraints=[only("gray", "cube")],
+        ),
+        e("build a row of size 3 with all of the blocks being blue", "row", 3, constraints=[only("blue")]),
+    ]
+
+
 def batches() -> list[Json]:
     """Every batch, in the order written."""
-    return (
-        batch10()
-        + batch11()
-        + batch12()
-        + batch13()
-        + batch14()
-        + batch15()
-        + batch16()
-        + batch17()
-        + batch18()
-    )
+    return [e for batch in BATCHES for e in batch()]
+
+
+BATCHES = (batch10, batch11, batch12, batch13, batch14, batch15, batch16, batch17, batch18, batch19)
