@@ -181,7 +181,11 @@ GLUE = frozenset(
     allow allowed allows permit permitted okay ok fine wish prefer preferred rather there's theres
     whats what how many much should've every_single certain certainly definitely absolutely
     layer layers level levels tier tiers floor floors course courses storey storeys section
-    keeping letting making getting ensuring leaving having""".split()
+    keeping letting making getting ensuring leaving having
+    actually alright anyway appearing basically become becomes became carefully cheers correctly ensures
+    gently hopefully honestly ideally kindly maybe neatly nicely now perhaps possibly preferably probably
+    properly quickly require requires required requiring simply slowly strictly supposed thanks thank
+    truly try tries trying usually willing guarantee guaranteed occur occurs occurring itself""".split()
 )
 _ATTR = {
     "colour": "color",
