@@ -353,7 +353,10 @@ def read_clause(toks: list[str]) -> list[Part] | None:
     return None
 
 
-_BETWEEN = frozenset("or more fewer less above and up of the which them whom are is be should must".split())
+_BETWEEN = frozenset(
+    "or more fewer less above and up of the which them whom are is be should must its their these those "
+    "blocks block ones have has to will need needs shall can".split()
+)
 
 
 def _between(toks: list[str], items: _Items) -> list[Part] | None:

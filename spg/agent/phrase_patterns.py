@@ -198,6 +198,7 @@ RULES: list[tuple[str, Build]] = [
         _shared_rest,
     ),
     ("<kind> ?coloured|colored", lambda c: [("filter", _k(c))]),
+    ("<kinds> ?coloured|colored", _shared_rest),  # "a red and white tower": every block one of them
     # ---- only / none ----
     ("?use|using|with|from|of|made_of|out_of only|just <skind:kind> ?only", lambda c: [("c", Only(_k(c)))]),
     ("<skind:kind> only", lambda c: [("c", Only(_k(c)))]),

@@ -1396,9 +1396,99 @@ def batch19() -> list[Json]:
     ]
 
 
+def batch20() -> list[Json]:
+    """A second sentence that speaks of the structure ("The tower should be red.", "There must
+    be ...", "Two of its blocks ..."), and colours listed before the name. Scored before the reader
+    was changed for it (22 written; two dropped as having no reading the language has: "between
+    white and black", no colour black; "red blocks are allowed only at the ends"): see README.md."""
+    e = entry
+    return [
+        e("Build a tower of size 3. The tower should be red.", "tower", 3, "red"),
+        e("Build a tower of size 3. The tower should be made of red cubes.", "tower", 3, "red", "cube"),
+        e(
+            "Build a row of size 4. Its blocks must all be different colours.",
+            "row",
+            4,
+            constraints=[all_different()],
+        ),
+        e(
+            "Build a row of size 4. Every block in it has to be a different colour.",
+            "row",
+            4,
+            constraints=[all_different()],
+        ),
+        e(
+            "Build a staircase of size 3. It should only contain blue blocks.",
+            "staircase",
+            3,
+            constraints=[only("blue")],
+        ),
+        e(
+            "Build a staircase of size 3. There should be no green blocks in it.",
+            "staircase",
+            3,
+            constraints=[none_of("green")],
+        ),
+        e(
+            "Build a pyramid of size 3. There must be exactly two red blocks.",
+            "pyramid",
+            3,
+            constraints=[count("exactly", 2, "red")],
+        ),
+        e(
+            "Build a pyramid of size 3. Two of its blocks must be red.",
+            "pyramid",
+            3,
+            constraints=[count("exactly", 2, "red")],
+        ),
+        e(
+            "Build a row of size 5. Make sure that red and blue alternate.",
+            "row",
+            5,
+            constraints=[alternating("red", "blue")],
+        ),
+        e(
+            "Build a row of size 4. The first block has to be green and the last one yellow.",
+            "row",
+            4,
+            constraints=[position("first", "green"), position("last", "yellow")],
+        ),
+        e(
+            "I'd like a row of size 4. Please make the middle block orange.",
+            "row",
+            4,
+            constraints=[position("middle", "orange")],
+        ),
+        e("Build a tower of size 3 whose blocks are all red.", "tower", 3, constraints=[only("red")]),
+        e("Build a tower of size 3 whose every block is red.", "tower", 3, constraints=[only("red")]),
+        e(
+            "build a red, white and blue tower of size 3",
+            "tower",
+            3,
+            constraints=[rest("blue", "red", "white")],
+        ),
+        e(
+            "build a tower of size 3 with red, white and blue blocks",
+            "tower",
+            3,
+            constraints=[rest("blue", "red", "white")],
+        ),
+        e("build a red and white tower of size 4", "tower", 4, constraints=[rest("white", "red")]),
+        e(
+            "Build a pyramid of size 3. No block may be yellow.",
+            "pyramid",
+            3,
+            constraints=[none_of("yellow")],
+        ),
+        e("Build a pyramid of size 3. Yellow is not allowed.", "pyramid", 3, constraints=[none_of("yellow")]),
+        e("Build a pyramid of size 3. Don't use yellow.", "pyramid", 3, constraints=[none_of("yellow")]),
+        e("Build a row of size 4 but not with dice.", "row", 4, constraints=[none_of(None, "dice")]),
+    ]
+
+
 def batches() -> list[Json]:
     """Every batch, in the order written."""
     return [e for batch in BATCHES for e in batch()]
 
 
-BATCHES = (batch10, batch11, batch12, batch13, batch14, batch15, batch16, batch17, batch18, batch19)
+BATCHES = (batch10, batch11, batch12, batch13, batch14, batch15, batch16, batch17, batch18, batch19, batch20)
