@@ -6,6 +6,16 @@ import os
 import sys
 
 
+def __getattr__(name: str) -> object:
+    """`app` (the typer application) imported when first asked for: `spg --help` never needs it."""
+    if name == "app":
+        from spg.cli.app import app
+
+        globals()["app"] = app
+        return app
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
 def _register() -> None:
     """Attach the command modules (each is one small file; only the one asked for when known)."""
     from spg.cli.lazy_commands import register_for
@@ -22,13 +32,12 @@ def run() -> None:
         sys.exit(0)
     import typer
 
-    from spg.cli.app import app
     from spg.cli.console import stderr_console, styled
 
     err = stderr_console()
     _register()
     try:
-        rc = app(standalone_mode=False)
+        rc = sys.modules[__name__].app(standalone_mode=False)
     except typer.Abort:
         err.print(styled(("aborted", "red")))
         sys.exit(130)
