@@ -33,7 +33,7 @@ NAMES: dict[str, tuple[str, ...]] = {
         "set of steps",
     ),
     "pyramid": ("pyramid", "triangle", "step pyramid"),
-    "arch_bridge": ("arch bridge", "bridge", "arch", "archway", "arched bridge"),
+    "arch_bridge": ("arch bridge", "bridge", "arch", "archway", "arched bridge", "archbridge"),
     "boundary": (
         "boundary",
         "border",
@@ -98,6 +98,9 @@ def concept_names() -> dict[tuple[str, ...], str]:
             out[("diagonal", "of", angle, *d)] = c
             out[("diagonal", angle, *d)] = c
             out[("diagonal", "line", "at", angle, *d)] = c
+            out[(angle, *d, "line")] = c
+            out[("line", "at", angle, *d)] = c
+            out[(angle, *d, "diagonal", "line")] = c
         out[("diagonal", angle)] = c
         out[(angle, "diagonal")] = c
     return out

@@ -70,7 +70,8 @@ RESERVED = frozenset(
     "width tall high long wide steps step levels level layers layer total exactly least most more than "
     "first last middle bottom top same different alternating alternate next near touching touch "
     "touches adjacent beside it its them their they where such so as please without for at into onto like "
-    "about then also but whose everything second third fourth fifth sixth seventh eighth ninth tenth".split()
+    "about then also but whose everything second third fourth fifth sixth seventh eighth ninth tenth "
+    "degree degrees deg angle".split()
 )
 # Cue words of the constraint families (spg.agent.clause_cues): never taken for an unknown colour
 # before a shape word ("alternates cubes and dice" is not a colour "alternates").

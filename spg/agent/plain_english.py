@@ -172,11 +172,12 @@ _ANGLE_LEADS: tuple[tuple[str, ...], ...] = tuple(
 
 
 def _angle_to_diagonal(toks: list[str], text: str) -> list[str]:
-    """'a diagonal of size 4 at 225 degrees': the angle said apart from "diagonal" names the
-    diagonal ("diagonal_225"), its words taken out; any other text is returned as it is."""
-    if "diagonal" not in toks:
+    """'a diagonal (or line) of size 4 at 225 degrees': the angle said apart from "diagonal" names
+    the diagonal ("diagonal_225"), its words taken out; any other text is returned as it is."""
+    word = "diagonal" if "diagonal" in toks else "line" if "line" in toks else ""
+    if not word:
         return toks
-    i = toks.index("diagonal")
+    i = toks.index(word)
     if (
         toks[i + 1 : i + 2]
         and toks[i + 1] in _ANGLES
