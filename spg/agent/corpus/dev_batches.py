@@ -1486,9 +1486,129 @@ def batch20() -> list[Json]:
     ]
 
 
+def batch21() -> list[Json]:
+    """Template-style frames once more, with the names of the table no batch had used, and the
+    constraint before or after. Before the reader was changed for it: see README.md."""
+    e = entry
+    return [
+        e("Would you be able to build a perimeter of size 4 in white?", "boundary", 4, "white"),
+        e(
+            "make a fence of size 3, every block a different colour",
+            "boundary",
+            3,
+            constraints=[all_different()],
+        ),
+        e("an enclosure of size 5 made of gray cubes, please", "boundary", 5, "gray", "cube"),
+        e(
+            "I'd love a hollow square of size 4 with no red blocks",
+            "boundary",
+            4,
+            constraints=[none_of("red")],
+        ),
+        e("build a ring of size 3 from orange dice", "boundary", 3, "orange", "dice"),
+        e("can you do a stairway of size 4 in purple?", "staircase", 4, "purple"),
+        e("please put together a set of steps of size 3 using lego", "staircase", 3, None, "lego"),
+        e(
+            "build a flipped staircase of size 3 whose top block is green",
+            "inverted_staircase",
+            3,
+            constraints=[position("top", "green")],
+        ),
+        e(
+            "mirrored row of size 5 please, alternating cyan and white",
+            "inverted_row",
+            5,
+            constraints=[alternating("cyan", "white")],
+        ),
+        e("build an opposite column of size 3 with blue cubes", "inverted_column", 3, "blue", "cube"),
+        e(
+            "build a diagonal at an angle of 45 degrees of size 3 with at most one red block",
+            "diagonal_45",
+            3,
+            constraints=[count("at most", 1, "red")],
+        ),
+        e("a 45-degree diagonal line of size 4 made of white lego", "diagonal_45", 4, "white", "lego"),
+        e(
+            "build a stair case of size 3 with yellow cubes only",
+            "staircase",
+            3,
+            constraints=[only("yellow", "cube")],
+        ),
+        e("make an x shape of size 2 out of green blocks", "x", 2, "green"),
+        e(
+            "build a heap of size 4 where the red cubes never touch each other",
+            "tower",
+            4,
+            constraints=[
+                {
+                    "kind": "not_near",
+                    "args": {"subject": kind("red", "cube"), "others": [kind("red", "cube")]},
+                }
+            ],
+        ),
+        e(
+            "Without using dice, build an arch of size 3.",
+            "arch_bridge",
+            3,
+            constraints=[none_of(None, "dice")],
+        ),
+        e(
+            "Only white blocks: a pyramid of size 3.",
+            "pyramid",
+            3,
+            constraints=[only("white")],
+        ),
+        e(
+            "Every block a different colour, in a row of size 4.",
+            "row",
+            4,
+            constraints=[all_different()],
+        ),
+        e("a pillar of eight blocks", "tower", constraints=[total(8)]),
+        e("could you build a bridge with 12 blocks in it?", "arch_bridge", constraints=[total(12)]),
+        e(
+            "build an inverted line of size 4 where the last block is red",
+            "inverted_row",
+            4,
+            constraints=[position("last", "red")],
+        ),
+        e(
+            "build a reverse staircase of size 4 with exactly three blue blocks",
+            "inverted_staircase",
+            4,
+            constraints=[count("exactly", 3, "blue")],
+        ),
+        e(
+            "build a cross of size 3 where all the blocks are the same shape",
+            "x",
+            3,
+            constraints=[all_same("shape")],
+        ),
+        e(
+            "build a 315 degree diagonal of size 4 where every block has the same colour as the block in front of it",
+            "diagonal_315",
+            4,
+            constraints=[neighbour("color", "front", True)],
+        ),
+    ]
+
+
 def batches() -> list[Json]:
     """Every batch, in the order written."""
     return [e for batch in BATCHES for e in batch()]
 
 
-BATCHES = (batch10, batch11, batch12, batch13, batch14, batch15, batch16, batch17, batch18, batch19, batch20)
+BATCHES = (
+    batch10,
+    batch11,
+    batch12,
+    batch13,
+    batch14,
+    batch15,
+    batch16,
+    batch17,
+    batch18,
+    batch19,
+    batch20,
+    batch21,
+)
