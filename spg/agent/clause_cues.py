@@ -59,7 +59,8 @@ _cues(
 _cues(
     "neg",
     "excludes, excluded, omit, omits, omitting, omitted, lacks, lack, "
-    "minus, forbid, forbidden, banned, ban, prohibited, shouldnt, mustnt, cant, cannot, wont, isnt, arent",
+    "minus, forbid, forbidden, banned, ban, prohibited, shouldnt, mustnt, cant, cannot, wont, isnt, arent, "
+    "wouldnt, couldnt",
 )
 _cues("neg", "kept from, keep from, keeps from, prevented from, prevent, stop, stopped from, refrain from")
 _cues(
@@ -185,7 +186,8 @@ GLUE = frozenset(
     actually alright anyway appearing basically become becomes became carefully cheers correctly ensures
     gently hopefully honestly ideally kindly maybe neatly nicely now perhaps possibly preferably probably
     properly quickly require requires required requiring simply slowly strictly supposed thanks thank
-    truly try tries trying usually willing guarantee guaranteed occur occurs occurring itself""".split()
+    truly try tries trying usually willing guarantee guaranteed occur occurs occurring itself
+    thats heres youre im ive id youd theyre""".split()
 )
 _ATTR = {
     "colour": "color",
