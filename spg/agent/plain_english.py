@@ -247,6 +247,8 @@ def _scan(
             for i in range(pos, end):
                 read[i] = True
             pos = end
+            if got[-1][0] == "concept":
+                pos = _bare_size(toks, pos, parts, ends, read)
             continue
         if toks[pos] in FILLERS:
             read[pos] = True
@@ -279,6 +281,32 @@ def _modifies(toks: list[str], run: tuple[int, int], concept_at_: int) -> bool:
     return run[1] <= concept_at_ and all(
         t in (",", "and") or t in ADJECTIVES for t in toks[run[1] : concept_at_]
     )
+
+
+def _bare_size(
+    toks: list[str], pos: int, parts: list[tuple[int, tuple[object, ...]]], ends: list[int], read: list[bool]
+) -> int:
+    """'tower 4 red', 'staircase (4)', 'border, 3': a number right after the structure's name is
+    its size, unless a block noun follows it ('a pyramid 9 blocks' is a total, read elsewhere)."""
+    j = pos
+    while j < len(toks) and toks[j] in (",", ":", "="):
+        j += 1
+    t = toks[j] if j < len(toks) else ""
+    n = int(t) if t.isdigit() else NUMBERS.get(t) if t not in ("one", "a_dozen") else None
+    nxt = toks[j + 1] if j + 1 < len(toks) else ""
+    if (
+        n is None
+        or nxt in ANY_SHAPE_WORDS
+        or (nxt,) in SHAPE_WORDS
+        or nxt in _SIZE_WORDS
+        or nxt in _UNIT_WORDS
+    ):
+        return pos
+    parts.append((j, ("size", (n,))))
+    ends.append(j + 1)
+    for i in range(pos, j + 1):
+        read[i] = True
+    return j + 1
 
 
 def _runs(read: list[bool]) -> list[tuple[int, int]]:
@@ -382,6 +410,11 @@ def read_plain(
 # Parts a constraint clause never swallows: they stop a clause where they stand.
 _KEPT = frozenset({"concept", "verb", "size", "total", "base", "marker", "ref"})
 _SIZE_WORDS = frozenset("wide across high tall long big large deep in width height length".split())
+# Words after a number that make it something else than a bare size ("3 steps", "2 by 3").
+_UNIT_WORDS = frozenset(
+    "by x times steps step levels level layers layer tiers tier floors floor storeys storey stories story "
+    "degree degrees deg".split()
+)
 # Words that introduce an object filter ("using red cubes", "made of dice").
 _FILTER_PREPS = frozenset("using use with of from in out made built consisting composed by".split())
 # Words that end a clause (punctuation; "and", "but", "where" ... starting a new one).

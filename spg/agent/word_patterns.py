@@ -25,8 +25,11 @@ PUNCTUATION = frozenset(".,;:!?")
 
 
 def tokens_of(text: str) -> list[str]:
-    """Lower-cased words and punctuation; hyphens split words, apostrophes are dropped, 45° -> 45 degree."""
+    """Lower-cased words and punctuation; hyphens split words, apostrophes are dropped, 45° -> 45 degree,
+    & and + -> and, / -> or, x4 -> size 4."""
     s = text.lower().replace("°", " degree ").replace("×", " by ")
+    s = s.replace("&", " and ").replace("+", " and ").replace("/", " or ")
+    s = re.sub(r"\bx(\d+)\b", r" size \1 ", s)  # "stairs x4"
     s = re.sub(r"[\u2010-\u2015-]", " ", s)
     s = re.sub(r"['\u2018\u2019`]", "", s)
     return _TOKEN.findall(s)

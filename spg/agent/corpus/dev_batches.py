@@ -1593,6 +1593,46 @@ def batch21() -> list[Json]:
     ]
 
 
+def batch22() -> list[Json]:
+    """Terse, keyword-like typing: sizes and colours without glue, symbols for "and" and "or",
+    an equals sign. Before the reader was changed for it: see README.md."""
+    e = entry
+    return [
+        e("tower 4 red", "tower", 4, "red"),
+        e("row:5 blue dice", "row", 5, "blue", "dice"),
+        e("pyramid size=3 green", "pyramid", 3, "green"),
+        e("staircase (4), only lego", "staircase", 4, constraints=[only(None, "lego")]),
+        e("x, 3, white cubes", "x", 3, "white", "cube"),
+        e("boundary 4 no red", "boundary", 4, constraints=[none_of("red")]),
+        e("tower 4 alternating red/blue", "tower", 4, constraints=[alternating("red", "blue")]),
+        e("row 6, red + white alternating", "row", 6, constraints=[alternating("red", "white")]),
+        e(
+            "tower of 3 red & 2 blue cubes",
+            "tower",
+            constraints=[count("exactly", 3, "red", "cube"), count("exactly", 2, "blue", "cube"), total(5)],
+        ),
+        e(
+            "tower 4 - bottom red, top white",
+            "tower",
+            4,
+            constraints=[position("bottom", "red"), position("top", "white")],
+        ),
+        e("bridge size 3 all different colours", "arch_bridge", 3, constraints=[all_different()]),
+        e("column size 4 same colour", "column", 4, constraints=[all_same()]),
+        e("stairs x4 in cyan", "staircase", 4, "cyan"),
+        e("row of 5, max 2 red", "row", 5, constraints=[total(5), count("at most", 2, "red")]),
+        e("tower size 5, min 3 green", "tower", 5, constraints=[count("at least", 3, "green")]),
+        e(
+            "pyramid 3, no dice, no lego",
+            "pyramid",
+            3,
+            constraints=[none_of(None, "dice"), none_of(None, "lego")],
+        ),
+        e("diagonal 45, size 4, orange", "diagonal_45", 4, "orange"),
+        e("Border 3. Purple.", "boundary", 3, "purple"),
+    ]
+
+
 def batches() -> list[Json]:
     """Every batch, in the order written."""
     return [e for batch in BATCHES for e in batch()]
