@@ -84,3 +84,14 @@ def test_the_scorer_fails_a_wrong_reading_and_a_wrong_refusal():
         },
     ]
     assert [o.passed for o in score_refusals(refusals)] == [False, False]
+
+
+def test_every_dev_batch_is_in_the_dev_part():
+    import inspect
+
+    from spg.agent.corpus import dev_batches
+
+    written = {n for n, f in inspect.getmembers(dev_batches, inspect.isfunction) if n[5:].isdigit()}
+    assert written == {f.__name__ for f in dev_batches.BATCHES}
+    dev = {e["text"] for e in load_part("dev")}
+    assert all(e["text"] in dev for e in dev_batches.batches()), "run python -m spg.agent.corpus.build"

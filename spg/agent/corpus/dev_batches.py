@@ -1651,4 +1651,5 @@ BATCHES = (
     batch19,
     batch20,
     batch21,
+    batch22,
 )
