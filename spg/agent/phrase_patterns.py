@@ -337,6 +337,10 @@ RULES: list[tuple[str, Build]] = [
     ),
     ("?and|then|and_then call_it_a_day", _filler),
     (
+        "?,|and|then|and_then stop|finish_up|be_done|youre_done|were_done|we_are_done|thats_it|thats_all ?.|!",
+        _filler,
+    ),
+    (
         "?made_of|in|of|using|with|all_in|all_of ?just|only one|a_single|the_same <attr> ?only",
         lambda c: [("c", AllSame(_attr(c)))],
     ),
