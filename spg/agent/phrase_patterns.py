@@ -541,6 +541,36 @@ RULES: list[tuple[str, Build]] = [
     ("in a line|row|straight_line", lambda c: [("marker", "row")]),
     ("side by side", lambda c: [("marker", "row")]),
     ("for_me|for_us|hi|hey|thanks|thank_you|cheers|if_you_can|if_possible", _filler),
+    # ---- chat around the request: greetings, context, thanks (their words only as these phrases) ----
+    (
+        "hi|hello|hey|greetings|howdy|good_morning|good_afternoon|good_evening|good_day "
+        "?robot|there|buddy|friend|mate|pal|again",
+        _filler,
+    ),
+    (
+        "?ok|okay|alright|so|now ?,|: ?for ?the next|next_one|another|one_more ?one|task|thing|up|please|time ?,|:",
+        _filler,
+    ),
+    (
+        "?today|now ?i_would_like|id_like|i_want|i_need|can|could|would ?you ?to help ?me ?out ?with_this",
+        _filler,
+    ),
+    (
+        "?that|it|this would_be|will_be|is ?really|so great|nice|lovely|perfect|awesome|good|wonderful|ideal|"
+        "fantastic|amazing",
+        _filler,
+    ),
+    (
+        "thanks|thank_you|thx|many_thanks ?a_lot|so_much|very_much|a_million|in_advance|again ?!|.",
+        _filler,
+    ),
+    ("please_and_thank_you|much_appreciated|appreciate_it|cheers_mate", _filler),
+    ("nothing_fancy|keep_it_simple|nothing_special|just_a_simple_one|a_simple_one", _filler),
+    (
+        "if_you_can|if_possible|when_you_can|if_you_dont_mind|if_you_would|if_you_please|when_you_get_a_chance",
+        _filler,
+    ),
+    ("this_time|for_now|right_now|again|today|buddy|friend|mate|pal|robot", _filler),
 ]
 
 
@@ -565,6 +595,20 @@ ASKS: tuple[tuple[str, ...], ...] = tuple(
     for a in (
         "would you mind",
         "is it possible to",
+        "could you do me a favour and",
+        "could you do me a favor and",
+        "do me a favour and",
+        "do me a favor and",
+        "heres what i need",
+        "so heres what i need",
+        "heres what i want",
+        "what i need is",
+        "what i want is",
+        "let me see",
+        "i really want",
+        "i really need",
+        "id really like",
+        "im hoping for",
         "im after",
         "i am after",
         "im looking for",

@@ -1633,6 +1633,79 @@ def batch22() -> list[Json]:
     ]
 
 
+def batch23() -> list[Json]:
+    """Chatty instructions: a greeting or a sentence of context around the request, wishes said
+    in the negative, thanks at the end. Before the reader was changed for it: see README.md."""
+    e = entry
+    return [
+        e(
+            "Hi robot! Today I'd like you to help me. Please build a tower of size 3. Use red cubes. Thanks a lot!",
+            "tower",
+            3,
+            "red",
+            "cube",
+        ),
+        e("Hello there, could you build me a row of size 4 with blue blocks?", "row", 4, "blue"),
+        e("Good morning! A pyramid of size 3 in green would be great.", "pyramid", 3, "green"),
+        e(
+            "I don't want any red blocks in it, but build a staircase of size 3.",
+            "staircase",
+            3,
+            constraints=[none_of("red")],
+        ),
+        e("OK, next one: a boundary of size 4, all white.", "boundary", 4, constraints=[only("white")]),
+        e("Alright, let's try a column of size 5 made of dice this time.", "column", 5, None, "dice"),
+        e(
+            "hey buddy, stack 4 yellow cubes for me, thank you so much",
+            "tower",
+            None,
+            "yellow",
+            "cube",
+            [total(4)],
+        ),
+        e(
+            "So here's what I need: a row of size 5 where the blocks alternate between red and white.",
+            "row",
+            5,
+            constraints=[alternating("red", "white")],
+        ),
+        e("Just a simple tower of size 2, nothing fancy, in orange.", "tower", 2, "orange"),
+        e(
+            "I'm hoping for an x of size 3. Make sure no two blocks are the same colour, please.",
+            "x",
+            3,
+            constraints=[all_different()],
+        ),
+        e(
+            "Please, if you can, build an arch bridge of size 2 using purple lego. Cheers!",
+            "arch_bridge",
+            2,
+            "purple",
+            "lego",
+        ),
+        e(
+            "Could you do me a favour and build a tower of size 4 out of white dice?",
+            "tower",
+            4,
+            "white",
+            "dice",
+        ),
+        e(
+            "For the next task, build a staircase of size 3 with a blue block on top.",
+            "staircase",
+            3,
+            constraints=[position("top", "blue")],
+        ),
+        e("Let me see a row of size 3 in cyan, please and thank you", "row", 3, "cyan"),
+        e(
+            "I really want a tower of size 5 where the bottom block is gray and the top one is green.",
+            "tower",
+            5,
+            constraints=[position("bottom", "gray"), position("top", "green")],
+        ),
+    ]
+
+
 def batches() -> list[Json]:
     """Every batch, in the order written."""
     return [e for batch in BATCHES for e in batch()]
@@ -1652,4 +1725,5 @@ BATCHES = (
     batch20,
     batch21,
     batch22,
+    batch23,
 )
