@@ -187,7 +187,10 @@ GLUE = frozenset(
     gently hopefully honestly ideally kindly maybe neatly nicely now perhaps possibly preferably probably
     properly quickly require requires required requiring simply slowly strictly supposed thanks thank
     truly try tries trying usually willing guarantee guaranteed occur occurs occurring itself
-    thats heres youre im ive id youd theyre""".split()
+    thats heres youre im ive id youd theyre
+    utilising utilizing employing employ utilise utilize subject constraint constraints condition conditions
+    requirement requirements rule rules restriction provided given wherein whereby possesses possess
+    possessing parameter value""".split()
 )
 _ATTR = {
     "colour": "color",

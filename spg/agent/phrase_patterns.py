@@ -139,9 +139,11 @@ def _filler(_: Captures) -> list[object]:
 RULES: list[tuple[str, Build]] = [
     # ---- sizes ----
     (
-        "?of|with|having|at ?a|an|the size|height|length|width|side_length|side ?of|is|=|equal_to|: <num>",
+        "?of|with|having|at ?a|an|the size|height|length|width|side_length|side ?parameter|value ?of|is|=|equal_to|: "
+        "<num>",
         _size,
     ),
+    ("?of|with|in <num> size|sized", _size),  # "a column of 5 size"
     ("sized|sized_at|size_of <num>", _size),
     ("?of|at ?size <num:a> by|x|times <num:b>", lambda c: [("size", (c["a"], c["b"]))]),
     ("?that|which ?is|are <num> ?<noun> " + _ADJ, _size_noun),
@@ -567,6 +569,10 @@ RULES: list[tuple[str, Build]] = [
     ("please_and_thank_you|much_appreciated|appreciate_it|cheers_mate", _filler),
     ("nothing_fancy|keep_it_simple|nothing_special|just_a_simple_one|a_simple_one", _filler),
     (
+        "subject_to|with|under|on|given ?the|a constraint|condition|requirement|rule|restriction ?that",
+        _filler,
+    ),
+    (
         "if_you_can|if_possible|when_you_can|if_you_dont_mind|if_you_would|if_you_please|when_you_get_a_chance",
         _filler,
     ),
@@ -681,6 +687,8 @@ VERBS: dict[tuple[str, ...], str] = {
     tuple(v.split()): concept
     for v, concept in (
         ("build", ""),
+        ("generate", ""),
+        ("fabricate", ""),
         ("construct", ""),
         ("make", ""),
         ("create", ""),

@@ -416,9 +416,11 @@ _UNIT_WORDS = frozenset(
     "degree degrees deg".split()
 )
 # Words that introduce an object filter ("using red cubes", "made of dice").
-_FILTER_PREPS = frozenset("using use with of from in out made built consisting composed by".split())
+_FILTER_PREPS = frozenset(
+    "using use with of from in out made built consisting composed by utilising utilizing employing employ".split()
+)
 # Words that end a clause (punctuation; "and", "but", "where" ... starting a new one).
-_BREAKS = frozenset(". ; ! ? : where but while whereas so_that such_that".split())
+_BREAKS = frozenset(". ; ! ? : where wherein whereby but while whereas so_that such_that".split())
 
 
 def _clause_break(toks: list[str], i: int) -> bool:

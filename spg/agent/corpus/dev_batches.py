@@ -1706,6 +1706,59 @@ def batch23() -> list[Json]:
     ]
 
 
+def batch24() -> list[Json]:
+    """Formal or technical wording, and English as a second language (no articles, singular
+    nouns, other word order). Before the reader was changed for it: see README.md."""
+    e = entry
+    return [
+        e(
+            "Construct a tower structure with a height parameter of 3, utilising red cube objects.",
+            "tower",
+            3,
+            "red",
+            "cube",
+        ),
+        e("Please employ blue dice to assemble a row of length 4.", "row", 4, "blue", "dice"),
+        e(
+            "The staircase shall be of size 3 and shall consist exclusively of green blocks.",
+            "staircase",
+            3,
+            constraints=[only("green")],
+        ),
+        e(
+            "Generate a pyramid of size 3 subject to the constraint that no two blocks share a colour.",
+            "pyramid",
+            3,
+            constraints=[all_different()],
+        ),
+        e("build tower size 3 with red cube", "tower", 3, "red", "cube"),
+        e("make row with size 4, color is blue", "row", 4, "blue"),
+        e("please build one staircase, its size is 3, use yellow block", "staircase", 3, "yellow"),
+        e("I want you build pyramid size 2 green", "pyramid", 2, "green"),
+        e("build a tower which size is 4 and all block are white", "tower", 4, constraints=[only("white")]),
+        e("make column of 5 size with lego", "column", 5, None, "lego"),
+        e(
+            "build row size 4, not use red block",
+            "row",
+            4,
+            constraints=[none_of("red")],
+        ),
+        e(
+            "Create a boundary having size 3, wherein each block possesses a distinct colour.",
+            "boundary",
+            3,
+            constraints=[all_different()],
+        ),
+        e(
+            "Produce an inverted staircase of size 3 in which the uppermost block is magenta.",
+            "inverted_staircase",
+            3,
+            constraints=[position("top", "magenta")],
+        ),
+        e("Erect an arch bridge of size 2 composed of orange cubes.", "arch_bridge", 2, "orange", "cube"),
+    ]
+
+
 def batches() -> list[Json]:
     """Every batch, in the order written."""
     return [e for batch in BATCHES for e in batch()]
@@ -1726,4 +1779,5 @@ BATCHES = (
     batch21,
     batch22,
     batch23,
+    batch24,
 )
