@@ -32,7 +32,7 @@ NAMES: dict[str, tuple[str, ...]] = {
         "set of stairs",
         "set of steps",
     ),
-    "pyramid": ("pyramid", "triangle", "step pyramid"),
+    "pyramid": ("pyramid", "triangle", "step pyramid", "ziggurat"),
     "arch_bridge": ("arch bridge", "bridge", "arch", "archway", "arched bridge", "archbridge"),
     "boundary": (
         "boundary",
@@ -52,6 +52,9 @@ NAMES: dict[str, tuple[str, ...]] = {
         "square boundary",
         "open square",
         "empty square",
+        "square loop",
+        "hollow box",
+        "box outline",
     ),
     "x": ("x", "cross", "letter x", "x shaped structure", "diagonal cross", "saltire"),
 }
@@ -69,6 +72,9 @@ INVERTED = (
     "upside down",
     "opposite",
     "inverse",
+    "right to left",
+    "leftward",
+    "leftwards",
 )
 # Words for a shape after a concept's name ("an x shape"): part of the name.
 SHAPE_TAILS = ("shape", "shaped", "structure", "formation", "figure", "pattern", "design", "thing", "line")
