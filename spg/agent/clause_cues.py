@@ -210,6 +210,7 @@ _ATTR = {
 _MORE_NUMBERS = {"couple": 2, "pair": 2, "both": 2, "single": 1, "lone": 1}
 _FILTER_WORDS = frozenset("using use uses with of from in out made built".split())
 _MAX_CUE = max(len(p.split()) for p in _CUE_TABLE)
+PLACE_WORDS = frozenset(w for w, (f, _) in _CUE_TABLE.items() if f == "place" and " " not in w)
 # Words a clause may hold: never taken for an unknown colour word before a shape word.
 CUE_WORDS = frozenset(w for w in _CUE_TABLE if " " not in w) | GLUE | frozenset(_ATTR)
 

@@ -576,7 +576,8 @@ RULES: list[tuple[str, Build]] = [
         "if_you_can|if_possible|when_you_can|if_you_dont_mind|if_you_would|if_you_please|when_you_get_a_chance",
         _filler,
     ),
-    ("this_time|for_now|right_now|again|today|buddy|friend|mate|pal|robot", _filler),
+    ("this_time|for_now|right_now|again|today|buddy|friend|mate|pal|robot|yo", _filler),
+    ("real_quick|quick|asap|right_away|straight_away", _filler),
 ]
 
 

@@ -245,7 +245,18 @@ _DIRS: dict[tuple[str, ...], str] = {
 
 
 def _direction(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
-    """'to their left', 'on top of it', 'below them', 'in front of it', 'behind it'."""
+    """'to their left', 'on top of it', 'below them', 'in front of it', 'behind it' (also 'right
+    below it', 'directly behind it')."""
+    if pos < len(toks) and toks[pos] in ("right", "directly", "immediately", "just"):
+        if pos + 1 < len(toks) and toks[pos + 1] in (
+            "above",
+            "below",
+            "under",
+            "underneath",
+            "beneath",
+            "behind",
+        ):
+            pos += 1
     for words, d in _DIRS.items():
         if tuple(toks[pos : pos + len(words)]) == words:
             p = pos + len(words)

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from functools import cache
 from typing import Mapping
 
-from spg.agent.clause_cues import GLUE, read_clause
+from spg.agent.clause_cues import GLUE, PLACE_WORDS, read_clause
 from spg.agent.concept_names import ANGLES, NAMES, SHAPE_TAILS
 from spg.agent.constraints import BaseWidth, Constraint, CountOf, Kind, NoneOf, Only, SameSizeAs, Total
 from spg.agent.phrase_patterns import ASKS, FILLERS, PATTERNS, VERBS
@@ -24,7 +24,6 @@ from spg.agent.phrase_slots import (
     CONCEPT_NAMES,
     CUE_VERBS,
     NUMBERS,
-    PLACES,
     RESERVED,
     SHAPE_WORDS,
     SLOTS,
@@ -441,7 +440,8 @@ def _clause_break(toks: list[str], i: int) -> bool:
         nxt = toks[j] if j < len(toks) else ""
         if nxt in ("and", "so", "etc", "then", "or") or t == "and" and nxt == "on":
             return False
-        if (toks[i - 1] if i > 0 else "",) in PLACES and (nxt,) in PLACES:  # "the first and last blocks"
+        before = toks[i - 1] if i > 0 else ""
+        if before in PLACE_WORDS and nxt in PLACE_WORDS:  # "the first and last blocks", "starts and ends"
             return False
         listed = nxt in COLOUR_WORDS or nxt in NUMBERS or nxt.isdigit() or bool(_prefix(SHAPE_WORDS, toks, j))
         prev = toks[i - 1] if i > 0 else ""

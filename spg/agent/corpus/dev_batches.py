@@ -1759,6 +1759,100 @@ def batch24() -> list[Json]:
     ]
 
 
+def batch25() -> list[Json]:
+    """A last mixed batch, written after every change above, in every style at once: the
+    before-figure of the reader as it is handed over. Before the reader was changed for it: see
+    README.md. One more was dropped after scoring: "pyramid of 3" is a total of 3 blocks by the
+    corpus's convention (as "a tower of 6" in batch 17) where it was written as a size."""
+    e = entry
+    return [
+        e("yo, can u stack 6 red dice real quick", "tower", None, "red", "dice", [total(6)]),
+        e(
+            "Build me a bridge of size 3 - blue and white blocks taking turns, please!",
+            "arch_bridge",
+            3,
+            constraints=[alternating("blue", "white")],
+        ),
+        e(
+            "square frame, size 5, no two touching blocks of the same colour",
+            "boundary",
+            5,
+            constraints=[adjacent_differ()],
+        ),
+        e(
+            "I'd like a column of size 4 where the green blocks are never next to the yellow ones.",
+            "column",
+            4,
+            constraints=[not_near("green", "yellow")],
+        ),
+        e("Could you lay out a line of 9 cubes?", "row", None, None, "cube", [total(9)]),
+        e(
+            "Please build an upside-down staircase of size 4 that ends with a white block.",
+            "inverted_staircase",
+            4,
+            constraints=[position("last", "white")],
+        ),
+        e(
+            "make a 225 degree diagonal of size 3 where each block is a different colour from the others",
+            "diagonal_225",
+            3,
+            constraints=[all_different()],
+        ),
+        e(
+            "Tower of size 5. At least three blocks must be purple.",
+            "tower",
+            5,
+            constraints=[count("at least", 3, "purple")],
+        ),
+        e(
+            "Build an x of size 3 out of cyan lego but keep the middle block white.",
+            "x",
+            3,
+            "cyan",
+            "lego",
+            [position("middle", "white")],
+        ),
+        e(
+            "reversed column of size 2, dice only, thanks",
+            "inverted_column",
+            2,
+            constraints=[only(None, "dice")],
+        ),
+        e(
+            "Can you build a staircase of size 4 in which no block is the same colour as the one right below it?",
+            "staircase",
+            4,
+            constraints=[neighbour("color", "below", False)],
+        ),
+        e("a row of size 4, and absolutely no orange", "row", 4, constraints=[none_of("orange")]),
+        e(
+            "Build a pyramid whose base is seven blocks across, all in gray.",
+            "pyramid",
+            None,
+            constraints=[base_width(7), only("gray")],
+        ),
+        e("line up ten purple lego bricks", "row", None, "purple", "lego", [total(10)]),
+        e(
+            "I need a tower of size 4 with two green and two red cubes",
+            "tower",
+            4,
+            constraints=[count("exactly", 2, "green", "cube"), count("exactly", 2, "red", "cube")],
+        ),
+        e(
+            "Build a border of size 4 where every block has the same shape.",
+            "boundary",
+            4,
+            constraints=[all_same("shape")],
+        ),
+        e(
+            "make a row of size 5 that starts and ends with a yellow block",
+            "row",
+            5,
+            constraints=[position("first", "yellow"), position("last", "yellow")],
+        ),
+    ]
+
+
 def batches() -> list[Json]:
     """Every batch, in the order written."""
     return [e for batch in BATCHES for e in batch()]
@@ -1780,4 +1874,5 @@ BATCHES = (
     batch22,
     batch23,
     batch24,
+    batch25,
 )
