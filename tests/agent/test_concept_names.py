@@ -118,3 +118,47 @@ def test_misspelt_content_words_are_not_fixed_silently():
         _read("build teh tower of size 3 wiht blu cubes")
     with pytest.raises(InstructionError, match='unknown colour word "teal"'):
         _read("build a tower of size 3 such that exactly 2 blocks are teal")
+
+
+@pytest.mark.parametrize(
+    "text, sizes, colour, shape",
+    [
+        ("tower 4 red", (4,), "red", "any"),
+        ("row:5 blue dice", (5,), "blue", "dice"),
+        ("Border 3. Purple.", (3,), "purple", "any"),
+        ("stairs x4 in cyan", (4,), "cyan", "any"),
+        (
+            "Hi robot! Today I'd like you to help me. Please build a tower of size 3. Thanks a lot!",
+            (3,),
+            "any",
+            "any",
+        ),
+        (
+            "Construct a tower structure with a height parameter of 3, utilising red cube objects.",
+            (3,),
+            "red",
+            "cube",
+        ),
+        ("build tower size 3 with red cube", (3,), "red", "cube"),
+    ],
+)
+def test_terse_chatty_and_formal_typing_is_read(text, sizes, colour, shape):
+    r = _read(text)
+    assert (r.sketch.sizes, r.sketch.color, r.sketch.shape) == (sizes, colour, shape)
+
+
+def test_symbols_and_place_lists_are_read():
+    r = _read("tower 4 alternating red/blue")
+    assert r.constraints == (Alternating("color", (Kind("red"), Kind("blue"))),)
+    r = _read("make a row of size 5 that starts and ends with a yellow block")
+    assert set(r.constraints) == {Position("first", Kind("yellow")), Position("last", Kind("yellow"))}
+    assert _read("a tower (size 3) of blue dice").sketch.sizes == (3,)
+
+
+def test_terse_and_chatty_unknown_words_are_still_refused():
+    with pytest.raises(InstructionError, match='did not understand "zorp"'):
+        _read("tower 4 zorp")
+    with pytest.raises(InstructionError, match='did not understand "frobnicate"'):
+        _read("Hi robot! Please frobnicate. Build a tower of size 3.")
+    with pytest.raises(InstructionError, match="no diagonal at 50 degrees"):
+        _read("build a line of size 4 at 50 degrees")
