@@ -15,9 +15,11 @@ from functools import cache
 from typing import Mapping
 
 from spg.agent.clause_cues import GLUE, PLACE_WORDS, read_clause
-from spg.agent.concept_names import ANGLES, NAMES, SHAPE_TAILS
+from spg.agent.concept_names import NAMES, SHAPE_TAILS
 from spg.agent.constraints import BaseWidth, Constraint, CountOf, Kind, NoneOf, Only, SameSizeAs, Total
-from spg.agent.phrase_patterns import ASKS, FILLERS, PATTERNS, VERBS
+from spg.agent.instruction_tokens import instruction_tokens
+from spg.agent.phrase_asks import ASKS, FILLERS, VERBS
+from spg.agent.phrase_patterns import PATTERNS
 from spg.agent.phrase_slots import (
     ANY_SHAPE_WORDS,
     COLOUR_WORDS,
@@ -29,40 +31,13 @@ from spg.agent.phrase_slots import (
     SLOTS,
     concept_at,
 )
-from spg.agent.word_patterns import SlotCache, longest_match, tokens_of
+from spg.agent.word_patterns import SlotCache, longest_match
 
 # Words that only praise or describe (never a constraint): ignored wherever they stand, and said so.
 ADJECTIVES = frozenset(
     "nice pretty beautiful lovely neat cool simple small little big large tall short sturdy solid new good "
     "great fine tidy straight and".split()
 )
-# Misspellings of the glue words people type fast (never of a colour or a concept's name: those
-# are refused with a "did you mean" suggestion).
-TYPOS: dict[str, str] = {
-    typo: word
-    for word, typos in (
-        ("the", "teh hte th"),
-        ("with", "wiht wtih iwth wih wit"),
-        ("using", "usign uisng useing usng"),
-        ("size", "sise szie siez sizee"),
-        ("of", "fo"),
-        ("and", "adn nad"),
-        ("you", "u yu"),
-        ("your", "ur"),
-        ("please", "pleas plese pleae"),
-        ("build", "bulid biuld buidl buld bild"),
-        ("make", "mkae amke"),
-        ("blocks", "blcoks bloks blokcs blosk"),
-        ("block", "blcok blok"),
-        ("colour", "colur coulor collor"),
-        ("color", "colr"),
-        ("where", "wher whre"),
-        ("every", "evry"),
-        ("should", "shoud shuold"),
-        ("thanks", "thnks thanx"),
-    )
-    for typo in typos.split()
-}
 MAX_SIZE = 30
 MAX_TOTAL = 100
 
@@ -148,64 +123,6 @@ def close_word(word: str, known: Mapping[tuple[str, ...], str]) -> str | None:
         return None
     got = difflib.get_close_matches(word, vocab, n=1, cutoff=0.6)
     return got[0] if got else None
-
-
-_ANGLES = frozenset(ANGLES)
-# words that may say the angle of a diagonal said apart from it ("at 45 degrees", "tilted 45 degrees")
-_ANGLE_LEADS: tuple[tuple[str, ...], ...] = tuple(
-    tuple(w.split())
-    for w in (
-        "at an angle of",
-        "at angle",
-        "at",
-        "of",
-        "angled at",
-        "angled",
-        "tilted at",
-        "tilted",
-        "going at",
-        "with an angle of",
-        "",
-    )
-)
-
-
-def _angle_to_diagonal(toks: list[str], text: str) -> list[str]:
-    """'a diagonal (or line) of size 4 at 225 degrees': the angle said apart from "diagonal" names
-    the diagonal ("diagonal_225"), its words taken out; any other text is returned as it is."""
-    word = "diagonal" if "diagonal" in toks else "line" if "line" in toks else ""
-    if not word:
-        return toks
-    i = toks.index(word)
-    if (
-        toks[i + 1 : i + 2]
-        and toks[i + 1] in _ANGLES
-        or i > 0
-        and toks[i - 1] in ("degree", "degrees", "deg")
-    ):
-        return toks
-    if i > 0 and toks[i - 1] in _ANGLES:
-        return toks
-    for j in range(i + 1, len(toks)):
-        for lead in _ANGLE_LEADS:
-            k = j + len(lead)
-            if (
-                tuple(toks[j:k]) == lead
-                and toks[k : k + 1]
-                and toks[k].isdigit()
-                and toks[k + 1 : k + 2]
-                and toks[k + 1] in ("degree", "degrees", "deg")
-            ):
-                if toks[k] not in _ANGLES:
-                    raise ReadFailure(
-                        "unknown_word",
-                        f'cannot read "{text.strip()}": no diagonal at {toks[k]} degrees (the diagonals are '
-                        "at 45, 135, 225 and 315 degrees)",
-                        (toks[k], toks[k + 1]),
-                    )
-                rest = k + 3 if toks[k + 2 : k + 3] == ["angle"] else k + 2
-                return [*toks[:i], f"diagonal_{toks[k]}", *toks[i + 1 : j], *toks[rest:]]
-    return toks
 
 
 _ASK_TABLE = dict.fromkeys(ASKS, "")
@@ -336,7 +253,14 @@ def read_plain(
     word close to a known concept's name may still name a new concept (--demos given).
     """
     known = known or {}
-    toks = _angle_to_diagonal([TYPOS.get(t, t) for t in tokens_of(text)], text)
+    toks, bad_angle = instruction_tokens(text)
+    if bad_angle:
+        raise ReadFailure(
+            "unknown_word",
+            f'cannot read "{text.strip()}": no diagonal at {bad_angle} degrees (the diagonals are '
+            "at 45, 135, 225 and 315 degrees)",
+            (bad_angle, "degrees"),
+        )
     words = [t for t in toks if t.isalnum() or "_" in t]
     if not words:
         raise ReadFailure("nonsense", f'cannot read "{text.strip()}": nothing to build in it', ())
