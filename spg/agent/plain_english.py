@@ -106,7 +106,11 @@ def vocabulary(known: Mapping[tuple[str, ...], str]) -> list[str]:
 @cache
 def _vocabulary(known: tuple[tuple[str, ...], ...]) -> list[str]:
     words = set(COLOUR_WORDS) | {w for ws in SHAPE_WORDS for w in ws} | {"blocks", "block"}
-    words |= {" ".join(ws) for ws in (*CONCEPT_NAMES, *known) if not any(w.isdigit() for w in ws)}
+    # whole names: each concept's own names (spg.agent.concept_names.NAMES) and "inverted ...", not
+    # every combination of the table (hundreds of phrases made difflib the slowest part of a refusal)
+    phrases = [n for ns in NAMES.values() for n in ns]
+    phrases += [f"inverted {n}" for base in ("row", "column", "staircase") for n in NAMES[base]]
+    words |= set(phrases) | {" ".join(ws) for ws in known if not any(w.isdigit() for w in ws)}
     # single words: the concepts' own names only ("down" of "upside down" is no suggestion for "dont")
     names = [(n.split()[-1],) for ns in NAMES.values() for n in ns] + [("inverted",), ("diagonal",)]
     names = [w for w in names if w[0] not in SHAPE_TAILS]
