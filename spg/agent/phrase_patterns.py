@@ -176,10 +176,10 @@ RULES: list[tuple[str, Build]] = [
     ("?of|with|using|in ?a|an|the total ?of|number_of <num> ?<noun>", lambda c: [("total", c["num"])]),
     ("in total <num> ?<noun>", lambda c: [("total", c["num"])]),
     ("of <num>", lambda c: [("total", c["num"])]),  # "a tower of 6"
-    ("<num> <noun> in_total|total|altogether|overall", lambda c: [("total", c["num"])]),
+    ("<num> <noun> in_total|total|altogether|overall|all_together|in_all", lambda c: [("total", c["num"])]),
     ("?" + _FPREP + " ?the|some|exactly <num> <kind>", lambda c: [("nkind", c["num"], _k(c))]),
     (
-        "?" + _FPREP + " ?the <num> <kind> in_total|altogether",
+        "?" + _FPREP + " ?the <num> <kind> in_total|altogether|all_together|in_all",
         lambda c: [("total", c["num"]), ("filter", _k(c))],
     ),
     (

@@ -1853,6 +1853,65 @@ def batch25() -> list[Json]:
     ]
 
 
+def batch26() -> list[Json]:
+    """Counts by shape and by colour and shape, totals said "in all", several constraints in one
+    list. Before the reader was changed for it: see README.md. One more, "with at least one block
+    of each colour red and blue", was not read before and is left out (counted as a failure)."""
+    e = entry
+    return [
+        e(
+            "build a tower of 2 red cubes and 2 green dice",
+            "tower",
+            constraints=[count("exactly", 2, "red", "cube"), count("exactly", 2, "green", "dice"), total(4)],
+        ),
+        e(
+            "build a row of size 5 using three cubes and two dice",
+            "row",
+            5,
+            constraints=[count("exactly", 3, None, "cube"), count("exactly", 2, None, "dice")],
+        ),
+        e("make a staircase with 6 blocks in all", "staircase", constraints=[total(6)]),
+        e("a pyramid of 9 blocks all together, in white", "pyramid", None, "white", None, [total(9)]),
+        e(
+            "build a boundary of size 4: no dice, no two red blocks touching, and a white block first",
+            "boundary",
+            4,
+            constraints=[none_of(None, "dice"), not_near("red", "red"), position("first", "white")],
+        ),
+        e(
+            "build a tower of size 3 with one lego block",
+            "tower",
+            3,
+            constraints=[count("exactly", 1, None, "lego")],
+        ),
+        e(
+            "build a row of size 6 where at most two blocks are dice",
+            "row",
+            6,
+            constraints=[count("at most", 2, None, "dice")],
+        ),
+        e(
+            "build a column of size 4 with exactly one yellow die",
+            "column",
+            4,
+            constraints=[count("exactly", 1, "yellow", "dice")],
+        ),
+        e(
+            "build a tower of size 5, three of them blue",
+            "tower",
+            5,
+            constraints=[count("exactly", 3, "blue")],
+        ),
+        e(
+            "build an x of size 3 with four red blocks, the rest green",
+            "x",
+            3,
+            constraints=[count("exactly", 4, "red"), rest("green", "red")],
+        ),
+        e("build a bridge using twelve cubes in total", "arch_bridge", None, None, "cube", [total(12)]),
+    ]
+
+
 def batches() -> list[Json]:
     """Every batch, in the order written."""
     return [e for batch in BATCHES for e in batch()]
@@ -1875,4 +1934,5 @@ BATCHES = (
     batch23,
     batch24,
     batch25,
+    batch26,
 )
