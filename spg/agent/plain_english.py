@@ -36,7 +36,7 @@ from spg.agent.word_patterns import SlotCache, longest_match
 # Words that only praise or describe (never a constraint): ignored wherever they stand, and said so.
 ADJECTIVES = frozenset(
     "nice pretty beautiful lovely neat cool simple small little big large tall short sturdy solid new good "
-    "great fine tidy straight and".split()
+    "great fine tidy straight bright dark light pale deep vivid plain and".split()
 )
 MAX_SIZE = 30
 MAX_TOTAL = 100
