@@ -152,7 +152,7 @@ def summary_lines() -> tuple[list[str], dict[str, object]]:
         ok = sum(o.passed for o in outcomes)
         what = "refused as expected" if part == "refuse" else "read exactly (call and constraints)"
         lines.append(
-            f"   {part}, {_WHAT[part]}: {ok}/{len(outcomes)} {what} = {100 * ok / len(outcomes):.1f} %"
+            f"   {part}, {_WHAT.get(part, part)}: {ok}/{len(outcomes)} {what} = {100 * ok / len(outcomes):.1f} %"
         )
         data[part] = {"passed": ok, "total": len(outcomes)}
         if part in FIRST_MEASUREMENT:
