@@ -26,12 +26,14 @@ from spg.agent.constraints import (
     CountOp,
     Kind,
     Near,
+    NeighbourImplies,
     NoneOf,
     NotNear,
     Only,
     Place,
     Position,
     Rest,
+    SameAsNeighbour,
 )
 from spg.agent.phrase_slots import COLOUR_WORDS, NUMBERS, SHAPE_WORDS
 
@@ -157,6 +159,17 @@ _cues(
     "only", "wholly, fully, totally, all of it, the whole thing, whole thing, throughout, all over, only ever"
 )
 _cues("all", "all, every, each, any, all of, all the")
+# A neighbour's direction ("the block below it", "the one to its right"): the neighbour family.
+for _w, _d in (
+    ("below, beneath, under, block underneath, one underneath, block under, directly below", "below"),
+    ("above, on top of, sitting on, resting on, placed on, lying on, stacked on top of", "top"),
+    ("behind, block behind, one behind", "back"),
+    ("in front of", "front"),
+    ("to the left of, to its left, on its left, to their left, on their left, left of", "left"),
+    ("to the right of, to its right, on its right, to their right, on their right, right of", "right"),
+):
+    _cues("dir", _w, _d)
+_cues("same", "coloured like, colored like, shaped like")
 
 # Words that carry no constraint of their own (verbs of having, being, placing, keeping, and
 # function words): skipped, never a reason to refuse a clause.
@@ -190,7 +203,7 @@ GLUE = frozenset(
     thats heres youre im ive id youd theyre
     utilising utilizing employing employ utilise utilize subject constraint constraints condition conditions
     requirement requirements rule rules restriction provided given wherein whereby possesses possess
-    possessing parameter value""".split()
+    possessing parameter value whatever""".split()
 )
 _ATTR = {
     "colour": "color",
@@ -326,6 +339,8 @@ def read_clause(toks: list[str]) -> list[Part] | None:
     counted = [(p, n) for p, n in items.numbers if _kind_after(toks, items, p) is not None]
     if counted and not (fam - {"op", "only"}):
         return _counts(toks, items, counted)
+    if "dir" in fam:
+        return _neighbour(items, fam)
     if fam & {"adj", "apart"}:
         return _near(items, kinds, fam, counted)
     if "place" in fam and kinds and not (fam - {"place", "neg"}) and "neg" not in fam:
@@ -449,6 +464,27 @@ def _near(
     if negative:
         return [("c", NotNear(subject, others))]
     return [("c", Near(subject, others))]
+
+
+def _neighbour(items: _Items, fam: set[str]) -> list[Part] | None:
+    """'every block has the colour of the block below it' (same as the neighbour in a direction;
+    differ/no/not: a different one); 'any block to the left of a green block is yellow' (a block
+    in that direction of the kind after the direction is of the other kind)."""
+    dirs = items.values("dir")
+    if len(dirs) != 1 or items.numbers:
+        return None
+    at, direction = dirs[0]
+    kinds = items.kinds
+    rest = fam - {"dir", "all"}
+    if not kinds and rest <= {"same", "diff", "neg"}:
+        same = not (rest & {"diff", "neg"})
+        return [("c", SameAsNeighbour(_attribute(items), direction, same))]
+    after = [k for p, k in kinds if p > at]
+    if len(kinds) == 2 and len(after) >= 1 and not rest:
+        condition = after[0]
+        consequence = next(k for _, k in kinds if k is not condition)
+        return [("c", NeighbourImplies(direction, condition, consequence))]
+    return None
 
 
 def _places(items: _Items) -> list[Part] | None:

@@ -73,3 +73,25 @@ def test_a_new_frame_reads_through_the_cues():
     assert r.constraints == (NotNear(Kind("orange"), (Kind("cyan"),)),)
     r = read_plain("build a pyramid of size 3 where the white blocks and the gray blocks never touch")
     assert r.kind == Kind() and r.constraints == (NotNear(Kind("white"), (Kind("gray"),)),)
+
+
+def test_the_neighbour_family_reads_a_direction_with_same_differ_or_two_kinds():
+    from spg.agent.constraints import NeighbourImplies, SameAsNeighbour
+
+    def cues(text):
+        return read_clause(text.split())
+
+    assert cues("every block has the colour of the block underneath") == [
+        ("c", SameAsNeighbour("color", "below", True))
+    ]
+    assert cues("each block must differ in colour from the one to its right") == [
+        ("c", SameAsNeighbour("color", "right", False))
+    ]
+    assert cues("any block to the left of a green block is yellow") == [
+        ("c", NeighbourImplies("left", Kind("green"), Kind("yellow")))
+    ]
+
+
+def test_the_neighbour_family_refuses_what_it_cannot_compose():
+    assert read_clause("every block below 3 red blocks".split()) is None  # a count is no neighbour
+    assert read_clause("the block below is frobnicated".split()) is None

@@ -1912,6 +1912,74 @@ def batch26() -> list[Json]:
     ]
 
 
+def batch27() -> list[Json]:
+    """Neighbour relations and implications in other words (match, share, differ, whatever is on
+    top of ...). Before the reader was changed for it: see README.md."""
+    e = entry
+    return [
+        e(
+            "build a tower of size 4 where every block should match the colour of the one beneath it",
+            "tower",
+            4,
+            constraints=[neighbour("color", "below", True)],
+        ),
+        e(
+            "build a column of size 4 where no block may share its colour with the block behind it",
+            "column",
+            4,
+            constraints=[neighbour("color", "back", False)],
+        ),
+        e(
+            "build a row of size 5 where each block must differ in colour from the one to its right",
+            "row",
+            5,
+            constraints=[neighbour("color", "right", False)],
+        ),
+        e(
+            "build a staircase of size 3 where blocks sitting on a red block must be white",
+            "staircase",
+            3,
+            constraints=[implies("top", "red", "white")],
+        ),
+        e(
+            "build a staircase of size 4 where any block to the left of a green block is yellow",
+            "staircase",
+            4,
+            constraints=[implies("left", "green", "yellow")],
+        ),
+        e(
+            "build a pyramid of size 3 where whatever is on top of a blue block has to be red",
+            "pyramid",
+            3,
+            constraints=[implies("top", "blue", "red")],
+        ),
+        e(
+            "build a tower of size 3 where each block has the same shape as the block below",
+            "tower",
+            3,
+            constraints=[neighbour("shape", "below", True)],
+        ),
+        e(
+            "build a tower of size 4 where every block has the colour of the block underneath",
+            "tower",
+            4,
+            constraints=[neighbour("color", "below", True)],
+        ),
+        e(
+            "build a row of size 4 so that each block is coloured like the block on its left",
+            "row",
+            4,
+            constraints=[neighbour("color", "left", True)],
+        ),
+        e(
+            "build a pyramid of size 3 with no two neighbouring blocks of one colour",
+            "pyramid",
+            3,
+            constraints=[adjacent_differ()],
+        ),
+    ]
+
+
 def batches() -> list[Json]:
     """Every batch, in the order written."""
     return [e for batch in BATCHES for e in batch()]
@@ -1935,4 +2003,5 @@ BATCHES = (
     batch24,
     batch25,
     batch26,
+    batch27,
 )
