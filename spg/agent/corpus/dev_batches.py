@@ -1980,6 +1980,58 @@ def batch27() -> list[Json]:
     ]
 
 
+def batch28() -> list[Json]:
+    """Near and not-near, and alternation, each with a structure name of the table, written last.
+    Before the reader was changed for it: see README.md. One more, "red blocks only ever touch blue
+    blocks", was not read and is left out (its reading, every neighbour of a red block is blue, is
+    no constraint the language has; counted as a failure)."""
+    e = entry
+    return [
+        e(
+            "build a fence of size 4 where the blue blocks keep their distance from the yellow ones",
+            "boundary",
+            4,
+            constraints=[not_near("blue", "yellow")],
+        ),
+        e(
+            "make a pillar of size 5 in which each magenta block touches a cyan block",
+            "tower",
+            5,
+            constraints=[near("magenta", "cyan")],
+        ),
+        e(
+            "an archway of size 3 with white and gray blocks, one after another",
+            "arch_bridge",
+            3,
+            constraints=[alternating("white", "gray")],
+        ),
+        e(
+            "build a set of stairs of size 4 where no green block sits beside another green block",
+            "staircase",
+            4,
+            constraints=[not_near("green", "green")],
+        ),
+        e(
+            "build a backwards line of size 6 that goes orange, purple, orange, purple",
+            "inverted_row",
+            6,
+            constraints=[alternating("orange", "purple")],
+        ),
+        e(
+            "build a cross of size 3 where the yellow blocks stay clear of the white ones",
+            "x",
+            3,
+            constraints=[not_near("yellow", "white")],
+        ),
+        e(
+            "build an outline of size 4, red and green blocks in turn",
+            "boundary",
+            4,
+            constraints=[alternating("red", "green")],
+        ),
+    ]
+
+
 def batches() -> list[Json]:
     """Every batch, in the order written."""
     return [e for batch in BATCHES for e in batch()]
@@ -2004,4 +2056,5 @@ BATCHES = (
     batch25,
     batch26,
     batch27,
+    batch28,
 )
