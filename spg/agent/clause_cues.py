@@ -26,12 +26,14 @@ from spg.agent.constraints import (
     CountOp,
     Kind,
     Near,
+    NeighbourImplies,
     NoneOf,
     NotNear,
     Only,
     Place,
     Position,
     Rest,
+    SameAsNeighbour,
 )
 from spg.agent.phrase_slots import COLOUR_WORDS, NUMBERS, SHAPE_WORDS
 
@@ -54,17 +56,19 @@ _cues(
 )
 _cues(
     "neg",
-    "except, leave out, leaving out, leave off, skip, skipping, free of, lacking, nor, neither, nothing of",
+    "except, leave out, leaving out, leave off, skip, skipping, free of, free from, lacking, nor, neither, nothing of",
 )
 _cues(
     "neg",
-    "minus, forbid, forbidden, banned, ban, prohibited, shouldnt, mustnt, cant, cannot, wont, isnt, arent",
+    "excludes, excluded, omit, omits, omitting, omitted, lacks, lack, "
+    "minus, forbid, forbidden, banned, ban, prohibited, shouldnt, mustnt, cant, cannot, wont, isnt, arent, "
+    "wouldnt, couldnt",
 )
 _cues("neg", "kept from, keep from, keeps from, prevented from, prevent, stop, stopped from, refrain from")
 _cues(
     "apart",
     "distance, at a distance, isolated, isolate, away, apart, separate, separated, far, far from, away from, "
-    "apart from, clear of",
+    "apart from, clear of, separating, separates",
 )
 _cues(
     "adj", "next to, beside, touch, touching, touches, touched, adjacent, adjacent to, near, near to, nearby"
@@ -78,11 +82,13 @@ _cues(
 )
 _cues("adj", "stacked on, stacked onto, piled on")
 _cues("self", "each other, one another, themselves, together")
+_cues("same", "uniformly, monochrome, monochromatic, single coloured, single colored")
 _cues("same", "same, matching, match, matches, uniform, identical, consistent, just one")
-_cues("same", "all one, the one, share, shares, sharing, shared, in common, alike, similar, equal, the same")
+_cues("same", "all one, share, shares, sharing, shared, in common, alike, similar, equal, the same")
 _cues("diff", "different, distinct, unique, own, varied, various, differing, differently, no repeated")
 _cues("diff", "differ, differs, vary, varies, varying, variety, assorted, contrasting, contrast, contrasts")
 _cues("diff", "no repeating, no duplicate, separate colours, individual, its own, their own")
+_cues("diff", "at most once, only once, just once, no more than once, once only, once each, once")
 _cues(
     "alt", "alternate, alternating, alternates, alternately, alternation, turns, turn, in turn, taking turns"
 )
@@ -153,6 +159,17 @@ _cues(
     "only", "wholly, fully, totally, all of it, the whole thing, whole thing, throughout, all over, only ever"
 )
 _cues("all", "all, every, each, any, all of, all the")
+# A neighbour's direction ("the block below it", "the one to its right"): the neighbour family.
+for _w, _d in (
+    ("below, beneath, under, block underneath, one underneath, block under, directly below", "below"),
+    ("above, on top of, sitting on, resting on, placed on, lying on, stacked on top of", "top"),
+    ("behind, block behind, one behind", "back"),
+    ("in front of", "front"),
+    ("to the left of, to its left, on its left, to their left, on their left, left of", "left"),
+    ("to the right of, to its right, on its right, to their right, on their right, right of", "right"),
+):
+    _cues("dir", _w, _d)
+_cues("same", "coloured like, colored like, shaped like")
 
 # Words that carry no constraint of their own (verbs of having, being, placing, keeping, and
 # function words): skipped, never a reason to refuse a clause.
@@ -176,7 +193,17 @@ GLUE = frozenset(
     create created creating arrange arranged arranging stack stacked stacking pile piled lay laid
     line lined place placing positioned position choose chose chosen pick picked select selected
     allow allowed allows permit permitted okay ok fine wish prefer preferred rather there's theres
-    whats what how many much should've every_single certain certainly definitely absolutely""".split()
+    whats what how many much should've every_single certain certainly definitely absolutely
+    layer layers level levels tier tiers floor floors course courses storey storeys section
+    keeping letting making getting ensuring leaving having
+    actually alright anyway appearing basically become becomes became carefully cheers correctly ensures
+    gently hopefully honestly ideally kindly maybe neatly nicely now perhaps possibly preferably probably
+    properly quickly require requires required requiring simply slowly strictly supposed thanks thank
+    truly try tries trying usually willing guarantee guaranteed occur occurs occurring itself
+    thats heres youre im ive id youd theyre
+    utilising utilizing employing employ utilise utilize subject constraint constraints condition conditions
+    requirement requirements rule rules restriction provided given wherein whereby possesses possess
+    possessing parameter value whatever""".split()
 )
 _ATTR = {
     "colour": "color",
@@ -196,6 +223,7 @@ _ATTR = {
 _MORE_NUMBERS = {"couple": 2, "pair": 2, "both": 2, "single": 1, "lone": 1}
 _FILTER_WORDS = frozenset("using use uses with of from in out made built".split())
 _MAX_CUE = max(len(p.split()) for p in _CUE_TABLE)
+PLACE_WORDS = frozenset(w for w, (f, _) in _CUE_TABLE.items() if f == "place" and " " not in w)
 # Words a clause may hold: never taken for an unknown colour word before a shape word.
 CUE_WORDS = frozenset(w for w in _CUE_TABLE if " " not in w) | GLUE | frozenset(_ATTR)
 
@@ -255,6 +283,10 @@ def _classify(toks: list[str]) -> _Items | None:
             items.kinds.append((pos, kind[0]))
             pos = kind[1]
             continue
+        if cue and cue[0] > 1:  # a cue of several words first ("both ends" is no count of two)
+            items.cues.append((pos, *cue[1]))
+            pos += cue[0]
+            continue
         if t in ("one", "single") and pos + 1 < n and toks[pos + 1] in _ATTR:  # "one colour"
             items.cues.append((pos, "same", ""))
             pos += 1
@@ -307,6 +339,8 @@ def read_clause(toks: list[str]) -> list[Part] | None:
     counted = [(p, n) for p, n in items.numbers if _kind_after(toks, items, p) is not None]
     if counted and not (fam - {"op", "only"}):
         return _counts(toks, items, counted)
+    if "dir" in fam:
+        return _neighbour(items, fam)
     if fam & {"adj", "apart"}:
         return _near(items, kinds, fam, counted)
     if "place" in fam and kinds and not (fam - {"place", "neg"}) and "neg" not in fam:
@@ -340,7 +374,10 @@ def read_clause(toks: list[str]) -> list[Part] | None:
     return None
 
 
-_BETWEEN = frozenset("or more fewer less above and up of the which them whom are is be should must".split())
+_BETWEEN = frozenset(
+    "or more fewer less above and up of the which them whom are is be should must its their these those "
+    "blocks block ones have has to will need needs shall can".split()
+)
 
 
 def _between(toks: list[str], items: _Items) -> list[Part] | None:
@@ -409,6 +446,10 @@ def _near(
     items: _Items, kinds: list[Kind], fam: set[str], counted: list[tuple[int, int]]
 ) -> list[Part] | None:
     negative = bool(fam & {"neg", "apart"})
+    if negative and [n for _, n in counted] == [2]:  # "don't let two blue blocks touch": a pair, not a count
+        counted = []
+    if not negative and [n for _, n in counted] == [1] and {v for _, v in items.values("op")} <= {"at least"}:
+        counted, fam = [], fam - {"op"}  # "touching at least one white block": some white block
     if fam - {"adj", "apart", "neg", "self", "same", "diff"} or counted:
         return None
     if not kinds:
@@ -425,9 +466,32 @@ def _near(
     return [("c", Near(subject, others))]
 
 
+def _neighbour(items: _Items, fam: set[str]) -> list[Part] | None:
+    """'every block has the colour of the block below it' (same as the neighbour in a direction;
+    differ/no/not: a different one); 'any block to the left of a green block is yellow' (a block
+    in that direction of the kind after the direction is of the other kind)."""
+    dirs = items.values("dir")
+    if len(dirs) != 1 or items.numbers:
+        return None
+    at, direction = dirs[0]
+    kinds = items.kinds
+    rest = fam - {"dir", "all"}
+    if not kinds and rest <= {"same", "diff", "neg"}:
+        same = not (rest & {"diff", "neg"})
+        return [("c", SameAsNeighbour(_attribute(items), direction, same))]
+    after = [k for p, k in kinds if p > at]
+    if len(kinds) == 2 and len(after) >= 1 and not rest:
+        condition = after[0]
+        consequence = next(k for _, k in kinds if k is not condition)
+        return [("c", NeighbourImplies(direction, condition, consequence))]
+    return None
+
+
 def _places(items: _Items) -> list[Part] | None:
     places = items.values("place")
     kinds = items.kinds
+    if len(kinds) == 1 and len(places) > 1 and all(p < kinds[0][0] for p, _ in places):
+        kinds = kinds * len(places)  # "the first and last blocks are red"
     if not places or len(places) != len(kinds):
         return None
     out: list[Part] = []

@@ -66,12 +66,33 @@ def _ks(c: Captures, name: str) -> tuple[Kind, ...]:
     return cast(tuple[Kind, ...], c[name])
 
 
+def _noun_kind(c: Captures) -> Kind:
+    """The colour said with the shape of the noun it is said of ("none of the cubes are blue")."""
+    k, shape = _k(c, "ckind"), c.get("noun")
+    return Kind(k.color, k.shape or (shape if isinstance(shape, str) else None))
+
+
 def _attr(c: Captures) -> Attribute:
     return cast(Attribute, c.get("attr", "color"))
 
 
 def _size(c: Captures) -> list[object]:
     return [("size", (c["num"],))]
+
+
+def _size_noun(c: Captures) -> list[object]:
+    """'5 cubes high': the size, and the shape its noun names."""
+    shape = c.get("noun")
+    return _size(c) + ([("filter", Kind(None, shape))] if isinstance(shape, str) else [])
+
+
+def _shared_rest(c: Captures) -> list[object]:
+    """'using red and blue cubes': Rest when the colours share the last one's noun; 'red cubes and
+    blue dice' is two object filters (refused as such), not read here."""
+    kinds = _ks(c, "kinds")
+    if len({k.shape for k in kinds}) > 1:
+        return [("filter", kinds[0]), ("filter", kinds[-1])]
+    return [("c", Rest(kinds[-1], kinds[:-1]))]
 
 
 def _count_op(words: str) -> Build:
@@ -117,10 +138,16 @@ def _filler(_: Captures) -> list[object]:
 
 RULES: list[tuple[str, Build]] = [
     # ---- sizes ----
-    ("?of|with|having|at ?a|an|the size|height|length|width|side_length|side ?of|is|=|equal_to <num>", _size),
+    (
+        "?of|with|having|at ?a|an|the size|height|length|width|side_length|side ?parameter|value ?of|is|=|equal_to|: "
+        "<num>",
+        _size,
+    ),
+    ("?of|with|in <num> size|sized", _size),  # "a column of 5 size"
+    ("sized|sized_at|size_of <num>", _size),
     ("?of|at ?size <num:a> by|x|times <num:b>", lambda c: [("size", (c["a"], c["b"]))]),
-    ("?that|which ?is|are <num> ?<noun> " + _ADJ, _size),
-    ("?it|that|which " + _MODAL + " be|is|are <num> ?<noun> " + _ADJ, _size),
+    ("?that|which ?is|are <num> ?<noun> " + _ADJ, _size_noun),
+    ("?it|that|which " + _MODAL + " be|is|are <num> ?<noun> " + _ADJ, _size_noun),
     ("?of|with|having|in <num> " + _UNITS + " ?high|tall", _size),
     ("that|which ?is|are|has <num> " + _UNITS + " ?high|tall", _size),
     (
@@ -133,16 +160,26 @@ RULES: list[tuple[str, Build]] = [
         lambda c: [("base", c["num"])],
     ),
     (
+        "?with|and|having|whose|that_is ?a|an|its|the base|bottom|lowest row|layer|level|tier ?has|holds|contains|of "
+        "?exactly <num> <noun>",
+        lambda c: [("base", c["num"])],
+    ),
+    (
+        "?with|and|having|whose|that_is ?a|an|its|the base has|holds|contains ?exactly <num> <noun>",
+        lambda c: [("base", c["num"])],
+    ),
+    (
         "?that|which ?is|are <num> ?<noun> wide|across at|on the|its base|bottom",
         lambda c: [("base", c["num"])],
     ),
     # ---- totals and counted kinds ----
     ("?of|with|using|in ?a|an|the total ?of|number_of <num> ?<noun>", lambda c: [("total", c["num"])]),
     ("in total <num> ?<noun>", lambda c: [("total", c["num"])]),
-    ("<num> <noun> in_total|total|altogether|overall", lambda c: [("total", c["num"])]),
+    ("of <num>", lambda c: [("total", c["num"])]),  # "a tower of 6"
+    ("<num> <noun> in_total|total|altogether|overall|all_together|in_all", lambda c: [("total", c["num"])]),
     ("?" + _FPREP + " ?the|some|exactly <num> <kind>", lambda c: [("nkind", c["num"], _k(c))]),
     (
-        "?" + _FPREP + " ?the <num> <kind> in_total|altogether",
+        "?" + _FPREP + " ?the <num> <kind> in_total|altogether|all_together|in_all",
         lambda c: [("total", c["num"]), ("filter", _k(c))],
     ),
     (
@@ -157,12 +194,23 @@ RULES: list[tuple[str, Build]] = [
     ),
     # ---- the object filter ----
     (_FPREP + " ?the|some <kind>", lambda c: [("filter", _k(c))]),
+    (  # "made of red and blue cubes": every block is one of them (colours sharing one noun)
+        "using|use|with|from|out_of|made_of|made_from|made_out_of|built_from|built_with|built_out_of "
+        "?the|some ?a_mix_of|a_mixture_of|both <kinds>",
+        _shared_rest,
+    ),
     ("<kind> ?coloured|colored", lambda c: [("filter", _k(c))]),
+    ("<kinds> ?coloured|colored", _shared_rest),  # "a red and white tower": every block one of them
     # ---- only / none ----
     ("?use|using|with|from|of|made_of|out_of only|just <skind:kind> ?only", lambda c: [("c", Only(_k(c)))]),
     ("<skind:kind> only", lambda c: [("c", Only(_k(c)))]),
     (_FPREP + " ?the <skind:kind> only", lambda c: [("c", Only(_k(c)))]),
     ("blocks|block|objects|pieces|bricks|any_blocks only", _filler),
+    (  # "from whatever blocks are around", "with any blocks you like": no constraint
+        "?from|with|using|of|out_of any|whatever|available|some|the_available blocks|block|pieces|bricks|ones "
+        "?you_like|you_want|you_have|are_around|there_are|are_available|available|at_hand|you_can_find|are_there",
+        _filler,
+    ),
     (
         "?and|with|where|so_that|such_that "
         + _ALL
@@ -181,10 +229,21 @@ RULES: list[tuple[str, Build]] = [
         lambda c: [("c", Only(_k(c, "ckind")))],
     ),
     ("dont|do_not|don't use ?any <skind:kind>", lambda c: [("c", NoneOf(_k(c)))]),
-    ("no <noun> " + _MODAL + " " + _BE + " ?a|an <ckind>", lambda c: [("c", NoneOf(_k(c, "ckind")))]),
+    (
+        "?with|using|in|of anything|everything|all|any_colour|any_color|any_blocks but|except|other_than|apart_from "
+        "<skind:kind>",
+        lambda c: [("c", NoneOf(_k(c)))],
+    ),
+    (
+        "?in|of|with|using any|whatever|every|all_kinds_of|any_kind_of|any_old colour|color|colours|colors|shape|"
+        "shapes|kind|kinds|type|types ?of_block|of_blocks ?is_fine|will_do|you_like|is_ok|is_okay",
+        _filler,
+    ),
+    ("make|paint|colour|color it|them|everything ?all ?in <ckind>", lambda c: [("c", Only(_k(c, "ckind")))]),
+    ("no <noun> " + _MODAL + " " + _BE + " ?a|an <ckind>", lambda c: [("c", NoneOf(_noun_kind(c)))]),
     (
         "none of the <noun> " + _MODAL + " " + _BE + " ?a|an <ckind>",
-        lambda c: [("c", NoneOf(_k(c, "ckind")))],
+        lambda c: [("c", NoneOf(_noun_kind(c)))],
     ),
     # ---- counts ----
     *[
@@ -214,7 +273,7 @@ RULES: list[tuple[str, Build]] = [
         _count_op("exactly"),
     ),
     (
-        "?and ?the rest|others|remaining ?<noun> " + _MODAL + " " + _BE + " ?a|an <skind:kind>",
+        "?and ?the rest|others|remaining ?<noun> " + _MODAL + " " + _BE + " ?in|all_in|of ?a|an <skind:kind>",
         lambda c: [("c", Rest(_k(c), ()))],
     ),
     (
@@ -223,7 +282,8 @@ RULES: list[tuple[str, Build]] = [
     ),
     # ---- positions ----
     (
-        "?where|with|and|so_that|such_that|in_which|whose|that|but ?the|its <place> ?<noun> ?of_it|of_them "
+        "?where|with|and|so_that|such_that|in_which|whose|that|but ?the|its <place> "
+        "?layer|level|tier|floor|course|storey|row|part|section|bit|end ?<noun> ?of_it|of_them "
         + _MODAL
         + " ?is|are|be|being|=|=_to ?a|an <ckind>",
         _pos(),
@@ -278,6 +338,10 @@ RULES: list[tuple[str, Build]] = [
         lambda c: [("c", AllSame(_attr(c)))],
     ),
     ("?and|then|and_then call_it_a_day", _filler),
+    (
+        "?,|and|then|and_then stop|finish_up|be_done|youre_done|were_done|we_are_done|thats_it|thats_all ?.|!",
+        _filler,
+    ),
     (
         "?made_of|in|of|using|with|all_in|all_of ?just|only one|a_single|the_same <attr> ?only",
         lambda c: [("c", AllSame(_attr(c)))],
@@ -419,6 +483,22 @@ RULES: list[tuple[str, Build]] = [
         _neighbour(False),
     ),
     (
+        "?such_that|so_that|where|with ?"
+        + _ALL
+        + " ?the <noun> "
+        + _MODAL
+        + " match|matches|shares|share ?the|its <attr> ?with|of the|a <noun> <dir>",
+        _neighbour(True),
+    ),
+    (
+        "?such_that|so_that|where|with ?the|a <noun> <rel> each|every|any|a|an <kind:c> "
+        + _MODAL
+        + " "
+        + _BE
+        + " ?a|an|always ?a|an <kind:q>",
+        lambda c: [("c", NeighbourImplies(cast(str, c["rel"]), _k(c, "c"), _k(c, "q")))],
+    ),
+    (
         "?such_that|so_that|where|with "
         + _ALL
         + " ?the <noun> "
@@ -449,7 +529,7 @@ RULES: list[tuple[str, Build]] = [
     (
         "?such_that|so_that|where|with "
         + _ALL
-        + " ?the <noun> ?that_is|which_is|lying|placed|sitting|that_sits <rel> "
+        + "|any ?the <noun> ?that_is|which_is|lying|placed|sitting|that_sits <rel> "
         "a|an|the|any <kind:c> " + _MODAL + " " + _BE + " ?a|an <kind:q>",
         lambda c: [("c", NeighbourImplies(cast(str, c["rel"]), _k(c, "c"), _k(c, "q")))],
     ),
@@ -463,6 +543,41 @@ RULES: list[tuple[str, Build]] = [
     ("in a line|row|straight_line", lambda c: [("marker", "row")]),
     ("side by side", lambda c: [("marker", "row")]),
     ("for_me|for_us|hi|hey|thanks|thank_you|cheers|if_you_can|if_possible", _filler),
+    # ---- chat around the request: greetings, context, thanks (their words only as these phrases) ----
+    (
+        "hi|hello|hey|greetings|howdy|good_morning|good_afternoon|good_evening|good_day "
+        "?robot|there|buddy|friend|mate|pal|again",
+        _filler,
+    ),
+    (
+        "?ok|okay|alright|so|now ?,|: ?for ?the next|next_one|another|one_more ?one|task|thing|up|please|time ?,|:",
+        _filler,
+    ),
+    (
+        "?today|now ?i_would_like|id_like|i_want|i_need|can|could|would ?you ?to help ?me ?out ?with_this",
+        _filler,
+    ),
+    (
+        "?that|it|this would_be|will_be|is ?really|so great|nice|lovely|perfect|awesome|good|wonderful|ideal|"
+        "fantastic|amazing",
+        _filler,
+    ),
+    (
+        "thanks|thank_you|thx|many_thanks ?a_lot|so_much|very_much|a_million|in_advance|again ?!|.",
+        _filler,
+    ),
+    ("please_and_thank_you|much_appreciated|appreciate_it|cheers_mate", _filler),
+    ("nothing_fancy|keep_it_simple|nothing_special|just_a_simple_one|a_simple_one", _filler),
+    (
+        "subject_to|with|under|on|given ?the|a constraint|condition|requirement|rule|restriction ?that",
+        _filler,
+    ),
+    (
+        "if_you_can|if_possible|when_you_can|if_you_dont_mind|if_you_would|if_you_please|when_you_get_a_chance",
+        _filler,
+    ),
+    ("this_time|for_now|right_now|again|today|buddy|friend|mate|pal|robot|yo", _filler),
+    ("real_quick|quick|asap|right_away|straight_away", _filler),
 ]
 
 
@@ -474,63 +589,3 @@ def _same_size(c: Captures) -> list[object]:
 PATTERNS: list[Pattern] = [
     compile_pattern(src, _same_size if src.endswith("<ref>") else build) for src, build in RULES
 ]
-
-# Words that may stand anywhere without a meaning of their own.
-FILLERS = frozenset(
-    "a an the and with where such that so which whose in also but then while me us it this one some "
-    ", . ; : ! ? please kindly thanks thank you now just make sure ensure should structure shape".split()
-)
-# Polite openings and asks: read as "build" (they say that something is wanted).
-ASKS: tuple[tuple[str, ...], ...] = tuple(
-    tuple(a.split())
-    for a in (
-        "would you mind",
-        "could you please",
-        "could you",
-        "can you please",
-        "can you",
-        "would you",
-        "will you",
-        "i want you to",
-        "i would like you to",
-        "id like you to",
-        "i need you to",
-        "i would like",
-        "id like",
-        "i want",
-        "i need",
-        "id love",
-        "i would love",
-        "lets",
-        "let us",
-        "go ahead and",
-        "try to",
-        "please",
-    )
-)
-VERBS: dict[tuple[str, ...], str] = {
-    tuple(v.split()): concept
-    for v, concept in (
-        ("build", ""),
-        ("construct", ""),
-        ("make", ""),
-        ("create", ""),
-        ("assemble", ""),
-        ("form", ""),
-        ("arrange", ""),
-        ("erect", ""),
-        ("produce", ""),
-        ("put together", ""),
-        ("set up", ""),
-        ("put", ""),
-        ("place", ""),
-        ("lay out", ""),
-        ("lay", ""),
-        ("give me", ""),
-        ("stack up", "tower"),
-        ("stack", "tower"),
-        ("pile up", "tower"),
-        ("pile", "tower"),
-        ("line up", "row"),
-    )
-}

@@ -14,25 +14,29 @@ from dataclasses import dataclass, field
 from functools import cache
 from typing import Mapping
 
-from spg.agent.clause_cues import GLUE, read_clause
+from spg.agent.clause_cues import GLUE, PLACE_WORDS, read_clause
+from spg.agent.concept_names import NAMES, SHAPE_TAILS
 from spg.agent.constraints import BaseWidth, Constraint, CountOf, Kind, NoneOf, Only, SameSizeAs, Total
-from spg.agent.phrase_patterns import ASKS, FILLERS, PATTERNS, VERBS
+from spg.agent.instruction_tokens import instruction_tokens
+from spg.agent.phrase_asks import ASKS, FILLERS, VERBS
+from spg.agent.phrase_patterns import PATTERNS
 from spg.agent.phrase_slots import (
     ANY_SHAPE_WORDS,
     COLOUR_WORDS,
     CONCEPT_NAMES,
+    CUE_VERBS,
     NUMBERS,
     RESERVED,
     SHAPE_WORDS,
     SLOTS,
     concept_at,
 )
-from spg.agent.word_patterns import SlotCache, longest_match, tokens_of
+from spg.agent.word_patterns import SlotCache, longest_match
 
 # Words that only praise or describe (never a constraint): ignored wherever they stand, and said so.
 ADJECTIVES = frozenset(
     "nice pretty beautiful lovely neat cool simple small little big large tall short sturdy solid new good "
-    "great fine tidy straight and".split()
+    "great fine tidy straight bright dark light pale deep vivid plain and".split()
 )
 MAX_SIZE = 30
 MAX_TOTAL = 100
@@ -67,11 +71,31 @@ class PlainReading:
 
 def _prefix(table: Mapping[tuple[str, ...], object], toks: list[str], pos: int) -> tuple[int, object] | None:
     """The longest entry of a word-sequence table at pos."""
+    if pos >= len(toks):
+        return None
     best = None
-    for words, value in table.items():
+    for words, value in _by_first(table).get(toks[pos], ()):
         if tuple(toks[pos : pos + len(words)]) == words and (best is None or len(words) > best[0]):
             best = (len(words), value)
     return best
+
+
+_FIRST_INDEX: dict[
+    int, tuple[Mapping[tuple[str, ...], object], dict[str, list[tuple[tuple[str, ...], object]]]]
+] = {}
+
+
+def _by_first(table: Mapping[tuple[str, ...], object]) -> dict[str, list[tuple[tuple[str, ...], object]]]:
+    """A table's entries by their first word (built once per table object)."""
+    got = _FIRST_INDEX.get(id(table))
+    if got is None or got[0] is not table:
+        index: dict[str, list[tuple[tuple[str, ...], object]]] = {}
+        for words, value in table.items():
+            index.setdefault(words[0], []).append((words, value))
+        if len(_FIRST_INDEX) > 64:
+            _FIRST_INDEX.clear()
+        got = _FIRST_INDEX[id(table)] = (table, index)
+    return got[1]
 
 
 def vocabulary(known: Mapping[tuple[str, ...], str]) -> list[str]:
@@ -82,8 +106,15 @@ def vocabulary(known: Mapping[tuple[str, ...], str]) -> list[str]:
 @cache
 def _vocabulary(known: tuple[tuple[str, ...], ...]) -> list[str]:
     words = set(COLOUR_WORDS) | {w for ws in SHAPE_WORDS for w in ws} | {"blocks", "block"}
-    words |= {" ".join(ws) for ws in (*CONCEPT_NAMES, *known) if not any(w.isdigit() for w in ws)}
-    words |= {w for ws in (*CONCEPT_NAMES, *known) for w in ws if w.isalpha() and len(w) > 3}
+    # whole names: each concept's own names (spg.agent.concept_names.NAMES) and "inverted ...", not
+    # every combination of the table (hundreds of phrases made difflib the slowest part of a refusal)
+    phrases = [n for ns in NAMES.values() for n in ns]
+    phrases += [f"inverted {n}" for base in ("row", "column", "staircase") for n in NAMES[base]]
+    words |= set(phrases) | {" ".join(ws) for ws in known if not any(w.isdigit() for w in ws)}
+    # single words: the concepts' own names only ("down" of "upside down" is no suggestion for "dont")
+    names = [(n.split()[-1],) for ns in NAMES.values() for n in ns] + [("inverted",), ("diagonal",)]
+    names = [w for w in names if w[0] not in SHAPE_TAILS]
+    words |= {w for ws in (*names, *known) for w in ws if w.isalpha() and len(w) > 3}
     return sorted(words)
 
 
@@ -92,8 +123,13 @@ def close_word(word: str, known: Mapping[tuple[str, ...], str]) -> str | None:
     vocab = vocabulary(known)
     if len(word) < 3 or not word.replace(" ", "").isalpha() or word in vocab or word in RESERVED:
         return None
+    if word in GLUE or word in CUE_VERBS:  # a word the reader knows is no misspelling
+        return None
     got = difflib.get_close_matches(word, vocab, n=1, cutoff=0.6)
     return got[0] if got else None
+
+
+_ASK_TABLE = dict.fromkeys(ASKS, "")
 
 
 def _scan(
@@ -110,7 +146,7 @@ def _scan(
     extra = dict(known)
     while pos < n:
         options: list[tuple[int, int, list[tuple[object, ...]]]] = []  # (end, priority, parts)
-        ask = _prefix(dict.fromkeys(ASKS, ""), toks, pos)
+        ask = _prefix(_ASK_TABLE, toks, pos)
         if ask:
             options.append((pos + ask[0], 3, [("verb", "")]))
         v = _prefix(VERBS, toks, pos)
@@ -131,11 +167,66 @@ def _scan(
             for i in range(pos, end):
                 read[i] = True
             pos = end
+            if got[-1][0] == "concept":
+                pos = _bare_size(toks, pos, parts, ends, read)
             continue
         if toks[pos] in FILLERS:
             read[pos] = True
         pos += 1
     return parts, read, verb
+
+
+def _drop_stray_markers(
+    parts_at: list[tuple[int, tuple[object, ...]]], ends: list[int], read: list[bool]
+) -> tuple[list[tuple[int, tuple[object, ...]]], list[int]]:
+    """A structure's hint ("next to each other": a row) where another structure is named is no
+    hint: its words are left unread, for the clause they stand in ("no two blocks next to each
+    other share a colour")."""
+    named = {p[1] for _, p in parts_at if p[0] == "concept"}
+    if not named:
+        return parts_at, ends
+    keep = []
+    for i, ((s, p), e) in enumerate(zip(parts_at, ends)):
+        if p[0] == "marker" and p[1] not in named:
+            for j in range(s, e):
+                read[j] = False
+        else:
+            keep.append(i)
+    return [parts_at[i] for i in keep], [ends[i] for i in keep]
+
+
+def _modifies(toks: list[str], run: tuple[int, int], concept_at_: int) -> bool:
+    """Whether unread words stand right before the structure's name, as its adjectives ("a nice
+    tower", "a nice, big tower"); words further off ("frobnicate a tower") do not."""
+    return run[1] <= concept_at_ and all(
+        t in (",", "and") or t in ADJECTIVES for t in toks[run[1] : concept_at_]
+    )
+
+
+def _bare_size(
+    toks: list[str], pos: int, parts: list[tuple[int, tuple[object, ...]]], ends: list[int], read: list[bool]
+) -> int:
+    """'tower 4 red', 'staircase (4)', 'border, 3': a number right after the structure's name is
+    its size, unless a block noun follows it ('a pyramid 9 blocks' is a total, read elsewhere)."""
+    j = pos
+    while j < len(toks) and toks[j] in (",", ":", "="):
+        j += 1
+    t = toks[j] if j < len(toks) else ""
+    n = int(t) if t.isdigit() else NUMBERS.get(t) if t not in ("one", "a_dozen") else None
+    nxt = toks[j + 1] if j + 1 < len(toks) else ""
+    if (
+        n is None
+        or nxt in ANY_SHAPE_WORDS
+        or (nxt,) in SHAPE_WORDS
+        or nxt in _SIZE_WORDS
+        or nxt in _UNIT_WORDS
+    ):
+        return pos
+    parts.append((j, ("size", (n,))))
+    ends.append(j + 1)
+    for i in range(pos, j + 1):
+        read[i] = True
+    return j + 1
 
 
 def _runs(read: list[bool]) -> list[tuple[int, int]]:
@@ -166,12 +257,20 @@ def read_plain(
     word close to a known concept's name may still name a new concept (--demos given).
     """
     known = known or {}
-    toks = tokens_of(text)
+    toks, bad_angle = instruction_tokens(text)
+    if bad_angle:
+        raise ReadFailure(
+            "unknown_word",
+            f'cannot read "{text.strip()}": no diagonal at {bad_angle} degrees (the diagonals are '
+            "at 45, 135, 225 and 315 degrees)",
+            (bad_angle, "degrees"),
+        )
     words = [t for t in toks if t.isalnum() or "_" in t]
     if not words:
         raise ReadFailure("nonsense", f'cannot read "{text.strip()}": nothing to build in it', ())
     ends: list[int] = []
     parts_at, read, verb = _scan(toks, known, ends)
+    parts_at, ends = _drop_stray_markers(parts_at, ends, read)
     parts = [p for _, p in parts_at]
     concepts = [str(p[1]) for p in parts if p[0] == "concept"]
     concepts += [str(p[1]) for p in parts if p[0] in ("verb", "marker") and p[1]]
@@ -201,7 +300,12 @@ def read_plain(
             )
         concepts = ["_".join(name_words)]
         new = True
-    elif first_concept is not None and runs and runs[0][1] <= first_concept and all(read[: runs[0][0]]):
+    elif (
+        first_concept is not None
+        and runs
+        and _modifies(toks, runs[0], first_concept)
+        and all(read[: runs[0][0]])
+    ):
         i, j = runs.pop(0)
         ignored = toks[i:j]
     loose = [r for r in runs if all(t in ADJECTIVES for t in toks[r[0] : r[1]])]
@@ -233,13 +337,28 @@ def read_plain(
 # Parts a constraint clause never swallows: they stop a clause where they stand.
 _KEPT = frozenset({"concept", "verb", "size", "total", "base", "marker", "ref"})
 _SIZE_WORDS = frozenset("wide across high tall long big large deep in width height length".split())
+# Words after a number that make it something else than a bare size ("3 steps", "2 by 3").
+_UNIT_WORDS = frozenset(
+    "by x times steps step levels level layers layer tiers tier floors floor storeys storey stories story "
+    "degree degrees deg".split()
+)
+# Words that introduce an object filter ("using red cubes", "made of dice").
+_FILTER_PREPS = frozenset(
+    "using use with of from in out made built consisting composed by utilising utilizing employing employ".split()
+)
 # Words that end a clause (punctuation; "and", "but", "where" ... starting a new one).
-_BREAKS = frozenset(". ; ! ? : where but while whereas so_that such_that".split())
+_BREAKS = frozenset(". ; ! ? : where wherein whereby but while whereas so_that such_that".split())
 
 
 def _clause_break(toks: list[str], i: int) -> bool:
     """Whether toks[i] separates two clauses (a comma or "and" inside a list of colours does not)."""
     t = toks[i]
+    nxt1 = toks[i + 1] if i + 1 < len(toks) else ""
+    prev1 = toks[i - 1] if i > 0 else ""
+    if t in ("so", "such") and nxt1 == "that" or t == "that" and prev1 in ("so", "such"):
+        return True
+    if t in ("sure", "ensure") or t == "make" and nxt1 == "sure":  # "... and make sure the red ones ..."
+        return True
     if t in _BREAKS:
         return not (t == "but" and i > 0 and toks[i - 1] in ("nothing", "anything", "all"))
     if t in (",", "and", "plus", "also"):
@@ -248,6 +367,9 @@ def _clause_break(toks: list[str], i: int) -> bool:
             j += 1
         nxt = toks[j] if j < len(toks) else ""
         if nxt in ("and", "so", "etc", "then", "or") or t == "and" and nxt == "on":
+            return False
+        before = toks[i - 1] if i > 0 else ""
+        if before in PLACE_WORDS and nxt in PLACE_WORDS:  # "the first and last blocks", "starts and ends"
             return False
         listed = nxt in COLOUR_WORDS or nxt in NUMBERS or nxt.isdigit() or bool(_prefix(SHAPE_WORDS, toks, j))
         prev = toks[i - 1] if i > 0 else ""
@@ -281,6 +403,9 @@ def _mixed_clauses(
             hi += 1
         # "of two green and two red blocks": two kinds in one clause are counts, not two filters
         other = any(lo <= s2 < hi and k2 != kind for s2, _, k2 in filters)
+        # "the orange blocks never touch the green ones": a bare kind after a constraint is its object
+        bare = toks[s] not in _FILTER_PREPS and any(p2[0] == "c" and lo <= s2 < s for s2, p2 in parts_at)
+        other = other or bare
         subordinate = lo > 0 and toks[lo - 1] in _BREAKS  # "where ...", "; ...": a constraint clause
         if other or subordinate and any(p2[0] == "c" and lo <= s2 < hi for s2, p2 in parts_at):
             out.append((s, e))
@@ -323,6 +448,14 @@ def _read_clauses(
             left.append((a, b))
             continue
         got = read_clause(toks[lo:hi])
+        if got is None and lo > 0 and toks[lo - 1] == ",":
+            # "in green and white, alternating": a trailing cue belongs to the clause before the comma
+            lo2 = lo - 1
+            while lo2 > 0 and not _clause_break(toks, lo2 - 1) and not any(s <= lo2 - 1 < e for s, e in kept):
+                lo2 -= 1
+            if lo2 < lo - 1 and not any(s < hi and e > lo2 for s, e in kept):
+                got = read_clause(toks[lo2:hi])
+                lo = lo2 if got is not None else lo
         after_size = any(e == a and p[0] in ("size", "base", "total") for (_, p), e in zip(parts_at, ends))
         if got is None and after_size and all(t in _SIZE_WORDS for t in toks[a:b]):
             for i in range(a, b):  # "a base 9 blocks wide": the size word after a size said

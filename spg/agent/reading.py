@@ -1,20 +1,19 @@
 """Reading an instruction: the build part (a task sketch) and its constraints, in canonical English.
 
-The fast reader of everyday phrasings (spg.agent.plain_english: word patterns, one pass, no
-parser) reads it first. What it cannot read, and has no close word for, is tried with the lark
-grammars: the first sentence holds the build part ("construct a staircase of size 5"), read by
-the sketch grammar (spg/sketch), and maybe constraint clauses after it, read by the constraint
-grammar (constraints.lark); the split point is the earliest word from which the rest reads as
-constraints while the words before it read as a build instruction. Further sentences are
-constraint clauses. A refusal names the words and offers the closest reading it can build.
+The reader of everyday phrasings (spg.agent.plain_english: word patterns and clause cues, one
+pass, no parser) reads it. It reads every phrasing the lark grammars (spg/sketch,
+constraints.lark) read, so they are not tried on the reading path any more: loading them took
+~200 ms, which every refusal paid. A refusal names the words and offers the closest reading it
+can build.
 """
 
 from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Sequence
+from typing import Sequence
 
+from spg.agent.clause_cues import GLUE
 from spg.agent.constraints import (
     SIZE_CONSTRAINTS,
     Constraint,
@@ -25,14 +24,12 @@ from spg.agent.constraints import (
     SameSizeAs,
     kinds_of,
 )
+from spg.agent.phrase_slots import ANY_SHAPE_WORDS, RESERVED, SHAPE_WORDS
 from spg.agent.plain_english import ReadFailure, close_word, read_plain
+from spg.agent.word_patterns import tokens_of
 from spg.core.errors import BadInputError
 from spg.sketch.types import ANY, Sketch, SketchError
-from spg.sketch.words import NUMBER_WORDS, SHAPE_WORDS
 from spg.world.config import COLORS, HELD_OUT_COLORS
-
-if TYPE_CHECKING:
-    from spg.agent.constraint_parser import Clause
 
 KNOWN_COLOURS: tuple[str, ...] = COLORS + HELD_OUT_COLORS
 
@@ -109,81 +106,6 @@ class Reading:
         return text + "."
 
 
-_SENTENCE = re.compile(r"[.!?]+")
-
-
-def _sentences(norm: str) -> list[str]:
-    """Sentences of normalised text (without their final punctuation)."""
-    return [s.strip() for s in _SENTENCE.split(norm) if s.strip()]
-
-
-# Words a constraint clause can start with (the grammar's first words, colours, shapes, numbers):
-# only there is a split tried, which keeps reading fast.
-_OPENERS = (
-    frozenset(
-        "such so where with using use by of in make ensure given having made out from all every each any the a an "
-        "no none alternating alternate alternately alternates exactly at not only total that which lying placed "
-        "sitting being as equal color colour colors colours shape shapes".split()
-    )
-    | frozenset(KNOWN_COLOURS)
-    | frozenset(SHAPE_WORDS)
-    | frozenset(NUMBER_WORDS)
-)
-
-
-def _split_build(sentence: str, text: str) -> tuple[Sketch, list[Clause]]:
-    """The build part and the constraint clauses of the first sentence."""
-    from spg.agent.constraint_parser import ConstraintSyntaxError, parse_constraints
-    from spg.sketch.parser import parse_instruction
-
-    words = sentence.split()
-    for i in range(1, len(words)):
-        if words[i] not in _OPENERS and not words[i].isdigit():
-            continue
-        try:
-            found = parse_constraints(" ".join(words[i:]))
-        except ConstraintSyntaxError:
-            continue
-        try:
-            return parse_instruction(" ".join(words[:i]), require_size=False), found
-        except SketchError:
-            continue
-    try:
-        return parse_instruction(sentence, require_size=False), []
-    except SketchError as err:
-        raise InstructionError(_not_understood(words, text, err)) from None
-
-
-def _not_understood(words: list[str], text: str, err: SketchError) -> str:
-    """Name the words after the longest prefix that reads as a build instruction."""
-    from spg.sketch.parser import parse_instruction
-
-    for i in range(len(words) - 1, 0, -1):
-        try:
-            parse_instruction(" ".join(words[:i]), require_size=False)
-        except SketchError:
-            continue
-        return (
-            f'cannot read "{text}": did not understand "{" ".join(words[i:])}" after "{" ".join(words[:i])}"'
-        )
-    return str(err)
-
-
-def _clause(sentence: str, text: str) -> list[Clause]:
-    """Constraints of one further sentence."""
-    from spg.agent.constraint_parser import ConstraintSyntaxError, parse_constraints
-
-    try:
-        return parse_constraints(sentence)
-    except ConstraintSyntaxError as err:
-        before, after = sentence[: err.position].split(), sentence[err.position :].split()
-        where = f' after "{" ".join(before[-4:])}"' if before else ""
-        raise InstructionError(
-            f'cannot read "{text}": did not understand "{" ".join(after) or sentence}"{where} '
-            f'in the sentence "{sentence}"'
-        ) from None
-
-
 def _check_colours(sketch: Sketch, constraints: list[Constraint], text: str) -> None:
     """Every colour word must be a colour the world has (a misspelt one gets a suggestion)."""
     colours = [sketch.color] if sketch.color != ANY else []
@@ -210,38 +132,6 @@ def _fill_rest(constraints: list[Constraint], text: str) -> list[Constraint]:
             c = Rest(c.subject, counted)
         out.append(c)
     return out
-
-
-def _with_filter(sketch: Sketch, kind: Kind, text: str) -> Sketch:
-    """The sketch with an object filter written after the constraints ("... using green blocks")."""
-    color, shape = kind.color or ANY, kind.shape or ANY
-    for mine, theirs in ((sketch.color, color), (sketch.shape, shape)):
-        if mine != ANY and theirs != ANY and mine != theirs:
-            raise InstructionError(f'cannot read "{text}": two different object filters ({mine}, {theirs})')
-    return Sketch(
-        sketch.concept,
-        sketch.sizes,
-        sketch.color if color == ANY else color,
-        sketch.shape if shape == ANY else shape,
-    )
-
-
-def _read_with_grammars(text: str) -> Reading:
-    """The lark grammars' reading (sketch grammar + constraint grammar)."""
-    from spg.agent.constraint_parser import UsesBlocks
-    from spg.sketch.parser import normalise_text
-
-    norm = normalise_text(text)
-    sentences = _sentences(norm)
-    if not sentences:
-        raise InstructionError("empty instruction", "nonsense")
-    sketch, clauses = _split_build(sentences[0], text.strip())
-    for s in sentences[1:]:
-        clauses += _clause(s, text.strip())
-    for use in (c for c in clauses if isinstance(c, UsesBlocks)):
-        sketch = _with_filter(sketch, use.kind, text.strip())
-    constraints = _fill_rest([c for c in clauses if not isinstance(c, UsesBlocks)], text.strip())
-    return checked_reading(text, sketch, constraints)
 
 
 def _known(concepts: Sequence[str]) -> dict[tuple[str, ...], str]:
@@ -292,13 +182,7 @@ def read_instruction(
         plain = read_plain(text, _known(known_concepts), allow_new)
     except ReadFailure as failure:
         if failure.kind == "unknown_word" and failure.close is None:
-            try:
-                return _read_with_grammars(text)
-            except InstructionError as err:
-                if str(err).startswith("unknown colour word"):
-                    raise
-            except SketchError:
-                pass
+            _refuse_unknown_colour(text.strip(), failure.words, known_concepts)
         message = str(failure)
         if suggest and failure.close is not None:
             message += _suggestion(text.strip(), failure.close[0], failure.close[1], known_concepts)
@@ -308,6 +192,36 @@ def read_instruction(
     sketch = Sketch(plain.concept, plain.sizes, plain.kind.color or ANY, plain.kind.shape or ANY)
     constraints = _fill_rest(list(plain.constraints), text.strip())
     return checked_reading(text, sketch, constraints, ignored=plain.ignored, name_words=plain.name_words)
+
+
+# words a colour word follows ("are teal", "in teal", "all teal", "coloured teal")
+_COLOUR_LEADS = frozenset(
+    "is are be in all of coloured colored painted colour color only just and or".split()
+)
+
+
+def _refuse_unknown_colour(text: str, words: Sequence[str], known: Sequence[str]) -> None:
+    """'... exactly 2 blocks are teal': a lone word not understood that reads where a colour
+    would (the text reads with a known colour in its place) is refused as an unknown colour word;
+    a verb's form ("must be frobnicated", "wobbling") is no colour word."""
+    unknown = [w for w in words if w.isalpha() and w not in RESERVED and w not in GLUE]
+    unknown = [w for w in unknown if not (len(w) > 4 and w.endswith(("ed", "ing", "ly")))]
+    if len(unknown) != 1:
+        return
+    toks = tokens_of(text)
+    at = toks.index(unknown[0]) if unknown[0] in toks else -1
+    before = toks[at - 1] if at > 0 else ""
+    after = toks[at + 1] if 0 <= at < len(toks) - 1 else ""
+    if before not in _COLOUR_LEADS and after not in ANY_SHAPE_WORDS and (after,) not in SHAPE_WORDS:
+        return  # not where a colour word stands ("where the blocks cross")
+    fixed = re.sub(rf"(?i)\b{re.escape(unknown[0])}\b", KNOWN_COLOURS[0], text, count=1)
+    try:
+        read_plain(fixed, _known(known), True)
+    except ReadFailure:
+        return
+    raise InstructionError(
+        f'unknown colour word "{unknown[0]}" in "{text}" (known colours: {", ".join(KNOWN_COLOURS)})'
+    )
 
 
 def checked_reading(

@@ -5,10 +5,15 @@ from __future__ import annotations
 import os
 import sys
 
-import typer
 
-from spg.cli.app import app
-from spg.cli.console import stderr_console, styled
+def __getattr__(name: str) -> object:
+    """`app` (the typer application) imported when first asked for: `spg --help` never needs it."""
+    if name == "app":
+        from spg.cli.app import app
+
+        globals()["app"] = app
+        return app
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def _register() -> None:
@@ -20,10 +25,19 @@ def _register() -> None:
 
 def run() -> None:
     """Entry point of the `spg` executable."""
+    if sys.argv[1:] == ["--help"]:  # the command index only: no typer, no command module
+        from spg.cli.top_help import print_top_help
+
+        print_top_help()
+        sys.exit(0)
+    import typer
+
+    from spg.cli.console import stderr_console, styled
+
     err = stderr_console()
     _register()
     try:
-        rc = app(standalone_mode=False)
+        rc = sys.modules[__name__].app(standalone_mode=False)
     except typer.Abort:
         err.print(styled(("aborted", "red")))
         sys.exit(130)
