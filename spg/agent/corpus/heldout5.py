@@ -420,7 +420,7 @@ def _hand() -> list[Json]:
         e("Could you outline a square of size 3 in red?", "boundary", 3, "red"),
         e("boundary size 4, every block the same colour", "boundary", 4, constraints=[all_same()]),
         e(
-            "a square outline made of 16 lego bricks, no green ones",
+            "a square outline made of 16 lego bricks with nothing green in it",
             "boundary",
             None,
             None,
