@@ -487,19 +487,19 @@ def _hand() -> list[Json]:
             "a tower of height 5, only red and blue blocks",
             "tower",
             5,
-            constraints=[rest("red", "blue")],
+            constraints=[rest("blue", "red")],
         ),
         e(
             "a row of length 6: only green and white blocks please",
             "row",
             6,
-            constraints=[rest("green", "white")],
+            constraints=[rest("white", "green")],
         ),
         e(
             "pyramid of height 3, only blue and yellow blocks",
             "pyramid",
             3,
-            constraints=[rest("blue", "yellow")],
+            constraints=[rest("yellow", "blue")],
         ),
         e(
             "Build a tower of height 6 with 2 red blocks and 2 green blocks",
@@ -644,7 +644,7 @@ def _hand() -> list[Json]:
             "a staircase of 10 blocks, only white and purple ones",
             "staircase",
             None,
-            constraints=[total(10), rest("white", "purple")],
+            constraints=[total(10), rest("purple", "white")],
         ),
     ]
 
