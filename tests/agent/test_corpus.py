@@ -13,7 +13,7 @@ import pytest
 from spg.agent.corpus import PARTS, load_part
 from spg.agent.corpus.evaluate import score, score_readings, score_refusals
 
-THRESHOLD = {"dev": 0.98, "heldout1": 0.98, "heldout2": 0.98, "heldout3": 0.98, "heldout4": 0.98}
+THRESHOLD = {"dev": 0.98, "heldout1": 0.98, "heldout2": 0.98, "heldout3": 0.98, "heldout4": 0.98, "heldout5": 0.84}
 
 
 def test_corpus_size_and_coverage():
@@ -46,7 +46,7 @@ def test_corpus_size_and_coverage():
     assert {e["refusal"] for e in entries["refuse"]} >= {"unknown_word", "nonsense", "bad_size", "no_size"}
 
 
-@pytest.mark.parametrize("part", ["dev", "heldout1", "heldout2", "heldout3", "heldout4"])
+@pytest.mark.parametrize("part", ["dev", "heldout1", "heldout2", "heldout3", "heldout4", "heldout5"])
 def test_exact_readings(part):
     outcomes = score(part)
     rate = sum(o.passed for o in outcomes) / len(outcomes)

@@ -1,6 +1,6 @@
 """Read the corpus with `spg do`'s reader and score it: exact readings (call and constraints) and refusals.
 
-    python -m spg.agent.corpus.evaluate [--part dev|heldout1|...|heldout4|refuse] [--failures] [--markdown]
+    python -m spg.agent.corpus.evaluate [--part dev|heldout1|...|heldout5|refuse] [--failures] [--markdown]
 
 A reading is exact when its grounded call (sizes from a total or base width solved by executing
 the paper's programs, spg.agent.slot_assignment.resolve_sizes) equals the entry's and its constraints
@@ -129,6 +129,7 @@ FIRST_MEASUREMENT: dict[str, tuple[int, int]] = {
     "heldout2": (123, 157),
     "heldout3": (80, 105),
     "heldout4": (143, 167),
+    "heldout5": (212, 252),
 }
 _WHAT = {
     "dev": "development part (tuned on)",
@@ -136,6 +137,7 @@ _WHAT = {
     "heldout2": "second held-out part (burned: tuned on after its one measurement)",
     "heldout3": "third held-out part (burned: tuned on after its one measurement)",
     "heldout4": "fourth held-out part, written blind to the reader (burned: tuned on after its one measurement)",
+    "heldout5": "fifth held-out part, written blind to the reader (burned: tuned on after its one measurement)",
     "refuse": "must-refuse part",
 }
 
