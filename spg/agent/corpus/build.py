@@ -20,6 +20,7 @@ def _makers() -> dict[str, Callable[[], list[Json]]]:
     from spg.agent.corpus.heldout3 import heldout3_entries
     from spg.agent.corpus.heldout4 import heldout4_entries
     from spg.agent.corpus.heldout5 import heldout5_entries
+    from spg.agent.corpus.heldout6 import heldout6_entries
     from spg.agent.corpus.refuse import refuse_entries
 
     makers: dict[str, Callable[[], list[Json]]] = {
@@ -28,6 +29,7 @@ def _makers() -> dict[str, Callable[[], list[Json]]]:
         "heldout3": heldout3_entries,
         "heldout4": heldout4_entries,
         "heldout5": heldout5_entries,
+        "heldout6": heldout6_entries,
         "refuse": refuse_entries,
     }
     try:
