@@ -306,10 +306,10 @@ def _hand() -> list[Json]:
         e("A pyramid of 9 blocks, please.", "pyramid", constraints=[total(9)]),
         e("pyramid, height 3, yellow on top", "pyramid", 3, constraints=[position("top", "yellow")]),
         e(
-            "Build a pyramid of size 3 whose middle block is green.",
+            "Build a pyramid of size 3 whose top block is green.",
             "pyramid",
             3,
-            constraints=[position("middle", "green")],
+            constraints=[position("top", "green")],
         ),
         e("Can you build a triangle of height 2, lego only?", "pyramid", 2, constraints=[only(shape="lego")]),
         e(
@@ -461,10 +461,100 @@ def _hand() -> list[Json]:
             3,
             constraints=[position("top", "magenta")],
         ),
+        # the thinner families once more, in other words
+        e(
+            "make a row of size 5 where every block matches the colour of the one to its left",
+            "row",
+            5,
+            constraints=[neighbour("color", "left", True)],
+        ),
+        e(
+            "row of length 6: each block must have a different shape from the block on its right",
+            "row",
+            6,
+            constraints=[neighbour("shape", "right", False)],
+        ),
+        e(
+            "Build a column of size 6 where no two adjacent blocks are the same colour.",
+            "column",
+            6,
+            constraints=[adj_differ("color")],
+        ),
+        e(
+            "I need a tower of height 5 in which neighbouring blocks never share a shape.",
+            "tower",
+            5,
+            constraints=[adj_differ("shape")],
+        ),
+        e(
+            "make a row of size 6 where every block to the left of a blue block is orange",
+            "row",
+            6,
+            constraints=[implies("left", "blue", "orange")],
+        ),
+        e(
+            "Build a row of size 5; whatever sits to the right of a green block must be yellow.",
+            "row",
+            5,
+            constraints=[implies("right", "green", "yellow")],
+        ),
+        e(
+            "Could you build a diagonal at 135 degrees of length 5 where every red block is next to a white block?",
+            "diagonal_135",
+            5,
+            constraints=[near("red", "white")],
+        ),
+        e(
+            "a square border of size 5 where each blue block is adjacent to a green one",
+            "boundary",
+            5,
+            constraints=[near("blue", "green")],
+        ),
+        e("Build a pyramid of height 3, only red blocks.", "pyramid", 3, constraints=[only("red")]),
+        e("tower of height 5, dice only", "tower", 5, constraints=[only(shape="dice")]),
+        e("Make a row as long as the blue row.", "row", None, constraints=[same_size("row", "blue", None)]),
+        e(
+            "Please build a staircase as big as the existing staircase of yellow cubes.",
+            "staircase",
+            None,
+            constraints=[same_size("staircase", "yellow", "cube")],
+        ),
+        e(
+            "An inverted column of length 4, alternating cyan and red.",
+            "inverted_column",
+            4,
+            constraints=[alternating("cyan", "red")],
+        ),
+        e(
+            "build an inverted column of 5 green dice",
+            "inverted_column",
+            color="green",
+            shape="dice",
+            constraints=[total(5)],
+        ),
+        e("Could you make a pyramid with 16 blocks in total?", "pyramid", constraints=[total(16)]),
+        e(
+            "I need an arch bridge of height 3 that ends with a yellow block.",
+            "arch_bridge",
+            3,
+            constraints=[position("last", "yellow")],
+        ),
+        e(
+            "Make a column of size 5 with no cyan blocks and no lego.",
+            "column",
+            5,
+            constraints=[none_of("cyan"), none_of(shape="lego")],
+        ),
+        e(
+            "Build a tower of height 6 with exactly 3 red cubes.",
+            "tower",
+            6,
+            constraints=[count(ex, 3, "red", "cube")],
+        ),
     ]
 
 
-# Everyday names for the template frames: (name, concept, sizes that make sense, size word).
+# Everyday names for the template frames: (name, concept); _MAX caps the size a frame picks.
 _NAMES: list[tuple[str, str]] = [
     ("tower", "tower"),
     ("stack", "tower"),
