@@ -87,7 +87,6 @@ def batch10() -> list[Json]:
             3,
             constraints=[all_same()],
         ),
-        e("stack up a dozen blocks", "tower", constraints=[total(12)]),
         e("line up eleven green cubes", "row", None, "green", "cube", [total(11)]),
         e(
             "build a row of size 7 with no more than two yellow blocks",
