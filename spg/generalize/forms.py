@@ -224,7 +224,7 @@ def compressions(tokens: Sequence[Tok], max_forms: int = 48) -> list[Form]:
         for nodes in frontier:
             lifted = lift(nodes)
             for base in dict.fromkeys((nodes, lifted)):
-                for p in range(1, min(MAX_PERIOD, (len(base) + 1) // 2) + 1):
+                for p in range(1, min(MAX_PERIOD, len(base) - 1) + 1):
                     rolled = roll_all(base, p)
                     if rolled != base and rolled not in seen:
                         seen.add(rolled)
