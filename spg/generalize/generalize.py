@@ -18,6 +18,7 @@ on it (it can refuse a demonstration whose cells agree, never accept one whose c
 from __future__ import annotations
 
 import ast
+import itertools
 from dataclasses import dataclass, field
 from typing import Mapping, Sequence
 
@@ -329,6 +330,7 @@ def generalize(
             else f"{rejected} programs reproduce the demonstrations but do not"
         )
         reason = f"{which} generalise to sizes nobody demonstrated (the best one at {first_report.reason})"
+        reason += _unvaried(name, results[0], first_report, [tuple(t.sizes) for t in tasks])
         return GeneralizeResult(results[0], tried, valid, False, reason, (), ranked, first_report, rejected)
     keeper = next(
         (p for p in results[:MAX_GUARDED] if len(p.failing) < len(p.details) and guarded.report(p).ok),
@@ -339,6 +341,41 @@ def generalize(
         f"{len(keeper.details) - len(keeper.failing)} of {len(keeper.details)}"
     )
     return GeneralizeResult(keeper, tried, valid, False, reason, keeper.failing, ranked, None, rejected)
+
+
+def _unvaried(name: str, best: VerifiedProgram, report: GuardReport, seen: Sequence[tuple[int, ...]]) -> str:
+    """When a size argument has one value in every demonstration, a count fixed at that value
+    reproduces them as well as a loop over the argument: say so, and ask for a demonstration
+    at another value (one below, with the other sizes of the smallest demonstration), naming
+    what the best program builds there. Two arguments equal in every demonstration cannot be
+    told apart either: ask for the smallest demonstration with the second one larger by one."""
+    if best.concept is None or len(seen) < 2:
+        return ""
+    params = best.concept.size_params
+    for a, param in enumerate(params):
+        values = {s[a] for s in seen}
+        if len(values) != 1:
+            continue
+        (v,) = values
+        base = min(seen, key=lambda s: (sum(s), s))
+        ask = base[:a] + (v - 1 if v > 1 else v + 1,) + base[a + 1 :]
+        where = ", ".join(f"{p}={x}" for p, x in zip(params, ask))
+        there = next((b for b in report.builds if b.sizes == ask), None)
+        built = f" (the best program builds {there.blocks} blocks there)" if there is not None else ""
+        return (
+            f"; every demonstration has {param}={v}, so nothing tells a count of {v} from a count "
+            f"that follows {param}: demonstrate {name} at {where}{built}"
+        )
+    for a, b in itertools.combinations(range(len(params)), 2):
+        if all(s[a] == s[b] for s in seen):
+            base = min(seen, key=lambda s: (sum(s), s))
+            ask = base[:b] + (base[b] + 1,) + base[b + 1 :]
+            where = ", ".join(f"{p}={x}" for p, x in zip(params, ask))
+            return (
+                f"; every demonstration has {params[a]} = {params[b]}, so nothing tells one from the "
+                f"other: demonstrate {name} at {where}"
+            )
+    return ""
 
 
 def _rival(
