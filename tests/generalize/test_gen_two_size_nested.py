@@ -13,7 +13,7 @@ import pytest
 from spg.generalize import GeneralizeResult, generalize
 from spg.generalize.forms import Loop, compressions
 from spg.generalize.guard import GuardConfig, build_at
-from spg.generalize.tokens import Lin, canonical_tokens
+from spg.generalize.tokens import CALL, Lin, Tok, canonical_tokens
 from spg.lang import ConceptDef
 
 from .helpers import gt, make_demos, oracle_plans, with_program
@@ -109,3 +109,18 @@ def test_a_varied_pair_names_no_unvaried_size(truth: dict[str, ConceptDef]) -> N
     """The unvaried-size sentence is only for unvaried sizes: a learned slab has no reason at all."""
     result, _ = _learn(truth, "slab", [(2, 3), (3, 2), (4, 2)])
     assert result.passed and result.reason == "", result.reason
+
+
+def test_a_two_block_tower_rolls_into_a_loop_of_two() -> None:
+    """keep shift keep: period 2 in three tokens (the last iteration drops its shift)."""
+    (plan, *_) = oracle_plans(gt(), "tower", (2,), ())
+    forms = compressions(canonical_tokens(plan))
+    loops = [f[0] for f in forms if len(f) == 1 and isinstance(f[0], Loop)]
+    assert loops and loops[0].count == Lin(2) and loops[0].omit == 1, forms[:3]
+
+
+def test_calls_one_after_another_roll_with_period_one() -> None:
+    """Three calls with no move between them: one loop whose call size follows the index."""
+    toks = tuple(Tok(CALL, "row", (Lin(k),)) for k in (1, 2, 3))
+    forms = compressions(toks)
+    assert (Loop(Lin(3), (Tok(CALL, "row", (Lin(1, (1,)),)),)),) in forms, forms
