@@ -345,32 +345,27 @@ def generalize(
 
 def _unvaried(name: str, best: VerifiedProgram, report: GuardReport, seen: Sequence[tuple[int, ...]]) -> str:
     """When a size argument has one value in every demonstration, a count fixed at that value
-    reproduces them as well as a loop over the argument: say so, and ask for a demonstration
-    at another value (one below, with the other sizes of the smallest demonstration), naming
-    what the best program builds there. Two arguments equal in every demonstration cannot be
-    told apart either: ask for the smallest demonstration with the second one larger by one."""
-    if best.concept is None or len(seen) < 2:
-        return ""
-    params = best.concept.size_params
+    reproduces them as well as a loop over that argument: say so, and ask for a demonstration at
+    another value (one below, or 2 for 1) with the other sizes of the smallest demonstration,
+    naming what the best program builds there. Two arguments equal in every demonstration cannot
+    be told apart either: ask for the smallest demonstration with the second one larger by one."""
+    params = best.params[: len(seen[0])]
+    low = min(seen)
+    built = {b.sizes: b.blocks for b in report.builds}  # the guard ran every pair up to max + 2
     for a, param in enumerate(params):
-        values = {s[a] for s in seen}
-        if len(values) != 1:
+        (v, *more) = {s[a] for s in seen}
+        if more:
             continue
-        (v,) = values
-        base = min(seen, key=lambda s: (sum(s), s))
-        ask = base[:a] + (v - 1 if v > 1 else v + 1,) + base[a + 1 :]
+        ask = tuple(x if i != a else (v - 1 if v > 1 else 2) for i, x in enumerate(low))
         where = ", ".join(f"{p}={x}" for p, x in zip(params, ask))
-        there = next((b for b in report.builds if b.sizes == ask), None)
-        built = f" (the best program builds {there.blocks} blocks there)" if there is not None else ""
         return (
             f"; every demonstration has {param}={v}, so nothing tells a count of {v} from a count "
-            f"that follows {param}: demonstrate {name} at {where}{built}"
+            f"that follows {param}: demonstrate {name} at {where} (the best program builds "
+            f"{built[ask]} blocks there)"
         )
     for a, b in itertools.combinations(range(len(params)), 2):
         if all(s[a] == s[b] for s in seen):
-            base = min(seen, key=lambda s: (sum(s), s))
-            ask = base[:b] + (base[b] + 1,) + base[b + 1 :]
-            where = ", ".join(f"{p}={x}" for p, x in zip(params, ask))
+            where = ", ".join(f"{p}={x + (i == b)}" for i, (p, x) in enumerate(zip(params, low)))
             return (
                 f"; every demonstration has {params[a]} = {params[b]}, so nothing tells one from the "
                 f"other: demonstrate {name} at {where}"

@@ -7,6 +7,7 @@ size pair) or refused naming the disagreement; never stored as a constant-count 
 from __future__ import annotations
 
 import itertools
+from typing import Iterator
 
 import pytest
 
@@ -90,10 +91,43 @@ def test_a_depth_that_never_varies_is_refused_asking_for_another_depth(truth: di
 
 
 def test_a_width_that_never_varies_is_refused_asking_for_another_width(truth: dict[str, ConceptDef]) -> None:
-    result, _ = _learn(truth, "fence", [(3, 2), (3, 3), (3, 4)])
+    """Every fence two towers wide: ask for one tower (one below the width every one had)."""
+    result, _ = _learn(truth, "fence", [(2, 2), (2, 3), (2, 4)])
     assert not result.passed
-    assert "every demonstration has w=3" in result.reason, result.reason
-    assert "demonstrate fence at w=2, d=2 (the best program builds 6 blocks there)" in result.reason
+    assert "every demonstration has w=2" in result.reason, result.reason
+    assert "demonstrate fence at w=1, d=2 (the best program builds 4 blocks there)" in result.reason
+
+
+def test_a_depth_of_one_in_every_demonstration_asks_for_depth_two(truth: dict[str, ConceptDef]) -> None:
+    result, _ = _learn(truth, "slab", [(2, 1), (3, 1), (4, 1)])
+    assert not result.passed
+    assert "every demonstration has d=1" in result.reason, result.reason
+    assert "demonstrate slab at w=2, d=2 (the best program builds 2 blocks there)" in result.reason
+
+
+def test_a_refusal_where_every_size_varied_names_no_unvaried_size(truth: dict[str, ConceptDef]) -> None:
+    """A capped program that the guard refuses: both sizes varied, nothing to ask about them."""
+    lib = {"row": truth["row"]}
+    demos, tasks = make_demos(truth, "slab", [(2, 3), (3, 2)], seed=1)
+    capped = (
+        "def slab(w, d, objects):\n    for _ in range(min(d, 3)):\n        store_head()\n"
+        "        row(w, objects)\n        reset_head()\n        move_head('front')\n"
+    )
+    result = generalize(
+        "slab", demos, [[], []], lib, tasks, proposer=_Fixed([capped]), size_params=("w", "d")
+    )
+    assert not result.passed and result.rejected_by_guard == 1, result.reason
+    assert "no more than" in result.reason and "every demonstration" not in result.reason, result.reason
+
+
+class _Fixed:
+    """Fixed candidate texts, in order."""
+
+    def __init__(self, texts: list[str]) -> None:
+        self.texts = texts
+
+    def propose(self, sketch_name: object, names: object, demos: object, library: object) -> Iterator[str]:
+        yield from self.texts
 
 
 def test_sizes_equal_in_every_demonstration_are_refused_asking_to_tell_them_apart(
