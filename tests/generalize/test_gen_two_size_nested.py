@@ -117,7 +117,8 @@ def test_a_refusal_where_every_size_varied_names_no_unvaried_size(truth: dict[st
         "slab", demos, [[], []], lib, tasks, proposer=_Fixed([capped]), size_params=("w", "d")
     )
     assert not result.passed and result.rejected_by_guard == 1, result.reason
-    assert "no more than" in result.reason and "every demonstration" not in result.reason, result.reason
+    assert result.guard is not None and "no more than" in result.guard.reason
+    assert result.reason.endswith(f"(the best one at {result.guard.reason})"), result.reason  # nothing added
 
 
 class _Fixed:
