@@ -18,6 +18,7 @@ on it (it can refuse a demonstration whose cells agree, never accept one whose c
 from __future__ import annotations
 
 import ast
+import itertools
 from dataclasses import dataclass, field
 from typing import Mapping, Sequence
 
@@ -329,6 +330,7 @@ def generalize(
             else f"{rejected} programs reproduce the demonstrations but do not"
         )
         reason = f"{which} generalise to sizes nobody demonstrated (the best one at {first_report.reason})"
+        reason += _unvaried(name, results[0], first_report, [tuple(t.sizes) for t in tasks])
         return GeneralizeResult(results[0], tried, valid, False, reason, (), ranked, first_report, rejected)
     keeper = next(
         (p for p in results[:MAX_GUARDED] if len(p.failing) < len(p.details) and guarded.report(p).ok),
@@ -339,6 +341,36 @@ def generalize(
         f"{len(keeper.details) - len(keeper.failing)} of {len(keeper.details)}"
     )
     return GeneralizeResult(keeper, tried, valid, False, reason, keeper.failing, ranked, None, rejected)
+
+
+def _unvaried(name: str, best: VerifiedProgram, report: GuardReport, seen: Sequence[tuple[int, ...]]) -> str:
+    """When a size argument has one value in every demonstration, a count fixed at that value
+    reproduces them as well as a loop over that argument: say so, and ask for a demonstration at
+    another value (one below, or 2 for 1) with the other sizes of the smallest demonstration,
+    naming what the best program builds there. Two arguments equal in every demonstration cannot
+    be told apart either: ask for the smallest demonstration with the second one larger by one."""
+    params = best.params[: len(seen[0])]
+    low = min(seen)
+    built = {b.sizes: b.blocks for b in report.builds}  # the guard ran every pair up to max + 2
+    for a, param in enumerate(params):
+        (v, *more) = {s[a] for s in seen}
+        if more:
+            continue
+        ask = tuple(x if i != a else (v - 1 if v > 1 else 2) for i, x in enumerate(low))
+        where = ", ".join(f"{p}={x}" for p, x in zip(params, ask))
+        return (
+            f"; every demonstration has {param}={v}, so nothing tells a count of {v} from a count "
+            f"that follows {param}: demonstrate {name} at {where} (the best program builds "
+            f"{built[ask]} blocks there)"
+        )
+    for a, b in itertools.combinations(range(len(params)), 2):
+        if all(s[a] == s[b] for s in seen):
+            where = ", ".join(f"{p}={x + (i == b)}" for i, (p, x) in enumerate(zip(params, low)))
+            return (
+                f"; every demonstration has {params[a]} = {params[b]}, so nothing tells one from the "
+                f"other: demonstrate {name} at {where}"
+            )
+    return ""
 
 
 def _rival(
