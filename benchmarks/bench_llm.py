@@ -26,6 +26,7 @@ import argparse
 import dataclasses
 import datetime
 import json
+import os
 import statistics
 import subprocess
 import sys
@@ -303,7 +304,7 @@ def server(args: argparse.Namespace) -> Iterator[tuple[str, str, float]]:
         return
     from spg.llm.local_server import LocalServer
 
-    with LocalServer(args.model, startup_timeout=300) as srv:
+    with LocalServer(args.model, startup_timeout=300, threads=args.threads) as srv:
         yield srv.url, srv.model, srv.startup_seconds
 
 
@@ -318,6 +319,12 @@ def main() -> None:
     )
     ap.add_argument("--out", type=Path, default=DEFAULT_OUT)
     ap.add_argument("--model", default="gemma3-270m")
+    ap.add_argument(
+        "--threads",
+        type=int,
+        default=1,
+        help="llama.cpp threads of the local server (default 1: on 2 shared cores two threads were 2x slower)",
+    )
     ap.add_argument("--llm-url", help="an OpenAI-compatible endpoint instead of the local server")
     ap.add_argument("--llm-model", default="", help="its model name")
     ap.add_argument("--model-name", default=MODEL_NAME, help="how the rows name the model")
@@ -357,6 +364,8 @@ def main() -> None:
             "date": datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M UTC"),
             "command": " ".join(["benchmarks/bench_llm.py", *sys.argv[1:]]),
             "instructions_source": str(args.instructions) if args.instructions else "built-in",
+            "threads": None if args.llm_url else args.threads,
+            "load_average_at_start": [round(x, 1) for x in os.getloadavg()],
         }
         sections = [x for x in args.sections.split(",") if x]
         with server(args) as (url, model, startup):
@@ -373,6 +382,7 @@ def main() -> None:
                     results["sketch"] = sketch_rows(url, model, sketch_texts)
                 elif section == "reader":
                     results["reader"] = reader_rows(url, model, reader_texts)
+                results["load_average_at_end"] = [round(x, 1) for x in os.getloadavg()]
                 write_text_atomic(args.out, json.dumps(results, indent=1) + "\n")
     write_text_atomic(args.out, json.dumps(results, indent=1) + "\n")
     print(f"wrote {args.out}")

@@ -74,11 +74,14 @@ Message = Mapping[str, str]
 
 @dataclass(frozen=True)
 class Decoding:
-    """How one call's answer is decoded: a token limit, and a GBNF grammar or a JSON schema."""
+    """How one call's answer is decoded: a token limit, a GBNF grammar or a JSON schema, and the stop
+    strings that end the answer early (OpenAI's ``stop``: the text where a few-shot prompt's next
+    example would begin, so a model that runs on is cut after its one answer)."""
 
     max_tokens: int = 1024
     grammar: str | None = None
     json_schema: Mapping[str, Any] | None = None
+    stop: tuple[str, ...] = ()
 
     def fields(self) -> dict[str, object]:
         """The constraint's request fields (llama.cpp's server: ``grammar``, ``response_format``)."""
@@ -115,6 +118,8 @@ class ChatClient:
             "temperature": cfg.temperature,
             "max_tokens": cfg.max_tokens if cfg.max_tokens is not None else decoding.max_tokens,
         }
+        if decoding.stop:
+            body["stop"] = list(decoding.stop)  # a standard field: sent whatever `constrain` says
         extra = decoding.fields() if cfg.constrain != "off" else {}
         if not extra:
             return self._post(body)

@@ -11,8 +11,9 @@ from __future__ import annotations
 from spg.llm.client import Decoding
 from spg.world.config import COLORS, HELD_OUT_COLORS, SHAPES
 
-# A sketch call is about 20 tokens; a reading about 40-120; a program 30-120 (the paper's longest).
-SKETCH_TOKENS = 48
+# A sketch call is about 20 tokens (40 with the comment line a pretrained model writes first); a reading
+# about 40-120; a program 30-120 (the paper's longest).
+SKETCH_TOKENS = 64
 READING_TOKENS = 256
 PROGRAM_TOKENS = 160
 
@@ -22,10 +23,13 @@ def _alternatives(words: tuple[str, ...]) -> str:
 
 
 def sketch_grammar() -> str:
-    """GBNF of `concept(param=N, ..., objects=filter('colour', 'shape'))`, 1-3 sizes, the words we know."""
+    """GBNF of `concept(param=N, ..., objects=filter('colour', 'shape'))`, 1-3 sizes, the words we know,
+    after at most one comment line (the prompt's examples are `# instruction: …` lines, each followed
+    by its call: a pretrained model writes the comment first, and spg.llm.sketch skips it)."""
     return "\n".join(
         [
-            'root ::= name "(" size ", " (size ", ")? (size ", ")? "objects=filter(\'" color "\', \'" shape "\'))"',
+            'root ::= ("#" [^\\n]* "\\n")? call',
+            'call ::= name "(" size ", " (size ", ")? (size ", ")? "objects=filter(\'" color "\', \'" shape "\'))"',
             "name ::= [a-z] [a-z0-9_]*",
             'size ::= [a-z] [a-z0-9_]* "=" [1-9] [0-9]?',
             "color ::= " + _alternatives(("any", *COLORS, *HELD_OUT_COLORS)),
@@ -34,5 +38,10 @@ def sketch_grammar() -> str:
     )
 
 
-SKETCH_DECODING = Decoding(SKETCH_TOKENS, grammar=sketch_grammar())
-PROGRAM_DECODING = Decoding(PROGRAM_TOKENS)
+# Where the few-shot prompts' next example would begin (spg.llm.prompts): an answer ends there, so a
+# model that runs on into another example (a pretrained one does) is cut after its own answer.
+SKETCH_STOP = ("\n#",)
+PROGRAM_STOP = ("\nCurrent task", "\nExample task", "\n# Function Call")
+
+SKETCH_DECODING = Decoding(SKETCH_TOKENS, grammar=sketch_grammar(), stop=SKETCH_STOP)
+PROGRAM_DECODING = Decoding(PROGRAM_TOKENS, stop=PROGRAM_STOP)

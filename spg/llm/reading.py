@@ -77,7 +77,7 @@ def reading_schema() -> dict[str, Any]:
     return _ReadingSchema.model_json_schema()
 
 
-READING_DECODING = Decoding(READING_TOKENS, json_schema=reading_schema())
+READING_DECODING = Decoding(READING_TOKENS, json_schema=reading_schema(), stop=("\nInstruction",))
 
 
 def reading_json(reading: Reading) -> dict[str, object]:

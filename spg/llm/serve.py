@@ -2,7 +2,8 @@
 
 The model file comes from its PyPI package (spg.llm.local_model); the server speaks the model's
 own chat format (Gemma's turns, with the system text at the head of the first user turn as Gemma
-3's template puts it; never the server's fallback `<<SYS>>` format); `/v1/models` lists the id
+3's template puts it; never the server's fallback `<<SYS>>` format) and samples grammar-constrained
+requests on the best tokens first (spg.llm.grammar_sampling); `/v1/models` lists the id
 to pass as `--llm-model`. The socket is bound before the model loads, so a port in use is one
 clear error; uvicorn stops cleanly on Ctrl-C (SIGINT) or SIGTERM.
 """
@@ -102,9 +103,24 @@ def make_app(path: Path, cfg: ServeConfig) -> Any:
     # interrupt_requests off: a second client's request waits instead of cutting the first short
     server = ServerSettings(host=HOST, port=cfg.port, interrupt_requests=False)
     try:
-        return create_app(server_settings=server, model_settings=[model])
+        app = create_app(server_settings=server, model_settings=[model])
     except (ValueError, RuntimeError) as err:
         raise ServeError(f"{path}: the model does not load ({err})") from None
+    _fast_grammar()
+    return app
+
+
+def _fast_grammar() -> None:
+    """The served model judges grammar on its best tokens first (spg.llm.grammar_sampling)."""
+    from llama_cpp.server import app as server_app
+
+    from spg.llm.grammar_sampling import install
+
+    proxy = getattr(server_app, "_llama_proxy", None)
+    llama = getattr(proxy, "_current_model", None)
+    if llama is None:  # another llama-cpp-python layout: keep its own (slower, same answers) sampling
+        return
+    install(llama)
 
 
 def serve(cfg: ServeConfig, say: Callable[[str], None], loading: Callable[[str], Any]) -> None:

@@ -81,6 +81,17 @@ def test_constrain_off_sends_no_grammar_and_config_limit_wins(stub_llm):
     assert "grammar" not in body and body["max_tokens"] == 7
 
 
+def test_stop_strings_are_sent_whatever_constrain_says_and_only_when_given(stub_llm):
+    stub_llm.answers += ["x", "x", "x"]
+    stopping = Decoding(max_tokens=20, grammar='root ::= "x"', stop=("\n#", "\nInstruction"))
+    ChatClient(LLMConfig(stub_llm.url, "m", constrain="off")).complete([], stopping)
+    ChatClient(LLMConfig(stub_llm.url, "m", constrain="on")).complete([], stopping)
+    ChatClient(LLMConfig(stub_llm.url, "m")).complete([], GRAMMAR)
+    off, on, none = (r["body"] for r in stub_llm.requests)
+    assert off["stop"] == on["stop"] == ["\n#", "\nInstruction"] and "grammar" not in off
+    assert "stop" not in none
+
+
 def test_auto_asks_again_without_the_grammar_when_the_server_refuses_it(stub_llm):
     stub_llm.refuse_fields = {"grammar"}
     stub_llm.answers.append("plain answer")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import re
 
 import pytest
@@ -31,6 +32,27 @@ def test_the_sketch_grammar_names_every_known_word_and_the_example_shape():
     )
     for _, call in SKETCH_EXAMPLES:
         assert shape.match(call), call
+
+
+def test_no_stop_string_occurs_in_an_answer_the_prompts_show():
+    """A stop string cuts the answer where the next few-shot example would begin, never inside one."""
+    from spg.llm.grammars import PROGRAM_DECODING
+    from spg.llm.prompts import scene_graph_messages
+
+    readings = [json.dumps(reading_json(read_instruction(t))) for t in EXAMPLES]
+    for answer in readings:
+        assert not any(s in answer for s in READING_DECODING.stop)
+    for _, call in SKETCH_EXAMPLES:
+        assert not any(s in call for s in SKETCH_DECODING.stop)
+    prompt = scene_graph_messages("row", ["length"], [], {})[-1]["content"]
+    example = prompt.split("```python\n", 1)[1].split("```", 1)[0]  # the prompt's example function
+    assert example.startswith("def placing_all_right") and not any(
+        s in example for s in PROGRAM_DECODING.stop
+    )
+    # and each one does end the text a model runs on with: the next example's first line
+    assert any(("x\n" + "Instruction: build a row").startswith("x" + s) for s in READING_DECODING.stop)
+    assert any(("c\n# instruction: t").startswith("c" + s) for s in SKETCH_DECODING.stop)
+    assert any(("f\nCurrent task:- t").startswith("f" + s) for s in PROGRAM_DECODING.stop)
 
 
 def test_grammars_compile_in_llama_cpp():
