@@ -73,9 +73,15 @@ def llm_rows(path: Path) -> tuple[MeasuredBaseline, ...]:
         where = f"{path}: field learning.{proposer}"
         try:
             summaries = tuple(_summary(s, f"{where}.summaries.{i}") for i, s in enumerate(entry["summaries"]))
+            timing = entry.get("time", {})
+            per_call = f", {timing['mean_s']:.1f} s per LLM call" if timing.get("mean_s") is not None else ""
+            per_concept = entry.get("seconds_per_concept")
             desc = (
                 f"{PROTOCOLS.get(proposer, proposer)} with {model}: {entry['learned']}/{entry['concepts']} "
-                f"concepts learned, {entry['refused']} of {entry['answers']} answers refused by validation; "
+                f"concepts learned, {entry['refused']} of {entry['answers']} answers refused by validation"
+                f"{per_call}"
+                + (f", {per_concept:.0f} s per concept" if per_concept is not None else "")
+                + "; "
                 f"Sketch by {entry['sketch']}, planning {entry['planning']}, {entry['execution']} execution "
                 f"(benchmarks/bench_llm.py, {data.get('date', '?')})"
             )
@@ -97,13 +103,55 @@ def llm_rows(path: Path) -> tuple[MeasuredBaseline, ...]:
     return tuple(rows)
 
 
+PATHS = {"reader": "LLM reader of `spg do`", "sketch": "LLM Sketch"}
+DECODING = {"constrained": "constrained decoding", "free": "free decoding"}
+
+
+def _path_note(label: str, model: str, entry: object, where: str) -> str:
+    """One line: valid-answer rate, accuracy, time per call of each decoding mode of one LLM path."""
+    if not isinstance(entry, dict):
+        raise BadInputError(f"{where}: expected {{constrained, free}}")
+    parts = []
+    for mode, row in entry.items():
+        try:
+            t = row.get("time", {})
+            reasons = "; ".join(f"{k} ({v})" for k, v in list(row["refusals"].items())[:2])
+            parts.append(
+                f"{DECODING.get(mode, mode)}: valid {row['valid']}/{row['n']}, correct {row['correct']}/"
+                f"{row['judged']}, {t.get('mean_s', 0):.1f} s/call"
+                + (f"; refused: {reasons}" if reasons else "")
+            )
+        except (AttributeError, KeyError, TypeError) as err:
+            raise BadInputError(f"{where}.{mode}: malformed ({err})") from None
+    return f"{label} with {model} (measured, local): " + " | ".join(parts)
+
+
+def llm_path_notes(path: Path) -> tuple[str, ...]:
+    """The reader's and Sketch's measured lines of the results file (none when it measured neither)."""
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return ()  # llm_rows names the file's problem
+    if not isinstance(data, dict):
+        return ()
+    model = str(data.get("model", "LLM"))
+    return tuple(
+        _path_note(label, model, data[key], f"{path}: field {key}")
+        for key, label in PATHS.items()
+        if key in data
+    )
+
+
 def with_llm_rows(report: EvalReport, path: Path | None = None, notes: bool = True) -> EvalReport:
-    """The report with the LLM rows of `path` (default: the committed results, when present) added;
-    `notes`: each row's description among the report's notes too."""
+    """The report with the LLM rows of `path` (default: the committed results, when present) added,
+    and the reader's and Sketch's measured lines among its notes; `notes`: each row's description
+    among the report's notes too."""
     if path is None:
         path = DEFAULT_RESULTS
         if not path.is_file():
             return report
     rows = llm_rows(path)
     extra = tuple(f"{b.model} (measured): {b.description}" for b in rows) if notes else ()
-    return dataclasses.replace(report, baselines=(*report.baselines, *rows), notes=(*report.notes, *extra))
+    return dataclasses.replace(
+        report, baselines=(*report.baselines, *rows), notes=(*report.notes, *extra, *llm_path_notes(path))
+    )

@@ -57,3 +57,40 @@ def test_malformed_results_name_the_file_and_field(tmp_path):
         llm_rows(path)
     with pytest.raises(BadInputError, match="cannot read"):
         llm_rows(tmp_path / "missing.json")
+
+
+def _path_row(valid, correct, mean_s, refusals):
+    return {"n": 100, "valid": valid, "judged": valid, "correct": correct, "refusals": refusals,
+            "time": {"mean_s": mean_s}}  # fmt: skip
+
+
+def test_reader_and_sketch_lines_name_the_model_rates_and_time(tmp_path):
+    path = _results(tmp_path)
+    data = json.loads(path.read_text())
+    data["reader"] = {
+        "constrained": _path_row(96, 7, 8.04, {"field constraints.0: unknown kind": 3, "no size": 1}),
+        "free": _path_row(12, 1, 5.5, {"the answer is not JSON": 88}),
+    }
+    path.write_text(json.dumps(data))
+    report = EvalReport(EvalConfig(physics=False), ("I", "III"), (), (), (), False, 0.0)
+    notes = with_llm_rows(report, path, notes=False).notes
+    (line,) = [n for n in notes if n.startswith("LLM reader")]
+    assert "Gemma 3 270M (local) (measured, local)" in line
+    assert "constrained decoding: valid 96/100, correct 7/96, 8.0 s/call" in line
+    assert (
+        "free decoding: valid 12/100, correct 1/12, 5.5 s/call; refused: the answer is not JSON (88)" in line
+    )
+    assert not any(n.startswith("LLM Sketch") for n in notes)  # not measured: no line
+    data["sketch"] = {"constrained": {"n": 3}}
+    path.write_text(json.dumps(data))
+    with pytest.raises(BadInputError, match=r"field sketch\.constrained: malformed"):
+        with_llm_rows(report, path)
+
+
+def test_row_descriptions_carry_time_per_call_and_per_concept(tmp_path):
+    path = _results(tmp_path)
+    data = json.loads(path.read_text())
+    data["learning"]["llm-scene-graph"] |= {"time": {"mean_s": 31.26}, "seconds_per_concept": 44.4}
+    path.write_text(json.dumps(data))
+    (row,) = llm_rows(path)
+    assert "31.3 s per LLM call, 44 s per concept" in row.description
