@@ -42,7 +42,7 @@ from typing import Any
 from spg.concepts import CURRICULUM
 from spg.core.errors import SpgError
 from spg.core.files import write_text_atomic
-from spg.llm.client import FREE, ChatClient, Decoding, LLMConfig, Message
+from spg.llm.client import FREE, ChatClient, Decoding, LLMConfig, LLMError, Message
 
 HERE = Path(__file__).parent
 DEFAULT_OUT = HERE / "results" / "llm_local.json"
@@ -80,14 +80,22 @@ DEFAULT_INSTRUCTIONS = (
 
 @dataclass(frozen=True)
 class TimedClient(ChatClient):
-    """A ChatClient that records the seconds of every call."""
+    """A ChatClient that records the seconds of every call; with `failures`, a call the server does
+    not answer (time-out, HTTP error) is recorded there and answers "" (refused by validation), so
+    one slow concept does not end the curriculum."""
 
     seconds: list[float] = field(default_factory=list, compare=False)
+    failures: list[str] | None = field(default=None, compare=False)
 
     def complete(self, messages: Sequence[Message], decoding: Decoding = FREE) -> str:
         t = time.perf_counter()
         try:
             return super().complete(messages, decoding)
+        except LLMError as err:
+            if self.failures is None:
+                raise
+            self.failures.append(_reason(err))
+            return ""
         finally:
             self.seconds.append(time.perf_counter() - t)
 
@@ -181,26 +189,64 @@ def _grammar_reading(text: str) -> str | None:
         return None
 
 
-def reader_rows(url: str, model: str, items: Sequence[tuple[str, str | None]]) -> dict[str, object]:
-    """The LLM reader over (instruction, gold reading or None: our grammar reader's)."""
+def reader_rows(
+    url: str, model: str, items: Sequence[tuple[str, str | None]], save: Callable[[dict[str, object]], None]
+) -> dict[str, object]:
+    """The LLM reader over (instruction, gold reading or None: our grammar reader's), each instruction
+    asked constrained then free (the second call finds the prompt evaluated); `save(rows)` after
+    every 10 instructions, so a run cut short keeps what it measured."""
     from spg.llm.reading import llm_read
 
     gold = dict(items)
+    clients = {m: TimedClient(LLMConfig(url, model, timeout=TIMEOUT, constrain=m)) for m in ("on", "off")}
+
+    def reference(text: str) -> object | None:
+        return gold[text] if gold[text] is not None else _grammar_reading(text)
+
+    parts: dict[str, list[dict[str, object]]] = {"on": [], "off": []}
     out: dict[str, object] = {}
-    for mode in ("on", "off"):
-        client = TimedClient(LLMConfig(url, model, timeout=TIMEOUT, constrain=mode))
+    texts = [t for t, _ in items]
+    for k, text in enumerate(texts, 1):
+        for mode, client in clients.items():
 
-        def ask(text: str, client: TimedClient = client) -> object:
-            return _reading_text(llm_read(client, text))
+            def ask(text: str, client: TimedClient = client) -> object:
+                return _reading_text(llm_read(client, text))
 
-        def reference(text: str) -> object | None:
-            return gold[text] if gold[text] is not None else _grammar_reading(text)
-
-        row = measure(f"reader, constrain={mode}", [t for t, _ in items], ask, reference)
-        row["time"] = _timing(client.seconds)
-        out["constrained" if mode == "on" else "free"] = row
+            parts[mode].append(measure(f"reader, constrain={mode}", [text], ask, reference))
+        if k % 10 == 0 or k == len(texts):
+            for mode, client in clients.items():
+                row = merged(parts[mode])
+                row["time"] = _timing(client.seconds)
+                out["constrained" if mode == "on" else "free"] = row
+            save(out)
+    for row in out.values():
+        assert isinstance(row, dict)
         print(_line(row), flush=True)
     return out
+
+
+def merged(rows: Sequence[dict[str, object]]) -> dict[str, object]:
+    """`measure` rows of consecutive items as one row."""
+    n = sum(int(str(r["n"])) for r in rows)
+    valid = sum(int(str(r["valid"])) for r in rows)
+    judged = sum(int(str(r["judged"])) for r in rows)
+    correct = sum(int(str(r["correct"])) for r in rows)
+    reasons: Counter[str] = Counter()
+    answers: list[object] = []
+    for r in rows:
+        reasons.update(r["refusals"])  # type: ignore[arg-type]
+        answers.extend(r["answers"])  # type: ignore[arg-type]
+    return {
+        "what": rows[0]["what"],
+        "n": n,
+        "valid": valid,
+        "valid_rate": round(valid / max(n, 1), 3),
+        "judged": judged,
+        "correct": correct,
+        "accuracy": round(correct / judged, 3) if judged else None,
+        "refusals": dict(reasons.most_common()),
+        "answers": answers,
+    }
 
 
 def reader_items(path: Path | None, limit: int) -> list[tuple[str, str | None]]:
@@ -241,7 +287,8 @@ def learning_rows(
     from spg.llm.proposer import LLMProposer, SceneGraphProposer
     from spg.plan.variants import DEFAULT_VARIANT
 
-    client = TimedClient(LLMConfig(url, model, timeout=TIMEOUT))
+    failures: list[str] = []
+    client = TimedClient(LLMConfig(url, model, timeout=TIMEOUT), failures=failures)
     refusals: list[str] = []
 
     def log(message: str) -> None:
@@ -280,6 +327,7 @@ def learning_rows(
         "records": [dataclasses.asdict(r) for r in report.records],
         "answers": answers,
         "refused": len(refusals),
+        "no_answer": dict(Counter(failures)),  # calls the server did not answer (each also refused: "")
         "valid_rate": round((answers - len(refusals)) / answers, 3) if answers else None,
         "refusals": dict(reasons.most_common()),
         "time": _timing(client.seconds),
@@ -381,7 +429,13 @@ def main() -> None:
                 elif section == "sketch":
                     results["sketch"] = sketch_rows(url, model, sketch_texts)
                 elif section == "reader":
-                    results["reader"] = reader_rows(url, model, reader_texts)
+
+                    def save(rows: dict[str, object]) -> None:
+                        results["reader"] = rows
+                        results["load_average_at_end"] = [round(x, 1) for x in os.getloadavg()]
+                        write_text_atomic(args.out, json.dumps(results, indent=1) + "\n")
+
+                    results["reader"] = reader_rows(url, model, reader_texts, save)
                 results["load_average_at_end"] = [round(x, 1) for x in os.getloadavg()]
                 write_text_atomic(args.out, json.dumps(results, indent=1) + "\n")
     write_text_atomic(args.out, json.dumps(results, indent=1) + "\n")
