@@ -160,9 +160,11 @@ def sketch_rows(url: str, model: str, instructions: Sequence[str]) -> dict[str, 
     out: dict[str, object] = {}
     for mode in ("on", "off"):
         client = TimedClient(LLMConfig(url, model, timeout=TIMEOUT, constrain=mode))
-        row = measure(
-            f"sketch, constrain={mode}", instructions, lambda t, c=client: llm_sketch(c, t), parse_instruction
-        )
+
+        def ask(text: str, client: TimedClient = client) -> object:
+            return llm_sketch(client, text)
+
+        row = measure(f"sketch, constrain={mode}", instructions, ask, parse_instruction)
         row["time"] = _timing(client.seconds)
         out["constrained" if mode == "on" else "free"] = row
         print(_line(row), flush=True)
@@ -219,9 +221,9 @@ def reader_rows(
                 row["time"] = _timing(client.seconds)
                 out["constrained" if mode == "on" else "free"] = row
             save(out)
-    for row in out.values():
-        assert isinstance(row, dict)
-        print(_line(row), flush=True)
+    for done in out.values():
+        assert isinstance(done, dict)
+        print(_line(done), flush=True)
     return out
 
 
@@ -234,8 +236,10 @@ def merged(rows: Sequence[dict[str, object]]) -> dict[str, object]:
     reasons: Counter[str] = Counter()
     answers: list[object] = []
     for r in rows:
-        reasons.update(r["refusals"])  # type: ignore[arg-type]
-        answers.extend(r["answers"])  # type: ignore[arg-type]
+        refusals, said = r["refusals"], r["answers"]
+        assert isinstance(refusals, dict) and isinstance(said, list)
+        reasons.update(refusals)
+        answers.extend(said)
     return {
         "what": rows[0]["what"],
         "n": n,
