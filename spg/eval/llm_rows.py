@@ -47,10 +47,11 @@ def _summary(d: dict[str, object], where: str) -> GroupSummary:
 
 
 def _subset(entry: dict[str, object]) -> str:
-    """', row only' when the run learned a few of the 15 concepts (nothing when it learned them all)."""
+    """', row only' (or ', 9 of 15 concepts') when the run learned some of the 15 concepts; nothing
+    when it learned them all."""
     names = entry.get("concept_names")
     if isinstance(names, list) and 0 < len(names) < 15:
-        return f", {', '.join(map(str, names))} only"
+        return f", {', '.join(map(str, names))} only" if len(names) <= 3 else f", {len(names)} of 15 concepts"
     return ""
 
 

@@ -94,3 +94,15 @@ def test_row_descriptions_carry_time_per_call_and_per_concept(tmp_path):
     path.write_text(json.dumps(data))
     (row,) = llm_rows(path)
     assert "31.3 s per LLM call, 44 s per concept" in row.description
+
+
+def test_a_run_on_some_concepts_says_which_or_how_many(tmp_path):
+    path = _results(tmp_path)
+    data = json.loads(path.read_text())
+    entry = data["learning"]["llm-scene-graph"]
+    data["learning"] = {"llm-scene-graph": entry | {"concept_names": ["row"]}, "llm": entry | {
+        "concept_names": ["tower", "row", "column", "x"]}}  # fmt: skip
+    path.write_text(json.dumps(data))
+    few, many = llm_rows(path)
+    assert few.model == "Gemma 3 270M (local), scene-graph baseline, row only"
+    assert many.model == "Gemma 3 270M (local), SPG + LLM proposer, 4 of 15 concepts"
