@@ -86,11 +86,14 @@ class TimedClient(ChatClient):
 
     seconds: list[float] = field(default_factory=list, compare=False)
     failures: list[str] | None = field(default=None, compare=False)
+    texts: list[str] = field(default_factory=list, compare=False)  # every answer's first 400 characters
 
     def complete(self, messages: Sequence[Message], decoding: Decoding = FREE) -> str:
         t = time.perf_counter()
         try:
-            return super().complete(messages, decoding)
+            text = super().complete(messages, decoding)
+            self.texts.append(text[:400])
+            return text
         except LLMError as err:
             if self.failures is None:
                 raise
@@ -331,7 +334,8 @@ def learning_rows(
         "records": [dataclasses.asdict(r) for r in report.records],
         "answers": answers,
         "refused": len(refusals),
-        "no_answer": dict(Counter(failures)),  # calls the server did not answer (each also refused: "")
+        "no_answer": dict(Counter(failures)),
+        "answer_texts": client.texts,  # calls the server did not answer (each also refused: "")
         "valid_rate": round((answers - len(refusals)) / answers, 3) if answers else None,
         "refusals": dict(reasons.most_common()),
         "time": _timing(client.seconds),
