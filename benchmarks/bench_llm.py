@@ -221,6 +221,7 @@ def reader_rows(
         if k % 10 == 0 or k == len(texts):
             for mode, client in clients.items():
                 row = merged(parts[mode])
+                row["structure_correct"] = structure_correct(row, reference)
                 row["time"] = _timing(client.seconds)
                 out["constrained" if mode == "on" else "free"] = row
             save(out)
@@ -228,6 +229,19 @@ def reader_rows(
         assert isinstance(done, dict)
         print(_line(done), flush=True)
     return out
+
+
+def structure_correct(row: dict[str, object], reference: Callable[[str], object | None]) -> int:
+    """Answers of a reader row whose structure (the call: concept, sizes, colour, shape) is the
+    reference's, whatever their constraints."""
+    answers = row["answers"]
+    assert isinstance(answers, list)
+    hits = 0
+    for a in answers:
+        ref = reference(a["instruction"])
+        if "answer" in a and isinstance(ref, str):
+            hits += json.loads(a["answer"])["call"] == json.loads(ref)["call"]
+    return hits
 
 
 def merged(rows: Sequence[dict[str, object]]) -> dict[str, object]:

@@ -69,7 +69,7 @@ def test_reader_and_sketch_lines_name_the_model_rates_and_time(tmp_path):
     data = json.loads(path.read_text())
     data["reader"] = {
         "constrained": _path_row(96, 7, 8.04, {"field constraints.0: unknown kind": 3, "no size": 1}),
-        "free": _path_row(12, 1, 5.5, {"the answer is not JSON": 88}),
+        "free": _path_row(12, 1, 5.5, {"the answer is not JSON": 88}) | {"structure_correct": 4},
     }
     path.write_text(json.dumps(data))
     report = EvalReport(EvalConfig(physics=False), ("I", "III"), (), (), (), False, 0.0)
