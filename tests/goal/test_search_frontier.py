@@ -11,12 +11,15 @@ from __future__ import annotations
 
 import dataclasses
 
+import numpy as np
 import pytest
 
 from spg.core.errors import CannotBeDoneError
+from spg.core.types import BlockSpec
 from spg.goal.expansion import Expander
 from spg.goal.problem import Problem
 from spg.goal.search import breadth_first, search
+from tests.goal.conftest import E, goal_of
 from tests.goal.test_optimality import _cases
 from tests.goal.test_search_decisions import faulty, problems
 
@@ -55,7 +58,16 @@ def test_no_state_is_expanded_twice(concepts, monkeypatch):
                     assert len(expanded) == found.expansions
                     assert len(set(expanded)) == len(expanded), (_name, heuristic)
                     runs += 1
+                # breadth-first search too, and it counts what it expands
+                expanded.clear()
+                found = breadth_first(problem, max_depth=5)
+                assert found is not None and len(expanded) == found.expansions > 0
+                assert len(set(expanded)) == len(expanded), _name
     assert runs >= 20
+    expanded.clear()
+    met = dataclasses.replace(faulty(concepts), goal=frozenset(), pins=(), clear_cells=np.zeros((0, 3)))
+    found = breadth_first(met)
+    assert found is not None and found.steps == () and found.expansions == 0 and expanded == []
 
 
 def _relational_cases(concepts):
@@ -88,3 +100,18 @@ def test_a_goal_no_reachable_state_meets_is_refused_as_such(concepts):
             search(problem, "admissible", greedy_pruning=False, max_expansions=budget)
         assert str(err.value) == "no plan: no reachable state meets the goal after 1 expansions"
     assert breadth_first(problem) is None
+
+
+def test_breadth_first_looks_six_moves_deep_by_default(concepts):
+    # a tower of 4 red cubes where green, red, red stand: three blocks off, four on: 7 moves
+    blocks = [
+        BlockSpec(i, c, "cube", (0.0, 0.0, (i + 0.5) * E)) for i, c in enumerate(["green", "red", "red"])
+    ]
+    blocks += [BlockSpec(3 + k, "red", "cube", (0.15 + 0.08 * k, 0.12, E / 2)) for k in range(2)]
+    (problem,) = problems(
+        concepts, blocks, goal_of(concepts, "tower(4, filter('red', 'cube'))", (0.0, 0.0, E / 2))
+    )
+    assert breadth_first(problem) is None
+    found = breadth_first(problem, max_depth=7)
+    assert found is not None and len(found.steps) == 7
+    assert len(search(problem, "admissible", greedy_pruning=False).steps) == 7
