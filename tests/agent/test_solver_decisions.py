@@ -75,8 +75,10 @@ def test_a_rule_about_the_block_below_binds_in_its_direction(concepts):
     got = solve(slots, rules, blocks(("red", "cube", 1), ("green", "cube", 5), ("blue", "cube", 1)), "t")
     assert got.kinds[:2] == (("red", "cube"), ("blue", "cube"))
     msg = refusal(slots, rules, blocks(("red", "cube", 1), ("green", "cube", 5)))
-    assert msg.startswith("unsatisfiable: these constraints conflict for a tower: ")
-    assert '"every block on top of a red block is blue"' in msg
+    assert msg == (
+        'unsatisfiable: these constraints conflict for a tower: "every block on top of a red block is blue" '
+        'and "every block of the bottom layer is a red block"'
+    )
 
 
 def test_all_different_colours_over_kinds_of_two_attributes(concepts):
