@@ -123,5 +123,13 @@ VERBS: dict[tuple[str, ...], str] = {
         ("pile up", "tower"),
         ("pile", "tower"),
         ("line up", "row"),
+        ("turn them into", ""),
+        ("turn these into", ""),
+        ("turn those into", ""),
+        ("make them into", ""),
+        ("make these into", ""),
+        ("use them to build", ""),
+        ("use them to make", ""),
+        ("use them for", ""),
     )
 }

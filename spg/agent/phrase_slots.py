@@ -10,6 +10,7 @@ from typing import Iterator
 
 from spg.agent.concept_names import AMBIGUOUS, SHAPE_TAILS, concept_names
 from spg.agent.constraints import Kind
+from spg.agent.idle_clauses import IDLE_WORDS
 from spg.agent.word_patterns import SlotReader
 from spg.sketch.words import NUMBER_WORDS
 from spg.world.config import COLORS, HELD_OUT_COLORS
@@ -138,6 +139,7 @@ def _colourish(toks: list[str], pos: int) -> Iterator[tuple[str, int]]:
     elif (
         t.isalpha()
         and t not in RESERVED
+        and t not in IDLE_WORDS  # "my little one wants ...": no colour
         and t not in CUE_VERBS
         and not _cue_word(t)
         and t not in NUMBERS

@@ -17,6 +17,7 @@ from typing import Mapping
 from spg.agent.clause_cues import GLUE, PLACE_WORDS, read_clause
 from spg.agent.concept_names import NAMES, SHAPE_TAILS
 from spg.agent.constraints import BaseWidth, Constraint, CountOf, Kind, NoneOf, Only, SameSizeAs, Total
+from spg.agent.idle_clauses import IDLE_WORDS, idle_run
 from spg.agent.instruction_tokens import instruction_tokens
 from spg.agent.phrase_asks import ASKS, FILLERS, VERBS
 from spg.agent.phrase_patterns import PATTERNS
@@ -315,6 +316,15 @@ def read_plain(
         runs = runs + _mixed_clauses(toks, parts_at, ends)
         parts_at, ends, runs = _read_clauses(toks, parts_at, ends, read, runs)
         parts = [p for _, p in parts_at]
+    covered = {i for (s, _), e in zip(parts_at, ends) for i in range(s, e)}
+
+    def loose(i: int) -> bool:
+        return i not in covered and (toks[i] in FILLERS or toks[i] in ADJECTIVES or toks[i] in IDLE_WORDS)
+
+    idle = [r for r in runs if idle_run(toks, r, loose)]
+    if idle:
+        runs = [r for r in runs if r not in idle]
+        ignored += [t for a, b in idle for t in toks[a:b] if t.isalnum()]
     if runs:
         i, j = runs[0]
         before = " ".join(toks[max(0, i - 4) : i])
