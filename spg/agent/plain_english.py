@@ -367,6 +367,8 @@ def _clause_break(toks: list[str], i: int) -> bool:
     prev1 = toks[i - 1] if i > 0 else ""
     if t in ("so", "such") and nxt1 == "that" or t == "that" and prev1 in ("so", "such"):
         return True
+    if t == "with" and nxt1 == "nothing":  # "16 lego bricks with nothing green in it"
+        return True
     if t in ("sure", "ensure") or t == "make" and nxt1 == "sure":  # "... and make sure the red ones ..."
         return True
     if t in _BREAKS:
