@@ -168,6 +168,10 @@ RULES: list[tuple[str, Build]] = [
         "?with|and|having|whose|that_is ?a|an|its|the base has|holds|contains ?exactly <num> <noun>",
         lambda c: [("base", c["num"])],
     ),
+    (  # "a pyramid with a 5-wide base", "on a 7 block wide bottom row"
+        "?with|and|having|on|over ?a|an|its|the <num> ?<noun> wide|across base|bottom ?layer|row|level",
+        lambda c: [("base", c["num"])],
+    ),
     (
         "?that|which ?is|are <num> ?<noun> wide|across at|on the|its base|bottom",
         lambda c: [("base", c["num"])],

@@ -92,6 +92,8 @@ def _number(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:
             yield NUMBERS[t], pos + 1
         elif t == "a" and toks[pos + 1 : pos + 2] == ["dozen"]:
             yield 12, pos + 2
+        elif t == "half" and toks[pos + 1 : pos + 3] == ["a", "dozen"]:
+            yield 6, pos + 3
 
 
 def _colour(toks: list[str], pos: int) -> Iterator[tuple[object, int]]:

@@ -274,7 +274,12 @@ def read_plain(
     parts_at, ends = _drop_stray_markers(parts_at, ends, read)
     parts = [p for _, p in parts_at]
     concepts = [str(p[1]) for p in parts if p[0] == "concept"]
-    concepts += [str(p[1]) for p in parts if p[0] in ("verb", "marker") and p[1]]
+    # a verb that names a structure ("stack": a tower) is only a verb where a structure is named
+    # ("could you stack a pyramid ...")
+    named = bool(concepts)
+    concepts += [
+        str(p[1]) for p in parts if p[0] in ("verb", "marker") and p[1] and (p[0] == "marker" or not named)
+    ]
     runs = _runs(read)
     ignored: list[str] = []
     name_words: tuple[str, ...] = ()
