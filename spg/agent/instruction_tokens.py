@@ -5,6 +5,7 @@ joined to it ("a diagonal of size 4 at 225 degrees" -> diagonal_225)."""
 from __future__ import annotations
 
 from spg.agent.concept_names import ANGLES
+from spg.agent.direction_phrases import direction_to_concept
 from spg.agent.word_patterns import tokens_of
 
 # Misspellings of the glue words people type fast (never of a colour or a concept's name: those
@@ -103,4 +104,4 @@ def angle_to_diagonal(toks: list[str]) -> tuple[list[str], str]:
 def instruction_tokens(text: str) -> tuple[list[str], str]:
     """The tokens of an instruction (spg.agent.word_patterns.tokens_of) with typos put right and a
     diagonal's angle joined to it; and an angle no diagonal has, if one was said ("" if none)."""
-    return angle_to_diagonal([TYPOS.get(t, t) for t in tokens_of(text)])
+    return angle_to_diagonal(direction_to_concept([TYPOS.get(t, t) for t in tokens_of(text)]))
