@@ -353,7 +353,13 @@ def read_clause(toks: list[str]) -> list[Part] | None:
     if "alt" in fam or _repeats(kinds):
         values = tuple(dict.fromkeys(kinds))
         if len(values) >= 2 and not (fam - {"alt"}) and not items.numbers:
-            return [("c", Alternating(_attribute(items, values), values))]
+            attr = _attribute(items, values)
+            shapes = {v.shape for v in values} - {None}
+            if attr == "color" and len(shapes) == 1 and all(v.color for v in values):
+                # "red and blue cubes, alternating": the blocks are cubes, their colours alternate
+                colours = tuple(dict.fromkeys(Kind(v.color) for v in values))
+                return [("filter", Kind(None, shapes.pop())), ("c", Alternating(attr, colours))]
+            return [("c", Alternating(attr, values))]
         if not values and items.attrs and not (fam - {"alt", "diff"}):
             return [("c", Alternating(_attribute(items)))]
         return None

@@ -118,6 +118,13 @@ def _share(kinds: list[Kind]) -> tuple[Kind, ...]:
 def _alt(c: Captures) -> list[object]:
     values = tuple(dict.fromkeys(_ks(c, "kinds")))  # "red, blue, red, blue": red and blue
     attr: Attribute = "color" if all(v.color for v in values) else "shape"
+    shapes = {v.shape for v in values}
+    if attr == "color" and len(shapes) == 1 and None not in shapes:
+        # "alternating white and red cubes": the blocks are cubes, their colours alternate
+        return [
+            ("filter", Kind(None, shapes.pop())),
+            ("c", Alternating(attr, tuple(Kind(v.color) for v in values))),
+        ]
     return [("c", Alternating(attr, values))]
 
 
