@@ -56,8 +56,8 @@ _cues(
 )
 _cues(
     "neg",
-    "except, leave out, leaving out, leave off, skip, skipping, free of, free from, lacking, nor, neither, nothing of, nothing, no piece, leave out anything, "
-    "leave out any, keep out",
+    "except, leave out, leaving out, leave off, skip, skipping, free of, free from, lacking, nor, neither, "
+    "nothing of, nothing, leave out anything, leave out any, keep out",
 )
 _cues(
     "neg",

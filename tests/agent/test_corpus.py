@@ -13,7 +13,14 @@ import pytest
 from spg.agent.corpus import PARTS, load_part
 from spg.agent.corpus.evaluate import score, score_readings, score_refusals
 
-THRESHOLD = {"dev": 0.98, "heldout1": 0.98, "heldout2": 0.98, "heldout3": 0.98, "heldout4": 0.98, "heldout5": 0.84}
+THRESHOLD = {
+    "dev": 0.98,
+    "heldout1": 0.98,
+    "heldout2": 0.98,
+    "heldout3": 0.98,
+    "heldout4": 0.98,
+    "heldout5": 0.98,
+}
 
 
 def test_corpus_size_and_coverage():
