@@ -57,7 +57,7 @@ _cues(
 _cues(
     "neg",
     "except, leave out, leaving out, leave off, skip, skipping, free of, free from, lacking, nor, neither, "
-    "nothing of, nothing, leave out anything, leave out any, keep out",
+    "nothing of, nothing, leave out anything, leave out any, keep out, keep out anything",
 )
 _cues(
     "neg",

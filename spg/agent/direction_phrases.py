@@ -28,6 +28,7 @@ _BY_DIRECTION: dict[str, dict[frozenset[str], tuple[str, ...]]] = {
 _LEADS = frozenset(
     "that which runs run goes go going running pointing points heading heads extending extends moving "
     "moves leading leads climbing climbs rising rises ascending ascends stepping sloping slopes facing "
+    "comes come coming "
     "up out off".split()
 )
 _SIDES = {

@@ -321,7 +321,7 @@ def read_plain(
         runs = runs + _mixed_clauses(toks, parts_at, ends)
         parts_at, ends, runs = _read_clauses(toks, parts_at, ends, read, runs)
         parts = [p for _, p in parts_at]
-    covered = {i for (s, _), e in zip(parts_at, ends) for i in range(s, e)}
+    covered = {i for (s, p), e in zip(parts_at, ends) if p[0] != "filler" for i in range(s, e)}
 
     def loose(i: int) -> bool:
         return i not in covered and (toks[i] in FILLERS or toks[i] in ADJECTIVES or toks[i] in IDLE_WORDS)

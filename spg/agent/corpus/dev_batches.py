@@ -87,7 +87,7 @@ def batch10() -> list[Json]:
             3,
             constraints=[all_same()],
         ),
-        e("stack up a dozen blocks", "tower", constraints=[total(12)]),
+        # "stack up a dozen blocks" was here; heldout5 holds the same text, so it is left out of dev
         e("line up eleven green cubes", "row", None, "green", "cube", [total(11)]),
         e(
             "build a row of size 7 with no more than two yellow blocks",
@@ -2032,6 +2032,65 @@ def batch28() -> list[Json]:
     ]
 
 
+def batch29() -> list[Json]:
+    """Requests wrapped in talk that carries nothing (who it is for, when, thanks), in frames none
+    of the parts has. Before the reader was changed for it: see README.md."""
+    e = entry
+    return [
+        e("When you get a chance, build a tower of size 4 in blue.", "tower", 4, "blue"),
+        e("Thanks in advance! A row of size 3 with red cubes.", "row", 3, "red", "cube"),
+        e("build a pyramid of size 2 for my son, he loves those", "pyramid", 2),
+        e("I think we need a column of size 5 using white dice", "column", 5, "white", "dice"),
+        e("a staircase of size 3 in green lego for the demo today", "staircase", 3, "green", "lego"),
+        e("my boss wants an arch bridge of size 3 made of cubes", "arch_bridge", 3, None, "cube"),
+        e("Make a cross of size 2 with yellow blocks, if possible.", "x", 2, "yellow"),
+        e("someone asked for a square outline of size 4 in purple", "boundary", 4, "purple"),
+        e("I have nine red dice; make them into a pyramid", "pyramid", None, "red", "dice", [total(9)]),
+        e("we have four blue cubes, use them to build a tower", "tower", None, "blue", "cube", [total(4)]),
+        e(
+            "an inverted row of size 3, nothing orange in it please",
+            "inverted_row",
+            3,
+            constraints=[none_of("orange")],
+        ),
+        e(
+            "a tower of size 5 made of cubes, but keep out anything white",
+            "tower",
+            5,
+            None,
+            "cube",
+            constraints=[none_of("white")],
+        ),
+    ]
+
+
+def batch30() -> list[Json]:
+    """Directions in words said other ways, and numbers said in dozens, in frames none of the parts
+    has. Before the reader was changed for it: see README.md."""
+    e = entry
+    return [
+        e("a line heading leftwards, 4 blocks long, in red", "inverted_row", 4, "red"),
+        e("build a row going from left to right of size 5", "row", 5),
+        e("a column that comes towards the camera, size 3, cyan cubes", "column", 3, "cyan", "cube"),
+        e("a column pointing away from the camera of size 4", "inverted_column", 4),
+        e("stairs rising to the left with 3 steps in gray", "inverted_staircase", 3, "gray"),
+        e("a diagonal going to the back right, length 3", "diagonal_315", 3),
+        e("a diagonal that runs towards the front left of length 5 in white", "diagonal_135", 5, "white"),
+        e("a diagonal pointing forward and to the right, 2 long", "diagonal_45", 2),
+        e("a row of half a dozen green dice", "row", None, "green", "dice", [total(6)]),
+        e("stack a dozen blocks into a tower", "tower", None, None, None, [total(12)]),
+        e(
+            "a tower of size 3 with alternating blue and yellow dice",
+            "tower",
+            3,
+            None,
+            "dice",
+            constraints=[alternating("blue", "yellow")],
+        ),
+        e("a pyramid with a 7-wide bottom row in orange", "pyramid", None, "orange", None, [base_width(7)]),
+    ]
+
+
 def batches() -> list[Json]:
     """Every batch, in the order written."""
     return [e for batch in BATCHES for e in batch()]
@@ -2057,4 +2116,6 @@ BATCHES = (
     batch26,
     batch27,
     batch28,
+    batch29,
+    batch30,
 )
