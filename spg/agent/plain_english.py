@@ -276,9 +276,9 @@ def read_plain(
     concepts = [str(p[1]) for p in parts if p[0] == "concept"]
     # a verb that names a structure ("stack": a tower) is only a verb where a structure is named
     # ("could you stack a pyramid ...")
-    named = bool(concepts)
+    said = bool(concepts)
     concepts += [
-        str(p[1]) for p in parts if p[0] in ("verb", "marker") and p[1] and (p[0] == "marker" or not named)
+        str(p[1]) for p in parts if p[0] in ("verb", "marker") and p[1] and (p[0] == "marker" or not said)
     ]
     runs = _runs(read)
     ignored: list[str] = []
@@ -323,10 +323,10 @@ def read_plain(
         parts = [p for _, p in parts_at]
     covered = {i for (s, p), e in zip(parts_at, ends) if p[0] != "filler" for i in range(s, e)}
 
-    def loose(i: int) -> bool:
+    def skipped(i: int) -> bool:
         return i not in covered and (toks[i] in FILLERS or toks[i] in ADJECTIVES or toks[i] in IDLE_WORDS)
 
-    idle = [r for r in runs if idle_run(toks, r, loose)]
+    idle = [r for r in runs if idle_run(toks, r, skipped)]
     if idle:
         runs = [r for r in runs if r not in idle]
         ignored += [t for a, b in idle for t in toks[a:b] if t.isalnum()]
