@@ -20,15 +20,15 @@ IDLE_WORDS = frozenset(
     this that these those there here someone somebody everyone anybody one ones
     is are was were be been being am has have had having do does did done got get gets getting
     will would shall should can could may might must
-    if when whenever once as for to on at from of about into onto
-    the a an some any already still yet too also just really very
+    if when whenever as for to on at from of about into onto
+    the a an some already still yet too also really very
     want wants wanted wanting need needs needed like likes liked love loves wish wishes hope hopes
     ask asks asked asking says said say think thinks thought
     kid kids son daughter child children boy girl friend friends boss teacher mum mom dad family
     little small model table desk class school project game party demo display room office
     today tomorrow tonight later soon now afterwards thing
     hi hello hey dear robot please thanks thank cheers ok okay sure great
-    possible available handy spare lying around left over enough
+    possible available handy spare lying enough
     """.split()
 )
 # marks a clause or sentence ends at

@@ -71,3 +71,20 @@ def test_none_phrasings() -> None:
         "A row of size 4. Nothing green, please.",
     ):
         assert read_plain(text).constraints == (NoneOf(Kind("green")),), text
+
+
+def test_no_idle_word_carries_meaning() -> None:
+    """An idle word is no colour, number, place, direction or constraint cue (else a clause holding
+    one could be dropped); block nouns ("one", "thing") and "of" may be idle."""
+    from spg.agent.clause_cues import _CUE_TABLE
+    from spg.agent.direction_phrases import _SIDES
+    from spg.agent.idle_clauses import IDLE_WORDS
+    from spg.agent.phrase_slots import COLOUR_WORDS, NUMBERS
+
+    meaning = {w for w in _CUE_TABLE if " " not in w} | set(COLOUR_WORDS) | set(NUMBERS) | set(_SIDES)
+    assert IDLE_WORDS & meaning <= {"one"}
+
+
+def test_a_place_after_the_request_is_not_idle() -> None:
+    with pytest.raises(InstructionError, match="left"):
+        read_instruction("please build a tower of size 3 on the left")
