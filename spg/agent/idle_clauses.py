@@ -35,20 +35,30 @@ IDLE_WORDS = frozenset(
 _EDGES = frozenset(". ; ! ? , :".split())
 
 
-def idle_run(toks: list[str], run: tuple[int, int], loose: Callable[[int], bool]) -> bool:
-    """Whether the unread words toks[run] are a clause that carries nothing to read. `loose(i)`:
-    whether toks[i] was skipped as a filler or adjective (no part read there); the clause may
-    reach its edge across such words ("my little one | wants")."""
+def idle_clause(
+    toks: list[str], run: tuple[int, int], loose: Callable[[int], bool]
+) -> tuple[int, int] | None:
+    """The clause (start, end) the unread words toks[run] stand in, when it carries nothing to
+    read; else None. `loose(i)`: whether toks[i] was skipped as a filler or adjective (no part
+    read there); the clause may reach its edge across such words ("my little one | wants")."""
     a, b = run
     words = toks[a:b]
     if not words or not all(t in IDLE_WORDS or t in _EDGES for t in words):
-        return False
+        return None
     if not any(t not in _EDGES for t in words):
-        return True
-    while a > 0 and toks[a - 1] not in _EDGES and loose(a - 1):
-        a -= 1
-    while b < len(toks) and toks[b] not in _EDGES and loose(b):
-        b += 1
-    at_start = a == 0 or toks[a - 1] in _EDGES
-    at_end = b == len(toks) or toks[b] in _EDGES
-    return at_start or at_end
+        return run
+    lo, hi = a, b
+    while lo > 0 and toks[lo - 1] not in _EDGES and loose(lo - 1):
+        lo -= 1
+    while hi < len(toks) and toks[hi] not in _EDGES and loose(hi):
+        hi += 1
+    starts = lo == 0 or toks[lo - 1] in _EDGES  # "my little one wants ..."
+    ends = hi == len(toks) or toks[hi] in _EDGES  # "... for the demo today"
+    if not (starts or ends):
+        return None
+    return (lo if starts else a), (hi if ends else b)
+
+
+def idle_run(toks: list[str], run: tuple[int, int], loose: Callable[[int], bool]) -> bool:
+    """Whether the unread words toks[run] are a clause that carries nothing to read."""
+    return idle_clause(toks, run, loose) is not None

@@ -17,7 +17,7 @@ from typing import Mapping
 from spg.agent.clause_cues import GLUE, PLACE_WORDS, read_clause
 from spg.agent.concept_names import NAMES, SHAPE_TAILS
 from spg.agent.constraints import BaseWidth, Constraint, CountOf, Kind, NoneOf, Only, SameSizeAs, Total
-from spg.agent.idle_clauses import IDLE_WORDS, idle_run
+from spg.agent.idle_clauses import IDLE_WORDS, idle_clause
 from spg.agent.instruction_tokens import instruction_tokens
 from spg.agent.phrase_asks import ASKS, FILLERS, VERBS
 from spg.agent.phrase_patterns import PATTERNS
@@ -326,10 +326,13 @@ def read_plain(
     def skipped(i: int) -> bool:
         return i not in covered and (toks[i] in FILLERS or toks[i] in ADJECTIVES or toks[i] in IDLE_WORDS)
 
-    idle = [r for r in runs if idle_run(toks, r, skipped)]
-    if idle:
-        runs = [r for r in runs if r not in idle]
-        ignored += [t for a, b in idle for t in toks[a:b] if t.isalnum()]
+    clauses = {r: idle_clause(toks, r, skipped) for r in runs}
+    idle = [c for c in clauses.values() if c is not None]
+    if idle:  # said whole in `understood`: "(ignored: "my little one wants")"
+        runs = [r for r in runs if clauses[r] is None]
+        said_words = {i for a, b in idle for i in range(a, b)}
+        ignored = [t for t in ignored if t not in {toks[i] for i in said_words}]
+        ignored += [toks[i] for i in sorted(said_words) if toks[i].isalnum()]
     if runs:
         i, j = runs[0]
         before = " ".join(toks[max(0, i - 4) : i])

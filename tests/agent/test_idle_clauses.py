@@ -88,3 +88,10 @@ def test_no_idle_word_carries_meaning() -> None:
 def test_a_place_after_the_request_is_not_idle() -> None:
     with pytest.raises(InstructionError, match="left"):
         read_instruction("please build a tower of size 3 on the left")
+
+
+def test_understood_names_the_whole_clause() -> None:
+    r = read_instruction("Hi robot! A column of size 3, green dice, if you have them.")
+    assert '(ignored: "if you have them")' in r.understood()
+    r = read_instruction("my little one wants a column 5 long, in orange dice")
+    assert '(ignored: "my little one wants")' in r.understood()
