@@ -87,7 +87,6 @@ def batch10() -> list[Json]:
             3,
             constraints=[all_same()],
         ),
-        # "stack up a dozen blocks" was here; heldout5 holds the same text, so it is left out of dev
         e("line up eleven green cubes", "row", None, "green", "cube", [total(11)]),
         e(
             "build a row of size 7 with no more than two yellow blocks",
