@@ -17,6 +17,7 @@ from typing import Mapping
 from spg.agent.clause_cues import GLUE, PLACE_WORDS, read_clause
 from spg.agent.concept_names import NAMES, SHAPE_TAILS
 from spg.agent.constraints import BaseWidth, Constraint, CountOf, Kind, NoneOf, Only, SameSizeAs, Total
+from spg.agent.idle_clauses import IDLE_WORDS, idle_clause
 from spg.agent.instruction_tokens import instruction_tokens
 from spg.agent.phrase_asks import ASKS, FILLERS, VERBS
 from spg.agent.phrase_patterns import PATTERNS
@@ -273,7 +274,12 @@ def read_plain(
     parts_at, ends = _drop_stray_markers(parts_at, ends, read)
     parts = [p for _, p in parts_at]
     concepts = [str(p[1]) for p in parts if p[0] == "concept"]
-    concepts += [str(p[1]) for p in parts if p[0] in ("verb", "marker") and p[1]]
+    # a verb that names a structure ("stack": a tower) is only a verb where a structure is named
+    # ("could you stack a pyramid ...")
+    said = bool(concepts)
+    concepts += [
+        str(p[1]) for p in parts if p[0] in ("verb", "marker") and p[1] and (p[0] == "marker" or not said)
+    ]
     runs = _runs(read)
     ignored: list[str] = []
     name_words: tuple[str, ...] = ()
@@ -315,6 +321,18 @@ def read_plain(
         runs = runs + _mixed_clauses(toks, parts_at, ends)
         parts_at, ends, runs = _read_clauses(toks, parts_at, ends, read, runs)
         parts = [p for _, p in parts_at]
+    covered = {i for (s, p), e in zip(parts_at, ends) if p[0] != "filler" for i in range(s, e)}
+
+    def skipped(i: int) -> bool:
+        return i not in covered and (toks[i] in FILLERS or toks[i] in ADJECTIVES or toks[i] in IDLE_WORDS)
+
+    clauses = {r: idle_clause(toks, r, skipped) for r in runs}
+    idle = [c for c in clauses.values() if c is not None]
+    if idle:  # said whole in `understood`: "(ignored: "my little one wants")"
+        runs = [r for r in runs if clauses[r] is None]
+        said_words = {i for a, b in idle for i in range(a, b)}
+        ignored = [t for t in ignored if t not in {toks[i] for i in said_words}]
+        ignored += [toks[i] for i in sorted(said_words) if toks[i].isalnum()]
     if runs:
         i, j = runs[0]
         before = " ".join(toks[max(0, i - 4) : i])
@@ -356,6 +374,8 @@ def _clause_break(toks: list[str], i: int) -> bool:
     nxt1 = toks[i + 1] if i + 1 < len(toks) else ""
     prev1 = toks[i - 1] if i > 0 else ""
     if t in ("so", "such") and nxt1 == "that" or t == "that" and prev1 in ("so", "such"):
+        return True
+    if t == "with" and nxt1 == "nothing":  # "16 lego bricks with nothing green in it"
         return True
     if t in ("sure", "ensure") or t == "make" and nxt1 == "sure":  # "... and make sure the red ones ..."
         return True

@@ -19,7 +19,7 @@ THRESHOLD = {
     "heldout2": 0.98,
     "heldout3": 0.98,
     "heldout4": 0.98,
-    "heldout5": 0.84,
+    "heldout5": 0.98,
 }
 
 
