@@ -20,6 +20,7 @@ THRESHOLD = {
     "heldout3": 0.98,
     "heldout4": 0.98,
     "heldout5": 0.98,
+    "heldout6": 0.98,
 }
 
 
@@ -53,7 +54,9 @@ def test_corpus_size_and_coverage():
     assert {e["refusal"] for e in entries["refuse"]} >= {"unknown_word", "nonsense", "bad_size", "no_size"}
 
 
-@pytest.mark.parametrize("part", ["dev", "heldout1", "heldout2", "heldout3", "heldout4", "heldout5"])
+@pytest.mark.parametrize(
+    "part", ["dev", "heldout1", "heldout2", "heldout3", "heldout4", "heldout5", "heldout6"]
+)
 def test_exact_readings(part):
     outcomes = score(part)
     rate = sum(o.passed for o in outcomes) / len(outcomes)

@@ -7,7 +7,16 @@ from importlib import resources
 
 from spg.agent.corpus.entries import Json
 
-PARTS: tuple[str, ...] = ("dev", "heldout1", "heldout2", "heldout3", "heldout4", "heldout5", "refuse")
+PARTS: tuple[str, ...] = (
+    "dev",
+    "heldout1",
+    "heldout2",
+    "heldout3",
+    "heldout4",
+    "heldout5",
+    "heldout6",
+    "refuse",
+)
 
 
 def load_part(part: str) -> list[Json]:

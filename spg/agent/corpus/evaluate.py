@@ -130,7 +130,11 @@ FIRST_MEASUREMENT: dict[str, tuple[int, int]] = {
     "heldout3": (80, 105),
     "heldout4": (143, 167),
     "heldout5": (212, 252),
+    "heldout6": (236, 239),
 }
+# The newest blind part: measured once on the reader as it stands, and not tuned on since, so its
+# figure is this reader's held-out figure (the older parts measured earlier readers).
+LATEST_BLIND = "heldout6"
 _WHAT = {
     "dev": "development part (tuned on)",
     "heldout1": "first held-out part (burned: tuned on after its one measurement)",
@@ -138,6 +142,7 @@ _WHAT = {
     "heldout3": "third held-out part (burned: tuned on after its one measurement)",
     "heldout4": "fourth held-out part, written blind to the reader (burned: tuned on after its one measurement)",
     "heldout5": "fifth held-out part, written blind to the reader (burned: tuned on after its one measurement)",
+    "heldout6": "sixth held-out part, written blind to the reader, measured once and not tuned on",
     "refuse": "must-refuse part",
 }
 
@@ -175,6 +180,12 @@ def summary_lines() -> tuple[list[str], dict[str, object]]:
         f"{100 * ok_first / n_first:.1f} % exact; failures: spg/agent/corpus/heldout*_first_measurement.md"
     )
     data["heldout_first_measurements"] = {"passed": ok_first, "total": n_first}
+    latest_ok, latest_n = FIRST_MEASUREMENT[LATEST_BLIND]
+    lines.append(
+        f"   held-out figure of this reader ({LATEST_BLIND}, written blind to it, measured once, not tuned on): "
+        f"{latest_ok}/{latest_n} = {100 * latest_ok / latest_n:.1f} % exact"
+    )
+    data["heldout_latest"] = {"part": LATEST_BLIND, "passed": latest_ok, "total": latest_n}
     lines += ["", "   The held-out failures at each part's one measurement:", ""]
     lines += ["   | part | instruction | read as | expected |", "   |---|---|---|---|"]
     for part in ("heldout1", "heldout2", "heldout3"):
