@@ -27,3 +27,11 @@ def pid_then_sleep(path: str) -> None:
         f.write(str(os.getpid()))
     os.replace(path + ".tmp", path)
     time.sleep(600)
+
+
+def sleep_then_pid(seconds: float) -> tuple[float, int]:
+    """Sleep `seconds`, then return them with this worker's pid (later items can finish first)."""
+    import time
+
+    time.sleep(seconds)
+    return seconds, os.getpid()
