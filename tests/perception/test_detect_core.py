@@ -1,0 +1,75 @@
+"""The detector's votes alone, with every inference after them off (no supports, no residual blocks,
+no empty-space check, no level snapping): a tower splits into its blocks by height, a lego brick's
+studs make no block, a turned block's centre and yaw come from its faces.
+
+With those stages on (tests/perception/test_detect.py) a vote gone wrong is often repaired by a
+later stage (a block missed under another comes back as a support); here nothing repairs it.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from spg.core.types import BlockSpec
+from spg.perception.detect import DetectorConfig, detect_blocks
+from spg.world.config import WorldConfig
+from spg.world.tabletop import TabletopEnv
+
+WORLD = WorldConfig()
+E = WORLD.edge
+CORE = DetectorConfig(support=False, residual=False, weak_votes=0, level_snap=0.0)
+
+
+@pytest.fixture(scope="module")
+def env():
+    with TabletopEnv(WORLD) as e:
+        yield e
+
+
+def _seen(env, specs, cfg=CORE):
+    env.reset(0, specs)
+    _rgb, depth, _mask = env.render()
+    return detect_blocks(depth, WORLD.camera, E, cfg), [env.position(s.id) for s in specs]
+
+
+def _matched(found, truth, tol):
+    """Every true block has one detection within `tol` edges, and there is no other detection."""
+    assert len(found) == len(truth), [d.position for d in found]
+    for t in truth:
+        assert min(math.dist(d.position, t) for d in found) < tol * E, (t, [d.position for d in found])
+
+
+def test_a_tower_of_identical_cubes_splits_by_height(env):
+    specs = [BlockSpec(i, "red", "cube", (0.05, 0.05, E * (i + 0.5))) for i in range(3)]
+    found, truth = _seen(env, specs)
+    _matched(found, truth, 0.01)
+    assert all(d.votes >= CORE.min_votes for d in found)
+
+
+def test_lego_studs_make_no_block_of_their_own(env):
+    found, truth = _seen(env, [BlockSpec(0, "blue", "lego", (0.0, 0.0, E / 2))])
+    _matched(found, truth, 0.01)
+    found, truth = _seen(env, [BlockSpec(i, "blue", "lego", (0.0, 0.0, E * (i + 0.5))) for i in range(2)])
+    _matched(found, truth, 0.01)
+
+
+def test_a_turned_block_s_centre_and_yaw_come_from_its_faces(env):
+    found, truth = _seen(env, [BlockSpec(0, "red", "cube", (0.1, 0.0, E / 2), 0.3)])
+    _matched(found, truth, 0.005)
+    assert found[0].yaw == pytest.approx(0.3, abs=0.02)
+    assert found[0].orientation == pytest.approx(
+        (0.0, 0.0, math.sin(found[0].yaw / 2), math.cos(found[0].yaw / 2))
+    )
+
+
+def test_blocks_apart_are_found_each_once(env):
+    specs = [
+        BlockSpec(0, "red", "cube", (-0.15, 0.0, E / 2)),
+        BlockSpec(1, "blue", "cube", (0.0, 0.1, E / 2), 0.5),
+        BlockSpec(2, "green", "dice", (0.2, -0.05, E / 2)),
+    ]
+    found, truth = _seen(env, specs)
+    _matched(found, truth, 0.1)  # a lone block's hidden faces leave its centre a few mm off
+    assert [d.position for d in found] == sorted(d.position for d in found)  # ordered by position
