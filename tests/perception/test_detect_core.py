@@ -73,3 +73,40 @@ def test_blocks_apart_are_found_each_once(env):
     found, truth = _seen(env, specs)
     _matched(found, truth, 0.1)  # a lone block's hidden faces leave its centre a few mm off
     assert [d.position for d in found] == sorted(d.position for d in found)  # ordered by position
+
+
+CLUSTER = [
+    BlockSpec(0, "red", "dice", (0.0, 0.0, E / 2)),
+    BlockSpec(1, "blue", "dice", (0.0, 0.0, 1.5 * E)),
+    BlockSpec(2, "green", "dice", (E, 0.0, E / 2)),
+    BlockSpec(3, "red", "cube", (-0.15, 0.05, E / 2), 0.4),
+]
+
+
+def _ownership(env, cfg):
+    """Per true block: (pixels of its detection, the fraction that are its own, its visible pixels)."""
+    env.reset(0, CLUSTER)
+    _rgb, depth, mask = env.render()  # the instance mask, here only to check the detector's answer
+    flat = mask.reshape(-1)
+    out = {}
+    for d in detect_blocks(depth, WORLD.camera, E, cfg):
+        sid = min(CLUSTER, key=lambda s: math.dist(env.position(s.id), d.position)).id
+        assert sid not in out
+        out[sid] = (len(d.pixels), float((flat[d.pixels] == sid).mean()), int((flat == sid).sum()))
+        assert d.votes == len(d.pixels)
+    assert sorted(out) == [0, 1, 2, 3]
+    return out
+
+
+def test_every_pixel_goes_to_its_own_block_and_the_outline_is_claimed(env):
+    """Voters first (pixels with a trustworthy normal), then the pixels near a block's open faces
+    (its outline, a die's pips: `claim_reach`): all of each block's pixels, none of another's."""
+    claimed = _ownership(env, DetectorConfig())
+    voters = _ownership(env, DetectorConfig(claim_reach=-1.0))
+    voters_only = _ownership(env, DetectorConfig(reown_slack=-1.0))
+    for sid, (n, pure, visible) in claimed.items():
+        assert pure == 1.0 and n >= 0.9 * visible, (sid, n, visible)
+        n_voters, pure_voters, _ = voters[sid]
+        assert pure_voters == 1.0 and n_voters < 0.75 * n, (sid, n_voters, n)
+        assert voters_only[sid] == voters[sid]  # reowning moves no voter here; without it no claim either
+    assert _ownership(env, DetectorConfig(claim_reach=40.0)) == claimed  # nothing farther to claim
