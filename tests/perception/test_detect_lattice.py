@@ -132,3 +132,62 @@ def test_refine_is_the_median_miss_of_the_exact_votes():
     assert _refine(vals, cells, 0.25 * E, np.array([False, True, False, True]), E) == pytest.approx(
         np.median([0.1, -2.75]) * E
     )
+
+
+def _row_of_two():
+    """Votes of a row of two blocks along x (centres x0, x0 + E at y0), as a camera in front sees it:
+    their tops, their front faces (facing -y: votes on the centre plane y0) and the second block's
+    right face (facing +x: votes on its centre plane, over the front part of the face only). The
+    points seen span 1.9 edges along x, so the extent's guess of the walls is 0.05 edge off."""
+    x0, y0, h = 0.3 * E + 0.0037, 0.6 * E + 0.0011, E / 2
+    # dense enough that a wall anywhere inside a block comes near more than a tenth of the votes
+    grid = [float(u) * E for u in np.linspace(-0.4, 0.4, 16)]
+    v, n, top, pts = [], [], [], []
+    for xc in (x0, x0 + E):
+        for du in grid:
+            for dv in grid:
+                v.append((xc + du, y0 + dv, h))
+                n.append((0.0, 0.0, 0.0))
+                top.append(True)
+                pts.append((xc + du, y0 + dv))
+        for du in (-0.25 * E, 0.0, 0.25 * E):
+            for dz in (0.2 * E, 0.5 * E, 0.8 * E):
+                v.append((xc + du, y0, dz))
+                n.append((0.0, -1.0, 0.0))
+                top.append(False)
+                pts.append((xc + du, y0 - E / 2))
+    for dv in (-0.2 * E, -0.15 * E, -0.1 * E):
+        for dz in (0.1 * E, 0.3 * E, 0.5 * E, 0.7 * E, 0.9 * E):
+            v.append((x0 + E, y0 + dv, dz))
+            n.append((1.0, 0.0, 0.0))
+            top.append(False)
+            pts.append((x0 + 1.5 * E, y0 + dv))
+    return (x0, y0), np.array(v), np.array(n), np.array(top), np.array(pts)
+
+
+def test_a_surface_s_cells_are_its_blocks_centred_on_their_exact_votes():
+    from spg.perception.detect import _blocks_of_surface
+
+    (x0, y0), v, n, top, extent = _row_of_two()
+    pixels = np.arange(len(v)) + 100
+    out = _blocks_of_surface(v, n, top, pixels, extent, E, CFG)
+    assert len(out) == 2
+    (a, yaw_a, pix_a), (b, yaw_b, pix_b) = sorted(out, key=lambda o: o[0][0])
+    assert yaw_a == yaw_b == pytest.approx(0.0, abs=1e-12)
+    # the second block's x from its right face, the first's from the lattice that face corrected;
+    # y from the front faces (the right face's votes spread over y and are not exact there)
+    assert a == pytest.approx((x0, y0, E / 2), abs=1e-9)
+    assert b == pytest.approx((x0 + E, y0, E / 2), abs=1e-9)
+    assert sorted(np.concatenate([pix_a, pix_b]).tolist()) == pixels.tolist()
+    assert len(pix_a) == 16 * 16 + 9 and len(pix_b) == 16 * 16 + 9 + 15
+
+
+def test_a_cell_needs_min_votes():
+    from spg.perception.detect import _blocks_of_surface
+
+    (_x0, _y0), v, n, top, extent = _row_of_two()
+    out = _blocks_of_surface(v, n, top, np.arange(len(v)), extent, E, DetectorConfig(min_votes=266))
+    assert len(out) == 1  # the first block has 265 votes
+    assert (
+        len(_blocks_of_surface(v, n, top, np.arange(len(v)), extent, E, DetectorConfig(min_votes=265))) == 2
+    )
