@@ -121,6 +121,8 @@ def test_own_centre_is_the_median_of_two_or_more_exact_votes_near_the_cell_centr
     assert _own_centre(near, np.array([True, True]), cell, E) == pytest.approx(1.5 * E)
     far = votes(1.24, 1.76, 1.3)
     assert _own_centre(far, np.array([True, True, True]), cell, E) == cell
+    edge_on = votes(1.25, 1.75, 1.6)  # exactly a quarter edge off is too far
+    assert _own_centre(edge_on, np.array([True, True, True]), cell, E) == cell
 
 
 def test_refine_is_the_median_miss_of_the_exact_votes():
@@ -191,3 +193,23 @@ def test_a_cell_needs_min_votes():
     assert (
         len(_blocks_of_surface(v, n, top, np.arange(len(v)), extent, E, DetectorConfig(min_votes=265))) == 2
     )
+
+
+def test_weak_detections_the_camera_sees_through_are_dropped():
+    from spg.perception.detect import _drop_empty
+    from spg.world.config import WorldConfig
+    from spg.world.tabletop import TabletopEnv
+
+    world = WorldConfig()
+    e = world.edge
+    with TabletopEnv(world) as env:
+        env.reset(0, [])
+        _rgb, depth, _mask = env.render()  # the bare table: a block anywhere is seen through
+    blocks = [((0.1 * k, 0.0, e / 2), 0.0, np.arange(n)) for k, n in enumerate((12, 11, 3, 40))]
+    kept = _drop_empty(blocks, depth, world.camera, e, DetectorConfig())  # weak_votes 12
+    assert [len(b[2]) for b in kept] == [12, 40]
+    assert _drop_empty(blocks, depth, world.camera, e, DetectorConfig(weak_votes=4)) == [
+        blocks[i] for i in (0, 1, 3)
+    ]
+    strict = DetectorConfig(support_seen_through=10_000)  # seen through at more points than probed: kept
+    assert len(_drop_empty(blocks, depth, world.camera, e, strict)) == 4
