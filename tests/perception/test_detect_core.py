@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 
 from spg.core.types import BlockSpec
@@ -110,3 +111,33 @@ def test_every_pixel_goes_to_its_own_block_and_the_outline_is_claimed(env):
         assert pure_voters == 1.0 and n_voters < 0.75 * n, (sid, n_voters, n)
         assert voters_only[sid] == voters[sid]  # reowning moves no voter here; without it no claim either
     assert _ownership(env, DetectorConfig(claim_reach=40.0)) == claimed  # nothing farther to claim
+
+
+def test_a_turned_block_s_box_is_the_turned_cube_s(env):
+    from spg.world.geometry import Camera
+
+    found, _truth = _seen(env, [BlockSpec(0, "red", "cube", (0.1, 0.0, E / 2), 0.7)], DetectorConfig())
+    (d,) = found
+    true_box = env.observe().objects[0].box
+    got = (d.box.x1, d.box.y1, d.box.x2, d.box.y2)
+    assert got == pytest.approx((true_box.x1, true_box.y1, true_box.x2, true_box.y2), abs=0.001)
+    square = Camera(WORLD.camera).box_of_block(d.position, E, (0.0, 0.0, 0.0, 1.0))  # not turned
+    assert max(abs(a - b) for a, b in zip(got, (square.x1, square.y1, square.x2, square.y2))) > 0.003
+
+
+def test_own_margin_adds_the_points_inside_the_block(env):
+    """own_margin > 0: a detection's pixels are its voters and every foreground point inside its
+    block grown by the margin; still only its own block's pixels."""
+    env.reset(0, CLUSTER)
+    _rgb, depth, mask = env.render()
+    flat = mask.reshape(-1)
+    base = DetectorConfig(reown_slack=-1.0)  # voters only, so that the margin's pixels show
+    voters = detect_blocks(depth, WORLD.camera, E, base)
+    grown = detect_blocks(depth, WORLD.camera, E, DetectorConfig(reown_slack=-1.0, own_margin=0.05))
+    assert len(voters) == len(grown) == 4
+    for v, g in zip(voters, grown):
+        assert v.position == g.position and v.votes == g.votes == len(v.pixels)
+        assert set(v.pixels.tolist()) < set(g.pixels.tolist())  # more than its voters
+        sid = int(np.bincount(flat[v.pixels]).argmax())
+        assert (flat[g.pixels] == sid).mean() > 0.85  # the grown block reaches a little into its neighbours
+        assert list(g.pixels) == sorted(g.pixels)

@@ -74,3 +74,16 @@ def test_a_rendered_tower_s_heights_are_on_the_levels():
     assert snapped == pytest.approx([e * (k + 0.5) for k in range(3)], abs=1e-9)
     raw = sorted(d.position[2] for d in detect_blocks(depth, world.camera, e, DetectorConfig(level_snap=0.0)))
     assert len(raw) == 3 and max(abs(z - e * (k + 0.5)) for k, z in enumerate(raw)) > 1e-6
+
+
+def test_the_bounds_are_inclusive_for_snapping_and_exclusive_for_merging():
+    """Dyadic lengths (edge 0.5 m) put a height exactly on the snap reach and two detections exactly
+    the merge distance apart."""
+    e = 0.5
+    assert _snap(0.375, e, 0.25) == 0.25  # a quarter edge off the level, reach a quarter edge: snapped
+    assert _snap(0.375, e, 0.125) == 0.375
+    a = ((0.0, 0.0, 0.25), 0.0, np.arange(5))
+    b = ((0.25, 0.0, 0.25), 0.0, np.arange(5, 8))  # exactly half an edge apart: two blocks
+    assert len(_merge([a, b], e, CFG)) == 2
+    c = ((0.2499, 0.0, 0.25), 0.0, np.arange(5, 8))
+    assert len(_merge([a, c], e, CFG)) == 1
