@@ -30,6 +30,7 @@ from spg.perception.scene_state import (
 )
 from spg.world.config import WorldConfig
 from spg.world.geometry import Camera
+from spg.world.placer import TeleportPlacer
 from spg.world.tabletop import TabletopEnv
 
 E = 0.05
@@ -237,3 +238,63 @@ def test_observe_sees_every_block_once_with_ids_in_order():
         assert all(math.dist(b.position, s.position) < 0.1 * e for b, s in zip(seen, nearest))
     assert all(b.named == frozenset({"red"}) for b in one)
     assert all(b.named == frozenset() for b in two)
+
+
+def test_matching_and_staying_bounds_are_strict():
+    """Dyadic lengths (edge 0.5 m): a detection exactly half an edge away is not the block, one
+    exactly STAY edges away moved."""
+    e = 0.5
+    at = PerceivedBlock(0, (0.0, 0.0, e / 2), 0.0, COLORS, SHAPES, 5)
+    half = PerceivedBlock(3, (e / 2, 0.0, e / 2), 0.1, COLORS, SHAPES, 5)
+    assert [(b.id, b.seen) for b in track([at], [half], e)] == [(0, False), (1, True)]
+    stay = PerceivedBlock(3, (0.15 * e, 0.0, e / 2), 0.1, COLORS, SHAPES, 5)
+    (moved,) = track([at], [stay], e)
+    assert moved.position == stay.position and moved.yaw == 0.1
+
+
+def test_json_rounds_the_shape_probabilities_too():
+    b = PerceivedBlock(0, (0.0, 0.0, 0.025), 0.0, COLORS, (("cube", 0.123456), ("dice", 0.5)), 3)
+    assert b.to_json()["p_shape"] == {"cube": 0.1235, "dice": 0.5}
+
+
+class _ArmPlacer(TeleportPlacer):
+    """A placer whose own body (here one of the scene's blocks, standing in for a robot arm) the
+    camera must not see."""
+
+    def __init__(self, own: int) -> None:
+        super().__init__()
+        self.own = own
+        self.env: TabletopEnv | None = None
+
+    def attach(self, env: TabletopEnv) -> None:
+        super().attach(env)
+        self.env = env
+
+    def own_bodies(self) -> tuple[int, ...]:
+        assert self.env is not None
+        return (self.env.body_of(self.own),)
+
+
+def test_observe_hides_the_placer_s_own_bodies_and_fuses_what_each_camera_sees():
+    world = WorldConfig()
+    e = world.edge
+    # a tower of three in front of a lone block: the default camera (in front) cannot see it
+    specs = [BlockSpec(i, "red", "cube", (0.0, 0.0, e * (i + 0.5))) for i in range(3)]
+    specs += [
+        BlockSpec(3, "blue", "cube", (0.0, 1.2 * e, e / 2)),
+        BlockSpec(4, "green", "cube", (0.2, 0.0, e / 2)),
+    ]
+    back = dataclasses.replace(world.camera, eye=(0.0, 1.5, 1.35))
+    grounder = _grounder()
+    with TabletopEnv(world, placer=_ArmPlacer(own=4)) as env:
+        env.reset(0, specs)
+        front = observe(env, grounder)
+        fused = observe(env, grounder, cameras=(world.camera, back))
+        from_back = observe(env, grounder, cameras=(back,))
+
+    def nearest(seen):
+        return sorted(min(specs, key=lambda s: math.dist(b.position, s.position)).id for b in seen)
+
+    assert nearest(front) == [0, 1, 2]  # block 4 is the placer's own, block 3 hidden
+    assert nearest(fused) == [0, 1, 2, 3] and [b.id for b in fused] == [0, 1, 2, 3]
+    assert 3 in nearest(from_back) and 4 not in nearest(from_back)
