@@ -35,3 +35,8 @@ def sleep_then_pid(seconds: float) -> tuple[float, int]:
 
     time.sleep(seconds)
     return seconds, os.getpid()
+
+
+def parent_pid(_item: object) -> int:
+    """The pid of the process this worker was forked from."""
+    return os.getppid()

@@ -213,7 +213,8 @@ def test_ray_connects_to_the_address_given_or_in_the_environment(fake_ray, monke
 
 def test_ray_missing_is_a_user_error_naming_the_extra(monkeypatch):
     monkeypatch.setitem(sys.modules, "ray", None)  # import ray raises ImportError
-    with pytest.raises(BadInputError, match=r"pip install 'spg\[ray\]' \(or pip install ray\)$"):
+    message = r"^--backend ray needs Ray, which is an optional extra: pip install 'spg\[ray\]' \(or pip install ray\)$"
+    with pytest.raises(BadInputError, match=message):
         RayRunner(1, None)
 
 
@@ -223,9 +224,18 @@ def test_ray_task_messages_go_to_stderr(monkeypatch):
     worker.print_to_stdstream = lambda data, *args, **kw: printed.append((data, args))  # type: ignore[attr-defined]
     monkeypatch.setitem(sys.modules, "ray._private.worker", worker)
     runner._ray_messages_to_stderr()
+    wrapped = worker.print_to_stdstream  # type: ignore[attr-defined]
     runner._ray_messages_to_stderr()  # once only: not wrapped twice
+    assert worker.print_to_stdstream is wrapped  # type: ignore[attr-defined]
     worker.print_to_stdstream({"lines": ["retrying"], "is_err": False}, 7)  # type: ignore[attr-defined]
     assert printed == [({"lines": ["retrying"], "is_err": True}, (7,))]
+    seen_kw: list[dict[str, Any]] = []
+    keyed = types.ModuleType("ray._private.worker")
+    keyed.print_to_stdstream = lambda data, *args, **kw: seen_kw.append(kw)  # type: ignore[attr-defined]
+    monkeypatch.setitem(sys.modules, "ray._private.worker", keyed)
+    runner._ray_messages_to_stderr()
+    keyed.print_to_stdstream({"lines": []}, file="x")  # type: ignore[attr-defined]
+    assert seen_kw == [{"file": "x"}]
     assert worker.print_to_stdstream.spg_to_stderr is True  # type: ignore[attr-defined]
     # a Ray without the printing function, or without that module: left alone, no error
     bare = types.ModuleType("ray._private.worker")
@@ -234,3 +244,34 @@ def test_ray_task_messages_go_to_stderr(monkeypatch):
     assert not hasattr(bare, "print_to_stdstream")
     monkeypatch.setitem(sys.modules, "ray._private.worker", None)
     runner._ray_messages_to_stderr()
+
+
+def test_background_and_pool_workers_come_from_the_fork_server():
+    from spg.parallel import in_background
+    from tests.parallel.draws import parent_pid
+
+    assert in_background(parent_pid, None).result(timeout=120) != os.getpid()  # not forked from here
+    assert os.getpid() not in ProcessRunner(2).map(parent_pid, [1, 2])
+
+
+def test_a_background_call_takes_the_environment_of_its_start(monkeypatch):
+    from spg.parallel import in_background
+    from tests.parallel.draws import env_value
+
+    monkeypatch.setenv("SPG_TEST_BACKGROUND_VAR", "before")
+    assert in_background(env_value, "SPG_TEST_BACKGROUND_VAR").result(timeout=120) == "before"
+    monkeypatch.setenv("SPG_TEST_BACKGROUND_VAR", "after")  # the fork server started with "before"
+    assert in_background(env_value, "SPG_TEST_BACKGROUND_VAR").result(timeout=120) == "after"
+
+
+def test_waiting_for_a_background_result_times_out():
+    import multiprocessing
+    import time
+
+    from spg.parallel import in_background
+
+    call = in_background(sleep_then_pid, 30.0)
+    start = time.monotonic()
+    with pytest.raises(multiprocessing.TimeoutError):
+        call.result(timeout=0.5)
+    assert time.monotonic() - start < 20
