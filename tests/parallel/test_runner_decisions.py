@@ -252,6 +252,15 @@ def test_background_and_pool_workers_come_from_the_fork_server():
 
     assert in_background(parent_pid, None).result(timeout=120) != os.getpid()  # not forked from here
     assert os.getpid() not in ProcessRunner(2).map(parent_pid, [1, 2])
+    assert os.getpid() not in {
+        pid for _, pid in ProcessRunner(2).map(sleep_then_pid, [0.0, 0.0])
+    }  # two: a pool
+
+
+def test_at_most_workers_processes_whatever_the_cores(monkeypatch):
+    monkeypatch.setattr(os, "cpu_count", lambda: 8)  # a pool's default size would be 8
+    out = ProcessRunner(2).map(sleep_then_pid, [0.5, 0.5, 0.5, 0.5])
+    assert len({pid for _, pid in out}) == 2
 
 
 def test_a_background_call_takes_the_environment_of_its_start(monkeypatch):
