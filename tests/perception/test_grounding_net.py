@@ -210,3 +210,21 @@ def test_uniform_draws_stay_inside_the_open_interval():
     # u clamped away from 0 and 1: even all-equal logits give finite noise, a valid choice
     out = masked_gumbel_select(torch.zeros(1000), torch.ones(1000, dtype=torch.bool), 1.0, hard=False)
     assert torch.isfinite(out).all() and out.sum().item() == pytest.approx(1.0)
+
+
+def test_the_encoder_halves_the_crop_twice_and_rectifies():
+    """16x16 crops are read at 16, 8 and 4 pixels (same padding), each map rectified; the hidden
+    layer over the pooled features and the own-pixel statistics is rectified too."""
+    torch.manual_seed(0)
+    net = Grounder(GrounderConfig(colors=("red",), shapes=("cube",)))
+    h = torch.cat([crop(), crop(rgb=(0.1, 0.2, 0.9))])
+    rectified = []
+    for layer in net.encoder:
+        h = layer(h)
+        if isinstance(layer, torch.nn.ReLU):
+            assert (h >= 0).all()
+            rectified.append(tuple(h.shape[1:]))
+    assert rectified == [(32, 16, 16), (32, 8, 8), (64, 4, 4)]
+    assert h.shape == (2, 64)
+    f = net.head(torch.cat([h, own_stats(torch.cat([crop(), crop(rgb=(0.1, 0.2, 0.9))]))], dim=1))
+    assert f.shape == (2, 64) and (f >= 0).all() and (f == 0).any()
