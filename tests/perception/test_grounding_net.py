@@ -181,9 +181,10 @@ def _frequencies(logits: torch.Tensor, avail: torch.Tensor, tau: float, n: int =
 
 
 def test_gumbel_choice_follows_the_softmax_of_the_logits():
+    four = torch.tensor([0.7, 0.1, 0.1, 0.1])  # (the noise's sign reversed would give 0.79 here)
+    freq = _frequencies(four.log(), torch.ones(4, dtype=torch.bool), 1.0)
+    assert freq == pytest.approx([0.7, 0.1, 0.1, 0.1], abs=0.04)  # 1500 draws: 3 standard deviations
     p = torch.tensor([0.6, 0.1, 0.3])
-    freq = _frequencies(p.log(), torch.tensor([True, True, True]), 1.0)
-    assert freq == pytest.approx([0.6, 0.1, 0.3], abs=0.04)  # 1500 draws: 3 standard deviations
     # the hard choice is the gumbel-max trick: its distribution does not depend on the temperature
     masked = _frequencies(p.log(), torch.tensor([False, True, True]), 0.3)
     assert masked[0] == 0.0 and masked == pytest.approx([0.0, 0.25, 0.75], abs=0.04)
