@@ -85,9 +85,9 @@ def test_rising_goes_straight_up_unless_already_high_enough():
 def test_nothing_works_before_the_environment_is_reset_with_the_arm(env):
     placer = PandaPlacer()
     assert placer.own_bodies() == ()
-    with pytest.raises(RuntimeError, match="before the environment was reset with it"):
+    with pytest.raises(RuntimeError, match="^PandaPlacer used before the environment was reset with it$"):
         placer._arm_of(env)
-    with pytest.raises(RuntimeError, match="before the environment was reset with it"):
+    with pytest.raises(RuntimeError, match="^PandaPlacer used before the environment was reset with it$"):
         placer._check_of()
 
 
@@ -109,7 +109,8 @@ def test_frames_every_n_steps_and_the_other_blocks(env):
 
 def test_one_placement_and_its_record():
     """One block carried by the arm: the attach, the grasp's details and the time it took."""
-    placer = PandaPlacer()
+    steps: list[int] = []
+    placer = PandaPlacer(on_step=lambda e: steps.append(e.steps_simulated))
     blocks = [
         BlockSpec(0, "red", "cube", (0.45, -0.1, E / 2)),
         BlockSpec(1, "blue", "cube", (0.3, -0.35, E / 2)),
@@ -119,7 +120,7 @@ def test_one_placement_and_its_record():
         env.reset(0, blocks)
         (arm,) = placer.own_bodies()
         assert arm not in (env.body_of(0), env.body_of(1))
-        assert env.step_hook is None and placer.records == []
+        assert env.step_hook is placer.on_step and placer.records == []
         start = env.steps_simulated
         env.place(0, target)
         assert math.dist(env.position(0), target) < 0.005
@@ -135,6 +136,7 @@ def test_one_placement_and_its_record():
         assert abs((float(g["yaw_deg"]) + 45) % 90 - 45) < 3.0
         assert rec.duration_s <= (env.steps_simulated - start) * env.config.time_step
         assert rec.duration_s > 1.0
+        assert len(steps) >= env.steps_simulated - start  # every physics step reached the hook
         # reset again: the records are forgotten, the arm reloaded
         env.reset(1, blocks)
         assert placer.records == [] and placer.own_bodies() != ()
@@ -151,6 +153,11 @@ def test_a_block_lying_out_of_reach_is_named_before_anything_moves():
         ):
             placer.carry(env, 0, (0.5, 0.0, E / 2))
         assert env.steps_simulated == before and placer.records == []
+        env.reset(1, [BlockSpec(0, "red", "cube", (0.5, 0.0, E / 2))])
+        with pytest.raises(
+            RobotError, match=r"^block 0 has its target at \(0\.000, 0\.800, 0\.025\), out of the arm's"
+        ):
+            placer.carry(env, 0, (0.0, 0.8, E / 2))
 
 
 def test_aim_is_used_once():
