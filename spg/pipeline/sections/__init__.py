@@ -58,7 +58,9 @@ def _variants(run: RunSettings) -> Section:
 SECTIONS: tuple[SectionEntry, ...] = (
     SectionEntry("instruction_following", lambda run: instruction_following_section),
     SectionEntry("mcts_variants", _variants),
-    SectionEntry("perception", lambda run: perception_section, alongside=True),
+    # not alongside: begun beside pre-training (now that the baselines load stored models, it would
+    # begin there) it took 109 s against its 24 s alone, and the demo waited 83 s for it
+    SectionEntry("perception", lambda run: perception_section),
     SectionEntry("hand_demos", lambda run: hand_demos_section, alongside=True),
     SectionEntry("goal_planning", lambda run: goal_planning_section),
     SectionEntry("noise", lambda run: noise_section, alongside=True),
