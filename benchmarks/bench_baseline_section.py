@@ -1,6 +1,6 @@
 """Time the baseline section of `make demo` (spg.pipeline.sections.baselines.demo_baselines): its CPU and wall time.
 
-The section loads the stored model of each learning dataset (spg.baselines.stored; without one it
+The section loads the stored model of each learning dataset (spg.baselines.demo_checkpoints; without one it
 trains one within spg.baselines.train.DEMO's budget), re-measures its fit on a run folder's
 data/I and data/II (the learning demonstrations `make demo` generates) and scores SD and SD+G on
 Datasets I, II, III (spg.pipeline.sections.baselines.DEMO_EVAL: the lattice, one scene per size). It

@@ -21,7 +21,7 @@ import torch
 from spg.concepts import paper_concepts
 from spg.neural.planner_modules import default_dir
 from spg.perception.grounding_train import ensure_grounder
-from spg.perception.stored import LOOP
+from spg.perception.stored_measurements import LOOP
 from spg.pipeline.closed_loop import nudge_experiment, paper_runs
 
 

@@ -21,7 +21,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from spg.perception.stored import EVAL
+from spg.perception.stored_measurements import EVAL
 
 CHUNKS = (("I", 3), ("III", 6), ("I", 4), ("III", 7), ("I", 5), ("III", 8), ("III", 9), ("III", 10))
 

@@ -1,4 +1,4 @@
-"""Train the baseline models `spg demo` loads (spg.baselines.stored) and write their record.
+"""Train the baseline models `spg demo` loads (spg.baselines.demo_checkpoints) and write their record.
 
 One command from a fresh clone: the learning demonstrations of Datasets I and II that `spg demo
 --seed 0` writes (`spg demos datasets --seed 0 --which I,II --no-images`), then per dataset the
@@ -24,7 +24,7 @@ import tempfile
 from pathlib import Path
 
 from spg.baselines.checkpoint import load_baseline, save_baseline
-from spg.baselines.stored import MODELS_DIR, checkpoint_name, record_entry, write_record
+from spg.baselines.demo_checkpoints import MODELS_DIR, checkpoint_name, record_entry, write_record
 from spg.baselines.train import TrainConfig, load_demos, train_baseline
 
 # Per dataset: the options of `spg baseline train` beyond --data, --out, --seed (TrainConfig fields).

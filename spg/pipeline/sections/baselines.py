@@ -3,7 +3,7 @@
 Training a baseline to its stopping rule takes ~12 min of a core; the demo has ~20 s per model
 beside pre-training (0.6 edge per block on its training scenes at that budget). So the demo loads
 the checkpoint trained once per learning dataset by `tools/train_demo_baselines.py`
-(spg.baselines.stored: the `spg baseline train` command, seed, configuration and data digest
+(spg.baselines.demo_checkpoints: the `spg baseline train` command, seed, configuration and data digest
 recorded next to it), re-measures its fit on this run's demonstrations of I and II (and says
 whether they are the ones it learned from), and scores SD and SD+G on SPG's test tasks (on the
 lattice, one scene per size: DEMO_EVAL). Without
@@ -18,8 +18,8 @@ from pathlib import Path
 from typing import Callable
 
 from spg.baselines.checkpoint import BaselineError, NeuralBaseline
+from spg.baselines.demo_checkpoints import MODELS_DIR, load_stored
 from spg.baselines.evaluate import BaselineEvalConfig, baseline_notes, evaluate_baseline
-from spg.baselines.stored import MODELS_DIR, load_stored
 from spg.baselines.train import DEMO, TrainConfig, load_demos, train_baseline
 from spg.eval.results import EvalConfig, MeasuredBaseline
 

@@ -26,7 +26,7 @@ from spg.perception.grounding_train import (
 from spg.perception.measure import CONDITIONS, measure_detection
 from spg.perception.new_word import NewWordConfig
 from spg.perception.new_word_eval import new_word_experiment
-from spg.perception.stored import eval_lines, loop_lines
+from spg.perception.stored_measurements import eval_lines, loop_lines
 from spg.perception.tracking_eval import tracking_accuracy, write_episodes
 from spg.pipeline.report import ExtraSection
 

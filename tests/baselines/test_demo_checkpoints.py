@@ -1,4 +1,4 @@
-"""The stored demo models (spg.baselines.stored) and how the demo's baseline section uses them."""
+"""The stored demo models (spg.baselines.demo_checkpoints) and how the demo's baseline section uses them."""
 
 import dataclasses
 import json
@@ -7,7 +7,7 @@ import shutil
 import pytest
 
 from spg.baselines.checkpoint import BaselineError, save_baseline
-from spg.baselines.stored import (
+from spg.baselines.demo_checkpoints import (
     MODELS_DIR,
     RECORD_NAME,
     checkpoint_name,

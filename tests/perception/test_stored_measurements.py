@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from spg.perception.stored import eval_lines, loop_lines
+from spg.perception.stored_measurements import eval_lines, loop_lines
 
 
 def test_the_stored_eval_is_printed_per_dataset_and_marked_when_partial(tmp_path: Path) -> None:
