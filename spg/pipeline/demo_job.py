@@ -21,6 +21,7 @@ from spg.neural.checkpoints import FILES as CHECKPOINT_FILES
 from spg.neural.planner_modules import default_dir, ensure_modules, planner_parts
 from spg.parallel import ParallelConfig, default_workers, in_background, run_all, warm_up
 from spg.pipeline.jobs import (
+    BASELINES_STEP,
     AlongsideJob,
     AlongsideResult,
     Baselines,
@@ -200,7 +201,7 @@ def run_main_job(
         t = time.perf_counter()
         rows, notes = config.baselines(run_dir, log)
         report = dataclasses.replace(report, baselines=rows, notes=(*report.notes, *notes))
-        took("baselines SD, SD+G (train small models, evaluate)", t)
+        took(BASELINES_STEP, t)
     report = with_llm_rows(report)  # the LLM rows measured by benchmarks/bench_llm.py, when committed
 
     t = time.perf_counter()

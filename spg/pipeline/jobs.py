@@ -1,9 +1,10 @@
 """The main job's work that runs in worker processes (picklable jobs and their entry points).
 
 While the neural modules pre-train on one thread, `run_alongside` writes the learning
-demonstrations, trains and scores the baselines and makes the report sections that need neither
-the neural modules nor the learned libraries (docs/design.md, "Scale"); `learn_curriculum` learns
-one dataset's curriculum. `spg.pipeline.demo_job` schedules them.
+demonstrations, loads the stored baseline models (training one only when none is stored) and scores
+them, and makes the report sections that need neither the neural modules nor the learned libraries
+(docs/design.md, "Scale"); `learn_curriculum` learns one dataset's curriculum.
+`spg.pipeline.demo_job` schedules them.
 """
 
 from __future__ import annotations
@@ -22,6 +23,8 @@ from spg.pipeline.report import ExtraSection
 Log = Callable[[str], None]
 Section = Callable[[Path, Log], ExtraSection | None]
 Baselines = Callable[[Path, Log], tuple[tuple[MeasuredBaseline, ...], tuple[str, ...]]]
+# The step's name in the demo's step times: the demo loads the stored models and trains only as a fallback.
+BASELINES_STEP = "baselines SD, SD+G (load the stored models, train one only if none is stored; evaluate)"
 
 
 @dataclass(frozen=True)
@@ -92,7 +95,7 @@ def run_alongside(job: AlongsideJob) -> AlongsideResult:
     if job.baselines is not None and not stopped():
         t = time.perf_counter()
         rows = job.baselines(job.run_dir, lines.append)
-        seconds.append(("baselines SD, SD+G (train small models, evaluate)", time.perf_counter() - t))
+        seconds.append((BASELINES_STEP, time.perf_counter() - t))
     sections = []
     for make in job.sections:
         if stopped():

@@ -22,7 +22,7 @@ def test_alongside_work_runs_in_another_process_in_order_and_logs_come_back(tmp_
     assert (tmp_path / "a.txt").read_text() == "a"
     assert got.log == ("scoring no baseline", "writing a.txt", "nothing to show")
     assert [w for w, _ in got.seconds] == [
-        "baselines SD, SD+G (train small models, evaluate)",
+        "baselines SD, SD+G (load the stored models, train one only if none is stored; evaluate)",
         "report section: A",
         "report section: makes_nothing",
     ]
