@@ -60,7 +60,7 @@ class Kind:
         """'red block', 'red dice', 'cube', 'blocks' ..."""
         noun = self.shape or "block"
         if plural:
-            noun = _SHAPE_PLURAL.get(noun, "blocks")
+            noun = _SHAPE_PLURAL.get(noun, noun + "s")  # "block" -> "blocks", a new shape word alike
         elif noun == "dice":
             noun = "die"
         return f"{self.color} {noun}" if self.color else noun

@@ -232,9 +232,14 @@ def _project(key: KindKey, used: frozenset[str]) -> KindKey:
     return (key[0] if "color" in used else ANY_VALUE, key[1] if "shape" in used else ANY_VALUE)
 
 
+def _count_text(n: int, kind: Kind) -> str:
+    """'1 red cube', '3 red cubes', '1 blue die', '2 blue dice', '2 blocks'."""
+    return f"{n} {kind.text(plural=n != 1)}"
+
+
 def _supply_text(supply: Counter[KindKey]) -> str:
-    """'3 red cube, 2 blue dice' (most first)."""
-    return ", ".join(f"{n} {c} {s}" for (c, s), n in supply.most_common()) or "none"
+    """'3 red cubes, 2 blue dice, 1 red cube' (most first)."""
+    return ", ".join(_count_text(n, Kind(c, s)) for (c, s), n in supply.most_common()) or "none"
 
 
 def _needs(c: Constraint, n: int, supply: Counter[KindKey]) -> str:
@@ -244,13 +249,13 @@ def _needs(c: Constraint, n: int, supply: Counter[KindKey]) -> str:
         return sum(v for (col, shp), v in supply.items() if kind.matches(col, shp))
 
     if isinstance(c, Only):
-        return f"needs {n} {c.subject.text(True)}, the scene has {have(c.subject)}"
+        return f"needs {_count_text(n, c.subject)}, the scene has {have(c.subject)}"
     if isinstance(c, CountOf) and c.op != "at most":
-        return f"needs {c.n} {c.subject.text(True)}, the scene has {have(c.subject)}"
+        return f"needs {_count_text(c.n, c.subject)}, the scene has {have(c.subject)}"
     if isinstance(c, Alternating) and c.values:
         m = len(c.values)
-        need = ", ".join(f"{math.floor(n / m)} {v.text(True)}" for v in c.values)
-        have_text = ", ".join(f"{have(v)} {v.text(True)}" for v in c.values)
+        need = ", ".join(_count_text(math.floor(n / m), v) for v in c.values)
+        have_text = ", ".join(_count_text(have(v), v) for v in c.values)
         return f"needs at least {need}, the scene has {have_text}"
     return ""
 
@@ -274,7 +279,8 @@ def solve(
     supply = Counter((b.color, b.shape) for b in candidates)
     if n > len(candidates):
         raise CannotBeDoneError(
-            f"not enough blocks: {what} needs {n} blocks, the scene has {len(candidates)} that can be used "
+            f"not enough blocks: {what} needs {_count_text(n, Kind())}, the scene has {len(candidates)} "
+            "that can be used "
             f"({_supply_text(supply)}){note}"
         )
     used = _attributes_used(constraints)

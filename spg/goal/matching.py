@@ -251,11 +251,11 @@ def place_goal(
 
 
 def _shortage(goal: Goal, blocks: Sequence[BlockSpec], assigned: dict[int, int]) -> str:
-    """'not enough blocks: 4 red cube needed, 3 available' for the first kind that runs short."""
+    """'not enough blocks: 4 red cubes needed, 3 available' for the first kind that runs short."""
     need = Counter(s.wanted for s in goal.slots)
     for wanted, n in need.items():
         proto = next(s for s in goal.slots if s.wanted == wanted)
         have = sum(1 for b in blocks if proto.accepts(b.color, b.shape))
         if have < n:
-            return f"not enough blocks: {n} {wanted} needed, {have} available"
+            return f"not enough blocks: {proto.wanted_count(n)} needed, {have} available"
     return f"not enough blocks: {len(goal.slots)} needed for {goal.description or 'the goal'}"

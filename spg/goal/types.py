@@ -61,6 +61,17 @@ class Slot:
         words = [w for w in (self.color, self.shape) if w not in ANY_WORDS]
         return " ".join(words) if words else "block"
 
+    def wanted_count(self, n: int) -> str:
+        """n blocks of these attributes in words: "1 red cube", "4 red cubes", "2 dice", "3 red blocks"."""
+        if self.shape in ANY_WORDS:
+            noun = "block" if n == 1 else "blocks"
+        elif n == 1:
+            noun = "die" if self.shape == "dice" else self.shape
+        else:
+            noun = {"dice": "dice", "die": "dice", "lego": "lego"}.get(self.shape, self.shape + "s")
+        colour = [] if self.color in ANY_WORDS else [self.color]
+        return " ".join([str(n), *colour, noun])
+
 
 @dataclass(frozen=True)
 class Goal:

@@ -145,3 +145,11 @@ def test_new_kinds_round_trip_through_json():
     ]
     data = [{"kind": d["kind"], "args": d["args"]} for d in map(constraint_json, cs)]
     assert constraints_from_json(data) == cs
+
+
+def test_a_kind_in_words_singular_and_plural():
+    assert [Kind("red", "cube").text(p) for p in (False, True)] == ["red cube", "red cubes"]
+    assert [Kind("blue", "dice").text(p) for p in (False, True)] == ["blue die", "blue dice"]
+    assert [Kind().text(p) for p in (False, True)] == ["block", "blocks"]
+    # a shape word learned later (spg.perception.new_shape_word) is not turned into "blocks"
+    assert Kind("red", "prism").text(True) == "red prisms"

@@ -101,10 +101,22 @@ def test_all_different_colours_over_kinds_of_two_attributes(concepts):
 
 def test_not_enough_blocks_names_the_supply(concepts):
     assert refusal(tower(concepts, 1), [], []) == (
-        "not enough blocks: a tower needs 1 blocks, the scene has 0 that can be used (none)"
+        "not enough blocks: a tower needs 1 block, the scene has 0 that can be used (none)"
     )
     assert refusal(tower(concepts, 6), [], blocks(("blue", "dice", 2), ("red", "cube", 3))) == (
-        "not enough blocks: a tower needs 6 blocks, the scene has 5 that can be used (3 red cube, 2 blue dice)"
+        "not enough blocks: a tower needs 6 blocks, the scene has 5 that can be used (3 red cubes, 2 blue dice)"
+    )
+
+
+def test_counts_of_blocks_take_the_plural_when_not_one(concepts):
+    # the old text said "3 red cube" and "needs 1 blocks"
+    msg = refusal(tower(concepts, 6), [], blocks(("red", "cube", 3), ("blue", "dice", 1), ("red", "lego", 1)))
+    assert msg.endswith("(3 red cubes, 1 blue die, 1 red lego)")
+    one = refusal(tower(concepts, 5), [Only(Kind("red"))], blocks(("red", "cube", 1), ("blue", "cube", 4)))
+    assert "needs 5 red blocks, the scene has 1" in one
+    assert one.endswith(": 4 blue cubes, 1 red cube")
+    assert refusal(tower(concepts, 1), [], []).startswith(
+        "not enough blocks: a tower needs 1 block, the scene"
     )
 
 
@@ -114,14 +126,14 @@ def test_a_shortage_of_a_kind_says_what_is_needed(concepts):
     )
     assert lego == (
         'not enough blocks: a tower with "every block is a lego" cannot be built from the blocks available '
-        "(needs 4 lego, the scene has 2): 3 red cube, 2 red lego"
+        "(needs 4 lego, the scene has 2): 3 red cubes, 2 red lego"
     )
     alternating = Alternating("color", (Kind("red"), Kind("blue")))
     alt = refusal(tower(concepts, 5), [alternating], blocks(("red", "cube", 1), ("blue", "cube", 5)))
     assert alt == (
         'not enough blocks: a tower with "the blocks alternate between red and blue blocks (in build order)" '
         "cannot be built from the blocks available (needs at least 2 red blocks, 2 blue blocks, "
-        "the scene has 1 red blocks, 5 blue blocks): 5 blue cube, 1 red cube"
+        "the scene has 1 red block, 5 blue blocks): 5 blue cubes, 1 red cube"
     )
 
 
@@ -134,7 +146,7 @@ def test_two_counts_short_together_are_both_named(concepts):
     assert msg == (
         'not enough blocks: a tower with "at least three blocks are red" and "at least three blocks are cubes" '
         "cannot be built from the blocks available "
-        "(needs 3 red blocks, the scene has 4; needs 3 cubes, the scene has 4): 3 red dice, 3 blue cube, 1 red cube"
+        "(needs 3 red blocks, the scene has 4; needs 3 cubes, the scene has 4): 3 red dice, 3 blue cubes, 1 red cube"
     )
     exactly = refusal(
         tower(concepts, 3),
@@ -153,14 +165,14 @@ def test_only_counts_that_demand_blocks_say_needs(concepts):
     )
     assert at_most == (
         'not enough blocks: a tower with "at most 0 blocks are blue" cannot be built from the blocks available: '
-        "2 red cube, 1 blue cube"
+        "2 red cubes, 1 blue cube"
     )
     places = [Position("bottom", Kind("white")), Position("top", Kind("white"))]
     both = refusal(tower(concepts, 3), places, blocks(("white", "cube", 1), ("red", "cube", 2)))
     assert both == (
         'not enough blocks: a tower with "every block of the bottom layer is a white block" and '
         '"every block of the top layer is a white block" cannot be built from the blocks available: '
-        "2 red cube, 1 white cube"
+        "2 red cubes, 1 white cube"
     )
 
 

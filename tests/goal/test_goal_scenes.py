@@ -8,6 +8,7 @@ from spg.core.errors import CannotBeDoneError
 from spg.core.types import BlockSpec
 from spg.goal import Goal, GoalConfig, plan_to_goal
 from spg.goal.scenarios import faulty_tower
+from spg.goal.types import Slot
 from tests.goal.conftest import E, assert_structure, goal_of, run, scattered, unmoved
 
 
@@ -145,7 +146,7 @@ def test_goal_already_standing_needs_no_move(concepts):
 def test_not_enough_blocks_says_needed_and_available(concepts):
     goal = goal_of(concepts, "tower(4, filter('red', 'cube'))")
     blocks = scattered([("red", "cube")] * 3 + [("red", "dice")], seed=3)
-    with pytest.raises(CannotBeDoneError, match="not enough blocks: 4 red cube needed, 3 available"):
+    with pytest.raises(CannotBeDoneError, match="not enough blocks: 4 red cubes needed, 3 available"):
         plan_to_goal(blocks, goal)
 
 
@@ -181,3 +182,14 @@ def test_blocks_kept_still_never_move(concepts):
     still = Goal(goal.slots, goal.anchor, keep_still=(0,))
     with pytest.raises(CannotBeDoneError, match="no plan"):  # ... unless it must stay
         plan_to_goal(blocks, still)
+
+
+def test_a_count_of_wanted_blocks_in_words():
+    # the old message said "4 red cube needed"
+    def words(color: str, shape: str, n: int) -> str:
+        return Slot(0, (0, 0, 0), color, shape).wanted_count(n)
+
+    assert [words("red", "cube", n) for n in (1, 4)] == ["1 red cube", "4 red cubes"]
+    assert [words("any", "dice", n) for n in (1, 2)] == ["1 die", "2 dice"]
+    assert [words("red", "any", n) for n in (1, 3)] == ["1 red block", "3 red blocks"]
+    assert words("blue", "lego", 2) == "2 blue lego"
