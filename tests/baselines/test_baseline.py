@@ -64,7 +64,7 @@ def test_checkpoint_round_trip_and_bad_files(tiny_model, tmp_path):
     back = load_baseline(path)
     assert back.vocab == tiny_model.vocab and back.training["examples"] == tiny_model.training["examples"]
     for a, b in zip(back.denoiser.parameters(), tiny_model.denoiser.parameters()):
-        assert torch.equal(a, b)
+        assert torch.equal(a, b)  # bitwise: a saved and loaded copy, no arithmetic
     (tmp_path / "junk.pt").write_bytes(b"not a model")
     with pytest.raises(BaselineError, match="junk.pt: corrupt or unreadable"):
         load_baseline(tmp_path / "junk.pt")
@@ -156,7 +156,7 @@ def test_scene_augmentation_moves_and_drops_only_what_the_targets_do_not_depend_
     assert torch.equal(a.mask & b.moved, b.mask & b.moved)  # no structure block is dropped
     dropped = b.mask & ~a.mask
     assert dropped.any() and not (dropped & b.moved).any()
-    assert torch.equal(a.targets, b.targets) and torch.equal(a.rank, b.rank)
+    assert torch.equal(a.targets, b.targets) and torch.equal(a.rank, b.rank)  # untouched by relay_scene
     # permuted: each scene's initial positions are the same set, in another order
     p = relay_scene(b, 0.0, 0.0, torch.Generator().manual_seed(0))
     for i, e in enumerate(examples):

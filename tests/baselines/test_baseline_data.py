@@ -104,7 +104,7 @@ def test_expanded_rows_are_grouped_per_example(tiny_data):
     examples = [demo_example(d) for d in demos[:3]]
     rows = expand(examples, 4, np.random.default_rng(1), True)
     assert len(rows) == 12 and all(rows[4 * i].instruction == e.instruction for i, e in enumerate(examples))
-    assert all(
+    assert all(  # bitwise: the rows carry copies of each example's targets
         np.array_equal(rows[4 * i + j].targets, e.targets) for i, e in enumerate(examples) for j in range(4)
     )
 

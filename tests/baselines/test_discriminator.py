@@ -59,7 +59,7 @@ def test_the_learned_ranking_keeps_the_standing_sample(tiny_model, unseen_tower)
 def test_checkpoint_keeps_it_and_an_old_model_without_one_says_so(tiny_model, tmp_path, unseen_tower):
     back = load_baseline(save_baseline(tiny_model, tmp_path / "m.pt"))
     for a, b in zip(back.discriminator.parameters(), tiny_model.discriminator.parameters()):
-        assert torch.equal(a, b)
+        assert torch.equal(a, b)  # bitwise: a saved and loaded copy, no arithmetic
     old = dataclasses.replace(tiny_model, discriminator=None)
     path = save_baseline(old, tmp_path / "old.pt")
     payload = torch.load(path, weights_only=True)

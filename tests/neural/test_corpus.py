@@ -74,7 +74,7 @@ def test_frames_and_labels(corpus):
 
 
 def test_deterministic_and_file_round_trip(corpus, tmp_path):
-    again = build_corpus(CorpusConfig(n_demos=60, seed=3))
+    again = build_corpus(CorpusConfig(n_demos=60, seed=3))  # the same computation again: bitwise
     assert np.array_equal(again.frame_boxes, corpus.frame_boxes, equal_nan=True)
     assert not np.array_equal(build_corpus(CorpusConfig(n_demos=60, seed=4)).start, corpus.start)
     path = corpus.save(tmp_path / "c.npz")

@@ -72,6 +72,7 @@ def test_simulated_corpus_is_the_same_on_one_and_two_workers():
     cfg = CorpusConfig(n_demos=24, seed=5, source="sim")
     one = generate_sim(cfg, ParallelConfig(workers=1), chunk=5)
     two = generate_sim(cfg, ParallelConfig(workers=2), chunk=5)
+    # bitwise: the same function on the same inputs in this run, only split over processes
     for name in ("frame_positions", "frame_boxes", "placed_box", "step_supported"):
         assert np.array_equal(getattr(one, name), getattr(two, name), equal_nan=True), name
     # and the physics really ran: settled positions are not the lattice's to the last digit

@@ -135,6 +135,7 @@ def test_a_new_colour_word_moves_no_known_logit():
         ("red", "blue", "green", "chocolate"), ("cube", "dice"), width=4, feature=8, embed=5
     )
     assert not more.training
+    # copies of the embeddings (no arithmetic): bitwise
     assert torch.equal(more.color_emb[3], word) and torch.equal(more.color_emb[:3], net.color_emb)
     with torch.no_grad():
         (c0, s0), (c1, s1) = net(crops), more(crops)
