@@ -234,7 +234,7 @@ def curriculum(
         TextColumn("[bold]curriculum {task.fields[ds]}[/]"),
         BarColumn(),
         TextColumn("{task.completed}/{task.total}"),
-        TextColumn("{task.fields[now]}"),
+        TextColumn("{task.fields[now]}", markup=False),  # a concept's name, printed as it is
         TimeElapsedColumn(),
         console=out,
         transient=True,

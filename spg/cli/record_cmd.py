@@ -32,7 +32,7 @@ def record(
         ...,
         "--cells",
         help="CELLS.json: [[0,0,0],[1,0,0],...] (x right, y back, z up, from the head's start) "
-        'or {"cells": [...], "blocks": [ids...]}.',
+        'or {"cells": [...], "blocks": \\[ids...]}.',  # escaped: rich markup would eat [ids...]
     ),
     scene: Path | None = typer.Option(
         None, "--scene", help="Scene file (or RESULT.json) with the blocks; default a seeded random scene."

@@ -26,7 +26,7 @@ def print_top_help(file: TextIO | None = None) -> None:
     from rich.table import Table
     from rich.text import Text
 
-    console = Console(file=file, highlight=False)
+    console = Console(file=file, highlight=False, markup=False)  # every string prints as it is
     console.print()
     console.print(Text(" " + USAGE, style="yellow"))
     console.print()

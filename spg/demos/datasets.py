@@ -103,7 +103,12 @@ def write_datasets(
         for d in datasets
         for c in concepts
     ]
-    columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
+    columns = (
+        TextColumn("{task.description}", markup=False),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+    )
     with Progress(*columns, console=Console(stderr=True), disable=not progress, transient=False) as bar:
         task = bar.add_task(f"demonstrations of Dataset {', '.join(datasets)}", total=len(jobs))
         written = run_all(write_dataset_job, jobs, parallel, on_done=lambda _i: bar.advance(task))

@@ -293,7 +293,8 @@ def variants_curve(
         for budget in config.budgets_for(variant)
     ]
     cols = (
-        TextColumn("[bold]mcts variants[/] {task.description}"),
+        TextColumn("mcts variants", style="bold"),
+        TextColumn("{task.description}", markup=False),
         BarColumn(),
         MofNCompleteColumn(),
         TimeElapsedColumn(),

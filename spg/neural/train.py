@@ -151,7 +151,7 @@ def _corpus(config: PretrainConfig, parallel: ParallelConfig) -> TwinTowerCorpus
 def _progress(enabled: bool) -> Progress:
     """The rich progress display (disabled when `enabled` is false)."""
     return Progress(
-        TextColumn("{task.description:<44}"),
+        TextColumn("{task.description:<44}", markup=False),
         BarColumn(),
         MofNCompleteColumn(),
         TimeElapsedColumn(),

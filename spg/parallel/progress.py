@@ -21,7 +21,9 @@ from rich.progress import (
 def task_progress(label: str) -> Progress:
     """A rich Progress labelled `label`: description, bar, percent, done/total, elapsed, ETA."""
     return Progress(
-        TextColumn(f"[bold]{label}[/] {{task.description}}"),
+        # markup off: a description (or label) with brackets prints as it is
+        TextColumn(label.replace("{", "{{").replace("}", "}}"), style="bold", markup=False),
+        TextColumn("{task.description}", markup=False),
         BarColumn(),
         TaskProgressColumn(),
         MofNCompleteColumn(),

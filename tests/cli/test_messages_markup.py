@@ -87,3 +87,40 @@ def test_help_names_the_extras_whole():
     out = run_in_process("eval", "--help")
     assert out.returncode == 0
     assert "pip install 'spg[ray]'" in " ".join(out.stdout.split())
+
+
+def _help_texts():
+    """(command path, what, text) of every command's and option's help, as typer renders them."""
+    import typer
+
+    from spg.cli.app import app
+    from spg.cli.lazy_commands import register_for
+
+    register_for(["every"])  # not a command's name: every command module registers itself
+
+    def walk(command, path):
+        yield path, "help", command.help or ""
+        for p in command.params:
+            yield path, f"--{p.name}", getattr(p, "help", None) or ""
+        for name, sub in getattr(command, "commands", {}).items():
+            yield from walk(sub, f"{path} {name}")
+
+    return list(walk(typer.main.get_command(app), "spg"))
+
+
+def test_every_help_text_keeps_its_brackets_under_rich_markup():
+    from rich.text import Text
+
+    texts = _help_texts()
+    assert len({path for path, _, _ in texts}) > 20 and any("spg\\[ray]" in t for _, _, t in texts)
+    # typer renders help as rich markup: a bracketed word must be escaped (\[) to print at all
+    eaten = [(path, what) for path, what, t in texts if Text.from_markup(t).plain != t.replace("\\[", "[")]
+    assert eaten == []
+    # the check sees an unescaped bracketed word (the record command's --cells help once lost "[ids...]")
+    assert Text.from_markup('"blocks": [ids...]').plain != '"blocks": [ids...]'
+
+
+def test_the_record_help_shows_the_blocks_list_whole(monkeypatch):
+    monkeypatch.setenv("COLUMNS", "400")  # one line per option: nothing wrapped between the brackets
+    out = run_in_process("demos", "record", "--help")
+    assert out.returncode == 0 and '"blocks": [ids...]}' in out.stdout, out.stdout
