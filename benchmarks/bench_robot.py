@@ -38,7 +38,7 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     args = ap.parse_args()
     concepts = paper_concepts()
-    console = Console()
+    console = Console(markup=False)  # error messages print as they are (brackets too)
     table = Table(title="The Panda builds the paper's concepts (PyBullet, 1/240 s steps, 2 sub-steps)")
     for col in ("cell", "blocks", "same", "1st try", "err mm", "sim s/blk", "wall s/blk", "tele s/blk"):
         table.add_column(col, justify="right")
