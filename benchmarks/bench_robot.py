@@ -20,6 +20,7 @@ import time
 import numpy as np
 from rich.console import Console
 from rich.table import Table
+from rich.text import Text
 
 from spg.concepts import CURRICULUM, paper_concepts
 from spg.demos.episode import layout_for, run_episode
@@ -87,7 +88,7 @@ def main() -> None:
                 table.add_row(
                     f"{concept}({size})",
                     str(n),
-                    "yes" if same else "[red]no[/]",
+                    "yes" if same else Text("no", style="red"),
                     f"{first}/{n}",
                     f"{np.mean(errs):.1f}" if errs else "-",
                     f"{sim / max(n, 1):.2f}",
