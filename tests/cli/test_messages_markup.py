@@ -37,8 +37,10 @@ def test_styled_keeps_its_pieces_and_styles_them():
     assert "\x1b[1mb [y]\x1b[0m" in buf.getvalue()
 
 
-@pytest.mark.parametrize("error", [BadInputError(BRACKETS), ValueError(BRACKETS), RuntimeError(BRACKETS)])
-def test_an_error_with_brackets_prints_whole(monkeypatch, capsys, error):
+@pytest.mark.parametrize(
+    ("error", "code"), [(BadInputError(BRACKETS), 2), (ValueError(BRACKETS), 1), (RuntimeError(BRACKETS), 70)]
+)
+def test_an_error_with_brackets_prints_whole(monkeypatch, capsys, error, code):
     def fail(**_kwargs):
         raise error
 
@@ -48,10 +50,8 @@ def test_an_error_with_brackets_prints_whole(monkeypatch, capsys, error):
     with pytest.raises(SystemExit) as exit_:
         cli_main.run()
     err = capsys.readouterr().err
-    if isinstance(error, RuntimeError):
-        assert exit_.value.code == 70 and err == f"internal error (RuntimeError): {BRACKETS}\n"
-    else:
-        assert exit_.value.code in (1, 2) and err == f"error: {BRACKETS}\n"
+    lead = "internal error (RuntimeError):" if code == 70 else "error:"  # 70: a bug of ours, not the input
+    assert exit_.value.code == code and err == f"{lead} {BRACKETS}\n"
 
 
 def test_a_missing_file_with_brackets_in_its_name_is_named_whole(tmp_path):

@@ -1,7 +1,9 @@
 """Issue 26: a two-size concept over a learned macro inside store/reset, from three size pairs.
 
-It must be learned as the loop over its second size (building the right cells at every unseen
-size pair) or refused naming the disagreement; never stored as a constant-count fit.
+Demonstrations whose size pairs pin both counts must be learned as the loop over the second size
+(building the right cells at every unseen size pair); demonstrations in which a size never varies
+must be refused, naming that size; neither is ever stored as a constant-count fit. Each test
+expects one outcome.
 """
 
 from __future__ import annotations
