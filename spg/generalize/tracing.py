@@ -11,6 +11,7 @@ from typing import Any, Iterable, Mapping, Sequence
 
 from spg.core.types import Action, Direction, KeepAtHead, MakeConcept, MoveHead, Plan, ResetHead, StoreHead
 from spg.lang import ConceptDef, Interpreter, parse_call
+from spg.lang.interpreter import bind_arguments
 from spg.world.lattice import Cell, LatticeBuilder
 
 
@@ -42,10 +43,12 @@ class _TracingInterpreter(Interpreter):
             self.actions.append(ResetHead())
         elif name in self.concepts:
             if name in self.macros:
+                # bound as the call binds them: in the macro's parameter order, not the call's
+                bound = bind_arguments(self.concepts[name], args, kwargs, self.fail)
                 sizes = [
-                    a
-                    for a in list(args) + list(kwargs.values())
-                    if isinstance(a, int) and not isinstance(a, bool)
+                    v
+                    for v in (bound[p] for p in self.concepts[name].size_params)
+                    if isinstance(v, int) and not isinstance(v, bool)
                 ]
                 self.actions.append(MakeConcept(name, sizes[0], tuple(sizes) if len(sizes) > 1 else ()))
                 self.quiet += 1

@@ -212,6 +212,13 @@ class Interpreter:
         return None
 
 
+def bind_arguments(
+    concept: ConceptDef, args: list[Any], kwargs: dict[str, Any], fail: Callable[[str], NoReturn]
+) -> dict[str, Any]:
+    """Parameter -> value of a call of `concept`, bound exactly as the interpreter binds it."""
+    return _bind(concept, args, kwargs, fail)
+
+
 def _bind(
     concept: ConceptDef, args: list[Any], kwargs: dict[str, Any], fail: Callable[[str], NoReturn]
 ) -> dict[str, Any]:
