@@ -43,11 +43,12 @@ from spg.concepts import CURRICULUM
 from spg.core.errors import SpgError
 from spg.core.files import write_text_atomic
 from spg.llm.client import FREE, ChatClient, Decoding, LLMConfig, LLMError, Message
+from spg.llm.serve import DEFAULT_CTX
 
 HERE = Path(__file__).parent
 DEFAULT_OUT = HERE / "results" / "llm_local.json"
 MODEL_NAME = "Gemma 3 270M (local)"
-TIMEOUT = 300.0  # seconds per call: 2 shared cores can be slow on a long scene-graph prompt
+TIMEOUT = 300.0  # seconds per call (--timeout): 2 shared cores can be slow on a long scene-graph prompt
 # Instructions of the `spg do` tests (tests/agent, tests/cli, tests/llm), used when no corpus is given;
 # the reader's few-shot examples are left out (the prompt shows their answers).
 DEFAULT_INSTRUCTIONS = (
@@ -87,6 +88,14 @@ class TimedClient(ChatClient):
     seconds: list[float] = field(default_factory=list, compare=False)
     failures: list[str] | None = field(default=None, compare=False)
     texts: list[str] = field(default_factory=list, compare=False)  # every answer's first 400 characters
+    prompt_tokens: list[int | None] = field(default_factory=list, compare=False)  # per answered call
+
+    def _exchange(self, payload: Any) -> Any:
+        data = super()._exchange(payload)
+        usage = data.get("usage") if isinstance(data, dict) else None
+        tokens = usage.get("prompt_tokens") if isinstance(usage, dict) else None
+        self.prompt_tokens.append(tokens if isinstance(tokens, int) else None)
+        return data
 
     def complete(self, messages: Sequence[Message], decoding: Decoding = FREE) -> str:
         t = time.perf_counter()
@@ -296,9 +305,19 @@ def _line(row: dict[str, object]) -> str:
 
 
 def learning_rows(
-    url: str, model: str, data: Path, proposer: str, work: Path, concepts: tuple[str, ...]
+    url: str,
+    model: str,
+    data: Path,
+    proposer: str,
+    work: Path,
+    concepts: tuple[str, ...],
+    timeout: float = TIMEOUT,
+    save: Callable[[dict[str, object]], None] = lambda row: None,
 ) -> dict[str, object]:
-    """Curriculum with the LLM proposer (grammar Sketch, analytic planning), then eval on I and III."""
+    """Curriculum with the LLM proposer (grammar Sketch, analytic planning), then eval on I and III.
+
+    Every concept's calls (seconds, prompt tokens) are recorded under `per_concept`; `save(row)` after
+    each concept (the row so far, without the eval), so a run cut short keeps what it measured."""
     from spg.cli.options import LEARN_DEFAULTS, plan_config
     from spg.eval.evaluate import evaluate
     from spg.eval.results import EvalConfig
@@ -309,7 +328,7 @@ def learning_rows(
     from spg.plan.variants import DEFAULT_VARIANT
 
     failures: list[str] = []
-    client = TimedClient(LLMConfig(url, model, timeout=TIMEOUT), failures=failures)
+    client = TimedClient(LLMConfig(url, model, timeout=timeout), failures=failures)
     refusals: list[str] = []
 
     def log(message: str) -> None:
@@ -323,8 +342,26 @@ def learning_rows(
         llm_model=model,
     )
     lib_path = work / f"lib_{proposer}.json"
+    per_concept: list[dict[str, object]] = []
+
+    def step(rec: Any, i: int, n: int) -> None:
+        done = sum(int(str(c["calls"])) for c in per_concept)
+        secs, toks = client.seconds[done:], client.prompt_tokens[done:]
+        per_concept.append(
+            {
+                "concept": rec.concept,
+                "ok": rec.ok,
+                "seconds": round(rec.seconds, 1),
+                "calls": len(secs),
+                "call_seconds": [round(x, 1) for x in secs],
+                "prompt_tokens": toks,
+            }
+        )
+        print(f"  {proposer:16s} {i}/{n} {rec.concept:20s} {rec.seconds:7.1f} s, calls {secs}, prompt {toks}")
+        save({"proposer": proposer, "partial": True, "per_concept": per_concept, "no_answer": failures})
+
     t0 = time.perf_counter()
-    report = run_curriculum(data, "I", lib_path, CurriculumConfig(learn=cfg, concepts=concepts))
+    report = run_curriculum(data, "I", lib_path, CurriculumConfig(learn=cfg, concepts=concepts), step)
     learn_s = time.perf_counter() - t0
     for r in report.records:
         print(
@@ -353,6 +390,7 @@ def learning_rows(
         "valid_rate": round((answers - len(refusals)) / answers, 3) if answers else None,
         "refusals": dict(reasons.most_common()),
         "time": _timing(client.seconds),
+        "per_concept": per_concept,
         "seconds_per_concept": round(learn_s / max(len(report.records), 1), 2),
         "learn_seconds": round(learn_s, 1),
         "eval_seconds": round(eval_s, 1),
@@ -374,7 +412,7 @@ def server(args: argparse.Namespace) -> Iterator[tuple[str, str, float]]:
         return
     from spg.llm.local_server import LocalServer
 
-    with LocalServer(args.model, startup_timeout=300, threads=args.threads) as srv:
+    with LocalServer(args.model, startup_timeout=300, threads=args.threads, ctx=args.ctx) as srv:
         yield srv.url, srv.model, srv.startup_seconds
 
 
@@ -394,6 +432,15 @@ def main() -> None:
         type=int,
         default=1,
         help="llama.cpp threads of the local server (default 1: on 2 shared cores two threads were 2x slower)",
+    )
+    ap.add_argument(
+        "--ctx", type=int, default=0, help="context tokens of the local server (default: spg llm serve's)"
+    )
+    ap.add_argument("--timeout", type=float, default=TIMEOUT, help="seconds to wait for one answer")
+    ap.add_argument(
+        "--update",
+        action="store_true",
+        help="replace only the measured sections of an existing --out file (each keeps its own run)",
     )
     ap.add_argument("--llm-url", help="an OpenAI-compatible endpoint instead of the local server")
     ap.add_argument("--llm-model", default="", help="its model name")
@@ -429,40 +476,83 @@ def main() -> None:
             sketch_texts = [sketch_texts[int(i * step)] for i in range(args.sketch_limit)]
         concepts = tuple(c for c in args.concepts.split(",") if c) or CURRICULUM
         reader_texts = reader_items(args.instructions, args.limit)
-        results: dict[str, object] = {
-            "model": args.model_name,
+        sections = [x for x in args.sections.split(",") if x]
+        results = previous_results(args.out, args.model_name) if args.update else {}
+        run: dict[str, object] = {
             "date": datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M UTC"),
             "command": " ".join(["benchmarks/bench_llm.py", *sys.argv[1:]]),
-            "instructions_source": str(args.instructions) if args.instructions else "built-in",
             "threads": None if args.llm_url else args.threads,
+            "ctx": None if args.llm_url else (args.ctx or DEFAULT_CTX),
+            "timeout_s": args.timeout,
             "load_average_at_start": [round(x, 1) for x in os.getloadavg()],
         }
-        sections = [x for x in args.sections.split(",") if x]
+        results.update({"model": args.model_name, **run})
+        runs = results.setdefault("runs", {})
+        assert isinstance(runs, dict)
+        for section in sections:
+            runs[section] = run  # which run measured each section (--update keeps the others' runs)
+        if "reader" in sections:
+            results["instructions_source"] = str(args.instructions) if args.instructions else "built-in"
+
+        def write() -> None:
+            run["load_average_at_end"] = [round(x, 1) for x in os.getloadavg()]
+            results["load_average_at_end"] = run["load_average_at_end"]
+            write_text_atomic(args.out, json.dumps(results, indent=1) + "\n")
+
         with server(args) as (url, model, startup):
             results["model_id"] = model
-            results["server_startup_seconds"] = round(startup, 1)
+            run["server_startup_seconds"] = results["server_startup_seconds"] = round(startup, 1)
             print(f"server {url} model {model} (up in {startup:.1f} s)", flush=True)
             for section in sections:  # the results file is rewritten after each section
                 if section == "learning":
-                    results["learning"] = {
-                        p: learning_rows(url, model, data, p, work, concepts)
-                        for p in ("llm-scene-graph", "llm")
-                    }
+                    learning: dict[str, object] = {}
+                    results["learning"] = learning
+                    for p in ("llm-scene-graph", "llm"):
+
+                        def partial(
+                            row: dict[str, object], p: str = p, learning: dict[str, object] = learning
+                        ) -> None:
+                            learning[p] = row
+                            write()
+
+                        learning[p] = learning_rows(
+                            url, model, data, p, work, concepts, args.timeout, partial
+                        )
+                        write()
                 elif section == "sketch":
                     results["sketch"] = sketch_rows(url, model, sketch_texts)
                 elif section == "reader":
 
                     def save(rows: dict[str, object]) -> None:
                         results["reader"] = rows
-                        results["load_average_at_end"] = [round(x, 1) for x in os.getloadavg()]
-                        write_text_atomic(args.out, json.dumps(results, indent=1) + "\n")
+                        write()
 
                     results["reader"] = reader_rows(url, model, reader_texts, save)
-                results["load_average_at_end"] = [round(x, 1) for x in os.getloadavg()]
-                write_text_atomic(args.out, json.dumps(results, indent=1) + "\n")
-    write_text_atomic(args.out, json.dumps(results, indent=1) + "\n")
+                write()
+    write()
     print(f"wrote {args.out}")
     _print_learning(results)
+
+
+def previous_results(path: Path, model_name: str) -> dict[str, Any]:
+    """The results file to update (--update): its sections, each with the run that measured it (an
+    older file's top-level date and command); an empty dict when there is none. A file of another
+    model is refused: one file holds one model's rows."""
+    if not path.is_file():
+        return {}
+    data = json.loads(path.read_text(encoding="utf-8"))
+    if not isinstance(data, dict):
+        raise SystemExit(f"bench_llm: {path}: not a results object")
+    if data.get("model") != model_name:
+        raise SystemExit(f"bench_llm: {path}: field model is {data.get('model')!r}, not {model_name!r}")
+    runs = data.setdefault("runs", {})
+    old = {
+        k: data.get(k) for k in ("date", "command", "threads", "load_average_at_start", "load_average_at_end")
+    }
+    for section in ("learning", "sketch", "reader"):
+        if section in data and section not in runs:
+            runs[section] = {**old, "ctx": 8192, "server_startup_seconds": data.get("server_startup_seconds")}
+    return data
 
 
 def _print_learning(results: dict[str, object]) -> None:

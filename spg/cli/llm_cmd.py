@@ -19,7 +19,9 @@ def serve_command(
     model: str = typer.Option("gemma3-270m", "--model", help="The local model (its id is the --llm-model)."),
     port: int = typer.Option(8777, "--port", help="Port on 127.0.0.1 (0: any free port)."),
     threads: int | None = typer.Option(None, "--threads", help="CPU threads (default: every core)."),
-    ctx: int = typer.Option(8192, "--ctx", help="Context length in tokens."),
+    ctx: int = typer.Option(
+        32768, "--ctx", help="Context length in tokens (prompt + answer; 32768 fits every SPG prompt)."
+    ),
 ) -> None:
     """Serve the model on 127.0.0.1 until Ctrl-C; prints the --llm-url and --llm-model to use."""
     from spg.llm.local_model import LocalModelError, local_model
@@ -28,6 +30,8 @@ def serve_command(
     out, err = stdout_console(), stderr_console()
     if not 0 <= port <= 65535:
         raise typer.BadParameter(f"expected 0..65535, got {port}", param_hint="--port")
+    if ctx < 512:
+        raise typer.BadParameter(f"expected at least 512 tokens, got {ctx}", param_hint="--ctx")
 
     @contextlib.contextmanager
     def loading(text: str) -> Iterator[None]:

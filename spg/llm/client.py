@@ -132,6 +132,10 @@ class ChatClient:
 
     def _post(self, payload: Mapping[str, object]) -> str:
         """POST one request; the answer's text, or LLMError (_Refused for HTTP 400/422)."""
+        return _content(self._exchange(payload), self.config.endpoint)
+
+    def _exchange(self, payload: Mapping[str, object]) -> Any:
+        """POST one request; the answer's JSON body, or LLMError (_Refused for HTTP 400/422)."""
         cfg = self.config
         body = json.dumps(payload).encode()
         headers = {"Content-Type": "application/json", "Accept": "application/json"}
@@ -152,15 +156,14 @@ class ChatClient:
             raise LLMError(f"{cfg.endpoint}: no answer within {cfg.timeout:g} s") from None
         except urllib.error.URLError as err:
             raise LLMError(f"{cfg.endpoint}: cannot reach the LLM server ({err.reason})") from None
-        return _answer_text(raw, cfg.endpoint)
+        try:
+            return json.loads(raw)
+        except ValueError:
+            raise LLMError(f"{cfg.endpoint}: the answer is not JSON") from None
 
 
-def _answer_text(raw: bytes, endpoint: str) -> str:
+def _content(data: Any, endpoint: str) -> str:
     """choices[0].message.content of a chat-completion body, or LLMError."""
-    try:
-        data = json.loads(raw)
-    except ValueError:
-        raise LLMError(f"{endpoint}: the answer is not JSON") from None
     try:
         content = data["choices"][0]["message"]["content"]
     except (KeyError, IndexError, TypeError):

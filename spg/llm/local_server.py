@@ -27,11 +27,16 @@ class LocalServer:
     """`with LocalServer() as srv:` -> srv.url (…/v1) and srv.model, the --llm-url / --llm-model pair."""
 
     def __init__(
-        self, model: str = "gemma3-270m", startup_timeout: float = 120.0, threads: int | None = None
+        self,
+        model: str = "gemma3-270m",
+        startup_timeout: float = 120.0,
+        threads: int | None = None,
+        ctx: int | None = None,
     ):
         self.model_arg = model
         self.startup_timeout = startup_timeout
         self.threads = threads
+        self.ctx = ctx  # context tokens (None: the command's default)
         self.url = ""
         self.model = ""
         self.startup_seconds = 0.0
@@ -42,7 +47,8 @@ class LocalServer:
     def _command(self) -> list[str]:
         cmd = [sys.executable, "-c", "from spg.cli.main import run; run()", "llm", "serve"]
         cmd += ["--model", self.model_arg, "--port", "0"]
-        return cmd + (["--threads", str(self.threads)] if self.threads else [])
+        cmd += ["--threads", str(self.threads)] if self.threads else []
+        return cmd + (["--ctx", str(self.ctx)] if self.ctx else [])
 
     def _pump(self) -> None:
         assert self._proc is not None and self._proc.stdout is not None

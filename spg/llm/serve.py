@@ -21,6 +21,10 @@ from spg.llm.local_model import LocalModel, model_file, require
 
 HOST = "127.0.0.1"
 DEFAULT_PORT = 8777
+# Gemma 3 270M's trained context: the longest prompt SPG sends (the scene-graph baseline's for
+# arch_bridge, 15,589 tokens) fits; measured resident memory of the loaded model 482 MB at 8192
+# tokens, 916 MB at 32768.
+DEFAULT_CTX = 32768
 READY = "ready:"  # the line that names the URL and model (spg.llm.local_server waits for it)
 GEMMA_CHAT_FORMAT = "spg-gemma"
 
@@ -35,7 +39,7 @@ class ServeConfig:
 
     model: LocalModel
     port: int = DEFAULT_PORT
-    n_ctx: int = 8192
+    n_ctx: int = DEFAULT_CTX
     threads: int | None = None  # None: every core
 
 
@@ -98,6 +102,10 @@ def make_app(path: Path, cfg: ServeConfig) -> Any:
         n_ctx=cfg.n_ctx,
         n_threads=threads,
         n_threads_batch=threads,
+        # logits of the last token only (the server's default keeps every prompt token's: an n_ctx x
+        # 262,144-vocabulary float array, 32 GiB at 32768 tokens, and the output layer run on every
+        # prompt token); our requests ask for no logprobs
+        logits_all=False,
         verbose=False,
     )
     # interrupt_requests off: a second client's request waits instead of cutting the first short
