@@ -5,7 +5,9 @@ own chat format (Gemma's turns, with the system text at the head of the first us
 3's template puts it; never the server's fallback `<<SYS>>` format) and samples grammar-constrained
 requests on the best tokens first (spg.llm.grammar_sampling); `/v1/models` lists the id
 to pass as `--llm-model`. The socket is bound before the model loads, so a port in use is one
-clear error; uvicorn stops cleanly on Ctrl-C (SIGINT) or SIGTERM.
+clear error. A generation whose client disconnects (a client time-out) is aborted, and Ctrl-C
+(SIGINT) or SIGTERM aborts the running one before uvicorn's graceful shutdown, so the server
+stops at once (spg.llm.generation_abort).
 """
 
 from __future__ import annotations
@@ -17,6 +19,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 from spg.core.errors import SpgError
+from spg.llm.generation_abort import Aborter, DisconnectWatch
 from spg.llm.local_model import LocalModel, model_file, require
 
 HOST = "127.0.0.1"
@@ -86,8 +89,9 @@ def bind(port: int) -> socket.socket:
     return sock
 
 
-def make_app(path: Path, cfg: ServeConfig) -> Any:
-    """llama-cpp-python's FastAPI app serving `path` under the model's id (loads the model)."""
+def make_app(path: Path, cfg: ServeConfig, aborter: Aborter | None = None) -> Any:
+    """llama-cpp-python's FastAPI app serving `path` under the model's id (loads the model), behind
+    DisconnectWatch; `aborter` (default: a new one) stops the generations nobody waits for."""
     require("llama_cpp")
     require("llama_cpp.server.app")
     from llama_cpp.server.app import create_app
@@ -114,21 +118,22 @@ def make_app(path: Path, cfg: ServeConfig) -> Any:
         app = create_app(server_settings=server, model_settings=[model])
     except (ValueError, RuntimeError) as err:
         raise ServeError(f"{path}: the model does not load ({err})") from None
-    _fast_grammar()
-    return app
-
-
-def _fast_grammar() -> None:
-    """The served model judges grammar on its best tokens first (spg.llm.grammar_sampling)."""
-    from llama_cpp.server import app as server_app
-
+    llama = _loaded_model()
+    if llama is None:
+        raise ServeError(f"{path}: llama-cpp-python's server holds no loaded model (unknown version?)")
     from spg.llm.grammar_sampling import install
 
+    install(llama)  # the served model judges grammar on its best tokens first
+    (aborter or Aborter()).install(llama)
+    return DisconnectWatch(app)
+
+
+def _loaded_model() -> Any:
+    """The llama_cpp.Llama that llama-cpp-python's server app loaded, or None."""
+    from llama_cpp.server import app as server_app
+
     proxy = getattr(server_app, "_llama_proxy", None)
-    llama = getattr(proxy, "_current_model", None)
-    if llama is None:  # another llama-cpp-python layout: keep its own (slower, same answers) sampling
-        return
-    install(llama)
+    return getattr(proxy, "_current_model", None)
 
 
 def serve(cfg: ServeConfig, say: Callable[[str], None], loading: Callable[[str], Any]) -> None:
@@ -141,15 +146,22 @@ def serve(cfg: ServeConfig, say: Callable[[str], None], loading: Callable[[str],
     try:
         with loading(f"preparing {cfg.model.id}"):
             path = model_file(cfg.model, say=say)
+        aborter = Aborter()
         with loading(f"loading {path.name}"):
-            app = make_app(path, cfg)
+            app = make_app(path, cfg, aborter)
         port = sock.getsockname()[1]
         url = f"http://{HOST}:{port}/v1"
         say(f"{READY} --llm-url {url} --llm-model {cfg.model.id}")
         say(f"serving {cfg.model.description} on {url} (OpenAI-compatible; Ctrl-C stops it)")
         config = uvicorn.Config(app, log_level="warning", timeout_graceful_shutdown=5)
+
+        class Server(uvicorn.Server):
+            def handle_exit(self, sig: int, frame: Any) -> None:
+                aborter.stop()  # the running generation ends now, not after its last token
+                super().handle_exit(sig, frame)
+
         try:
-            uvicorn.Server(config).run(sockets=[sock])
+            Server(config).run(sockets=[sock])
         except KeyboardInterrupt:
             pass  # uvicorn re-raises the Ctrl-C it handled, after its graceful shutdown
     finally:
