@@ -55,6 +55,28 @@ def _subset(entry: dict[str, object]) -> str:
     return ""
 
 
+def _prompts(entry: dict[str, object]) -> str:
+    """', prompts 795-15,589 tokens' from the per-concept calls (nothing when the file has none)."""
+    per = entry.get("per_concept")
+    if not isinstance(per, list):
+        return ""
+    tokens = [
+        t for c in per if isinstance(c, dict) for t in c.get("prompt_tokens") or () if isinstance(t, int)
+    ]
+    if not tokens:
+        return ""
+    return f", prompts {min(tokens):,}-{max(tokens):,} tokens"
+
+
+def _date(data: dict[str, object]) -> str:
+    """When the learning rows were measured (a file updated section by section keeps each run's)."""
+    runs = data.get("runs")
+    run = runs.get("learning") if isinstance(runs, dict) else None
+    if isinstance(run, dict) and run.get("date"):
+        return str(run["date"])
+    return str(data.get("date", "?"))
+
+
 def llm_rows(path: Path) -> tuple[MeasuredBaseline, ...]:
     """One measured row per protocol of the results file."""
     try:
@@ -82,9 +104,10 @@ def llm_rows(path: Path) -> tuple[MeasuredBaseline, ...]:
                 f"concepts learned, {entry['refused']} of {entry['answers']} answers refused by validation"
                 f"{per_call}"
                 + (f", {per_concept:.0f} s per concept" if per_concept is not None else "")
+                + _prompts(entry)
                 + "; "
                 f"Sketch by {entry['sketch']}, planning {entry['planning']}, {entry['execution']} execution "
-                f"(benchmarks/bench_llm.py, {data.get('date', '?')})"
+                f"(benchmarks/bench_llm.py, {_date(data)})"
             )
             rows.append(
                 MeasuredBaseline(

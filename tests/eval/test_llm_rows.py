@@ -47,6 +47,25 @@ def test_rows_beside_gpt4(tmp_path):
     assert any("9 of 15 answers refused by validation" in n for n in report.notes)
 
 
+def test_row_names_the_prompt_sizes_and_the_learning_run_date(tmp_path):
+    path = _results(tmp_path)
+    data = json.loads(path.read_text())
+    data["learning"]["llm-scene-graph"]["per_concept"] = [
+        {"concept": "row", "prompt_tokens": [795]},
+        {"concept": "arch_bridge", "prompt_tokens": [15589, None]},
+        {"concept": "x", "prompt_tokens": []},
+    ]
+    data["runs"] = {"learning": {"date": "2026-12-23 22:00 UTC"}, "reader": {"date": "earlier"}}
+    path.write_text(json.dumps(data))
+    (row,) = llm_rows(path)
+    assert "prompts 795-15,589 tokens" in row.description
+    assert row.description.endswith("(benchmarks/bench_llm.py, 2026-12-23 22:00 UTC)")
+    del data["runs"], data["learning"]["llm-scene-graph"]["per_concept"]
+    path.write_text(json.dumps(data))
+    (row,) = llm_rows(path)
+    assert "prompts" not in row.description and row.description.endswith("bench_llm.py, today)")
+
+
 def test_malformed_results_name_the_file_and_field(tmp_path):
     path = tmp_path / "r.json"
     path.write_text(json.dumps({"model": "m"}))
