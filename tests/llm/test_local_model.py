@@ -74,3 +74,19 @@ def test_port_in_use_is_one_clear_error():
         port = taken.getsockname()[1]
         with pytest.raises(ServeError, match=rf"--port {port}: cannot listen on 127.0.0.1:{port}"):
             bind(port)
+
+
+def test_serve_refuses_a_context_too_small(spg_inproc):
+    code, _, err = spg_inproc("llm", "serve", "--ctx", "100", "--port", "0")
+    assert code == 2 and "--ctx" in err and "at least 512" in err
+
+
+def test_the_default_context_fits_the_longest_prompt_and_is_the_commands():
+    import inspect
+
+    from spg.cli.llm_cmd import serve_command
+    from spg.llm.serve import DEFAULT_CTX, ServeConfig
+
+    assert inspect.signature(serve_command).parameters["ctx"].default.default == DEFAULT_CTX
+    assert ServeConfig.__dataclass_fields__["n_ctx"].default == DEFAULT_CTX
+    assert DEFAULT_CTX >= 15_599 + 160  # arch_bridge's scene-graph prompt (measured) and its answer
