@@ -11,8 +11,8 @@ commands) without training.
     .venv/bin/python tools/train_demo_baselines.py [--data DIR] [--datasets I,II] [--seed 0]
         [--record-only]
 
-Both have a wall-clock budget (Dataset I: 720 s, II: 1 500 s of wall time on the shared 2-core machine;
-I's validation metric was still improving when the budget ended), so a re-run on another machine
+Both have a wall-clock budget of 1 500 s of wall time on the shared 2-core machine (both denoisers
+stopped by their rule within it, the selectors on their time share), so a re-run on another machine
 stops at another step and gives close, not identical, weights; the record keeps the steps.
 """
 
@@ -28,7 +28,7 @@ from spg.baselines.demo_checkpoints import MODELS_DIR, checkpoint_name, record_e
 from spg.baselines.train import TrainConfig, load_demos, train_baseline
 
 # Per dataset: the options of `spg baseline train` beyond --data, --out, --seed (TrainConfig fields).
-RECIPES: dict[str, dict[str, float | int]] = {"I": {"max_seconds": 720.0}, "II": {"max_seconds": 1500.0}}
+RECIPES: dict[str, dict[str, float | int]] = {"I": {"max_seconds": 1500.0}, "II": {"max_seconds": 1500.0}}
 
 
 def main() -> None:

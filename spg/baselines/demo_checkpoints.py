@@ -1,7 +1,7 @@
 """The stored baseline models `spg demo` loads: one checkpoint per learning dataset (I, II).
 
-Training the baseline to its stopping rule takes ~12 min of a core (Dataset I's model: 3 400
-denoiser steps to 0.07 edge per block on its training scenes); the demo has ~20 s per model beside
+Training the baseline to its stopping rule takes ~20 min here (Dataset I's model: 5 800
+denoiser steps to 0.056 edge per block on its training scenes); the demo has ~20 s per model beside
 pre-training, which reaches ~0.6 edge. So the demo loads a checkpoint trained once, by the
 commands in models/README.md, on exactly the learning demonstrations `spg demo --seed 0` writes
 (`spg demos datasets --seed 0`): models/demo_models.json records, per dataset, the commands, the
