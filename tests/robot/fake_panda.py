@@ -103,11 +103,15 @@ class FakeArm:
         self.touch = [0, 0]
         self.slippery: set[int] = set()
         self.drop_on_follow: int | None = None  # let go of the held block on this follow (counted from 1)
-        self.snatch: tuple[float, float] | None = None  # the block between the fingers moves so before closing
+        self.snatch: tuple[float, float] | None = (
+            None  # the block between the fingers moves so before closing
+        )
         self.closes_to: float | None = None  # the opening the fingers stop at on a block (default: its edge)
         self.unreachable: object = None  # a predicate on (x, y, z) the solver cannot reach
         self.touch_on_close: list[int] | None = None  # the contact counts closing on a block (default [1, 1])
-        self.drift: dict[int, tuple[float, float, float]] = {}  # follow number -> the held block's turn in the grip
+        self.drift: dict[
+            int, tuple[float, float, float]
+        ] = {}  # follow number -> the held block's turn in the grip
         self.follows = 0
         self.planning = 0
 
@@ -122,7 +126,9 @@ class FakeArm:
         self.q = tuple(q)
 
     def hand_pose(self) -> tuple[np.ndarray, np.ndarray]:
-        return np.array(self.q[:3]), np.array(import_pybullet().getQuaternionFromEuler([math.pi, 0.0, self.q[3]]))
+        return np.array(self.q[:3]), np.array(
+            import_pybullet().getQuaternionFromEuler([math.pi, 0.0, self.q[3]])
+        )
 
     def solve(self, pose, seed, tolerance: float = 0.003):
         x, y, z = pose.position
@@ -229,7 +235,9 @@ class FakeArm:
         return self.touch[(9, 10).index(link)]
 
 
-def _boxes_overlap(a: tuple[float, float, float, float], b: tuple[float, float, float, float], by: float) -> bool:
+def _boxes_overlap(
+    a: tuple[float, float, float, float], b: tuple[float, float, float, float], by: float
+) -> bool:
     """Whether two axis-aligned boxes (x0, x1, y0, y1) overlap by more than `by` in both axes."""
     return min(a[1], b[1]) - max(a[0], b[0]) > by and min(a[3], b[3]) - max(a[2], b[2]) > by
 
@@ -273,7 +281,14 @@ class FakeCheck:
 
     def plan(self, waypoints, ignore, held=None, grip: Grip = NO_GRIP, start=None, fingers=None):
         self.calls.append(
-            {"route": list(waypoints), "ignore": set(ignore), "held": held, "grip": grip, "start": start, "fingers": fingers}
+            {
+                "route": list(waypoints),
+                "ignore": set(ignore),
+                "held": held,
+                "grip": grip,
+                "start": start,
+                "fingers": fingers,
+            }
         )
         bodies = [self.table.body_of(i) for i in self.table.blocks if self.table.body_of(i) not in ignore]
         travel = self.arm.travel if fingers is None else fingers

@@ -110,7 +110,9 @@ def test_the_hand_goes_down_and_up_slowly_near_the_block_and_fast_above():
     lift_speeds = [
         (b[2], math.dist(a[:3], b[:3]) / s) for a, b, s in zip(lift[1], lift[1][1:], lift[2]) if s > 0
     ]
-    assert all(v == pytest.approx(C.slow_speed if z <= APPROACH + 1e-9 else C.hand_speed) for z, v in lift_speeds)
+    assert all(
+        v == pytest.approx(C.slow_speed if z <= APPROACH + 1e-9 else C.hand_speed) for z, v in lift_speeds
+    )
     assert {round(v, 6) for _, v in lift_speeds} == {C.slow_speed, C.hand_speed}
 
 
@@ -141,7 +143,11 @@ def test_the_recovery_rise_is_skipped_when_it_is_blocked_and_settles_anyway():
     placer._recover(table, arm)
     assert table.log == [("move_fingers", C.finger_open, 30), ("settle",)]
     assert check.calls[0]["ignore"] == {100, 101}
-    assert check.calls[0]["route"][-1] == ((0.45, -0.1, pytest.approx(GRASP_Z + 2 * E)), pytest.approx(0.3), C.slow_speed)
+    assert check.calls[0]["route"][-1] == (
+        (0.45, -0.1, pytest.approx(GRASP_Z + 2 * E)),
+        pytest.approx(0.3),
+        C.slow_speed,
+    )
     assert check.why == "out of reach at (0.45, -0.1, 0.061)"
 
 
@@ -174,7 +180,9 @@ def test_fingers_closed_narrower_than_four_fifths_of_a_block_are_a_miss(closed_t
         assert placer.records[0].grasp["finger_opening_mm"] == round(1000 * closed_to, 1)
         assert placer.records[0].grasp["attempts"] == 1
     else:
-        with pytest.raises(RobotError, match=r"grasp of block 0 missed \(fingers closed to 40 mm, contacts \[1, 1\]\)"):
+        with pytest.raises(
+            RobotError, match=r"grasp of block 0 missed \(fingers closed to 40 mm, contacts \[1, 1\]\)"
+        ):
             placer.carry(table, 0, TARGET)
 
 
@@ -264,8 +272,10 @@ def test_a_grasp_turned_a_quarter_turn_and_more_reports_the_small_turn():
 
 
 def test_a_block_crowded_on_every_side_is_not_grasped_and_the_blocker_is_named():
-    crowd = {f"b{i}": Block(0.45 + dx, -0.1 + dy, E / 2) for i, (dx, dy) in enumerate(
-        [(0.055, 0.0), (-0.055, 0.0), (0.0, 0.055), (0.0, -0.055)], start=2)}
+    crowd = {
+        f"b{i}": Block(0.45 + dx, -0.1 + dy, E / 2)
+        for i, (dx, dy) in enumerate([(0.055, 0.0), (-0.055, 0.0), (0.0, 0.055), (0.0, -0.055)], start=2)
+    }
     placer, table, arm, _ = rig(scene(**crowd))
     with pytest.raises(RobotError) as err:
         placer.carry(table, 0, TARGET)
@@ -288,7 +298,9 @@ def test_a_lift_blocked_by_what_is_above_is_named():
     arm.unreachable = lambda x, y, z: arm.held is not None and z > 0.05
     with pytest.raises(RobotError) as err:
         placer.carry(table, 0, TARGET)
-    assert "no collision-free way to lift block 0: out of reach at (0.45, -0.1, 0.055); then" in str(err.value)
+    assert "no collision-free way to lift block 0: out of reach at (0.45, -0.1, 0.055); then" in str(
+        err.value
+    )
 
 
 def test_a_lift_the_held_block_check_refuses_is_planned_without_it():
@@ -296,7 +308,11 @@ def test_a_lift_the_held_block_check_refuses_is_planned_without_it():
     check.veto = lambda pos, yaw, held: "held" if held is not None and arm.follows == 1 else None
     placer.carry(table, 0, TARGET)
     assert placer.records[0].grasp["attempts"] == 1
-    lift_checks = [c for c in check.calls if c["route"][0][0][:2] == pytest.approx((0.45, -0.1)) and c["route"][0][0][2] > GRASP_Z]
+    lift_checks = [
+        c
+        for c in check.calls
+        if c["route"][0][0][:2] == pytest.approx((0.45, -0.1)) and c["route"][0][0][2] > GRASP_Z
+    ]
     assert [c["held"] for c in lift_checks][-2:] == [0, None]
 
 
@@ -332,16 +348,23 @@ def test_a_block_more_than_two_fifths_of_a_block_off_its_release_point_is_droppe
 
 def test_a_target_with_no_way_down_is_an_error_naming_it_not_a_retry():
     placer, table, arm, check = rig(scene())
-    check.veto = lambda pos, yaw, held: "the held block would hit another" if held is not None and pos[2] < 0.09 else None
+    check.veto = lambda pos, yaw, held: (
+        "the held block would hit another" if held is not None and pos[2] < 0.09 else None
+    )
     with pytest.raises(RobotError) as err:
         placer.carry(table, 0, TARGET)
-    assert str(err.value) == "no collision-free way to put block 0 at (0.5, 0.1, 0.025): the held block would hit another"
+    assert (
+        str(err.value)
+        == "no collision-free way to put block 0 at (0.5, 0.1, 0.025): the held block would hit another"
+    )
     assert placer.records == [] and events(table, "settle") == []
 
 
 def test_a_way_down_blocked_after_arriving_above_the_target_is_an_error():
     placer, table, arm, check = rig(scene())
-    check.veto = lambda pos, yaw, held: "late" if held is not None and arm.follows >= 3 and pos[2] < 0.12 else None
+    check.veto = lambda pos, yaw, held: (
+        "late" if held is not None and arm.follows >= 3 and pos[2] < 0.12 else None
+    )
     with pytest.raises(RobotError) as err:
         placer.carry(table, 0, TARGET)
     assert str(err.value) == "no collision-free way to put block 0 at (0.5, 0.1, 0.025): late"
@@ -352,7 +375,12 @@ def test_an_approach_point_that_is_blocked_is_approached_three_cm_higher():
     low = TARGET[2] + E / 2 + C.approach + OFFSET
     placer, table, arm, check = rig(scene())
     check.veto = lambda pos, yaw, held: (
-        "busy" if held is not None and arm.follows >= 2 and abs(pos[2] - low) < 1e-6 and pos[:2] == pytest.approx((0.5, 0.1)) else None
+        "busy"
+        if held is not None
+        and arm.follows >= 2
+        and abs(pos[2] - low) < 1e-6
+        and pos[:2] == pytest.approx((0.5, 0.1))
+        else None
     )
     placer.carry(table, 0, TARGET)
     across = events(table, "follow")[2]
@@ -390,7 +418,9 @@ def test_the_way_across_clears_a_tower_between_block_and_target():
     placer, table, arm, _ = rig(scene(**tower))
     placer.carry(table, 0, TARGET)
     across = events(table, "follow")[2]
-    near = [q for q in across[1] if math.hypot(q[0] - 0.55, q[1]) < 0.14 and q[:2] != pytest.approx(TARGET[:2])]
+    near = [
+        q for q in across[1] if math.hypot(q[0] - 0.55, q[1]) < 0.14 and q[:2] != pytest.approx(TARGET[:2])
+    ]
     assert near and all(q[2] - OFFSET - E / 2 >= 3 * E + C.clearance - 1e-9 for q in near)
     assert all(b.z == pytest.approx(E / 2 + (i - 2) * E) for i, b in table.blocks.items() if i >= 2)
     assert np.isclose(table.position(0), TARGET).all()
