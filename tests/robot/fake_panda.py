@@ -123,6 +123,7 @@ class FakeArm:
         return self.q
 
     def reset_joints(self, q, fingers=None) -> None:
+        assert len(q) == 7, q
         self.q = tuple(q)
 
     def hand_pose(self) -> tuple[np.ndarray, np.ndarray]:
@@ -131,6 +132,7 @@ class FakeArm:
         )
 
     def solve(self, pose, seed, tolerance: float = 0.003):
+        assert len(seed) == 7, seed  # IK is seeded with the joint angles it starts from
         x, y, z = pose.position
         if callable(self.unreachable) and self.unreachable(x, y, z):
             return None
@@ -160,6 +162,7 @@ class FakeArm:
         b.z, b.yaw = z - dz, yaw + rel
 
     def follow(self, path, seconds_each, dt: float) -> int:
+        assert dt > 0 and len(seconds_each) == len(path) - 1, (dt, len(seconds_each), len(path))
         self.follows += 1
         self.log.append(("follow", [tuple(q[:4]) for q in path], list(seconds_each), dt))
         for q in path:
@@ -176,12 +179,14 @@ class FakeArm:
         return len(path)
 
     def converge(self, q, tol: float = 0.002, cap: int = 120) -> int:
+        assert len(q) == 7 and tol > 0 and cap > 0, (q, tol, cap)
         self.log.append(("converge", tuple(q[:4]), tol, cap))
         self.q = tuple(q)
         self._carry_held()
         return 0
 
     def set_fingers(self, each: float) -> None:
+        assert 0.0 <= each <= 0.04, each
         self.log.append(("set_fingers", each))
         self.travel = each
 
@@ -202,6 +207,7 @@ class FakeArm:
             self.table.blocks[held].z = self.table.support(held)
 
     def move_fingers(self, each: float, steps: int) -> int:
+        assert 0.0 <= each <= 0.04 and steps > 0, (each, steps)
         self.log.append(("move_fingers", each, steps))
         for _ in range(steps):
             self.table.step()

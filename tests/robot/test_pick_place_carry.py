@@ -171,7 +171,9 @@ def test_fingers_that_meet_the_block_with_one_pad_only_are_a_miss():
     assert rec.duration_s > 0
 
 
-@pytest.mark.parametrize("closed_to, ok", [(0.8 * E, True), (0.8 * E - 0.0005, False), (E, True)])
+@pytest.mark.parametrize(
+    "closed_to, ok", [(0.8 * E, True), (0.8 * E - 0.0005, False), (E, True), (0.04712, True)]
+)
 def test_fingers_closed_narrower_than_four_fifths_of_a_block_are_a_miss(closed_to, ok):
     placer, table, arm, _ = rig(scene())
     arm.closes_to = closed_to
@@ -336,7 +338,7 @@ def test_a_block_slightly_off_in_the_fingers_after_the_way_across_is_set_down_co
     assert down[1][-1][:2] == pytest.approx((0.5 - 0.006, 0.1 - (0.5 * E - 0.004)), abs=2e-3)
 
 
-@pytest.mark.parametrize("off, dropped", [(0.4 * E + 0.001, True), (0.4 * E - 0.001, False)])
+@pytest.mark.parametrize("off, dropped", [(0.4 * E + 0.001, True), (0.4 * E - 0.0003, False)])
 def test_a_block_more_than_two_fifths_of_a_block_off_its_release_point_is_dropped(off, dropped):
     placer, table, arm, _ = rig(scene())
     arm.drift = {4: (0.0, off, 0.0)}  # while going down
@@ -344,6 +346,72 @@ def test_a_block_more_than_two_fifths_of_a_block_off_its_release_point_is_droppe
     rec = placer.records[0].grasp
     assert rec["attempts"] == (2 if dropped else 1)
     assert ("retried_after" in rec) == dropped
+
+
+@pytest.mark.parametrize("off, dropped", [(0.5 * E + 0.001, True), (0.5 * E - 0.0005, False)])
+def test_a_block_more_than_half_a_block_off_above_its_target_is_dropped(off, dropped):
+    placer, table, arm, _ = rig(scene())
+    arm.drift = {3: (0.0, off, 0.0)}  # on the way across
+    placer.carry(table, 0, TARGET)
+    rec = placer.records[0].grasp
+    assert rec["attempts"] == (2 if dropped else 1)
+    assert table.position(0) == pytest.approx(TARGET)
+
+
+def test_a_block_turned_in_the_fingers_while_lifted_is_carried_turned_back_square():
+    placer, table, arm, _ = rig(scene())
+    arm.drift = {2: (0.0, 0.0, 0.04)}
+    placer.carry(table, 0, TARGET)
+    across, down = [ev for ev in table.log if ev[0] == "follow"][2:4]
+    assert across[1][-1][3] == pytest.approx(-0.04) and down[1][-1][3] == pytest.approx(-0.04)
+    assert table.blocks[0].yaw == pytest.approx(0.0, abs=1e-9)
+
+
+def test_a_block_turned_almost_a_quarter_in_the_fingers_is_set_down_with_the_least_turn_of_the_hand():
+    placer, table, arm, _ = rig(scene())
+    arm.drift = {3: (0.0, 0.0, math.pi / 2 - 0.04)}
+    placer.carry(table, 0, TARGET)
+    down = [ev for ev in table.log if ev[0] == "follow"][3]
+    assert down[1][-1][3] == pytest.approx(0.04)  # not -(pi/2 - 0.04): the hand was at 0
+    assert table.blocks[0].yaw == pytest.approx(math.pi / 2, abs=1e-9)
+
+
+def test_beside_a_neighbour_the_block_is_let_go_higher_and_falls_onto_its_target():
+    placer, table, arm, _ = rig(scene(b2=Block(0.5, 0.155, E / 2)))  # 5.5 cm beside the target
+    placer.carry(table, 0, TARGET)
+    assert placer._release_above == pytest.approx(C.release_gap + 0.045)
+    down = [ev for ev in table.log if ev[0] == "follow"][3]
+    assert down[1][-1][2] == pytest.approx(TARGET[2] + OFFSET + C.release_gap + 0.045)
+    assert table.position(0) == pytest.approx(TARGET) and placer.records[0].grasp["attempts"] == 1
+
+
+def test_the_grip_offset_is_reported_to_a_tenth_of_a_mm():
+    config = RobotConfig(grip_shift=0.01234)
+    placer, table, arm, _ = rig(scene(b2=Block(0.555, 0.1, E / 2), b3=Block(0.555, 0.1, 1.5 * E)), config)
+    placer.carry(table, 0, TARGET)
+    assert placer.records[0].grasp["off_centre_mm"] == 12.3
+
+
+def test_a_placer_attached_elsewhere_refuses_another_environment():
+    placer, table, *_ = rig(scene())
+    other, *_ = rig(scene())
+    with pytest.raises(RuntimeError, match="^PandaPlacer used before the environment was reset with it$"):
+        placer._arm_of(other._env)
+
+
+def test_the_defaults_record_a_frame_every_24_steps_and_keep_no_records():
+    from spg.robot.pick_place import PandaPlacer
+
+    frames: list[int] = []
+    placer = PandaPlacer(on_frame=lambda env: frames.append(env.steps_simulated))
+    hook = object()
+    assert PandaPlacer(on_step=hook).on_step is hook  # type: ignore[arg-type]
+    assert placer.records == [] and placer.on_step is None
+    placer, table, *_ = rig(scene())
+    placer.on_frame = lambda env: frames.append(env.steps_simulated)
+    for _ in range(50):
+        placer._step(table)
+    assert frames == [24, 48]
 
 
 def test_a_target_with_no_way_down_is_an_error_naming_it_not_a_retry():

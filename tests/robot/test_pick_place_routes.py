@@ -86,20 +86,42 @@ def test_the_carried_block_itself_does_not_raise_the_way_across():
 
 @pytest.mark.parametrize("z, raised", [(2.5 * E, True), (0.1, False), (E / 2, False)])
 def test_a_tall_block_the_forearm_passes_over_raises_the_way_across(z, raised):
-    """A block more than 10 cm high standing between the base and the hand (in its shadow) counts,
-    though it is farther than 14 cm from every waypoint."""
+    """A block more than 10 cm high standing between the base and the hand (in its shadow: within
+    12 cm of the line from the base, up to 35 cm before the hand) counts, though it is farther
+    than 14 cm from every waypoint."""
     r, a = 0.65, math.radians(40)
     start, end = (r * math.cos(-a), r * math.sin(-a), 0.3), (r * math.cos(a), r * math.sin(a))
-    blocks = {0: Block(start[0], start[1], E / 2), 1: Block(0.35, 0.0, z)}
+    qx, qy = 0.35, 0.05
+    blocks = {0: Block(start[0], start[1], E / 2), 1: Block(qx, qy, z)}
     placer, table, route = transit(blocks, start, end, 0.0)
     pts = [start[:2]] + [p[:2] for p, _, _ in route]
-    assert all(math.hypot(x - 0.35, y) > 0.14 for x, y in pts)
-    shadow = [abs(0.35 * math.sin(math.atan2(y, x))) < 0.12 for x, y in pts]
+    assert all(math.hypot(x - qx, y - qy) > 0.14 for x, y in pts)
+
+    def shadowed(x: float, y: float) -> bool:
+        d = math.hypot(x, y)
+        ux, uy = x / d, y / d
+        return abs(qx * uy - qy * ux) < 0.12 and d - 0.35 <= qx * ux + qy * uy < d
+
+    shadow = [shadowed(x, y) for x, y in pts]
     assert any(shadow) and not all(shadow)
     need = [z + E / 2 + CLEAR if s and raised else CLEAR for s in shadow]
     zs = expected_heights(need)[1:]
     zs[0] = max(zs[0], min(0.3, zs[0] + 0.05))
     assert [p[2] for p, _, _ in route] == pytest.approx(zs)
+
+
+def test_a_tower_beside_the_start_only_raises_the_first_waypoints():
+    blocks = {0: Block(0.45, -0.3, E / 2), **{i: Block(0.45, -0.435, E / 2 + (i - 1) * E) for i in (1, 2, 3)}}
+    _, _, route = transit(blocks, (0.45, -0.3, 0.05), (0.5, 0.2), 0.11)
+    rise = [w for w in route if w[0][:2] == (0.45, -0.3)]
+    assert rise[-1][0][2] == pytest.approx(3 * E + CLEAR)  # the hand rises above it where it starts
+    way = route[len(rise) :]
+    pts = [(0.45, -0.3)] + [p[:2] for p, _, _ in way]
+    near = [math.hypot(x - 0.45, y + 0.435) < 0.14 for x, y in pts]
+    assert near[0] and not any(near[1:])
+    need = [3 * E + CLEAR if n else CLEAR for n in near]
+    need[-1] = max(need[-1], 0.11)
+    assert [p[2] for p, _, _ in way] == pytest.approx(expected_heights(need)[1:])
 
 
 def test_a_tall_block_beyond_the_shadow_depth_or_beyond_the_hand_does_not_raise_the_way():
@@ -231,6 +253,11 @@ def test_no_descent_when_the_release_would_be_above_the_approach():
     assert placer._release_above == 0.0
     placer, plan, _ = descent(tower, (0.5, 0.1, 0.2))  # from higher up it may let go higher
     assert plan is not None and placer._release_above == pytest.approx(C.release_gap + 0.09)
+    tall = {1: Block(0.555, 0.1, 0.235)}  # top 0.26 m: a release 22.5 cm up is the highest tried
+    placer, plan, _ = descent(tall, (0.5, 0.1, 0.4))
+    assert plan is None
+    placer, plan, _ = descent({1: Block(0.555, 0.1, 0.21)}, (0.5, 0.1, 0.4))
+    assert plan is not None and placer._release_above == pytest.approx(C.release_gap + 0.225)
 
 
 def test_the_grip_is_measured_from_where_hand_and_block_are():
