@@ -286,6 +286,8 @@ class FakeCheck:
         return False
 
     def plan(self, waypoints, ignore, held=None, grip: Grip = NO_GRIP, start=None, fingers=None):
+        assert held is None or isinstance(held, int), held  # an object id, not a body or a grip
+        assert isinstance(grip, Grip) and isinstance(ignore, set), (grip, ignore)
         self.calls.append(
             {
                 "route": list(waypoints),

@@ -439,20 +439,20 @@ def test_a_way_down_blocked_after_arriving_above_the_target_is_an_error():
     assert [ev[0] for ev in table.log][-1] == "converge"
 
 
-def test_an_approach_point_that_is_blocked_is_approached_three_cm_higher():
+def test_an_approach_point_that_is_blocked_is_approached_three_cm_higher_and_higher():
     low = TARGET[2] + E / 2 + C.approach + OFFSET
     placer, table, arm, check = rig(scene())
     check.veto = lambda pos, yaw, held: (
         "busy"
         if held is not None
         and arm.follows >= 2
-        and abs(pos[2] - low) < 1e-6
+        and min(abs(pos[2] - low), abs(pos[2] - low - 0.03)) < 1e-6
         and pos[:2] == pytest.approx((0.5, 0.1))
         else None
     )
     placer.carry(table, 0, TARGET)
     across = events(table, "follow")[2]
-    assert across[1][-1][2] == pytest.approx(low + 0.03)
+    assert across[1][-1][2] == pytest.approx(low + 0.06)
     assert table.position(0) == pytest.approx(TARGET)
 
 
