@@ -256,6 +256,7 @@ class FakeCheck:
         self.why = ""
         self.calls: list[dict[str, object]] = []
         self.veto: object = None  # (position, yaw, held) -> a reason to refuse that waypoint, or None
+        self.veto_call: object = None  # (waypoints, held, fingers) -> a reason to refuse that plan, or None
 
     def _hand_hits(self, pos, yaw: float, fingers: float, bodies: list[int]) -> int | None:
         e, m = self.table.config.edge, self.margin
@@ -304,6 +305,9 @@ class FakeCheck:
         seconds = []
         prev = np.array(path[0][:3])
         self.why = ""
+        if callable(self.veto_call) and (reason := self.veto_call(waypoints, held, fingers)):
+            self.why = reason
+            return None
         for pos, yaw, speed in waypoints:
             q = self.arm.solve(type("P", (), {"position": pos, "yaw": yaw})(), path[-1])
             if q is None:

@@ -456,6 +456,70 @@ def test_an_approach_point_that_is_blocked_is_approached_three_cm_higher_and_hig
     assert table.position(0) == pytest.approx(TARGET)
 
 
+def approach_below(arm, height: float):
+    """Refuse every way across to above the target that ends lower than `height` (m)."""
+
+    def veto(route, held, fingers):
+        end = route[-1][0]
+        if held is not None and fingers is None and arm.follows >= 2 and end[:2] == pytest.approx(TARGET[:2]):
+            return "low" if end[2] < height else None
+        return None
+
+    return veto
+
+
+def test_the_highest_approach_tried_is_the_last_below_the_arm_s_reach():
+    placer, table, arm, check = rig(scene())
+    check.veto_call = approach_below(arm, 0.6)
+    placer.carry(table, 0, TARGET)
+    across = events(table, "follow")[2]
+    assert across[1][-1][2] == pytest.approx(TARGET[2] + E / 2 + C.approach + OFFSET + 17 * 0.03)  # 0.623 m
+
+
+def test_no_approach_above_the_arm_s_reach_is_tried():
+    placer, table, arm, check = rig(scene())
+    check.veto_call = approach_below(arm, 0.65)
+    with pytest.raises(
+        RobotError, match=r"^no collision-free way to put block 0 at \(0\.5, 0\.1, 0\.025\): low$"
+    ):
+        placer.carry(table, 0, TARGET)
+
+
+def test_the_descent_is_tried_from_where_the_way_across_ends():
+    tower = {f"b{i}": Block(0.55, 0.1, E / 2 + (i - 2) * E) for i in range(2, 5)}  # 5 cm beside the target
+    placer, table, arm, check = rig(scene(**tower))
+    placer.carry(table, 0, (0.5, 0.1, E / 2))
+    across = events(table, "follow")[2]
+    end = across[1][-1]
+    (i,) = [
+        i
+        for i, c in enumerate(check.calls)
+        if c["held"] == 0 and c["fingers"] is None and c["route"][-1][0] == pytest.approx(end[:3])
+    ]
+    dry = check.calls[i + 1]  # the dry run of the descent, from the joints the way across ends at
+    assert dry["fingers"] is not None and dry["start"] == pytest.approx((*end, 0.0, 0.0, 0.0))
+    over = [q[2] for q in across[1] if q[:2] == pytest.approx(across[1][-1][:2])]
+    assert len(over) >= 3 and over[0] > over[-1]  # high over the tower's side, then straight down
+    assert all(0 < a - b <= 0.04 + 1e-9 for a, b in zip(over, over[1:]))  # in steps of at most 4 cm
+
+
+def test_a_target_named_in_an_error_is_rounded_to_the_mm():
+    placer, table, arm, check = rig(scene())
+    check.veto = lambda pos, yaw, held: "no" if held is not None and pos[2] < 0.09 else None
+    with pytest.raises(
+        RobotError, match=r"^no collision-free way to put block 0 at \(0\.5, 0\.1, 0\.025\): no$"
+    ):
+        placer.carry(table, 0, (0.50043, 0.1, E / 2))
+    placer, table, arm, check = rig(scene())
+    check.veto = lambda pos, yaw, held: (
+        "no" if held is not None and arm.follows >= 3 and pos[2] < 0.12 else None
+    )
+    with pytest.raises(
+        RobotError, match=r"^no collision-free way to put block 0 at \(0\.5, 0\.1, 0\.025\): no$"
+    ):
+        placer.carry(table, 0, (0.50043, 0.1, E / 2))
+
+
 def test_the_retreat_is_skipped_when_blocked_and_the_placement_still_counts():
     placer, table, arm, _ = rig(scene())
     arm.unreachable = lambda x, y, z: arm.held is None and arm.follows >= 4 and z > 0.1
