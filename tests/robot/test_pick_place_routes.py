@@ -84,17 +84,19 @@ def test_the_carried_block_itself_does_not_raise_the_way_across():
     assert route[1][0][2] == pytest.approx(CLEAR)
 
 
+@pytest.mark.parametrize("base", [(0.0, 0.0), (0.1, -0.05)])
 @pytest.mark.parametrize("z, raised", [(2.5 * E, True), (0.1, False), (E / 2, False)])
-def test_a_tall_block_the_forearm_passes_over_raises_the_way_across(z, raised):
+def test_a_tall_block_the_forearm_passes_over_raises_the_way_across(z, raised, base):
     """A block more than 10 cm high standing between the base and the hand (in its shadow: within
     12 cm of the line from the base, up to 35 cm before the hand) counts, though it is farther
     than 14 cm from every waypoint."""
-    r, a = 0.65, math.radians(40)
-    start, end = (r * math.cos(-a), r * math.sin(-a), 0.3), (r * math.cos(a), r * math.sin(a))
-    qx, qy = 0.35, 0.05
-    blocks = {0: Block(start[0], start[1], E / 2), 1: Block(qx, qy, z)}
-    placer, table, route = transit(blocks, start, end, 0.0)
-    pts = [start[:2]] + [p[:2] for p, _, _ in route]
+    r, a, (bx, by) = 0.65, math.radians(40), base
+    start = (bx + r * math.cos(-a), by + r * math.sin(-a), 0.3)
+    end = (bx + r * math.cos(a), by + r * math.sin(a))
+    qx, qy = 0.35, 0.05  # from the base
+    blocks = {0: Block(start[0], start[1], E / 2), 1: Block(bx + qx, by + qy, z)}
+    placer, table, route = transit(blocks, start, end, 0.0, config=RobotConfig(base=base))
+    pts = [(x - bx, y - by) for x, y in [start[:2]] + [p[:2] for p, _, _ in route]]
     assert all(math.hypot(x - qx, y - qy) > 0.14 for x, y in pts)
 
     def shadowed(x: float, y: float) -> bool:
@@ -131,6 +133,37 @@ def test_a_tall_block_beyond_the_shadow_depth_or_beyond_the_hand_does_not_raise_
         blocks = {0: Block(start[0], start[1], E / 2), 1: Block(x, 0.0, 2.5 * E)}
         _, _, route = transit(blocks, start, end, 0.0)
         assert [p[2] for p, _, _ in route][1:] == pytest.approx([CLEAR] * (len(route) - 1)), x
+
+
+@pytest.mark.parametrize("m", [4, 14])
+def test_a_block_beside_one_waypoint_raises_it_and_three_either_side(m):
+    """The running maximum: the hand rises (from low) to the first waypoint's height only, and the
+    last waypoint's height is its own window's."""
+    r, a = 0.5, math.radians(40)
+    start, end = (r * math.cos(-a), r * math.sin(-a), 0.03), (r * math.cos(a), r * math.sin(a))
+    placer, _, _ = transit({0: Block(start[0], start[1], E / 2)}, start, end, 0.0)
+    way = placer._arc(start, (*end, 0.03), 0.0, 0.0, C.hand_speed)
+    pts = [start[:2]] + [w[0][:2] for w in way]
+    t = math.atan2(pts[m][1], pts[m][0])
+    q = (0.635 * math.cos(t), 0.635 * math.sin(t))  # 13.5 cm outside waypoint m, beyond the hand
+    near = [math.dist(p, q) < 0.14 for p in pts]
+    assert near == [i == m for i in range(len(pts))] and len(pts) == 19
+    _, _, route = transit({0: Block(start[0], start[1], E / 2), 1: Block(*q, E / 2)}, start, end, 0.0)
+    rise = [w for w in route if w[0][:2] == start[:2]]
+    need = [E + CLEAR if n else CLEAR for n in near]
+    heights = expected_heights(need)
+    assert rise[-1][0][2] == pytest.approx(heights[0])
+    zs = [p[2] for p, _, _ in route[len(rise) :]]
+    assert zs == pytest.approx(heights[1:])
+    assert zs.count(pytest.approx(E + CLEAR)) == 7
+
+
+def test_a_block_exactly_14_cm_from_a_waypoint_is_not_near_it():
+    start, q = (0.5, -0.2, 0.3), (0.64, -0.2)
+    assert float(np.hypot(start[0] - q[0], start[1] - q[1])) == 0.14
+    _, _, route = transit({0: Block(*start[:2], E / 2), 1: Block(*q, E / 2)}, start, (0.2, -0.5), 0.0)
+    assert route[0][0][2] == pytest.approx(CLEAR + 0.05)  # the empty table's first waypoint
+    assert [p[2] for p, _, _ in route[1:]] == pytest.approx([CLEAR] * (len(route) - 1))
 
 
 def test_the_way_across_is_never_higher_than_the_arm_reaches():
