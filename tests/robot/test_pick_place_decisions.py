@@ -39,6 +39,7 @@ def env():
         ((0.26, 0.0, 0.025), False),
         ((0.0, 0.5, 0.025), False),  # behind the base: the blind wedge
         ((0.5, 0.0, 0.6), True),  # grasp point 0.603 m high
+        ((0.5, 0.0, 0.617), True),  # 0.620 m exactly: the highest grasp
         ((0.5, 0.0, 0.62), False),  # 0.623 m: above the highest grasp
     ],
 )

@@ -166,6 +166,30 @@ def test_a_block_exactly_14_cm_from_a_waypoint_is_not_near_it():
     assert [p[2] for p, _, _ in route[1:]] == pytest.approx([CLEAR] * (len(route) - 1))
 
 
+@pytest.mark.parametrize("q, counts", [((0.65 - 0.35, 0.0), True), ((0.5, -0.12), False)])
+def test_the_forearm_s_shadow_begins_35_cm_before_the_hand_and_is_under_12_cm_wide(q, counts):
+    """On the shadow's edges, exactly: a tall block 35 cm before the hand counts, one 12 cm to the
+    side of the line from the base does not."""
+    start, a = (0.65, 0.0, 0.3), math.radians(40)  # straight out from the base: along = x, lateral = |y|
+    end = (0.65 * math.cos(a), 0.65 * math.sin(a))
+    blocks = {0: Block(*start[:2], E / 2), 1: Block(*q, 2.5 * E)}
+    _, _, route = transit(blocks, start, end, 0.0)
+    pts = [start[:2]] + [p[:2] for p, _, _ in route]
+    assert all(math.dist(p, q) > 0.14 for p in pts)
+
+    def shadowed(x: float, y: float) -> bool:
+        d = math.hypot(x, y)
+        ux, uy = x / d, y / d
+        return abs(q[0] * uy - q[1] * ux) < 0.12 and d - 0.35 <= q[0] * ux + q[1] * uy < d
+
+    shadow = [shadowed(*p) for p in pts]
+    assert shadow[0] == counts and not any(shadow[1:])
+    need = [3 * E + CLEAR if s else CLEAR for s in shadow]
+    zs = expected_heights(need)[1:]
+    zs[0] = max(zs[0], min(0.3, zs[0] + 0.05))
+    assert [p[2] for p, _, _ in route] == pytest.approx(zs)
+
+
 def test_the_way_across_is_never_higher_than_the_arm_reaches():
     blocks = {0: Block(0.45, -0.1, E / 2), 1: Block(0.5, 0.0, 0.7)}
     _, _, route = transit(blocks, (0.45, -0.1, 0.3), (0.5, 0.1), 0.11)
