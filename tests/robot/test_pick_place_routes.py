@@ -310,6 +310,9 @@ def test_no_descent_when_the_release_would_be_above_the_approach():
     assert placer._release_above == 0.0
     placer, plan, _ = descent(tower, (0.5, 0.1, 0.2))  # from higher up it may let go higher
     assert plan is not None and placer._release_above == pytest.approx(C.release_gap + 0.09)
+    z90 = TARGET[2] + OFFSET + C.release_gap + np.arange(0.045, 0.23, 0.015)[3]  # the release 9 cm up
+    placer, plan, _ = descent(tower, (0.5, 0.1, z90))  # from exactly that high: the release may be there
+    assert plan is not None and placer._release_above == pytest.approx(C.release_gap + 0.09)
     tall = {1: Block(0.555, 0.1, 0.235)}  # top 0.26 m: a release 22.5 cm up is the highest tried
     placer, plan, _ = descent(tall, (0.5, 0.1, 0.4))
     assert plan is None
