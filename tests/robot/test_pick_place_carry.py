@@ -60,6 +60,9 @@ def test_a_placement_opens_goes_down_closes_lifts_carries_lowers_lets_go_and_ris
     assert table.log[0] == ("set_fingers", C.finger_open)
     pick, lift, across, down, back = events(table, "follow")
     assert pick[1][-1] == pytest.approx((0.45, -0.1, GRASP_Z, 0.0))  # centred on the block, hand square to it
+    over = [q[2] for q in pick[1] if q[:2] == pytest.approx((0.45, -0.1))]
+    assert max(over) == pytest.approx(APPROACH)  # an empty table: across at the approach height, not higher
+    assert pick[1][1][:2] != pytest.approx((0.45, -0.1))  # around the base first, not straight there
     assert pick[3] == table.config.time_step
     assert table.log[2] == ("move_fingers", 0.0, 50)
     assert lift[1][0] == pytest.approx(pick[1][-1]) and lift[1][-1][:2] == pytest.approx((0.45, -0.1))
@@ -89,6 +92,11 @@ def test_a_placement_opens_goes_down_closes_lifts_carries_lowers_lets_go_and_ris
         "first_try": True,
     }
     assert rec.duration_s == pytest.approx(table.steps_simulated * table.config.time_step)
+    before = table.steps_simulated
+    placer.carry(table, 0, (0.5, -0.1, E / 2))  # the second record counts its own steps only
+    assert placer.records[1].duration_s == pytest.approx(
+        (table.steps_simulated - before) * table.config.time_step
+    )
 
 
 def test_the_hand_goes_down_and_up_slowly_near_the_block_and_fast_above():
@@ -161,18 +169,21 @@ def test_the_recovery_rise_ignores_every_block_even_the_one_beside_the_fingers()
 def test_fingers_that_meet_the_block_with_one_pad_only_are_a_miss():
     placer, table, arm, _ = rig(scene())
     arm.touch_on_close = [1, 0]
+    table.steps_simulated = before = 1000  # steps before this placement are not its own
     with pytest.raises(RobotError) as err:
         placer.carry(table, 0, TARGET)
     missed = "grasp of block 0 missed (fingers closed to 50 mm, contacts [1, 0])"
     assert str(err.value) == f"the panda could not move block 0: {missed}; then {missed}"
     (rec,) = placer.records
     assert rec.grasp == {"ok": False, "attempts": 2, "reasons": [missed, missed]}
-    assert rec.duration_s == pytest.approx(table.steps_simulated * table.config.time_step)
+    assert (rec.object_id, rec.target) == (0, TARGET)
+    assert rec.duration_s == pytest.approx((table.steps_simulated - before) * table.config.time_step)
     assert rec.duration_s > 0
 
 
 @pytest.mark.parametrize(
-    "closed_to, ok", [(0.8 * E, True), (0.8 * E - 0.0005, False), (E, True), (0.04712, True)]
+    "closed_to, ok",
+    [(0.8 * E, True), (0.8 * E - 0.0005, False), (E, True), (0.04712, True), (0.03948, False)],
 )
 def test_fingers_closed_narrower_than_four_fifths_of_a_block_are_a_miss(closed_to, ok):
     placer, table, arm, _ = rig(scene())
@@ -182,8 +193,9 @@ def test_fingers_closed_narrower_than_four_fifths_of_a_block_are_a_miss(closed_t
         assert placer.records[0].grasp["finger_opening_mm"] == round(1000 * closed_to, 1)
         assert placer.records[0].grasp["attempts"] == 1
     else:
+        mm = round(1000 * closed_to)
         with pytest.raises(
-            RobotError, match=r"grasp of block 0 missed \(fingers closed to 40 mm, contacts \[1, 1\]\)"
+            RobotError, match=rf"grasp of block 0 missed \(fingers closed to {mm} mm, contacts \[1, 1\]\)"
         ):
             placer.carry(table, 0, TARGET)
 
@@ -345,7 +357,7 @@ def test_a_block_more_than_two_fifths_of_a_block_off_its_release_point_is_droppe
     placer.carry(table, 0, TARGET)
     rec = placer.records[0].grasp
     assert rec["attempts"] == (2 if dropped else 1)
-    assert ("retried_after" in rec) == dropped
+    assert rec.get("retried_after") == ("block 0 dropped on the way to its target" if dropped else None)
 
 
 @pytest.mark.parametrize("off, dropped", [(0.5 * E + 0.001, True), (0.5 * E - 0.0005, False)])
@@ -374,6 +386,18 @@ def test_a_block_turned_almost_a_quarter_in_the_fingers_is_set_down_with_the_lea
     down = [ev for ev in table.log if ev[0] == "follow"][3]
     assert down[1][-1][3] == pytest.approx(0.04)  # not -(pi/2 - 0.04): the hand was at 0
     assert table.blocks[0].yaw == pytest.approx(math.pi / 2, abs=1e-9)
+
+
+def test_the_hand_sets_the_block_down_with_the_yaw_nearest_its_own():
+    """Held turned -0.6 rad in the fingers, the block is carried with the hand at 0.6 rad (square
+    over a target 41 deg round from the arm's zero) and set down without turning the hand."""
+    placer, table, arm, _ = rig(scene(b0=Block(0.45, -0.1, E / 2, -0.6)))
+    placer.aim((0.45, -0.1, E / 2), 0.0)
+    target = (0.35, 0.3, E / 2)
+    placer.carry(table, 0, target)
+    across, down = events(table, "follow")[2:4]
+    assert across[1][-1][3] == pytest.approx(0.6) and down[1][-1][3] == pytest.approx(0.6)
+    assert table.position(0) == pytest.approx(target) and table.blocks[0].yaw == pytest.approx(0.0, abs=1e-9)
 
 
 def test_beside_a_neighbour_the_block_is_let_go_higher_and_falls_onto_its_target():

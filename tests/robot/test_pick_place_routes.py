@@ -135,7 +135,7 @@ def test_a_tall_block_beyond_the_shadow_depth_or_beyond_the_hand_does_not_raise_
         assert [p[2] for p, _, _ in route][1:] == pytest.approx([CLEAR] * (len(route) - 1)), x
 
 
-@pytest.mark.parametrize("m", [4, 14])
+@pytest.mark.parametrize("m", [1, 4, 14, 18])
 def test_a_block_beside_one_waypoint_raises_it_and_three_either_side(m):
     """The running maximum: the hand rises (from low) to the first waypoint's height only, and the
     last waypoint's height is its own window's."""
@@ -155,7 +155,6 @@ def test_a_block_beside_one_waypoint_raises_it_and_three_either_side(m):
     assert rise[-1][0][2] == pytest.approx(heights[0])
     zs = [p[2] for p, _, _ in route[len(rise) :]]
     assert zs == pytest.approx(heights[1:])
-    assert zs.count(pytest.approx(E + CLEAR)) == 7
 
 
 def test_a_block_exactly_14_cm_from_a_waypoint_is_not_near_it():
@@ -277,6 +276,16 @@ def test_the_descent_goes_straight_down_to_the_release_point():
     )
     assert call["start"] == (0.52, 0.12, appr, 0.0, 0.0, 0.0, 0.0)
     assert plan.path[-1][:3] == pytest.approx((0.5, 0.1, TARGET[2] + OFFSET + C.release_gap))
+
+
+def test_a_descent_from_below_the_approach_height_rises_to_it_first():
+    appr = TARGET[2] + E / 2 + C.approach + OFFSET
+    placer, plan, check = descent({}, (0.5, 0.1, 0.09))
+    assert plan is not None
+    route = check.calls[0]["route"]
+    assert route[0][0] == pytest.approx((0.5, 0.1, appr)) and max(w[0][2] for w in route) == pytest.approx(
+        appr
+    )
 
 
 def test_beside_a_neighbour_the_block_is_let_go_just_high_enough():
