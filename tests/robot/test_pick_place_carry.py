@@ -14,6 +14,7 @@ import pytest
 from spg.robot.collision import HELD_SHRINK
 from spg.robot.config import RobotConfig
 from spg.robot.pick_place import RobotError
+from spg.robot.routes import segment
 from tests.robot.fake_panda import Block, rig
 
 C = RobotConfig()
@@ -122,6 +123,11 @@ def test_the_hand_goes_down_and_up_slowly_near_the_block_and_fast_above():
         v == pytest.approx(C.slow_speed if z <= APPROACH + 1e-9 else C.hand_speed) for z, v in lift_speeds
     )
     assert {round(v, 6) for _, v in lift_speeds} == {C.slow_speed, C.hand_speed}
+    slow = segment((0.45, -0.1, GRASP_Z), (0.45, -0.1, APPROACH), 0.0, 0.0, C.slow_speed)
+    fast = segment(slow[-1][0], (0.45, -0.1, transit_z), 0.0, 0.0, C.hand_speed)
+    assert lift[1][1:] == pytest.approx(
+        [(*p, y) for p, y, _ in slow + fast]
+    )  # slowly to the approach, then fast
 
 
 def test_a_grasp_that_closes_on_air_is_named_recovered_and_retried_where_the_block_now_lies():
