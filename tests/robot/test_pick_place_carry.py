@@ -125,9 +125,8 @@ def test_the_hand_goes_down_and_up_slowly_near_the_block_and_fast_above():
     assert {round(v, 6) for _, v in lift_speeds} == {C.slow_speed, C.hand_speed}
     slow = segment((0.45, -0.1, GRASP_Z), (0.45, -0.1, APPROACH), 0.0, 0.0, C.slow_speed)
     fast = segment(slow[-1][0], (0.45, -0.1, transit_z), 0.0, 0.0, C.hand_speed)
-    assert lift[1][1:] == pytest.approx(
-        [(*p, y) for p, y, _ in slow + fast]
-    )  # slowly to the approach, then fast
+    want = [(*p, y) for p, y, _ in slow + fast]  # slowly to the approach, then fast
+    assert np.allclose(lift[1][1:], want, atol=1e-12)
 
 
 def test_a_grasp_that_closes_on_air_is_named_recovered_and_retried_where_the_block_now_lies():
