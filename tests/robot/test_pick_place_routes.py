@@ -267,14 +267,14 @@ def descent(blocks, start, yaw=0.0):
 
 def test_the_descent_goes_straight_down_to_the_release_point():
     appr = TARGET[2] + E / 2 + C.approach + OFFSET
-    placer, plan, check = descent({}, (0.52, 0.12, appr))
+    placer, plan, check = descent({}, (0.56, 0.16, appr))  # 8.5 cm off: over it in steps
     assert plan is not None and placer._release_above == C.release_gap
     (call,) = check.calls
     route = call["route"]
-    assert route == segment((0.52, 0.12, appr), (0.5, 0.1, appr), 0.0, 0.0, C.slow_speed) + segment(
+    assert route == segment((0.56, 0.16, appr), (0.5, 0.1, appr), 0.0, 0.0, C.slow_speed) + segment(
         (0.5, 0.1, appr), (0.5, 0.1, TARGET[2] + OFFSET + C.release_gap), 0.0, 0.0, C.slow_speed
     )
-    assert call["start"] == (0.52, 0.12, appr, 0.0, 0.0, 0.0, 0.0)
+    assert call["start"] == (0.56, 0.16, appr, 0.0, 0.0, 0.0, 0.0)
     assert plan.path[-1][:3] == pytest.approx((0.5, 0.1, TARGET[2] + OFFSET + C.release_gap))
 
 
