@@ -469,16 +469,17 @@ def test_a_way_down_blocked_after_arriving_above_the_target_is_an_error():
 
 
 def test_an_approach_point_that_is_blocked_is_approached_three_cm_higher_and_higher():
+    """The ways across ending 11.3 cm up (the lowest) and 3 cm higher are refused: the next is
+    3 cm higher again, never lower."""
     low = TARGET[2] + E / 2 + C.approach + OFFSET
     placer, table, arm, check = rig(scene())
-    check.veto = lambda pos, yaw, held: (
-        "busy"
-        if held is not None
-        and arm.follows >= 2
-        and min(abs(pos[2] - low), abs(pos[2] - low - 0.03)) < 1e-6
-        and pos[:2] == pytest.approx((0.5, 0.1))
-        else None
-    )
+
+    def veto(route, held, fingers):
+        end = route[-1][0]
+        busy = min(abs(end[2] - low), abs(end[2] - low - 0.03)) < 1e-6
+        return "busy" if held is not None and fingers is None and arm.follows >= 2 and busy else None
+
+    check.veto_call = veto
     placer.carry(table, 0, TARGET)
     across = events(table, "follow")[2]
     assert across[1][-1][2] == pytest.approx(low + 0.06)
