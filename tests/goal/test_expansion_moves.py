@@ -1,0 +1,126 @@
+"""The expansion's moves (spg.goal.expansion), each shown a case where getting one wrong changes the plan.
+
+- every step of a plan says which block moves, from where it stood, to where, and for a
+  move(rel, a, b) a goal relation (or its mirror) whose reference stands one step away;
+- a goal block standing in the pinned cell goes straight to its own cell: the pinned block's
+  place-at does not hold back the other blocks' moves.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from spg.core.types import BlockSpec, Direction
+from spg.goal.problem import Problem, Step
+from spg.goal.search import breadth_first, search
+from spg.goal.types import Relation
+from tests.goal.conftest import E, goal_of
+from tests.goal.test_optimality import _cases
+from tests.goal.test_search_decisions import problems
+
+RIGHT, LEFT, TOP = Direction.RIGHT, Direction.LEFT, Direction.TOP
+_MIRROR = {Direction.LEFT: Direction.RIGHT, Direction.FRONT: Direction.BACK}
+
+
+def replay(problem: Problem, steps: tuple[Step, ...]) -> None:
+    """Each step names the block that moves, where it stood and where it goes; a move(rel, a, b)
+    names a goal relation (a, b, rel) or its mirror, and b stands one step from the target."""
+    pos = {oid: np.asarray(p, float) for oid, p in zip(problem.ids, problem.positions)}
+    for st in steps:
+        assert st.object_id in problem.movable, st
+        assert np.allclose(st.source, pos[st.object_id]), st
+        t = np.asarray(st.target, float)
+        assert t.shape == (3,), st
+        if st.kind == "move":
+            assert st.direction is not None and st.reference is not None, st
+            rel = (
+                Relation(_MIRROR[st.direction], st.reference, st.object_id)
+                if st.direction in _MIRROR
+                else Relation(st.direction, st.object_id, st.reference)
+            )
+            assert rel in problem.goal, st
+            expected = pos[st.reference] + np.array(st.direction.unit, float) * problem.edge
+            assert np.max(np.abs(expected - t)) < 0.3 * problem.edge, st
+        else:
+            assert st.kind in ("place-at", "place-random"), st
+        pos[st.object_id] = t
+
+
+def test_every_step_names_its_block_source_and_relation(concepts):
+    kinds: set[tuple[str, bool]] = set()
+    mirrored = 0
+    # the faulty tower, the pyramid and the row through a stack (known cells, then fully relational)
+    some = [case for k, case in enumerate(_cases(concepts)) if k in (0, 2, 3)]
+    cases = [problems(concepts, blocks, goal)[0] for _name, blocks, goal in some]
+    for known in [*cases, _pinned_cell_taken(concepts)]:
+        for problem in (known, dataclasses.replace(known, targets={}, pins=())):
+            for heuristic, prune in (("admissible", False), ("missing-relations", True)):
+                steps = search(problem, heuristic, greedy_pruning=prune).steps
+                replay(problem, steps)
+                kinds |= {(st.kind, bool(problem.targets)) for st in steps}
+                mirrored += sum(st.direction in _MIRROR for st in steps)
+    # moves both with known cells and fully relational, mirrored ones among them
+    assert {("move", True), ("move", False), ("place-random", True)} <= kinds, kinds
+    assert mirrored > 0
+
+
+def test_the_replay_check_sees_a_wrong_step(concepts):
+    problem = dataclasses.replace(_pinned_cell_taken(concepts), targets={}, pins=())
+    steps = search(problem, "admissible", greedy_pruning=False).steps
+    replay(problem, steps)
+    move = next(i for i, st in enumerate(steps) if st.kind == "move")
+    wrong = [
+        dataclasses.replace(steps[move], object_id=None),
+        dataclasses.replace(steps[move], source=(0.0, 0.0, 0.0)),
+        dataclasses.replace(steps[move], direction=None),
+        dataclasses.replace(steps[move], reference=None),
+        dataclasses.replace(steps[move], direction=Direction.BACK),
+    ]
+    for bad in wrong:
+        try:
+            replay(problem, (*steps[:move], bad, *steps[move + 1 :]))
+        except AssertionError:
+            continue
+        raise AssertionError(f"replay accepted {bad}")
+
+
+Y = 0.1
+CELLS = {0: (0.0, Y, E / 2), 1: (E, Y, E / 2), 3: (2 * E, Y, E / 2)}
+
+
+def _pinned_cell_taken(concepts) -> Problem:
+    """A row of red cubes 0, 1, 3 in cells x = 0, e, 2e with block 0 pinned to the first: 3 stands
+    in its cell, 1 stands in the pinned one, 0 lies away. The blue die 2 is not movable."""
+    blocks = [
+        BlockSpec(0, "red", "cube", (-0.2, 0.25, E / 2)),
+        BlockSpec(1, "red", "cube", CELLS[0]),
+        BlockSpec(2, "blue", "dice", (0.25, -0.2, E / 2)),
+        BlockSpec(3, "red", "cube", CELLS[3]),
+    ]
+    known = problems(concepts, blocks, goal_of(concepts, "row(3, filter('red', 'cube'))"))[0]
+    return dataclasses.replace(
+        known,
+        targets=dict(CELLS),
+        pins=((0, CELLS[0]),),
+        goal=frozenset({Relation(RIGHT, 1, 0), Relation(RIGHT, 3, 1)}),
+        goal_objects=frozenset({0, 1, 3}),
+        movable=frozenset({0, 1, 3}),
+        reserved=np.array(list(CELLS.values())),
+        clear_cells=np.zeros((0, 3)),
+    )
+
+
+def test_a_block_in_the_pinned_cell_goes_straight_to_its_own_cell(concepts):
+    # block 0 (pinned, first among the goal blocks) cannot go to its cell while 1 stands there;
+    # 1 can go to its own cell, left of 3, at once: two moves, not park 1, place 0, move 1
+    problem = _pinned_cell_taken(concepts)
+    assert list(problem.targets)[0] == 0
+    best = breadth_first(problem, max_depth=4)
+    assert best is not None and len(best.steps) == 2, best
+    first, second = best.steps
+    assert (first.object_id, first.kind, first.direction, first.reference) == (1, "move", LEFT, 3)
+    assert (second.object_id, second.kind, second.target) == (0, "place-at", CELLS[0])
+    for heuristic, prune in (("admissible", False), ("missing-relations", True)):
+        assert search(problem, heuristic, greedy_pruning=prune).steps == best.steps
