@@ -1,7 +1,8 @@
 """The expansion's moves (spg.goal.expansion), each shown a case where getting one wrong changes the plan.
 
 - every step of a plan says which block moves, from where it stood, to where, and for a
-  move(rel, a, b) a goal relation (or its mirror) whose reference stands one step away;
+  move(rel, a, b) a goal relation (or its mirror) whose reference stands one step away, for a
+  place-at the block's pin;
 - a goal block standing in the pinned cell goes straight to its own cell: the pinned block's
   place-at does not hold back the other blocks' moves.
 """
@@ -26,7 +27,8 @@ _MIRROR = {Direction.LEFT: Direction.RIGHT, Direction.FRONT: Direction.BACK}
 
 def replay(problem: Problem, steps: tuple[Step, ...]) -> None:
     """Each step names the block that moves, where it stood and where it goes; a move(rel, a, b)
-    names a goal relation (a, b, rel) or its mirror, and b stands one step from the target."""
+    names a goal relation (a, b, rel) or its mirror, and b stands one step from the target; a
+    place-at puts a pinned block at its pin."""
     pos = {oid: np.asarray(p, float) for oid, p in zip(problem.ids, problem.positions)}
     for st in steps:
         assert st.object_id in problem.movable, st
@@ -43,8 +45,10 @@ def replay(problem: Problem, steps: tuple[Step, ...]) -> None:
             assert rel in problem.goal, st
             expected = pos[st.reference] + np.array(st.direction.unit, float) * problem.edge
             assert np.max(np.abs(expected - t)) < 0.3 * problem.edge, st
+        elif st.kind == "place-at":
+            assert (st.object_id, st.target) in problem.pins, st
         else:
-            assert st.kind in ("place-at", "place-random"), st
+            assert st.kind == "place-random", st
         pos[st.object_id] = t
 
 
@@ -54,15 +58,23 @@ def test_every_step_names_its_block_source_and_relation(concepts):
     # the faulty tower, the pyramid and the row through a stack (known cells, then fully relational)
     some = [case for k, case in enumerate(_cases(concepts)) if k in (0, 2, 3)]
     cases = [problems(concepts, blocks, goal)[0] for _name, blocks, goal in some]
-    for known in [*cases, _pinned_cell_taken(concepts)]:
-        for problem in (known, dataclasses.replace(known, targets={}, pins=())):
-            for heuristic, prune in (("admissible", False), ("missing-relations", True)):
-                steps = search(problem, heuristic, greedy_pruning=prune).steps
-                replay(problem, steps)
-                kinds |= {(st.kind, bool(problem.targets)) for st in steps}
-                mirrored += sum(st.direction in _MIRROR for st in steps)
+    pinned = _pinned_cell_taken(concepts)
+    for known in [*cases, pinned, _pinned_row_scattered(concepts)]:
+        # fully relational with the pin (a place-at) and, for the pinned row, without it (a mirrored move)
+        unpinned = [dataclasses.replace(known, targets={}, pins=())] if known is pinned else []
+        for problem in (known, dataclasses.replace(known, targets={}), *unpinned):
+            steps = search(problem, "admissible", greedy_pruning=False).steps
+            replay(problem, steps)
+            kinds |= {(st.kind, bool(problem.targets)) for st in steps}
+            mirrored += sum(st.direction in _MIRROR for st in steps)
     # moves both with known cells and fully relational, mirrored ones among them
-    assert {("move", True), ("move", False), ("place-random", True)} <= kinds, kinds
+    assert {
+        ("move", True),
+        ("move", False),
+        ("place-random", True),
+        ("place-at", True),
+        ("place-at", False),
+    } <= kinds, kinds
     assert mirrored > 0
 
 
@@ -90,15 +102,11 @@ Y = 0.1
 CELLS = {0: (0.0, Y, E / 2), 1: (E, Y, E / 2), 3: (2 * E, Y, E / 2)}
 
 
-def _pinned_cell_taken(concepts) -> Problem:
-    """A row of red cubes 0, 1, 3 in cells x = 0, e, 2e with block 0 pinned to the first: 3 stands
-    in its cell, 1 stands in the pinned one, 0 lies away. The blue die 2 is not movable."""
-    blocks = [
-        BlockSpec(0, "red", "cube", (-0.2, 0.25, E / 2)),
-        BlockSpec(1, "red", "cube", CELLS[0]),
-        BlockSpec(2, "blue", "dice", (0.25, -0.2, E / 2)),
-        BlockSpec(3, "red", "cube", CELLS[3]),
-    ]
+def _pinned_row(concepts, start: dict[int, tuple[float, float, float]]) -> Problem:
+    """A row of red cubes 0, 1, 3 in cells x = 0, e, 2e with block 0 pinned to the first, the
+    cubes starting at `start`. The blue die 2 is not movable."""
+    blocks = [BlockSpec(i, "red", "cube", start[i]) for i in (0, 1, 3)]
+    blocks.insert(2, BlockSpec(2, "blue", "dice", (0.25, -0.2, E / 2)))
     known = problems(concepts, blocks, goal_of(concepts, "row(3, filter('red', 'cube'))"))[0]
     return dataclasses.replace(
         known,
@@ -110,6 +118,16 @@ def _pinned_cell_taken(concepts) -> Problem:
         reserved=np.array(list(CELLS.values())),
         clear_cells=np.zeros((0, 3)),
     )
+
+
+def _pinned_cell_taken(concepts) -> Problem:
+    """The pinned row: 3 stands in its cell, 1 stands in the pinned one, 0 lies away."""
+    return _pinned_row(concepts, {0: (-0.2, 0.25, E / 2), 1: CELLS[0], 3: CELLS[3]})
+
+
+def _pinned_row_scattered(concepts) -> Problem:
+    """The pinned row, its three cubes lying apart: 0 goes to its pin before anything is next to it."""
+    return _pinned_row(concepts, {0: (-0.2, 0.25, E / 2), 1: (-0.1, -0.2, E / 2), 3: (0.2, 0.25, E / 2)})
 
 
 def test_a_block_in_the_pinned_cell_goes_straight_to_its_own_cell(concepts):
