@@ -14,6 +14,7 @@ import dataclasses
 import numpy as np
 
 from spg.core.types import BlockSpec, Direction
+from spg.goal.expansion import Expander
 from spg.goal.problem import Problem, Step
 from spg.goal.search import breadth_first, search
 from spg.goal.types import Relation
@@ -142,3 +143,67 @@ def test_a_block_in_the_pinned_cell_goes_straight_to_its_own_cell(concepts):
     assert (second.object_id, second.kind, second.target) == (0, "place-at", CELLS[0])
     for heuristic, prune in (("admissible", False), ("missing-relations", True)):
         assert search(problem, heuristic, greedy_pruning=prune).steps == best.steps
+
+
+def _row_with_a_gap(concepts) -> Problem:
+    """Fully relational: red cubes 0 and 2 two edges apart, 1 and 3 lying away; the goal: 1 between
+    them (1 right of 0, 2 right of 1) and 3 on top of 1. Moving 1 between them is proposed twice
+    (next to 0, and next to 2), before 3's move."""
+    blocks = [
+        BlockSpec(0, "red", "cube", (0.0, 0.1, E / 2)),
+        BlockSpec(1, "red", "cube", (-0.2, -0.2, E / 2)),
+        BlockSpec(2, "red", "cube", (2 * E, 0.1, E / 2)),
+        BlockSpec(3, "red", "cube", (0.2, 0.25, E / 2)),
+    ]
+    known = problems(concepts, blocks, goal_of(concepts, "row(3, filter('red', 'cube'))"))[0]
+    return dataclasses.replace(
+        known,
+        goal=frozenset({Relation(RIGHT, 1, 0), Relation(RIGHT, 2, 1), Relation(TOP, 3, 1)}),
+        targets={},
+        pins=(),
+        goal_objects=frozenset({0, 1, 2, 3}),
+        movable=frozenset({0, 1, 2, 3}),
+        clear_cells=np.zeros((0, 3)),
+    )
+
+
+def _rkey(t) -> tuple[int, ...]:
+    return tuple(int(round(float(v) * 1e4)) for v in t)
+
+
+def test_every_distinct_proposal_that_may_be_done_is_a_successor_once(concepts):
+    # the proposals a node makes, deduplicated by (block, target), minus those whose block is not
+    # clear, whose target is taken or would float: each is a successor, once
+    checked = 0
+    problems_ = [_row_with_a_gap(concepts), dataclasses.replace(_pinned_row_scattered(concepts), targets={})]
+    blocks = [
+        BlockSpec(0, "blue", "dice", (0.0, 0.0, E / 2)),
+        BlockSpec(1, "red", "cube", (0.0, 0.0, 1.5 * E)),
+        BlockSpec(2, "red", "cube", (0.2, 0.1, E / 2)),
+    ]
+    floating = problems(concepts, blocks, goal_of(concepts, "row(2, filter('red', 'cube'))"))[0]
+    # 1 lies on the die: putting 2 next to it would float 2, putting 1 next to 2 would not
+    for goal in ({Relation(RIGHT, 2, 1)}, {Relation(RIGHT, 1, 2)}):
+        problems_.append(dataclasses.replace(floating, targets={}, goal=frozenset(goal)))
+    for problem in problems_:
+        s = Expander(problem, "admissible", greedy_pruning=False)
+        root = s.root()
+        for node in [root, *s.successors(root)[:4]]:
+            expected: dict[tuple[int, tuple[int, ...]], Step] = {}
+            for a, target, step in s.relational_proposals(node):
+                k = (a, _rkey(target))
+                if k in expected:
+                    continue
+                expected[k] = step
+            doable = set()
+            for (a, _t), step in expected.items():
+                t = np.asarray(step.target, float)
+                if not s.clear_on_top(node, a) or not s.can_place(node, a, t):
+                    continue
+                if s.supported(s.child(node, a, t, step), a, t):
+                    doable.add(step)
+            kids = [k.step for k in s.successors(node) if k.step.kind != "place-random"]
+            assert len(kids) == len(set(kids)), kids
+            assert set(kids) == doable, set(kids) ^ doable
+            checked += len(doable)
+    assert checked > 10

@@ -13,6 +13,7 @@ import dataclasses
 import numpy as np
 
 from spg.goal.expansion import PARK_GAP, RESERVED_GAP, Expander
+from spg.goal.problem import Step
 from tests.goal.conftest import E
 from tests.goal.test_expansion_moves import _pinned_row
 
@@ -71,3 +72,31 @@ def test_a_pool_of_one_spot_and_a_pool_with_none_free(concepts):
 
 def test_with_no_goal_cells_reserved_a_spot_by_them_is_free(concepts):
     assert _spot(concepts, ["near the goal", "far"], 1, reserved=np.zeros((0, 3))) == "near the goal"
+
+
+def _parked(s: Expander, node) -> set[int]:
+    return {k.step.object_id for k in s.successors(node) if k.step.kind == "place-random"}
+
+
+def test_a_block_with_no_free_spot_does_not_keep_the_others_from_parking(concepts):
+    # fully relational (every block may park), one spot in the pool, next to cube 3: 0 and 1 find
+    # no spot there, 3 does
+    base = _pinned_row(concepts, START)
+    problem = dataclasses.replace(
+        base, targets={}, park_pool=np.array([SPOTS["near 3"]]), reserved=GOAL_CELLS
+    )
+    s = Expander(problem, "admissible", greedy_pruning=False)
+    assert s.movable == sorted(s.index[i] for i in (0, 1, 3))
+    assert _parked(s, s.root()) == {3}
+
+
+def test_with_known_cells_a_block_out_of_the_way_is_not_parked(concepts):
+    # the pinned row's cubes lie away from its cells: none is parked, each may be once in the way
+    base = _pinned_row(concepts, START)
+    s = Expander(dataclasses.replace(base, reserved=GOAL_CELLS), "admissible", greedy_pruning=False)
+    root = s.root()
+    assert _parked(s, root) == set()
+    in_the_way = s.child(
+        root, s.index[1], np.asarray(base.targets[3]), Step(1, START[1], base.targets[3], "move")
+    )
+    assert _parked(s, in_the_way) == {1}

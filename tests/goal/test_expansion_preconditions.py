@@ -165,3 +165,23 @@ def test_a_block_off_its_pin_is_not_settled(concepts):
     root = s.root()
     assert s.settled(root, 1, {}) and not s.settled(root, 3, {})
     assert _parked(s, root) == {2, 3}
+
+
+def test_a_pin_is_met_within_a_quarter_edge_on_every_axis(concepts):
+    # block 0 pinned to (0, 0.1, e/2) with its x at 0: a quarter edge off in x exactly is met
+    problem = _loose_row(concepts)
+    s = Expander(problem, "admissible", greedy_pruning=False)
+    root = s.root()
+    ((oid, at),) = problem.pins
+    assert s.unmet_pins(root.pos) == [(oid, at)]
+    pin = np.asarray(at, float)
+    assert pin[0] == 0.0
+    offsets = [((0.25 * E, 0.0, 0.0), True)]
+    for axis in range(3):
+        for off, met in ((0.2, True), (-0.2, True), (0.3, False), (-0.3, False)):
+            d = np.zeros(3)
+            d[axis] = off * E
+            offsets.append((tuple(d), met))
+    for d, met in offsets:
+        node = _moved(s, root, oid, pin + np.asarray(d))
+        assert (s.unmet_pins(node.pos) == []) == met, d
