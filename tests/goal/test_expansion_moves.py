@@ -207,3 +207,33 @@ def test_every_distinct_proposal_that_may_be_done_is_a_successor_once(concepts):
             assert set(kids) == doable, set(kids) ^ doable
             checked += len(doable)
     assert checked > 10
+
+
+def _wall(concepts, ids: tuple[int, int, int, int]) -> Problem:
+    """A 2 x 2 wall with known cells: bottom p, q (q right of p), top r on p, s on q (s right of r).
+    p, q, r stand in their cells, s lies away; ids: the object ids of p, q, r, s."""
+    p, q, r, s = ids
+    cells = {p: (0.0, 0.1, E / 2), q: (E, 0.1, E / 2), r: (0.0, 0.1, 1.5 * E), s: (E, 0.1, 1.5 * E)}
+    start = {**cells, s: (-0.2, -0.2, E / 2)}
+    blocks = [BlockSpec(i, "red", "cube", start[i]) for i in sorted(ids)]
+    known = problems(concepts, blocks, goal_of(concepts, "tower(2, filter('red', 'cube'))"))[0]
+    goal = {Relation(RIGHT, q, p), Relation(TOP, r, p), Relation(TOP, s, q), Relation(RIGHT, s, r)}
+    return dataclasses.replace(
+        known,
+        targets=cells,
+        pins=(),
+        goal=frozenset(goal),
+        goal_objects=frozenset(ids),
+        movable=frozenset(ids),
+        reserved=np.array(list(cells.values())),
+        clear_cells=np.zeros((0, 3)),
+    )
+
+
+def test_a_block_rests_on_the_block_below_first(concepts):
+    # the wall's last block s goes right of r and on top of q, both in place: its move names the
+    # block below (for every numbering of the blocks, whatever order the goal's set iterates in)
+    for ids in ((0, 1, 2, 3), (3, 2, 1, 0), (1, 3, 0, 2), (2, 0, 3, 1), (0, 2, 1, 3), (3, 1, 2, 0)):
+        problem = _wall(concepts, ids)
+        (step,) = search(problem, "admissible", greedy_pruning=False).steps
+        assert (step.object_id, step.kind, step.direction, step.reference) == (ids[3], "move", TOP, ids[1])

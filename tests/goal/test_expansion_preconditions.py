@@ -185,3 +185,14 @@ def test_a_pin_is_met_within_a_quarter_edge_on_every_axis(concepts):
     for d, met in offsets:
         node = _moved(s, root, oid, pin + np.asarray(d))
         assert (s.unmet_pins(node.pos) == []) == met, d
+
+
+def test_a_block_clutters_a_cell_to_clear_when_less_than_half_an_edge_from_it(concepts):
+    problem = dataclasses.replace(_loose_row(concepts), clear_cells=np.array([(0.0, -0.2, Z)]))
+    s = Expander(problem, "admissible", greedy_pruning=False)
+    root = s.root()
+    assert s.cluttered(root.pos) == set()
+    for dx, inside in ((0.0, True), (0.4 * E, True), (-0.4 * E, True), (0.5 * E, False), (0.6 * E, False)):
+        node = _moved(s, root, 1, (dx, -0.2, Z))
+        assert (s.cluttered(node.pos) == {1}) == inside, dx
+        assert s.h_missing(node.rels, node.pos) == s.h_missing(root.rels, root.pos) + inside
