@@ -237,3 +237,14 @@ def test_a_block_rests_on_the_block_below_first(concepts):
         problem = _wall(concepts, ids)
         (step,) = search(problem, "admissible", greedy_pruning=False).steps
         assert (step.object_id, step.kind, step.direction, step.reference) == (ids[3], "move", TOP, ids[1])
+
+
+def test_a_nodes_cost_is_its_number_of_moves(concepts):
+    problem = _pinned_row_scattered(concepts)
+    s = Expander(problem, "admissible", greedy_pruning=False)
+    node = s.root()
+    assert node.g == 0 and node.parent is None and node.step is None
+    for depth in range(1, 4):
+        kids = s.successors(node)
+        assert kids and all(k.g == depth and k.parent is node for k in kids)
+        node = kids[0]
