@@ -248,3 +248,29 @@ def test_a_nodes_cost_is_its_number_of_moves(concepts):
         kids = s.successors(node)
         assert kids and all(k.g == depth and k.parent is node for k in kids)
         node = kids[0]
+
+
+def test_the_start_has_the_scene_graph_a_move_computes(concepts):
+    # each block moved away and back: the relations are the start's again; with a low threshold
+    # too, where a cube 0.3 edges off the head cell right of another still counts as right of it
+    blocks = [
+        BlockSpec(0, "red", "cube", (0.0, 0.1, E / 2)),
+        BlockSpec(1, "red", "cube", (1.3 * E, 0.1, E / 2)),
+        BlockSpec(2, "red", "cube", (-0.2, -0.2, E / 2)),
+    ]
+    skewed = problems(concepts, blocks, goal_of(concepts, "row(2, filter('red', 'cube'))"))[0]
+    low = dataclasses.replace(skewed, threshold=0.3)
+    cases = [_wall(concepts, (0, 1, 2, 3)), _row_with_a_gap(concepts), skewed, low]
+    for problem in cases:
+        s = Expander(problem, "admissible", greedy_pruning=False)
+        root = s.root()
+        for a, oid in enumerate(problem.ids):
+            if oid not in problem.movable or not s.clear_on_top(root, a):
+                continue
+            away = s.child(
+                root, a, np.array([0.25, 0.25, E / 2]), Step(oid, (0, 0, 0), (0, 0, 0), "place-random")
+            )
+            back = s.child(away, a, root.pos[a].copy(), Step(oid, (0, 0, 0), (0, 0, 0), "place-random"))
+            assert back.rels == root.rels, (oid, back.rels ^ root.rels)
+    assert Relation(RIGHT, 1, 0) in Expander(low, "admissible", False).root().rels
+    assert Relation(RIGHT, 1, 0) not in Expander(skewed, "admissible", False).root().rels
