@@ -239,14 +239,17 @@ def test_a_block_rests_on_the_block_below_first(concepts):
         assert (step.object_id, step.kind, step.direction, step.reference) == (ids[3], "move", TOP, ids[1])
 
 
-def test_a_nodes_cost_is_its_number_of_moves(concepts):
+def test_a_nodes_cost_is_its_number_of_moves_and_its_key_its_positions(concepts):
     problem = _pinned_row_scattered(concepts)
     s = Expander(problem, "admissible", greedy_pruning=False)
     node = s.root()
     assert node.g == 0 and node.parent is None and node.step is None
+    # the start is a state like the others: its key is that of its positions
+    assert node.key == s.key_of(node.pos) == s.key_of(np.asarray(problem.positions, float))
     for depth in range(1, 4):
         kids = s.successors(node)
         assert kids and all(k.g == depth and k.parent is node for k in kids)
+        assert all(k.key == s.key_of(k.pos) != node.key for k in kids)
         node = kids[0]
 
 
