@@ -4,7 +4,12 @@
   move(rel, a, b) a goal relation (or its mirror) whose reference stands one step away, for a
   place-at the block's pin;
 - a goal block standing in the pinned cell goes straight to its own cell: the pinned block's
-  place-at does not hold back the other blocks' moves.
+  place-at does not hold back the other blocks' moves;
+- every distinct proposal whose preconditions hold is a successor, once (none lost after a
+  duplicate or after a move that would float);
+- a block rests on the block below first: its move names that block;
+- a node's cost is its number of moves, its key that of its positions; the start has the scene
+  graph a move computes (the problem's threshold).
 """
 
 from __future__ import annotations
