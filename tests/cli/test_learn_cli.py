@@ -5,6 +5,7 @@ import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 from spg.concepts import paper_concepts
 from spg.generalize import program_accuracy
@@ -120,6 +121,7 @@ def test_plan_flags_a_demonstration_that_does_not_match_its_instruction(tmp_path
 
 def test_sigint_leaves_a_valid_library_with_the_concepts_so_far(tmp_path, lattice_datasets_cli):
     lib = tmp_path / "lib.json"
+    mine = [x for x in Path("/proc/self/status").read_text().splitlines() if x.startswith("SigIgn")]
     proc = subprocess.Popen(
         [
             sys.executable,
@@ -137,6 +139,12 @@ def test_sigint_leaves_a_valid_library_with_the_concepts_so_far(tmp_path, lattic
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
+        # Ctrl-C as a terminal delivers it. In a full xdist run the worker that reaches this test has
+        # SIGINT and SIGQUIT ignored at the kernel level (/proc/self/status SigIgn ...1007, only its
+        # main thread alive; no test body sets it: a probe around every test saw no change). An
+        # ignored signal stays ignored through exec, and Python then installs no SIGINT handler, so
+        # the interrupt was lost and the child ran to its end, exit 0.
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
     )
     deadline = time.time() + 120
     n, last = 0, ""
@@ -148,11 +156,20 @@ def test_sigint_leaves_a_valid_library_with_the_concepts_so_far(tmp_path, lattic
         if n >= 3:
             break
         time.sleep(0.05)
+    try:  # the child's signal state (blocked, ignored, caught), named if the interrupt is lost
+        masks = " ".join(
+            line.replace("\t", "")
+            for line in Path(f"/proc/{proc.pid}/status").read_text().splitlines()
+            if line.startswith(("SigBlk", "SigIgn", "SigCgt"))
+        )
+    except OSError:
+        masks = "not readable"
     proc.send_signal(signal.SIGINT)
     _out, err = proc.communicate(timeout=60)
     assert proc.returncode != 0, (
         f"the curriculum finished before it could be interrupted ({n} concepts seen; last read error: "
-        f"{last or 'none'}; SIGCHLD handler here: {signal.getsignal(signal.SIGCHLD)}): {err}"
+        f"{last or 'none'}; SIGCHLD handler here: {signal.getsignal(signal.SIGCHLD)}; the child's "
+        f"signals before the interrupt: {masks}; this process's ignored signals at the start: {mine}): {err}"
     )
     names = load_library(lib).names
     assert 3 <= len(names) < 15
