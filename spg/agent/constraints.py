@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from typing import Literal, Sequence
 
 from spg.sketch.words import number_text
+from spg.world.config import block_noun
 
 Attribute = Literal["color", "shape"]
 
@@ -42,7 +43,6 @@ _POSITION_TEXT = {
     "top": "on top of",
     "below": "below",
 }
-_SHAPE_PLURAL = {"cube": "cubes", "dice": "dice", "lego": "lego"}
 
 
 @dataclass(frozen=True)
@@ -58,11 +58,7 @@ class Kind:
 
     def text(self, plural: bool = False) -> str:
         """'red block', 'red dice', 'cube', 'blocks' ..."""
-        noun = self.shape or "block"
-        if plural:
-            noun = _SHAPE_PLURAL.get(noun, noun + "s")  # "block" -> "blocks", a new shape word alike
-        elif noun == "dice":
-            noun = "die"
+        noun = block_noun(self.shape, plural)
         return f"{self.color} {noun}" if self.color else noun
 
     def to_json(self) -> dict[str, str | None]:

@@ -14,7 +14,7 @@ from typing import Callable, NamedTuple
 
 from spg.core.types import Direction, Vec3
 from spg.lang.interpreter import ANY_WORDS
-from spg.world.config import WorldConfig
+from spg.world.config import WorldConfig, block_noun
 
 Cell = tuple[int, int, int]
 
@@ -63,12 +63,7 @@ class Slot:
 
     def wanted_count(self, n: int) -> str:
         """n blocks of these attributes in words: "1 red cube", "4 red cubes", "2 dice", "3 red blocks"."""
-        if self.shape in ANY_WORDS:
-            noun = "block" if n == 1 else "blocks"
-        elif n == 1:
-            noun = "die" if self.shape == "dice" else self.shape
-        else:
-            noun = {"dice": "dice", "die": "dice", "lego": "lego"}.get(self.shape, self.shape + "s")
+        noun = block_noun(None if self.shape in ANY_WORDS else self.shape, plural=n != 1)
         colour = [] if self.color in ANY_WORDS else [self.color]
         return " ".join([str(n), *colour, noun])
 

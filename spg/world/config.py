@@ -19,6 +19,18 @@ COLORS: tuple[str, ...] = (
 HELD_OUT_COLORS: tuple[str, ...] = ("chocolate",)
 SHAPES: tuple[str, ...] = ("cube", "dice", "lego")
 
+
+def block_noun(shape: str | None, plural: bool = False) -> str:
+    """The noun for blocks of a shape word: "cube"/"cubes", "die"/"dice", "lego"/"lego"; None: "block"/"blocks".
+
+    A shape word learned later gets an "s" in the plural ("prism" -> "prisms").
+    """
+    noun = shape or "block"
+    if plural:
+        return {"dice": "dice", "die": "dice", "lego": "lego"}.get(noun, noun + "s")
+    return "die" if noun == "dice" else noun
+
+
 RGBA: dict[str, tuple[float, float, float, float]] = {
     "red": (0.85, 0.12, 0.12, 1.0),
     "green": (0.15, 0.70, 0.20, 1.0),
